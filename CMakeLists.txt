@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(takt VERSION 0.1.0 DESCRIPTION "Motion profiles for wafer-transfer robots" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TAKT_BUILD_TESTS "Build the test suite" ON)
+option(TAKT_BUILD_BENCH "Build the benchmarks" ON)
+option(TAKT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+if(TAKT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+include(GNUInstallDirs)
+
+# The library: numeric core (math, profile, metrics) and the file formats (io).
+add_library(takt
+  src/math/polynomial.cpp
+  src/math/interval_roots.cpp
+  src/profile/bezier_ramp.cpp
+  src/profile/bezier_profile.cpp
+  src/profile/piecewise_jerk_profile.cpp
+  src/profile/motion_limits.cpp
+  src/profile/scurve.cpp
+  src/profile/time_optimal.cpp
+  src/profile/trapezoid.cpp
+  src/profile/profile.cpp
+  src/metrics/ramp_extrema.cpp
+  src/metrics/profile_metrics.cpp
+  src/io/toml_reader.cpp
+  src/io/profile_spec.cpp
+  src/io/atomic_file.cpp
+  src/io/trajectory_csv.cpp
+)
+add_library(takt::takt ALIAS takt)
+target_include_directories(takt PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(takt PUBLIC cxx_std_20)
+target_compile_options(takt PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eigen)
+set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The command.
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp)
+set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_options(takt_cli PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Install rules and a package config, so that `find_package(takt)` gives takt::takt.
+include(CMakePackageConfigHelpers)
+install(TARGETS takt EXPORT taktTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS takt_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/takt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT taktTargets NAMESPACE takt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/takt)
+configure_package_config_file(cmake/taktConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/taktConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/takt)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/taktConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/taktConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/taktConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/takt)
+
+if(TAKT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TAKT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

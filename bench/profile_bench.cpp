@@ -1,0 +1,93 @@
+// Speed of the profile core: evaluation in and out of order, time-optimal construction, exact peak
+// jerk, whole-move sampling. Run: build/bench/takt_bench
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "takt/metrics/ramp_extrema.hpp"
+#include "takt/profile/profile.hpp"
+#include "takt/profile/time_optimal.hpp"
+
+namespace {
+
+takt::Profile table9() {
+  return takt::Profile(takt::BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}},
+                                           takt::RampShape{3, 0.7890, {0.3972}}));
+}
+
+constexpr double kServoRate = 10000.0;  // [Hz]
+
+// One at(t) per iteration, stepping through the move at 10 kHz with a warm start.
+void BM_SequentialAt(benchmark::State& state) {
+  const takt::Profile p = table9();
+  const long long n = static_cast<long long>(p.duration() * kServoRate);
+  takt::Profile::Hint hint;
+  long long k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.at(double(k) / kServoRate, hint));
+    if (++k > n) {
+      k = 0;
+      hint = {};
+    }
+  }
+}
+BENCHMARK(BM_SequentialAt);
+
+// One at(t) per iteration at random times over the move.
+void BM_RandomAt(benchmark::State& state) {
+  const takt::Profile p = table9();
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> time(0.0, p.duration());
+  std::vector<double> times(4096);
+  for (double& t : times) t = time(rng);
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.at(times[k]));
+    k = (k + 1) & (times.size() - 1);
+  }
+}
+BENCHMARK(BM_RandomAt);
+
+void BM_TimeOptimalConstruction(benchmark::State& state) {
+  takt::MotionLimits limits{800.0, 1709.0, 1689.0, 20000.0, 15000.0};
+  double distance = 680.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(distance);
+    benchmark::DoNotOptimize(takt::time_optimal_profile(distance, limits));
+  }
+}
+BENCHMARK(BM_TimeOptimalConstruction);
+
+// Short moves that reach neither the velocity nor the acceleration limit take the Newton path.
+void BM_TimeOptimalConstructionShortMove(benchmark::State& state) {
+  takt::MotionLimits limits{800.0, 1709.0, 1689.0, 20000.0, 15000.0};
+  double distance = 5.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(distance);
+    benchmark::DoNotOptimize(takt::time_optimal_profile(distance, limits));
+  }
+}
+BENCHMARK(BM_TimeOptimalConstructionShortMove);
+
+void BM_QuinticPeakJerk(benchmark::State& state) {
+  const takt::BezierRamp ramp({5, 0.4554, {0.16, 0.24, 0.44}}, 748.9721, "accel");
+  for (auto _ : state) benchmark::DoNotOptimize(takt::ramp_peak_jerk(ramp));
+}
+BENCHMARK(BM_QuinticPeakJerk);
+
+// The whole 1.53 s move at 10 kHz (15 302 states) per iteration.
+void BM_SampleWholeMove(benchmark::State& state) {
+  const takt::Profile p = table9();
+  const long long n = static_cast<long long>(p.duration() * kServoRate);
+  for (auto _ : state) {
+    takt::Profile::Hint hint;
+    double sum = 0.0;
+    for (long long k = 0; k <= n; ++k) sum += p.at(double(k) / kServoRate, hint).position;
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * (n + 1));
+}
+BENCHMARK(BM_SampleWholeMove)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

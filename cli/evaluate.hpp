@@ -1,0 +1,16 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace takt::cli {
+
+struct EvaluateOptions {
+  std::string spec;
+};
+
+/// `takt evaluate SPEC.toml`: the profile's exact figures as one JSON object on stdout.
+CLI::App* add_evaluate(CLI::App& app, EvaluateOptions& options);
+int run_evaluate(const EvaluateOptions& options);
+
+}  // namespace takt::cli

@@ -1,0 +1,48 @@
+// The takt command: wires each subcommand's options to a library call.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "evaluate.hpp"
+#include "sample.hpp"
+#include "takt/error.hpp"
+
+namespace {
+
+constexpr int kInputErrorStatus = 2;
+
+int fail(const std::string& message) {
+  std::cerr << "error: " << message << '\n';
+  return kInputErrorStatus;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"takt: design, check and tune point-to-point motion profiles for wafer-transfer robots"};
+  app.require_subcommand(1);
+  takt::cli::EvaluateOptions evaluate;
+  takt::cli::SampleOptions sample;
+  CLI::App* evaluate_cmd = takt::cli::add_evaluate(app, evaluate);
+  CLI::App* sample_cmd = takt::cli::add_sample(app, sample);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string what = e.what();
+    if (what.find('\n') != std::string::npos) what = what.substr(0, what.find('\n'));
+    return fail(what + " (see takt --help)");
+  }
+  try {
+    if (evaluate_cmd->parsed()) return takt::cli::run_evaluate(evaluate);
+    if (sample_cmd->parsed()) return takt::cli::run_sample(sample);
+  } catch (const takt::InputError& e) {
+    return fail(e.what());
+  } catch (const std::exception& e) {
+    return fail(std::string("internal: ") + e.what());
+  }
+  return 0;
+}

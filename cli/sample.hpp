@@ -1,0 +1,18 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace takt::cli {
+
+struct SampleOptions {
+  std::string spec;
+  double rate = 0.0;
+  std::string out;
+};
+
+/// `takt sample SPEC.toml --rate HZ --out FILE.csv`: the sampled trajectory for a controller.
+CLI::App* add_sample(CLI::App& app, SampleOptions& options);
+int run_sample(const SampleOptions& options);
+
+}  // namespace takt::cli

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+#include "takt/profile/profile.hpp"
+
+namespace takt {
+
+/// Builds the profile a TOML profile spec describes (format in docs/profile-spec.md). Throws
+/// InputError whose message starts with `source` and names the key at fault.
+[[nodiscard]] Profile parse_profile_spec(std::string_view toml_text, std::string_view source);
+
+/// Reads and parses a profile spec file.
+[[nodiscard]] Profile load_profile_spec(const std::filesystem::path& path);
+
+}  // namespace takt

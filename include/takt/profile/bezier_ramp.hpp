@@ -1,0 +1,89 @@
+#pragma once
+
+#include <array>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "takt/math/polynomial.hpp"
+#include "takt/profile/state.hpp"
+
+namespace takt {
+
+/// What a user gives for one ramp of a Bezier profile (MATH.md §1).
+struct RampShape {
+  int degree = 3;              ///< odd Bezier degree n ≥ 3
+  double time = 0.0;           ///< ramp time x1 [s]
+  std::vector<double> ratios;  ///< n − 2 ratios: P₁.x, then P₂.x, P₂.y, P₃.x, P₃.y, … over (x1, x2)
+};
+
+/// One point-symmetric Bezier ramp in the (time, velocity) plane, from rest to the cruise velocity.
+///
+/// Time and velocity are both polynomials in the curve parameter u ∈ [0, 1]; the ramp is valid only
+/// while t′(u) > 0. Position is the exact integral ∫ v·t′ du, a polynomial of degree 2n. The
+/// polynomials are held in s = u − ½, where their coefficients stay small at any degree.
+class BezierRamp {
+ public:
+  static constexpr int kMinDegree = 3;
+  static constexpr int kMaxDegree = 15;
+  static constexpr int kMaxRatios = kMaxDegree - 2;
+
+  /// Validates the shape and throws InputError naming `field` (e.g. "accel") when it is invalid.
+  BezierRamp(const RampShape& shape, double velocity, std::string_view field);
+
+  [[nodiscard]] int degree() const { return degree_; }
+  [[nodiscard]] double time() const { return time_; }          ///< x1 [s]
+  [[nodiscard]] double velocity() const { return velocity_; }  ///< x2 [unit/s]
+  [[nodiscard]] double distance() const { return 0.5 * time_ * velocity_; }  ///< [unit]
+  [[nodiscard]] std::span<const double> ratios() const { return {ratios_.data(), size_t(degree_ - 2)}; }
+  [[nodiscard]] RampShape shape() const;
+
+  /// Control points (time [s], velocity [unit/s]), P₀ … Pₙ.
+  [[nodiscard]] std::vector<double> control_times() const;
+  [[nodiscard]] std::vector<double> control_velocities() const;
+
+  /// The curve parameter u is the polynomials' variable s plus this.
+  static constexpr double kCenter = 0.5;
+
+  [[nodiscard]] const Polynomial& time_polynomial() const { return t_; }      ///< t [s] in s = u − ½
+  [[nodiscard]] const Polynomial& velocity_polynomial() const { return v_; }  ///< v [unit/s] in s = u − ½
+  /// v″t′ − v′t″ in s = u − ½: the numerator of the jerk (v″t′ − v′t″)/t′³ and of da/du.
+  [[nodiscard]] const Polynomial& jerk_numerator() const { return jerk_numerator_; }
+  [[nodiscard]] double min_time_derivative() const { return min_dt_; }  ///< min t′(u) over [0, 1] [s]
+
+  /// The parameter u at which the ramp is at time tau ∈ [0, x1] (clamped outside).
+  [[nodiscard]] double parameter_at(double tau) const;
+  /// Same, starting Newton from `guess` (a warm start when sampling in order).
+  [[nodiscard]] double parameter_at(double tau, double guess) const;
+
+  /// State at parameter u, position measured from the start of the ramp.
+  [[nodiscard]] State state_at_parameter(double u) const {
+    const double s = u - kCenter;
+    const double inv_dt = 1.0 / dt_(s);
+    return {position_(s), v_(s), dv_(s) * inv_dt, jerk_numerator_(s) * inv_dt * inv_dt * inv_dt};
+  }
+  /// t(u) [s].
+  [[nodiscard]] double time_at(double u) const { return t_(u - kCenter); }
+  /// dt/du at u [s].
+  [[nodiscard]] double time_derivative(double u) const { return dt_(u - kCenter); }
+
+ private:
+  static constexpr int kTableIntervals = 64;
+
+  /// t(u) = τ from `guess`, bracketed by table cell `cell`.
+  [[nodiscard]] double solve(double tau, double guess, int cell) const;
+  [[nodiscard]] double solve(double tau, double guess, double lo, double hi) const;
+
+  int degree_ = 3;
+  double time_ = 0.0;
+  double velocity_ = 0.0;
+  std::array<double, kMaxRatios> ratios_{};
+  Polynomial t_, dt_, v_, dv_, jerk_numerator_, position_;
+  double min_dt_ = 0.0;
+  double step_tolerance_ = 0.0;  // a Newton step this small leaves an error below rounding
+  // u at τ = k·x1/K and du/dτ there: a cubic Hermite guess and an exact bracket for any τ.
+  std::array<double, kTableIntervals + 1> table_u_{};
+  std::array<double, kTableIntervals + 1> table_slope_{};
+};
+
+}  // namespace takt

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <array>
+#include <span>
+
+#include "takt/profile/state.hpp"
+
+namespace takt {
+
+/// One stretch of constant jerk, entered at a given acceleration (a trapezoid's acceleration jumps).
+struct JerkSegment {
+  double duration = 0.0;      ///< [s], ≥ 0
+  double acceleration = 0.0;  ///< acceleration at the start of the segment [unit/s²]
+  double jerk = 0.0;          ///< [unit/s³]
+};
+
+/// Durations of the three phases of a rest-to-rest move [s].
+struct Phases {
+  double accel = 0.0;
+  double cruise = 0.0;
+  double decel = 0.0;
+};
+
+/// A rest-to-rest move made of constant-jerk segments: S-curves, time-optimal jerk-limited profiles
+/// and trapezoids. Positions and velocities are integrated exactly from the segments.
+class PiecewiseJerkProfile {
+ public:
+  static constexpr int kMaxSegments = 7;
+
+  /// A segment with its state at entry.
+  struct Piece {
+    double start = 0.0;  ///< [s]
+    double duration = 0.0;
+    State entry;
+  };
+
+  PiecewiseJerkProfile(double distance, std::span<const JerkSegment> segments, Phases phases);
+
+  [[nodiscard]] double duration() const { return duration_; }  ///< [s]
+  [[nodiscard]] double distance() const { return distance_; }  ///< [unit]
+  [[nodiscard]] const Phases& phases() const { return phases_; }
+  [[nodiscard]] std::span<const Piece> pieces() const { return {pieces_.data(), size_t(count_)}; }
+  /// Does the acceleration jump anywhere (start, end or between segments)? Then the jerk is unbounded.
+  [[nodiscard]] bool has_acceleration_steps() const { return has_steps_; }
+
+  /// State at time t [s]; before the start and after the end the move is at rest.
+  [[nodiscard]] State at(double t) const;
+
+ private:
+  double distance_ = 0.0;
+  double duration_ = 0.0;
+  Phases phases_;
+  std::array<Piece, kMaxSegments> pieces_{};
+  int count_ = 0;
+  bool has_steps_ = false;
+};
+
+/// The state reached after `dt` [s] of constant jerk from `entry`.
+[[nodiscard]] inline State advance(const State& entry, double dt) {
+  const double j = entry.jerk;
+  return {entry.position + dt * (entry.velocity + dt * (entry.acceleration / 2 + dt * j / 6)),
+          entry.velocity + dt * (entry.acceleration + dt * j / 2), entry.acceleration + dt * j, j};
+}
+
+}  // namespace takt

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <string_view>
+#include <variant>
+
+#include "takt/profile/bezier_profile.hpp"
+#include "takt/profile/piecewise_jerk_profile.hpp"
+#include "takt/profile/state.hpp"
+
+namespace takt {
+
+/// The kinds of profile a spec can ask for.
+enum class ProfileKind { kBezier, kSCurve, kTimeOptimal, kTrapezoid };
+
+/// Spec name of a kind: "bezier", "scurve", "time-optimal", "trapezoid".
+[[nodiscard]] std::string_view to_string(ProfileKind kind);
+
+/// Any rest-to-rest 1-DoF move takt makes: a value, cheap to share across threads.
+class Profile {
+ public:
+  /// Warm-start state for evaluation in increasing time (one per sampling loop).
+  using Hint = BezierProfile::Hint;
+
+  explicit Profile(BezierProfile bezier) : kind_(ProfileKind::kBezier), impl_(std::move(bezier)) {}
+  Profile(ProfileKind kind, PiecewiseJerkProfile piecewise) : kind_(kind), impl_(piecewise) {}
+
+  [[nodiscard]] ProfileKind kind() const { return kind_; }
+  [[nodiscard]] double duration() const;  ///< travel time [s]
+  [[nodiscard]] double distance() const;  ///< [unit]
+
+  /// State at time t [s] (random access).
+  [[nodiscard]] State at(double t) const;
+  /// State at time t [s], warm-started from the previous call with the same hint.
+  [[nodiscard]] State at(double t, Hint& hint) const;
+
+  /// The Bezier form, or nullptr for the other kinds.
+  [[nodiscard]] const BezierProfile* bezier() const { return std::get_if<BezierProfile>(&impl_); }
+  /// The constant-jerk form, or nullptr for a Bezier profile.
+  [[nodiscard]] const PiecewiseJerkProfile* piecewise() const { return std::get_if<PiecewiseJerkProfile>(&impl_); }
+
+ private:
+  ProfileKind kind_;
+  std::variant<BezierProfile, PiecewiseJerkProfile> impl_;
+};
+
+}  // namespace takt

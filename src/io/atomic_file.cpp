@@ -1,0 +1,63 @@
+#include "takt/io/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <string>
+
+#include "takt/error.hpp"
+
+namespace takt {
+namespace {
+
+constexpr size_t kBufferSize = 1 << 16;
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path target, std::string_view field)
+    : target_(std::move(target)), field_(field) {
+  const std::filesystem::path folder = target_.has_parent_path() ? target_.parent_path() : ".";
+  std::string pattern = (folder / ("." + target_.filename().string() + ".tmp-XXXXXX")).string();
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) {
+    throw InputError(field_ + ": cannot create a file in '" + folder.string() + "': " + std::strerror(errno));
+  }
+  temp_ = pattern;
+  file_ = ::fdopen(fd, "w");
+  if (!file_) {
+    ::close(fd);
+    std::filesystem::remove(temp_);
+    throw InputError(field_ + ": cannot write '" + temp_.string() + "': " + std::strerror(errno));
+  }
+  std::setvbuf(file_, nullptr, _IOFBF, kBufferSize);
+}
+
+AtomicFile::~AtomicFile() {
+  if (file_) {
+    std::fclose(file_);
+    std::error_code ignored;
+    std::filesystem::remove(temp_, ignored);
+  }
+}
+
+void AtomicFile::write(std::string_view text) {
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) {
+    throw InputError(field_ + ": cannot write '" + target_.string() + "': " + std::strerror(errno));
+  }
+}
+
+void AtomicFile::commit() {
+  const bool flushed = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  const int error = errno;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!flushed || !closed || std::rename(temp_.c_str(), target_.c_str()) != 0) {
+    const int cause = flushed && closed ? errno : error;
+    std::error_code ignored;
+    std::filesystem::remove(temp_, ignored);
+    throw InputError(field_ + ": cannot write '" + target_.string() + "': " + std::strerror(cause));
+  }
+}
+
+}  // namespace takt

@@ -1,0 +1,116 @@
+#include "takt/io/profile_spec.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "takt/error.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/profile/scurve.hpp"
+#include "takt/profile/time_optimal.hpp"
+#include "takt/profile/trapezoid.hpp"
+
+namespace takt {
+namespace {
+
+std::string context(std::string_view kind) { return "for kind \"" + std::string(kind) + "\""; }
+
+RampShape read_bezier_ramp(TomlReader ramp, std::string_view kind) {
+  // Out-of-range degrees are reported by BezierRamp; clamping only keeps the cast defined.
+  const int degree = int(std::clamp(ramp.integer("degree"), -1000LL, 1000LL));
+  RampShape shape{degree, ramp.number("time"), ramp.numbers("ratios")};
+  ramp.reject_unknown(context(kind) + " (allowed: degree, time, ratios)");
+  return shape;
+}
+
+SCurveRamp read_scurve_ramp(TomlReader ramp, std::string_view kind) {
+  SCurveRamp r;
+  r.time = ramp.number("time");
+  if (auto fraction = ramp.optional_number("jerk_fraction")) r.jerk_fraction = *fraction;
+  ramp.reject_unknown(context(kind) + " (allowed: time, jerk_fraction)");
+  return r;
+}
+
+MotionLimits read_limits(TomlReader& root, std::string_view kind, bool with_jerk) {
+  auto limits = root.table("limits");
+  if (!limits) throw InputError("limits is missing (a [limits] table is required " + context(kind) + ")");
+  MotionLimits l;
+  l.velocity = limits->number("velocity");
+  l.acceleration = limits->number("acceleration");
+  l.deceleration = limits->optional_number("deceleration").value_or(l.acceleration);
+  if (with_jerk) {
+    l.jerk = limits->number("jerk");
+    l.decel_jerk = limits->optional_number("decel_jerk").value_or(l.jerk);
+  }
+  limits->reject_unknown(context(kind) + (with_jerk ? " (allowed: velocity, acceleration, deceleration, jerk, decel_jerk)"
+                                                    : " (allowed: velocity, acceleration, deceleration)"));
+  return l;
+}
+
+TomlReader required_table(TomlReader& root, std::string_view key, std::string_view kind) {
+  auto table = root.table(key);
+  if (!table) throw InputError(std::string(key) + " is missing (an [" + std::string(key) + "] table is required " + context(kind) + ")");
+  return *table;
+}
+
+Profile build(TomlReader& root) {
+  const std::string kind = root.string("kind");
+  const double distance = root.number("distance");
+  if (kind == "bezier") {
+    const double velocity = root.number("velocity");
+    const RampShape accel = read_bezier_ramp(required_table(root, "accel", kind), kind);
+    std::optional<RampShape> decel;
+    if (auto d = root.table("decel")) decel = read_bezier_ramp(*d, kind);
+    root.reject_unknown(context(kind) + " (allowed: kind, distance, velocity, accel, decel)");
+    return Profile(BezierProfile(distance, velocity, accel, decel));
+  }
+  if (kind == "scurve") {
+    const double velocity = root.number("velocity");
+    const SCurveRamp accel = read_scurve_ramp(required_table(root, "accel", kind), kind);
+    std::optional<SCurveRamp> decel;
+    if (auto d = root.table("decel")) decel = read_scurve_ramp(*d, kind);
+    root.reject_unknown(context(kind) + " (allowed: kind, distance, velocity, accel, decel)");
+    return {ProfileKind::kSCurve, scurve_profile(distance, velocity, accel, decel)};
+  }
+  if (kind == "time-optimal") {
+    const MotionLimits limits = read_limits(root, kind, true);
+    root.reject_unknown(context(kind) + " (allowed: kind, distance, limits)");
+    return {ProfileKind::kTimeOptimal, time_optimal_profile(distance, limits)};
+  }
+  if (kind == "trapezoid") {
+    const MotionLimits limits = read_limits(root, kind, false);
+    root.reject_unknown(context(kind) + " (allowed: kind, distance, limits)");
+    return {ProfileKind::kTrapezoid, trapezoid_profile(distance, limits)};
+  }
+  throw InputError("kind must be one of bezier, scurve, time-optimal, trapezoid (got \"" + kind + "\")");
+}
+
+}  // namespace
+
+Profile parse_profile_spec(std::string_view toml_text, std::string_view source) {
+  const std::string where(source);
+  toml::table table;
+  try {
+    table = toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(where + ":" + std::to_string(e.source().begin.line) + ":" +
+                     std::to_string(e.source().begin.column) + ": TOML syntax error: " + std::string(e.description()));
+  }
+  try {
+    TomlReader root(table, "");
+    return build(root);
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
+Profile load_profile_spec(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open the file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_profile_spec(text.str(), path.string());
+}
+
+}  // namespace takt

@@ -1,0 +1,108 @@
+#include "takt/io/toml_reader.hpp"
+
+#include <cmath>
+#include <toml++/toml.h>
+
+#include "takt/error.hpp"
+
+namespace takt {
+namespace {
+
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    default:
+      return "a date or time";
+  }
+}
+
+double as_finite(const toml::node& node, const std::string& field) {
+  double value;
+  if (const auto* i = node.as_integer()) {
+    value = double(i->get());
+  } else if (const auto* f = node.as_floating_point()) {
+    value = f->get();
+  } else {
+    throw InputError(field + " must be a number (got " + type_name(node) + ")");
+  }
+  if (!std::isfinite(value)) throw InputError(field + " must be a finite number (got " + format_number(value) + ")");
+  return value;
+}
+
+}  // namespace
+
+TomlReader::TomlReader(const toml::table& table, std::string prefix)
+    : table_(&table), prefix_(std::move(prefix)) {}
+
+bool TomlReader::has(std::string_view key) const { return table_->contains(key); }
+
+std::optional<double> TomlReader::optional_number(std::string_view key) {
+  const toml::node* node = table_->get(key);
+  if (!node) return std::nullopt;
+  used_.emplace(key);
+  return as_finite(*node, field(key));
+}
+
+double TomlReader::number(std::string_view key) {
+  if (auto value = optional_number(key)) return *value;
+  throw InputError(field(key) + " is missing (a number is required)");
+}
+
+long long TomlReader::integer(std::string_view key) {
+  const toml::node* node = table_->get(key);
+  if (!node) throw InputError(field(key) + " is missing (an integer is required)");
+  used_.emplace(key);
+  if (const auto* i = node->as_integer()) return i->get();
+  throw InputError(field(key) + " must be an integer (got " + type_name(*node) + ")");
+}
+
+std::string TomlReader::string(std::string_view key) {
+  const toml::node* node = table_->get(key);
+  if (!node) throw InputError(field(key) + " is missing (a string is required)");
+  used_.emplace(key);
+  if (const auto* s = node->as_string()) return s->get();
+  throw InputError(field(key) + " must be a string (got " + type_name(*node) + ")");
+}
+
+std::vector<double> TomlReader::numbers(std::string_view key) {
+  const toml::node* node = table_->get(key);
+  if (!node) throw InputError(field(key) + " is missing (an array of numbers is required)");
+  used_.emplace(key);
+  const auto* array = node->as_array();
+  if (!array) throw InputError(field(key) + " must be an array of numbers (got " + type_name(*node) + ")");
+  std::vector<double> values;
+  for (size_t i = 0; i < array->size(); ++i) {
+    values.push_back(as_finite((*array)[i], field(key) + "[" + std::to_string(i) + "]"));
+  }
+  return values;
+}
+
+std::optional<TomlReader> TomlReader::table(std::string_view key) {
+  const toml::node* node = table_->get(key);
+  if (!node) return std::nullopt;
+  used_.emplace(key);
+  const auto* sub = node->as_table();
+  if (!sub) throw InputError(field(key) + " must be a table (got " + type_name(*node) + ")");
+  return TomlReader(*sub, field(key) + ".");
+}
+
+void TomlReader::reject_unknown(std::string_view context) const {
+  for (const auto& [key, node] : *table_) {
+    if (!used_.contains(key.str())) {
+      throw InputError("unknown key '" + field(key.str()) + "' " + std::string(context));
+    }
+  }
+}
+
+}  // namespace takt

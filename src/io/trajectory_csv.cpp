@@ -1,0 +1,71 @@
+#include "takt/io/trajectory_csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "takt/error.hpp"
+#include "takt/io/atomic_file.hpp"
+
+namespace takt {
+namespace {
+
+// Longest text put() writes for one number (fixed notation spans 1e-5 … 1e15 at 17 digits).
+constexpr int kMaxNumberText = 32;
+
+char* put(char* out, double value, char end) {
+  // Shortest text that reads back exactly, in plain decimals where that stays short; −0 is written 0.
+  if (value == 0.0) value = 0.0;
+  const double magnitude = std::abs(value);
+  const auto format = (magnitude >= 1e-5 && magnitude < 1e15) || magnitude == 0.0 ? std::chars_format::fixed
+                                                                                   : std::chars_format::general;
+  out = std::to_chars(out, out + kMaxNumberText, value, format).ptr;
+  *out++ = end;
+  return out;
+}
+
+char* put_row(char* out, double t, const State& s) {
+  out = put(out, t, ',');
+  out = put(out, s.position, ',');
+  out = put(out, s.velocity, ',');
+  out = put(out, s.acceleration, ',');
+  return put(out, s.jerk, '\n');
+}
+
+}  // namespace
+
+void write_trajectory_csv(const Profile& profile, double rate, const std::filesystem::path& path) {
+  if (!std::isfinite(rate) || rate <= 0.0) {
+    throw InputError("--rate must be a finite number > 0 Hz (got " + format_number(rate) + ")");
+  }
+  const double duration = profile.duration();
+  const double rows = std::floor(duration * rate) + 2;
+  if (rows > kMaxSampleRows) {
+    throw InputError("--rate " + format_number(rate) + " Hz would write " + format_number(rows) +
+                     " rows for a " + format_number(duration) + " s move (at most " +
+                     format_number(kMaxSampleRows) + ")");
+  }
+  AtomicFile file(path, "--out");
+  file.write("t,position,velocity,acceleration,jerk\n");
+  Profile::Hint hint;
+  constexpr int kRowsPerChunk = 256;
+  char buffer[kRowsPerChunk * 5 * (kMaxNumberText + 1)];
+  char* out = buffer;
+  int in_chunk = 0;
+  for (long long k = 0;; ++k) {
+    const double t = double(k) / rate;
+    if (!(t < duration)) break;
+    out = put_row(out, t, profile.at(t, hint));
+    if (++in_chunk == kRowsPerChunk) {
+      file.write({buffer, size_t(out - buffer)});
+      out = buffer;
+      in_chunk = 0;
+    }
+  }
+  // The final row is the exact end of the move, at rest at the distance.
+  out = put_row(out, duration, State{profile.distance(), 0.0, 0.0, 0.0});
+  file.write({buffer, size_t(out - buffer)});
+  file.commit();
+}
+
+}  // namespace takt

@@ -1,0 +1,46 @@
+#include "takt/profile/piecewise_jerk_profile.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace takt {
+namespace {
+
+// An acceleration jump smaller than this share of the largest acceleration is rounding.
+constexpr double kStepTolerance = 1e-9;
+
+}  // namespace
+
+PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const JerkSegment> segments,
+                                           Phases phases)
+    : distance_(distance), phases_(phases) {
+  assert(segments.size() <= size_t(kMaxSegments));
+  State state;
+  double t = 0.0;
+  double max_accel = 0.0;
+  for (const JerkSegment& s : segments) max_accel = std::max(max_accel, std::abs(s.acceleration));
+  const double tolerance = kStepTolerance * std::max(max_accel, 1.0);
+  for (const JerkSegment& s : segments) {
+    assert(s.duration >= 0.0);
+    if (s.duration == 0.0) continue;
+    if (std::abs(s.acceleration - state.acceleration) > tolerance) has_steps_ = true;
+    state.acceleration = s.acceleration;
+    state.jerk = s.jerk;
+    pieces_[size_t(count_++)] = {t, s.duration, state};
+    state = advance(state, s.duration);
+    t += s.duration;
+  }
+  if (std::abs(state.acceleration) > tolerance) has_steps_ = true;
+  duration_ = t;
+}
+
+State PiecewiseJerkProfile::at(double t) const {
+  if (!(t > 0.0)) return {};
+  if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
+  int k = count_ - 1;
+  while (k > 0 && t < pieces_[size_t(k)].start) --k;
+  const Piece& p = pieces_[size_t(k)];
+  return advance(p.entry, t - p.start);
+}
+
+}  // namespace takt

@@ -1,0 +1,37 @@
+#include "takt/profile/profile.hpp"
+
+namespace takt {
+
+std::string_view to_string(ProfileKind kind) {
+  switch (kind) {
+    case ProfileKind::kBezier:
+      return "bezier";
+    case ProfileKind::kSCurve:
+      return "scurve";
+    case ProfileKind::kTimeOptimal:
+      return "time-optimal";
+    case ProfileKind::kTrapezoid:
+      return "trapezoid";
+  }
+  return "unknown";
+}
+
+double Profile::duration() const {
+  return std::visit([](const auto& p) { return p.duration(); }, impl_);
+}
+
+double Profile::distance() const {
+  return std::visit([](const auto& p) { return p.distance(); }, impl_);
+}
+
+State Profile::at(double t) const {
+  if (const auto* b = bezier()) return b->at(t);
+  return std::get<PiecewiseJerkProfile>(impl_).at(t);
+}
+
+State Profile::at(double t, Hint& hint) const {
+  if (const auto* b = bezier()) return b->at(t, hint);
+  return std::get<PiecewiseJerkProfile>(impl_).at(t);
+}
+
+}  // namespace takt

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+
+add_executable(takt_tests
+  main.cpp
+  math/polynomial_test.cpp
+  math/interval_roots_test.cpp
+  profile/bezier_ramp_test.cpp
+  profile/bezier_profile_test.cpp
+  profile/piecewise_profiles_test.cpp
+  profile/profile_properties_test.cpp
+  metrics/profile_metrics_test.cpp
+  io/profile_spec_test.cpp
+)
+target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(takt_tests PRIVATE takt GTest::gtest rapidcheck)
+target_compile_definitions(takt_tests PRIVATE TAKT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+include(GoogleTest)
+gtest_discover_tests(takt_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end runs of the real command on the example files and on bad files.
+add_test(NAME cli.end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+          DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)

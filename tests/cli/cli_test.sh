@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# End-to-end runs of the takt command: the paper's examples evaluate and sample; bad files exit 2
+# with one error line and leave no output file. Needs TAKT, EXAMPLES and DATA in the environment.
+set -u
+failures=0
+checks=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+check() { checks=$((checks + 1)); }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# Every example evaluates to a JSON object with every key.
+for spec in "$EXAMPLES"/*.toml; do
+  grep -q '^kind' "$spec" || continue
+  check
+  if ! out=$("$TAKT" evaluate "$spec" 2>"$work/err"); then
+    fail "evaluate $spec: $(cat "$work/err")"
+    continue
+  fi
+  for key in kind travel_time distance peak_velocity peak_acceleration peak_deceleration peak_jerk \
+             accel_time cruise_time decel_time; do
+    grep -q "\"$key\":" <<<"$out" || fail "evaluate $spec: no key $key"
+  done
+done
+
+# Table 9: the exact travel time of the quintic–cubic profile is 1.53011 s.
+check
+t=$("$TAKT" evaluate "$EXAMPLES/quintic_cubic_linear.toml" | sed -n 's/.*"travel_time": *\([0-9.]*\).*/\1/p')
+awk -v t="$t" 'BEGIN { exit !(t > 1.530105 && t < 1.530115) }' || fail "quintic_cubic travel_time $t"
+
+# Sampling: header, rows at k/rate, a last row at exactly the travel time with position = distance.
+check
+csv="$work/trajectory.csv"
+if "$TAKT" sample "$EXAMPLES/quintic_cubic_linear.toml" --rate 1000 --out "$csv" 2>"$work/err"; then
+  [ "$(head -n 1 "$csv")" = "t,position,velocity,acceleration,jerk" ] || fail "sample header: $(head -n 1 "$csv")"
+  [ "$(sed -n 3p "$csv" | cut -d, -f1)" = "0.001" ] || fail "sample second time stamp: $(sed -n 3p "$csv")"
+  rows=$(($(wc -l <"$csv") - 1))
+  [ "$rows" -eq 1532 ] || fail "sample rows: $rows (expected 1531 at k/1000 plus the end)"
+  last=$(tail -n 1 "$csv")
+  [ "$(cut -d, -f2- <<<"$last")" = "680,0,0,0" ] || fail "sample last row: $last"
+  awk -F, -v t="$t" '{ exit !($1 == t) }' <<<"$last" || fail "sample last time ${last%%,*} != $t"
+else
+  fail "sample: $(cat "$work/err")"
+fi
+
+# A second export over an existing file replaces it whole.
+check
+"$TAKT" sample "$EXAMPLES/cubic_linear.toml" --rate 100 --out "$csv" 2>/dev/null || fail "sample over an existing file"
+[ "$(tail -n 1 "$csv" | cut -d, -f2)" = "680" ] || fail "second export incomplete"
+ls -a "$work" | grep -q 'tmp-' && fail "a temporary file was left behind"
+
+# Bad input: exit 2, one line beginning 'error:' that names the file, no output file.
+for bad in "$DATA"/bad/*.toml; do
+  check
+  out="$work/bad.csv"
+  rm -f "$out"
+  "$TAKT" sample "$bad" --rate 1000 --out "$out" 2>"$work/err" >/dev/null
+  status=$?
+  [ "$status" -eq 2 ] || fail "$(basename "$bad"): exit $status, expected 2"
+  [ "$(wc -l <"$work/err")" -eq 1 ] || fail "$(basename "$bad"): stderr has $(wc -l <"$work/err") lines"
+  grep -q "^error: .*$(basename "$bad")" "$work/err" || fail "$(basename "$bad"): message '$(cat "$work/err")'"
+  [ -e "$out" ] && fail "$(basename "$bad"): output file written"
+  "$TAKT" evaluate "$bad" >/dev/null 2>&1
+  [ $? -eq 2 ] || fail "$(basename "$bad"): evaluate did not exit 2"
+done
+
+# Bad options.
+check
+"$TAKT" sample "$EXAMPLES/cubic_linear.toml" --rate -5 --out "$work/x.csv" 2>"$work/err"
+[ $? -eq 2 ] && grep -q '^error: --rate' "$work/err" && [ ! -e "$work/x.csv" ] || fail "negative rate: $(cat "$work/err")"
+check
+"$TAKT" sample "$EXAMPLES/cubic_linear.toml" --rate 1000 --out "$work/no/such/dir/x.csv" 2>"$work/err"
+[ $? -eq 2 ] && grep -q '^error: --out' "$work/err" || fail "missing folder: $(cat "$work/err")"
+check
+"$TAKT" frobnicate 2>"$work/err"
+[ $? -eq 2 ] && grep -q '^error:' "$work/err" || fail "unknown command: $(cat "$work/err")"
+check
+"$TAKT" --help >/dev/null && "$TAKT" sample --help | grep -q -- '--rate' || fail "help"
+
+echo "$((checks - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
