@@ -13,7 +13,7 @@ add_executable(takt_tests
   io/profile_spec_test.cpp
 )
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(takt_tests PRIVATE takt GTest::gtest rapidcheck)
+target_link_libraries(takt_tests PRIVATE takt GTest::gtest GTest::gmock rapidcheck Eigen3::Eigen)
 target_compile_definitions(takt_tests PRIVATE TAKT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 include(GoogleTest)
 gtest_discover_tests(takt_tests DISCOVERY_TIMEOUT 60)
