@@ -91,3 +91,16 @@ void BM_SampleWholeMove(benchmark::State& state) {
 BENCHMARK(BM_SampleWholeMove)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+namespace {
+// The same in-order walk without the hint: each call starts from the tabulated inverse.
+void BM_SequentialAtWithoutHint(benchmark::State& state) {
+  const takt::Profile p = table9();
+  const long long n = static_cast<long long>(p.duration() * kServoRate);
+  long long k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.at(double(k) / kServoRate));
+    if (++k > n) k = 0;
+  }
+}
+BENCHMARK(BM_SequentialAtWithoutHint);
+}

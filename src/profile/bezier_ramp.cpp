@@ -14,7 +14,6 @@ namespace {
 constexpr double kMinRelativeTimeDerivative = 1e-6;
 // Newton stops once the next step would change u by less than this (relative to rounding of u).
 constexpr double kTargetParameterError = 1e-16;
-constexpr int kMaxSolveIterations = 100;
 
 std::string ratio_field(std::string_view field, int index) {
   return std::string(field) + ".ratios[" + std::to_string(index) + "]";
@@ -58,11 +57,32 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
   t_ = Polynomial::from_bernstein(xs, kCenter);
   v_ = Polynomial::from_bernstein(ys, kCenter);
   dt_ = t_.derivative();
+  ddt_ = dt_.derivative();
   dv_ = v_.derivative();
-  const Polynomial ddt = dt_.derivative();
+  const Polynomial& ddt = ddt_;
   jerk_numerator_ = dv_.derivative() * dt_ - dv_ * ddt;
+  jerk_numerator_slope_ = jerk_numerator_.derivative();
+  detail::with_degree(degree_, [&](auto n) {
+    using L = detail::RampLayout<n>;
+    static_assert(detail::RampLayout<kMaxDegree>::kSize == kKernelSize);
+    auto put = [&](const Polynomial& p, int offset) {
+      const auto c = p.coefficients();
+      std::copy(c.begin(), c.end(), kernel_.begin() + offset);
+    };
+    put(t_, L::kT);
+    put(dt_, L::kDt);
+    put(ddt_, L::kDdt);
+    put(v_, L::kV);
+    put(dv_, L::kDv);
+    put(jerk_numerator_, L::kJerkNum);
+    put(jerk_numerator_slope_, L::kJerkNum1);
+  });
   const Polynomial antiderivative = (v_ * dt_).integral();
   position_ = antiderivative - Polynomial(std::array{antiderivative(-kCenter)});
+  detail::with_degree(degree_, [&](auto n) {
+    const auto c = position_.coefficients();
+    std::copy(c.begin(), c.end(), kernel_.begin() + detail::RampLayout<n>::kPosition);
+  });
 
   // The smallest t′ lies at an end or where t″ vanishes.
   min_dt_ = std::min(time_derivative(0.0), time_derivative(1.0));
@@ -78,22 +98,49 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
                      " s at u = " + format_number(min_at) + "; it must stay > 0): spread the time ratios");
   }
 
-  // Newton's error after a step s is at most C·s², C = max|t″| / (2·min t′); max|t″| is bounded by
-  // the largest Bernstein coefficient of t″.
-  double max_ddt = 0.0;
-  for (size_t i = 0; i + 2 < xs.size(); ++i) max_ddt = std::max(max_ddt, std::abs(xs[i + 2] - 2 * xs[i + 1] + xs[i]));
-  max_ddt *= double(degree_) * double(degree_ - 1);
+  // Newton's error after a step δ is at most C·δ², C = max|t″| / (2·min t′); |t″| peaks at an end
+  // or where t‴ vanishes.
+  double max_ddt = std::max(std::abs(ddt(-kCenter)), std::abs(ddt(1.0 - kCenter)));
+  for (const double s : interval_roots(ddt.derivative(), -kCenter, 1.0 - kCenter)) {
+    max_ddt = std::max(max_ddt, std::abs(ddt(s)));
+  }
   const double contraction = max_ddt / (2.0 * min_dt_);
   step_tolerance_ = contraction > 0.0 ? std::sqrt(kTargetParameterError / contraction) : 1.0;
 
+  build_table();
+}
+
+void BezierRamp::build_table() {
+  cells_per_second_ = kTableCells / time_;
+  const double h = time_ / kTableCells;
+  // Knots: u, du/dτ = 1/t′ and d²u/dτ² = −t″/t′³ at τ = k·h.
+  std::array<double, kTableCells + 1> slope{}, curvature{};
   table_u_[0] = 0.0;
-  table_u_[kTableIntervals] = 1.0;
-  for (int k = 1; k < kTableIntervals; ++k) {
-    const double tau = time_ * double(k) / kTableIntervals;
+  table_u_[kTableCells] = 1.0;
+  for (int k = 1; k < kTableCells; ++k) {
+    const double tau = h * k;
     const double prev = table_u_[size_t(k - 1)];
     table_u_[size_t(k)] = solve(tau, prev + (tau - time_at(prev)) / time_derivative(prev), prev, 1.0);
   }
-  for (int k = 0; k <= kTableIntervals; ++k) table_slope_[size_t(k)] = 1.0 / time_derivative(table_u_[size_t(k)]);
+  for (int k = 0; k <= kTableCells; ++k) {
+    const double s = table_u_[size_t(k)] - kCenter;
+    const double d = dt_(s);
+    slope[size_t(k)] = h / d;
+    curvature[size_t(k)] = -h * h * ddt_(s) / (d * d * d);
+  }
+  // Quintic Hermite on x ∈ [0, 1] matching value, first and second derivative at both knots.
+  for (int k = 0; k < kTableCells; ++k) {
+    const auto i = size_t(k);
+    const double y0 = table_u_[i], y1 = table_u_[i + 1];
+    const double m0 = slope[i], m1 = slope[i + 1];
+    const double c0 = curvature[i], c1 = curvature[i + 1];
+    table_guess_[i] = {y0,
+                       m0,
+                       0.5 * c0,
+                       10 * (y1 - y0) - 6 * m0 - 4 * m1 - 1.5 * c0 + 0.5 * c1,
+                       -15 * (y1 - y0) + 8 * m0 + 7 * m1 + 1.5 * c0 - c1,
+                       6 * (y1 - y0) - 3 * (m0 + m1) - 0.5 * (c0 - c1)};
+  }
 }
 
 RampShape BezierRamp::shape() const {
@@ -130,24 +177,14 @@ std::vector<double> BezierRamp::control_velocities() const {
 double BezierRamp::parameter_at(double tau) const {
   if (!(tau > 0.0)) return 0.0;
   if (!(tau < time_)) return 1.0;
-  const double x = tau * (kTableIntervals / time_);
-  const int k = std::min(int(x), kTableIntervals - 1);
-  const double s = x - double(k);
-  const double h = time_ / kTableIntervals;
-  const double u0 = table_u_[size_t(k)];
-  const double u1 = table_u_[size_t(k) + 1];
-  // Cubic Hermite through the neighbouring table entries.
-  const double s2 = s * s;
-  const double s3 = s2 * s;
-  const double guess = (2 * s3 - 3 * s2 + 1) * u0 + (s3 - 2 * s2 + s) * h * table_slope_[size_t(k)] +
-                       (-2 * s3 + 3 * s2) * u1 + (s3 - s2) * h * table_slope_[size_t(k) + 1];
-  return solve(tau, guess, k);
+  const int cell = table_cell(tau);
+  return solve(tau, table_guess(tau * cells_per_second_ - double(cell), cell), cell);
 }
 
 double BezierRamp::parameter_at(double tau, double guess) const {
   if (!(tau > 0.0)) return 0.0;
   if (!(tau < time_)) return 1.0;
-  return solve(tau, guess, std::min(int(tau * (kTableIntervals / time_)), kTableIntervals - 1));
+  return solve(tau, guess, table_cell(tau));
 }
 
 double BezierRamp::solve(double tau, double guess, int cell) const {
@@ -158,28 +195,41 @@ double BezierRamp::solve(double tau, double guess, int cell) const {
 }
 
 double BezierRamp::solve(double tau, double guess, double lo, double hi) const {
-  // Newton on t(u) = τ, kept inside a bracket that shrinks every step; bisection when Newton leaves
-  // it. Only a small Newton step means convergence; a bisection step never does.
-  double u = (guess >= lo && guess <= hi) ? guess : 0.5 * (lo + hi);
-  for (int i = 0; i < kMaxSolveIterations; ++i) {
-    const double residual = time_at(u) - tau;
-    if (residual == 0.0) return u;
-    if (residual < 0.0) {
-      lo = u;
-    } else {
-      hi = u;
-    }
-    const double next = u - residual / time_derivative(u);
-    if (next >= lo && next <= hi) {
-      const double step = next - u;
-      u = next;
-      if (std::abs(step) <= step_tolerance_) break;
-    } else {
-      u = 0.5 * (lo + hi);
-    }
-    if (hi - lo <= 4 * kTargetParameterError) break;
+  return detail::with_degree(degree_, [&](auto n) {
+    return detail::RampKernel<n>::solve(kernel_.data(), tau, guess, lo, hi, step_tolerance_);
+  });
+}
+
+State BezierRamp::state_at_parameter(double u) const {
+  return detail::with_degree(degree_, [&](auto n) { return detail::RampKernel<n>::state(kernel_.data(), u); });
+}
+
+State BezierRamp::state_at_time(double tau, detail::RampCursor& cursor) const {
+  if (!(tau > 0.0 && tau < time_)) return state_at_parameter(tau > 0.0 ? 1.0 : 0.0);
+  const int cell = table_cell(tau);
+  double guess;
+  if (cursor.tau >= 0.0) {
+    const double step = tau - cursor.tau;
+    guess = cursor.u + step * (cursor.slope + 0.5 * step * cursor.curvature);
+  } else {
+    guess = table_guess(tau * cells_per_second_ - double(cell), cell);
   }
-  return u;
+  return detail::with_degree(degree_, [&](auto n) {
+    State out;
+    if (detail::RampKernel<n>::state_near(kernel_.data(), tau, guess, step_tolerance_, out, &cursor)) return out;
+    const double u = solve(tau, guess, cell);
+    const double d = time_derivative(u);
+    cursor = {tau, u, 1.0 / d, -dt_.derivative()(u - kCenter) / (d * d * d)};
+    return detail::RampKernel<n>::state(kernel_.data(), u);
+  });
+}
+
+State BezierRamp::state_by_newton(double tau, double guess, int cell) const {
+  return detail::with_degree(degree_, [&](auto n) {
+    State out;
+    if (detail::RampKernel<n>::state_near(kernel_.data(), tau, guess, step_tolerance_, out)) return out;
+    return detail::RampKernel<n>::state(kernel_.data(), solve(tau, guess, cell));
+  });
 }
 
 }  // namespace takt

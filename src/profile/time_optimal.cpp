@@ -67,6 +67,15 @@ double peak_velocity(double distance, const MotionLimits& l) {
   } else {
     a3 += 1.0 / std::sqrt(l.decel_jerk);
   }
+  // Both ramps triangular: d = α₃w³; both trapezoidal: a quadratic in v = w². Closed forms.
+  if (a4 == 0.0) {
+    const double w = std::cbrt(distance / a3);
+    return std::clamp(w * w, lower, upper);
+  }
+  if (a3 == 0.0) {
+    const double v = 2.0 * distance / (a2 + std::sqrt(a2 * a2 + 4.0 * a4 * distance));
+    return std::clamp(v, lower, upper);
+  }
   double w = std::sqrt(upper);
   for (int i = 0; i < kMaxNewtonIterations; ++i) {
     const double f = ((a4 * w + a3) * w + a2) * w * w - distance;

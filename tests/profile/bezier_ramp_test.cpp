@@ -100,5 +100,33 @@ TEST(BezierRamp, ParameterInvertsTimeToRounding) {
   EXPECT_EQ(ramp.parameter_at(1.0), 1.0);
 }
 
+// The one-pass evaluation (table start + one Newton step by Taylor terms), the cursor path and the
+// bracketed Newton fallback all agree with solving first and evaluating after, for every degree and
+// for cursor jumps far beyond any prediction.
+TEST(BezierRamp, EveryEvaluationPathAgreesWithSolveThenEvaluate) {
+  const std::vector<RampShape> shapes = {{3, 0.789, {0.3972}},
+                                         {5, 0.4554, {0.16, 0.24, 0.44}},
+                                         {7, 0.9, {0.1, 0.2, 0.05, 0.3, 0.5}},
+                                         {9, 0.3, {0.05, 0.1, 0.0, 0.2, 0.3, 0.3, 0.6}},
+                                         {15, 2.0, std::vector<double>(13, 0.3)}};
+  for (const RampShape& shape : shapes) {
+    const BezierRamp ramp(shape, 700.0, "accel");
+    detail::RampCursor cursor;
+    const double scale_a = std::max(1.0, 700.0 / shape.time * 10);
+    for (int k = 0; k <= 2000; ++k) {
+      // In order, then every fifth point a jump back or ahead across the ramp.
+      const double tau = k % 5 == 4 ? shape.time * std::fmod(k * 0.618, 1.0) : shape.time * k / 2000.0;
+      const State exact = ramp.state_at_parameter(ramp.parameter_at(tau));
+      for (const State& s : {ramp.state_at_time(tau), ramp.state_at_time(tau, cursor)}) {
+        ASSERT_NEAR(s.position, exact.position, 1e-12 * 700.0 * shape.time) << "degree " << shape.degree;
+        ASSERT_NEAR(s.velocity, exact.velocity, 1e-12 * 700.0) << "degree " << shape.degree;
+        ASSERT_NEAR(s.acceleration, exact.acceleration, 1e-10 * scale_a) << "degree " << shape.degree;
+        ASSERT_NEAR(s.jerk, exact.jerk, 1e-9 * scale_a / shape.time + 1e-9 * std::abs(exact.jerk))
+            << "degree " << shape.degree;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace takt

@@ -16,10 +16,8 @@ class BezierProfile {
  public:
   /// Where the last evaluation landed on each ramp, for a warm start when sampling in order.
   struct Hint {
-    double accel_u = -1.0;
-    double decel_u = -1.0;
-    double accel_tau = 0.0;
-    double decel_tau = 0.0;
+    detail::RampCursor accel;
+    detail::RampCursor decel;
   };
 
   /// Throws InputError when the ramps are invalid or do not fit in the distance.
@@ -35,13 +33,19 @@ class BezierProfile {
   [[nodiscard]] const BezierRamp& decel() const { return decel_; }
 
   /// State at time t [s]; before the start and after the end the move is at rest.
-  [[nodiscard]] State at(double t) const;
+  [[nodiscard]] State at(double t) const {
+    if (!(t > 0.0)) return {};
+    if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
+    if (t < accel_.time()) return accel_.state_at_time(t);
+    if (t < decel_start_) return {accel_.distance() + velocity() * (t - accel_.time()), velocity(), 0.0, 0.0};
+    // The decel ramp runs the ramp shape backwards from its end: σ = x1_dec − τ.
+    const State s = decel_.state_at_time(duration_ - t);
+    return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
+  }
   /// Same, warm-started from (and updating) the last evaluation.
   [[nodiscard]] State at(double t, Hint& hint) const;
 
  private:
-  [[nodiscard]] State cruise_state(double t) const;
-  [[nodiscard]] State decel_state(double u) const;
 
   double distance_;
   BezierRamp accel_;

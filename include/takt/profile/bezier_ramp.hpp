@@ -1,14 +1,17 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <span>
 #include <string_view>
 #include <vector>
 
 #include "takt/math/polynomial.hpp"
+#include "takt/profile/ramp_kernel.hpp"
 #include "takt/profile/state.hpp"
 
 namespace takt {
+
 
 /// What a user gives for one ramp of a Bezier profile (MATH.md §1).
 struct RampShape {
@@ -57,19 +60,49 @@ class BezierRamp {
   [[nodiscard]] double parameter_at(double tau, double guess) const;
 
   /// State at parameter u, position measured from the start of the ramp.
-  [[nodiscard]] State state_at_parameter(double u) const {
-    const double s = u - kCenter;
-    const double inv_dt = 1.0 / dt_(s);
-    return {position_(s), v_(s), dv_(s) * inv_dt, jerk_numerator_(s) * inv_dt * inv_dt * inv_dt};
+  [[nodiscard]] State state_at_parameter(double u) const;
+  /// State at time tau ∈ [0, x1] into the ramp (the parameter solved exactly, then evaluated).
+  /// Inline: it is the sampling loop's whole cost.
+  [[nodiscard]] State state_at_time(double tau) const {
+    if (!(tau > 0.0 && tau < time_)) return state_at_parameter(tau > 0.0 ? 1.0 : 0.0);
+    const double x = tau * cells_per_second_;
+    const int cell = std::min(int(x), kTableCells - 1);
+    const double guess = table_guess(x - double(cell), cell);
+    State out;
+    bool near = false;
+    if (degree_ == 3) {
+      near = detail::RampKernel<3>::state_near(kernel_.data(), tau, guess, step_tolerance_, out);
+    } else if (degree_ == 5) {
+      near = detail::RampKernel<5>::state_near(kernel_.data(), tau, guess, step_tolerance_, out);
+    }
+    return near ? out : state_by_newton(tau, guess, cell);
   }
+  /// Same, starting from where the previous call with this cursor landed (a second-order
+  /// prediction from its u, du/dτ and d²u/dτ²), and updating it.
+  [[nodiscard]] State state_at_time(double tau, detail::RampCursor& cursor) const;
   /// t(u) [s].
   [[nodiscard]] double time_at(double u) const { return t_(u - kCenter); }
   /// dt/du at u [s].
   [[nodiscard]] double time_derivative(double u) const { return dt_(u - kCenter); }
 
  private:
-  static constexpr int kTableIntervals = 64;
+  static constexpr int kTableCells = 64;
 
+  // Room for every polynomial of a degree-15 ramp, laid out flat for the evaluation kernel.
+  static constexpr int kKernelSize = 162;
+
+  void build_table();
+
+  [[nodiscard]] int table_cell(double tau) const { return std::min(int(tau * cells_per_second_), kTableCells - 1); }
+  /// A Newton start within ~10⁻¹² of the root: the cell's quintic Hermite at local time x ∈ [0, 1],
+  /// by Estrin's scheme (a short dependency chain).
+  [[nodiscard]] double table_guess(double x, int cell) const {
+    const auto& c = table_guess_[size_t(cell)];
+    const double x2 = x * x;
+    return detail::madd(x2 * x2, detail::madd(x, c[5], c[4]),
+                        detail::madd(x2, detail::madd(x, c[3], c[2]), detail::madd(x, c[1], c[0])));
+  }
+  [[nodiscard]] State state_by_newton(double tau, double guess, int cell) const;
   /// t(u) = τ from `guess`, bracketed by table cell `cell`.
   [[nodiscard]] double solve(double tau, double guess, int cell) const;
   [[nodiscard]] double solve(double tau, double guess, double lo, double hi) const;
@@ -78,12 +111,16 @@ class BezierRamp {
   double time_ = 0.0;
   double velocity_ = 0.0;
   std::array<double, kMaxRatios> ratios_{};
-  Polynomial t_, dt_, v_, dv_, jerk_numerator_, position_;
+  Polynomial t_, dt_, ddt_, v_, dv_, jerk_numerator_, jerk_numerator_slope_, position_;
   double min_dt_ = 0.0;
   double step_tolerance_ = 0.0;  // a Newton step this small leaves an error below rounding
-  // u at τ = k·x1/K and du/dτ there: a cubic Hermite guess and an exact bracket for any τ.
-  std::array<double, kTableIntervals + 1> table_u_{};
-  std::array<double, kTableIntervals + 1> table_slope_{};
+  double cells_per_second_ = 0.0;  // K / x1
+  // u at τ = k·x1/K (an exact bracket for any τ in a cell), and per cell the quintic Hermite
+  // interpolant of u(τ) in the cell's local time x ∈ [0, 1], power basis.
+  std::array<double, kTableCells + 1> table_u_{};
+  std::array<std::array<double, 6>, kTableCells> table_guess_{};
+  std::array<double, kKernelSize> kernel_{};
+
 };
 
 }  // namespace takt

@@ -29,7 +29,10 @@ class Profile {
   [[nodiscard]] double distance() const;  ///< [unit]
 
   /// State at time t [s] (random access).
-  [[nodiscard]] State at(double t) const;
+  [[nodiscard]] State at(double t) const {
+    if (const auto* b = bezier()) return b->at(t);
+    return std::get<PiecewiseJerkProfile>(impl_).at(t);
+  }
   /// State at time t [s], warm-started from the previous call with the same hint.
   [[nodiscard]] State at(double t, Hint& hint) const;
 
