@@ -103,4 +103,4 @@ void BM_SequentialAtWithoutHint(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SequentialAtWithoutHint);
-}
+}  // namespace

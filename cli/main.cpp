@@ -10,15 +10,14 @@
 namespace {
 
 constexpr int kInputErrorStatus = 2;
+constexpr int kInternalErrorStatus = 1;
 
-int fail(const std::string& message) {
+int fail(const std::string& message, int status = kInputErrorStatus) {
   std::cerr << "error: " << message << '\n';
-  return kInputErrorStatus;
+  return status;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"takt: design, check and tune point-to-point motion profiles for wafer-transfer robots"};
   app.require_subcommand(1);
   takt::cli::EvaluateOptions evaluate;
@@ -42,7 +41,19 @@ int main(int argc, char** argv) {
   } catch (const takt::InputError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {
-    return fail(std::string("internal: ") + e.what());
+    return fail(std::string("internal: ") + e.what(), kInternalErrorStatus);
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    return fail(std::string("internal: ") + e.what(), kInternalErrorStatus);
+  } catch (...) {
+    return fail("internal: unknown exception", kInternalErrorStatus);
+  }
 }

@@ -22,3 +22,8 @@ gtest_discover_tests(takt_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
           DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
+
+# The install rules and package config: a separate project finds and links takt::takt.
+add_test(NAME install.find_package
+  COMMAND ${CMAKE_COMMAND} -E env BUILD=${PROJECT_BINARY_DIR} SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)

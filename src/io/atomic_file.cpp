@@ -18,7 +18,11 @@ constexpr size_t kBufferSize = 1 << 16;
 AtomicFile::AtomicFile(std::filesystem::path target, std::string_view field)
     : target_(std::move(target)), field_(field) {
   const std::filesystem::path folder = target_.has_parent_path() ? target_.parent_path() : ".";
-  std::string pattern = (folder / ("." + target_.filename().string() + ".tmp-XXXXXX")).string();
+  // A hidden sibling of the target: same folder, so the rename stays on one file system.
+  std::string name = target_.filename().string();
+  name.insert(name.begin(), '.');
+  name.append(".tmp-XXXXXX");
+  std::string pattern = (folder / name).string();
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0) {
     throw InputError(field_ + ": cannot create a file in '" + folder.string() + "': " + std::strerror(errno));

@@ -1,9 +1,10 @@
 #include "takt/io/profile_spec.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
@@ -14,7 +15,9 @@
 namespace takt {
 namespace {
 
-std::string context(std::string_view kind) { return "for kind \"" + std::string(kind) + "\""; }
+std::string context(std::string_view kind) {
+  return "for kind \"" + std::string(kind) + "\"";
+}
 
 RampShape read_bezier_ramp(TomlReader ramp, std::string_view kind) {
   // Out-of-range degrees are reported by BezierRamp; clamping only keeps the cast defined.
@@ -43,14 +46,17 @@ MotionLimits read_limits(TomlReader& root, std::string_view kind, bool with_jerk
     l.jerk = limits->number("jerk");
     l.decel_jerk = limits->optional_number("decel_jerk").value_or(l.jerk);
   }
-  limits->reject_unknown(context(kind) + (with_jerk ? " (allowed: velocity, acceleration, deceleration, jerk, decel_jerk)"
-                                                    : " (allowed: velocity, acceleration, deceleration)"));
+  limits->reject_unknown(context(kind) +
+                         (with_jerk ? " (allowed: velocity, acceleration, deceleration, jerk, decel_jerk)"
+                                    : " (allowed: velocity, acceleration, deceleration)"));
   return l;
 }
 
 TomlReader required_table(TomlReader& root, std::string_view key, std::string_view kind) {
   auto table = root.table(key);
-  if (!table) throw InputError(std::string(key) + " is missing (an [" + std::string(key) + "] table is required " + context(kind) + ")");
+  if (!table)
+    throw InputError(std::string(key) + " is missing (an [" + std::string(key) + "] table is required " +
+                     context(kind) + ")");
   return *table;
 }
 
@@ -95,7 +101,8 @@ Profile parse_profile_spec(std::string_view toml_text, std::string_view source) 
     table = toml::parse(toml_text, source);
   } catch (const toml::parse_error& e) {
     throw InputError(where + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": TOML syntax error: " + std::string(e.description()));
+                     std::to_string(e.source().begin.column) +
+                     ": TOML syntax error: " + std::string(e.description()));
   }
   try {
     TomlReader root(table, "");

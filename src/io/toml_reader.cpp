@@ -1,7 +1,8 @@
 #include "takt/io/toml_reader.hpp"
 
-#include <cmath>
 #include <toml++/toml.h>
+
+#include <cmath>
 
 #include "takt/error.hpp"
 
@@ -36,7 +37,8 @@ double as_finite(const toml::node& node, const std::string& field) {
   } else {
     throw InputError(field + " must be a number (got " + type_name(node) + ")");
   }
-  if (!std::isfinite(value)) throw InputError(field + " must be a finite number (got " + format_number(value) + ")");
+  if (!std::isfinite(value))
+    throw InputError(field + " must be a finite number (got " + format_number(value) + ")");
   return value;
 }
 
@@ -45,7 +47,9 @@ double as_finite(const toml::node& node, const std::string& field) {
 TomlReader::TomlReader(const toml::table& table, std::string prefix)
     : table_(&table), prefix_(std::move(prefix)) {}
 
-bool TomlReader::has(std::string_view key) const { return table_->contains(key); }
+bool TomlReader::has(std::string_view key) const {
+  return table_->contains(key);
+}
 
 std::optional<double> TomlReader::optional_number(std::string_view key) {
   const toml::node* node = table_->get(key);

@@ -17,8 +17,9 @@ char* put(char* out, double value, char end) {
   // Shortest text that reads back exactly, in plain decimals where that stays short; −0 is written 0.
   if (value == 0.0) value = 0.0;
   const double magnitude = std::abs(value);
-  const auto format = (magnitude >= 1e-5 && magnitude < 1e15) || magnitude == 0.0 ? std::chars_format::fixed
-                                                                                   : std::chars_format::general;
+  const auto format = (magnitude >= 1e-5 && magnitude < 1e15) || magnitude == 0.0
+                          ? std::chars_format::fixed
+                          : std::chars_format::general;
   out = std::to_chars(out, out + kMaxNumberText, value, format).ptr;
   *out++ = end;
   return out;

@@ -29,7 +29,9 @@ struct Binomials {
   Binomials() {
     for (int n = 0; n < kSize; ++n) {
       c[size_t(n)][0] = 1.0;
-      for (int k = 1; k <= n; ++k) c[size_t(n)][size_t(k)] = c[size_t(n - 1)][size_t(k - 1)] + (k < n ? c[size_t(n - 1)][size_t(k)] : 0.0);
+      for (int k = 1; k <= n; ++k)
+        c[size_t(n)][size_t(k)] =
+            c[size_t(n - 1)][size_t(k - 1)] + (k < n ? c[size_t(n - 1)][size_t(k)] : 0.0);
     }
   }
 };
@@ -72,7 +74,8 @@ class Isolator {
     for (int level = 0; level <= degree_; ++level) {
       left[size_t(level)] = work[0];
       right[size_t(degree_ - level)] = work[size_t(degree_ - level)];
-      for (int i = 0; i < degree_ - level; ++i) work[size_t(i)] = 0.5 * (work[size_t(i)] + work[size_t(i) + 1]);
+      for (int i = 0; i < degree_ - level; ++i)
+        work[size_t(i)] = 0.5 * (work[size_t(i)] + work[size_t(i) + 1]);
     }
     // A root right at the split point shows in neither half's sign changes.
     if (std::abs(left[size_t(degree_)]) <= zero_) roots_.push_back(a + 0.5 * w);
@@ -143,7 +146,8 @@ std::vector<double> interval_roots(const Polynomial& p, double lo, double hi) {
   double b_scale = 0.0;
   for (int i = 0; i <= degree; ++i) {
     double sum = 0.0;
-    for (int k = 0; k <= i; ++k) sum += binom[size_t(i)][size_t(k)] / binom[size_t(degree)][size_t(k)] * q[size_t(k)];
+    for (int k = 0; k <= i; ++k)
+      sum += binom[size_t(i)][size_t(k)] / binom[size_t(degree)][size_t(k)] * q[size_t(k)];
     b[size_t(i)] = sum;
     b_scale = std::max(b_scale, std::abs(sum));
   }
@@ -153,8 +157,9 @@ std::vector<double> interval_roots(const Polynomial& p, double lo, double hi) {
   if (std::abs(b[size_t(degree)]) <= zero) roots.push_back(hi);
   std::sort(roots.begin(), roots.end());
   // One root reached twice (at a split point and by refinement) is kept once.
-  roots.erase(std::unique(roots.begin(), roots.end(), [&](double x, double y) { return y - x <= kMinWidth * w; }),
-              roots.end());
+  roots.erase(
+      std::unique(roots.begin(), roots.end(), [&](double x, double y) { return y - x <= kMinWidth * w; }),
+      roots.end());
   return roots;
 }
 

@@ -65,7 +65,9 @@ Polynomial operator+(const Polynomial& a, const Polynomial& b) {
   return r;
 }
 
-Polynomial operator-(const Polynomial& a, const Polynomial& b) { return a + (-1.0) * b; }
+Polynomial operator-(const Polynomial& a, const Polynomial& b) {
+  return a + (-1.0) * b;
+}
 
 Polynomial operator*(double s, const Polynomial& a) {
   Polynomial r = a;

@@ -34,7 +34,8 @@ ProfileMetrics piecewise_metrics(const PiecewiseJerkProfile& p) {
     // Velocity is quadratic within a piece: an interior extreme where the acceleration crosses zero.
     if (a.jerk != 0.0) {
       const double tau = -a.acceleration / a.jerk;
-      if (tau > 0.0 && tau < piece.duration) m.peak_velocity = std::max(m.peak_velocity, advance(a, tau).velocity);
+      if (tau > 0.0 && tau < piece.duration)
+        m.peak_velocity = std::max(m.peak_velocity, advance(a, tau).velocity);
     }
     m.peak_acceleration = std::max({m.peak_acceleration, a.acceleration, b.acceleration});
     m.peak_deceleration = std::max({m.peak_deceleration, -a.acceleration, -b.acceleration});

@@ -7,9 +7,13 @@
 namespace takt {
 namespace {
 
-double acceleration(const BezierRamp& ramp, double u) { return ramp.state_at_parameter(u).acceleration; }
+double acceleration(const BezierRamp& ramp, double u) {
+  return ramp.state_at_parameter(u).acceleration;
+}
 
-double jerk(const BezierRamp& ramp, double u) { return ramp.state_at_parameter(u).jerk; }
+double jerk(const BezierRamp& ramp, double u) {
+  return ramp.state_at_parameter(u).jerk;
+}
 
 // Roots in u ∈ [0, 1] of a ramp polynomial held in s = u − ½.
 std::vector<double> parameter_roots(const Polynomial& p) {

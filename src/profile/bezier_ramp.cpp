@@ -20,7 +20,9 @@ std::string ratio_field(std::string_view field, int index) {
 }
 
 // Index of a ratio: 0 is P₁.x; then P₂.x, P₂.y, P₃.x, … so odd indices are times, even ≥ 2 velocities.
-bool is_time_ratio(int index) { return index == 0 || index % 2 == 1; }
+bool is_time_ratio(int index) {
+  return index == 0 || index % 2 == 1;
+}
 
 }  // namespace
 
@@ -45,8 +47,9 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
   for (int i = 0; i < n_ratios; ++i) {
     const double r = shape.ratios[size_t(i)];
     if (is_time_ratio(i) ? !(r > 0.0 && r < 1.0) : !(r >= 0.0 && r <= 1.0)) {
-      throw InputError(ratio_field(f, i) + (is_time_ratio(i) ? " (a time ratio) must lie in (0, 1)"
-                                                             : " (a velocity ratio) must lie in [0, 1]") +
+      throw InputError(ratio_field(f, i) +
+                       (is_time_ratio(i) ? " (a time ratio) must lie in (0, 1)"
+                                         : " (a velocity ratio) must lie in [0, 1]") +
                        " (got " + format_number(r) + ")");
     }
     ratios_[size_t(i)] = r;
@@ -94,7 +97,8 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
     }
   }
   if (!(min_dt_ > kMinRelativeTimeDerivative * time_)) {
-    throw InputError(f + ".ratios make time run backwards inside the ramp (t'(u) = " + format_number(min_dt_) +
+    throw InputError(f +
+                     ".ratios make time run backwards inside the ramp (t'(u) = " + format_number(min_dt_) +
                      " s at u = " + format_number(min_at) + "; it must stay > 0): spread the time ratios");
   }
 
@@ -201,7 +205,8 @@ double BezierRamp::solve(double tau, double guess, double lo, double hi) const {
 }
 
 State BezierRamp::state_at_parameter(double u) const {
-  return detail::with_degree(degree_, [&](auto n) { return detail::RampKernel<n>::state(kernel_.data(), u); });
+  return detail::with_degree(degree_,
+                             [&](auto n) { return detail::RampKernel<n>::state(kernel_.data(), u); });
 }
 
 State BezierRamp::state_at_time(double tau, detail::RampCursor& cursor) const {
@@ -216,7 +221,8 @@ State BezierRamp::state_at_time(double tau, detail::RampCursor& cursor) const {
   }
   return detail::with_degree(degree_, [&](auto n) {
     State out;
-    if (detail::RampKernel<n>::state_near(kernel_.data(), tau, guess, step_tolerance_, out, &cursor)) return out;
+    if (detail::RampKernel<n>::state_near(kernel_.data(), tau, guess, step_tolerance_, out, &cursor))
+      return out;
     const double u = solve(tau, guess, cell);
     const double d = time_derivative(u);
     cursor = {tau, u, 1.0 / d, -dt_.derivative()(u - kCenter) / (d * d * d)};

@@ -16,7 +16,8 @@ void check(const SCurveRamp& ramp, const std::string& field) {
     throw InputError(field + ".time must be a finite number > 0 s (got " + format_number(ramp.time) + ")");
   }
   if (!(ramp.jerk_fraction > 0.0 && ramp.jerk_fraction <= 1.0)) {
-    throw InputError(field + ".jerk_fraction must lie in (0, 1] (got " + format_number(ramp.jerk_fraction) + ")");
+    throw InputError(field + ".jerk_fraction must lie in (0, 1] (got " + format_number(ramp.jerk_fraction) +
+                     ")");
   }
 }
 

@@ -29,7 +29,9 @@ Ramp fastest_ramp(double v, double accel, double jerk) {
 
 // Distance of the two ramps to and from v; each ramp is point-symmetric, so it covers v·T/2.
 double ramps_distance(double v, const MotionLimits& l) {
-  return 0.5 * v * (fastest_ramp(v, l.acceleration, l.jerk).time() + fastest_ramp(v, l.deceleration, l.decel_jerk).time());
+  return 0.5 * v *
+         (fastest_ramp(v, l.acceleration, l.jerk).time() +
+          fastest_ramp(v, l.deceleration, l.decel_jerk).time());
 }
 
 // The peak velocity v at which the ramps alone cover the distance. With w = √v and each ramp either
@@ -94,8 +96,8 @@ PiecewiseJerkProfile time_optimal_profile(double distance, const MotionLimits& l
     throw InputError("distance must be a finite number > 0 (got " + format_number(distance) + ")");
   }
   validate(limits, true);
-  const double v = ramps_distance(limits.velocity, limits) <= distance ? limits.velocity
-                                                                        : peak_velocity(distance, limits);
+  const double v =
+      ramps_distance(limits.velocity, limits) <= distance ? limits.velocity : peak_velocity(distance, limits);
   const Ramp up = fastest_ramp(v, limits.acceleration, limits.jerk);
   const Ramp down = fastest_ramp(v, limits.deceleration, limits.decel_jerk);
   const double cruise = std::max(0.0, (distance - 0.5 * v * (up.time() + down.time())) / v);

@@ -13,7 +13,9 @@ constexpr double kRootTolerance = 1e-12;
 // A double root is found only to about the square root of rounding.
 constexpr double kDoubleRootTolerance = 1e-7;
 
-std::vector<double> roots01(const Polynomial& p) { return interval_roots(p, 0.0, 1.0); }
+std::vector<double> roots01(const Polynomial& p) {
+  return interval_roots(p, 0.0, 1.0);
+}
 
 Polynomial from_roots(const std::vector<double>& roots, double lead = 1.0) {
   std::vector<double> c = {lead};
@@ -94,7 +96,8 @@ TEST(IntervalRoots, AgreesWithEigensCompanionSolverOnRandomPolynomials) {
     for (const double r : roots) EXPECT_TRUE(p(r) == 0.0 || changes_sign_at(r, 1e-9)) << "degree " << degree;
     for (const auto& z : solver.roots()) {
       // At degree 40 the companion matrix also yields spurious near-real eigenvalues.
-      if (std::abs(z.imag()) > 1e-9 || std::abs(z.real()) > 0.49 || !changes_sign_at(z.real(), 1e-7)) continue;
+      if (std::abs(z.imag()) > 1e-9 || std::abs(z.real()) > 0.49 || !changes_sign_at(z.real(), 1e-7))
+        continue;
       double nearest = INFINITY;
       for (const double r : roots) nearest = std::min(nearest, std::abs(r - z.real()));
       EXPECT_LT(nearest, 1e-7) << "degree " << degree << " root " << z.real();

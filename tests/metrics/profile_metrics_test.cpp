@@ -28,7 +28,8 @@ TEST(RampExtrema, CubicPeakAccelerationIsAtMidRamp) {
 TEST(RampExtrema, CubicPeakJerkFollowsEq4AboveThreeEighthsAndTheEndsBelow) {
   const double x1 = 1.0469, x2 = 647.8219;
   for (const double c : {0.375, 0.4032, 0.5, 0.7, 0.9}) {
-    const double eq4 = 50 * std::sqrt(5.0) * x2 * c / (81 * x1 * x1 * std::pow(1 - c, 2.5) * std::sqrt(3 * c - 1));
+    const double eq4 =
+        50 * std::sqrt(5.0) * x2 * c / (81 * x1 * x1 * std::pow(1 - c, 2.5) * std::sqrt(3 * c - 1));
     EXPECT_NEAR(ramp_peak_jerk(BezierRamp({3, x1, {c}}, x2, "accel")), eq4, 1e-10 * eq4) << "c = " << c;
   }
   for (const double c : {0.1, 0.25, 0.37}) {
@@ -71,7 +72,8 @@ TEST(RampExtrema, ExactPeaksEqualDenseSamplingOnRandomRamps) {
   while (checked < kRamps) {
     const int degree = 3 + 2 * int(unit(rng) * 5);
     std::vector<double> ratios(size_t(degree - 2));
-    for (size_t i = 0; i < ratios.size(); ++i) ratios[i] = (i == 0 || i % 2 == 1) ? 0.02 + 0.9 * unit(rng) : unit(rng);
+    for (size_t i = 0; i < ratios.size(); ++i)
+      ratios[i] = (i == 0 || i % 2 == 1) ? 0.02 + 0.9 * unit(rng) : unit(rng);
     const double x1 = 0.05 + 2 * unit(rng), x2 = 0.1 + 1000 * unit(rng);
     std::optional<BezierRamp> ramp;
     try {

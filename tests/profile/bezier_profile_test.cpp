@@ -20,7 +20,8 @@ TEST(BezierProfile, ReproducesTable5TravelTimes) {
   EXPECT_NEAR(BezierProfile(680.0, 647.8219, {3, 1.0469, {0.4032}}).duration(), 2.0966, kTableRounding);
   EXPECT_NEAR(BezierProfile(kQuarterTurn, 1.0472, {5, 0.42, {0.16, 0.24, 0.44}}).duration(), 1.9200,
               kTableRounding);
-  EXPECT_NEAR(BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}).duration(), 1.3633, kTableRounding);
+  EXPECT_NEAR(BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}).duration(), 1.3633,
+              kTableRounding);
 }
 
 TEST(BezierProfile, Table9AsymmetricTravelTimeIsExact) {

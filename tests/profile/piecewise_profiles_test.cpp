@@ -17,7 +17,9 @@ namespace {
 
 using test::kRoundoff;
 
-ProfileMetrics metrics_of(ProfileKind kind, const PiecewiseJerkProfile& p) { return compute_metrics(Profile(kind, p)); }
+ProfileMetrics metrics_of(ProfileKind kind, const PiecewiseJerkProfile& p) {
+  return compute_metrics(Profile(kind, p));
+}
 
 TEST(SCurve, PeakAccelerationAndJerkFollowFromRampTimeAndJerkFraction) {
   const double v = 748.9721, ta = 0.4554, r = 2.0 / 3.0;
@@ -34,17 +36,23 @@ TEST(SCurve, PeakAccelerationAndJerkFollowFromRampTimeAndJerkFraction) {
 TEST(SCurve, AsymmetricRampsAndFullJerkFraction) {
   const auto p = scurve_profile(100.0, 50.0, {0.5, 1.0}, SCurveRamp{1.5, 0.25});
   const ProfileMetrics m = metrics_of(ProfileKind::kSCurve, p);
-  EXPECT_NEAR(m.peak_acceleration, 50.0 / (0.5 * 0.5), kRoundoff * 200);    // triangular acceleration
+  EXPECT_NEAR(m.peak_acceleration, 50.0 / (0.5 * 0.5), kRoundoff * 200);  // triangular acceleration
   EXPECT_NEAR(m.peak_deceleration, 50.0 / (1.5 * 0.875), kRoundoff * 200);
   EXPECT_NEAR(m.travel_time, 1.0 + 100.0 / 50.0, kRoundoff);
   EXPECT_NEAR(p.at(p.duration() - 1e-9).position, 100.0, test::kDistanceClosure * 100.0);
 }
 
 TEST(SCurve, RejectsBadJerkFractionAndOverrun) {
-  EXPECT_THAT([] { (void)scurve_profile(100.0, 50.0, {0.5, 0.0}); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("accel.jerk_fraction")));
-  EXPECT_THAT([] { (void)scurve_profile(10.0, 50.0, {0.5, 0.5}); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("overrun")));
+  EXPECT_THAT(
+      [] {
+        (void)scurve_profile(100.0, 50.0, {0.5, 0.0});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("accel.jerk_fraction")));
+  EXPECT_THAT(
+      [] {
+        (void)scurve_profile(10.0, 50.0, {0.5, 0.5});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("overrun")));
 }
 
 TEST(TimeOptimal, ReachesAllLimitsOnALongMove) {
@@ -68,7 +76,8 @@ TEST(TimeOptimal, ShortMoveReachesAccelerationButNotVelocity) {
 
 TEST(TimeOptimal, VeryShortMoveReachesNeitherLimit) {
   const double j = 5000.0, s = 0.01;
-  const ProfileMetrics m = metrics_of(ProfileKind::kTimeOptimal, time_optimal_profile(s, {1e4, 1e4, 1e4, j, j}));
+  const ProfileMetrics m =
+      metrics_of(ProfileKind::kTimeOptimal, time_optimal_profile(s, {1e4, 1e4, 1e4, j, j}));
   EXPECT_NEAR(m.travel_time, 4 * std::cbrt(s / (2 * j)), kRoundoff);
 }
 
@@ -82,7 +91,8 @@ double brute_force_time(double s, const MotionLimits& l) {
     return 0.5 * v * (ramp_time(v, l.acceleration, l.jerk) + ramp_time(v, l.deceleration, l.decel_jerk));
   };
   auto travel = [&](double v) {
-    return ramp_time(v, l.acceleration, l.jerk) + ramp_time(v, l.deceleration, l.decel_jerk) + (s - ramps(v)) / v;
+    return ramp_time(v, l.acceleration, l.jerk) + ramp_time(v, l.deceleration, l.decel_jerk) +
+           (s - ramps(v)) / v;
   };
   // The largest feasible peak velocity, by bisection on the ramps' distance.
   double lo = 0.0, hi = l.velocity;
@@ -121,12 +131,21 @@ TEST(Trapezoid, KnownTravelTimes) {
 }
 
 TEST(LimitProfiles, RejectNonPositiveOrNonFiniteLimits) {
-  EXPECT_THAT([] { (void)time_optimal_profile(1.0, {1, 1, 1, 0, 1}); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("limits.jerk")));
-  EXPECT_THAT([] { (void)trapezoid_profile(1.0, {1, NAN, 1, 0, 0}); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("limits.acceleration")));
-  EXPECT_THAT([] { (void)trapezoid_profile(0.0, {1, 1, 1, 0, 0}); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("distance")));
+  EXPECT_THAT(
+      [] {
+        (void)time_optimal_profile(1.0, {1, 1, 1, 0, 1});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("limits.jerk")));
+  EXPECT_THAT(
+      [] {
+        (void)trapezoid_profile(1.0, {1, NAN, 1, 0, 0});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("limits.acceleration")));
+  EXPECT_THAT(
+      [] {
+        (void)trapezoid_profile(0.0, {1, 1, 1, 0, 0});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("distance")));
 }
 
 }  // namespace

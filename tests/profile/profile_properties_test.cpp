@@ -26,8 +26,12 @@ constexpr int kSamplesPerCase = 48;
 // Sampled figures may exceed the exact peaks by rounding only.
 constexpr double kPeakSlack = 1e-9;
 
-double uniform(double lo, double hi) { return lo + (hi - lo) * double(*rc::gen::inRange(0, kResolution + 1)) / kResolution; }
-double log_uniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
+double uniform(double lo, double hi) {
+  return lo + (hi - lo) * double(*rc::gen::inRange(0, kResolution + 1)) / kResolution;
+}
+double log_uniform(double lo, double hi) {
+  return std::exp(uniform(std::log(lo), std::log(hi)));
+}
 
 struct Expectation {
   double max_velocity;
@@ -103,7 +107,8 @@ TEST(ProfileProperties, BezierProfilesAreRestToRestAndWithinTheirPeaks) {
     const double distance = log_uniform(1e-3, 5000.0);
     const bool symmetric = *rc::gen::arbitrary<bool>();
     const RampShape accel = random_ramp(log_uniform(0.01, 3.0));
-    const std::optional<RampShape> decel = symmetric ? std::nullopt : std::optional(random_ramp(log_uniform(0.01, 3.0)));
+    const std::optional<RampShape> decel =
+        symmetric ? std::nullopt : std::optional(random_ramp(log_uniform(0.01, 3.0)));
     const double ramp_times = accel.time + (decel ? decel->time : accel.time);
     const double velocity = uniform(0.001, 1.0) * 2 * distance / ramp_times;
     std::optional<BezierProfile> bezier;
@@ -112,7 +117,8 @@ TEST(ProfileProperties, BezierProfilesAreRestToRestAndWithinTheirPeaks) {
     } catch (const InputError&) {
       RC_DISCARD("ratios make t'(u) <= 0");
     }
-    RC_ASSERT(std::abs(bezier->duration() - (ramp_times / 2 + distance / velocity)) <= 1e-12 * bezier->duration());
+    RC_ASSERT(std::abs(bezier->duration() - (ramp_times / 2 + distance / velocity)) <=
+              1e-12 * bezier->duration());
     check_profile(Profile(*bezier), {velocity, INFINITY, INFINITY, INFINITY, false});
   });
   EXPECT_TRUE(ok);
@@ -158,7 +164,8 @@ TEST(ProfileProperties, TrapezoidsRespectTheirLimits) {
     const Profile p(ProfileKind::kTrapezoid, trapezoid_profile(distance, l));
     check_profile(p, {l.velocity, l.acceleration, l.deceleration, INFINITY, true});
     const double delta = 1e-9 * p.duration();
-    RC_ASSERT(std::abs(p.at(p.duration() - delta).velocity) <= 2 * l.deceleration * delta + 1e-12 * l.velocity);
+    RC_ASSERT(std::abs(p.at(p.duration() - delta).velocity) <=
+              2 * l.deceleration * delta + 1e-12 * l.velocity);
   });
   EXPECT_TRUE(ok);
 }

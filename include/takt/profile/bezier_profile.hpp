@@ -24,8 +24,8 @@ class BezierProfile {
   BezierProfile(double distance, double velocity, const RampShape& accel,
                 const std::optional<RampShape>& decel = std::nullopt);
 
-  [[nodiscard]] double duration() const { return duration_; }    ///< travel time T [s]
-  [[nodiscard]] double distance() const { return distance_; }    ///< S [unit]
+  [[nodiscard]] double duration() const { return duration_; }          ///< travel time T [s]
+  [[nodiscard]] double distance() const { return distance_; }          ///< S [unit]
   [[nodiscard]] double velocity() const { return accel_.velocity(); }  ///< cruise velocity x2 [unit/s]
   [[nodiscard]] double cruise_time() const { return cruise_time_; }    ///< [s]
   [[nodiscard]] bool symmetric() const { return symmetric_; }
@@ -46,7 +46,6 @@ class BezierProfile {
   [[nodiscard]] State at(double t, Hint& hint) const;
 
  private:
-
   double distance_;
   BezierRamp accel_;
   BezierRamp decel_;

@@ -12,7 +12,6 @@
 
 namespace takt {
 
-
 /// What a user gives for one ramp of a Bezier profile (MATH.md §1).
 struct RampShape {
   int degree = 3;              ///< odd Bezier degree n ≥ 3
@@ -35,8 +34,8 @@ class BezierRamp {
   BezierRamp(const RampShape& shape, double velocity, std::string_view field);
 
   [[nodiscard]] int degree() const { return degree_; }
-  [[nodiscard]] double time() const { return time_; }          ///< x1 [s]
-  [[nodiscard]] double velocity() const { return velocity_; }  ///< x2 [unit/s]
+  [[nodiscard]] double time() const { return time_; }                        ///< x1 [s]
+  [[nodiscard]] double velocity() const { return velocity_; }                ///< x2 [unit/s]
   [[nodiscard]] double distance() const { return 0.5 * time_ * velocity_; }  ///< [unit]
   [[nodiscard]] std::span<const double> ratios() const { return {ratios_.data(), size_t(degree_ - 2)}; }
   [[nodiscard]] RampShape shape() const;
@@ -93,7 +92,9 @@ class BezierRamp {
 
   void build_table();
 
-  [[nodiscard]] int table_cell(double tau) const { return std::min(int(tau * cells_per_second_), kTableCells - 1); }
+  [[nodiscard]] int table_cell(double tau) const {
+    return std::min(int(tau * cells_per_second_), kTableCells - 1);
+  }
   /// A Newton start within ~10⁻¹² of the root: the cell's quintic Hermite at local time x ∈ [0, 1],
   /// by Estrin's scheme (a short dependency chain).
   [[nodiscard]] double table_guess(double x, int cell) const {
@@ -113,14 +114,13 @@ class BezierRamp {
   std::array<double, kMaxRatios> ratios_{};
   Polynomial t_, dt_, ddt_, v_, dv_, jerk_numerator_, jerk_numerator_slope_, position_;
   double min_dt_ = 0.0;
-  double step_tolerance_ = 0.0;  // a Newton step this small leaves an error below rounding
+  double step_tolerance_ = 0.0;    // a Newton step this small leaves an error below rounding
   double cells_per_second_ = 0.0;  // K / x1
   // u at τ = k·x1/K (an exact bracket for any τ in a cell), and per cell the quintic Hermite
   // interpolant of u(τ) in the cell's local time x ∈ [0, 1], power basis.
   std::array<double, kTableCells + 1> table_u_{};
   std::array<std::array<double, 6>, kTableCells> table_guess_{};
   std::array<double, kKernelSize> kernel_{};
-
 };
 
 }  // namespace takt

@@ -21,7 +21,7 @@ class Profile {
   /// Warm-start state for evaluation in increasing time (one per sampling loop).
   using Hint = BezierProfile::Hint;
 
-  explicit Profile(BezierProfile bezier) : kind_(ProfileKind::kBezier), impl_(std::move(bezier)) {}
+  explicit Profile(const BezierProfile& bezier) : kind_(ProfileKind::kBezier), impl_(bezier) {}
   Profile(ProfileKind kind, PiecewiseJerkProfile piecewise) : kind_(kind), impl_(piecewise) {}
 
   [[nodiscard]] ProfileKind kind() const { return kind_; }
@@ -39,7 +39,9 @@ class Profile {
   /// The Bezier form, or nullptr for the other kinds.
   [[nodiscard]] const BezierProfile* bezier() const { return std::get_if<BezierProfile>(&impl_); }
   /// The constant-jerk form, or nullptr for a Bezier profile.
-  [[nodiscard]] const PiecewiseJerkProfile* piecewise() const { return std::get_if<PiecewiseJerkProfile>(&impl_); }
+  [[nodiscard]] const PiecewiseJerkProfile* piecewise() const {
+    return std::get_if<PiecewiseJerkProfile>(&impl_);
+  }
 
  private:
   ProfileKind kind_;

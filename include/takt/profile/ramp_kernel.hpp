@@ -13,7 +13,7 @@ namespace takt::detail {
 
 /// Where the last in-order evaluation on a ramp landed: the start for the next one.
 struct RampCursor {
-  double tau = -1.0;       ///< [s]; negative: none yet
+  double tau = -1.0;  ///< [s]; negative: none yet
   double u = 0.0;
   double slope = 0.0;      ///< du/dτ [1/s]
   double curvature = 0.0;  ///< d²u/dτ² [1/s²]
