@@ -37,6 +37,7 @@ add_library(takt
   src/profile/time_optimal.cpp
   src/profile/trapezoid.cpp
   src/profile/profile.cpp
+  src/profile/sampling.cpp
   src/metrics/ramp_extrema.cpp
   src/metrics/profile_metrics.cpp
   src/io/toml_reader.cpp

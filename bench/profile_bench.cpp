@@ -7,6 +7,7 @@
 
 #include "takt/metrics/ramp_extrema.hpp"
 #include "takt/profile/profile.hpp"
+#include "takt/profile/sampling.hpp"
 #include "takt/profile/time_optimal.hpp"
 
 namespace {
@@ -76,17 +77,15 @@ void BM_QuinticPeakJerk(benchmark::State& state) {
 }
 BENCHMARK(BM_QuinticPeakJerk);
 
-// The whole 1.53 s move at 10 kHz (15 302 states) per iteration.
+// The whole 1.53 s move at 10 kHz (15 302 states) per iteration, through for_each_sample.
 void BM_SampleWholeMove(benchmark::State& state) {
   const takt::Profile p = table9();
-  const long long n = static_cast<long long>(p.duration() * kServoRate);
   for (auto _ : state) {
-    takt::Profile::Hint hint;
     double sum = 0.0;
-    for (long long k = 0; k <= n; ++k) sum += p.at(double(k) / kServoRate, hint).position;
+    takt::for_each_sample(p, kServoRate, [&](double, const takt::State& s) { sum += s.position; });
     benchmark::DoNotOptimize(sum);
   }
-  state.SetItemsProcessed(state.iterations() * (n + 1));
+  state.SetItemsProcessed(state.iterations() * static_cast<long long>(takt::sample_count(p, kServoRate)));
 }
 BENCHMARK(BM_SampleWholeMove)->Unit(benchmark::kMicrosecond);
 

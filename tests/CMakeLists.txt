@@ -9,6 +9,7 @@ add_executable(takt_tests
   profile/bezier_profile_test.cpp
   profile/piecewise_profiles_test.cpp
   profile/profile_properties_test.cpp
+  profile/sampling_test.cpp
   metrics/profile_metrics_test.cpp
   io/profile_spec_test.cpp
 )

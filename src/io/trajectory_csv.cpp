@@ -6,6 +6,7 @@
 
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
+#include "takt/profile/sampling.hpp"
 
 namespace takt {
 namespace {
@@ -36,35 +37,26 @@ char* put_row(char* out, double t, const State& s) {
 }  // namespace
 
 void write_trajectory_csv(const Profile& profile, double rate, const std::filesystem::path& path) {
-  if (!std::isfinite(rate) || rate <= 0.0) {
-    throw InputError("--rate must be a finite number > 0 Hz (got " + format_number(rate) + ")");
-  }
-  const double duration = profile.duration();
-  const double rows = std::floor(duration * rate) + 2;
-  if (rows > kMaxSampleRows) {
+  const auto rows = double(sample_count(profile, rate, "--rate"));
+  if (rows > kMaxSamples) {
     throw InputError("--rate " + format_number(rate) + " Hz would write " + format_number(rows) +
-                     " rows for a " + format_number(duration) + " s move (at most " +
-                     format_number(kMaxSampleRows) + ")");
+                     " rows for a " + format_number(profile.duration()) + " s move (at most " +
+                     format_number(kMaxSamples) + ")");
   }
   AtomicFile file(path, "--out");
   file.write("t,position,velocity,acceleration,jerk\n");
-  Profile::Hint hint;
   constexpr int kRowsPerChunk = 256;
   char buffer[kRowsPerChunk * 5 * (kMaxNumberText + 1)];
   char* out = buffer;
   int in_chunk = 0;
-  for (long long k = 0;; ++k) {
-    const double t = double(k) / rate;
-    if (!(t < duration)) break;
-    out = put_row(out, t, profile.at(t, hint));
+  for_each_sample(profile, rate, [&](double t, const State& s) {
+    out = put_row(out, t, s);
     if (++in_chunk == kRowsPerChunk) {
       file.write({buffer, size_t(out - buffer)});
       out = buffer;
       in_chunk = 0;
     }
-  }
-  // The final row is the exact end of the move, at rest at the distance.
-  out = put_row(out, duration, State{profile.distance(), 0.0, 0.0, 0.0});
+  });
   file.write({buffer, size_t(out - buffer)});
   file.commit();
 }

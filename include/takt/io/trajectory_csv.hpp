@@ -6,9 +6,6 @@
 
 namespace takt {
 
-/// Most rows one export may hold (a 10-minute move at 100 kHz is 6·10⁷).
-inline constexpr double kMaxSampleRows = 1e8;
-
 /// Writes `t,position,velocity,acceleration,jerk` rows at t = k/rate and a last row at exactly the
 /// travel time (position = distance), atomically. Throws InputError on a bad rate or a failed write.
 void write_trajectory_csv(const Profile& profile, double rate, const std::filesystem::path& path);

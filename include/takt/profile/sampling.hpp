@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include "takt/profile/profile.hpp"
+
+namespace takt {
+
+/// Most samples one export may hold (a 10-minute move at 100 kHz is 6·10⁷).
+inline constexpr double kMaxSamples = 1e8;
+
+/// One row of a sampled move.
+struct Sample {
+  double time = 0.0;  ///< [s]
+  State state;
+};
+
+/// Number of samples at `rate` [Hz]: t = k/rate for every k with k/rate < T, plus the end at T.
+/// Throws InputError (naming `field`) unless rate is finite and > 0.
+[[nodiscard]] std::size_t sample_count(const Profile& profile, double rate, std::string_view field = "rate");
+
+/// Calls f(t, state) at t = k/rate in order for every k/rate < T (warm-started), then once at
+/// exactly t = T with the move at rest at its distance. Allocation-free.
+template <class F>
+void for_each_sample(const Profile& profile, double rate, F&& f) {
+  const double duration = profile.duration();
+  Profile::Hint hint;
+  for (long long k = 0;; ++k) {
+    const double t = double(k) / rate;  // not accumulated: no drift over long moves
+    if (!(t < duration)) break;
+    f(t, profile.at(t, hint));
+  }
+  f(duration, State{profile.distance(), 0.0, 0.0, 0.0});
+}
+
+/// The samples of for_each_sample, collected. Throws InputError on a bad rate or more than
+/// kMaxSamples samples.
+[[nodiscard]] std::vector<Sample> sample(const Profile& profile, double rate);
+
+}  // namespace takt
