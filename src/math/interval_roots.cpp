@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace takt {
 namespace {
@@ -23,6 +24,7 @@ constexpr double kZeroCoefficient = 1e-15;
 constexpr double kMinWidth = 1e-13;
 constexpr int kMaxDepth = 64;
 constexpr int kMaxRefineIterations = 80;
+constexpr double kRefineUlps = 4.0;
 
 struct Binomials {
   std::array<std::array<double, kSize>, kSize> c{};
@@ -70,7 +72,8 @@ class Isolator {
     }
     // de Casteljau at the midpoint: the left half's coefficients are the first column, the right's
     // the diagonal.
-    Coefficients left{}, right{}, work = b;
+    Coefficients left, right, work;  // only [0, degree] is used: no need to clear the rest
+    std::copy_n(b.begin(), degree_ + 1, work.begin());
     for (int level = 0; level <= degree_; ++level) {
       left[size_t(level)] = work[0];
       right[size_t(degree_ - level)] = work[size_t(degree_ - level)];
@@ -91,7 +94,7 @@ class Isolator {
     const double f_hi = p_(hi);
     if (f_lo == 0.0 || f_hi == 0.0 || (f_lo < 0.0) == (f_hi < 0.0)) return false;
     const double width = hi - lo;
-    double x = 0.5 * (lo + hi);
+    double x = lo - f_lo * width / (f_hi - f_lo);  // false position: usually closer than the middle
     for (int i = 0; i < kMaxRefineIterations; ++i) {
       const double f = p_(x);
       if (f == 0.0) break;
@@ -101,12 +104,18 @@ class Isolator {
       } else {
         hi = x;
       }
+      // Converged once a step is at rounding level: a few ulps of x (or of the interval near 0).
+      const double ulps = kRefineUlps * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), width);
       const double slope = dp_(x);
-      double next = slope != 0.0 ? x - f / slope : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      const double step = std::abs(next - x);
-      x = next;
-      if (step <= 1e-16 * width + 1e-300 || hi - lo <= 1e-16 * width) break;
+      const double next = slope != 0.0 ? x - f / slope : lo - 1.0;
+      if (next >= lo && next <= hi) {
+        const double step = std::abs(next - x);
+        x = next;
+        if (step <= ulps) break;
+      } else {
+        x = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+        if (hi - lo <= ulps) break;
+      }
     }
     roots_.push_back(x);
     return true;
