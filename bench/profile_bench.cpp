@@ -50,26 +50,16 @@ void BM_RandomAt(benchmark::State& state) {
 }
 BENCHMARK(BM_RandomAt);
 
+// Argument: the distance [mm]. 680 reaches every limit; 5 reaches neither velocity nor acceleration.
 void BM_TimeOptimalConstruction(benchmark::State& state) {
-  takt::MotionLimits limits{800.0, 1709.0, 1689.0, 20000.0, 15000.0};
-  double distance = 680.0;
+  const takt::MotionLimits limits{800.0, 1709.0, 1689.0, 20000.0, 15000.0};
+  double distance = double(state.range(0));
   for (auto _ : state) {
     benchmark::DoNotOptimize(distance);
     benchmark::DoNotOptimize(takt::time_optimal_profile(distance, limits));
   }
 }
-BENCHMARK(BM_TimeOptimalConstruction);
-
-// Short moves that reach neither the velocity nor the acceleration limit take the Newton path.
-void BM_TimeOptimalConstructionShortMove(benchmark::State& state) {
-  takt::MotionLimits limits{800.0, 1709.0, 1689.0, 20000.0, 15000.0};
-  double distance = 5.0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(distance);
-    benchmark::DoNotOptimize(takt::time_optimal_profile(distance, limits));
-  }
-}
-BENCHMARK(BM_TimeOptimalConstructionShortMove);
+BENCHMARK(BM_TimeOptimalConstruction)->Arg(680)->Arg(5);
 
 void BM_QuinticPeakJerk(benchmark::State& state) {
   const takt::BezierRamp ramp({5, 0.4554, {0.16, 0.24, 0.44}}, 748.9721, "accel");

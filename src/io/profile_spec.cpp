@@ -60,23 +60,27 @@ TomlReader required_table(TomlReader& root, std::string_view key, std::string_vi
   return *table;
 }
 
+// The accel ramp and the optional decel ramp of a bezier or scurve spec.
+template <class Ramp, class Read>
+std::pair<Ramp, std::optional<Ramp>> read_ramps(TomlReader& root, std::string_view kind, Read read) {
+  Ramp accel = read(required_table(root, "accel", kind), kind);
+  std::optional<Ramp> decel;
+  if (auto d = root.table("decel")) decel = read(*d, kind);
+  root.reject_unknown(context(kind) + " (allowed: kind, distance, velocity, accel, decel)");
+  return {std::move(accel), std::move(decel)};
+}
+
 Profile build(TomlReader& root) {
   const std::string kind = root.string("kind");
   const double distance = root.number("distance");
   if (kind == "bezier") {
     const double velocity = root.number("velocity");
-    const RampShape accel = read_bezier_ramp(required_table(root, "accel", kind), kind);
-    std::optional<RampShape> decel;
-    if (auto d = root.table("decel")) decel = read_bezier_ramp(*d, kind);
-    root.reject_unknown(context(kind) + " (allowed: kind, distance, velocity, accel, decel)");
+    const auto [accel, decel] = read_ramps<RampShape>(root, kind, read_bezier_ramp);
     return Profile(BezierProfile(distance, velocity, accel, decel));
   }
   if (kind == "scurve") {
     const double velocity = root.number("velocity");
-    const SCurveRamp accel = read_scurve_ramp(required_table(root, "accel", kind), kind);
-    std::optional<SCurveRamp> decel;
-    if (auto d = root.table("decel")) decel = read_scurve_ramp(*d, kind);
-    root.reject_unknown(context(kind) + " (allowed: kind, distance, velocity, accel, decel)");
+    const auto [accel, decel] = read_ramps<SCurveRamp>(root, kind, read_scurve_ramp);
     return {ProfileKind::kSCurve, scurve_profile(distance, velocity, accel, decel)};
   }
   if (kind == "time-optimal") {

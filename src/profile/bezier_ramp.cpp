@@ -55,8 +55,9 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
     ratios_[size_t(i)] = r;
   }
 
-  const std::vector<double> xs = control_times();
-  const std::vector<double> ys = control_velocities();
+  const ControlPolygon polygon = control_points();
+  const std::vector<double>& xs = polygon.times;
+  const std::vector<double>& ys = polygon.velocities;
   t_ = Polynomial::from_bernstein(xs, kCenter);
   v_ = Polynomial::from_bernstein(ys, kCenter);
   dt_ = t_.derivative();
@@ -152,30 +153,20 @@ RampShape BezierRamp::shape() const {
   return {degree_, time_, std::vector<double>(r.begin(), r.end())};
 }
 
-std::vector<double> BezierRamp::control_times() const {
-  const int n = degree_;
-  std::vector<double> xs(size_t(n) + 1);
-  xs[0] = 0.0;
-  xs[size_t(n)] = time_;
-  for (int i = 1; i <= (n - 1) / 2; ++i) {
-    const double ratio = i == 1 ? ratios_[0] : ratios_[size_t(2 * i - 3)];
-    xs[size_t(i)] = ratio * time_;
-    xs[size_t(n - i)] = time_ - xs[size_t(i)];  // point symmetry about the ramp's midpoint
-  }
-  return xs;
-}
-
-std::vector<double> BezierRamp::control_velocities() const {
-  const int n = degree_;
-  std::vector<double> ys(size_t(n) + 1);
-  ys[0] = 0.0;
-  ys[size_t(n)] = velocity_;
-  for (int i = 1; i <= (n - 1) / 2; ++i) {
+BezierRamp::ControlPolygon BezierRamp::control_points() const {
+  const auto n = size_t(degree_);
+  ControlPolygon p{std::vector<double>(n + 1), std::vector<double>(n + 1)};
+  p.times[n] = time_;
+  p.velocities[n] = velocity_;
+  for (size_t i = 1; i <= (n - 1) / 2; ++i) {
+    p.times[i] = (i == 1 ? ratios_[0] : ratios_[2 * i - 3]) * time_;
     // P₁ sits at zero velocity so that the ramp starts (and, mirrored, ends) at zero acceleration.
-    ys[size_t(i)] = i == 1 ? 0.0 : ratios_[size_t(2 * i - 2)] * velocity_;
-    ys[size_t(n - i)] = velocity_ - ys[size_t(i)];
+    p.velocities[i] = i == 1 ? 0.0 : ratios_[2 * i - 2] * velocity_;
+    // Point symmetry about the ramp's midpoint.
+    p.times[n - i] = time_ - p.times[i];
+    p.velocities[n - i] = velocity_ - p.velocities[i];
   }
-  return ys;
+  return p;
 }
 
 double BezierRamp::parameter_at(double tau) const {

@@ -124,14 +124,25 @@ TEST(ProfileProperties, BezierProfilesAreRestToRestAndWithinTheirPeaks) {
   EXPECT_TRUE(ok);
 }
 
+struct RandomSCurve {
+  double distance;
+  double velocity;
+  PiecewiseJerkProfile profile;
+};
+
+RandomSCurve random_scurve() {
+  const double distance = log_uniform(1e-3, 5000.0);
+  const SCurveRamp accel{log_uniform(0.01, 3.0), uniform(0.01, 1.0)};
+  const SCurveRamp decel{log_uniform(0.01, 3.0), uniform(0.01, 1.0)};
+  const double velocity = uniform(0.001, 1.0) * 2 * distance / (accel.time + decel.time);
+  return {distance, velocity, scurve_profile(distance, velocity, accel, decel)};
+}
+
 TEST(ProfileProperties, SCurvesAreRestToRestAndWithinTheirPeaks) {
   const bool ok = rc::check("scurve", [] {
-    const double distance = log_uniform(1e-3, 5000.0);
-    const SCurveRamp accel{log_uniform(0.01, 3.0), uniform(0.01, 1.0)};
-    const SCurveRamp decel{log_uniform(0.01, 3.0), uniform(0.01, 1.0)};
-    const double velocity = uniform(0.001, 1.0) * 2 * distance / (accel.time + decel.time);
-    const Profile p(ProfileKind::kSCurve, scurve_profile(distance, velocity, accel, decel));
-    check_profile(p, {velocity, INFINITY, INFINITY, INFINITY, false});
+    const RandomSCurve s = random_scurve();
+    check_profile(Profile(ProfileKind::kSCurve, s.profile),
+                  {s.velocity, INFINITY, INFINITY, INFINITY, false});
   });
   EXPECT_TRUE(ok);
 }
@@ -172,11 +183,9 @@ TEST(ProfileProperties, TrapezoidsRespectTheirLimits) {
 
 TEST(ProfileProperties, NoSCurveBeatsTheTimeOptimalProfileUnderItsOwnLimits) {
   const bool ok = rc::check("time-optimal <= scurve", [] {
-    const double distance = log_uniform(1e-3, 5000.0);
-    const SCurveRamp accel{log_uniform(0.01, 3.0), uniform(0.01, 1.0)};
-    const SCurveRamp decel{log_uniform(0.01, 3.0), uniform(0.01, 1.0)};
-    const double velocity = uniform(0.001, 1.0) * 2 * distance / (accel.time + decel.time);
-    const PiecewiseJerkProfile s = scurve_profile(distance, velocity, accel, decel);
+    const RandomSCurve random = random_scurve();
+    const PiecewiseJerkProfile& s = random.profile;
+    const double distance = random.distance;
     const ProfileMetrics m = compute_metrics(Profile(ProfileKind::kSCurve, s));
     // The S-curve's own figures (ramp by ramp) are the limits; loosen them at random.
     const double accel_jerk = s.pieces()[0].entry.jerk;

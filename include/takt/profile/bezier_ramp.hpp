@@ -40,9 +40,12 @@ class BezierRamp {
   [[nodiscard]] std::span<const double> ratios() const { return {ratios_.data(), size_t(degree_ - 2)}; }
   [[nodiscard]] RampShape shape() const;
 
-  /// Control points (time [s], velocity [unit/s]), P₀ … Pₙ.
-  [[nodiscard]] std::vector<double> control_times() const;
-  [[nodiscard]] std::vector<double> control_velocities() const;
+  /// Control points P₀ … Pₙ.
+  struct ControlPolygon {
+    std::vector<double> times;       ///< [s]
+    std::vector<double> velocities;  ///< [unit/s]
+  };
+  [[nodiscard]] ControlPolygon control_points() const;
 
   /// The curve parameter u is the polynomials' variable s plus this.
   static constexpr double kCenter = 0.5;
