@@ -36,13 +36,4 @@ BezierProfile::BezierProfile(double distance, double velocity, const RampShape& 
   duration_ = decel_start_ + decel_.time();
 }
 
-State BezierProfile::at(double t, Hint& hint) const {
-  if (!(t > 0.0)) return {};
-  if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
-  if (t < accel_.time()) return accel_.state_at_time(t, hint.accel);
-  if (t < decel_start_) return {accel_.distance() + velocity() * (t - accel_.time()), velocity(), 0.0, 0.0};
-  const State s = decel_.state_at_time(duration_ - t, hint.decel);
-  return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
-}
-
 }  // namespace takt

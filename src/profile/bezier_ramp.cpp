@@ -200,27 +200,6 @@ State BezierRamp::state_at_parameter(double u) const {
                              [&](auto n) { return detail::RampKernel<n>::state(kernel_.data(), u); });
 }
 
-State BezierRamp::state_at_time(double tau, detail::RampCursor& cursor) const {
-  if (!(tau > 0.0 && tau < time_)) return state_at_parameter(tau > 0.0 ? 1.0 : 0.0);
-  const int cell = table_cell(tau);
-  double guess;
-  if (cursor.tau >= 0.0) {
-    const double step = tau - cursor.tau;
-    guess = cursor.u + step * (cursor.slope + 0.5 * step * cursor.curvature);
-  } else {
-    guess = table_guess(tau * cells_per_second_ - double(cell), cell);
-  }
-  return detail::with_degree(degree_, [&](auto n) {
-    State out;
-    if (detail::RampKernel<n>::state_near(kernel_.data(), tau, guess, step_tolerance_, out, &cursor))
-      return out;
-    const double u = solve(tau, guess, cell);
-    const double d = time_derivative(u);
-    cursor = {tau, u, 1.0 / d, -dt_.derivative()(u - kCenter) / (d * d * d)};
-    return detail::RampKernel<n>::state(kernel_.data(), u);
-  });
-}
-
 State BezierRamp::state_by_newton(double tau, double guess, int cell) const {
   return detail::with_degree(degree_, [&](auto n) {
     State out;

@@ -24,9 +24,4 @@ double Profile::distance() const {
   return std::visit([](const auto& p) { return p.distance(); }, impl_);
 }
 
-State Profile::at(double t, Hint& hint) const {
-  if (const auto* b = bezier()) return b->at(t, hint);
-  return std::get<PiecewiseJerkProfile>(impl_).at(t);
-}
-
 }  // namespace takt

@@ -14,7 +14,7 @@ namespace takt {
 /// T = (x1_acc + x1_dec)/2 + S/x2.
 class BezierProfile {
  public:
-  /// Where the last evaluation landed on each ramp, for a warm start when sampling in order.
+  /// Where the last in-order evaluation landed on each ramp.
   struct Hint {
     detail::RampCursor accel;
     detail::RampCursor decel;
@@ -42,8 +42,15 @@ class BezierProfile {
     const State s = decel_.state_at_time(duration_ - t);
     return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
   }
-  /// Same, warm-started from (and updating) the last evaluation.
-  [[nodiscard]] State at(double t, Hint& hint) const;
+  /// Same, for evaluation in order: the hint keeps each ramp's table cell between calls.
+  [[nodiscard]] State at(double t, Hint& hint) const {
+    if (!(t > 0.0)) return {};
+    if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
+    if (t < accel_.time()) return accel_.state_at_time(t, hint.accel);
+    if (t < decel_start_) return {accel_.distance() + velocity() * (t - accel_.time()), velocity(), 0.0, 0.0};
+    const State s = decel_.state_at_time(duration_ - t, hint.decel);
+    return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
+  }
 
  private:
   double distance_;

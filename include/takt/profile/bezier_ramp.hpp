@@ -69,19 +69,19 @@ class BezierRamp {
     if (!(tau > 0.0 && tau < time_)) return state_at_parameter(tau > 0.0 ? 1.0 : 0.0);
     const double x = tau * cells_per_second_;
     const int cell = std::min(int(x), kTableCells - 1);
-    const double guess = table_guess(x - double(cell), cell);
-    State out;
-    bool near = false;
-    if (degree_ == 3) {
-      near = detail::RampKernel<3>::state_near(kernel_.data(), tau, guess, step_tolerance_, out);
-    } else if (degree_ == 5) {
-      near = detail::RampKernel<5>::state_near(kernel_.data(), tau, guess, step_tolerance_, out);
-    }
-    return near ? out : state_by_newton(tau, guess, cell);
+    return state_in_cell(tau, x - double(cell), cell);
   }
-  /// Same, starting from where the previous call with this cursor landed (a second-order
-  /// prediction from its u, du/dτ and d²u/dτ²), and updating it.
-  [[nodiscard]] State state_at_time(double tau, detail::RampCursor& cursor) const;
+  /// Same, for evaluation in order: the cursor keeps the table cell, so that consecutive times in
+  /// one cell skip the cell search and do not depend on one another.
+  [[nodiscard]] State state_at_time(double tau, detail::RampCursor& cursor) const {
+    if (!(tau > 0.0 && tau < time_)) return state_at_parameter(tau > 0.0 ? 1.0 : 0.0);
+    if (!(tau >= cursor.cell_start && tau < cursor.cell_end)) {
+      const int cell = table_cell(tau);
+      cursor = {cell, cell / cells_per_second_,
+                cell + 1 == kTableCells ? time_ : (cell + 1) / cells_per_second_};
+    }
+    return state_in_cell(tau, (tau - cursor.cell_start) * cells_per_second_, cursor.cell);
+  }
   /// t(u) [s].
   [[nodiscard]] double time_at(double u) const { return t_(u - kCenter); }
   /// dt/du at u [s].
@@ -95,6 +95,18 @@ class BezierRamp {
 
   void build_table();
 
+  /// The state at τ in table cell `cell`, at local time x ∈ [0, 1] within it.
+  [[nodiscard]] State state_in_cell(double tau, double x, int cell) const {
+    const double guess = table_guess(x, cell);
+    State out;
+    bool near = false;
+    if (degree_ == 3) {
+      near = detail::RampKernel<3>::state_near(kernel_.data(), tau, guess, step_tolerance_, out);
+    } else if (degree_ == 5) {
+      near = detail::RampKernel<5>::state_near(kernel_.data(), tau, guess, step_tolerance_, out);
+    }
+    return near ? out : state_by_newton(tau, guess, cell);
+  }
   [[nodiscard]] int table_cell(double tau) const {
     return std::min(int(tau * cells_per_second_), kTableCells - 1);
   }

@@ -18,7 +18,7 @@ enum class ProfileKind { kBezier, kSCurve, kTimeOptimal, kTrapezoid };
 /// Any rest-to-rest 1-DoF move takt makes: a value, cheap to share across threads.
 class Profile {
  public:
-  /// Warm-start state for evaluation in increasing time (one per sampling loop).
+  /// Per-loop state for evaluation in increasing time (one per sampling loop).
   using Hint = BezierProfile::Hint;
 
   explicit Profile(const BezierProfile& bezier) : kind_(ProfileKind::kBezier), impl_(bezier) {}
@@ -33,8 +33,11 @@ class Profile {
     if (const auto* b = bezier()) return b->at(t);
     return std::get<PiecewiseJerkProfile>(impl_).at(t);
   }
-  /// State at time t [s], warm-started from the previous call with the same hint.
-  [[nodiscard]] State at(double t, Hint& hint) const;
+  /// State at time t [s], for evaluation in increasing time with one hint per sampling loop.
+  [[nodiscard]] State at(double t, Hint& hint) const {
+    if (const auto* b = bezier()) return b->at(t, hint);
+    return std::get<PiecewiseJerkProfile>(impl_).at(t);
+  }
 
   /// The Bezier form, or nullptr for the other kinds.
   [[nodiscard]] const BezierProfile* bezier() const { return std::get_if<BezierProfile>(&impl_); }

@@ -11,12 +11,12 @@
 
 namespace takt::detail {
 
-/// Where the last in-order evaluation on a ramp landed: the start for the next one.
+/// The inverse-table cell of the last in-order evaluation on a ramp: the next one most often falls
+/// in the same cell, which then needs no search.
 struct RampCursor {
-  double tau = -1.0;  ///< [s]; negative: none yet
-  double u = 0.0;
-  double slope = 0.0;      ///< du/dτ [1/s]
-  double curvature = 0.0;  ///< d²u/dτ² [1/s²]
+  int cell = -1;            ///< -1: none yet
+  double cell_start = 0.0;  ///< [s]
+  double cell_end = -1.0;   ///< [s]
 };
 
 /// Where each polynomial of a degree-N ramp sits in its flat coefficient block (power basis in
@@ -115,8 +115,7 @@ struct RampKernel {
   /// the Newton step δ = (τ − t)/t′ taken, and the state carried to u = guess + δ by its Taylor
   /// terms (error O(δ²), below rounding when |δ| ≤ tolerance). Returns false, leaving `out` alone,
   /// when the step is larger than that.
-  static bool state_near(const double* c, double tau, double guess, double tolerance, State& out,
-                         RampCursor* cursor = nullptr) {
+  static bool state_near(const double* c, double tau, double guess, double tolerance, State& out) {
     const double s = guess - kCenter;
     const double s2 = s * s;
     const double t = horner_split<N>(c + L::kT, s, s2);
@@ -137,7 +136,6 @@ struct RampKernel {
     out.velocity = v + delta * dv;
     out.acceleration = dv * inv + delta * num * inv2;
     out.jerk = num * inv3 + delta * (num1 * dt - 3.0 * num * ddt) * inv3 * inv;
-    if (cursor) *cursor = {tau, guess + delta, inv, -ddt * inv3};
     return true;
   }
 };
