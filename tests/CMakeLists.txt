@@ -25,6 +25,11 @@ add_test(NAME cli.end_to_end
           DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
 
 # The install rules and package config: a separate project finds and links takt::takt.
+# A sanitized takt needs the sanitizer runtime in the consumer too.
+set(consumer_flags "")
+if(TAKT_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME install.find_package
   COMMAND ${CMAKE_COMMAND} -E env BUILD=${PROJECT_BINARY_DIR} SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)
+          "CONSUMER_FLAGS=${consumer_flags}" bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)
