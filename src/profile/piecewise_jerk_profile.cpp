@@ -1,5 +1,6 @@
 #include "takt/profile/piecewise_jerk_profile.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -18,19 +19,20 @@ PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Jerk
   State state;
   double t = 0.0;
   double max_accel = 0.0;
-  for (const JerkSegment& s : segments) max_accel = std::max(max_accel, std::abs(s.acceleration));
-  const double tolerance = kStepTolerance * std::max(max_accel, 1.0);
+  double max_jump = 0.0;
   for (const JerkSegment& s : segments) {
     assert(s.duration >= 0.0);
     if (s.duration == 0.0) continue;
-    if (std::abs(s.acceleration - state.acceleration) > tolerance) has_steps_ = true;
+    max_jump = std::max(max_jump, std::abs(s.acceleration - state.acceleration));
+    max_accel = std::max(max_accel, std::abs(s.acceleration));
     state.acceleration = s.acceleration;
     state.jerk = s.jerk;
     pieces_[size_t(count_++)] = {t, s.duration, state};
     state = advance(state, s.duration);
     t += s.duration;
   }
-  if (std::abs(state.acceleration) > tolerance) has_steps_ = true;
+  max_jump = std::max(max_jump, std::abs(state.acceleration));
+  has_steps_ = max_jump > kStepTolerance * max_accel;
   duration_ = t;
 }
 
