@@ -38,6 +38,7 @@ add_library(takt
   src/profile/trapezoid.cpp
   src/profile/profile.cpp
   src/profile/sampling.cpp
+  src/physics/slip.cpp
   src/metrics/ramp_extrema.cpp
   src/metrics/profile_metrics.cpp
   src/io/toml_reader.cpp

@@ -11,6 +11,7 @@ add_executable(takt_tests
   profile/profile_properties_test.cpp
   profile/sampling_test.cpp
   metrics/profile_metrics_test.cpp
+  physics/slip_test.cpp
   io/profile_spec_test.cpp
 )
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
