@@ -22,6 +22,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
 
 include(GNUInstallDirs)
 
@@ -40,6 +41,8 @@ add_library(takt
   src/profile/sampling.cpp
   src/physics/slip.cpp
   src/metrics/ramp_extrema.cpp
+  src/design/central_composite.cpp
+  src/design/response_surface.cpp
   src/metrics/profile_metrics.cpp
   src/io/toml_reader.cpp
   src/io/profile_spec.cpp
@@ -52,7 +55,7 @@ target_include_directories(takt PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(takt PUBLIC cxx_std_20)
 target_compile_options(takt PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eigen)
+target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eigen Boost::headers)
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.

@@ -12,6 +12,7 @@ add_executable(takt_tests
   profile/sampling_test.cpp
   metrics/profile_metrics_test.cpp
   physics/slip_test.cpp
+  design/response_surface_test.cpp
   io/profile_spec_test.cpp
 )
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
