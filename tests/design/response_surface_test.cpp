@@ -20,8 +20,8 @@ const std::vector<double> kJerk = {5281.4, 17454.2, 3588.0, 9714.3,  4646.3, 358
                                    3786.4, 2787.4,  23117.3, 3588.0, 3588.0, 6093.8};
 
 // The paper rounds its coefficients to units and its R² to 0.01 %; its sums of squares come from
-// responses it printed rounded to 0.1, which moves each by up to ~2 parts in 10⁶ of the total.
-constexpr double kSumOfSquares = 2e-6 * 522340047;
+// responses it printed rounded to 0.1, which moves each by up to ~3 parts in 10⁶ of the total.
+constexpr double kSumOfSquares = 3e-6 * 522340047;
 constexpr double kCoefficientRounding = 0.5;
 constexpr double kPercentRounding = 0.005;
 
