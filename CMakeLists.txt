@@ -43,11 +43,13 @@ add_library(takt
   src/metrics/ramp_extrema.cpp
   src/design/central_composite.cpp
   src/design/response_surface.cpp
+  src/design/quintic_jerk_experiment.cpp
   src/metrics/profile_metrics.cpp
   src/io/toml_reader.cpp
   src/io/profile_spec.cpp
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
+  src/io/csv_table.cpp
 )
 add_library(takt::takt ALIAS takt)
 target_include_directories(takt PUBLIC
@@ -59,7 +61,7 @@ target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eig
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp)
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(takt_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)

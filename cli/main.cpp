@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "evaluate.hpp"
+#include "rsm.hpp"
 #include "sample.hpp"
 #include "takt/error.hpp"
 
@@ -24,6 +25,8 @@ int run(int argc, char** argv) {
   takt::cli::SampleOptions sample;
   CLI::App* evaluate_cmd = takt::cli::add_evaluate(app, evaluate);
   CLI::App* sample_cmd = takt::cli::add_sample(app, sample);
+  takt::cli::RsmOptions rsm;
+  CLI::App* rsm_cmd = takt::cli::add_rsm(app, rsm);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -38,6 +41,7 @@ int run(int argc, char** argv) {
   try {
     if (evaluate_cmd->parsed()) return takt::cli::run_evaluate(evaluate);
     if (sample_cmd->parsed()) return takt::cli::run_sample(sample);
+    if (rsm_cmd->parsed()) return takt::cli::run_rsm(rsm);
   } catch (const takt::InputError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {

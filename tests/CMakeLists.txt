@@ -13,7 +13,9 @@ add_executable(takt_tests
   metrics/profile_metrics_test.cpp
   physics/slip_test.cpp
   design/response_surface_test.cpp
+  design/quintic_jerk_experiment_test.cpp
   io/profile_spec_test.cpp
+  io/csv_table_test.cpp
 )
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(takt_tests PRIVATE takt GTest::gtest GTest::gmock rapidcheck Eigen3::Eigen)

@@ -17,7 +17,8 @@ void CentralCompositeDesign::validate() const {
   if (!std::isfinite(alpha) || alpha <= 0.0) {
     throw InputError("alpha must be a finite number > 0 (got " + format_number(alpha) + ")");
   }
-  if (centre_points < 0) throw InputError("centre_points must be >= 0 (got " + std::to_string(centre_points) + ")");
+  if (centre_points < 0)
+    throw InputError("centre_points must be >= 0 (got " + std::to_string(centre_points) + ")");
 }
 
 std::vector<std::vector<double>> CentralCompositeDesign::points() const {

@@ -22,7 +22,8 @@ struct LeastSquares {
   Eigen::VectorXd leverage;
 };
 
-Eigen::MatrixXd design_matrix(const std::vector<std::vector<double>>& z, const std::vector<ModelTerm>& terms) {
+Eigen::MatrixXd design_matrix(const std::vector<std::vector<double>>& z,
+                              const std::vector<ModelTerm>& terms) {
   Eigen::MatrixXd x(Eigen::Index(z.size()), Eigen::Index(terms.size()));
   for (size_t i = 0; i < z.size(); ++i) {
     for (size_t j = 0; j < terms.size(); ++j) x(Eigen::Index(i), Eigen::Index(j)) = terms[j].value(z[i]);
@@ -49,7 +50,8 @@ LeastSquares solve(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, bool with
 }
 
 // SSE with the given columns left out.
-double sse_without(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const std::vector<Eigen::Index>& drop) {
+double sse_without(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                   const std::vector<Eigen::Index>& drop) {
   Eigen::MatrixXd reduced(x.rows(), x.cols() - Eigen::Index(drop.size()));
   Eigen::Index c = 0;
   for (Eigen::Index j = 0; j < x.cols(); ++j) {
@@ -107,7 +109,8 @@ ResponseSurface fit_response_surface(const std::vector<std::vector<double>>& z, 
   }
   if (terms.empty()) terms = full_quadratic_terms(k);
   for (const ModelTerm& t : terms) {
-    if (t.a >= k || t.b >= k) throw InputError("term " + t.name() + " names a factor beyond z" + std::to_string(k));
+    if (t.a >= k || t.b >= k)
+      throw InputError("term " + t.name() + " names a factor beyond z" + std::to_string(k));
   }
   const auto n = Eigen::Index(z.size());
   const auto p = Eigen::Index(terms.size());
@@ -154,7 +157,9 @@ ResponseSurface fit_response_surface(const std::vector<std::vector<double>>& z, 
   const auto model_columns = group([](const ModelTerm& t) { return !t.intercept(); });
   if (!model_columns.empty()) s.anova.push_back(row("model", int(model_columns.size()), sst - fit.sse));
   const std::pair<const char*, bool (ModelTerm::*)() const> kinds[] = {
-      {"linear", &ModelTerm::linear}, {"square", &ModelTerm::square}, {"interaction", &ModelTerm::interaction}};
+      {"linear", &ModelTerm::linear},
+      {"square", &ModelTerm::square},
+      {"interaction", &ModelTerm::interaction}};
   for (const auto& [label, is_kind] : kinds) {
     const auto columns = group([&](const ModelTerm& t) { return (t.*is_kind)(); });
     if (columns.empty()) continue;
@@ -177,9 +182,10 @@ ResponseSurface pool_response_surface(const std::vector<std::vector<double>>& z,
     double worst_p = -1.0;
     for (const ModelTerm& t : best.terms) {
       if (t.intercept()) continue;
-      const bool needed = t.linear() && std::any_of(best.terms.begin(), best.terms.end(), [&](const ModelTerm& o) {
-                            return !o.linear() && !o.intercept() && o.contains(t.a);
-                          });
+      const bool needed =
+          t.linear() && std::any_of(best.terms.begin(), best.terms.end(), [&](const ModelTerm& o) {
+            return !o.linear() && !o.intercept() && o.contains(t.a);
+          });
       if (needed) continue;
       const auto it = std::find_if(best.anova.begin(), best.anova.end(),
                                    [&](const AnovaRow& r) { return r.term == t.name(); });

@@ -64,4 +64,10 @@ void AtomicFile::commit() {
   }
 }
 
+void write_file_atomically(const std::filesystem::path& path, std::string_view text, std::string_view field) {
+  AtomicFile file(path, field);
+  file.write(text);
+  file.commit();
+}
+
 }  // namespace takt

@@ -47,7 +47,8 @@ SlipLimits tilt_slip_limits(const TiltSlipModel& m) {
   const double denominator = std::cos(t1) - mu * std::sin(t1);
   require(denominator > 0.0, "slip.tilt_accel_deg", "small enough that cos θ1 > μ·sin θ1", m.tilt_accel_deg);
   const double a1 = m.gravity * (std::sin(t1) + mu * std::cos(t1)) / denominator + drag;
-  const double a2 = m.gravity * (mu * std::cos(t2) - std::sin(t2)) / (std::cos(t2) + mu * std::sin(t2)) - drag;
+  const double a2 =
+      m.gravity * (mu * std::cos(t2) - std::sin(t2)) / (std::cos(t2) + mu * std::sin(t2)) - drag;
   if (!(a2 > 0.0)) {
     throw InputError("slip: the wafer slides while decelerating at any rate (threshold " + format_number(a2) +
                      " <= 0): drag or tilt_decel_deg too large for friction_coefficient");

@@ -64,6 +64,33 @@ for bad in "$DATA"/bad/*.toml; do
   [ $? -eq 2 ] || fail "$(basename "$bad"): evaluate did not exit 2"
 done
 
+# Response surfaces: the paper's Table 1 pools z3^2 then z2*z3 (Eq 10).
+check
+if fit=$("$TAKT" rsm fit "$EXAMPLES/paper_table1.csv" 2>"$work/err"); then
+  tr -d ' \n' <<<"$fit" | grep -q '"dropped":\["z3^2","z2\*z3"\]' || fail "rsm fit: pooled terms: $(tr -d ' \n' <<<"$fit" | grep -o '"dropped":[^]]*]')"
+  for key in '"full"' '"pooled"' '"terms"' '"coefficients"' '"r2"' '"adj_r2"' '"pred_r2"' '"anova"' '"adj_ss"' '"adj_ms"'; do
+    grep -q "$key" <<<"$fit" || fail "rsm fit: no key $key"
+  done
+else
+  fail "rsm fit: $(cat "$work/err")"
+fi
+check
+if "$TAKT" rsm quintic-jerk --out "$work/rsm" 2>"$work/err"; then
+  for f in table.csv fit_grid.json fit_exact.json; do [ -s "$work/rsm/$f" ] || fail "rsm quintic-jerk: no $f"; done
+  [ "$(wc -l <"$work/rsm/table.csv")" -eq 21 ] || fail "rsm quintic-jerk: table rows"
+  head -n 1 "$work/rsm/table.csv" | grep -q '^run,z1,z2,z3,x3,x4,x5,grid_peak_jerk,exact_peak_jerk$' || fail "rsm table header"
+else
+  fail "rsm quintic-jerk: $(cat "$work/err")"
+fi
+for bad in "$DATA"/bad/csv/*.csv; do
+  check
+  "$TAKT" rsm fit "$bad" >"$work/out" 2>"$work/err"
+  status=$?
+  [ "$status" -eq 2 ] || fail "rsm fit $(basename "$bad"): exit $status, expected 2"
+  [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q "^error: .*$(basename "$bad")" "$work/err" || fail "rsm fit $(basename "$bad"): '$(cat "$work/err")'"
+  [ -s "$work/out" ] && fail "rsm fit $(basename "$bad"): printed output"
+done
+
 # Bad options.
 check
 "$TAKT" sample "$EXAMPLES/cubic_linear.toml" --rate -5 --out "$work/x.csv" 2>"$work/err"

@@ -12,11 +12,11 @@ namespace {
 
 // The paper's Table 1 with the labelling slip of rows 4–6 corrected (MATH.md §4).
 const std::vector<std::vector<double>> kRuns = {
-    {1, -1, -1}, {1, 1, 1},     {0, 0, 0}, {1.4, 0, 0},  {0, 0, -1.4}, {0, 0, 0},  {0, 0, 0},
-    {-1, -1, 1}, {0, -1.4, 0},  {-1, 1, 1}, {-1, 1, -1}, {1, -1, 1},   {0, 0, 0},  {0, 1.4, 0},
+    {1, -1, -1},  {1, 1, 1},    {0, 0, 0},  {1.4, 0, 0}, {0, 0, -1.4}, {0, 0, 0},   {0, 0, 0},
+    {-1, -1, 1},  {0, -1.4, 0}, {-1, 1, 1}, {-1, 1, -1}, {1, -1, 1},   {0, 0, 0},   {0, 1.4, 0},
     {-1, -1, -1}, {0, 0, 1.4},  {1, 1, -1}, {0, 0, 0},   {0, 0, 0},    {-1.4, 0, 0}};
-const std::vector<double> kJerk = {5281.4, 17454.2, 3588.0, 9714.3,  4646.3, 3588.0, 3588.0,
-                                   5272.8, 4089.1,  5200.0, 4298.4,  4156.7, 3588.0, 10922.3,
+const std::vector<double> kJerk = {5281.4, 17454.2, 3588.0,  9714.3, 4646.3, 3588.0, 3588.0,
+                                   5272.8, 4089.1,  5200.0,  4298.4, 4156.7, 3588.0, 10922.3,
                                    3786.4, 2787.4,  23117.3, 3588.0, 3588.0, 6093.8};
 
 // The paper rounds its coefficients to units and its R² to 0.01 %; its sums of squares come from
@@ -52,10 +52,11 @@ TEST(CentralComposite, PaperDesignHasTwentyRuns) {
 
 TEST(ResponseSurface, FullQuadraticReproducesEquation9AndTable2) {
   const ResponseSurface s = fit_response_surface(kRuns, kJerk);
-  const std::pair<const char*, double> eq9[] = {{"1", 3475},     {"z1", 3064},    {"z2", 3451},    {"z3", -587},
-                                                {"z1^2", 2425},  {"z2^2", 2222},  {"z3^2", 289},   {"z1*z2", 3837},
-                                                {"z1*z3", -1147}, {"z2*z3", -640}};
-  for (const auto& [name, value] : eq9) EXPECT_NEAR(coefficient(s, name), value, kCoefficientRounding) << name;
+  const std::pair<const char*, double> eq9[] = {
+      {"1", 3475},    {"z1", 3064},  {"z2", 3451},    {"z3", -587},     {"z1^2", 2425},
+      {"z2^2", 2222}, {"z3^2", 289}, {"z1*z2", 3837}, {"z1*z3", -1147}, {"z2*z3", -640}};
+  for (const auto& [name, value] : eq9)
+    EXPECT_NEAR(coefficient(s, name), value, kCoefficientRounding) << name;
   EXPECT_NEAR(s.r2, 0.9480, kPercentRounding / 100 + 5e-5);
   EXPECT_NEAR(s.adj_r2, 0.9011, kPercentRounding / 100 + 5e-5);
   EXPECT_NEAR(s.pred_r2, 0.5855, kPercentRounding / 100 + 5e-5);
@@ -82,11 +83,12 @@ TEST(ResponseSurface, AnovaReproducesTable3) {
 TEST(ResponseSurface, PoolingReproducesEquation10AndTable4) {
   const ResponseSurface s = pool_response_surface(kRuns, kJerk);
   ASSERT_EQ(s.dropped, (std::vector<std::string>{"z3^2", "z2*z3"}));
-  const std::pair<const char*, double> eq10[] = {{"1", 3615},    {"z1", 3064},    {"z2", 3451},
-                                                 {"z3", -587},   {"z1^2", 2453},  {"z2^2", 2249},
+  const std::pair<const char*, double> eq10[] = {{"1", 3615},     {"z1", 3064},    {"z2", 3451},
+                                                 {"z3", -587},    {"z1^2", 2453},  {"z2^2", 2249},
                                                  {"z1*z2", 3837}, {"z1*z3", -1147}};
   ASSERT_EQ(s.terms.size(), 8u);
-  for (const auto& [name, value] : eq10) EXPECT_NEAR(coefficient(s, name), value, kCoefficientRounding) << name;
+  for (const auto& [name, value] : eq10)
+    EXPECT_NEAR(coefficient(s, name), value, kCoefficientRounding) << name;
   EXPECT_NEAR(s.r2, 0.9403, kPercentRounding / 100 + 5e-5);
   EXPECT_NEAR(s.adj_r2, 0.9055, kPercentRounding / 100 + 5e-5);
   EXPECT_NEAR(s.pred_r2, 0.7155, kPercentRounding / 100 + 5e-5);

@@ -54,7 +54,8 @@ struct ResponseSurface {
 /// Fits `terms` (the full quadratic when empty) to runs z (n rows of k coded factors) and responses
 /// y. Throws InputError when the sizes disagree or the runs cannot determine every term.
 [[nodiscard]] ResponseSurface fit_response_surface(const std::vector<std::vector<double>>& z,
-                                                   std::span<const double> y, std::vector<ModelTerm> terms = {});
+                                                   std::span<const double> y,
+                                                   std::vector<ModelTerm> terms = {});
 
 /// The paper's pooling (§2.2.2): from the full quadratic, drop the least significant term (largest
 /// p) while the predicted R² improves, keeping the model hierarchical: a main effect stays while a

@@ -28,4 +28,7 @@ class AtomicFile {
   std::FILE* file_ = nullptr;
 };
 
+/// Writes `text` to `path` atomically (an AtomicFile written and committed in one go).
+void write_file_atomically(const std::filesystem::path& path, std::string_view text, std::string_view field);
+
 }  // namespace takt

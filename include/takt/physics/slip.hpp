@@ -18,12 +18,12 @@ struct SlipLimits {
 
 /// What decides the tilted-end-effector thresholds of Eq 12–13.
 struct TiltSlipModel {
-  double friction_coefficient = 0.0;  ///< Coulomb μ
-  double tilt_accel_deg = 0.0;        ///< end-effector droop θ1 before accelerating [deg]
-  double tilt_decel_deg = 0.0;        ///< droop θ2 after decelerating [deg]
-  double wafer_mass = 0.0;            ///< [kg]
-  double drag = 0.0;                  ///< drag force F_D along travel [N]
-  double safety_factor = 1.0;         ///< divides both thresholds
+  double friction_coefficient = 0.0;    ///< Coulomb μ
+  double tilt_accel_deg = 0.0;          ///< end-effector droop θ1 before accelerating [deg]
+  double tilt_decel_deg = 0.0;          ///< droop θ2 after decelerating [deg]
+  double wafer_mass = 0.0;              ///< [kg]
+  double drag = 0.0;                    ///< drag force F_D along travel [N]
+  double safety_factor = 1.0;           ///< divides both thresholds
   double gravity = kStandardGravityMm;  ///< in the move's unit per s²
   double unit_per_metre = 1000.0;       ///< converts F_D/m [m/s²] to the move's unit (mm: 1000)
 };

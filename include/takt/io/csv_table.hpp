@@ -1,0 +1,21 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace takt {
+
+/// A numeric CSV file: one header line of column names, then rows of finite numbers.
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+/// Parses CSV text strictly: every row has the header's width and only finite numbers. Throws
+/// InputError naming `source`, the line and the column at fault.
+[[nodiscard]] CsvTable parse_csv_table(std::string_view text, std::string_view source);
+[[nodiscard]] CsvTable read_csv_table(const std::filesystem::path& path);
+
+}  // namespace takt
