@@ -23,6 +23,7 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(Pagmo REQUIRED)
 
 include(GNUInstallDirs)
 
@@ -44,12 +45,16 @@ add_library(takt
   src/design/central_composite.cpp
   src/design/response_surface.cpp
   src/design/quintic_jerk_experiment.cpp
+  src/design/bezier_design.cpp
+  src/design/pareto.cpp
+  src/design/nsga2_design.cpp
   src/metrics/profile_metrics.cpp
   src/io/toml_reader.cpp
   src/io/profile_spec.cpp
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
   src/io/csv_table.cpp
+  src/io/design_spec.cpp
 )
 add_library(takt::takt ALIAS takt)
 target_include_directories(takt PUBLIC
@@ -57,11 +62,11 @@ target_include_directories(takt PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(takt PUBLIC cxx_std_20)
 target_compile_options(takt PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eigen Boost::headers)
+target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo)
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp)
+add_executable(takt_cli cli/main.cpp cli/metrics_json.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(takt_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)

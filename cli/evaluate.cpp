@@ -1,22 +1,11 @@
 #include "evaluate.hpp"
 
-#include <cmath>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
+#include "metrics_json.hpp"
 #include "takt/io/profile_spec.hpp"
-#include "takt/metrics/profile_metrics.hpp"
 
 namespace takt::cli {
-namespace {
-
-// JSON has no infinity: an unbounded figure (a trapezoid's jerk) is null.
-nlohmann::ordered_json figure(double value) {
-  if (std::isfinite(value)) return value;
-  return nullptr;
-}
-
-}  // namespace
 
 CLI::App* add_evaluate(CLI::App& app, EvaluateOptions& options) {
   CLI::App* cmd = app.add_subcommand(
@@ -29,20 +18,7 @@ CLI::App* add_evaluate(CLI::App& app, EvaluateOptions& options) {
 }
 
 int run_evaluate(const EvaluateOptions& options) {
-  const Profile profile = load_profile_spec(options.spec);
-  const ProfileMetrics m = compute_metrics(profile);
-  nlohmann::ordered_json out;
-  out["kind"] = std::string(to_string(profile.kind()));
-  out["travel_time"] = m.travel_time;
-  out["distance"] = m.distance;
-  out["peak_velocity"] = m.peak_velocity;
-  out["peak_acceleration"] = m.peak_acceleration;
-  out["peak_deceleration"] = m.peak_deceleration;
-  out["peak_jerk"] = figure(m.peak_jerk);
-  out["accel_time"] = m.accel_time;
-  out["cruise_time"] = m.cruise_time;
-  out["decel_time"] = m.decel_time;
-  std::cout << out.dump(2) << '\n';
+  std::cout << metrics_json(load_profile_spec(options.spec)).dump(2) << '\n';
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "design.hpp"
 #include "evaluate.hpp"
 #include "rsm.hpp"
 #include "sample.hpp"
@@ -25,6 +26,8 @@ int run(int argc, char** argv) {
   takt::cli::SampleOptions sample;
   CLI::App* evaluate_cmd = takt::cli::add_evaluate(app, evaluate);
   CLI::App* sample_cmd = takt::cli::add_sample(app, sample);
+  takt::cli::DesignOptions design;
+  CLI::App* design_cmd = takt::cli::add_design(app, design);
   takt::cli::RsmOptions rsm;
   CLI::App* rsm_cmd = takt::cli::add_rsm(app, rsm);
   try {
@@ -42,6 +45,7 @@ int run(int argc, char** argv) {
     if (evaluate_cmd->parsed()) return takt::cli::run_evaluate(evaluate);
     if (sample_cmd->parsed()) return takt::cli::run_sample(sample);
     if (rsm_cmd->parsed()) return takt::cli::run_rsm(rsm);
+    if (design_cmd->parsed()) return takt::cli::run_design(design);
   } catch (const takt::InputError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {

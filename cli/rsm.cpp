@@ -5,6 +5,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "metrics_json.hpp"
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/design/response_surface.hpp"
 #include "takt/error.hpp"

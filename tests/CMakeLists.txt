@@ -14,6 +14,8 @@ add_executable(takt_tests
   physics/slip_test.cpp
   design/response_surface_test.cpp
   design/quintic_jerk_experiment_test.cpp
+  design/pareto_test.cpp
+  design/nsga2_design_test.cpp
   io/profile_spec_test.cpp
   io/csv_table_test.cpp
 )

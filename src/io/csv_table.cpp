@@ -2,10 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "takt/error.hpp"
+#include "takt/io/toml_reader.hpp"
 
 namespace takt {
 namespace {
@@ -71,11 +70,7 @@ CsvTable parse_csv_table(std::string_view text, std::string_view source) {
 }
 
 CsvTable read_csv_table(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_csv_table(text.str(), path.string());
+  return parse_csv_table(read_text_file(path), path.string());
 }
 
 }  // namespace takt

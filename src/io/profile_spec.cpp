@@ -3,8 +3,6 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
@@ -99,29 +97,37 @@ Profile build(TomlReader& root) {
 }  // namespace
 
 Profile parse_profile_spec(std::string_view toml_text, std::string_view source) {
-  const std::string where(source);
-  toml::table table;
-  try {
-    table = toml::parse(toml_text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError(where + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) +
-                     ": TOML syntax error: " + std::string(e.description()));
+  return read_toml(toml_text, source, [](TomlReader& root) { return build(root); });
+}
+
+std::string format_profile_spec(const BezierProfile& profile, std::string_view comment) {
+  std::string out;
+  if (!comment.empty()) {
+    out += "# ";
+    out += comment;
+    out += '\n';
   }
-  try {
-    TomlReader root(table, "");
-    return build(root);
-  } catch (const InputError& e) {
-    throw InputError(where + ": " + e.what());
-  }
+  out += "kind = \"bezier\"\ndistance = " + format_number(profile.distance()) +
+         "\nvelocity = " + format_number(profile.velocity()) + "\n";
+  auto ramp = [&out](const char* table, const BezierRamp& r) {
+    out += "[";
+    out += table;
+    out +=
+        "]\ndegree = " + std::to_string(r.degree()) + "\ntime = " + format_number(r.time()) + "\nratios = [";
+    const auto ratios = r.ratios();
+    for (size_t i = 0; i < ratios.size(); ++i) {
+      if (i > 0) out += ", ";
+      out += format_number(ratios[i]);
+    }
+    out += "]\n";
+  };
+  ramp("accel", profile.accel());
+  if (!profile.symmetric()) ramp("decel", profile.decel());
+  return out;
 }
 
 Profile load_profile_spec(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_profile_spec(text.str(), path.string());
+  return parse_profile_spec(read_text_file(path), path.string());
 }
 
 }  // namespace takt

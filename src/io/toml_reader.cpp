@@ -3,6 +3,8 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "takt/error.hpp"
 
@@ -43,6 +45,24 @@ double as_finite(const toml::node& node, const std::string& field) {
 }
 
 }  // namespace
+
+toml::table parse_toml(std::string_view text, std::string_view source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(std::string(source) + ":" + std::to_string(e.source().begin.line) + ":" +
+                     std::to_string(e.source().begin.column) +
+                     ": TOML syntax error: " + std::string(e.description()));
+  }
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open the file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 TomlReader::TomlReader(const toml::table& table, std::string prefix)
     : table_(&table), prefix_(std::move(prefix)) {}

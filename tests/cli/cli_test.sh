@@ -91,6 +91,35 @@ for bad in "$DATA"/bad/csv/*.csv; do
   [ -s "$work/out" ] && fail "rsm fit $(basename "$bad"): printed output"
 done
 
+# Design: the three outputs, a knee spec that evaluate accepts, the same bytes for 1 and 2 threads.
+check
+spec="$work/design.toml"
+sed 's/^generations = 250/generations = 40/' "$EXAMPLES/design_cubic_linear.toml" >"$spec"
+if "$TAKT" design "$spec" --out "$work/d2" 2>"$work/err"; then
+  for f in pareto.csv knee.toml summary.json; do [ -s "$work/d2/$f" ] || fail "design: no $f"; done
+  head -n 1 "$work/d2/pareto.csv" | grep -q '^travel_time,peak_jerk,velocity,accel_time,accel_r1$' || fail "design: pareto header"
+  "$TAKT" evaluate "$work/d2/knee.toml" >/dev/null || fail "design: knee.toml does not evaluate"
+  for key in knee hypervolume reference_point evaluations seed wall_time; do
+    grep -q "\"$key\"" "$work/d2/summary.json" || fail "design: summary has no $key"
+  done
+  sed 's/^threads = 2/threads = 1/' "$spec" >"$work/design1.toml"
+  "$TAKT" design "$work/design1.toml" --out "$work/d1" 2>/dev/null || fail "design with 1 thread"
+  cmp -s "$work/d1/pareto.csv" "$work/d2/pareto.csv" || fail "design: pareto.csv differs between 1 and 2 threads"
+else
+  fail "design: $(cat "$work/err")"
+fi
+for bad in "$DATA"/bad/design/*.toml; do
+  check
+  rm -rf "$work/bad_design"
+  "$TAKT" design "$bad" --out "$work/bad_design" 2>"$work/err" >/dev/null
+  status=$?
+  [ "$status" -eq 2 ] || fail "design $(basename "$bad"): exit $status, expected 2"
+  # Progress lines may come first; the error is one line, the last.
+  [ "$(grep -c '^error:' "$work/err")" -eq 1 ] && tail -n 1 "$work/err" | grep -q "^error: .*$(basename "$bad")" ||
+    fail "design $(basename "$bad"): '$(cat "$work/err")'"
+  [ -e "$work/bad_design/pareto.csv" ] && fail "design $(basename "$bad"): wrote output"
+done
+
 # Bad options.
 check
 "$TAKT" sample "$EXAMPLES/cubic_linear.toml" --rate -5 --out "$work/x.csv" 2>"$work/err"

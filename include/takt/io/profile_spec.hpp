@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 #include "takt/profile/profile.hpp"
@@ -10,6 +11,10 @@ namespace takt {
 /// Builds the profile a TOML profile spec describes (format in docs/profile-spec.md). Throws
 /// InputError whose message starts with `source` and names the key at fault.
 [[nodiscard]] Profile parse_profile_spec(std::string_view toml_text, std::string_view source);
+
+/// The profile spec (TOML) of a Bezier profile: what `takt evaluate` and `takt sample` read back
+/// as the same profile (numbers written to round-trip exactly).
+[[nodiscard]] std::string format_profile_spec(const BezierProfile& profile, std::string_view comment = {});
 
 /// Reads and parses a profile spec file.
 [[nodiscard]] Profile load_profile_spec(const std::filesystem::path& path);

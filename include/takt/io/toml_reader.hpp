@@ -2,13 +2,22 @@
 
 #include <toml++/toml.h>
 
+#include <filesystem>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "takt/error.hpp"
+
 namespace takt {
+
+/// Parses TOML text; a syntax error becomes an InputError "SOURCE:LINE:COLUMN: TOML syntax error: …".
+[[nodiscard]] toml::table parse_toml(std::string_view text, std::string_view source);
+
+/// The whole content of a file; an InputError naming it when it cannot be read.
+[[nodiscard]] std::string read_text_file(const std::filesystem::path& path);
 
 /// Reads one TOML table with strict checking: each value must have the right type and be finite,
 /// and every key that no reader asked for is an error. Messages name the full dotted key.
@@ -36,5 +45,17 @@ class TomlReader {
   std::string prefix_;
   std::set<std::string, std::less<>> used_;
 };
+
+/// Runs read(reader of the root table) on parsed TOML, prefixing any InputError with `source`.
+template <class Read>
+auto read_toml(std::string_view text, std::string_view source, Read read) {
+  const toml::table table = parse_toml(text, source);
+  try {
+    TomlReader root(table, "");
+    return read(root);
+  } catch (const InputError& e) {
+    throw InputError(std::string(source) + ": " + e.what());
+  }
+}
 
 }  // namespace takt

@@ -1,0 +1,111 @@
+#include "design.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include "metrics_json.hpp"
+#include "takt/design/nsga2_design.hpp"
+#include "takt/error.hpp"
+#include "takt/io/atomic_file.hpp"
+#include "takt/io/design_spec.hpp"
+#include "takt/io/profile_spec.hpp"
+
+namespace takt::cli {
+namespace {
+
+// Every 25 generations, and the last: enough to see it move, not a log.
+constexpr int kProgressEvery = 25;
+
+std::string pareto_csv(const BezierDesignProblem& problem, const DesignResult& result) {
+  std::string csv = "travel_time,peak_jerk,velocity,accel_time";
+  for (size_t i = 0; i < problem.accel_bounds().ratio_min.size(); ++i)
+    csv += ",accel_r" + std::to_string(i + 1);
+  if (problem.asymmetric()) {
+    csv += ",decel_time";
+    for (size_t i = 0; i < problem.decel_bounds()->ratio_min.size(); ++i)
+      csv += ",decel_r" + std::to_string(i + 1);
+  }
+  csv += '\n';
+  for (const DesignPoint& p : result.front) {
+    csv += format_number(p.objectives[0]);
+    csv += ',';
+    csv += format_number(p.objectives[1]);
+    // x is (x1, x2, …): the CSV puts the velocity before the accel time.
+    csv += ',';
+    csv += format_number(p.x[1]);
+    csv += ',';
+    csv += format_number(p.x[0]);
+    for (size_t i = 2; i < p.x.size(); ++i) {
+      csv += ',';
+      csv += format_number(p.x[i]);
+    }
+    csv += '\n';
+  }
+  return csv;
+}
+
+}  // namespace
+
+CLI::App* add_design(CLI::App& app, DesignOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "design",
+      "Design Bezier profiles that trade travel time against peak jerk under the wafer-slip limits "
+      "(NSGA-II). "
+      "Writes DIR/pareto.csv (the strict Pareto front), DIR/knee.toml (a profile spec) and DIR/summary.json");
+  cmd->add_option("spec", options.spec, "Design spec (TOML), see docs/design-spec.md")->required();
+  cmd->add_option("--out", options.out, "Output folder (created if missing)")->required();
+  return cmd;
+}
+
+int run_design(const DesignOptions& options) {
+  const DesignSpec spec = load_design_spec(options.spec);
+  const BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);
+  const auto progress = [](int generation, int generations, std::size_t front) {
+    if (generation % kProgressEvery == 0 || generation == generations) {
+      std::cerr << "design: generation " << generation << "/" << generations << ", front " << front << '\n';
+    }
+  };
+  DesignResult result;
+  try {
+    result = design_nsga2(problem, spec.optimizer, progress);
+  } catch (const InputError& e) {
+    throw InputError(options.spec + ": " + e.what());
+  }
+  const DesignPoint& knee = result.front[result.knee];
+  const Profile knee_profile(problem.profile(knee.x));
+
+  nlohmann::ordered_json summary;
+  summary["knee"] = metrics_json(knee_profile);
+  summary["knee_index"] = result.knee;
+  summary["front_size"] = result.front.size();
+  summary["hypervolume"] = result.hypervolume;
+  summary["reference_point"] = {result.reference[0], result.reference[1]};
+  summary["reference_rule"] = "1.1 x the front's largest travel_time and peak_jerk";
+  summary["evaluations"] = result.evaluations;
+  summary["seed"] = spec.optimizer.seed;
+  summary["population"] = spec.optimizer.population;
+  summary["generations"] = spec.optimizer.generations;
+  summary["threads"] = spec.optimizer.threads;
+  summary["wall_time"] = result.wall_time;
+  summary["limits"] = {{"distance", spec.limits.distance},
+                       {"velocity", spec.limits.max_velocity},
+                       {"motor_time_constant", spec.limits.motor_time_constant},
+                       {"acceleration", spec.limits.acceleration},
+                       {"deceleration", spec.limits.deceleration}};
+
+  std::error_code error;
+  std::filesystem::create_directories(options.out, error);
+  if (error) throw InputError("--out: cannot create folder '" + options.out + "': " + error.message());
+  const std::filesystem::path dir(options.out);
+  write_file_atomically(dir / "pareto.csv", pareto_csv(problem, result), "--out");
+  write_file_atomically(
+      dir / "knee.toml",
+      format_profile_spec(*knee_profile.bezier(), "knee of the Pareto front of " + options.spec), "--out");
+  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
+  std::cerr << "design: " << result.front.size() << " designs on the front, knee travel time "
+            << format_number(knee.objectives[0]) << " s, peak jerk " << format_number(knee.objectives[1])
+            << "; wrote " << dir.string() << "/{pareto.csv,knee.toml,summary.json}\n";
+  return 0;
+}
+
+}  // namespace takt::cli

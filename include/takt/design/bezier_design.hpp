@@ -1,0 +1,76 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "takt/profile/bezier_profile.hpp"
+
+namespace takt {
+
+/// The shape box of one ramp in a design: its degree and a [min, max] interval per ratio.
+struct RampDesignBounds {
+  int degree = 3;
+  std::vector<double> ratio_min;  ///< n − 2 values; empty: the defaults
+  std::vector<double> ratio_max;
+};
+
+/// Default ratio bounds: cubic [3/8, 0.99] (Eq 7: Eq 4 holds above 3/8); quintic the paper's box
+/// x3 ∈ [0.16, 0.44], x4 ∈ [0.24, 0.66], x5 ∈ [0.16, 0.44] (Eq 11); higher degrees time ratios in
+/// [0.02, 0.98] and velocity ratios in [0, 1].
+[[nodiscard]] RampDesignBounds default_ramp_bounds(int degree);
+
+/// The move and the limits a design must respect (MATH.md §2).
+struct DesignLimits {
+  double distance = 0.0;             ///< S [unit]
+  double max_velocity = 0.0;         ///< v_max [unit/s]
+  double motor_time_constant = 0.0;  ///< tc [s]: tc ≤ ramp time ≤ 2.5·tc
+  double acceleration = 0.0;         ///< slip limit while accelerating [unit/s²]
+  double deceleration = 0.0;         ///< slip limit while decelerating [unit/s²]
+};
+
+/// Objectives of one candidate and how far it is from feasible.
+struct DesignEvaluation {
+  double travel_time = 0.0;  ///< f1 [s]
+  double peak_jerk = 0.0;    ///< f2: exact max |jerk| [unit/s³]
+  /// 0 when feasible; otherwise the sum of relative violations (cruise < 0, peak acceleration or
+  /// deceleration over its limit), or kInvalidShape when a ramp's time runs backwards.
+  double violation = 0.0;
+  [[nodiscard]] bool feasible() const { return violation == 0.0; }
+};
+
+/// The paper's design problem (§2.3) for a Bezier profile of any degree pair: decision variables
+/// x = (x1_acc, x2, accel ratios…[, x1_dec, decel ratios…]), objectives (travel time, peak jerk),
+/// constraints cruise ≥ 0, exact peak acceleration/deceleration within the slip limits, t′(u) > 0.
+/// A plain struct: the optimizer wrapper alone knows pagmo.
+class BezierDesignProblem {
+ public:
+  static constexpr double kInvalidShape = 100.0;
+
+  /// Throws InputError on limits or bounds that leave no design (naming the cause).
+  BezierDesignProblem(const DesignLimits& limits, RampDesignBounds accel,
+                      std::optional<RampDesignBounds> decel);
+
+  [[nodiscard]] const DesignLimits& limits() const { return limits_; }
+  [[nodiscard]] bool asymmetric() const { return decel_.has_value(); }
+  [[nodiscard]] const RampDesignBounds& accel_bounds() const { return accel_; }
+  [[nodiscard]] const std::optional<RampDesignBounds>& decel_bounds() const { return decel_; }
+  [[nodiscard]] std::size_t dimension() const;
+  /// Lower and upper bounds of x.
+  [[nodiscard]] std::pair<std::vector<double>, std::vector<double>> bounds() const;
+
+  [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const;
+  /// The profile x describes (throws InputError when a ramp is invalid).
+  [[nodiscard]] BezierProfile profile(const std::vector<double>& x) const;
+
+ private:
+  [[nodiscard]] RampShape accel_shape(const std::vector<double>& x) const;
+  [[nodiscard]] std::optional<RampShape> decel_shape(const std::vector<double>& x) const;
+
+  DesignLimits limits_;
+  RampDesignBounds accel_;
+  std::optional<RampDesignBounds> decel_;
+};
+
+}  // namespace takt

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "takt/design/bezier_design.hpp"
+#include "takt/design/pareto.hpp"
+
+namespace takt {
+
+/// NSGA-II settings.
+struct OptimizerOptions {
+  int population = 100;  ///< a multiple of 4, at least 8 (NSGA-II's tournament pairs)
+  int generations = 250;
+  unsigned seed = 1;
+  int threads = 1;  ///< fitness evaluations in parallel; results do not depend on it
+
+  /// Throws InputError naming the option at fault.
+  void validate() const;
+};
+
+/// One design on the front: its variables and objectives.
+struct DesignPoint {
+  std::vector<double> x;
+  Objectives objectives;  ///< travel time [s], peak jerk [unit/s³]
+};
+
+/// What a design run found.
+struct DesignResult {
+  std::vector<DesignPoint> front;  ///< the strict Pareto front of every feasible design met, by travel time
+  std::size_t knee = 0;            ///< index into front
+  Objectives reference{};          ///< hypervolume reference: 1.1 × the front's worst value per objective
+  double hypervolume = 0.0;
+  long long evaluations = 0;
+  double wall_time = 0.0;  ///< [s]
+};
+
+/// Called after every generation with (generation, generations, front size).
+using DesignProgress = std::function<void(int, int, std::size_t)>;
+
+/// Minimises (travel time, peak jerk) with pagmo's NSGA-II. Constraints become a feasibility-first
+/// ranking: an infeasible candidate scores (P·(1 + v), P·(1 + v)) with v its violation and P far
+/// above any feasible objective, so every feasible design dominates every infeasible one and less
+/// violation dominates more. Only feasible designs reach the front. Same seed, same result, whatever
+/// the thread count. Throws InputError when no feasible design is found.
+[[nodiscard]] DesignResult design_nsga2(const BezierDesignProblem& problem, const OptimizerOptions& options,
+                                        const DesignProgress& progress = {});
+
+}  // namespace takt

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string_view>
+
+#include "takt/design/bezier_design.hpp"
+#include "takt/design/nsga2_design.hpp"
+
+namespace takt {
+
+/// A design spec (format in docs/design-spec.md): the move, its limits, the ramp boxes and the
+/// optimizer settings.
+struct DesignSpec {
+  DesignLimits limits;
+  RampDesignBounds accel;
+  std::optional<RampDesignBounds> decel;
+  OptimizerOptions optimizer;
+  std::optional<double> radius;  ///< rotary moves: wafer centre radius [mm]; limits are then on α
+};
+
+/// Throws InputError whose message starts with `source` and names the key at fault.
+[[nodiscard]] DesignSpec parse_design_spec(std::string_view toml_text, std::string_view source);
+[[nodiscard]] DesignSpec load_design_spec(const std::filesystem::path& path);
+
+}  // namespace takt

@@ -1,0 +1,154 @@
+#include "takt/design/bezier_design.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "takt/error.hpp"
+#include "takt/metrics/ramp_extrema.hpp"
+
+namespace takt {
+namespace {
+
+// Ramp times span tc … 2.5·tc and the velocity floor is S/(2·2.5·tc) (Eq 7).
+constexpr double kRampTimeSpan = 2.5;
+
+bool is_time_ratio(size_t index) {
+  return index == 0 || index % 2 == 1;
+}
+
+void check_bounds(const RampDesignBounds& b, const std::string& field) {
+  if (b.degree < BezierRamp::kMinDegree || b.degree > BezierRamp::kMaxDegree || b.degree % 2 == 0) {
+    throw InputError(field + ".degree must be an odd integer from 3 to 15 (got " + std::to_string(b.degree) +
+                     ")");
+  }
+  const auto n = size_t(b.degree - 2);
+  if (b.ratio_min.size() != n || b.ratio_max.size() != n) {
+    throw InputError(field + ".ratio_min and " + field + ".ratio_max must hold " + std::to_string(n) +
+                     " numbers for degree " + std::to_string(b.degree));
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const double lo = b.ratio_min[i];
+    const double hi = b.ratio_max[i];
+    std::string at(1, '[');
+    at += std::to_string(i);
+    at += ']';
+    const bool in_range = is_time_ratio(i) ? (lo > 0.0 && hi < 1.0) : (lo >= 0.0 && hi <= 1.0);
+    if (!(lo <= hi)) {
+      throw InputError(field + ".ratio_min" + at + " = " + format_number(lo) + " exceeds " + field +
+                       ".ratio_max" + at + " = " + format_number(hi) + ": the bounds are empty");
+    }
+    if (!in_range) {
+      throw InputError(field + ".ratio_min/ratio_max" + at + " must lie in " +
+                       (is_time_ratio(i) ? "(0, 1) (a time ratio)" : "[0, 1] (a velocity ratio)"));
+    }
+  }
+}
+
+void require_positive(double value, const char* field) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw InputError(std::string(field) + " must be a finite number > 0 (got " + format_number(value) + ")");
+  }
+}
+
+}  // namespace
+
+RampDesignBounds default_ramp_bounds(int degree) {
+  RampDesignBounds b{degree, {}, {}};
+  if (degree == 3) {
+    b.ratio_min = {3.0 / 8.0};
+    b.ratio_max = {0.99};
+  } else if (degree == 5) {
+    b.ratio_min = {0.16, 0.24, 0.16};
+    b.ratio_max = {0.44, 0.66, 0.44};
+  } else if (degree > 5) {
+    for (size_t i = 0; i < size_t(degree - 2); ++i) {
+      b.ratio_min.push_back(is_time_ratio(i) ? 0.02 : 0.0);
+      b.ratio_max.push_back(is_time_ratio(i) ? 0.98 : 1.0);
+    }
+  }
+  return b;
+}
+
+BezierDesignProblem::BezierDesignProblem(const DesignLimits& limits, RampDesignBounds accel,
+                                         std::optional<RampDesignBounds> decel)
+    : limits_(limits), accel_(std::move(accel)), decel_(std::move(decel)) {
+  require_positive(limits_.distance, "distance");
+  require_positive(limits_.max_velocity, "limits.velocity");
+  require_positive(limits_.motor_time_constant, "limits.motor_time_constant");
+  require_positive(limits_.acceleration, "limits.acceleration");
+  require_positive(limits_.deceleration, "limits.deceleration");
+  check_bounds(accel_, "accel");
+  if (decel_) check_bounds(*decel_, "decel");
+  const double v_floor = limits_.distance / (2.0 * kRampTimeSpan * limits_.motor_time_constant);
+  if (v_floor > limits_.max_velocity) {
+    throw InputError(
+        "infeasible limits: covering distance " + format_number(limits_.distance) +
+        " with ramps of at most 2.5·tc = " + format_number(kRampTimeSpan * limits_.motor_time_constant) +
+        " s needs a velocity of at least " + format_number(v_floor) + " > limits.velocity " +
+        format_number(limits_.max_velocity));
+  }
+}
+
+std::size_t BezierDesignProblem::dimension() const {
+  return 2 + accel_.ratio_min.size() + (decel_ ? 1 + decel_->ratio_min.size() : 0);
+}
+
+std::pair<std::vector<double>, std::vector<double>> BezierDesignProblem::bounds() const {
+  const double tc = limits_.motor_time_constant;
+  std::vector<double> lo = {tc, limits_.distance / (2.0 * kRampTimeSpan * tc)};
+  std::vector<double> hi = {kRampTimeSpan * tc, limits_.max_velocity};
+  lo.insert(lo.end(), accel_.ratio_min.begin(), accel_.ratio_min.end());
+  hi.insert(hi.end(), accel_.ratio_max.begin(), accel_.ratio_max.end());
+  if (decel_) {
+    lo.push_back(tc);
+    hi.push_back(kRampTimeSpan * tc);
+    lo.insert(lo.end(), decel_->ratio_min.begin(), decel_->ratio_min.end());
+    hi.insert(hi.end(), decel_->ratio_max.begin(), decel_->ratio_max.end());
+  }
+  return {lo, hi};
+}
+
+RampShape BezierDesignProblem::accel_shape(const std::vector<double>& x) const {
+  const auto n = accel_.ratio_min.size();
+  return {accel_.degree, x[0], std::vector<double>(x.begin() + 2, x.begin() + 2 + std::ptrdiff_t(n))};
+}
+
+std::optional<RampShape> BezierDesignProblem::decel_shape(const std::vector<double>& x) const {
+  if (!decel_) return std::nullopt;
+  const auto start = 2 + accel_.ratio_min.size();
+  return RampShape{decel_->degree, x[start],
+                   std::vector<double>(x.begin() + std::ptrdiff_t(start) + 1, x.end())};
+}
+
+BezierProfile BezierDesignProblem::profile(const std::vector<double>& x) const {
+  return BezierProfile(limits_.distance, x[1], accel_shape(x), decel_shape(x));
+}
+
+DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) const {
+  DesignEvaluation e;
+  const RampShape up_shape = accel_shape(x);
+  const std::optional<RampShape> down_shape = decel_shape(x);
+  const double velocity = x[1];
+  const double ramp_times = up_shape.time + (down_shape ? down_shape->time : up_shape.time);
+  e.travel_time = 0.5 * ramp_times + limits_.distance / velocity;
+  const double overrun = (0.5 * ramp_times * velocity - limits_.distance) / limits_.distance;
+  if (overrun > 0.0) e.violation += overrun;
+  try {
+    const BezierRamp up(up_shape, velocity, "accel");
+    const RampExtrema a = ramp_extrema(up);
+    RampExtrema d = a;
+    if (down_shape) d = ramp_extrema(BezierRamp(*down_shape, velocity, "decel"));
+    e.peak_jerk = std::max(a.max_abs_jerk, d.max_abs_jerk);
+    // The decel ramp runs its shape backwards: its deceleration is the shape's acceleration.
+    const double peak_accel = std::max(a.max_acceleration, -d.min_acceleration);
+    const double peak_decel = std::max(d.max_acceleration, -a.min_acceleration);
+    e.violation += std::max(0.0, peak_accel / limits_.acceleration - 1.0);
+    e.violation += std::max(0.0, peak_decel / limits_.deceleration - 1.0);
+  } catch (const InputError&) {
+    e.violation = kInvalidShape;
+  }
+  return e;
+}
+
+}  // namespace takt

@@ -1,0 +1,153 @@
+#include "takt/design/nsga2_design.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/batch_evaluators/member_bfe.hpp>
+#include <pagmo/bfe.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <string>
+#include <thread>
+
+#include "takt/error.hpp"
+
+namespace takt {
+namespace {
+
+// Far above any feasible objective (seconds, unit/s³) yet leaving v resolvable to ~1e-12.
+constexpr double kPenalty = 1e30;
+constexpr int kMaxThreads = 256;
+
+Objectives score(const DesignEvaluation& e) {
+  if (e.feasible()) return {e.travel_time, e.peak_jerk};
+  const double p = kPenalty * (1.0 + e.violation);
+  return {p, p};
+}
+
+// The pagmo user-defined problem: two objectives, box bounds, no pagmo-visible constraints.
+struct DesignUdp {
+  const BezierDesignProblem* problem = nullptr;
+  std::atomic<long long>* evaluations = nullptr;
+
+  [[nodiscard]] pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    evaluations->fetch_add(1, std::memory_order_relaxed);
+    const Objectives f = score(problem->evaluate(x));
+    return {f[0], f[1]};
+  }
+  [[nodiscard]] std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return problem->bounds();
+  }
+  [[nodiscard]] pagmo::vector_double::size_type get_nobj() const { return 2; }
+  [[nodiscard]] pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::constant; }
+};
+
+// A batch fitness evaluator on a fixed number of std::threads: each thread fills its own slice of
+// the result, so the result is the same whatever the thread count.
+struct ThreadedBfe {
+  int threads = 1;
+
+  [[nodiscard]] pagmo::vector_double operator()(const pagmo::problem& p,
+                                                const pagmo::vector_double& dvs) const {
+    const auto dim = p.get_nx();
+    const auto n = dvs.size() / dim;
+    const auto* udp = p.extract<DesignUdp>();
+    pagmo::vector_double out(n * 2);
+    auto work = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const pagmo::vector_double x(dvs.begin() + std::ptrdiff_t(i * dim),
+                                     dvs.begin() + std::ptrdiff_t((i + 1) * dim));
+        const auto f = udp->fitness(x);
+        out[2 * i] = f[0];
+        out[2 * i + 1] = f[1];
+      }
+    };
+    const auto t = std::size_t(std::max(1, threads));
+    if (t == 1 || n < 2) {
+      work(0, n);
+    } else {
+      std::vector<std::thread> pool;
+      for (std::size_t k = 0; k < t; ++k) pool.emplace_back(work, n * k / t, n * (k + 1) / t);
+      for (auto& th : pool) th.join();
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
+void OptimizerOptions::validate() const {
+  if (population < 8 || population % 4 != 0) {
+    throw InputError("optimizer.population must be a multiple of 4 and at least 8 for NSGA-II (got " +
+                     std::to_string(population) + ")");
+  }
+  if (generations < 1)
+    throw InputError("optimizer.generations must be >= 1 (got " + std::to_string(generations) + ")");
+  if (threads < 1 || threads > kMaxThreads) {
+    throw InputError("optimizer.threads must be from 1 to 256 (got " + std::to_string(threads) + ")");
+  }
+}
+
+DesignResult design_nsga2(const BezierDesignProblem& problem, const OptimizerOptions& options,
+                          const DesignProgress& progress) {
+  options.validate();
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<long long> evaluations{0};
+  pagmo::problem prob{DesignUdp{&problem, &evaluations}};
+  const pagmo::bfe bfe{ThreadedBfe{options.threads}};
+  pagmo::population pop(prob, bfe, pagmo::population::size_type(options.population), options.seed);
+  // One generation per evolve call, so that progress can be reported; NSGA-II keeps no state
+  // between calls but its random engine, which is reseeded deterministically each time.
+  // Deb's usual settings: crossover 0.9 with distribution index 20, mutation 1/n with index 20.
+  const double mutation = 1.0 / double(problem.dimension());
+  pagmo::nsga2 algorithm(1u, 0.9, 20.0, mutation, 20.0, options.seed);
+  algorithm.set_bfe(bfe);
+  // Every feasible design the run meets is offered to an archive that keeps the strict front: the
+  // final population alone holds only `population` points of a continuous front.
+  std::vector<DesignPoint> archive;
+  auto update_archive = [&](const pagmo::population& p) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto& f = p.get_f()[i];
+      if (f[0] < kPenalty) archive.push_back({p.get_x()[i], {f[0], f[1]}});
+    }
+    std::vector<Objectives> points;
+    for (const auto& a : archive) points.push_back(a.objectives);
+    std::vector<DesignPoint> front;
+    for (const std::size_t k : strict_pareto_front(points)) front.push_back(std::move(archive[k]));
+    archive = std::move(front);
+  };
+  update_archive(pop);
+  for (int g = 0; g < options.generations; ++g) {
+    algorithm.set_seed(options.seed + unsigned(g) * 7919u);
+    pop = algorithm.evolve(pop);
+    update_archive(pop);
+    if (progress) progress(g + 1, options.generations, archive.size());
+  }
+
+  DesignResult result;
+  for (DesignPoint& p : archive) {
+    // Re-evaluated from its own variables: what the front reports is what the design is.
+    const DesignEvaluation e = problem.evaluate(p.x);
+    if (!e.feasible()) continue;
+    p.objectives = {e.travel_time, e.peak_jerk};
+    result.front.push_back(std::move(p));
+  }
+  if (result.front.empty()) {
+    throw InputError(
+        "no feasible design found: the slip limits cannot be met within the ramp-time, velocity and "
+        "ratio bounds (try looser limits or more generations)");
+  }
+  std::vector<Objectives> objectives;
+  for (const auto& p : result.front) objectives.push_back(p.objectives);
+  result.knee = knee_index(objectives);
+  Objectives worst{0.0, 0.0};
+  for (const auto& o : objectives) worst = {std::max(worst[0], o[0]), std::max(worst[1], o[1])};
+  result.reference = {1.1 * worst[0], 1.1 * worst[1]};
+  result.hypervolume = hypervolume(objectives, result.reference);
+  result.evaluations = evaluations.load();
+  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace takt

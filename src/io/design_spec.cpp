@@ -1,0 +1,118 @@
+#include "takt/io/design_spec.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <limits>
+
+#include "takt/error.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/physics/slip.hpp"
+
+namespace takt {
+namespace {
+
+constexpr double kDefaultSafetyFactor = 1.2;  // the paper's (§2.1.2)
+
+int integer_in(TomlReader& t, std::string_view key, long long lo, long long hi, long long fallback) {
+  if (!t.has(key)) return int(fallback);
+  const long long v = t.integer(key);
+  if (v < lo || v > hi) {
+    throw InputError(t.field(key) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                     " (got " + std::to_string(v) + ")");
+  }
+  return int(v);
+}
+
+RampDesignBounds read_ramp(TomlReader ramp) {
+  const int degree = integer_in(ramp, "degree", BezierRamp::kMinDegree, BezierRamp::kMaxDegree, 3);
+  if (degree % 2 == 0)
+    throw InputError(ramp.field("degree") + " must be odd (got " + std::to_string(degree) + ")");
+  RampDesignBounds b = default_ramp_bounds(degree);
+  if (ramp.has("ratio_min")) b.ratio_min = ramp.numbers("ratio_min");
+  if (ramp.has("ratio_max")) b.ratio_max = ramp.numbers("ratio_max");
+  ramp.reject_unknown("in a design ramp (allowed: degree, ratio_min, ratio_max)");
+  return b;
+}
+
+SlipLimits read_slip(TomlReader slip, std::optional<double>& radius) {
+  const double mu = slip.number("friction_coefficient");
+  const double safety = slip.optional_number("safety_factor").value_or(kDefaultSafetyFactor);
+  radius = slip.optional_number("radius");
+  if (radius && !(*radius > 0.0)) {
+    throw InputError("slip.radius must be a finite number > 0 mm (got " + format_number(*radius) + ")");
+  }
+  SlipLimits limits;
+  if (slip.has("tilt_accel_deg") || slip.has("tilt_decel_deg") || slip.has("drag") ||
+      slip.has("wafer_mass")) {
+    TiltSlipModel m;
+    m.friction_coefficient = mu;
+    m.safety_factor = safety;
+    m.tilt_accel_deg = slip.optional_number("tilt_accel_deg").value_or(0.0);
+    m.tilt_decel_deg = slip.optional_number("tilt_decel_deg").value_or(0.0);
+    m.drag = slip.optional_number("drag").value_or(0.0);
+    m.wafer_mass = slip.number("wafer_mass");
+    limits = tilt_slip_limits(m);
+  } else {
+    limits = friction_slip_limits(mu, safety);
+  }
+  slip.reject_unknown(
+      "(allowed: friction_coefficient, safety_factor, tilt_accel_deg, tilt_decel_deg, drag, wafer_mass, "
+      "radius)");
+  return limits;
+}
+
+DesignSpec build(TomlReader& root) {
+  DesignSpec spec;
+  spec.limits.distance = root.number("distance");
+  auto limits = root.table("limits");
+  if (!limits) throw InputError("limits is missing (a [limits] table with velocity and motor_time_constant)");
+  spec.limits.max_velocity = limits->number("velocity");
+  spec.limits.motor_time_constant = limits->number("motor_time_constant");
+  const auto accel_limit = limits->optional_number("acceleration");
+  const auto decel_limit = limits->optional_number("deceleration");
+  limits->reject_unknown("(allowed: velocity, motor_time_constant, acceleration, deceleration)");
+  if (auto slip = root.table("slip")) {
+    if (accel_limit || decel_limit) {
+      throw InputError(
+          "give the slip limits either as limits.acceleration/deceleration or as [slip], not both");
+    }
+    const SlipLimits s = read_slip(*slip, spec.radius);
+    // A rotary move's wafer at radius r sees r·α: the limits on α are the slip limits over r.
+    const double r = spec.radius.value_or(1.0);
+    spec.limits.acceleration = s.acceleration / r;
+    spec.limits.deceleration = s.deceleration / r;
+  } else {
+    if (!accel_limit) throw InputError("limits.acceleration is missing (or give a [slip] table)");
+    spec.limits.acceleration = *accel_limit;
+    spec.limits.deceleration = decel_limit.value_or(*accel_limit);
+  }
+  auto accel = root.table("accel");
+  spec.accel = accel ? read_ramp(*accel) : default_ramp_bounds(3);
+  if (auto decel = root.table("decel")) spec.decel = read_ramp(*decel);
+  if (auto opt = root.table("optimizer")) {
+    spec.optimizer.population = integer_in(*opt, "population", 8, 100000, spec.optimizer.population);
+    spec.optimizer.generations = integer_in(*opt, "generations", 1, 1000000, spec.optimizer.generations);
+    spec.optimizer.seed =
+        unsigned(integer_in(*opt, "seed", 0, std::numeric_limits<int>::max(), spec.optimizer.seed));
+    spec.optimizer.threads = integer_in(*opt, "threads", 1, 256, spec.optimizer.threads);
+    opt->reject_unknown("(allowed: population, generations, seed, threads)");
+  }
+  root.reject_unknown("in a design spec (allowed: distance, limits, slip, accel, decel, optimizer)");
+  spec.optimizer.validate();
+  // Constructing the problem checks the limits and bounds.
+  (void)BezierDesignProblem(spec.limits, spec.accel, spec.decel);
+  return spec;
+}
+
+}  // namespace
+
+DesignSpec parse_design_spec(std::string_view toml_text, std::string_view source) {
+  return read_toml(toml_text, source, [](TomlReader& root) { return build(root); });
+}
+
+DesignSpec load_design_spec(const std::filesystem::path& path) {
+  return parse_design_spec(read_text_file(path), path.string());
+}
+
+}  // namespace takt
