@@ -49,6 +49,7 @@ add_library(takt
   src/design/pareto.cpp
   src/design/nsga2_design.cpp
   src/metrics/profile_metrics.cpp
+  src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp
   src/io/profile_spec.cpp
   src/io/atomic_file.cpp

@@ -6,6 +6,7 @@
 
 #include "takt/error.hpp"
 #include "takt/metrics/ramp_extrema.hpp"
+#include "takt/metrics/rotary_acceleration.hpp"
 
 namespace takt {
 namespace {
@@ -136,15 +137,24 @@ DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) con
   if (overrun > 0.0) e.violation += overrun;
   try {
     const BezierRamp up(up_shape, velocity, "accel");
+    const std::optional<BezierRamp> decel =
+        down_shape ? std::optional<BezierRamp>(std::in_place, *down_shape, velocity, "decel") : std::nullopt;
+    const BezierRamp& down = decel ? *decel : up;
     const RampExtrema a = ramp_extrema(up);
-    RampExtrema d = a;
-    if (down_shape) d = ramp_extrema(BezierRamp(*down_shape, velocity, "decel"));
+    const RampExtrema d = decel ? ramp_extrema(down) : a;
     e.peak_jerk = std::max(a.max_abs_jerk, d.max_abs_jerk);
     // The decel ramp runs its shape backwards: its deceleration is the shape's acceleration.
     const double peak_accel = std::max(a.max_acceleration, -d.min_acceleration);
     const double peak_decel = std::max(d.max_acceleration, -a.min_acceleration);
     e.violation += std::max(0.0, peak_accel / limits_.acceleration - 1.0);
     e.violation += std::max(0.0, peak_decel / limits_.deceleration - 1.0);
+    if (limits_.rotary) {
+      // The centripetal part grows into the cruise, so each ramp is checked whole against its limit.
+      const double up_rotary = ramp_peak_rotary_acceleration(up);
+      const double down_rotary = decel ? ramp_peak_rotary_acceleration(down) : up_rotary;
+      e.violation += std::max(0.0, up_rotary / limits_.acceleration - 1.0);
+      e.violation += std::max(0.0, down_rotary / limits_.deceleration - 1.0);
+    }
   } catch (const InputError&) {
     e.violation = kInvalidShape;
   }

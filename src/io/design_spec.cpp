@@ -82,6 +82,7 @@ DesignSpec build(TomlReader& root) {
     const double r = spec.radius.value_or(1.0);
     spec.limits.acceleration = s.acceleration / r;
     spec.limits.deceleration = s.deceleration / r;
+    spec.limits.rotary = spec.radius.has_value();
   } else {
     if (!accel_limit) throw InputError("limits.acceleration is missing (or give a [slip] table)");
     spec.limits.acceleration = *accel_limit;

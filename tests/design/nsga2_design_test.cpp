@@ -103,6 +103,23 @@ TEST(Nsga2Design, CubicFrontReachesTheGridFrontsHypervolume) {
   RecordProperty("hypervolume_ratio", std::to_string(hv_nsga / hv_grid));
 }
 
+TEST(Nsga2Design, RotaryDesignsKeepTheCentripetalPartWithinTheLimit) {
+  // The paper's rotation: 90°, v_max = π/3 rad/s, tc = 0.42 s, 2.591 rad/s² (per unit radius).
+  DesignLimits l{M_PI / 2, M_PI / 3, 0.42, 2.591, 2.591};
+  l.rotary = true;
+  const BezierDesignProblem problem(l, default_ramp_bounds(3), std::nullopt);
+  const DesignResult r =
+      design_nsga2(problem, {.population = 40, .generations = 40, .seed = 5, .threads = 2});
+  for (const DesignPoint& p : r.front) {
+    const Profile profile(problem.profile(p.x));
+    for (int k = 0; k <= 2000; ++k) {
+      const State s = profile.at(profile.duration() * k / 2000.0);
+      const double wafer = std::sqrt(s.acceleration * s.acceleration + std::pow(s.velocity, 4));
+      ASSERT_LE(wafer, l.acceleration * (1 + 1e-9)) << "t = " << profile.duration() * k / 2000.0;
+    }
+  }
+}
+
 TEST(Nsga2Design, RejectsBadOptionsAndInfeasibleLimits) {
   using ::testing::HasSubstr;
   using ::testing::ThrowsMessage;

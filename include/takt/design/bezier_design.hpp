@@ -28,6 +28,9 @@ struct DesignLimits {
   double motor_time_constant = 0.0;  ///< tc [s]: tc ≤ ramp time ≤ 2.5·tc
   double acceleration = 0.0;         ///< slip limit while accelerating [unit/s²]
   double deceleration = 0.0;         ///< slip limit while decelerating [unit/s²]
+  /// A rotation (distance in rad): the limits bound √(α² + ω⁴), the wafer's acceleration per unit
+  /// radius with its centripetal part, along the whole move (the paper checks α alone).
+  bool rotary = false;
 };
 
 /// Objectives of one candidate and how far it is from feasible.

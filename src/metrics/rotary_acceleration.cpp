@@ -1,0 +1,60 @@
+#include "takt/metrics/rotary_acceleration.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace takt {
+namespace {
+
+constexpr int kScan = 512;
+constexpr int kBisections = 60;
+
+}  // namespace
+
+double ramp_peak_rotary_acceleration(const BezierRamp& ramp) {
+  const Polynomial& t = ramp.time_polynomial();
+  const Polynomial dt = t.derivative();
+  const Polynomial& v = ramp.velocity_polynomial();
+  const Polynomial dv = v.derivative();
+  const Polynomial& num = ramp.jerk_numerator();
+  // Both factors of the derivative, in s = u − ½.
+  auto slope_sign = [&](double s) {
+    const double d = dt(s);
+    const double w = v(s);
+    return dv(s) * (num(s) + 2.0 * w * w * w * d * d * d);
+  };
+  auto magnitude = [&](double s) {
+    const double a = dv(s) / dt(s);
+    const double w = v(s);
+    return std::sqrt(a * a + w * w * w * w);
+  };
+  constexpr double lo = -BezierRamp::kCenter;
+  constexpr double hi = 1.0 - BezierRamp::kCenter;
+  double peak = std::max(magnitude(lo), magnitude(hi));
+  double s0 = lo;
+  double f0 = slope_sign(s0);
+  for (int k = 1; k <= kScan; ++k) {
+    const double s1 = lo + (hi - lo) * k / kScan;
+    const double f1 = slope_sign(s1);
+    if ((f0 > 0.0 && f1 < 0.0) || (f0 < 0.0 && f1 > 0.0)) {
+      double a = s0, b = s1, fa = f0;
+      for (int i = 0; i < kBisections && b - a > 1e-16; ++i) {
+        const double m = 0.5 * (a + b);
+        const double fm = slope_sign(m);
+        if ((fm > 0.0) == (fa > 0.0)) {
+          a = m;
+          fa = fm;
+        } else {
+          b = m;
+        }
+      }
+      peak = std::max(peak, magnitude(0.5 * (a + b)));
+    }
+    peak = std::max(peak, magnitude(s1));
+    s0 = s1;
+    f0 = f1;
+  }
+  return peak;
+}
+
+}  // namespace takt
