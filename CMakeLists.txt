@@ -48,6 +48,7 @@ add_library(takt
   src/design/bezier_design.cpp
   src/design/pareto.cpp
   src/design/nsga2_design.cpp
+  src/design/paper_asymmetric.cpp
   src/metrics/profile_metrics.cpp
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp

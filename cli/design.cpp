@@ -5,10 +5,12 @@
 
 #include "metrics_json.hpp"
 #include "takt/design/nsga2_design.hpp"
+#include "takt/design/paper_asymmetric.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/design_spec.hpp"
 #include "takt/io/profile_spec.hpp"
+#include "takt/metrics/profile_metrics.hpp"
 
 namespace takt::cli {
 namespace {
@@ -65,46 +67,74 @@ int run_design(const DesignOptions& options) {
       std::cerr << "design: generation " << generation << "/" << generations << ", front " << front << '\n';
     }
   };
+  const bool paper = spec.decel && spec.decel_method == DesignSpec::DecelMethod::kPaper;
+  // The paper's method writes the accel design's front and the decel front it picked from.
   DesignResult result;
+  std::optional<PaperAsymmetricDesign> combined;
+  std::vector<double> knee_x;
   try {
-    result = design_nsga2(problem, spec.optimizer, progress);
+    if (paper) {
+      combined = design_paper_asymmetric(problem, spec.optimizer, progress);
+      result = combined->accel_design;
+      knee_x = combined->x;
+    } else {
+      result = design_nsga2(problem, spec.optimizer, progress);
+      knee_x = result.front[result.knee].x;
+    }
   } catch (const InputError& e) {
     throw InputError(options.spec + ": " + e.what());
   }
-  const DesignPoint& knee = result.front[result.knee];
-  const Profile knee_profile(problem.profile(knee.x));
+  const Profile knee_profile(problem.profile(knee_x));
 
   nlohmann::ordered_json summary;
   summary["knee"] = metrics_json(knee_profile);
+  summary["method"] = !spec.decel ? "symmetric" : (paper ? "paper" : "joint");
   summary["knee_index"] = result.knee;
   summary["front_size"] = result.front.size();
   summary["hypervolume"] = result.hypervolume;
   summary["reference_point"] = {result.reference[0], result.reference[1]};
   summary["reference_rule"] = "1.1 x the front's largest travel_time and peak_jerk";
-  summary["evaluations"] = result.evaluations;
+  summary["evaluations"] = result.evaluations + (combined ? combined->decel_design.evaluations : 0);
   summary["seed"] = spec.optimizer.seed;
   summary["population"] = spec.optimizer.population;
   summary["generations"] = spec.optimizer.generations;
   summary["threads"] = spec.optimizer.threads;
-  summary["wall_time"] = result.wall_time;
+  summary["wall_time"] = result.wall_time + (combined ? combined->decel_design.wall_time : 0.0);
   summary["limits"] = {{"distance", spec.limits.distance},
                        {"velocity", spec.limits.max_velocity},
                        {"motor_time_constant", spec.limits.motor_time_constant},
                        {"acceleration", spec.limits.acceleration},
-                       {"deceleration", spec.limits.deceleration}};
+                       {"deceleration", spec.limits.deceleration},
+                       {"rotary", spec.limits.rotary}};
+  if (combined) {
+    const DesignPoint& pick = combined->decel_design.front[combined->decel_pick];
+    summary["decel_pick"] = {{"index", combined->decel_pick},
+                             {"velocity", pick.x[1]},
+                             {"decel_time", pick.x[0]},
+                             {"travel_time", pick.objectives[0]},
+                             {"peak_jerk", pick.objectives[1]}};
+  }
 
   std::error_code error;
   std::filesystem::create_directories(options.out, error);
   if (error) throw InputError("--out: cannot create folder '" + options.out + "': " + error.message());
   const std::filesystem::path dir(options.out);
-  write_file_atomically(dir / "pareto.csv", pareto_csv(problem, result), "--out");
+  if (combined) {
+    const BezierDesignProblem accel_only(spec.limits, spec.accel, std::nullopt);
+    const BezierDesignProblem decel_only(spec.limits, *spec.decel, std::nullopt);
+    write_file_atomically(dir / "pareto.csv", pareto_csv(accel_only, result), "--out");
+    write_file_atomically(dir / "decel_pareto.csv", pareto_csv(decel_only, combined->decel_design), "--out");
+  } else {
+    write_file_atomically(dir / "pareto.csv", pareto_csv(problem, result), "--out");
+  }
   write_file_atomically(
       dir / "knee.toml",
       format_profile_spec(*knee_profile.bezier(), "knee of the Pareto front of " + options.spec), "--out");
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
+  const ProfileMetrics m = compute_metrics(knee_profile);
   std::cerr << "design: " << result.front.size() << " designs on the front, knee travel time "
-            << format_number(knee.objectives[0]) << " s, peak jerk " << format_number(knee.objectives[1])
-            << "; wrote " << dir.string() << "/{pareto.csv,knee.toml,summary.json}\n";
+            << format_number(m.travel_time) << " s, peak jerk " << format_number(m.peak_jerk) << "; wrote "
+            << dir.string() << "/\n";
   return 0;
 }
 

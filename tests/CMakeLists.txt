@@ -17,6 +17,7 @@ add_executable(takt_tests
   design/quintic_jerk_experiment_test.cpp
   design/pareto_test.cpp
   design/nsga2_design_test.cpp
+  design/paper_asymmetric_test.cpp
   io/profile_spec_test.cpp
   io/csv_table_test.cpp
 )

@@ -24,14 +24,25 @@ int integer_in(TomlReader& t, std::string_view key, long long lo, long long hi, 
   return int(v);
 }
 
-RampDesignBounds read_ramp(TomlReader ramp) {
+RampDesignBounds read_ramp(TomlReader ramp, DesignSpec::DecelMethod* method) {
   const int degree = integer_in(ramp, "degree", BezierRamp::kMinDegree, BezierRamp::kMaxDegree, 3);
   if (degree % 2 == 0)
     throw InputError(ramp.field("degree") + " must be odd (got " + std::to_string(degree) + ")");
   RampDesignBounds b = default_ramp_bounds(degree);
   if (ramp.has("ratio_min")) b.ratio_min = ramp.numbers("ratio_min");
   if (ramp.has("ratio_max")) b.ratio_max = ramp.numbers("ratio_max");
-  ramp.reject_unknown("in a design ramp (allowed: degree, ratio_min, ratio_max)");
+  if (method && ramp.has("method")) {
+    const std::string m = ramp.string("method");
+    if (m == "joint") {
+      *method = DesignSpec::DecelMethod::kJoint;
+    } else if (m == "paper") {
+      *method = DesignSpec::DecelMethod::kPaper;
+    } else {
+      throw InputError(ramp.field("method") + " must be \"joint\" or \"paper\" (got \"" + m + "\")");
+    }
+  }
+  ramp.reject_unknown(method ? "in a design ramp (allowed: degree, ratio_min, ratio_max, method)"
+                             : "in a design ramp (allowed: degree, ratio_min, ratio_max)");
   return b;
 }
 
@@ -89,8 +100,8 @@ DesignSpec build(TomlReader& root) {
     spec.limits.deceleration = decel_limit.value_or(*accel_limit);
   }
   auto accel = root.table("accel");
-  spec.accel = accel ? read_ramp(*accel) : default_ramp_bounds(3);
-  if (auto decel = root.table("decel")) spec.decel = read_ramp(*decel);
+  spec.accel = accel ? read_ramp(*accel, nullptr) : default_ramp_bounds(3);
+  if (auto decel = root.table("decel")) spec.decel = read_ramp(*decel, &spec.decel_method);
   if (auto opt = root.table("optimizer")) {
     spec.optimizer.population = integer_in(*opt, "population", 8, 100000, spec.optimizer.population);
     spec.optimizer.generations = integer_in(*opt, "generations", 1, 1000000, spec.optimizer.generations);

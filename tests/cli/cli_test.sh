@@ -108,6 +108,15 @@ if "$TAKT" design "$spec" --out "$work/d2" 2>"$work/err"; then
 else
   fail "design: $(cat "$work/err")"
 fi
+check
+sed 's/^generations = 250/generations = 20/' "$EXAMPLES/design_quintic_cubic_paper.toml" >"$work/paper.toml"
+if "$TAKT" design "$work/paper.toml" --out "$work/dp" 2>"$work/err"; then
+  for f in pareto.csv decel_pareto.csv knee.toml summary.json; do [ -s "$work/dp/$f" ] || fail "design paper: no $f"; done
+  grep -q '^\[decel\]' "$work/dp/knee.toml" || fail "design paper: knee.toml has no decel ramp"
+  "$TAKT" evaluate "$work/dp/knee.toml" >/dev/null || fail "design paper: knee.toml does not evaluate"
+else
+  fail "design paper: $(cat "$work/err")"
+fi
 for bad in "$DATA"/bad/design/*.toml; do
   check
   rm -rf "$work/bad_design"

@@ -17,6 +17,9 @@ struct DesignSpec {
   std::optional<RampDesignBounds> decel;
   OptimizerOptions optimizer;
   std::optional<double> radius;  ///< rotary moves: wafer centre radius [mm]; limits are then on α
+  /// How an asymmetric design is made: both ramps optimised together ("joint"), or the paper's way
+  /// (§4.2: the accel design's knee plus the decel front's design at the same velocity, "paper").
+  enum class DecelMethod { kJoint, kPaper } decel_method = DecelMethod::kJoint;
 };
 
 /// Throws InputError whose message starts with `source` and names the key at fault.

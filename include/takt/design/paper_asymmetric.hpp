@@ -1,0 +1,27 @@
+#pragma once
+
+#include <optional>
+
+#include "takt/design/nsga2_design.hpp"
+
+namespace takt {
+
+/// The paper's asymmetric design (§4.2): keep the accel ramp of a symmetric design and take, from
+/// the front of a symmetric design of the decel degree run under the deceleration limit, the
+/// design with the same cruise velocity as the decel ramp.
+struct PaperAsymmetricDesign {
+  DesignResult accel_design;    ///< symmetric, accel degree, accel limit both ways
+  DesignResult decel_design;    ///< symmetric, decel degree, decel limit both ways
+  std::size_t decel_pick = 0;   ///< index into decel_design.front
+  std::vector<double> x;        ///< the asymmetric design's variables (x1_acc, x2, accel ratios, x1_dec, …)
+  DesignEvaluation evaluation;  ///< of x in the asymmetric problem
+};
+
+/// Runs both symmetric designs with `options` and combines the accel design's knee with the decel
+/// front point whose velocity is nearest the knee's among those still feasible at the knee's
+/// velocity. Throws InputError when no decel design fits.
+[[nodiscard]] PaperAsymmetricDesign design_paper_asymmetric(const BezierDesignProblem& asymmetric,
+                                                            const OptimizerOptions& options,
+                                                            const DesignProgress& progress = {});
+
+}  // namespace takt
