@@ -6,6 +6,7 @@
 #include "metrics_json.hpp"
 #include "takt/design/nsga2_design.hpp"
 #include "takt/design/paper_asymmetric.hpp"
+#include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/design_spec.hpp"
@@ -61,7 +62,18 @@ CLI::App* add_design(CLI::App& app, DesignOptions& options) {
 
 int run_design(const DesignOptions& options) {
   const DesignSpec spec = load_design_spec(options.spec);
-  const BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);
+  BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);
+  if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface) {
+    // The paper's pooled model (Eq 10) of its 20-run experiment, fitted afresh from the ramp math.
+    std::vector<std::vector<double>> z;
+    std::vector<double> jerk;
+    for (const auto& run : quintic_jerk_experiment()) {
+      z.push_back(run.coded);
+      jerk.push_back(run.grid_peak_jerk);
+    }
+    problem.use_jerk_surface(
+        {pool_response_surface(z, jerk), {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}, 650.0});
+  }
   const auto progress = [](int generation, int generations, std::size_t front) {
     if (generation % kProgressEvery == 0 || generation == generations) {
       std::cerr << "design: generation " << generation << "/" << generations << ", front " << front << '\n';
@@ -89,6 +101,7 @@ int run_design(const DesignOptions& options) {
   nlohmann::ordered_json summary;
   summary["knee"] = metrics_json(knee_profile);
   summary["method"] = !spec.decel ? "symmetric" : (paper ? "paper" : "joint");
+  summary["jerk_model"] = problem.uses_jerk_surface() ? "response-surface" : "exact";
   summary["knee_index"] = result.knee;
   summary["front_size"] = result.front.size();
   summary["hypervolume"] = result.hypervolume;

@@ -126,6 +126,16 @@ BezierProfile BezierDesignProblem::profile(const std::vector<double>& x) const {
   return BezierProfile(limits_.distance, x[1], accel_shape(x), decel_shape(x));
 }
 
+void BezierDesignProblem::use_jerk_surface(JerkSurfaceModel model) {
+  if (decel_)
+    throw InputError("optimizer.jerk_model = \"response-surface\" needs a symmetric design (no [decel])");
+  if (model.factors.size() != accel_.ratio_min.size() || model.surface.factors != int(model.factors.size())) {
+    throw InputError("optimizer.jerk_model: the surface has " + std::to_string(model.surface.factors) +
+                     " factors, the accel ramp " + std::to_string(accel_.ratio_min.size()) + " ratios");
+  }
+  jerk_surface_ = std::move(model);
+}
+
 DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) const {
   DesignEvaluation e;
   const RampShape up_shape = accel_shape(x);
@@ -148,6 +158,15 @@ DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) con
     const double peak_decel = std::max(d.max_acceleration, -a.min_acceleration);
     e.violation += std::max(0.0, peak_accel / limits_.acceleration - 1.0);
     e.violation += std::max(0.0, peak_decel / limits_.deceleration - 1.0);
+    if (jerk_surface_) {
+      std::vector<double> z;
+      for (size_t i = 0; i < jerk_surface_->factors.size(); ++i) {
+        const CodedFactor& f = jerk_surface_->factors[i];
+        z.push_back((up_shape.ratios[i] - f.centre) / f.half_range);
+      }
+      e.peak_jerk = velocity / (up_shape.time * up_shape.time) / jerk_surface_->reference *
+                    jerk_surface_->surface.predict(z);
+    }
     if (limits_.rotary) {
       // The centripetal part grows into the cruise, so each ramp is checked whole against its limit.
       const double up_rotary = ramp_peak_rotary_acceleration(up);

@@ -108,7 +108,23 @@ DesignSpec build(TomlReader& root) {
     spec.optimizer.seed =
         unsigned(integer_in(*opt, "seed", 0, std::numeric_limits<int>::max(), spec.optimizer.seed));
     spec.optimizer.threads = integer_in(*opt, "threads", 1, 256, spec.optimizer.threads);
-    opt->reject_unknown("(allowed: population, generations, seed, threads)");
+    if (opt->has("jerk_model")) {
+      const std::string m = opt->string("jerk_model");
+      if (m == "exact") {
+        spec.jerk_model = DesignSpec::JerkModel::kExact;
+      } else if (m == "response-surface") {
+        spec.jerk_model = DesignSpec::JerkModel::kResponseSurface;
+        if (spec.accel.degree != 5 || spec.decel) {
+          throw InputError(
+              "optimizer.jerk_model = \"response-surface\" is the paper's quintic model: it needs "
+              "accel.degree = 5 and no [decel]");
+        }
+      } else {
+        throw InputError("optimizer.jerk_model must be \"exact\" or \"response-surface\" (got \"" + m +
+                         "\")");
+      }
+    }
+    opt->reject_unknown("(allowed: population, generations, seed, threads, jerk_model)");
   }
   root.reject_unknown("in a design spec (allowed: distance, limits, slip, accel, decel, optimizer)");
   spec.optimizer.validate();

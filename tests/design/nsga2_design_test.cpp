@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/error.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 
@@ -118,6 +119,27 @@ TEST(Nsga2Design, RotaryDesignsKeepTheCentripetalPartWithinTheLimit) {
       ASSERT_LE(wafer, l.acceleration * (1 + 1e-9)) << "t = " << profile.duration() * k / 2000.0;
     }
   }
+}
+
+TEST(BezierDesign, ResponseSurfaceObjectiveIsThePapersEquation10) {
+  std::vector<std::vector<double>> z;
+  std::vector<double> jerk;
+  for (const auto& run : quintic_jerk_experiment()) {
+    z.push_back(run.coded);
+    jerk.push_back(run.grid_peak_jerk);
+  }
+  BezierDesignProblem problem({680.0, 800.0, 0.42, 1e6, 1e6}, default_ramp_bounds(5), std::nullopt);
+  problem.use_jerk_surface(
+      {pool_response_surface(z, jerk), {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}, 650.0});
+  // At x2/x1² = 650 and the box centre (z = 0) the objective is Eq 10's constant, 3615; at twice
+  // x2/x1² it doubles; at z = (1, 0, 0) it is 3615 + 3064 + 2453.
+  EXPECT_NEAR(problem.evaluate({1.0, 650.0, 0.30, 0.45, 0.30}).peak_jerk, 3615.0, 0.5);
+  EXPECT_NEAR(problem.evaluate({1.0, 1300.0, 0.30, 0.45, 0.30}).peak_jerk, 2 * 3615.0, 1.0);
+  EXPECT_NEAR(problem.evaluate({1.0, 650.0, 0.40, 0.45, 0.30}).peak_jerk, 3615.0 + 3064.0 + 2453.0, 1.5);
+  EXPECT_THROW(
+      BezierDesignProblem({680.0, 800.0, 0.42, 1e6, 1e6}, default_ramp_bounds(5), default_ramp_bounds(3))
+          .use_jerk_surface({}),
+      InputError);
 }
 
 TEST(Nsga2Design, RejectsBadOptionsAndInfeasibleLimits) {

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "takt/design/central_composite.hpp"
+#include "takt/design/response_surface.hpp"
 #include "takt/profile/bezier_profile.hpp"
 
 namespace takt {
@@ -31,6 +33,15 @@ struct DesignLimits {
   /// A rotation (distance in rad): the limits bound √(α² + ω⁴), the wafer's acceleration per unit
   /// radius with its centripetal part, along the whole move (the paper checks α alone).
   bool rotary = false;
+};
+
+/// A response-surface stand-in for the exact peak jerk of a symmetric design (the paper's quintic
+/// design, §2.2): f2 = (x2/x1²)/reference · surface(z), z the ratios in coded units. Peak jerk scales
+/// as x2/x1² for a fixed shape, so the surface fitted at x2/x1² = reference carries to any (x1, x2).
+struct JerkSurfaceModel {
+  ResponseSurface surface;
+  std::vector<CodedFactor> factors;  ///< one per accel ratio
+  double reference = 650.0;          ///< x2/x1² of the experiment [unit/s³]
 };
 
 /// Objectives of one candidate and how far it is from feasible.
@@ -63,6 +74,11 @@ class BezierDesignProblem {
   /// Lower and upper bounds of x.
   [[nodiscard]] std::pair<std::vector<double>, std::vector<double>> bounds() const;
 
+  /// Replaces the exact peak jerk objective by a fitted surface (symmetric designs only; throws
+  /// InputError otherwise). The constraints stay exact.
+  void use_jerk_surface(JerkSurfaceModel model);
+  [[nodiscard]] bool uses_jerk_surface() const { return jerk_surface_.has_value(); }
+
   [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const;
   /// The profile x describes (throws InputError when a ramp is invalid).
   [[nodiscard]] BezierProfile profile(const std::vector<double>& x) const;
@@ -74,6 +90,7 @@ class BezierDesignProblem {
   DesignLimits limits_;
   RampDesignBounds accel_;
   std::optional<RampDesignBounds> decel_;
+  std::optional<JerkSurfaceModel> jerk_surface_;
 };
 
 }  // namespace takt

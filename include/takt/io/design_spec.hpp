@@ -20,6 +20,9 @@ struct DesignSpec {
   /// How an asymmetric design is made: both ramps optimised together ("joint"), or the paper's way
   /// (§4.2: the accel design's knee plus the decel front's design at the same velocity, "paper").
   enum class DecelMethod { kJoint, kPaper } decel_method = DecelMethod::kJoint;
+  /// The peak-jerk objective: exact ("exact"), or the paper's pooled response surface of the
+  /// quintic experiment ("response-surface", symmetric quintic designs).
+  enum class JerkModel { kExact, kResponseSurface } jerk_model = JerkModel::kExact;
 };
 
 /// Throws InputError whose message starts with `source` and names the key at fault.
