@@ -1,7 +1,11 @@
 #include "design.hpp"
 
+#include <atomic>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include "metrics_json.hpp"
 #include "takt/design/nsga2_design.hpp"
@@ -60,8 +64,15 @@ CLI::App* add_design(CLI::App& app, DesignOptions& options) {
   return cmd;
 }
 
-int run_design(const DesignOptions& options) {
-  const DesignSpec spec = load_design_spec(options.spec);
+namespace {
+
+// What one design writes, computed before anything is written.
+struct DesignOutputs {
+  std::vector<std::pair<std::string, std::string>> files;  // name, content
+  nlohmann::ordered_json summary;
+};
+
+DesignOutputs design_one(const DesignSpec& spec, const std::string& source, const DesignProgress& progress) {
   BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);
   if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface) {
     // The paper's pooled model (Eq 10) of its 20-run experiment, fitted afresh from the ramp math.
@@ -74,11 +85,6 @@ int run_design(const DesignOptions& options) {
     problem.use_jerk_surface(
         {pool_response_surface(z, jerk), {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}, 650.0});
   }
-  const auto progress = [](int generation, int generations, std::size_t front) {
-    if (generation % kProgressEvery == 0 || generation == generations) {
-      std::cerr << "design: generation " << generation << "/" << generations << ", front " << front << '\n';
-    }
-  };
   const bool paper = spec.decel && spec.decel_method == DesignSpec::DecelMethod::kPaper;
   // The paper's method writes the accel design's front and the decel front it picked from.
   DesignResult result;
@@ -94,11 +100,12 @@ int run_design(const DesignOptions& options) {
       knee_x = result.front[result.knee].x;
     }
   } catch (const InputError& e) {
-    throw InputError(options.spec + ": " + e.what());
+    throw InputError(source + ": " + e.what());
   }
   const Profile knee_profile(problem.profile(knee_x));
 
-  nlohmann::ordered_json summary;
+  DesignOutputs out;
+  nlohmann::ordered_json& summary = out.summary;
   summary["knee"] = metrics_json(knee_profile);
   summary["method"] = !spec.decel ? "symmetric" : (paper ? "paper" : "joint");
   summary["jerk_model"] = problem.uses_jerk_surface() ? "response-surface" : "exact";
@@ -126,28 +133,83 @@ int run_design(const DesignOptions& options) {
                              {"decel_time", pick.x[0]},
                              {"travel_time", pick.objectives[0]},
                              {"peak_jerk", pick.objectives[1]}};
-  }
-
-  std::error_code error;
-  std::filesystem::create_directories(options.out, error);
-  if (error) throw InputError("--out: cannot create folder '" + options.out + "': " + error.message());
-  const std::filesystem::path dir(options.out);
-  if (combined) {
     const BezierDesignProblem accel_only(spec.limits, spec.accel, std::nullopt);
     const BezierDesignProblem decel_only(spec.limits, *spec.decel, std::nullopt);
-    write_file_atomically(dir / "pareto.csv", pareto_csv(accel_only, result), "--out");
-    write_file_atomically(dir / "decel_pareto.csv", pareto_csv(decel_only, combined->decel_design), "--out");
+    out.files.emplace_back("pareto.csv", pareto_csv(accel_only, result));
+    out.files.emplace_back("decel_pareto.csv", pareto_csv(decel_only, combined->decel_design));
   } else {
-    write_file_atomically(dir / "pareto.csv", pareto_csv(problem, result), "--out");
+    out.files.emplace_back("pareto.csv", pareto_csv(problem, result));
   }
-  write_file_atomically(
-      dir / "knee.toml",
-      format_profile_spec(*knee_profile.bezier(), "knee of the Pareto front of " + options.spec), "--out");
-  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
-  const ProfileMetrics m = compute_metrics(knee_profile);
-  std::cerr << "design: " << result.front.size() << " designs on the front, knee travel time "
-            << format_number(m.travel_time) << " s, peak jerk " << format_number(m.peak_jerk) << "; wrote "
-            << dir.string() << "/\n";
+  out.files.emplace_back(
+      "knee.toml", format_profile_spec(*knee_profile.bezier(), "knee of the Pareto front of " + source));
+  out.files.emplace_back("summary.json", summary.dump(2) + "\n");
+  return out;
+}
+
+void write_outputs(const std::filesystem::path& dir, const DesignOutputs& outputs) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw InputError("--out: cannot create folder '" + dir.string() + "': " + error.message());
+  for (const auto& [name, content] : outputs.files) write_file_atomically(dir / name, content, "--out");
+}
+
+}  // namespace
+
+int run_design(const DesignOptions& options) {
+  const DesignInput input = load_design_input(options.spec);
+  const std::filesystem::path dir(options.out);
+  if (!input.batch) {
+    const auto progress = [](int generation, int generations, std::size_t front) {
+      if (generation % kProgressEvery == 0 || generation == generations) {
+        std::cerr << "design: generation " << generation << "/" << generations << ", front " << front << '\n';
+      }
+    };
+    const DesignOutputs outputs = design_one(input.moves.front().spec, options.spec, progress);
+    write_outputs(dir, outputs);
+    const auto& knee = outputs.summary["knee"];
+    std::cerr << "design: " << outputs.summary["front_size"] << " designs on the front, knee travel time "
+              << knee["travel_time"] << " s, peak jerk " << knee["peak_jerk"] << "; wrote " << dir.string()
+              << "/\n";
+    return 0;
+  }
+  // A batch: moves in parallel, each its own design; nothing is written unless all succeed.
+  const std::size_t n = input.moves.size();
+  std::vector<std::optional<DesignOutputs>> outputs(n);
+  std::vector<std::string> errors(n);
+  std::atomic<std::size_t> next{0};
+  std::mutex log;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      const NamedDesignSpec& move = input.moves[i];
+      try {
+        outputs[i] = design_one(move.spec, options.spec + ": move \"" + move.name + "\"", {});
+        const std::lock_guard lock(log);
+        std::cerr << "design: move " << move.name << " done, knee travel time "
+                  << outputs[i]->summary["knee"]["travel_time"] << " s\n";
+      } catch (const InputError& e) {
+        errors[i] = e.what();
+      }
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors) {
+    if (!e.empty()) throw InputError(e);
+  }
+  nlohmann::ordered_json batch = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    write_outputs(dir / input.moves[i].name, *outputs[i]);
+    batch.push_back({{"name", input.moves[i].name},
+                     {"folder", input.moves[i].name},
+                     {"knee", outputs[i]->summary["knee"]},
+                     {"front_size", outputs[i]->summary["front_size"]},
+                     {"hypervolume", outputs[i]->summary["hypervolume"]}});
+  }
+  write_file_atomically(dir / "batch.json", batch.dump(2) + "\n", "--out");
+  std::cerr << "design: " << n << " moves; wrote " << dir.string() << "/{" << input.moves.front().name
+            << ",…}/ and batch.json\n";
   return 0;
 }
 

@@ -20,6 +20,7 @@ add_executable(takt_tests
   design/paper_asymmetric_test.cpp
   io/profile_spec_test.cpp
   io/csv_table_test.cpp
+  io/design_spec_test.cpp
 )
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(takt_tests PRIVATE takt GTest::gtest GTest::gmock rapidcheck Eigen3::Eigen)

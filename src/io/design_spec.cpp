@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -137,6 +138,80 @@ DesignSpec build(TomlReader& root) {
 
 DesignSpec parse_design_spec(std::string_view toml_text, std::string_view source) {
   return read_toml(toml_text, source, [](TomlReader& root) { return build(root); });
+}
+
+namespace {
+
+// A folder name: letters, digits, '.', '_' and '-', not starting with '.'.
+bool safe_name(const std::string& name) {
+  if (name.empty() || name.front() == '.' || name.size() > 100) return false;
+  for (const char c : name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+// defaults, then the move's keys over them; sub-tables merge key by key.
+toml::table merged(const toml::table& defaults, const toml::table& move) {
+  toml::table out = defaults;
+  for (const auto& [key, node] : move) {
+    auto* base = out.get(key);
+    if (base && base->is_table() && node.is_table()) {
+      for (const auto& [k, v] : *node.as_table()) base->as_table()->insert_or_assign(k, v);
+    } else {
+      out.insert_or_assign(key, node);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+DesignInput parse_design_input(std::string_view toml_text, std::string_view source) {
+  const toml::table table = parse_toml(toml_text, source);
+  const std::string where(source);
+  const toml::node* moves = table.get("move");
+  if (!moves) {
+    try {
+      TomlReader root(table, "");
+      return {false, {{"", build(root)}}};
+    } catch (const InputError& e) {
+      throw InputError(where + ": " + e.what());
+    }
+  }
+  const auto* array = moves->as_array();
+  if (!array || array->empty())
+    throw InputError(where + ": move must be a non-empty array of tables ([[move]])");
+  toml::table defaults = table;
+  defaults.erase("move");
+  DesignInput input{true, {}};
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const auto* move = (*array)[i].as_table();
+    const std::string at = where + ": move[" + std::to_string(i) + "]";
+    if (!move) throw InputError(at + " must be a table");
+    const auto* name = move->get_as<std::string>("name");
+    if (!name) throw InputError(at + ".name is missing (a folder name for the move's outputs)");
+    const std::string n = name->get();
+    if (!safe_name(n)) {
+      throw InputError(at + ".name must be letters, digits, '.', '_' or '-' (got \"" + n + "\")");
+    }
+    for (const auto& other : input.moves) {
+      if (other.name == n) throw InputError(at + ".name \"" + n + "\" is used twice");
+    }
+    toml::table spec_table = merged(defaults, *move);
+    spec_table.erase("name");
+    try {
+      TomlReader root(spec_table, "");
+      input.moves.push_back({n, build(root)});
+    } catch (const InputError& e) {
+      throw InputError(where + ": move \"" + n + "\": " + e.what());
+    }
+  }
+  return input;
+}
+
+DesignInput load_design_input(const std::filesystem::path& path) {
+  return parse_design_input(read_text_file(path), path.string());
 }
 
 DesignSpec load_design_spec(const std::filesystem::path& path) {

@@ -117,6 +117,16 @@ if "$TAKT" design "$work/paper.toml" --out "$work/dp" 2>"$work/err"; then
 else
   fail "design paper: $(cat "$work/err")"
 fi
+check
+sed 's/^generations = 250/generations = 10/' "$EXAMPLES/design_batch.toml" >"$work/batch.toml"
+if "$TAKT" design "$work/batch.toml" --out "$work/batch" 2>"$work/err"; then
+  for move in extend-680 extend-400 rotate-90 extend-680-quintic; do
+    for f in pareto.csv knee.toml summary.json; do [ -s "$work/batch/$move/$f" ] || fail "batch: no $move/$f"; done
+  done
+  [ -s "$work/batch/batch.json" ] || fail "batch: no batch.json"
+else
+  fail "batch: $(cat "$work/err")"
+fi
 for bad in "$DATA"/bad/design/*.toml; do
   check
   rm -rf "$work/bad_design"

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "takt/design/bezier_design.hpp"
 #include "takt/design/nsga2_design.hpp"
@@ -25,8 +27,23 @@ struct DesignSpec {
   enum class JerkModel { kExact, kResponseSurface } jerk_model = JerkModel::kExact;
 };
 
+/// One move of a design batch: its folder name and its spec.
+struct NamedDesignSpec {
+  std::string name;
+  DesignSpec spec;
+};
+
+/// A design file: one spec, or a batch (a `[[move]]` array, each move a spec of its own with a
+/// `name`; the file's other keys are defaults every move starts from).
+struct DesignInput {
+  bool batch = false;
+  std::vector<NamedDesignSpec> moves;  ///< one unnamed move when not a batch
+};
+
 /// Throws InputError whose message starts with `source` and names the key at fault.
 [[nodiscard]] DesignSpec parse_design_spec(std::string_view toml_text, std::string_view source);
 [[nodiscard]] DesignSpec load_design_spec(const std::filesystem::path& path);
+[[nodiscard]] DesignInput parse_design_input(std::string_view toml_text, std::string_view source);
+[[nodiscard]] DesignInput load_design_input(const std::filesystem::path& path);
 
 }  // namespace takt
