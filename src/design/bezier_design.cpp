@@ -146,9 +146,12 @@ DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) con
   const double overrun = (0.5 * ramp_times * velocity - limits_.distance) / limits_.distance;
   if (overrun > 0.0) e.violation += overrun;
   try {
-    const BezierRamp up(up_shape, velocity, "accel");
+    // Candidates need the ramps' figures only, not evaluation at a time.
+    constexpr auto kFiguresOnly = BezierRamp::TimeTable::kSkip;
+    const BezierRamp up(up_shape, velocity, "accel", kFiguresOnly);
     const std::optional<BezierRamp> decel =
-        down_shape ? std::optional<BezierRamp>(std::in_place, *down_shape, velocity, "decel") : std::nullopt;
+        down_shape ? std::optional<BezierRamp>(std::in_place, *down_shape, velocity, "decel", kFiguresOnly)
+                   : std::nullopt;
     const BezierRamp& down = decel ? *decel : up;
     const RampExtrema a = ramp_extrema(up);
     const RampExtrema d = decel ? ramp_extrema(down) : a;

@@ -26,7 +26,7 @@ bool is_time_ratio(int index) {
 
 }  // namespace
 
-BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view field)
+BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view field, TimeTable table)
     : degree_(shape.degree), time_(shape.time), velocity_(velocity) {
   const std::string f(field);
   if (degree_ < kMinDegree || degree_ > kMaxDegree || degree_ % 2 == 0) {
@@ -112,7 +112,7 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
   const double contraction = max_ddt / (2.0 * min_dt_);
   step_tolerance_ = contraction > 0.0 ? std::sqrt(kTargetParameterError / contraction) : 1.0;
 
-  build_table();
+  if (table == TimeTable::kBuild) build_table();
 }
 
 void BezierRamp::build_table() {
@@ -172,6 +172,7 @@ BezierRamp::ControlPolygon BezierRamp::control_points() const {
 double BezierRamp::parameter_at(double tau) const {
   if (!(tau > 0.0)) return 0.0;
   if (!(tau < time_)) return 1.0;
+  if (!tabulated()) return solve(tau, tau / time_, 0.0, 1.0);
   const int cell = table_cell(tau);
   return solve(tau, table_guess(tau * cells_per_second_ - double(cell), cell), cell);
 }
@@ -179,6 +180,7 @@ double BezierRamp::parameter_at(double tau) const {
 double BezierRamp::parameter_at(double tau, double guess) const {
   if (!(tau > 0.0)) return 0.0;
   if (!(tau < time_)) return 1.0;
+  if (!tabulated()) return solve(tau, guess, 0.0, 1.0);
   return solve(tau, guess, table_cell(tau));
 }
 

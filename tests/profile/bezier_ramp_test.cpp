@@ -111,13 +111,15 @@ TEST(BezierRamp, EveryEvaluationPathAgreesWithSolveThenEvaluate) {
                                          {15, 2.0, std::vector<double>(13, 0.3)}};
   for (const RampShape& shape : shapes) {
     const BezierRamp ramp(shape, 700.0, "accel");
+    const BezierRamp untabulated(shape, 700.0, "accel", BezierRamp::TimeTable::kSkip);
     detail::RampCursor cursor;
     const double scale_a = std::max(1.0, 700.0 / shape.time * 10);
     for (int k = 0; k <= 2000; ++k) {
       // In order, then every fifth point a jump back or ahead across the ramp.
       const double tau = k % 5 == 4 ? shape.time * std::fmod(k * 0.618, 1.0) : shape.time * k / 2000.0;
       const State exact = ramp.state_at_parameter(ramp.parameter_at(tau));
-      for (const State& s : {ramp.state_at_time(tau), ramp.state_at_time(tau, cursor)}) {
+      for (const State& s :
+           {ramp.state_at_time(tau), ramp.state_at_time(tau, cursor), untabulated.state_at_time(tau)}) {
         ASSERT_NEAR(s.position, exact.position, 1e-12 * 700.0 * shape.time) << "degree " << shape.degree;
         ASSERT_NEAR(s.velocity, exact.velocity, 1e-12 * 700.0) << "degree " << shape.degree;
         ASSERT_NEAR(s.acceleration, exact.acceleration, 1e-10 * scale_a) << "degree " << shape.degree;

@@ -30,8 +30,14 @@ class BezierRamp {
   static constexpr int kMaxDegree = 15;
   static constexpr int kMaxRatios = kMaxDegree - 2;
 
+  /// Whether to tabulate the inverse of t(u) for fast evaluation at a time. A ramp built only for
+  /// its figures (a design candidate) can skip it: evaluation at a time still works, by a bracketed
+  /// Newton solve over the whole ramp.
+  enum class TimeTable { kBuild, kSkip };
+
   /// Validates the shape and throws InputError naming `field` (e.g. "accel") when it is invalid.
-  BezierRamp(const RampShape& shape, double velocity, std::string_view field);
+  BezierRamp(const RampShape& shape, double velocity, std::string_view field,
+             TimeTable table = TimeTable::kBuild);
 
   [[nodiscard]] int degree() const { return degree_; }
   [[nodiscard]] double time() const { return time_; }                        ///< x1 [s]
@@ -67,6 +73,7 @@ class BezierRamp {
   /// Inline: it is the sampling loop's whole cost.
   [[nodiscard]] State state_at_time(double tau) const {
     if (!(tau > 0.0 && tau < time_)) return state_at_parameter(tau > 0.0 ? 1.0 : 0.0);
+    if (!tabulated()) return state_at_parameter(parameter_at(tau));
     const double x = tau * cells_per_second_;
     const int cell = std::min(int(x), kTableCells - 1);
     return state_in_cell(tau, x - double(cell), cell);
@@ -75,6 +82,7 @@ class BezierRamp {
   /// one cell skip the cell search and do not depend on one another.
   [[nodiscard]] State state_at_time(double tau, detail::RampCursor& cursor) const {
     if (!(tau > 0.0 && tau < time_)) return state_at_parameter(tau > 0.0 ? 1.0 : 0.0);
+    if (!tabulated()) return state_at_parameter(parameter_at(tau));
     if (!(tau >= cursor.cell_start && tau < cursor.cell_end)) {
       const int cell = table_cell(tau);
       cursor = {cell, cell / cells_per_second_,
@@ -94,6 +102,7 @@ class BezierRamp {
   static constexpr int kKernelSize = 162;
 
   void build_table();
+  [[nodiscard]] bool tabulated() const { return cells_per_second_ > 0.0; }
 
   /// The state at τ in table cell `cell`, at local time x ∈ [0, 1] within it.
   [[nodiscard]] State state_in_cell(double tau, double x, int cell) const {
