@@ -42,6 +42,8 @@ add_library(takt
   src/profile/sampling.cpp
   src/physics/slip.cpp
   src/metrics/ramp_extrema.cpp
+  src/sim/robot_model.cpp
+  src/sim/simulation.cpp
   src/design/central_composite.cpp
   src/design/response_surface.cpp
   src/design/quintic_jerk_experiment.cpp
@@ -57,6 +59,7 @@ add_library(takt
   src/io/trajectory_csv.cpp
   src/io/csv_table.cpp
   src/io/design_spec.cpp
+  src/io/robot_spec.cpp
 )
 add_library(takt::takt ALIAS takt)
 target_include_directories(takt PUBLIC
@@ -68,7 +71,7 @@ target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eig
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/metrics_json.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp)
+add_executable(takt_cli cli/main.cpp cli/metrics_json.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(takt_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)

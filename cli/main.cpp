@@ -7,6 +7,7 @@
 #include "evaluate.hpp"
 #include "rsm.hpp"
 #include "sample.hpp"
+#include "simulate.hpp"
 #include "takt/error.hpp"
 
 namespace {
@@ -28,6 +29,8 @@ int run(int argc, char** argv) {
   CLI::App* sample_cmd = takt::cli::add_sample(app, sample);
   takt::cli::DesignOptions design;
   CLI::App* design_cmd = takt::cli::add_design(app, design);
+  takt::cli::SimulateOptions simulate;
+  CLI::App* simulate_cmd = takt::cli::add_simulate(app, simulate);
   takt::cli::RsmOptions rsm;
   CLI::App* rsm_cmd = takt::cli::add_rsm(app, rsm);
   try {
@@ -46,6 +49,7 @@ int run(int argc, char** argv) {
     if (sample_cmd->parsed()) return takt::cli::run_sample(sample);
     if (rsm_cmd->parsed()) return takt::cli::run_rsm(rsm);
     if (design_cmd->parsed()) return takt::cli::run_design(design);
+    if (simulate_cmd->parsed()) return takt::cli::run_simulate(simulate);
   } catch (const takt::InputError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {

@@ -18,6 +18,7 @@ add_executable(takt_tests
   design/pareto_test.cpp
   design/nsga2_design_test.cpp
   design/paper_asymmetric_test.cpp
+  sim/simulation_test.cpp
   io/profile_spec_test.cpp
   io/csv_table_test.cpp
   io/design_spec_test.cpp

@@ -112,6 +112,24 @@ std::vector<double> TomlReader::numbers(std::string_view key) {
   return values;
 }
 
+std::vector<TomlReader> TomlReader::tables(std::string_view key) {
+  const toml::node* node = table_->get(key);
+  if (!node) throw InputError(field(key) + " is missing (an array of tables is required)");
+  used_.emplace(key);
+  const auto* array = node->as_array();
+  if (!array || array->empty()) {
+    throw InputError(field(key) + " must be a non-empty array of tables ([[" + std::string(key) + "]])");
+  }
+  std::vector<TomlReader> out;
+  for (size_t i = 0; i < array->size(); ++i) {
+    const auto* t = (*array)[i].as_table();
+    const std::string at = field(key) + "[" + std::to_string(i) + "]";
+    if (!t) throw InputError(at + " must be a table");
+    out.emplace_back(*t, at + ".");
+  }
+  return out;
+}
+
 std::optional<TomlReader> TomlReader::table(std::string_view key) {
   const toml::node* node = table_->get(key);
   if (!node) return std::nullopt;

@@ -139,6 +139,27 @@ for bad in "$DATA"/bad/design/*.toml; do
   [ -e "$work/bad_design/pareto.csv" ] && fail "design $(basename "$bad"): wrote output"
 done
 
+# Simulation on the built-in robot and on the example robot file; bad robot files exit 2.
+check
+if sim=$("$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --out "$work/sim" 2>"$work/err"); then
+  for key in travel_time settling_time move_and_settle residual_peak max_tracking_error wafer_slip \
+             peak_wafer_acceleration repeats; do
+    grep -q "\"$key\":" <<<"$sim" || fail "simulate: no key $key"
+  done
+  head -n 1 "$work/sim/timeseries.csv" | grep -q '^t,command,encoder,tracking_error,tip,wafer_slip$' || fail "simulate: timeseries header"
+  "$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --robot "$EXAMPLES/robot.toml" | grep -v '"repeat' >"$work/sim2" || fail "simulate --robot"
+  grep -v '"repeat' <<<"$sim" | cmp -s - "$work/sim2" || fail "simulate: examples/robot.toml differs from the built-in robot"
+else
+  fail "simulate: $(cat "$work/err")"
+fi
+for bad in "$DATA"/bad/robot/*.toml; do
+  check
+  "$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --robot "$bad" >/dev/null 2>"$work/err"
+  status=$?
+  [ "$status" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q "^error: .*$(basename "$bad")" "$work/err" ||
+    fail "simulate --robot $(basename "$bad"): exit $status, '$(cat "$work/err")'"
+done
+
 # Bad options.
 check
 "$TAKT" sample "$EXAMPLES/cubic_linear.toml" --rate -5 --out "$work/x.csv" 2>"$work/err"

@@ -32,6 +32,8 @@ class TomlReader {
   [[nodiscard]] long long integer(std::string_view key);
   [[nodiscard]] std::string string(std::string_view key);
   [[nodiscard]] std::vector<double> numbers(std::string_view key);
+  /// An array of tables ([[key]]); throws InputError unless every element is a table.
+  [[nodiscard]] std::vector<TomlReader> tables(std::string_view key);
   /// A sub-table, or nullopt when absent.
   [[nodiscard]] std::optional<TomlReader> table(std::string_view key);
 

@@ -1,0 +1,66 @@
+#include "simulate.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "metrics_json.hpp"
+#include "takt/error.hpp"
+#include "takt/io/atomic_file.hpp"
+#include "takt/io/profile_spec.hpp"
+#include "takt/io/robot_spec.hpp"
+#include "takt/sim/simulation.hpp"
+
+namespace takt::cli {
+
+CLI::App* add_simulate(CLI::App& app, SimulateOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Run a profile on the simulated robot (servo loop, arm modes, laser sensor, wafer) and print JSON: "
+      "travel_time, settling_time, move_and_settle (null when not settled in the window), residual_peak, "
+      "max_tracking_error, wafer_slip, peak_wafer_acceleration, repeats");
+  cmd->add_option("spec", options.spec, "Profile spec (TOML)")->required();
+  cmd->add_option("--robot", options.robot,
+                  "Robot file (TOML, docs/robot-model.md); default: the built-in robot");
+  cmd->add_option("--out", options.out,
+                  "Folder for timeseries.csv (t,command,encoder,tracking_error,tip,wafer_slip)");
+  return cmd;
+}
+
+int run_simulate(const SimulateOptions& options) {
+  const Profile profile = load_profile_spec(options.spec);
+  const RobotModel robot = options.robot.empty() ? default_robot() : load_robot_spec(options.robot);
+  const SimulationResult r = simulate(profile, robot, !options.out.empty());
+  nlohmann::ordered_json out;
+  out["travel_time"] = r.travel_time;
+  out["settling_time"] = r.settling_time ? json_number(*r.settling_time) : nullptr;
+  out["settled"] = r.settling_time.has_value();
+  out["move_and_settle"] = r.move_and_settle() ? json_number(*r.move_and_settle()) : nullptr;
+  out["residual_peak"] = r.residual_peak;
+  out["max_tracking_error"] = r.max_tracking_error;
+  out["wafer_slip"] = r.wafer_slip;
+  out["peak_wafer_acceleration"] = r.peak_wafer_acceleration;
+  out["repeats"] = r.repeats;
+  out["repeat_settling_times"] = nlohmann::ordered_json::array();
+  for (const auto& s : r.repeat_settling_times)
+    out["repeat_settling_times"].push_back(s ? json_number(*s) : nullptr);
+  if (!options.out.empty()) {
+    std::string csv = "t,command,encoder,tracking_error,tip,wafer_slip\n";
+    for (const SimulationSample& s : r.timeseries) {
+      for (const double v : {s.t, s.command, s.encoder, s.tracking_error, s.tip}) {
+        csv += format_number(v);
+        csv += ',';
+      }
+      csv += format_number(s.wafer_slip);
+      csv += '\n';
+    }
+    std::error_code error;
+    std::filesystem::create_directories(options.out, error);
+    if (error) throw InputError("--out: cannot create folder '" + options.out + "': " + error.message());
+    write_file_atomically(std::filesystem::path(options.out) / "timeseries.csv", csv, "--out");
+  }
+  std::cout << out.dump(2) << '\n';
+  return 0;
+}
+
+}  // namespace takt::cli

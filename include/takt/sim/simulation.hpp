@@ -1,0 +1,65 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "takt/profile/profile.hpp"
+#include "takt/sim/robot_model.hpp"
+
+namespace takt {
+
+/// One row of a simulated run (the noise-free tip).
+struct SimulationSample {
+  double t = 0.0;               ///< [s]
+  double command = 0.0;         ///< commanded position [unit]
+  double encoder = 0.0;         ///< axis position [unit]
+  double tracking_error = 0.0;  ///< command − encoder [unit]
+  double tip = 0.0;             ///< vertical tip displacement z [mm]
+  double wafer_slip = 0.0;      ///< wafer displacement relative to the end effector [unit]
+};
+
+/// What a profile does on a robot (MATH.md §5).
+struct SimulationResult {
+  double travel_time = 0.0;  ///< [s]
+  /// Mean over the noisy repeats of the time from the end of the commanded motion until the measured
+  /// tip stays within the band; empty when a repeat does not settle within the window.
+  std::optional<double> settling_time;
+  std::vector<std::optional<double>> repeat_settling_times;
+  double residual_peak = 0.0;            ///< max |z| after the end of the move, noise-free [mm]
+  double max_tracking_error = 0.0;       ///< max |command − encoder| [unit]
+  double wafer_slip = 0.0;               ///< |wafer displacement on the end effector| at the end [unit]
+  double peak_wafer_acceleration = 0.0;  ///< [unit/s²]
+  int repeats = 0;
+  std::vector<SimulationSample> timeseries;  ///< filled on request
+
+  [[nodiscard]] std::optional<double> move_and_settle() const {
+    if (!settling_time) return std::nullopt;
+    return travel_time + *settling_time;
+  }
+};
+
+/// Runs the move and the observation window after it at the robot's rate. The linear parts (servo
+/// loop, arm modes) advance by their exact zero-order-hold discretisation (Eigen's matrix
+/// exponential); the wafer's stick-slip, which is not linear, by semi-implicit steps.
+[[nodiscard]] SimulationResult simulate(const Profile& profile, const RobotModel& robot,
+                                        bool keep_timeseries = false);
+
+/// Exact discretisation of the arm modes driven by an axis acceleration that changes linearly over
+/// each step (a + j·τ): exact for constant-jerk profiles. A building block of simulate(), exposed
+/// for tests.
+class ModeChain {
+ public:
+  ModeChain(const std::vector<ArmMode>& modes, double dt);
+  /// Advances one step with acceleration a and jerk j at the step's start; returns the tip z [mm].
+  double step(double a, double j);
+  [[nodiscard]] double tip() const;
+  void reset();
+
+ private:
+  std::vector<double> phi_;    // row-major (n × n) state transition
+  std::vector<double> gamma_;  // (n × 2) input response to (a, j)
+  std::vector<double> state_, next_;
+  int n_ = 0;
+};
+
+}  // namespace takt

@@ -1,0 +1,87 @@
+#include "takt/io/robot_spec.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+#include "takt/error.hpp"
+#include "takt/io/toml_reader.hpp"
+
+namespace takt {
+namespace {
+
+RobotModel build(TomlReader& root) {
+  RobotModel robot;
+  robot.rate = root.optional_number("rate").value_or(robot.rate);
+  if (auto servo = root.table("servo")) {
+    const std::string kind = servo->has("kind") ? servo->string("kind") : "p";
+    if (kind == "ideal") {
+      robot.servo.kind = ServoModel::Kind::kIdeal;
+    } else if (kind == "p") {
+      robot.servo.kind = ServoModel::Kind::kProportional;
+    } else {
+      throw InputError("servo.kind must be \"ideal\" or \"p\" (got \"" + kind + "\")");
+    }
+    robot.servo.position_gain = servo->optional_number("position_gain").value_or(robot.servo.position_gain);
+    robot.servo.motor_time_constant =
+        servo->optional_number("motor_time_constant").value_or(robot.servo.motor_time_constant);
+    robot.servo.velocity_feedforward =
+        servo->optional_number("velocity_feedforward").value_or(robot.servo.velocity_feedforward);
+    servo->reject_unknown("(allowed: kind, position_gain, motor_time_constant, velocity_feedforward)");
+  }
+  if (root.has("mode")) {
+    robot.modes.clear();
+    const auto modes = root.tables("mode");
+    for (TomlReader mode : modes) {
+      ArmMode m;
+      m.frequency = mode.number("frequency");
+      m.damping = mode.number("damping");
+      m.gain = mode.number("gain");
+      mode.reject_unknown("(allowed: frequency, damping, gain)");
+      robot.modes.push_back(m);
+    }
+  }
+  if (auto sensor = root.table("sensor")) {
+    robot.sensor_noise = sensor->optional_number("noise").value_or(robot.sensor_noise);
+    sensor->reject_unknown("(allowed: noise)");
+  }
+  if (auto settling = root.table("settling")) {
+    robot.settling.band = settling->optional_number("band").value_or(robot.settling.band);
+    robot.settling.window = settling->optional_number("window").value_or(robot.settling.window);
+    if (settling->has("repeats"))
+      robot.settling.repeats = int(std::clamp(settling->integer("repeats"), -1LL, 1000000LL));
+    if (settling->has("seed")) {
+      const long long seed = settling->integer("seed");
+      if (seed < 0 || seed > std::numeric_limits<unsigned>::max()) {
+        throw InputError("settling.seed must be from 0 to 4294967295 (got " + std::to_string(seed) + ")");
+      }
+      robot.settling.seed = unsigned(seed);
+    }
+    settling->reject_unknown("(allowed: band, window, repeats, seed)");
+  }
+  if (auto wafer = root.table("wafer")) {
+    WaferModel w;
+    w.friction_coefficient = wafer->number("friction_coefficient");
+    w.mass = wafer->number("mass");
+    w.tilt_accel_deg = wafer->optional_number("tilt_accel_deg").value_or(0.0);
+    w.tilt_decel_deg = wafer->optional_number("tilt_decel_deg").value_or(0.0);
+    w.drag = wafer->optional_number("drag").value_or(0.0);
+    wafer->reject_unknown("(allowed: friction_coefficient, mass, tilt_accel_deg, tilt_decel_deg, drag)");
+    robot.wafer = w;
+  }
+  root.reject_unknown("in a robot file (allowed: rate, servo, mode, sensor, settling, wafer)");
+  robot.validate();
+  return robot;
+}
+
+}  // namespace
+
+RobotModel parse_robot_spec(std::string_view toml_text, std::string_view source) {
+  return read_toml(toml_text, source, [](TomlReader& root) { return build(root); });
+}
+
+RobotModel load_robot_spec(const std::filesystem::path& path) {
+  return parse_robot_spec(read_text_file(path), path.string());
+}
+
+}  // namespace takt
