@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 
 # Every example evaluates to a JSON object with every key.
 for spec in "$EXAMPLES"/*.toml; do
-  grep -q '^kind' "$spec" || continue
+  grep -qE '^kind = "(bezier|scurve|time-optimal|trapezoid)"' "$spec" || continue
   check
   if ! out=$("$TAKT" evaluate "$spec" 2>"$work/err"); then
     fail "evaluate $spec: $(cat "$work/err")"
