@@ -43,6 +43,7 @@ add_library(takt
   src/physics/slip.cpp
   src/metrics/ramp_extrema.cpp
   src/sim/robot_model.cpp
+  src/sim/discrete_lti.cpp
   src/sim/simulation.cpp
   src/design/central_composite.cpp
   src/design/response_surface.cpp

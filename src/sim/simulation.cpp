@@ -1,11 +1,9 @@
 #include "takt/sim/simulation.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
-#include <random>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "takt/error.hpp"
 #include "takt/physics/slip.hpp"
@@ -13,16 +11,37 @@
 namespace takt {
 namespace {
 
-// The continuous-time mode block: states (z, z′) per mode, input the axis acceleration a.
-void add_modes(Eigen::MatrixXd& m, int first, int input, const std::vector<ArmMode>& modes) {
+// The continuous-time mode block of M (row-major, `size` wide): states (z, z′) per mode from row
+// `first`, driven by the axis acceleration in column `input` with weight `weight` (and by column
+// `velocity` with −weight, when ≥ 0: the P servo's a = (v_c − v)/τm).
+void add_modes(std::vector<double>& m, int size, int first, int input, double weight, int velocity,
+               const std::vector<ArmMode>& modes) {
   for (size_t i = 0; i < modes.size(); ++i) {
     const double w = 2.0 * std::numbers::pi * modes[i].frequency;
     const int r = first + 2 * int(i);
-    m(r, r + 1) = 1.0;
-    m(r + 1, r) = -w * w;
-    m(r + 1, r + 1) = -2.0 * modes[i].damping * w;
-    m(r + 1, input) = -w * w * modes[i].gain;
+    m[size_t(r * size + r + 1)] = 1.0;
+    m[size_t((r + 1) * size + r)] = -w * w;
+    m[size_t((r + 1) * size + r + 1)] = -2.0 * modes[i].damping * w;
+    const double coupling = -w * w * modes[i].gain;
+    m[size_t((r + 1) * size + input)] = coupling * weight;
+    if (velocity >= 0) m[size_t((r + 1) * size + velocity)] = -coupling * weight;
   }
+}
+
+// SplitMix64: a counter-based generator, the same numbers on every platform.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+// A standard normal number for sample k of repeat r (Box–Muller on two hashed uniforms).
+double sensor_noise(unsigned seed, int repeat, long long k) {
+  const std::uint64_t key = mix(mix(std::uint64_t(seed)) ^ (std::uint64_t(repeat) << 40) ^ std::uint64_t(k));
+  const double u1 = (double(key >> 11) + 0.5) * 0x1.0p-53;
+  const double u2 = double(mix(key) >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 struct Slip {
@@ -55,42 +74,27 @@ struct Slip {
 
 }  // namespace
 
-ModeChain::ModeChain(const std::vector<ArmMode>& modes, double dt) : n_(2 * int(modes.size())) {
-  // Augmented with (a, j): a′ = j, j′ = 0, so that the exponential integrates a + j·τ exactly.
-  const int size = n_ + 2;
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(size, size);
-  add_modes(m, 0, n_, modes);
-  m(n_, n_ + 1) = 1.0;
-  const Eigen::MatrixXd e = (m * dt).exp();
-  phi_.resize(size_t(n_ * n_));
-  gamma_.resize(size_t(n_ * 2));
-  for (int r = 0; r < n_; ++r) {
-    for (int c = 0; c < n_; ++c) phi_[size_t(r * n_ + c)] = e(r, c);
-    gamma_[size_t(2 * r)] = e(r, n_);
-    gamma_[size_t(2 * r + 1)] = e(r, n_ + 1);
-  }
-  state_.assign(size_t(n_), 0.0);
-  next_.assign(size_t(n_), 0.0);
+ModeChain::ModeChain(const std::vector<ArmMode>& modes, double dt) {
+  // Inputs (a, j) with a′ = j: the exponential integrates a + j·τ over the step exactly.
+  const int n = 2 * int(modes.size());
+  const int size = n + 2;
+  std::vector<double> m(size_t(size * size), 0.0);
+  add_modes(m, size, 0, n, 1.0, -1, modes);
+  m[size_t(n * size + n + 1)] = 1.0;
+  system_ = DiscreteLti(m, n, 2, dt);
 }
 
 double ModeChain::step(double a, double j) {
-  for (int r = 0; r < n_; ++r) {
-    double s = gamma_[size_t(2 * r)] * a + gamma_[size_t(2 * r + 1)] * j;
-    for (int c = 0; c < n_; ++c) s += phi_[size_t(r * n_ + c)] * state_[size_t(c)];
-    next_[size_t(r)] = s;
-  }
-  std::swap(state_, next_);
+  const double inputs[2] = {a, j};
+  system_.step(inputs);
   return tip();
 }
 
 double ModeChain::tip() const {
   double z = 0.0;
-  for (int r = 0; r < n_; r += 2) z += state_[size_t(r)];
+  const auto s = system_.state();
+  for (size_t r = 0; r < s.size(); r += 2) z += s[r];
   return z;
-}
-
-void ModeChain::reset() {
-  std::fill(state_.begin(), state_.end(), 0.0);
 }
 
 SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool keep_timeseries) {
@@ -117,26 +121,18 @@ SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool 
   const bool ideal = robot.servo.kind == ServoModel::Kind::kIdeal;
   const int n_modes = 2 * int(robot.modes.size());
   ModeChain modes(robot.modes, dt);
-  Eigen::MatrixXd servo_phi;
-  Eigen::VectorXd servo_gamma, servo_state;
+  DiscreteLti servo;
   if (!ideal) {
+    // States (x, v, modes); input the velocity command v_c, held over the step.
     const int n = 2 + n_modes;
-    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n + 1, n + 1);
+    const int size = n + 1;
     const double tau = robot.servo.motor_time_constant;
-    m(0, 1) = 1.0;
-    m(1, 1) = -1.0 / tau;
-    m(1, n) = 1.0 / tau;
-    add_modes(m, 2, n, robot.modes);
-    // The modes see a = v′ = (v_c − v)/τm: fold that into their rows.
-    for (int r = 3; r < n; r += 2) {
-      const double coupling = m(r, n);
-      m(r, n) = coupling / tau;
-      m(r, 1) = -coupling / tau;
-    }
-    const Eigen::MatrixXd e = (m * dt).exp();
-    servo_phi = e.topLeftCorner(n, n);
-    servo_gamma = e.topRightCorner(n, 1);
-    servo_state = Eigen::VectorXd::Zero(n);
+    std::vector<double> m(size_t(size * size), 0.0);
+    m[size_t(0 * size + 1)] = 1.0;
+    m[size_t(1 * size + 1)] = -1.0 / tau;
+    m[size_t(1 * size + n)] = 1.0 / tau;
+    add_modes(m, size, 2, n, 1.0 / tau, 1, robot.modes);
+    servo = DiscreteLti(m, n, 1, dt);
   }
 
   SimulationResult result;
@@ -153,13 +149,14 @@ SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool 
       accel = command.acceleration;
       if (k < steps) tip[size_t(k) + 1] = modes.step(command.acceleration, command.jerk);
     } else {
-      encoder = servo_state[0];
+      const auto before = servo.state();
+      encoder = before[0];
       const double v_c = robot.servo.position_gain * (command.position - encoder) +
                          robot.servo.velocity_feedforward * command.velocity;
-      accel = (v_c - servo_state[1]) / robot.servo.motor_time_constant;
-      servo_state = servo_phi * servo_state + servo_gamma * v_c;
+      accel = (v_c - before[1]) / robot.servo.motor_time_constant;
+      const auto after = servo.step(std::span(&v_c, 1));
       double z = 0.0;
-      for (int r = 2; r < 2 + n_modes; r += 2) z += servo_state[r];
+      for (int r = 2; r < 2 + n_modes; r += 2) z += after[size_t(r)];
       if (k < steps) tip[size_t(k) + 1] = z;
     }
     const double wafer_accel = slip.step(accel, dt);
@@ -173,16 +170,19 @@ SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool 
   }
   result.wafer_slip = std::abs(slip.displacement);
 
-  // Settling over noisy repeats of the laser reading.
+  // Settling over noisy repeats of the laser reading. The noise of sample k in repeat r is a pure
+  // function of (seed, r, k), so the window is scanned from its end back to the last sample outside
+  // the band and no earlier sample is drawn.
   double total = 0.0;
   bool all_settled = true;
   for (int r = 0; r < robot.settling.repeats; ++r) {
-    std::mt19937_64 rng(robot.settling.seed + std::uint64_t(r));
-    std::normal_distribution<double> noise(0.0, robot.sensor_noise);
     long long last_outside = -1;
-    for (long long k = end_of_move; k <= steps; ++k) {
-      const double z = tip[size_t(k)] + (robot.sensor_noise > 0.0 ? noise(rng) : 0.0);
-      if (std::abs(z) > robot.settling.band) last_outside = k;
+    for (long long k = steps; k >= end_of_move; --k) {
+      const double z = tip[size_t(k)] + robot.sensor_noise * sensor_noise(robot.settling.seed, r, k);
+      if (std::abs(z) > robot.settling.band) {
+        last_outside = k;
+        break;
+      }
     }
     std::optional<double> settling;
     if (last_outside < steps) {

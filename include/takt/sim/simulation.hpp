@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "takt/profile/profile.hpp"
+#include "takt/sim/discrete_lti.hpp"
 #include "takt/sim/robot_model.hpp"
 
 namespace takt {
@@ -53,13 +54,9 @@ class ModeChain {
   /// Advances one step with acceleration a and jerk j at the step's start; returns the tip z [mm].
   double step(double a, double j);
   [[nodiscard]] double tip() const;
-  void reset();
 
  private:
-  std::vector<double> phi_;    // row-major (n × n) state transition
-  std::vector<double> gamma_;  // (n × 2) input response to (a, j)
-  std::vector<double> state_, next_;
-  int n_ = 0;
+  DiscreteLti system_;
 };
 
 }  // namespace takt
