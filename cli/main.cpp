@@ -5,9 +5,11 @@
 
 #include "design.hpp"
 #include "evaluate.hpp"
+#include "modal.hpp"
 #include "rsm.hpp"
 #include "sample.hpp"
 #include "simulate.hpp"
+#include "spectrum.hpp"
 #include "takt/error.hpp"
 
 namespace {
@@ -31,6 +33,10 @@ int run(int argc, char** argv) {
   CLI::App* design_cmd = takt::cli::add_design(app, design);
   takt::cli::SimulateOptions simulate;
   CLI::App* simulate_cmd = takt::cli::add_simulate(app, simulate);
+  takt::cli::SpectrumOptions spectrum;
+  CLI::App* spectrum_cmd = takt::cli::add_spectrum(app, spectrum);
+  takt::cli::ModalOptions modal;
+  CLI::App* modal_cmd = takt::cli::add_modal(app, modal);
   takt::cli::RsmOptions rsm;
   CLI::App* rsm_cmd = takt::cli::add_rsm(app, rsm);
   try {
@@ -50,6 +56,8 @@ int run(int argc, char** argv) {
     if (rsm_cmd->parsed()) return takt::cli::run_rsm(rsm);
     if (design_cmd->parsed()) return takt::cli::run_design(design);
     if (simulate_cmd->parsed()) return takt::cli::run_simulate(simulate);
+    if (spectrum_cmd->parsed()) return takt::cli::run_spectrum(spectrum);
+    if (modal_cmd->parsed()) return takt::cli::run_modal(modal);
   } catch (const takt::InputError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {

@@ -19,6 +19,8 @@ add_executable(takt_tests
   design/nsga2_design_test.cpp
   design/paper_asymmetric_test.cpp
   sim/simulation_test.cpp
+  sim/spectrum_test.cpp
+  sim/modal_test.cpp
   io/profile_spec_test.cpp
   io/csv_table_test.cpp
   io/design_spec_test.cpp

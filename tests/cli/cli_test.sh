@@ -160,6 +160,31 @@ for bad in "$DATA"/bad/robot/*.toml; do
     fail "simulate --robot $(basename "$bad"): exit $status, '$(cat "$work/err")'"
 done
 
+# Spectrum and modal identification.
+check
+if out=$("$TAKT" spectrum "$EXAMPLES/cubic_linear.toml" --band 11.5:12.5 --out "$work/spec" 2>"$work/err"); then
+  grep -q '"band_energy":' <<<"$out" || fail "spectrum: no band_energy"
+  head -n 1 "$work/spec/spectrum.csv" | grep -q '^frequency,energy$' || fail "spectrum: csv header"
+else
+  fail "spectrum: $(cat "$work/err")"
+fi
+check
+"$TAKT" spectrum "$EXAMPLES/cubic_linear.toml" --band 12:11 >/dev/null 2>"$work/err"
+[ $? -eq 2 ] && grep -q '^error: the band' "$work/err" || fail "spectrum: reversed band accepted"
+check
+awk 'BEGIN { print "t,z"; pi = atan2(0, -1); w = 2 * pi * 12.1; for (i = 0; i < 6000; i++) { t = i / 2000;
+  printf "%.6f,%.9f\n", t, exp(-0.02 * w * t) * sin(w * sqrt(1 - 0.0004) * t) } }' >"$work/impact.csv"
+if out=$("$TAKT" modal "$work/impact.csv" 2>"$work/err"); then
+  f=$(sed -n 's/.*"frequency": *\([0-9.]*\).*/\1/p' <<<"$out")
+  awk -v f="$f" 'BEGIN { exit !(f > 12.08 && f < 12.12) }' || fail "modal: frequency $f"
+else
+  fail "modal: $(cat "$work/err")"
+fi
+check
+printf 't,x\n0,1\n' >"$work/bad_impact.csv"
+"$TAKT" modal "$work/bad_impact.csv" >/dev/null 2>"$work/err"
+[ $? -eq 2 ] && grep -q "^error: .*bad_impact.csv" "$work/err" || fail "modal: bad columns: $(cat "$work/err")"
+
 # Bad options.
 check
 "$TAKT" sample "$EXAMPLES/cubic_linear.toml" --rate -5 --out "$work/x.csv" 2>"$work/err"
