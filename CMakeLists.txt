@@ -40,6 +40,8 @@ add_library(takt
   src/profile/trapezoid.cpp
   src/profile/profile.cpp
   src/profile/sampling.cpp
+  src/profile/input_shaper.cpp
+  src/profile/shaped_profile.cpp
   src/physics/slip.cpp
   src/metrics/ramp_extrema.cpp
   src/sim/robot_model.cpp

@@ -25,6 +25,12 @@ nlohmann::ordered_json metrics_json(const Profile& profile) {
   out["accel_time"] = m.accel_time;
   out["cruise_time"] = m.cruise_time;
   out["decel_time"] = m.decel_time;
+  if (const ShapedProfile* s = profile.shaped()) {
+    out["shaper"] = {{"kind", std::string(to_string(s->shaper().kind))},
+                     {"frequency", s->shaper().frequency},
+                     {"damping", s->shaper().damping},
+                     {"added_time", s->impulses().duration()}};
+  }
   return out;
 }
 

@@ -64,11 +64,44 @@ std::pair<Ramp, std::optional<Ramp>> read_ramps(TomlReader& root, std::string_vi
   Ramp accel = read(required_table(root, "accel", kind), kind);
   std::optional<Ramp> decel;
   if (auto d = root.table("decel")) decel = read(*d, kind);
-  root.reject_unknown(context(kind) + " (allowed: kind, distance, velocity, accel, decel)");
+  root.reject_unknown(context(kind) + " (allowed: kind, distance, velocity, accel, decel, shaper)");
   return {std::move(accel), std::move(decel)};
 }
 
+std::optional<InputShaper> read_shaper(TomlReader& root) {
+  auto t = root.table("shaper");
+  if (!t) return std::nullopt;
+  InputShaper shaper;
+  const std::string kind = t->string("kind");
+  if (kind == "zv") {
+    shaper.kind = InputShaper::Kind::kZv;
+  } else if (kind == "zvd") {
+    shaper.kind = InputShaper::Kind::kZvd;
+  } else if (kind == "ei") {
+    shaper.kind = InputShaper::Kind::kEi;
+  } else if (kind == "mzv") {
+    shaper.kind = InputShaper::Kind::kMzv;
+  } else {
+    throw InputError("shaper.kind must be one of zv, zvd, ei, mzv (got \"" + kind + "\")");
+  }
+  shaper.frequency = t->number("frequency");
+  shaper.damping = t->optional_number("damping").value_or(0.0);
+  shaper.tolerance = t->optional_number("tolerance").value_or(shaper.tolerance);
+  t->reject_unknown("(allowed: kind, frequency, damping, tolerance)");
+  (void)shaper_impulses(shaper);  // validates
+  return shaper;
+}
+
+Profile build_base(TomlReader& root);
+
 Profile build(TomlReader& root) {
+  const std::optional<InputShaper> shaper = read_shaper(root);
+  Profile base = build_base(root);
+  if (!shaper) return base;
+  return Profile(ShapedProfile(std::make_shared<const Profile>(std::move(base)), *shaper));
+}
+
+Profile build_base(TomlReader& root) {
   const std::string kind = root.string("kind");
   const double distance = root.number("distance");
   if (kind == "bezier") {
@@ -83,12 +116,12 @@ Profile build(TomlReader& root) {
   }
   if (kind == "time-optimal") {
     const MotionLimits limits = read_limits(root, kind, true);
-    root.reject_unknown(context(kind) + " (allowed: kind, distance, limits)");
+    root.reject_unknown(context(kind) + " (allowed: kind, distance, limits, shaper)");
     return {ProfileKind::kTimeOptimal, time_optimal_profile(distance, limits)};
   }
   if (kind == "trapezoid") {
     const MotionLimits limits = read_limits(root, kind, false);
-    root.reject_unknown(context(kind) + " (allowed: kind, distance, limits)");
+    root.reject_unknown(context(kind) + " (allowed: kind, distance, limits, shaper)");
     return {ProfileKind::kTrapezoid, trapezoid_profile(distance, limits)};
   }
   throw InputError("kind must be one of bezier, scurve, time-optimal, trapezoid (got \"" + kind + "\")");

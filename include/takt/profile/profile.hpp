@@ -5,6 +5,7 @@
 
 #include "takt/profile/bezier_profile.hpp"
 #include "takt/profile/piecewise_jerk_profile.hpp"
+#include "takt/profile/shaped_profile.hpp"
 #include "takt/profile/state.hpp"
 
 namespace takt {
@@ -23,6 +24,8 @@ class Profile {
 
   explicit Profile(const BezierProfile& bezier) : kind_(ProfileKind::kBezier), impl_(bezier) {}
   Profile(ProfileKind kind, PiecewiseJerkProfile piecewise) : kind_(kind), impl_(piecewise) {}
+  /// A shaped profile keeps its base's kind.
+  explicit Profile(const ShapedProfile& shaped) : kind_(shaped.base().kind()), impl_(shaped) {}
 
   [[nodiscard]] ProfileKind kind() const { return kind_; }
   [[nodiscard]] double duration() const;  ///< travel time [s]
@@ -31,16 +34,19 @@ class Profile {
   /// State at time t [s] (random access).
   [[nodiscard]] State at(double t) const {
     if (const auto* b = bezier()) return b->at(t);
-    return std::get<PiecewiseJerkProfile>(impl_).at(t);
+    if (const auto* p = piecewise()) return p->at(t);
+    return std::get<ShapedProfile>(impl_).at(t);
   }
   /// State at time t [s], for evaluation in increasing time with one hint per sampling loop.
   [[nodiscard]] State at(double t, Hint& hint) const {
     if (const auto* b = bezier()) return b->at(t, hint);
-    return std::get<PiecewiseJerkProfile>(impl_).at(t);
+    return at(t);
   }
 
   /// The Bezier form, or nullptr for the other kinds.
   [[nodiscard]] const BezierProfile* bezier() const { return std::get_if<BezierProfile>(&impl_); }
+  /// The shaped form, or nullptr.
+  [[nodiscard]] const ShapedProfile* shaped() const { return std::get_if<ShapedProfile>(&impl_); }
   /// The constant-jerk form, or nullptr for a Bezier profile.
   [[nodiscard]] const PiecewiseJerkProfile* piecewise() const {
     return std::get_if<PiecewiseJerkProfile>(&impl_);
@@ -48,7 +54,7 @@ class Profile {
 
  private:
   ProfileKind kind_;
-  std::variant<BezierProfile, PiecewiseJerkProfile> impl_;
+  std::variant<BezierProfile, PiecewiseJerkProfile, ShapedProfile> impl_;
 };
 
 }  // namespace takt

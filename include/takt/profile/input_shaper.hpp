@@ -1,0 +1,34 @@
+#pragma once
+
+#include <array>
+#include <string_view>
+
+namespace takt {
+
+/// An input shaper: impulses whose sum cancels the residual vibration of one mode (beyond the paper).
+struct InputShaper {
+  enum class Kind { kZv, kZvd, kEi, kMzv };
+  Kind kind = Kind::kZv;
+  double frequency = 0.0;   ///< the mode's natural frequency [Hz]
+  double damping = 0.0;     ///< its damping ratio ζ
+  double tolerance = 0.05;  ///< EI only: the residual vibration allowed at the design frequency
+};
+
+/// The impulse sequence: amplitudes summing to 1 at increasing times from 0.
+struct ShaperImpulses {
+  std::array<double, 4> amplitude{};
+  std::array<double, 4> time{};  ///< [s]
+  int count = 0;
+  [[nodiscard]] double duration() const { return count > 0 ? time[size_t(count - 1)] : 0.0; }
+};
+
+/// ZV [1, K]/(1+K) at (0, Td/2); ZVD [1, 2K, K²]/(1+K)² at (0, Td/2, Td); EI [(1+V), 2(1−V)K,
+/// (1+V)K²] normalised at (0, Td/2, Td); MZV [1, √2·K, K²]/(…) at (0, 3Td/8, 3Td/4), with Td the
+/// damped period and K the decay over one impulse spacing, so that each cancels the mode's residual
+/// at its design frequency exactly (EI: to V). Throws InputError on a bad frequency, damping or V.
+[[nodiscard]] ShaperImpulses shaper_impulses(const InputShaper& shaper);
+
+/// "zv", "zvd", "ei", "mzv".
+[[nodiscard]] std::string_view to_string(InputShaper::Kind kind);
+
+}  // namespace takt

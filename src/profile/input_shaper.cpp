@@ -1,0 +1,72 @@
+#include "takt/profile/input_shaper.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "takt/error.hpp"
+
+namespace takt {
+
+std::string_view to_string(InputShaper::Kind kind) {
+  switch (kind) {
+    case InputShaper::Kind::kZv:
+      return "zv";
+    case InputShaper::Kind::kZvd:
+      return "zvd";
+    case InputShaper::Kind::kEi:
+      return "ei";
+    case InputShaper::Kind::kMzv:
+      return "mzv";
+  }
+  return "zv";
+}
+
+ShaperImpulses shaper_impulses(const InputShaper& s) {
+  if (!std::isfinite(s.frequency) || s.frequency <= 0.0) {
+    throw InputError("shaper.frequency must be a finite number > 0 Hz (got " + format_number(s.frequency) +
+                     ")");
+  }
+  if (!std::isfinite(s.damping) || s.damping < 0.0 || s.damping >= 1.0) {
+    throw InputError("shaper.damping must lie in [0, 1) (got " + format_number(s.damping) + ")");
+  }
+  if (!std::isfinite(s.tolerance) || s.tolerance < 0.0 || s.tolerance >= 1.0) {
+    throw InputError("shaper.tolerance must lie in [0, 1) (got " + format_number(s.tolerance) + ")");
+  }
+  const double root = std::sqrt(1.0 - s.damping * s.damping);
+  const double period = 1.0 / (s.frequency * root);  // damped period Td
+  // Impulses spaced by a fraction q of Td decay by K = exp(−ζ·ω_n·q·Td) = exp(−2πζq/√(1−ζ²)) between
+  // them; weighting the undamped solution by K^i makes it cancel the damped mode.
+  auto decay = [&](double q) { return std::exp(-2.0 * std::numbers::pi * s.damping * q / root); };
+  ShaperImpulses r;
+  auto set = [&](std::initializer_list<double> weights, double spacing) {
+    const double k = decay(spacing);
+    double sum = 0.0;
+    int i = 0;
+    for (const double w : weights) {
+      r.amplitude[size_t(i)] = w * std::pow(k, i);
+      r.time[size_t(i)] = i * spacing * period;
+      sum += r.amplitude[size_t(i)];
+      ++i;
+    }
+    r.count = i;
+    for (int j = 0; j < i; ++j) r.amplitude[size_t(j)] /= sum;
+  };
+  switch (s.kind) {
+    case InputShaper::Kind::kZv:
+      set({1.0, 1.0}, 0.5);
+      break;
+    case InputShaper::Kind::kZvd:
+      set({1.0, 2.0, 1.0}, 0.5);
+      break;
+    case InputShaper::Kind::kEi:
+      set({1.0 + s.tolerance, 2.0 * (1.0 - s.tolerance), 1.0 + s.tolerance}, 0.5);
+      break;
+    case InputShaper::Kind::kMzv:
+      // Spacing 3/8 of a period: 1 + √2·e^{i3π/4} + e^{i3π/2} = 0.
+      set({1.0, std::sqrt(2.0), 1.0}, 0.375);
+      break;
+  }
+  return r;
+}
+
+}  // namespace takt
