@@ -147,9 +147,7 @@ DesignOutputs design_one(const DesignSpec& spec, const std::string& source, cons
 }
 
 void write_outputs(const std::filesystem::path& dir, const DesignOutputs& outputs) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw InputError("--out: cannot create folder '" + dir.string() + "': " + error.message());
+  create_output_folder(dir, "--out");
   for (const auto& [name, content] : outputs.files) write_file_atomically(dir / name, content, "--out");
 }
 

@@ -78,25 +78,15 @@ int run_fit(const std::string& path) {
 }
 
 int run_quintic_jerk(const std::string& out) {
-  std::error_code error;
-  std::filesystem::create_directories(out, error);
-  if (error) throw InputError("--out: cannot create folder '" + out + "': " + error.message());
+  create_output_folder(out, "--out");
   const auto runs = quintic_jerk_experiment();
   std::string csv = "run,z1,z2,z3,x3,x4,x5,grid_peak_jerk,exact_peak_jerk\n";
   std::vector<std::vector<double>> z;
   std::vector<double> grid, exact;
   for (size_t i = 0; i < runs.size(); ++i) {
     const auto& r = runs[i];
-    csv += std::to_string(i + 1);
-    auto cell = [&csv](double v) {
-      csv += ',';
-      csv += format_number(v);
-    };
-    for (const double v : r.coded) cell(v);
-    for (const double v : r.ratios) cell(v);
-    cell(r.grid_peak_jerk);
-    cell(r.exact_peak_jerk);
-    csv += '\n';
+    append_csv_row(csv, {double(i + 1), r.coded[0], r.coded[1], r.coded[2], r.ratios[0], r.ratios[1],
+                         r.ratios[2], r.grid_peak_jerk, r.exact_peak_jerk});
     z.push_back(r.coded);
     grid.push_back(r.grid_peak_jerk);
     exact.push_back(r.exact_peak_jerk);

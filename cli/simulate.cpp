@@ -7,6 +7,7 @@
 #include "metrics_json.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
+#include "takt/io/csv_table.hpp"
 #include "takt/io/profile_spec.hpp"
 #include "takt/io/robot_spec.hpp"
 #include "takt/sim/simulation.hpp"
@@ -47,16 +48,9 @@ int run_simulate(const SimulateOptions& options) {
   if (!options.out.empty()) {
     std::string csv = "t,command,encoder,tracking_error,tip,wafer_slip\n";
     for (const SimulationSample& s : r.timeseries) {
-      for (const double v : {s.t, s.command, s.encoder, s.tracking_error, s.tip}) {
-        csv += format_number(v);
-        csv += ',';
-      }
-      csv += format_number(s.wafer_slip);
-      csv += '\n';
+      append_csv_row(csv, {s.t, s.command, s.encoder, s.tracking_error, s.tip, s.wafer_slip});
     }
-    std::error_code error;
-    std::filesystem::create_directories(options.out, error);
-    if (error) throw InputError("--out: cannot create folder '" + options.out + "': " + error.message());
+    create_output_folder(options.out, "--out");
     write_file_atomically(std::filesystem::path(options.out) / "timeseries.csv", csv, "--out");
   }
   std::cout << out.dump(2) << '\n';

@@ -6,6 +6,7 @@
 
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
+#include "takt/io/csv_table.hpp"
 #include "takt/io/profile_spec.hpp"
 #include "takt/profile/sampling.hpp"
 #include "takt/sim/spectrum.hpp"
@@ -63,15 +64,9 @@ int run_spectrum(const SpectrumOptions& options) {
   out["hann"] = options.hann;
   if (!options.out.empty()) {
     std::string csv = "frequency,energy\n";
-    for (size_t k = 0; k < spectrum.frequency.size(); ++k) {
-      csv += format_number(spectrum.frequency[k]);
-      csv += ',';
-      csv += format_number(spectrum.energy[k]);
-      csv += '\n';
-    }
-    std::error_code error;
-    std::filesystem::create_directories(options.out, error);
-    if (error) throw InputError("--out: cannot create folder '" + options.out + "': " + error.message());
+    for (size_t k = 0; k < spectrum.frequency.size(); ++k)
+      append_csv_row(csv, {spectrum.frequency[k], spectrum.energy[k]});
+    create_output_folder(options.out, "--out");
     write_file_atomically(std::filesystem::path(options.out) / "spectrum.csv", csv, "--out");
   }
   std::cout << out.dump(2) << '\n';

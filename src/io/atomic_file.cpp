@@ -64,6 +64,15 @@ void AtomicFile::commit() {
   }
 }
 
+void create_output_folder(const std::filesystem::path& folder, std::string_view field) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) {
+    throw InputError(std::string(field) + ": cannot create folder '" + folder.string() +
+                     "': " + error.message());
+  }
+}
+
 void write_file_atomically(const std::filesystem::path& path, std::string_view text, std::string_view field) {
   AtomicFile file(path, field);
   file.write(text);

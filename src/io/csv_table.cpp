@@ -69,6 +69,16 @@ CsvTable parse_csv_table(std::string_view text, std::string_view source) {
   return table;
 }
 
+void append_csv_row(std::string& csv, std::initializer_list<double> values) {
+  bool first = true;
+  for (const double v : values) {
+    if (!first) csv += ',';
+    csv += format_number(v);
+    first = false;
+  }
+  csv += '\n';
+}
+
 CsvTable read_csv_table(const std::filesystem::path& path) {
   return parse_csv_table(read_text_file(path), path.string());
 }

@@ -28,6 +28,9 @@ class AtomicFile {
   std::FILE* file_ = nullptr;
 };
 
+/// Creates an output folder (and its parents) if missing; InputError naming `field` otherwise.
+void create_output_folder(const std::filesystem::path& folder, std::string_view field);
+
 /// Writes `text` to `path` atomically (an AtomicFile written and committed in one go).
 void write_file_atomically(const std::filesystem::path& path, std::string_view text, std::string_view field);
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,5 +18,8 @@ struct CsvTable {
 /// InputError naming `source`, the line and the column at fault.
 [[nodiscard]] CsvTable parse_csv_table(std::string_view text, std::string_view source);
 [[nodiscard]] CsvTable read_csv_table(const std::filesystem::path& path);
+
+/// Appends one row of numbers (shortest round-trip text, comma-separated) and a newline.
+void append_csv_row(std::string& csv, std::initializer_list<double> values);
 
 }  // namespace takt
