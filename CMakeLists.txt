@@ -49,6 +49,7 @@ add_library(takt
   src/sim/simulation.cpp
   src/sim/spectrum.cpp
   src/sim/modal.cpp
+  src/ilc/learning_control.cpp
   src/design/central_composite.cpp
   src/design/response_surface.cpp
   src/design/quintic_jerk_experiment.cpp
@@ -76,7 +77,7 @@ target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eig
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/metrics_json.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp)
+add_executable(takt_cli cli/main.cpp cli/metrics_json.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(takt_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 
 #include "design.hpp"
 #include "evaluate.hpp"
+#include "ilc.hpp"
 #include "modal.hpp"
 #include "rsm.hpp"
 #include "sample.hpp"
@@ -37,6 +38,10 @@ int run(int argc, char** argv) {
   CLI::App* spectrum_cmd = takt::cli::add_spectrum(app, spectrum);
   takt::cli::ModalOptions modal;
   CLI::App* modal_cmd = takt::cli::add_modal(app, modal);
+  takt::cli::IlcOptions ilc;
+  CLI::App* ilc_cmd = takt::cli::add_ilc(app, ilc);
+  takt::cli::IlcStepOptions ilc_step;
+  CLI::App* ilc_step_cmd = takt::cli::add_ilc_step(app, ilc_step);
   takt::cli::RsmOptions rsm;
   CLI::App* rsm_cmd = takt::cli::add_rsm(app, rsm);
   try {
@@ -58,6 +63,8 @@ int run(int argc, char** argv) {
     if (simulate_cmd->parsed()) return takt::cli::run_simulate(simulate);
     if (spectrum_cmd->parsed()) return takt::cli::run_spectrum(spectrum);
     if (modal_cmd->parsed()) return takt::cli::run_modal(modal);
+    if (ilc_cmd->parsed()) return takt::cli::run_ilc_command(ilc);
+    if (ilc_step_cmd->parsed()) return takt::cli::run_ilc_step(ilc_step);
   } catch (const takt::InputError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {

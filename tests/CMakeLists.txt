@@ -22,6 +22,7 @@ add_executable(takt_tests
   sim/simulation_test.cpp
   sim/spectrum_test.cpp
   sim/modal_test.cpp
+  ilc/learning_control_test.cpp
   io/profile_spec_test.cpp
   io/csv_table_test.cpp
   io/design_spec_test.cpp

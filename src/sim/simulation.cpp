@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <string>
 
 #include "takt/error.hpp"
 #include "takt/physics/slip.hpp"
@@ -97,11 +98,18 @@ double ModeChain::tip() const {
   return z;
 }
 
-SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool keep_timeseries) {
+long long simulation_steps(double duration, const RobotModel& robot) {
+  return static_cast<long long>(std::ceil((duration + robot.settling.window) * robot.rate));
+}
+
+namespace {
+
+// The simulation proper, for any command: `command(k)` is the commanded state at t = k/rate.
+template <class Command>
+SimulationResult run(Command&& command_at, double duration, const RobotModel& robot, bool keep_timeseries) {
   robot.validate();
   const double dt = 1.0 / robot.rate;
-  const double duration = profile.duration();
-  const auto steps = static_cast<long long>(std::ceil((duration + robot.settling.window) * robot.rate));
+  const long long steps = simulation_steps(duration, robot);
   const auto end_of_move = static_cast<long long>(std::ceil(duration * robot.rate));
 
   Slip slip;
@@ -139,10 +147,9 @@ SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool 
   result.travel_time = duration;
   result.repeats = robot.settling.repeats;
   std::vector<double> tip(size_t(steps) + 1, 0.0);
-  Profile::Hint hint;
   for (long long k = 0; k <= steps; ++k) {
     const double t = double(k) * dt;
-    const State command = profile.at(t, hint);
+    const State command = command_at(k);
     double encoder, accel;
     if (ideal) {
       encoder = command.position;
@@ -195,6 +202,38 @@ SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool 
   }
   if (all_settled && robot.settling.repeats > 0) result.settling_time = total / robot.settling.repeats;
   return result;
+}
+
+}  // namespace
+
+SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool keep_timeseries) {
+  Profile::Hint hint;
+  const double dt = 1.0 / robot.rate;
+  return run([&](long long k) { return profile.at(double(k) * dt, hint); }, profile.duration(), robot,
+             keep_timeseries);
+}
+
+SimulationResult simulate_command(std::span<const double> command, double duration, const RobotModel& robot,
+                                  bool keep_timeseries) {
+  robot.validate();
+  const long long steps = simulation_steps(duration, robot);
+  if (command.size() != size_t(steps) + 1) {
+    throw InputError("the command has " + std::to_string(command.size()) +
+                     " samples; the move and its window need " + std::to_string(steps + 1) + " at " +
+                     format_number(robot.rate) + " Hz");
+  }
+  // Velocity, acceleration and jerk of a sampled command by differences (the P servo uses only
+  // the position and, with feed-forward, the velocity).
+  const double rate = robot.rate;
+  auto at = [&](long long k) { return command[size_t(std::clamp<long long>(k, 0, steps))]; };
+  return run(
+      [&](long long k) {
+        const double v = (at(k + 1) - at(k - 1)) * 0.5 * rate;
+        const double a = (at(k + 1) - 2 * at(k) + at(k - 1)) * rate * rate;
+        const double j = (at(k + 2) - 3 * at(k + 1) + 3 * at(k) - at(k - 1)) * rate * rate * rate;
+        return State{at(k), v, a, j};
+      },
+      duration, robot, keep_timeseries);
 }
 
 }  // namespace takt

@@ -185,6 +185,30 @@ printf 't,x\n0,1\n' >"$work/bad_impact.csv"
 "$TAKT" modal "$work/bad_impact.csv" >/dev/null 2>"$work/err"
 [ $? -eq 2 ] && grep -q "^error: .*bad_impact.csv" "$work/err" || fail "modal: bad columns: $(cat "$work/err")"
 
+# ILC: the learned input and its report; one ilc-step from the simulator's logs equals iteration 1.
+check
+if "$TAKT" ilc "$EXAMPLES/cubic_linear.toml" --iterations 1 --out "$work/ilc" 2>"$work/err"; then
+  grep -q '"converged": true' "$work/ilc/ilc.json" || fail "ilc: not converged"
+  head -n 1 "$work/ilc/input.csv" | grep -q '^t,position$' || fail "ilc: input.csv header"
+  "$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --out "$work/log" >/dev/null
+  awk -F, 'NR == 1 { print "t,position"; next } { print $1 "," $2 }' "$work/log/timeseries.csv" >"$work/ref.csv"
+  awk -F, 'NR == 1 { print "t,position"; next } { print $1 "," $3 }' "$work/log/timeseries.csv" >"$work/enc.csv"
+  "$TAKT" ilc-step --reference "$work/ref.csv" --input "$work/ref.csv" --measured "$work/enc.csv" \
+    --out "$work/next.csv" 2>"$work/err" || fail "ilc-step: $(cat "$work/err")"
+  paste -d, "$work/next.csv" "$work/ilc/input.csv" | awk -F, 'NR > 1 { d = $2 - $4; if (d < 0) d = -d; if (d > m) m = d }
+    END { exit !(m < 1e-9) }' || fail "ilc-step differs from iteration 1 of takt ilc"
+else
+  fail "ilc: $(cat "$work/err")"
+fi
+check
+head -n 100 "$work/enc.csv" >"$work/enc_short.csv"
+"$TAKT" ilc-step --reference "$work/ref.csv" --input "$work/ref.csv" --measured "$work/enc_short.csv" \
+  --out "$work/next2.csv" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "time grids differ" "$work/err" && [ ! -e "$work/next2.csv" ] || fail "ilc-step: mismatched grids: $(cat "$work/err")"
+check
+"$TAKT" ilc "$EXAMPLES/cubic_linear.toml" --gain -1 --out "$work/ilc_bad" 2>"$work/err"
+[ $? -eq 2 ] && grep -q '^error: --gain' "$work/err" || fail "ilc: negative gain: $(cat "$work/err")"
+
 # Bad options.
 check
 "$TAKT" sample "$EXAMPLES/cubic_linear.toml" --rate -5 --out "$work/x.csv" 2>"$work/err"

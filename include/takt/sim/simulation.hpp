@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "takt/profile/profile.hpp"
@@ -44,6 +45,15 @@ struct SimulationResult {
 /// exponential); the wafer's stick-slip, which is not linear, by semi-implicit steps.
 [[nodiscard]] SimulationResult simulate(const Profile& profile, const RobotModel& robot,
                                         bool keep_timeseries = false);
+
+/// Number of servo steps simulate() takes for a move of `duration` [s]: the move and the window.
+[[nodiscard]] long long simulation_steps(double duration, const RobotModel& robot);
+
+/// The same simulation for a sampled position command (t = k/rate, k = 0 … simulation_steps, the
+/// move ending at `duration`): the input an iterative learning controller hands the robot.
+/// Velocity, acceleration and jerk come from finite differences. Throws InputError on a wrong length.
+[[nodiscard]] SimulationResult simulate_command(std::span<const double> command, double duration,
+                                                const RobotModel& robot, bool keep_timeseries = false);
 
 /// Exact discretisation of the arm modes driven by an axis acceleration that changes linearly over
 /// each step (a + j·τ): exact for constant-jerk profiles. A building block of simulate(), exposed
