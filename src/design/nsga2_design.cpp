@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/batch_evaluators/member_bfe.hpp>
 #include <pagmo/bfe.hpp>
@@ -43,10 +47,71 @@ struct DesignUdp {
   [[nodiscard]] pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::constant; }
 };
 
-// A batch fitness evaluator on a fixed number of std::threads: each thread fills its own slice of
-// the result, so the result is the same whatever the thread count.
+// Worker threads kept for the whole run (starting threads every generation cost more than the
+// work on two cores). run(n, work) calls work(begin, end) on n items split in fixed slices, one per
+// thread, the calling thread taking the first: which thread computes a slice never changes a result.
+class WorkerPool {
+ public:
+  explicit WorkerPool(int threads) : slices_(std::max(1, threads)) {
+    for (int k = 1; k < slices_; ++k) workers_.emplace_back([this, k] { serve(k); });
+  }
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+  ~WorkerPool() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (auto& w : workers_) w.join();
+  }
+
+  void run(std::size_t n, const std::function<void(std::size_t, std::size_t)>& work) {
+    {
+      const std::lock_guard lock(mutex_);
+      work_ = &work;
+      n_ = n;
+      pending_ = slices_ - 1;
+      ++generation_;
+    }
+    wake_.notify_all();
+    work(0, n / std::size_t(slices_));
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [this] { return pending_ == 0; });
+  }
+
+ private:
+  void serve(int k) {
+    unsigned long long seen = 0;
+    for (;;) {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+      const auto* work = work_;
+      const std::size_t n = n_;
+      lock.unlock();
+      const auto t = std::size_t(slices_);
+      (*work)(n * std::size_t(k) / t, n * std::size_t(k + 1) / t);
+      lock.lock();
+      if (--pending_ == 0) done_.notify_one();
+    }
+  }
+
+  int slices_;
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void(std::size_t, std::size_t)>* work_ = nullptr;
+  std::size_t n_ = 0;
+  int pending_ = 0;
+  unsigned long long generation_ = 0;
+  bool stop_ = false;
+};
+
+// The batch fitness evaluator pagmo calls; copies share one pool.
 struct ThreadedBfe {
-  int threads = 1;
+  std::shared_ptr<WorkerPool> pool;
 
   [[nodiscard]] pagmo::vector_double operator()(const pagmo::problem& p,
                                                 const pagmo::vector_double& dvs) const {
@@ -54,7 +119,7 @@ struct ThreadedBfe {
     const auto n = dvs.size() / dim;
     const auto* udp = p.extract<DesignUdp>();
     pagmo::vector_double out(n * 2);
-    auto work = [&](std::size_t begin, std::size_t end) {
+    const std::function<void(std::size_t, std::size_t)> work = [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
         const pagmo::vector_double x(dvs.begin() + std::ptrdiff_t(i * dim),
                                      dvs.begin() + std::ptrdiff_t((i + 1) * dim));
@@ -63,14 +128,7 @@ struct ThreadedBfe {
         out[2 * i + 1] = f[1];
       }
     };
-    const auto t = std::size_t(std::max(1, threads));
-    if (t == 1 || n < 2) {
-      work(0, n);
-    } else {
-      std::vector<std::thread> pool;
-      for (std::size_t k = 0; k < t; ++k) pool.emplace_back(work, n * k / t, n * (k + 1) / t);
-      for (auto& th : pool) th.join();
-    }
+    pool->run(n, work);
     return out;
   }
 };
@@ -95,7 +153,7 @@ DesignResult design_nsga2(const BezierDesignProblem& problem, const OptimizerOpt
   const auto start = std::chrono::steady_clock::now();
   std::atomic<long long> evaluations{0};
   pagmo::problem prob{DesignUdp{&problem, &evaluations}};
-  const pagmo::bfe bfe{ThreadedBfe{options.threads}};
+  const pagmo::bfe bfe{ThreadedBfe{std::make_shared<WorkerPool>(options.threads)}};
   pagmo::population pop(prob, bfe, pagmo::population::size_type(options.population), options.seed);
   // One generation per evolve call, so that progress can be reported; NSGA-II keeps no state
   // between calls but its random engine, which is reseeded deterministically each time.
