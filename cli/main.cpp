@@ -1,7 +1,10 @@
 // The takt command: wires each subcommand's options to a library call.
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <functional>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "design.hpp"
 #include "evaluate.hpp"
@@ -26,24 +29,27 @@ int fail(const std::string& message, int status = kInputErrorStatus) {
 int run(int argc, char** argv) {
   CLI::App app{"takt: design, check and tune point-to-point motion profiles for wafer-transfer robots"};
   app.require_subcommand(1);
+  // Each subcommand: its options, where CLI11 fills them, and the call that runs it.
   takt::cli::EvaluateOptions evaluate;
   takt::cli::SampleOptions sample;
-  CLI::App* evaluate_cmd = takt::cli::add_evaluate(app, evaluate);
-  CLI::App* sample_cmd = takt::cli::add_sample(app, sample);
   takt::cli::DesignOptions design;
-  CLI::App* design_cmd = takt::cli::add_design(app, design);
   takt::cli::SimulateOptions simulate;
-  CLI::App* simulate_cmd = takt::cli::add_simulate(app, simulate);
   takt::cli::SpectrumOptions spectrum;
-  CLI::App* spectrum_cmd = takt::cli::add_spectrum(app, spectrum);
   takt::cli::ModalOptions modal;
-  CLI::App* modal_cmd = takt::cli::add_modal(app, modal);
   takt::cli::IlcOptions ilc;
-  CLI::App* ilc_cmd = takt::cli::add_ilc(app, ilc);
   takt::cli::IlcStepOptions ilc_step;
-  CLI::App* ilc_step_cmd = takt::cli::add_ilc_step(app, ilc_step);
   takt::cli::RsmOptions rsm;
-  CLI::App* rsm_cmd = takt::cli::add_rsm(app, rsm);
+  const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
+      {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
+      {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
+      {takt::cli::add_design(app, design), [&] { return takt::cli::run_design(design); }},
+      {takt::cli::add_simulate(app, simulate), [&] { return takt::cli::run_simulate(simulate); }},
+      {takt::cli::add_spectrum(app, spectrum), [&] { return takt::cli::run_spectrum(spectrum); }},
+      {takt::cli::add_modal(app, modal), [&] { return takt::cli::run_modal(modal); }},
+      {takt::cli::add_ilc(app, ilc), [&] { return takt::cli::run_ilc_command(ilc); }},
+      {takt::cli::add_ilc_step(app, ilc_step), [&] { return takt::cli::run_ilc_step(ilc_step); }},
+      {takt::cli::add_rsm(app, rsm), [&] { return takt::cli::run_rsm(rsm); }},
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -56,15 +62,9 @@ int run(int argc, char** argv) {
     return fail(what + " (see takt --help)");
   }
   try {
-    if (evaluate_cmd->parsed()) return takt::cli::run_evaluate(evaluate);
-    if (sample_cmd->parsed()) return takt::cli::run_sample(sample);
-    if (rsm_cmd->parsed()) return takt::cli::run_rsm(rsm);
-    if (design_cmd->parsed()) return takt::cli::run_design(design);
-    if (simulate_cmd->parsed()) return takt::cli::run_simulate(simulate);
-    if (spectrum_cmd->parsed()) return takt::cli::run_spectrum(spectrum);
-    if (modal_cmd->parsed()) return takt::cli::run_modal(modal);
-    if (ilc_cmd->parsed()) return takt::cli::run_ilc_command(ilc);
-    if (ilc_step_cmd->parsed()) return takt::cli::run_ilc_step(ilc_step);
+    for (const auto& [command, run_command] : commands) {
+      if (command->parsed()) return run_command();
+    }
   } catch (const takt::InputError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {
