@@ -12,10 +12,17 @@ endif()
 option(TAKT_BUILD_TESTS "Build the test suite" ON)
 option(TAKT_BUILD_BENCH "Build the benchmarks" ON)
 option(TAKT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# Off by default so that binaries run on any x86-64; on lets the compiler use the building machine's
+# FMA and vector units (a few ns less per evaluation; results differ in the last bits).
+option(TAKT_NATIVE "Tune the build for this machine (-march=native -ffp-contract=fast)" OFF)
 
 if(TAKT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(TAKT_NATIVE)
+  add_compile_options(-march=native -ffp-contract=fast)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
