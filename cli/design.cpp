@@ -13,6 +13,7 @@
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
+#include "takt/io/csv_table.hpp"
 #include "takt/io/design_spec.hpp"
 #include "takt/io/profile_spec.hpp"
 #include "takt/metrics/profile_metrics.hpp"
@@ -34,19 +35,10 @@ std::string pareto_csv(const BezierDesignProblem& problem, const DesignResult& r
   }
   csv += '\n';
   for (const DesignPoint& p : result.front) {
-    csv += format_number(p.objectives[0]);
-    csv += ',';
-    csv += format_number(p.objectives[1]);
     // x is (x1, x2, …): the CSV puts the velocity before the accel time.
-    csv += ',';
-    csv += format_number(p.x[1]);
-    csv += ',';
-    csv += format_number(p.x[0]);
-    for (size_t i = 2; i < p.x.size(); ++i) {
-      csv += ',';
-      csv += format_number(p.x[i]);
-    }
-    csv += '\n';
+    std::vector<double> row = {p.objectives[0], p.objectives[1], p.x[1], p.x[0]};
+    row.insert(row.end(), p.x.begin() + 2, p.x.end());
+    append_csv_row(csv, row);
   }
   return csv;
 }

@@ -69,7 +69,7 @@ CsvTable parse_csv_table(std::string_view text, std::string_view source) {
   return table;
 }
 
-void append_csv_row(std::string& csv, std::initializer_list<double> values) {
+void append_csv_row(std::string& csv, std::span<const double> values) {
   bool first = true;
   for (const double v : values) {
     if (!first) csv += ',';

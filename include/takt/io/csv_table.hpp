@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,9 @@ struct CsvTable {
 [[nodiscard]] CsvTable read_csv_table(const std::filesystem::path& path);
 
 /// Appends one row of numbers (shortest round-trip text, comma-separated) and a newline.
-void append_csv_row(std::string& csv, std::initializer_list<double> values);
+void append_csv_row(std::string& csv, std::span<const double> values);
+inline void append_csv_row(std::string& csv, std::initializer_list<double> values) {
+  append_csv_row(csv, std::span<const double>(values.begin(), values.size()));
+}
 
 }  // namespace takt
