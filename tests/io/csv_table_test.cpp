@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/input_error.hpp"
 #include "takt/error.hpp"
 
 namespace takt {
@@ -11,12 +12,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string error_of(const std::string& text) {
-  try {
-    (void)parse_csv_table(text, "data.csv");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { (void)parse_csv_table(text, "data.csv"); });
 }
 
 TEST(CsvTable, ReadsHeaderAndRowsWithSpacesAndCrLf) {

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/input_error.hpp"
 #include "takt/error.hpp"
 
 namespace takt {
@@ -57,12 +58,7 @@ TEST(DesignSpec, SingleSpecIsNotABatch) {
 
 TEST(DesignSpec, BatchErrorsNameTheMove) {
   auto error_of = [](const std::string& text) {
-    try {
-      (void)parse_design_input(text, "batch.toml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return test::input_error_of([&] { (void)parse_design_input(text, "batch.toml"); });
   };
   const std::string defaults =
       "[limits]\nvelocity = 800.0\nmotor_time_constant = 0.42\nacceleration = 1709.14\n";

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "support/input_error.hpp"
 #include "support/tolerances.hpp"
 #include "takt/error.hpp"
 #include "takt/metrics/profile_metrics.hpp"
@@ -17,12 +18,7 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 std::string error_of(const std::string& text) {
-  try {
-    (void)parse_profile_spec(text, "spec.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { (void)parse_profile_spec(text, "spec.toml"); });
 }
 
 constexpr const char* kTable9 = R"(

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "support/bezier_reference.hpp"
+#include "support/input_error.hpp"
 #include "support/tolerances.hpp"
 #include "takt/error.hpp"
 
@@ -16,12 +17,7 @@ using test::kRoundoff;
 using ::testing::HasSubstr;
 
 std::string error_of(const RampShape& shape, double velocity = 1.0) {
-  try {
-    BezierRamp ramp(shape, velocity, "accel");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { BezierRamp ramp(shape, velocity, "accel"); });
 }
 
 TEST(BezierRamp, RejectsEvenTooLowAndTooHighDegrees) {

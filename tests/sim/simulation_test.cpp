@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "support/input_error.hpp"
 #include "takt/error.hpp"
 #include "takt/io/robot_spec.hpp"
 #include "takt/physics/slip.hpp"
@@ -114,12 +115,7 @@ TEST(Simulation, WaferSlipsOnlyAboveTheThresholdAndMoreForMore) {
 TEST(RobotSpec, BadFilesNameTheKey) {
   using ::testing::HasSubstr;
   auto error_of = [](const std::string& text) {
-    try {
-      (void)parse_robot_spec(text, "robot.toml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return test::input_error_of([&] { (void)parse_robot_spec(text, "robot.toml"); });
   };
   EXPECT_THAT(error_of("rate = 0\n"), HasSubstr("robot.toml: rate"));
   EXPECT_THAT(error_of("[[mode]]\nfrequency = 12\ndamping = -0.1\ngain = 0.001\n"),
