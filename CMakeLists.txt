@@ -73,20 +73,32 @@ add_library(takt
   src/io/csv_table.cpp
   src/io/design_spec.cpp
   src/io/robot_spec.cpp
+  src/report/table.cpp
+  src/report/figure.cpp
+  src/report/html_report.cpp
+  src/study/study_spec.cpp
+  src/study/study.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp
 )
 add_library(takt::takt ALIAS takt)
+# The built-in study is examples/study.toml itself, compiled in: the file users copy is the default.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/study.toml TAKT_DEFAULT_STUDY)
+configure_file(cmake/default_study.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp @ONLY)
 target_include_directories(takt PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(takt PUBLIC cxx_std_20)
-target_compile_options(takt PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo)
+# GCC 12 warns on designated initializers that leave members at their defaults, which is their point.
+set(TAKT_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+target_compile_options(takt PRIVATE ${TAKT_WARNINGS})
+target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo
+  nlohmann_json::nlohmann_json)
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/metrics_json.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp)
+add_executable(takt_cli cli/main.cpp cli/metrics_json.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_compile_options(takt_cli PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(takt_cli PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # Install rules and a package config, so that `find_package(takt)` gives takt::takt.

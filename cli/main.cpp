@@ -14,6 +14,7 @@
 #include "sample.hpp"
 #include "simulate.hpp"
 #include "spectrum.hpp"
+#include "study.hpp"
 #include "takt/error.hpp"
 
 namespace {
@@ -39,6 +40,7 @@ int run(int argc, char** argv) {
   takt::cli::IlcOptions ilc;
   takt::cli::IlcStepOptions ilc_step;
   takt::cli::RsmOptions rsm;
+  takt::cli::StudyOptions study;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
       {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
@@ -49,6 +51,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_ilc(app, ilc), [&] { return takt::cli::run_ilc_command(ilc); }},
       {takt::cli::add_ilc_step(app, ilc_step), [&] { return takt::cli::run_ilc_step(ilc_step); }},
       {takt::cli::add_rsm(app, rsm), [&] { return takt::cli::run_rsm(rsm); }},
+      {takt::cli::add_study(app, study), [&] { return takt::cli::run_study_command(study); }},
   };
   try {
     app.parse(argc, argv);

@@ -8,9 +8,8 @@
 #include "takt/io/toml_reader.hpp"
 
 namespace takt {
-namespace {
 
-RobotModel build(TomlReader& root) {
+RobotModel read_robot(TomlReader& root) {
   RobotModel robot;
   robot.rate = root.optional_number("rate").value_or(robot.rate);
   if (auto servo = root.table("servo")) {
@@ -74,14 +73,45 @@ RobotModel build(TomlReader& root) {
   return robot;
 }
 
-}  // namespace
-
 RobotModel parse_robot_spec(std::string_view toml_text, std::string_view source) {
-  return read_toml(toml_text, source, [](TomlReader& root) { return build(root); });
+  return read_toml(toml_text, source, [](TomlReader& root) { return read_robot(root); });
 }
 
 RobotModel load_robot_spec(const std::filesystem::path& path) {
   return parse_robot_spec(read_text_file(path), path.string());
+}
+
+}  // namespace takt
+
+namespace takt {
+
+std::string format_robot_spec(const RobotModel& robot, std::string_view prefix) {
+  const std::string p(prefix);
+  std::string out;
+  if (!p.empty()) out.append("[").append(p, 0, p.size() - 1).append("]\n");
+  out += "rate = " + format_number(robot.rate) + "\n";
+  out += "[" + p + "servo]\nkind = \"" +
+         std::string(robot.servo.kind == ServoModel::Kind::kIdeal ? "ideal" : "p") + "\"\n";
+  out += "position_gain = " + format_number(robot.servo.position_gain) + "\n";
+  out += "motor_time_constant = " + format_number(robot.servo.motor_time_constant) + "\n";
+  out += "velocity_feedforward = " + format_number(robot.servo.velocity_feedforward) + "\n";
+  for (const ArmMode& m : robot.modes) {
+    out += "[[" + p + "mode]]\nfrequency = " + format_number(m.frequency) +
+           "\ndamping = " + format_number(m.damping) + "\ngain = " + format_number(m.gain) + "\n";
+  }
+  out += "[" + p + "sensor]\nnoise = " + format_number(robot.sensor_noise) + "\n";
+  out += "[" + p + "settling]\nband = " + format_number(robot.settling.band) +
+         "\nwindow = " + format_number(robot.settling.window) +
+         "\nrepeats = " + std::to_string(robot.settling.repeats) +
+         "\nseed = " + std::to_string(robot.settling.seed) + "\n";
+  if (robot.wafer) {
+    const WaferModel& w = *robot.wafer;
+    out += "[" + p + "wafer]\nfriction_coefficient = " + format_number(w.friction_coefficient) +
+           "\nmass = " + format_number(w.mass) + "\ntilt_accel_deg = " + format_number(w.tilt_accel_deg) +
+           "\ntilt_decel_deg = " + format_number(w.tilt_decel_deg) + "\ndrag = " + format_number(w.drag) +
+           "\n";
+  }
+  return out;
 }
 
 }  // namespace takt

@@ -37,13 +37,17 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-// A standard normal number for sample k of repeat r (Box–Muller on two hashed uniforms).
-double sensor_noise(unsigned seed, int repeat, long long k) {
+}  // namespace
+
+// Box–Muller on two hashed uniforms.
+double laser_noise(unsigned seed, int repeat, long long k) {
   const std::uint64_t key = mix(mix(std::uint64_t(seed)) ^ (std::uint64_t(repeat) << 40) ^ std::uint64_t(k));
   const double u1 = (double(key >> 11) + 0.5) * 0x1.0p-53;
   const double u2 = double(mix(key) >> 11) * 0x1.0p-53;
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
+
+namespace {
 
 struct Slip {
   double accel_limit = INFINITY;  // the wafer slides past these (Eq 12–13 without a safety factor)
@@ -185,7 +189,7 @@ SimulationResult run(Command&& command_at, double duration, const RobotModel& ro
   for (int r = 0; r < robot.settling.repeats; ++r) {
     long long last_outside = -1;
     for (long long k = steps; k >= end_of_move; --k) {
-      const double z = tip[size_t(k)] + robot.sensor_noise * sensor_noise(robot.settling.seed, r, k);
+      const double z = tip[size_t(k)] + robot.sensor_noise * laser_noise(robot.settling.seed, r, k);
       if (std::abs(z) > robot.settling.band) {
         last_outside = k;
         break;

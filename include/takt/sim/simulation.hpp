@@ -55,6 +55,10 @@ struct SimulationResult {
 [[nodiscard]] SimulationResult simulate_command(std::span<const double> command, double duration,
                                                 const RobotModel& robot, bool keep_timeseries = false);
 
+/// The standard normal number the simulated laser adds (times RobotModel::sensor_noise) to servo
+/// sample k of noisy repeat r: a pure function of its arguments, the same on every platform.
+[[nodiscard]] double laser_noise(unsigned seed, int repeat, long long k);
+
 /// Exact discretisation of the arm modes driven by an axis acceleration that changes linearly over
 /// each step (a + j·τ): exact for constant-jerk profiles. A building block of simulate(), exposed
 /// for tests.

@@ -1,0 +1,40 @@
+#include "study.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "takt/report/figure.hpp"
+#include "takt/study/study.hpp"
+
+namespace takt::cli {
+
+CLI::App* add_study(CLI::App& app, StudyOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "study",
+      "Rerun the paper's whole comparison (designs, comparators, slip, simulation, ILC, response surface) "
+      "for a "
+      "robot and its moves, and write DIR/index.html with tables (DIR/tables/*.csv), figures (DIR/figures/), "
+      "DIR/study.toml and DIR/summary.json. Without STUDY.toml: the built-in study (examples/study.toml)");
+  cmd->add_option("spec", options.spec, "Study file (TOML, docs/study.md); default: the built-in study");
+  cmd->add_option("--out", options.out, "Output folder (created if missing)")->required();
+  cmd->add_flag("--no-plots", options.no_plots,
+                "Write the figures' data but do not render them (no gnuplot)");
+  return cmd;
+}
+
+int run_study_command(const StudyOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const StudySpec spec = options.spec.empty() ? default_study_spec() : load_study_spec(options.spec);
+  if (!options.no_plots) require_gnuplot();  // before any work, so that nothing is half written
+  const StudyResult result =
+      run_study(spec, [](const std::string& line) { std::cerr << "study: " << line << '\n'; });
+  std::cerr << "study: writing the report\n";
+  write_report(result.report, options.out, !options.no_plots);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cerr << "study: done in " << seconds << " s; open "
+            << (std::filesystem::path(options.out) / "index.html").string() << '\n';
+  return 0;
+}
+
+}  // namespace takt::cli

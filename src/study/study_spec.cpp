@@ -1,0 +1,269 @@
+#include "takt/study/study_spec.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "takt/error.hpp"
+#include "takt/io/robot_spec.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/physics/slip.hpp"
+#include "takt/profile/bezier_ramp.hpp"
+
+namespace takt {
+namespace {
+
+// The paper's moves, which its published profiles belong to.
+constexpr double kPaperLinearDistance = 680.0;
+constexpr double kPaperRotation = std::numbers::pi / 2;
+
+double positive(TomlReader& t, std::string_view key, std::string_view unit) {
+  const double v = t.number(key);
+  if (!(v > 0.0))
+    throw InputError(t.field(key) + " must be > 0 " + std::string(unit) + " (got " + format_number(v) + ")");
+  return v;
+}
+
+int odd_degree(long long degree, const std::string& field) {
+  if (degree < BezierRamp::kMinDegree || degree > BezierRamp::kMaxDegree || degree % 2 == 0) {
+    throw InputError(field + " must be an odd degree from " + std::to_string(BezierRamp::kMinDegree) +
+                     " to " + std::to_string(BezierRamp::kMaxDegree) + " (got " + std::to_string(degree) +
+                     ")");
+  }
+  return int(degree);
+}
+
+std::vector<int> degrees(TomlReader& t, std::string_view key) {
+  std::vector<int> out;
+  for (double d : t.numbers(key)) {
+    if (d != std::floor(d))
+      throw InputError(t.field(key) + " must hold whole numbers (got " + format_number(d) + ")");
+    out.push_back(odd_degree((long long)d, t.field(key)));
+  }
+  return out;
+}
+
+StudyMove read_move(TomlReader& m) {
+  StudyMove move;
+  move.name = m.string("name");
+  if (move.name.empty() ||
+      move.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
+    throw InputError(m.field("name") +
+                     " must be lower-case letters, digits, '_' or '-' (it names files; got \"" + move.name +
+                     "\")");
+  }
+  move.radius = m.optional_number("radius");
+  const std::string unit = move.radius ? "rad" : "mm";
+  move.distance = positive(m, "distance", unit);
+  move.max_velocity = positive(m, "velocity", unit + "/s");
+  move.motor_time_constant = positive(m, "motor_time_constant", "s");
+  if (move.radius && !(*move.radius > 0.0))
+    throw InputError(m.field("radius") + " must be > 0 mm (got " + format_number(*move.radius) + ")");
+  if (m.has("degrees")) {
+    move.degrees = degrees(m, "degrees");
+    if (move.degrees.empty()) throw InputError(m.field("degrees") + " must name at least one degree");
+  }
+  if (m.has("asymmetric")) {
+    const std::vector<int> pair = degrees(m, "asymmetric");
+    if (pair.size() != 2) throw InputError(m.field("asymmetric") + " must be [accel degree, decel degree]");
+    move.asymmetric = {pair[0], pair[1]};
+  }
+  if (m.has("paper")) {
+    const std::string paper = m.string("paper");
+    if (paper == "linear") {
+      move.paper = PaperMove::kLinear;
+    } else if (paper == "rotation") {
+      move.paper = PaperMove::kRotation;
+    } else if (paper != "none") {
+      throw InputError(m.field("paper") + " must be \"linear\", \"rotation\" or \"none\" (got \"" + paper +
+                       "\")");
+    }
+  }
+  // The paper's profiles were made for its own moves: compared with any other they mean nothing.
+  if (move.paper == PaperMove::kLinear &&
+      (move.rotary() || std::fabs(move.distance - kPaperLinearDistance) > 1e-9)) {
+    throw InputError(m.field("paper") + " = \"linear\" needs the paper's move: distance = 680 mm, no radius");
+  }
+  if (move.paper == PaperMove::kRotation &&
+      (!move.rotary() || std::fabs(move.distance - kPaperRotation) > 1e-9)) {
+    throw InputError(
+        m.field("paper") +
+        " = \"rotation\" needs the paper's move: distance = 1.5707963267948966 rad with a radius");
+  }
+  m.reject_unknown(
+      "in a move (allowed: name, distance, velocity, motor_time_constant, radius, degrees, "
+      "asymmetric, paper)");
+  return move;
+}
+
+InputShaper::Kind shaper_kind(const std::string& name, const std::string& field) {
+  for (auto kind :
+       {InputShaper::Kind::kZv, InputShaper::Kind::kZvd, InputShaper::Kind::kEi, InputShaper::Kind::kMzv}) {
+    if (to_string(kind) == name) return kind;
+  }
+  throw InputError(field + " must be \"zv\", \"zvd\", \"ei\" or \"mzv\" (got \"" + name + "\")");
+}
+
+StudySpec build(TomlReader& root, const std::filesystem::path& base) {
+  StudySpec spec;
+  spec.title = root.has("title") ? root.string("title") : "takt study";
+  if (auto w = root.table("wafer")) {
+    StudyWafer& wafer = spec.wafer;
+    wafer.friction_coefficient =
+        w->optional_number("friction_coefficient").value_or(wafer.friction_coefficient);
+    wafer.safety_factor = w->optional_number("safety_factor").value_or(wafer.safety_factor);
+    wafer.mass = w->optional_number("mass").value_or(wafer.mass);
+    wafer.tilt_accel_deg = w->optional_number("tilt_accel_deg").value_or(wafer.tilt_accel_deg);
+    wafer.tilt_decel_deg = w->optional_number("tilt_decel_deg").value_or(wafer.tilt_decel_deg);
+    wafer.drag = w->optional_number("drag").value_or(wafer.drag);
+    w->reject_unknown(
+        "(allowed: friction_coefficient, safety_factor, mass, tilt_accel_deg, tilt_decel_deg, drag)");
+    try {
+      (void)tilt_slip_limits({wafer.friction_coefficient, wafer.tilt_accel_deg, wafer.tilt_decel_deg,
+                              wafer.mass, wafer.drag, wafer.safety_factor});
+    } catch (const InputError& e) {
+      throw InputError(std::string("wafer: ") + e.what());
+    }
+  }
+  if (!root.has("move")) throw InputError("move is missing (one [[move]] table per move)");
+  std::set<std::string> names;
+  for (TomlReader m : root.tables("move")) {
+    spec.moves.push_back(read_move(m));
+    if (!names.insert(spec.moves.back().name).second)
+      throw InputError(m.field("name") + " \"" + spec.moves.back().name + "\" names two moves");
+  }
+  if (spec.moves.empty()) throw InputError("move must hold at least one move");
+  if (auto o = root.table("optimizer")) {
+    OptimizerOptions& opt = spec.optimizer;
+    if (o->has("population")) opt.population = int(std::clamp(o->integer("population"), -1LL, 1000000LL));
+    if (o->has("generations")) opt.generations = int(std::clamp(o->integer("generations"), -1LL, 1000000LL));
+    if (o->has("seed")) {
+      const long long seed = o->integer("seed");
+      if (seed < 0 || seed > 4294967295LL) throw InputError("optimizer.seed must be from 0 to 4294967295");
+      opt.seed = unsigned(seed);
+    }
+    if (o->has("threads")) opt.threads = int(std::clamp(o->integer("threads"), -1LL, 1024LL));
+    o->reject_unknown("(allowed: population, generations, seed, threads)");
+    try {
+      opt.validate();
+    } catch (const InputError& e) {
+      throw InputError(std::string("optimizer.") + e.what());
+    }
+  }
+  if (auto c = root.table("comparators")) {
+    spec.scurve_jerk_fraction =
+        c->optional_number("scurve_jerk_fraction").value_or(spec.scurve_jerk_fraction);
+    if (!(spec.scurve_jerk_fraction > 0.0 && spec.scurve_jerk_fraction <= 1.0)) {
+      throw InputError("comparators.scurve_jerk_fraction must be in (0, 1] (got " +
+                       format_number(spec.scurve_jerk_fraction) + ")");
+    }
+    if (c->has("shaper")) spec.shaper = shaper_kind(c->string("shaper"), "comparators.shaper");
+    c->reject_unknown("(allowed: scurve_jerk_fraction, shaper)");
+  }
+  if (auto i = root.table("ilc")) {
+    if (i->has("iterations")) spec.ilc.iterations = int(std::clamp(i->integer("iterations"), -1LL, 1000LL));
+    spec.ilc.gain = i->optional_number("gain").value_or(spec.ilc.gain);
+    spec.ilc.cutoff = i->optional_number("cutoff").value_or(spec.ilc.cutoff);
+    i->reject_unknown("(allowed: iterations, gain, cutoff)");
+    try {
+      spec.ilc.validate();
+    } catch (const InputError& e) {
+      throw InputError(std::string("ilc.") + e.what());
+    }
+  }
+  if (root.has("robot") && root.has("robot_file"))
+    throw InputError("give the robot either as [robot] or as robot_file, not both");
+  if (auto r = root.table("robot")) {
+    if (r->has("wafer")) throw InputError("robot.wafer: the study's wafer is its [wafer] table");
+    try {
+      spec.robot = read_robot(*r);
+    } catch (const InputError& e) {
+      throw InputError(std::string("robot.") + e.what());
+    }
+  } else if (root.has("robot_file")) {
+    const std::filesystem::path file = base / root.string("robot_file");
+    spec.robot = load_robot_spec(file);
+    if (spec.robot.wafer) throw InputError(file.string() + ": wafer: the study's wafer is its [wafer] table");
+  } else {
+    spec.robot = default_robot();
+    spec.robot.wafer.reset();
+  }
+  root.reject_unknown(
+      "in a study (allowed: title, wafer, move, optimizer, comparators, ilc, robot, robot_file)");
+  return spec;
+}
+
+std::string numbers(const std::vector<int>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + std::to_string(values[i]);
+  return out + "]";
+}
+
+std::string toml_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + '"';
+}
+
+}  // namespace
+
+std::string_view to_string(PaperMove move) {
+  switch (move) {
+    case PaperMove::kLinear:
+      return "linear";
+    case PaperMove::kRotation:
+      return "rotation";
+    case PaperMove::kNone:
+      break;
+  }
+  return "none";
+}
+
+StudySpec parse_study_spec(std::string_view toml_text, std::string_view source,
+                           const std::filesystem::path& base) {
+  return read_toml(toml_text, source, [&](TomlReader& root) { return build(root, base); });
+}
+
+StudySpec load_study_spec(const std::filesystem::path& path) {
+  return parse_study_spec(read_text_file(path), path.string(), path.parent_path());
+}
+
+StudySpec default_study_spec() {
+  return parse_study_spec(default_study_text(), "built-in study");
+}
+
+std::string format_study_spec(const StudySpec& spec) {
+  std::string out = "# The effective configuration of a takt study: every setting, the robot inline.\n";
+  out += "title = " + toml_string(spec.title) + "\n\n[wafer]\n";
+  const StudyWafer& w = spec.wafer;
+  out += "friction_coefficient = " + format_number(w.friction_coefficient) +
+         "\nsafety_factor = " + format_number(w.safety_factor) + "\nmass = " + format_number(w.mass) +
+         "\ntilt_accel_deg = " + format_number(w.tilt_accel_deg) +
+         "\ntilt_decel_deg = " + format_number(w.tilt_decel_deg) + "\ndrag = " + format_number(w.drag) + "\n";
+  for (const StudyMove& m : spec.moves) {
+    out += "\n[[move]]\nname = " + toml_string(m.name) + "\ndistance = " + format_number(m.distance) +
+           "\nvelocity = " + format_number(m.max_velocity) +
+           "\nmotor_time_constant = " + format_number(m.motor_time_constant) + "\n";
+    if (m.radius) out += "radius = " + format_number(*m.radius) + "\n";
+    out += "degrees = " + numbers(m.degrees) + "\n";
+    if (m.asymmetric) out += "asymmetric = " + numbers({m.asymmetric->first, m.asymmetric->second}) + "\n";
+    out += "paper = \"" + std::string(to_string(m.paper)) + "\"\n";
+  }
+  const OptimizerOptions& o = spec.optimizer;
+  out += "\n[optimizer]\npopulation = " + std::to_string(o.population) +
+         "\ngenerations = " + std::to_string(o.generations) + "\nseed = " + std::to_string(o.seed) +
+         "\nthreads = " + std::to_string(o.threads) + "\n";
+  out += "\n[comparators]\nscurve_jerk_fraction = " + format_number(spec.scurve_jerk_fraction) +
+         "\nshaper = \"" + std::string(to_string(spec.shaper)) + "\"\n";
+  out += "\n[ilc]\niterations = " + std::to_string(spec.ilc.iterations) +
+         "\ngain = " + format_number(spec.ilc.gain) + "\ncutoff = " + format_number(spec.ilc.cutoff) + "\n\n";
+  RobotModel robot = spec.robot;
+  robot.wafer.reset();
+  out += format_robot_spec(robot, "robot.");
+  return out;
+}
+
+}  // namespace takt
