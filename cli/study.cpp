@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "takt/error.hpp"
 #include "takt/report/figure.hpp"
 #include "takt/study/study.hpp"
 
@@ -27,11 +28,18 @@ int run_study_command(const StudyOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const StudySpec spec = options.spec.empty() ? default_study_spec() : load_study_spec(options.spec);
   if (!options.no_plots) require_gnuplot();  // before any work, so that nothing is half written
-  const StudyResult result =
-      run_study(spec, [](const std::string& line) { std::cerr << "study: " << line << '\n'; });
+  const std::string source = options.spec.empty() ? "built-in study" : options.spec;
+  const StudyResult result = [&] {
+    try {
+      return run_study(spec, [](const std::string& line) { std::cerr << "study: " << line << '\n'; });
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what());
+    }
+  }();
   std::cerr << "study: writing the report\n";
   write_report(result.report, options.out, !options.no_plots);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << result.summary_text;
   std::cerr << "study: done in " << seconds << " s; open "
             << (std::filesystem::path(options.out) / "index.html").string() << '\n';
   return 0;

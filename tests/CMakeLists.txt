@@ -26,6 +26,9 @@ add_executable(takt_tests
   io/profile_spec_test.cpp
   io/csv_table_test.cpp
   io/design_spec_test.cpp
+  report/table_test.cpp
+  report/figure_test.cpp
+  study/study_spec_test.cpp
 )
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(takt_tests PRIVATE takt GTest::gtest GTest::gmock rapidcheck Eigen3::Eigen)
@@ -37,6 +40,16 @@ gtest_discover_tests(takt_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
           DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
+
+# The study end to end (the built-in default, a reduced rerun, bad study files) and in a browser.
+add_test(NAME study.end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+          DATA=${CMAKE_CURRENT_SOURCE_DIR}/data HERE=${CMAKE_CURRENT_SOURCE_DIR}/study
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/study/study_test.sh)
+add_test(NAME study.renders_in_chromium
+  COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/study/render_test.sh)
+set_tests_properties(study.renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77)
 
 # The install rules and package config: a separate project finds and links takt::takt.
 # A sanitized takt needs the sanitizer runtime in the consumer too.

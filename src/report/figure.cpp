@@ -98,8 +98,8 @@ std::string xy_plots(const ReportFigure& f, const std::filesystem::path& csv) {
       gp << (first ? "" : ", ") << y << " with lines lw 1 dt 3 lc rgb \"#555555\" notitle";
       first = false;
     }
-    const std::string x = "column(" + quoted(f.columns[panel.x]) + ")";
-    const std::string y = "column(" + quoted(f.columns[panel.y]) + ")";
+    const std::string x = "column(" + quoted(f.columns.at(panel.x)) + ")";
+    const std::string y = "column(" + quoted(f.columns.at(panel.y)) + ")";
     for (std::size_t i = 0; i < f.series.size(); ++i) {
       const FigureSeries& s = f.series[i];
       gp << (first ? "" : ", \\\n     ") << (i == 0 ? quoted(csv.string()) : std::string("\"\""))
@@ -140,7 +140,8 @@ std::string figure_csv(const ReportFigure& f) {
     csv += '\n';
     for (std::size_t c = 0; c < f.categories.size(); ++c) {
       csv += csv_field(f.categories[c]);
-      for (const auto& s : f.series) csv.append(",").append(c < s.points.size() ? number_text(s.points[c].at(0)) : "");
+      for (const auto& s : f.series)
+        csv.append(",").append(c < s.points.size() ? number_text(s.points[c].at(0)) : "");
       csv += '\n';
     }
     return csv;

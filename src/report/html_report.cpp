@@ -22,12 +22,31 @@ th { background: #f2f2f2; }
 td.text { text-align: left; }
 td.empty { color: #aaa; text-align: center; }
 a.csv { font-weight: normal; font-size: 0.85em; margin-left: 0.6em; }
+div.summary h2 { margin-top: 0.4em; }
 .summary { background: #f4f8fc; border: 1px solid #bcd; border-radius: 6px; padding: 0.6em 1.2em; }
 .summary table { background: white; }
 figure { margin: 1.2em 0; }
 figure img { width: 100%; max-width: 960px; border: 1px solid #eee; }
 figcaption { font-size: 0.9em; color: #444; }
+p.missing { color: #b00; font-weight: bold; }
 p.note { font-size: 0.85em; color: #555; margin-top: -0.6em; }
+)";
+
+// A figure whose file is gone (a folder copied in part) says so in place of a broken image, and on
+// the console, where a browser test reads it.
+constexpr const char* kMissingFigures = R"(<script>
+function taktMissing(img) {
+  var note = document.createElement('p');
+  note.className = 'missing';
+  note.textContent = 'Figure file missing: ' + img.getAttribute('src');
+  img.replaceWith(note);
+  console.error('takt report: missing figure ' + img.getAttribute('src'));
+}
+document.querySelectorAll('figure img').forEach(function (img) {
+  if (img.complete && img.naturalWidth === 0) taktMissing(img);
+  else img.addEventListener('error', function () { taktMissing(img); });
+});
+</script>
 )";
 
 void check_id(const std::string& id, const char* what) {
@@ -46,7 +65,11 @@ std::string report_html(const Report& report, bool with_figures) {
                      html_escape(report.title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
   html += "<h1>" + html_escape(report.title) + "</h1>\n<nav>";
   for (const auto& s : report.sections) html += "<a href=\"#" + s.id + "\">" + html_escape(s.title) + "</a>";
-  html += "</nav>\n<div class=\"summary\" id=\"summary\">\n" + report.summary_html + "</div>\n";
+  html += "</nav>\n<div class=\"summary\" id=\"" + report.summary.id + "\">\n<h2>" +
+          html_escape(report.summary.title) + "</h2>\n";
+  for (const auto& t : report.summary.tables) html += table_html(t);
+  for (const auto& p : report.summary.paragraphs) html += p;
+  html += "</div>\n";
   for (const auto& s : report.sections) {
     html += "<section id=\"" + s.id + "\">\n<h2>" + html_escape(s.title) + "</h2>\n";
     for (const auto& p : s.paragraphs) html += p;
@@ -64,13 +87,17 @@ std::string report_html(const Report& report, bool with_figures) {
     }
     html += "</section>\n";
   }
+  html += kMissingFigures;
   html += "</body>\n</html>\n";
   return html;
 }
 
 void write_report(const Report& report, const std::filesystem::path& dir, bool with_figures) {
   std::set<std::string> tables, figures;
-  for (const auto& s : report.sections) {
+  std::vector<const ReportSection*> sections = {&report.summary};
+  for (const auto& s : report.sections) sections.push_back(&s);
+  for (const ReportSection* section : sections) {
+    const ReportSection& s = *section;
     for (const auto& t : s.tables) {
       check_id(t.id, "table");
       if (!tables.insert(t.id).second) throw std::logic_error("report table id " + t.id + " twice");
@@ -82,7 +109,8 @@ void write_report(const Report& report, const std::filesystem::path& dir, bool w
   }
   create_output_folder(dir / "tables", "--out");
   create_output_folder(dir / "figures", "--out");
-  for (const auto& s : report.sections) {
+  for (const ReportSection* section : sections) {
+    const ReportSection& s = *section;
     for (const auto& t : s.tables)
       write_file_atomically(dir / "tables" / (t.id + ".csv"), table_csv(t), "--out");
     for (const auto& f : s.figures) {

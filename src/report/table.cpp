@@ -44,7 +44,8 @@ std::string csv_text(const std::string& text) {
 
 std::string table_csv(const ReportTable& table) {
   std::string csv;
-  for (std::size_t i = 0; i < table.columns.size(); ++i) csv.append(i ? "," : "").append(csv_text(table.columns[i]));
+  for (std::size_t i = 0; i < table.columns.size(); ++i)
+    csv.append(i ? "," : "").append(csv_text(table.columns[i]));
   csv += '\n';
   for (const auto& row : table.rows) {
     for (std::size_t i = 0; i < row.size(); ++i) {

@@ -847,8 +847,8 @@ Json candidate_json(const Candidate& c) {
           {"peak_jerk", std::isfinite(c.metrics.peak_jerk) ? Json(c.metrics.peak_jerk) : Json(nullptr)}};
 }
 
-std::string summary_html(const StudySpec& spec, const std::vector<MoveStudy>& moves) {
-  std::string html = "<h2 style=\"margin-top:0.4em\">Summary: which profile this robot should run</h2>\n";
+ReportSection summary_section(const StudySpec& spec, const std::vector<MoveStudy>& moves) {
+  ReportSection summary{.id = "summary", .title = "Summary: which profile this robot should run"};
   ReportTable t{.id = "summary", .title = "Recommended profile per move"};
   t.columns = {"move",
                "recommended profile",
@@ -866,28 +866,28 @@ std::string summary_html(const StudySpec& spec, const std::vector<MoveStudy>& mo
     t.add_row({m.move->name, c.name, c.metrics.travel_time, cell(*c.sim.settling_time * 1000.0),
                cell(c.sim.move_and_settle()), c.slip_factor});
   }
-  html += table_html(t);
-  html += html_paragraph(
+  summary.tables.push_back(t);
+  summary.paragraphs.push_back(html_paragraph(
       "Recommended: the shortest move-and-settle (travel time + settling time on the simulated robot) among "
       "the "
       "profiles that settle within the window, whose simulated wafer does not slip, and that keep the slip "
       "safety factor of " +
       format_significant(spec.wafer.safety_factor, 3) + " against the real slip thresholds (friction μs = " +
       format_significant(spec.wafer.friction_coefficient, 3) +
-      "). The tables below give every candidate's verdict.");
+      "). The tables below give every candidate's verdict."));
   for (const MoveStudy& m : moves) {
     if (m.move->paper == PaperMove::kNone) continue;
     const Candidate* q = find(m, "paper quintic");
     if (!q) continue;
     const double peak = m.move->rotary() ? q->peak_slip_acceleration : q->metrics.peak_acceleration;
     const double limit = m.move->rotary() ? paper::kRotationSlipLimit : paper::kLinearSlipLimit;
-    html += html_paragraph(
+    summary.paragraphs.push_back(html_paragraph(
         "The paper's quintic profile for the " + m.move->name + " move peaks at " +
         format_significant(peak, 5) + " " + m.move->unit() + "/s² when computed exactly: " +
         format_significant(percent_difference(peak, limit), 3) + " % " + (peak > limit ? "over" : "under") +
-        " its own limit of " + format_significant(limit, 4) + " " + m.move->unit() + "/s².");
+        " its own limit of " + format_significant(limit, 4) + " " + m.move->unit() + "/s²."));
   }
-  return html;
+  return summary;
 }
 
 }  // namespace
@@ -920,7 +920,7 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
   StudyResult result;
   Report& report = result.report;
   report.title = spec.title;
-  report.summary_html = summary_html(spec, moves);
+  report.summary = summary_section(spec, moves);
 
   ReportSection design{.id = "design", .title = "1. Bezier designs and the paper's Table 5"};
   design.paragraphs.push_back(html_paragraph(
@@ -996,6 +996,18 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
   summary["seed"] = spec.optimizer.seed;
   summary["wall_time"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.summary_json = summary.dump(2) + "\n";
+  for (const MoveStudy& m : moves) {
+    result.summary_text += m.move->name + ": ";
+    if (!m.recommended) {
+      result.summary_text += "no profile settles within the window and keeps the wafer from slipping\n";
+      continue;
+    }
+    const Candidate& c = m.candidates[*m.recommended];
+    result.summary_text += c.name + " (travel " + format_significant(c.metrics.travel_time, 5) +
+                           " s, settling " + format_significant(*c.sim.settling_time * 1000.0, 4) +
+                           " ms, move-and-settle " + format_significant(*c.sim.move_and_settle(), 5) +
+                           " s, slip margin " + format_significant(c.slip_factor, 4) + ")\n";
+  }
   report.extra_files = {{"study.toml", format_study_spec(spec)}, {"summary.json", result.summary_json}};
   return result;
 }

@@ -118,9 +118,24 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
     wafer.drag = w->optional_number("drag").value_or(wafer.drag);
     w->reject_unknown(
         "(allowed: friction_coefficient, safety_factor, mass, tilt_accel_deg, tilt_decel_deg, drag)");
+    const auto require = [&](bool ok, const char* key, const std::string& rule, double value) {
+      if (!ok) throw InputError(w->field(key) + " must be " + rule + " (got " + format_number(value) + ")");
+    };
+    require(wafer.friction_coefficient > 0.0, "friction_coefficient", "> 0", wafer.friction_coefficient);
+    require(wafer.safety_factor >= 1.0, "safety_factor", ">= 1", wafer.safety_factor);
+    require(wafer.mass > 0.0, "mass", "> 0 kg", wafer.mass);
+    require(wafer.tilt_accel_deg >= 0.0 && wafer.tilt_accel_deg <= 10.0, "tilt_accel_deg",
+            "in [0, 10] degrees", wafer.tilt_accel_deg);
+    require(wafer.tilt_decel_deg >= 0.0 && wafer.tilt_decel_deg <= 10.0, "tilt_decel_deg",
+            "in [0, 10] degrees", wafer.tilt_decel_deg);
+    require(wafer.drag >= 0.0, "drag", ">= 0 N", wafer.drag);
     try {
-      (void)tilt_slip_limits({wafer.friction_coefficient, wafer.tilt_accel_deg, wafer.tilt_decel_deg,
-                              wafer.mass, wafer.drag, wafer.safety_factor});
+      (void)tilt_slip_limits({.friction_coefficient = wafer.friction_coefficient,
+                              .tilt_accel_deg = wafer.tilt_accel_deg,
+                              .tilt_decel_deg = wafer.tilt_decel_deg,
+                              .wafer_mass = wafer.mass,
+                              .drag = wafer.drag,
+                              .safety_factor = wafer.safety_factor});
     } catch (const InputError& e) {
       throw InputError(std::string("wafer: ") + e.what());
     }
@@ -144,11 +159,7 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
     }
     if (o->has("threads")) opt.threads = int(std::clamp(o->integer("threads"), -1LL, 1024LL));
     o->reject_unknown("(allowed: population, generations, seed, threads)");
-    try {
-      opt.validate();
-    } catch (const InputError& e) {
-      throw InputError(std::string("optimizer.") + e.what());
-    }
+    opt.validate();  // its messages name optimizer.KEY
   }
   if (auto c = root.table("comparators")) {
     spec.scurve_jerk_fraction =
@@ -168,7 +179,10 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
     try {
       spec.ilc.validate();
     } catch (const InputError& e) {
-      throw InputError(std::string("ilc.") + e.what());
+      // Its messages name the command's options (--gain); here they are keys of [ilc].
+      std::string what = e.what();
+      if (what.rfind("--", 0) == 0) what.erase(0, 2);
+      throw InputError("ilc." + what);
     }
   }
   if (root.has("robot") && root.has("robot_file"))

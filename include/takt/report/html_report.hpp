@@ -21,7 +21,7 @@ struct ReportSection {
 /// A whole report: a summary at the top, then its sections.
 struct Report {
   std::string title;
-  std::string summary_html;  ///< the block shown first (already HTML)
+  ReportSection summary;  ///< shown first, boxed
   std::vector<ReportSection> sections;
   std::vector<std::pair<std::string, std::string>> extra_files;  ///< name in the folder, content
 };

@@ -16,6 +16,7 @@ using StudyProgress = std::function<void(const std::string&)>;
 struct StudyResult {
   Report report;
   std::string summary_json;
+  std::string summary_text;  ///< one line per move: the recommended profile and its figures
 };
 
 /// Runs the paper's whole comparison for each move of `spec` (docs/study.md): Bezier designs beside

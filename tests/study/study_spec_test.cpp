@@ -1,0 +1,89 @@
+#include "takt/study/study_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "support/input_error.hpp"
+#include "takt/io/robot_spec.hpp"
+
+namespace takt {
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(StudySpec, TheBuiltInStudyIsExamplesStudyToml) {
+  EXPECT_EQ(default_study_text(), read(TAKT_EXAMPLES_DIR "/study.toml"));
+}
+
+TEST(StudySpec, TheDefaultIsThePapersCase) {
+  const StudySpec spec = default_study_spec();
+  ASSERT_EQ(spec.moves.size(), 2u);
+  const StudyMove& linear = spec.moves[0];
+  EXPECT_EQ(linear.name, "linear");
+  EXPECT_EQ(linear.distance, 680.0);
+  EXPECT_EQ(linear.max_velocity, 800.0);
+  EXPECT_EQ(linear.motor_time_constant, 0.42);
+  EXPECT_FALSE(linear.rotary());
+  ASSERT_TRUE(linear.asymmetric);
+  EXPECT_EQ(*linear.asymmetric, std::pair(5, 3));
+  EXPECT_EQ(linear.paper, PaperMove::kLinear);
+  const StudyMove& rotation = spec.moves[1];
+  EXPECT_EQ(rotation.distance, std::numbers::pi / 2);
+  EXPECT_EQ(rotation.radius, 660.0);
+  EXPECT_EQ(rotation.paper, PaperMove::kRotation);
+  EXPECT_EQ(spec.wafer.friction_coefficient, 0.21);
+  EXPECT_EQ(spec.wafer.safety_factor, 1.2);
+  EXPECT_EQ(spec.wafer.tilt_decel_deg, 0.07433);
+  // The study's robot is the built-in robot without its wafer (the study's [wafer] replaces it).
+  RobotModel builtin = default_robot();
+  builtin.wafer.reset();
+  EXPECT_EQ(format_robot_spec(spec.robot), format_robot_spec(builtin));
+  EXPECT_FALSE(spec.robot.wafer);
+}
+
+TEST(StudySpec, TheEffectiveConfigurationReadsBackAsTheSameStudy) {
+  StudySpec spec = default_study_spec();
+  spec.wafer.friction_coefficient = 0.1 + 0.2;  // not a short decimal: must round-trip exactly
+  spec.moves[0].degrees = {3, 7};
+  spec.shaper = InputShaper::Kind::kEi;
+  spec.robot.modes.push_back({30.0, 0.05, 0.001});
+  const std::string text = format_study_spec(spec);
+  const StudySpec back = parse_study_spec(text, "effective");
+  EXPECT_EQ(format_study_spec(back), text);
+  EXPECT_EQ(back.wafer.friction_coefficient, 0.1 + 0.2);
+  EXPECT_EQ(back.moves[0].degrees, (std::vector<int>{3, 7}));
+  EXPECT_EQ(back.shaper, InputShaper::Kind::kEi);
+  EXPECT_EQ(back.robot.modes.size(), 2u);
+}
+
+TEST(StudySpec, ErrorsNameTheSourceAndTheKey) {
+  const std::string move =
+      "[[move]]\nname = \"m\"\ndistance = 100.0\nvelocity = 500.0\nmotor_time_constant = 0.2\n";
+  const auto error = [](const std::string& text) {
+    return test::input_error_of([&] { (void)parse_study_spec(text, "s.toml"); });
+  };
+  EXPECT_EQ(parse_study_spec(move, "s.toml").moves[0].paper, PaperMove::kNone);
+  EXPECT_EQ(error(move + "degrees = [3, 6]\n"),
+            "s.toml: move[0].degrees must be an odd degree from 3 to 15 (got 6)");
+  EXPECT_NE(error(move + "paper = \"linear\"\n").find("move[0].paper = \"linear\" needs the paper's move"),
+            std::string::npos);
+  EXPECT_NE(error("[wafer]\nmass = 0.0\n" + move).find("s.toml: wafer.mass must be > 0 kg"),
+            std::string::npos);
+  EXPECT_NE(error(move + "[robot]\nrate = 10000\n[robot.servo]\nkind = \"pid\"\n").find("robot.servo.kind"),
+            std::string::npos);
+  EXPECT_NE(error("robot_file = \"r.toml\"\n" + move + "[robot]\nrate = 1000\n").find("not both"),
+            std::string::npos);
+  EXPECT_NE(error(move + "[comparators]\nshaper = 3\n").find("comparators.shaper"), std::string::npos);
+  EXPECT_NE(error("title = \"x\"\n").find("move is missing"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace takt

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# `takt study` end to end: the built-in study with its default budget, the report's links and
+# headline numbers; a reduced copy of examples/study.toml rerun from its effective study.toml gives
+# the same results; bad study files exit 2 with one line and write nothing.
+set -u
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# The built-in default, as `scripts/demo` runs it.
+if "$TAKT" study --out "$work/default" 2>"$work/log"; then
+  python3 "$HERE/check_report.py" "$work/default" || fail "default study report"
+else
+  fail "default study: $(tail -n 1 "$work/log")"
+fi
+grep -q "^study: design linear" "$work/log" || fail "no progress on stderr"
+
+# A reduced budget, rerun from the study.toml the report wrote: the same numbers.
+sed -e 's/^population = .*/population = 24/' -e 's/^generations = .*/generations = 30/' \
+  "$EXAMPLES/study.toml" >"$work/reduced.toml"
+"$TAKT" study "$work/reduced.toml" --out "$work/reduced" --no-plots 2>"$work/log" || fail "reduced: $(tail -n 1 "$work/log")"
+"$TAKT" study "$work/reduced/study.toml" --out "$work/rerun" --no-plots 2>"$work/log" || fail "rerun: $(tail -n 1 "$work/log")"
+strip() { grep -v '"wall_time"' "$1"; }
+[ "$(strip "$work/reduced/summary.json")" = "$(strip "$work/rerun/summary.json")" ] ||
+  fail "the effective study.toml does not reproduce the study"
+cmp -s "$work/reduced/study.toml" "$work/rerun/study.toml" || fail "study.toml does not round-trip"
+for t in "$work"/reduced/tables/*.csv; do
+  cmp -s "$t" "$work/rerun/tables/$(basename "$t")" || fail "rerun differs: tables/$(basename "$t")"
+done
+[ -e "$work/reduced/figures/pareto-linear.csv" ] && [ ! -e "$work/reduced/figures/pareto-linear.svg" ] ||
+  fail "--no-plots: figure data missing or figures rendered"
+
+# Bad study files: exit 2, one error line naming the file, no output folder.
+for bad in "$DATA"/bad/study/*.toml; do
+  rm -rf "$work/bad"
+  "$TAKT" study "$bad" --out "$work/bad" --no-plots >/dev/null 2>"$work/err"
+  status=$?
+  [ "$status" -eq 2 ] || fail "$(basename "$bad"): exit $status, expected 2"
+  [ "$(grep -c '^error:' "$work/err")" -eq 1 ] && tail -n 1 "$work/err" | grep -q "^error: .*$(basename "$bad")" ||
+    fail "$(basename "$bad"): '$(tail -n 1 "$work/err")'"
+  [ -e "$work/bad" ] && fail "$(basename "$bad"): wrote $work/bad"
+done
+
+echo "study: $failures failed"
+[ "$failures" -eq 0 ]
