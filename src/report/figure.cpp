@@ -118,7 +118,7 @@ std::string bar_plots(const ReportFigure& f, const std::filesystem::path& csv) {
   gp << "set title " << quoted(f.title) << "\nset ylabel " << quoted(f.bar_label) << "\nunset xlabel\n"
      << "set style data histograms\nset style histogram clustered gap 1\n"
      << "set style fill solid 0.85 border -1\nset boxwidth 0.9\nset yrange [0:*]\n"
-     << "set lmargin 16\nset rmargin 4\nset bmargin 14\n"
+     << "set lmargin 26\nset rmargin 4\nset bmargin 15\n"
      << "set xtics rotate by 50 right nomirror\nset key inside left top vertical Left reverse\n"
      << "set grid ytics\nplot ";
   for (std::size_t i = 0; i < f.series.size(); ++i) {

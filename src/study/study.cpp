@@ -627,7 +627,8 @@ ReportFigure residual_figure(const MoveStudy& m, bool with_ilc, const std::strin
                .y = 1,
                .x_label = "time after the move [s]",
                .y_label = "tip displacement [mm]",
-               .reference_lines = {m.robot.settling.band, -m.robot.settling.band}}};
+               .reference_lines = {m.robot.settling.band, -m.robot.settling.band},
+               .x_range = std::pair{0.0, m.robot.settling.window}}};
   const auto add = [&](const std::string& name, const SimulationResult& sim, Style style) {
     FigureSeries s{.name = name, .style = style};
     const std::size_t step = std::max<std::size_t>(1, std::size_t(std::lround(m.robot.rate / 2000.0)));
@@ -802,15 +803,21 @@ ReportSection rsm_section(const StudyProgress& progress) {
   ReportTable t2{.id = "rsm-table2", .title = "Table 2: coefficients of determination [%]"};
   t2.note = "Pooled terms: ";
   for (const auto& d : pooled.dropped) t2.note += d + " ";
-  t2.columns = {"model", "r2", "adj_r2", "pred_r2", "paper_r2", "paper_adj_r2", "paper_pred_r2"};
-  t2.add_row({"initial (full quadratic)", 100 * full.r2, 100 * full.adj_r2, 100 * full.pred_r2,
-              paper::kInitialFit[0], paper::kInitialFit[1], paper::kInitialFit[2]});
-  t2.add_row({"final (pooled)", 100 * pooled.r2, 100 * pooled.adj_r2, 100 * pooled.pred_r2,
-              paper::kFinalFit[0], paper::kFinalFit[1], paper::kFinalFit[2]});
+  t2.columns = {"model",    "r2",           "adj_r2",        "pred_r2",
+                "paper_r2", "paper_adj_r2", "paper_pred_r2", "largest_difference"};
+  const auto fit_row = [&](const char* name, const ResponseSurface& fit, const std::array<double, 3>& p) {
+    const std::array<double, 3> ours = {100 * fit.r2, 100 * fit.adj_r2, 100 * fit.pred_r2};
+    double largest = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) largest = std::max(largest, std::fabs(ours[i] - p[i]));
+    t2.add_row({name, ours[0], ours[1], ours[2], p[0], p[1], p[2], largest});
+  };
+  fit_row("initial (full quadratic)", full, paper::kInitialFit);
+  fit_row("final (pooled)", pooled, paper::kFinalFit);
   const auto anova_table = [](std::string id, std::string title, const ResponseSurface& s,
                               const std::vector<paper::AnovaRow>& published_rows) {
     ReportTable t{.id = std::move(id), .title = std::move(title)};
-    t.columns = {"term", "df", "adj_ss", "adj_ms", "f", "p", "paper_adj_ss", "paper_f", "paper_p"};
+    t.columns = {"term", "df",           "adj_ss",  "adj_ms",  "f",
+                 "p",    "paper_adj_ss", "paper_f", "paper_p", "f_difference"};
     for (const AnovaRow& r : s.anova) {
       const paper::AnovaRow* p = nullptr;
       for (const auto& row : published_rows) {
@@ -818,7 +825,8 @@ ReportSection rsm_section(const StudyProgress& progress) {
       }
       t.add_row({r.term, double(r.df), r.adj_ss, r.adj_ms, cell(r.f), cell(r.p),
                  p ? TableCell(p->adj_ss) : TableCell{}, p ? cell(p->f) : TableCell{},
-                 p ? cell(p->p) : TableCell{}});
+                 p ? cell(p->p) : TableCell{},
+                 p && p->f && std::isfinite(r.f) ? TableCell(r.f - *p->f) : TableCell{}});
     }
     return t;
   };
