@@ -238,7 +238,9 @@ ReportTable design_table(const MoveStudy& m) {
                 .note = "Designed under the friction limit of Eq 6 (" +
                         format_significant(m.limits.design.acceleration, 5) + " " + move.unit() +
                         "/s²), peak acceleration computed exactly. Paper rows: the published parameters "
-                        "evaluated exactly; printed_travel_time is what the paper prints."};
+                        "evaluated exactly; printed_travel_time is what the paper prints, and "
+                        "design_vs_printed_percent how far the "
+                        "design's travel time is from it."};
   t.columns = {"profile",
                "accel_time",
                "velocity",
@@ -248,7 +250,7 @@ ReportTable design_table(const MoveStudy& m) {
                "peak_acceleration",
                "acceleration_limit",
                "printed_travel_time",
-               "difference_percent"};
+               "design_vs_printed_percent"};
   for (const auto& [degree, result] : m.designs) {
     const Candidate* knee = find(m, degree_name(degree) + " design");
     const BezierProfile& b = *knee->profile.bezier();
@@ -855,6 +857,67 @@ Json candidate_json(const Candidate& c) {
           {"peak_jerk", std::isfinite(c.metrics.peak_jerk) ? Json(c.metrics.peak_jerk) : Json(nullptr)}};
 }
 
+// Why a move's recommendation won: its lead over the runner-up, and what ruled the others out.
+std::string why(const MoveStudy& m) {
+  std::map<std::string, std::vector<std::string>> rejected;  // reason -> profiles
+  std::size_t qualified = 0;
+  const Candidate* runner_up = nullptr;
+  for (std::size_t i = 0; i < m.candidates.size(); ++i) {
+    const Candidate& c = m.candidates[i];
+    if (c.eligible) {
+      ++qualified;
+      if (m.recommended && i != *m.recommended &&
+          (!runner_up || *c.sim.move_and_settle() < *runner_up->sim.move_and_settle()))
+        runner_up = &c;
+    } else {
+      const std::string reason =
+          c.verdict.rfind("slip factor", 0) == 0                 ? "slip margin under the safety factor"
+          : c.verdict.rfind("the simulated wafer slips", 0) == 0 ? "the wafer slips"
+                                                                 : "not settled in the window";
+      rejected[reason].push_back(c.name);
+    }
+  }
+  std::string text = m.move->name + ": ";
+  if (m.recommended) {
+    const Candidate& best = m.candidates[*m.recommended];
+    text += best.name + " settles in " + format_significant(*best.sim.settling_time * 1000.0, 3) + " ms";
+    if (runner_up) {
+      text += " and finishes " +
+              format_significant(*runner_up->sim.move_and_settle() - *best.sim.move_and_settle(), 3) +
+              " s before the runner-up, " + runner_up->name + " (move-and-settle " +
+              format_significant(*runner_up->sim.move_and_settle(), 5) + " s)";
+    }
+    text += ". ";
+  }
+  text += std::to_string(qualified) + " of " + std::to_string(m.candidates.size()) + " profiles qualify";
+  for (const auto& [reason, names] : rejected) {
+    text += "; " + reason + ": ";
+    for (std::size_t i = 0; i < names.size(); ++i) text += (i ? ", " : "") + names[i];
+  }
+  return text + ".";
+}
+
+// Where the model and the paper's measurements part: more than a quarter apart, or one settles within
+// the window and the other does not.
+std::string model_caveat(const MoveStudy& m) {
+  std::string parts;
+  for (const auto& c : m.candidates) {
+    if (!c.paper_settling) continue;
+    const double measured = *c.paper_settling;
+    if (c.sim.settling_time && std::fabs(*c.sim.settling_time - measured) <= 0.25 * measured) continue;
+    if (!c.sim.settling_time && measured > m.robot.settling.window) continue;  // both outlast the window
+    parts += (parts.empty() ? "" : "; ") + c.name + " (measured " + format_significant(measured * 1000.0, 3) +
+             " ms, model " +
+             (c.sim.settling_time ? format_significant(*c.sim.settling_time * 1000.0, 3) + " ms"
+                                  : std::string("not settled")) +
+             ")";
+  }
+  if (parts.empty()) return {};
+  return "Where the model and the paper's measurements part, " + m.move->name + " move: " + parts +
+         ". The recommendation is the model's; docs/robot-model.md says which parameters of the robot are "
+         "known and which were chosen.";
+}
+
 ReportSection summary_section(const StudySpec& spec, const std::vector<MoveStudy>& moves) {
   ReportSection summary{.id = "summary", .title = "Summary: which profile this robot should run"};
   ReportTable t{.id = "summary", .title = "Recommended profile per move"};
@@ -883,6 +946,11 @@ ReportSection summary_section(const StudySpec& spec, const std::vector<MoveStudy
       format_significant(spec.wafer.safety_factor, 3) + " against the real slip thresholds (friction μs = " +
       format_significant(spec.wafer.friction_coefficient, 3) +
       "). The tables below give every candidate's verdict."));
+  for (const MoveStudy& m : moves) summary.paragraphs.push_back(html_paragraph(why(m)));
+  for (const MoveStudy& m : moves) {
+    const std::string caveat = model_caveat(m);
+    if (!caveat.empty()) summary.paragraphs.push_back(html_paragraph(caveat));
+  }
   for (const MoveStudy& m : moves) {
     if (m.move->paper == PaperMove::kNone) continue;
     const Candidate* q = find(m, "paper quintic");
