@@ -31,6 +31,7 @@ find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Pagmo REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 
 include(GNUInstallDirs)
 
@@ -73,6 +74,9 @@ add_library(takt
   src/io/csv_table.cpp
   src/io/design_spec.cpp
   src/io/robot_spec.cpp
+  src/io/sha256.cpp
+  src/io/trajectory_manifest.cpp
+  src/io/trajectory_check.cpp
   src/report/table.cpp
   src/report/figure.cpp
   src/report/html_report.cpp
@@ -92,7 +96,7 @@ target_compile_features(takt PUBLIC cxx_std_20)
 set(TAKT_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 target_compile_options(takt PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json OpenSSL::Crypto)
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.

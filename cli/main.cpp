@@ -33,6 +33,7 @@ int run(int argc, char** argv) {
   // Each subcommand: its options, where CLI11 fills them, and the call that runs it.
   takt::cli::EvaluateOptions evaluate;
   takt::cli::SampleOptions sample;
+  takt::cli::CheckOptions check;
   takt::cli::DesignOptions design;
   takt::cli::SimulateOptions simulate;
   takt::cli::SpectrumOptions spectrum;
@@ -44,6 +45,7 @@ int run(int argc, char** argv) {
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
       {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
+      {takt::cli::add_check(app, check), [&] { return takt::cli::run_check(check); }},
       {takt::cli::add_design(app, design), [&] { return takt::cli::run_design(design); }},
       {takt::cli::add_simulate(app, simulate), [&] { return takt::cli::run_simulate(simulate); }},
       {takt::cli::add_spectrum(app, spectrum), [&] { return takt::cli::run_spectrum(spectrum); }},

@@ -1,5 +1,6 @@
 #include "takt/io/atomic_file.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,6 +13,17 @@ namespace takt {
 namespace {
 
 constexpr size_t kBufferSize = 1 << 16;
+
+// The permissions a plain create would give (0666 less the umask): mkstemp makes 0600. Read once,
+// before any thread could race on umask().
+mode_t creation_mode() {
+  static const mode_t mode = [] {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    return mode_t(0666 & ~mask);
+  }();
+  return mode;
+}
 
 }  // namespace
 
@@ -28,6 +40,7 @@ AtomicFile::AtomicFile(std::filesystem::path target, std::string_view field)
     throw InputError(field_ + ": cannot create a file in '" + folder.string() + "': " + std::strerror(errno));
   }
   temp_ = pattern;
+  (void)::fchmod(fd, creation_mode());
   file_ = ::fdopen(fd, "w");
   if (!file_) {
     ::close(fd);

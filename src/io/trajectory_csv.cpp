@@ -6,6 +6,7 @@
 
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
+#include "takt/io/sha256.hpp"
 #include "takt/profile/sampling.hpp"
 
 namespace takt {
@@ -36,7 +37,7 @@ char* put_row(char* out, double t, const State& s) {
 
 }  // namespace
 
-void write_trajectory_csv(const Profile& profile, double rate, const std::filesystem::path& path) {
+TrajectoryExport write_trajectory_csv(const Profile& profile, double rate, const std::filesystem::path& path) {
   const auto rows = double(sample_count(profile, rate, "--rate"));
   if (rows > kMaxSamples) {
     throw InputError("--rate " + format_number(rate) + " Hz would write " + format_number(rows) +
@@ -44,21 +45,32 @@ void write_trajectory_csv(const Profile& profile, double rate, const std::filesy
                      format_number(kMaxSamples) + ")");
   }
   AtomicFile file(path, "--out");
-  file.write("t,position,velocity,acceleration,jerk\n");
+  Sha256 sha;
+  TrajectoryExport written;
+  const auto write = [&](std::string_view bytes) {
+    sha.update(bytes);
+    file.write(bytes);
+  };
+  write("t,position,velocity,acceleration,jerk\n");
   constexpr int kRowsPerChunk = 256;
   char buffer[kRowsPerChunk * 5 * (kMaxNumberText + 1)];
   char* out = buffer;
   int in_chunk = 0;
   for_each_sample(profile, rate, [&](double t, const State& s) {
     out = put_row(out, t, s);
+    ++written.samples;
+    written.travel_time = t;
+    written.final_position = s.position;
     if (++in_chunk == kRowsPerChunk) {
-      file.write({buffer, size_t(out - buffer)});
+      write({buffer, size_t(out - buffer)});
       out = buffer;
       in_chunk = 0;
     }
   });
-  file.write({buffer, size_t(out - buffer)});
+  write({buffer, size_t(out - buffer)});
   file.commit();
+  written.sha256 = sha.hex_digest();
+  return written;
 }
 
 }  // namespace takt

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Same seed, same bytes: `takt design` on 1 and 2 threads, and twice on the same count, writes
+# byte-identical fronts and knees (knee.toml's comment names its source file, which differs here);
+# summary.json differs only in the run's own threads and wall_time.
+set -u
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+strip() { grep -v -e '"wall_time"' -e '"threads"' "$1"; }
+
+for example in design_cubic_linear design_quintic_cubic_paper design_cubic_rotational; do
+  for threads in 1 2; do
+    sed "s/^threads = .*/threads = $threads/" "$EXAMPLES/$example.toml" >"$work/$example-$threads.toml"
+    grep -q "^threads = $threads" "$work/$example-$threads.toml" || fail "$example: no threads key to set"
+  done
+  "$TAKT" design "$work/$example-1.toml" --out "$work/$example/one" 2>/dev/null || fail "$example: 1 thread"
+  "$TAKT" design "$work/$example-2.toml" --out "$work/$example/two" 2>/dev/null || fail "$example: 2 threads"
+  "$TAKT" design "$work/$example-2.toml" --out "$work/$example/again" 2>/dev/null || fail "$example: rerun"
+  for run in two again; do
+    for f in "$work/$example/one"/*.csv; do
+      cmp -s "$f" "$work/$example/$run/$(basename "$f")" || fail "$example: $(basename "$f") differs ($run)"
+    done
+    cmp -s <(grep -v '^#' "$work/$example/one/knee.toml") <(grep -v '^#' "$work/$example/$run/knee.toml") ||
+      fail "$example: knee.toml differs ($run)"
+    [ "$(strip "$work/$example/one/summary.json")" = "$(strip "$work/$example/$run/summary.json")" ] ||
+      fail "$example: summary.json differs beyond threads and wall_time ($run)"
+  done
+  [ "$(wc -l <"$work/$example/one/pareto.csv")" -gt 10 ] || fail "$example: a front of fewer than 10 designs"
+done
+echo "determinism: $failures failed"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Exports a controller can trust: `takt sample --sidecar` + `takt check` catch changed, cut-short and
+# out-of-limit files; a `takt sample` killed (SIGKILL) in the middle of a large export leaves the target
+# path holding nothing or the complete previous file, never a part.
+set -u
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect_error() {  # expect_error WHAT PATTERN COMMAND...: exit 2 and one error line matching PATTERN
+  local what=$1 pattern=$2
+  shift 2
+  "$@" >"$work/out" 2>"$work/err"
+  local status=$?
+  [ "$status" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q -e "$pattern" "$work/err" ||
+    fail "$what: exit $status, '$(cat "$work/err")'"
+  [ -s "$work/out" ] && fail "$what: printed output"
+}
+
+spec="$EXAMPLES/quintic_cubic_linear.toml"
+"$TAKT" sample "$spec" --rate 10000 --out "$work/move.csv" --sidecar || fail "sample --sidecar"
+[ -f "$work/move.csv.json" ] || fail "no sidecar"
+[ "$(stat -c %a "$work/move.csv")" = "$(umask -S >/dev/null; printf '%o' $((0666 & ~$(umask))))" ] ||
+  fail "the export's permissions $(stat -c %a "$work/move.csv") ignore the umask"
+"$TAKT" check "$work/move.csv" >"$work/check.json" || fail "check of a fresh export"
+grep -q '"ok": true' "$work/check.json" && grep -q '"samples": 15303' "$work/check.json" || fail "check output"
+grep -q "$(sha256sum "$work/move.csv" | cut -c1-64)" "$work/move.csv.json" || fail "sidecar sha256 is not the file's"
+# Every data row plus the header, as the sidecar states.
+[ "$(($(wc -l <"$work/move.csv") - 1))" -eq 15303 ] || fail "row count"
+
+# One digit changed: the hash says so.
+cp "$work/move.csv" "$work/edit.csv"
+sed 's/"file": "move.csv"/"file": "edit.csv"/' "$work/move.csv.json" >"$work/edit.csv.json"
+sed -i '5000s/^\([0-9.]*\),\([0-9]\)/\1,9/' "$work/edit.csv"
+expect_error "changed file" "edit.csv: sha256 differs" "$TAKT" check "$work/edit.csv"
+# Cut short at a line end: without the sidecar the end is not at rest, with it the hash differs.
+head -n 9000 "$work/move.csv" >"$work/cut.csv"
+expect_error "cut file" "cut.csv:9000: the move must end at rest" "$TAKT" check "$work/cut.csv"
+head -c 300000 "$work/move.csv" >"$work/part.csv"
+expect_error "cut mid-line" "part.csv:.*no newline" "$TAKT" check "$work/part.csv"
+# NaN, time going back, a sidecar for another file, limits.
+sed '100s/^\([^,]*\),[^,]*/\1,nan/' "$work/move.csv" >"$work/nan.csv"
+expect_error "NaN" "nan.csv:100: column position is not a finite number" "$TAKT" check "$work/nan.csv"
+sed '101s/^[^,]*/0.001/' "$work/move.csv" >"$work/back.csv"
+expect_error "time back" "back.csv:101: time must increase" "$TAKT" check "$work/back.csv"
+cp "$work/move.csv.json" "$work/other.json"
+expect_error "other sidecar" "the sidecar describes \"move.csv\"" "$TAKT" check "$work/cut.csv" --sidecar "$work/other.json"
+expect_error "velocity limit" "move.csv:[0-9]*: velocity .* exceeds the limit 700" "$TAKT" check "$work/move.csv" --velocity 700
+expect_error "bad limit" "--jerk must be a finite number > 0" "$TAKT" check "$work/move.csv" --jerk -1
+"$TAKT" check "$work/move.csv" --velocity 749 --acceleration 1927 --deceleration 1575 --jerk 49775 >/dev/null ||
+  fail "check within the profile's own peaks"
+printf '{"format": "takt-trajectory-1", "file": "move.csv"}\n' >"$work/bad.json"
+expect_error "sidecar missing keys" "bad.json: kind is missing" "$TAKT" check "$work/move.csv" --sidecar "$work/bad.json"
+
+# SIGKILL during a large export (~90 MB at 500 kHz): the target holds the previous file or the
+# complete new one. The first round has no previous file: nothing or the complete file.
+big="$EXAMPLES/cubic_linear.toml"
+"$TAKT" sample "$big" --rate 500000 --out "$work/full.csv" || fail "large export"
+target="$work/export/move.csv"
+mkdir -p "$work/export"
+interrupted=0
+for delay in 0.02 0.05 0.1 0.15 0.2 0.3; do
+  [ -e "$target" ] && cp "$target" "$work/previous.csv"
+  "$TAKT" sample "$big" --rate 500000 --out "$target" &
+  pid=$!
+  sleep "$delay"
+  kill -KILL "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  if ls "$work/export"/.move.csv.tmp-* >/dev/null 2>&1; then
+    interrupted=$((interrupted + 1))  # killed while writing: its temporary file stays behind
+    rm -f "$work/export"/.move.csv.tmp-*
+  fi
+  if [ -e "$target" ]; then
+    if [ -e "$work/previous.csv" ]; then
+      cmp -s "$target" "$work/previous.csv" || cmp -s "$target" "$work/full.csv" ||
+        fail "after SIGKILL at ${delay}s the target is neither the previous nor the complete file"
+    else
+      cmp -s "$target" "$work/full.csv" || fail "after SIGKILL at ${delay}s the target is a partial file"
+    fi
+  fi
+  # The round's end state for the next: a complete previous file, from a small export.
+  [ -e "$target" ] || "$TAKT" sample "$EXAMPLES/cubic_linear.toml" --rate 100 --out "$target"
+done
+[ "$interrupted" -ge 1 ] || fail "no SIGKILL landed during an export (the test did not test)"
+
+echo "export: $failures failed ($interrupted kills landed mid-export)"
+[ "$failures" -eq 0 ]
