@@ -41,6 +41,14 @@ add_test(NAME cli.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
           DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
 
+# Every bad input file; exports a controller can trust (sidecar, takt check, SIGKILL mid-export);
+# same seed, same bytes.
+foreach(name bad_inputs exports determinism)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+            DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh)
+endforeach()
+
 # The study end to end (the built-in default, a reduced rerun, bad study files) and in a browser.
 add_test(NAME study.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# End-to-end runs of the takt command: the paper's examples evaluate and sample; bad files exit 2
-# with one error line and leave no output file. Needs TAKT, EXAMPLES and DATA in the environment.
+# End-to-end runs of the takt command on the paper's examples (bad files: bad_inputs_test.sh)
+# Needs TAKT, EXAMPLES and DATA in the environment.
 set -u
 failures=0
 checks=0
@@ -49,21 +49,6 @@ check
 [ "$(tail -n 1 "$csv" | cut -d, -f2)" = "680" ] || fail "second export incomplete"
 ls -a "$work" | grep -q 'tmp-' && fail "a temporary file was left behind"
 
-# Bad input: exit 2, one line beginning 'error:' that names the file, no output file.
-for bad in "$DATA"/bad/*.toml; do
-  check
-  out="$work/bad.csv"
-  rm -f "$out"
-  "$TAKT" sample "$bad" --rate 1000 --out "$out" 2>"$work/err" >/dev/null
-  status=$?
-  [ "$status" -eq 2 ] || fail "$(basename "$bad"): exit $status, expected 2"
-  [ "$(wc -l <"$work/err")" -eq 1 ] || fail "$(basename "$bad"): stderr has $(wc -l <"$work/err") lines"
-  grep -q "^error: .*$(basename "$bad")" "$work/err" || fail "$(basename "$bad"): message '$(cat "$work/err")'"
-  [ -e "$out" ] && fail "$(basename "$bad"): output file written"
-  "$TAKT" evaluate "$bad" >/dev/null 2>&1
-  [ $? -eq 2 ] || fail "$(basename "$bad"): evaluate did not exit 2"
-done
-
 # Response surfaces: the paper's Table 1 pools z3^2 then z2*z3 (Eq 10).
 check
 if fit=$("$TAKT" rsm fit "$EXAMPLES/paper_table1.csv" 2>"$work/err"); then
@@ -82,16 +67,7 @@ if "$TAKT" rsm quintic-jerk --out "$work/rsm" 2>"$work/err"; then
 else
   fail "rsm quintic-jerk: $(cat "$work/err")"
 fi
-for bad in "$DATA"/bad/csv/*.csv; do
-  check
-  "$TAKT" rsm fit "$bad" >"$work/out" 2>"$work/err"
-  status=$?
-  [ "$status" -eq 2 ] || fail "rsm fit $(basename "$bad"): exit $status, expected 2"
-  [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q "^error: .*$(basename "$bad")" "$work/err" || fail "rsm fit $(basename "$bad"): '$(cat "$work/err")'"
-  [ -s "$work/out" ] && fail "rsm fit $(basename "$bad"): printed output"
-done
-
-# Design: the three outputs, a knee spec that evaluate accepts, the same bytes for 1 and 2 threads.
+# Design: the three outputs and a knee spec that evaluate accepts (determinism: determinism_test.sh).
 check
 spec="$work/design.toml"
 sed 's/^generations = 250/generations = 40/' "$EXAMPLES/design_cubic_linear.toml" >"$spec"
@@ -102,9 +78,6 @@ if "$TAKT" design "$spec" --out "$work/d2" 2>"$work/err"; then
   for key in knee hypervolume reference_point evaluations seed wall_time; do
     grep -q "\"$key\"" "$work/d2/summary.json" || fail "design: summary has no $key"
   done
-  sed 's/^threads = 2/threads = 1/' "$spec" >"$work/design1.toml"
-  "$TAKT" design "$work/design1.toml" --out "$work/d1" 2>/dev/null || fail "design with 1 thread"
-  cmp -s "$work/d1/pareto.csv" "$work/d2/pareto.csv" || fail "design: pareto.csv differs between 1 and 2 threads"
 else
   fail "design: $(cat "$work/err")"
 fi
@@ -127,19 +100,7 @@ if "$TAKT" design "$work/batch.toml" --out "$work/batch" 2>"$work/err"; then
 else
   fail "batch: $(cat "$work/err")"
 fi
-for bad in "$DATA"/bad/design/*.toml; do
-  check
-  rm -rf "$work/bad_design"
-  "$TAKT" design "$bad" --out "$work/bad_design" 2>"$work/err" >/dev/null
-  status=$?
-  [ "$status" -eq 2 ] || fail "design $(basename "$bad"): exit $status, expected 2"
-  # Progress lines may come first; the error is one line, the last.
-  [ "$(grep -c '^error:' "$work/err")" -eq 1 ] && tail -n 1 "$work/err" | grep -q "^error: .*$(basename "$bad")" ||
-    fail "design $(basename "$bad"): '$(cat "$work/err")'"
-  [ -e "$work/bad_design/pareto.csv" ] && fail "design $(basename "$bad"): wrote output"
-done
-
-# Simulation on the built-in robot and on the example robot file; bad robot files exit 2.
+# Simulation on the built-in robot and on the example robot file.
 check
 if sim=$("$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --out "$work/sim" 2>"$work/err"); then
   for key in travel_time settling_time move_and_settle residual_peak max_tracking_error wafer_slip \
@@ -152,14 +113,6 @@ if sim=$("$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --out "$work/sim" 2>"$wo
 else
   fail "simulate: $(cat "$work/err")"
 fi
-for bad in "$DATA"/bad/robot/*.toml; do
-  check
-  "$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --robot "$bad" >/dev/null 2>"$work/err"
-  status=$?
-  [ "$status" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q "^error: .*$(basename "$bad")" "$work/err" ||
-    fail "simulate --robot $(basename "$bad"): exit $status, '$(cat "$work/err")'"
-done
-
 # Spectrum and modal identification.
 check
 if out=$("$TAKT" spectrum "$EXAMPLES/cubic_linear.toml" --band 11.5:12.5 --out "$work/spec" 2>"$work/err"); then
@@ -181,9 +134,6 @@ else
   fail "modal: $(cat "$work/err")"
 fi
 check
-printf 't,x\n0,1\n' >"$work/bad_impact.csv"
-"$TAKT" modal "$work/bad_impact.csv" >/dev/null 2>"$work/err"
-[ $? -eq 2 ] && grep -q "^error: .*bad_impact.csv" "$work/err" || fail "modal: bad columns: $(cat "$work/err")"
 
 # ILC: the learned input and its report; one ilc-step from the simulator's logs equals iteration 1.
 check

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `takt study` end to end: the built-in study with its default budget, the report's links and
 # headline numbers; a reduced copy of examples/study.toml rerun from its effective study.toml gives
-# the same results; bad study files exit 2 with one line and write nothing.
+# the same results (bad study files: tests/cli/bad_inputs_test.sh).
 set -u
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -30,17 +30,6 @@ for t in "$work"/reduced/tables/*.csv; do
 done
 [ -e "$work/reduced/figures/pareto-linear.csv" ] && [ ! -e "$work/reduced/figures/pareto-linear.svg" ] ||
   fail "--no-plots: figure data missing or figures rendered"
-
-# Bad study files: exit 2, one error line naming the file, no output folder.
-for bad in "$DATA"/bad/study/*.toml; do
-  rm -rf "$work/bad"
-  "$TAKT" study "$bad" --out "$work/bad" --no-plots >/dev/null 2>"$work/err"
-  status=$?
-  [ "$status" -eq 2 ] || fail "$(basename "$bad"): exit $status, expected 2"
-  [ "$(grep -c '^error:' "$work/err")" -eq 1 ] && tail -n 1 "$work/err" | grep -q "^error: .*$(basename "$bad")" ||
-    fail "$(basename "$bad"): '$(tail -n 1 "$work/err")'"
-  [ -e "$work/bad" ] && fail "$(basename "$bad"): wrote $work/bad"
-done
 
 echo "study: $failures failed"
 [ "$failures" -eq 0 ]

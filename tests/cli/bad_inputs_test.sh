@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Every file in tests/data/bad/ through the command that reads it: exit status 2, one line on stderr
+# beginning 'error:' that names the file (with the key or line and the reason), and no output at the
+# target path. Progress lines may come first (design, study); the error is the last line.
+set -u
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+files=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# run BAD TARGET COMMAND...: the command must refuse BAD and leave TARGET absent.
+run() {
+  local bad=$1 target=$2
+  shift 2
+  files=$((files + 1))
+  rm -rf "$target"
+  "$@" >"$work/out" 2>"$work/err"
+  local status=$?
+  local name
+  name=$(basename "$bad")
+  [ "$status" -eq 2 ] || fail "$name: exit $status, expected 2 ($*)"
+  [ "$(grep -c '^error:' "$work/err")" -eq 1 ] && tail -n 1 "$work/err" | grep -q "^error: .*$name" ||
+    fail "$name: message '$(tail -n 1 "$work/err")'"
+  [ "$(wc -l <"$work/err")" -eq 1 ] || grep -q '^design:\|^study:' "$work/err" ||
+    fail "$name: stderr has $(wc -l <"$work/err") lines"
+  [ -e "$target" ] && fail "$name: wrote $target"
+  [ -s "$work/out" ] && fail "$name: printed output"
+  ls -a "$work" | grep -q 'tmp-' && fail "$name: a temporary file was left behind"
+}
+
+for bad in "$DATA"/bad/*.toml; do
+  run "$bad" "$work/sample.csv" "$TAKT" sample "$bad" --rate 1000 --out "$work/sample.csv"
+  run "$bad" "$work/none" "$TAKT" evaluate "$bad"
+done
+for bad in "$DATA"/bad/design/*.toml; do
+  run "$bad" "$work/design" "$TAKT" design "$bad" --out "$work/design"
+done
+for bad in "$DATA"/bad/robot/*.toml; do
+  run "$bad" "$work/sim" "$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --robot "$bad" --out "$work/sim"
+done
+for bad in "$DATA"/bad/study/*.toml; do
+  run "$bad" "$work/study" "$TAKT" study "$bad" --out "$work/study" --no-plots
+done
+for bad in "$DATA"/bad/csv/*.csv; do
+  run "$bad" "$work/none" "$TAKT" rsm fit "$bad"
+done
+for bad in "$DATA"/bad/ilc_step/*.csv; do
+  run "$bad" "$work/next.csv" "$TAKT" ilc-step --reference "$DATA/ilc_step/reference.csv" \
+    --input "$DATA/ilc_step/input.csv" --measured "$bad" --out "$work/next.csv"
+done
+for bad in "$DATA"/bad/modal/*.csv; do
+  run "$bad" "$work/none" "$TAKT" modal "$bad"
+done
+# The good logs pass, so the refusals above are the bad files' doing.
+"$TAKT" ilc-step --reference "$DATA/ilc_step/reference.csv" --input "$DATA/ilc_step/input.csv" \
+  --measured "$DATA/ilc_step/input.csv" --out "$work/next.csv" || fail "ilc-step on good logs"
+[ "$(ls "$DATA"/bad/*.toml "$DATA"/bad/*/* | wc -l)" -ge 40 ] || fail "fewer than 40 bad files"
+
+echo "bad inputs: $files runs, $failures failed"
+[ "$failures" -eq 0 ]
