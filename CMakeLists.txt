@@ -43,6 +43,7 @@ add_library(takt
   src/profile/bezier_profile.cpp
   src/profile/piecewise_jerk_profile.cpp
   src/profile/motion_limits.cpp
+  src/profile/valid_ranges.cpp
   src/profile/scurve.cpp
   src/profile/time_optimal.cpp
   src/profile/trapezoid.cpp

@@ -11,6 +11,7 @@ add_executable(takt_tests
   profile/profile_properties_test.cpp
   profile/sampling_test.cpp
   profile/input_shaper_test.cpp
+  profile/valid_ranges_test.cpp
   metrics/profile_metrics_test.cpp
   metrics/rotary_acceleration_test.cpp
   physics/slip_test.cpp

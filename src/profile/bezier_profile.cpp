@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "takt/error.hpp"
+#include "takt/profile/valid_ranges.hpp"
 
 namespace takt {
 namespace {
@@ -11,9 +12,7 @@ namespace {
 constexpr double kCruiseRoundoff = 1e-12;
 
 double checked_distance(double distance) {
-  if (!std::isfinite(distance) || distance <= 0.0) {
-    throw InputError("distance must be a finite number > 0 (got " + format_number(distance) + ")");
-  }
+  require_in_range("distance", distance, kDistanceRange);
   return distance;
 }
 
@@ -34,6 +33,7 @@ BezierProfile::BezierProfile(double distance, double velocity, const RampShape& 
   cruise_time_ = std::max(0.0, (distance_ - ramps) / velocity);
   decel_start_ = accel_.time() + cruise_time_;
   duration_ = decel_start_ + decel_.time();
+  require_in_range("travel time", duration_, kTravelTimeRange);
 }
 
 }  // namespace takt

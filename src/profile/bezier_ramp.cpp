@@ -6,6 +6,7 @@
 
 #include "takt/error.hpp"
 #include "takt/math/interval_roots.hpp"
+#include "takt/profile/valid_ranges.hpp"
 
 namespace takt {
 namespace {
@@ -33,12 +34,8 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
     throw InputError(f + ".degree must be an odd integer from " + std::to_string(kMinDegree) + " to " +
                      std::to_string(kMaxDegree) + " (got " + std::to_string(degree_) + ")");
   }
-  if (!std::isfinite(time_) || time_ <= 0.0) {
-    throw InputError(f + ".time must be a finite number > 0 s (got " + format_number(time_) + ")");
-  }
-  if (!std::isfinite(velocity_) || velocity_ <= 0.0) {
-    throw InputError("velocity must be a finite number > 0 (got " + format_number(velocity_) + ")");
-  }
+  require_in_range(f + ".time", time_, kRampTimeRange);
+  require_in_range("velocity", velocity_, kVelocityRange);
   const int n_ratios = degree_ - 2;
   if (int(shape.ratios.size()) != n_ratios) {
     throw InputError(f + ".ratios must hold " + std::to_string(n_ratios) + " numbers for degree " +

@@ -4,25 +4,17 @@
 #include <string>
 
 #include "takt/error.hpp"
+#include "takt/profile/valid_ranges.hpp"
 
 namespace takt {
-namespace {
-
-void require_positive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw InputError(std::string(field) + " must be a finite number > 0 (got " + format_number(value) + ")");
-  }
-}
-
-}  // namespace
 
 void validate(const MotionLimits& limits, bool with_jerk) {
-  require_positive(limits.velocity, "limits.velocity");
-  require_positive(limits.acceleration, "limits.acceleration");
-  require_positive(limits.deceleration, "limits.deceleration");
+  require_in_range("limits.velocity", limits.velocity, kVelocityRange);
+  require_in_range("limits.acceleration", limits.acceleration, kAccelerationRange);
+  require_in_range("limits.deceleration", limits.deceleration, kAccelerationRange);
   if (with_jerk) {
-    require_positive(limits.jerk, "limits.jerk");
-    require_positive(limits.decel_jerk, "limits.decel_jerk");
+    require_in_range("limits.jerk", limits.jerk, kJerkRange);
+    require_in_range("limits.decel_jerk", limits.decel_jerk, kJerkRange);
   }
 }
 

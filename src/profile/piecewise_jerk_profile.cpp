@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "takt/profile/valid_ranges.hpp"
+
 namespace takt {
 namespace {
 
@@ -34,6 +36,7 @@ PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Jerk
   max_jump = std::max(max_jump, std::abs(state.acceleration));
   has_steps_ = max_jump > kStepTolerance * max_accel;
   duration_ = t;
+  require_in_range("travel time", duration_, kTravelTimeRange);
 }
 
 State PiecewiseJerkProfile::at(double t) const {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "takt/error.hpp"
+#include "takt/profile/valid_ranges.hpp"
 
 namespace takt {
 namespace {
@@ -12,9 +13,7 @@ namespace {
 constexpr double kCruiseRoundoff = 1e-12;
 
 void check(const SCurveRamp& ramp, const std::string& field) {
-  if (!std::isfinite(ramp.time) || ramp.time <= 0.0) {
-    throw InputError(field + ".time must be a finite number > 0 s (got " + format_number(ramp.time) + ")");
-  }
+  require_in_range(field + ".time", ramp.time, kRampTimeRange);
   if (!(ramp.jerk_fraction > 0.0 && ramp.jerk_fraction <= 1.0)) {
     throw InputError(field + ".jerk_fraction must lie in (0, 1] (got " + format_number(ramp.jerk_fraction) +
                      ")");
@@ -36,12 +35,8 @@ void append_ramp(const SCurveRamp& ramp, double velocity, double sign, std::arra
 
 PiecewiseJerkProfile scurve_profile(double distance, double velocity, const SCurveRamp& accel,
                                     const std::optional<SCurveRamp>& decel) {
-  if (!std::isfinite(distance) || distance <= 0.0) {
-    throw InputError("distance must be a finite number > 0 (got " + format_number(distance) + ")");
-  }
-  if (!std::isfinite(velocity) || velocity <= 0.0) {
-    throw InputError("velocity must be a finite number > 0 (got " + format_number(velocity) + ")");
-  }
+  require_in_range("distance", distance, kDistanceRange);
+  require_in_range("velocity", velocity, kVelocityRange);
   check(accel, "accel");
   const SCurveRamp down = decel.value_or(accel);
   if (decel) check(down, "decel");

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "takt/error.hpp"
+#include "takt/profile/valid_ranges.hpp"
 
 namespace takt {
 namespace {
@@ -92,9 +93,7 @@ double peak_velocity(double distance, const MotionLimits& l) {
 }  // namespace
 
 PiecewiseJerkProfile time_optimal_profile(double distance, const MotionLimits& limits) {
-  if (!std::isfinite(distance) || distance <= 0.0) {
-    throw InputError("distance must be a finite number > 0 (got " + format_number(distance) + ")");
-  }
+  require_in_range("distance", distance, kDistanceRange);
   validate(limits, true);
   const double v =
       ramps_distance(limits.velocity, limits) <= distance ? limits.velocity : peak_velocity(distance, limits);

@@ -5,13 +5,12 @@
 #include <cmath>
 
 #include "takt/error.hpp"
+#include "takt/profile/valid_ranges.hpp"
 
 namespace takt {
 
 PiecewiseJerkProfile trapezoid_profile(double distance, const MotionLimits& limits) {
-  if (!std::isfinite(distance) || distance <= 0.0) {
-    throw InputError("distance must be a finite number > 0 (got " + format_number(distance) + ")");
-  }
+  require_in_range("distance", distance, kDistanceRange);
   validate(limits, false);
   const double a = limits.acceleration;
   const double d = limits.deceleration;

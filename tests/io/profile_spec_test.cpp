@@ -50,7 +50,7 @@ TEST(ProfileSpec, ErrorsNameTheFileTheKeyAndTheReason) {
               HasSubstr("unknown key 'accel.speed'"));
   EXPECT_THAT(error_of("kind = \"bezier\"\ndistance = -1\nvelocity = 1\n[accel]\ndegree = 3\ntime = "
                        "0.5\nratios = [0.4]\n"),
-              HasSubstr("distance must be a finite number > 0"));
+              HasSubstr("distance must be a finite number in [1e-06, 1e+06]"));
   EXPECT_THAT(error_of("kind = \"bezier\"\ndistance = nan\nvelocity = 1\n[accel]\ndegree = 3\ntime = "
                        "0.5\nratios = [0.4]\n"),
               HasSubstr("distance must be a finite number"));

@@ -15,6 +15,7 @@
 #include "takt/profile/scurve.hpp"
 #include "takt/profile/time_optimal.hpp"
 #include "takt/profile/trapezoid.hpp"
+#include "takt/profile/valid_ranges.hpp"
 
 namespace takt {
 namespace {
@@ -78,6 +79,7 @@ void check_profile(const Profile& p, const Expectation& bound) {
   std::sort(times.begin(), times.end());
   Profile::Hint hint;
   double last_position = 0.0;
+  const double accel_scale = std::max(m.peak_acceleration, m.peak_deceleration);
   for (const double t : times) {
     const State s = p.at(t, hint);
     const State r = p.at(t);
@@ -85,9 +87,10 @@ void check_profile(const Profile& p, const Expectation& bound) {
     RC_ASSERT(std::abs(s.velocity - r.velocity) <= 1e-12 * m.peak_velocity);
     RC_ASSERT(s.velocity >= -1e-12 * m.peak_velocity);
     RC_ASSERT(s.velocity <= m.peak_velocity * (1 + kPeakSlack));
-    RC_ASSERT(s.acceleration <= m.peak_acceleration * (1 + kPeakSlack) + 1e-12);
-    RC_ASSERT(-s.acceleration <= m.peak_deceleration * (1 + kPeakSlack) + 1e-12);
-    if (std::isfinite(m.peak_jerk)) RC_ASSERT(std::abs(s.jerk) <= m.peak_jerk * (1 + kPeakSlack) + 1e-12);
+    // Rounding slack relative to the move's own scale: the envelope spans accelerations of 1e-12…1e9.
+    RC_ASSERT(s.acceleration <= m.peak_acceleration * (1 + kPeakSlack) + test::kRoundoff * accel_scale);
+    RC_ASSERT(-s.acceleration <= m.peak_deceleration * (1 + kPeakSlack) + test::kRoundoff * accel_scale);
+    if (std::isfinite(m.peak_jerk)) RC_ASSERT(std::abs(s.jerk) <= m.peak_jerk * (1 + kPeakSlack));
     RC_ASSERT(s.position >= last_position - 1e-12 * S && s.position <= S * (1 + 1e-12));
     last_position = s.position;
   }
@@ -102,15 +105,29 @@ RampShape random_ramp(double time) {
   return shape;
 }
 
+// The whole envelope of docs/valid-ranges.md: distances, times, velocities and limits log-uniform
+// over their stated ranges. A case whose derived figures leave the envelope (a velocity or travel
+// time out of range) is not one takt promises anything for, and is drawn again.
+double random_distance() {
+  return log_uniform(kDistanceRange.lo, kDistanceRange.hi);
+}
+double random_ramp_time() {
+  return log_uniform(kRampTimeRange.lo, kRampTimeRange.hi);
+}
+bool in_range(double value, const ValidRange& r) {
+  return value >= r.lo && value <= r.hi;
+}
+
 TEST(ProfileProperties, BezierProfilesAreRestToRestAndWithinTheirPeaks) {
   const bool ok = rc::check("bezier", [] {
-    const double distance = log_uniform(1e-3, 5000.0);
+    const double distance = random_distance();
     const bool symmetric = *rc::gen::arbitrary<bool>();
-    const RampShape accel = random_ramp(log_uniform(0.01, 3.0));
+    const RampShape accel = random_ramp(random_ramp_time());
     const std::optional<RampShape> decel =
-        symmetric ? std::nullopt : std::optional(random_ramp(log_uniform(0.01, 3.0)));
+        symmetric ? std::nullopt : std::optional(random_ramp(random_ramp_time()));
     const double ramp_times = accel.time + (decel ? decel->time : accel.time);
     const double velocity = uniform(0.001, 1.0) * 2 * distance / ramp_times;
+    RC_PRE(in_range(velocity, kVelocityRange) && distance / velocity < kTravelTimeRange.hi / 2);
     std::optional<BezierProfile> bezier;
     try {
       bezier.emplace(distance, velocity, accel, decel);
@@ -131,10 +148,11 @@ struct RandomSCurve {
 };
 
 RandomSCurve random_scurve() {
-  const double distance = log_uniform(1e-3, 5000.0);
-  const SCurveRamp accel{log_uniform(0.01, 3.0), uniform(0.01, 1.0)};
-  const SCurveRamp decel{log_uniform(0.01, 3.0), uniform(0.01, 1.0)};
+  const double distance = random_distance();
+  const SCurveRamp accel{random_ramp_time(), uniform(0.01, 1.0)};
+  const SCurveRamp decel{random_ramp_time(), uniform(0.01, 1.0)};
   const double velocity = uniform(0.001, 1.0) * 2 * distance / (accel.time + decel.time);
+  RC_PRE(in_range(velocity, kVelocityRange) && distance / velocity < kTravelTimeRange.hi / 2);
   return {distance, velocity, scurve_profile(distance, velocity, accel, decel)};
 }
 
@@ -148,15 +166,28 @@ TEST(ProfileProperties, SCurvesAreRestToRestAndWithinTheirPeaks) {
 }
 
 MotionLimits random_limits() {
-  return {log_uniform(0.01, 5000.0), log_uniform(0.01, 1e5), log_uniform(0.01, 1e5), log_uniform(0.1, 1e7),
-          log_uniform(0.1, 1e7)};
+  const auto acceleration = [] { return log_uniform(kAccelerationRange.lo, kAccelerationRange.hi); };
+  const auto jerk = [] { return log_uniform(kJerkRange.lo, kJerkRange.hi); };
+  return {log_uniform(kVelocityRange.lo, kVelocityRange.hi), acceleration(), acceleration(), jerk(), jerk()};
+}
+
+// The limit-driven kinds: a move that would outlast the travel-time range is refused, and redrawn.
+template <class Make>
+PiecewiseJerkProfile within_travel_time(Make make) {
+  try {
+    return make();
+  } catch (const InputError& e) {
+    RC_PRE(std::string(e.what()).find("travel time") == std::string::npos);
+    throw;
+  }
 }
 
 TEST(ProfileProperties, TimeOptimalProfilesRespectTheirLimits) {
   const bool ok = rc::check("time-optimal", [] {
-    const double distance = log_uniform(1e-4, 5000.0);
+    const double distance = random_distance();
     const MotionLimits l = random_limits();
-    const Profile p(ProfileKind::kTimeOptimal, time_optimal_profile(distance, l));
+    const Profile p(ProfileKind::kTimeOptimal,
+                    within_travel_time([&] { return time_optimal_profile(distance, l); }));
     check_profile(p, {l.velocity, l.acceleration, l.deceleration, std::max(l.jerk, l.decel_jerk), false});
     // Each ramp's jerk stays within its own limit.
     for (const auto& piece : p.piecewise()->pieces()) {
@@ -170,9 +201,10 @@ TEST(ProfileProperties, TimeOptimalProfilesRespectTheirLimits) {
 
 TEST(ProfileProperties, TrapezoidsRespectTheirLimits) {
   const bool ok = rc::check("trapezoid", [] {
-    const double distance = log_uniform(1e-4, 5000.0);
+    const double distance = random_distance();
     const MotionLimits l = random_limits();
-    const Profile p(ProfileKind::kTrapezoid, trapezoid_profile(distance, l));
+    const Profile p(ProfileKind::kTrapezoid,
+                    within_travel_time([&] { return trapezoid_profile(distance, l); }));
     check_profile(p, {l.velocity, l.acceleration, l.deceleration, INFINITY, true});
     const double delta = 1e-9 * p.duration();
     RC_ASSERT(std::abs(p.at(p.duration() - delta).velocity) <=
@@ -193,7 +225,10 @@ TEST(ProfileProperties, NoSCurveBeatsTheTimeOptimalProfileUnderItsOwnLimits) {
     const MotionLimits l{m.peak_velocity * uniform(1.0, 2.0), m.peak_acceleration * uniform(1.0, 2.0),
                          m.peak_deceleration * uniform(1.0, 2.0), accel_jerk * uniform(1.0, 2.0),
                          decel_jerk * uniform(1.0, 2.0)};
-    const PiecewiseJerkProfile best = time_optimal_profile(distance, l);
+    RC_PRE(in_range(l.velocity, kVelocityRange) && in_range(l.acceleration, kAccelerationRange) &&
+           in_range(l.deceleration, kAccelerationRange) && in_range(l.jerk, kJerkRange) &&
+           in_range(l.decel_jerk, kJerkRange));
+    const PiecewiseJerkProfile best = within_travel_time([&] { return time_optimal_profile(distance, l); });
     RC_ASSERT(best.duration() <= s.duration() * (1 + 1e-12));
   });
   EXPECT_TRUE(ok);
