@@ -27,6 +27,7 @@ add_executable(takt_tests
   io/profile_spec_test.cpp
   io/csv_table_test.cpp
   io/design_spec_test.cpp
+  io/trajectory_manifest_test.cpp
   report/table_test.cpp
   report/figure_test.cpp
   study/study_spec_test.cpp

@@ -161,7 +161,8 @@ ResponseSurface fit_response_surface(const std::vector<std::vector<double>>& z, 
       {"square", &ModelTerm::square},
       {"interaction", &ModelTerm::interaction}};
   for (const auto& [label, is_kind] : kinds) {
-    const auto columns = group([&](const ModelTerm& t) { return (t.*is_kind)(); });
+    const auto member = is_kind;  // a lambda may not capture a structured binding before clang 16
+    const auto columns = group([member](const ModelTerm& t) { return (t.*member)(); });
     if (columns.empty()) continue;
     s.anova.push_back(row(label, int(columns.size()), sse_without(x, yv, columns) - fit.sse));
     for (const Eigen::Index j : columns) {

@@ -1,6 +1,7 @@
 #include "takt/io/trajectory_manifest.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 
 #include "takt/error.hpp"
@@ -55,6 +56,9 @@ TrajectoryManifest parse_trajectory_manifest(std::string_view text, std::string_
     j = Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(std::string(source) + ": not JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for any C++ type (found by fuzzing: out_of_range, not parse_error).
+    throw InputError(std::string(source) + ": not a sidecar: " + e.what());
   }
   if (!j.is_object()) throw InputError(std::string(source) + ": not a JSON object");
   const std::string format = member(j, "format", Json::value_t::string, source).get<std::string>();
@@ -66,7 +70,9 @@ TrajectoryManifest parse_trajectory_manifest(std::string_view text, std::string_
   m.file = member(j, "file", Json::value_t::string, source).get<std::string>();
   m.kind = member(j, "kind", Json::value_t::string, source).get<std::string>();
   m.rate = finite(j, "rate", source);
-  m.samples = member(j, "samples", Json::value_t::number_unsigned, source).get<long long>();
+  const auto samples = member(j, "samples", Json::value_t::number_unsigned, source).get<std::uint64_t>();
+  if (samples > std::uint64_t(1e8)) throw InputError(std::string(source) + ": samples must be at most 1e8");
+  m.samples = (long long)samples;
   m.travel_time = finite(j, "travel_time", source);
   m.distance = finite(j, "distance", source);
   m.final_position = finite(j, "final_position", source);

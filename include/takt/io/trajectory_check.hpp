@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,5 +38,10 @@ struct TrajectoryCheck {
 [[nodiscard]] TrajectoryCheck check_trajectory_csv(const std::filesystem::path& csv,
                                                    const std::optional<TrajectoryManifest>& manifest,
                                                    const TrajectoryLimits& limits = {});
+
+/// The same checks on a stream (no hash: that needs the file), `name` in the messages.
+[[nodiscard]] TrajectoryCheck check_trajectory(std::istream& in, const std::string& name,
+                                               const std::optional<TrajectoryManifest>& manifest,
+                                               const TrajectoryLimits& limits = {});
 
 }  // namespace takt

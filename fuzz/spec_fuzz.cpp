@@ -1,0 +1,55 @@
+// libFuzzer target: every TOML reader (profile, design, robot, study), and for a profile spec that
+// parses, its construction and evaluation. A parser may refuse input only with InputError; a
+// profile that parses must be rest to rest with finite figures.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+#include "takt/error.hpp"
+#include "takt/io/design_spec.hpp"
+#include "takt/io/profile_spec.hpp"
+#include "takt/io/robot_spec.hpp"
+#include "takt/metrics/profile_metrics.hpp"
+#include "takt/profile/sampling.hpp"
+#include "takt/study/study_spec.hpp"
+
+namespace {
+
+void require(bool condition) {
+  if (!condition) std::abort();  // libFuzzer records the input that got here
+}
+
+void evaluate(const takt::Profile& p) {
+  const takt::ProfileMetrics m = takt::compute_metrics(p);
+  const double T = p.duration();
+  require(std::isfinite(T) && T > 0.0);
+  require(std::isfinite(m.peak_velocity) && std::isfinite(m.peak_acceleration) && std::isfinite(m.peak_deceleration));
+  const takt::State end = p.at(T);
+  require(end.position == p.distance() && end.velocity == 0.0);
+  takt::Profile::Hint hint;
+  for (int k = 0; k <= 64; ++k) {
+    const takt::State s = p.at(T * k / 64.0, hint);
+    require(std::isfinite(s.position) && std::isfinite(s.velocity) && std::isfinite(s.acceleration));
+    require(s.velocity <= m.peak_velocity * (1 + 1e-9) + 1e-300);
+  }
+}
+
+template <class F>
+void refused_cleanly(F&& f) {
+  try {
+    f();
+  } catch (const takt::InputError&) {
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  refused_cleanly([&] { evaluate(takt::parse_profile_spec(text, "fuzz")); });
+  refused_cleanly([&] { (void)takt::parse_design_input(text, "fuzz"); });
+  refused_cleanly([&] { (void)takt::parse_robot_spec(text, "fuzz"); });
+  refused_cleanly([&] { (void)takt::parse_study_spec(text, "fuzz"); });
+  return 0;
+}
