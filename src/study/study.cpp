@@ -334,34 +334,31 @@ void add_comparators(const StudySpec& spec, MoveStudy& m, const StudyProgress& p
   const StudyMove& move = *m.move;
   progress("comparators " + move.name + ": matched S-curves, time-optimal, " +
            std::string(to_string(spec.shaper)) + "-shaped");
-  // The paper matches its S-curves to its own Bezier profiles; without them, to the designs.
-  std::vector<std::pair<std::string, const Candidate*>> bases;
+  // The paper matches its S-curves to its own Bezier profiles; without them, to the designs. Copies:
+  // adding a candidate moves the others.
+  std::vector<std::pair<std::string, BezierProfile>> bases;
   for (int degree : move.degrees) {
     const std::string base =
         (published(move) ? "paper " : "") + degree_name(degree) + (published(move) ? "" : " design");
-    if (const Candidate* c = find(m, base)) bases.emplace_back(base, c);
+    if (const Candidate* c = find(m, base)) bases.emplace_back(base, *c->profile.bezier());
   }
-  for (const auto& [base, c] : bases) {
-    const BezierProfile& b = *c->profile.bezier();
+  for (const auto& [base, b] : bases) {
     const double ramp = b.duration() - move.distance / b.velocity();
-    const Candidate& kept = *c;
     std::optional<double> settling;
-    if (move.paper == PaperMove::kLinear && kept.name == "paper cubic")
-      settling = paper::kScurveCubicSettling;
-    if (move.paper == PaperMove::kLinear && kept.name == "paper quintic")
-      settling = paper::kScurveQuinticSettling;
+    if (move.paper == PaperMove::kLinear && base == "paper cubic") settling = paper::kScurveCubicSettling;
+    if (move.paper == PaperMove::kLinear && base == "paper quintic") settling = paper::kScurveQuinticSettling;
     add_candidate(m, "S-curve (" + base + ")", "comparator",
                   Profile(ProfileKind::kSCurve,
                           scurve_profile(move.distance, b.velocity(), {ramp, spec.scurve_jerk_fraction})),
                   settling);
   }
   // The time-optimal S-curve under the same slip limits, with the jerk of the first design's knee.
-  const Candidate* reference = find(m, degree_name(move.degrees.front()) + " design");
+  const double jerk = find(m, degree_name(move.degrees.front()) + " design")->metrics.peak_jerk;
   MotionLimits limits{.velocity = move.max_velocity,
                       .acceleration = m.limits.safe.acceleration,
                       .deceleration = m.limits.safe.deceleration,
-                      .jerk = reference->metrics.peak_jerk,
-                      .decel_jerk = reference->metrics.peak_jerk};
+                      .jerk = jerk,
+                      .decel_jerk = jerk};
   const Profile optimal(ProfileKind::kTimeOptimal, time_optimal_profile(move.distance, limits));
   add_candidate(m, "time-optimal", "comparator", optimal);
   const ArmMode& mode = m.robot.modes.front();
