@@ -68,6 +68,7 @@ add_library(takt
   src/sim/simulation.cpp
   src/sim/spectrum.cpp
   src/sim/modal.cpp
+  src/sim/settling_model.cpp
   src/ilc/learning_control.cpp
   src/design/central_composite.cpp
   src/design/response_surface.cpp
@@ -76,6 +77,7 @@ add_library(takt
   src/design/pareto.cpp
   src/design/nsga2_design.cpp
   src/design/paper_asymmetric.cpp
+  src/design/design_run.cpp
   src/metrics/profile_metrics.cpp
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp
@@ -130,6 +132,26 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/taktConfigVersion.c
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/taktConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/taktConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/takt)
+
+# Python bindings (python/): on when pybind11 and Debian's Python are found. Debian's interpreter is
+# preferred, as it is the one with Debian's numpy, pytest and matplotlib.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 2.6 CONFIG QUIET)
+set(takt_python_default OFF)
+if(Python_FOUND AND pybind11_FOUND AND NOT TAKT_FUZZ)
+  set(takt_python_default ON)
+endif()
+option(TAKT_BUILD_PYTHON "Build the Python module (pybind11)" ${takt_python_default})
+if(TAKT_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "TAKT_BUILD_PYTHON needs pybind11 (apt-get install pybind11-dev python3-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(TAKT_BUILD_TESTS)
   enable_testing()

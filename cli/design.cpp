@@ -8,9 +8,7 @@
 #include <thread>
 
 #include "metrics_json.hpp"
-#include "takt/design/nsga2_design.hpp"
-#include "takt/design/paper_asymmetric.hpp"
-#include "takt/design/quintic_jerk_experiment.hpp"
+#include "takt/design/design_run.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
@@ -24,22 +22,11 @@ namespace {
 // Every 25 generations, and the last: enough to see it move, not a log.
 constexpr int kProgressEvery = 25;
 
-std::string pareto_csv(const BezierDesignProblem& problem, const DesignResult& result) {
-  std::string csv = "travel_time,peak_jerk,velocity,accel_time";
-  for (size_t i = 0; i < problem.accel_bounds().ratio_min.size(); ++i)
-    csv += ",accel_r" + std::to_string(i + 1);
-  if (problem.asymmetric()) {
-    csv += ",decel_time";
-    for (size_t i = 0; i < problem.decel_bounds()->ratio_min.size(); ++i)
-      csv += ",decel_r" + std::to_string(i + 1);
-  }
+std::string front_csv(const FrontTable& front) {
+  std::string csv;
+  for (std::size_t i = 0; i < front.columns.size(); ++i) csv.append(i ? "," : "").append(front.columns[i]);
   csv += '\n';
-  for (const DesignPoint& p : result.front) {
-    // x is (x1, x2, …): the CSV puts the velocity before the accel time.
-    std::vector<double> row = {p.objectives[0], p.objectives[1], p.x[1], p.x[0]};
-    row.insert(row.end(), p.x.begin() + 2, p.x.end());
-    append_csv_row(csv, row);
-  }
+  for (const auto& row : front.rows) append_csv_row(csv, row);
   return csv;
 }
 
@@ -65,75 +52,42 @@ struct DesignOutputs {
 };
 
 DesignOutputs design_one(const DesignSpec& spec, const std::string& source, const DesignProgress& progress) {
-  BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);
-  if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface) {
-    // The paper's pooled model (Eq 10) of its 20-run experiment, fitted afresh from the ramp math.
-    std::vector<std::vector<double>> z;
-    std::vector<double> jerk;
-    for (const auto& run : quintic_jerk_experiment()) {
-      z.push_back(run.coded);
-      jerk.push_back(run.grid_peak_jerk);
-    }
-    problem.use_jerk_surface(
-        {pool_response_surface(z, jerk), {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}, 650.0});
-  }
-  const bool paper = spec.decel && spec.decel_method == DesignSpec::DecelMethod::kPaper;
-  // The paper's method writes the accel design's front and the decel front it picked from.
-  DesignResult result;
-  std::optional<PaperAsymmetricDesign> combined;
-  std::vector<double> knee_x;
-  try {
-    if (paper) {
-      combined = design_paper_asymmetric(problem, spec.optimizer, progress);
-      result = combined->accel_design;
-      knee_x = combined->x;
-    } else {
-      result = design_nsga2(problem, spec.optimizer, progress);
-      knee_x = result.front[result.knee].x;
-    }
-  } catch (const InputError& e) {
-    throw InputError(source + ": " + e.what());
-  }
-  const Profile knee_profile(problem.profile(knee_x));
-
+  const DesignRun run = run_design(spec, source, progress);
+  const DesignResult& result = run.result;
+  const Profile knee_profile(run.knee);
   DesignOutputs out;
   nlohmann::ordered_json& summary = out.summary;
   summary["knee"] = metrics_json(knee_profile);
-  summary["method"] = !spec.decel ? "symmetric" : (paper ? "paper" : "joint");
-  summary["jerk_model"] = problem.uses_jerk_surface() ? "response-surface" : "exact";
+  summary["method"] = run.method;
+  summary["jerk_model"] = run.jerk_model;
   summary["knee_index"] = result.knee;
   summary["front_size"] = result.front.size();
   summary["hypervolume"] = result.hypervolume;
   summary["reference_point"] = {result.reference[0], result.reference[1]};
   summary["reference_rule"] = "1.1 x the front's largest travel_time and peak_jerk";
-  summary["evaluations"] = result.evaluations + (combined ? combined->decel_design.evaluations : 0);
+  summary["evaluations"] = result.evaluations + (run.paper ? run.paper->decel_design.evaluations : 0);
   summary["seed"] = spec.optimizer.seed;
   summary["population"] = spec.optimizer.population;
   summary["generations"] = spec.optimizer.generations;
   summary["threads"] = spec.optimizer.threads;
-  summary["wall_time"] = result.wall_time + (combined ? combined->decel_design.wall_time : 0.0);
+  summary["wall_time"] = result.wall_time + (run.paper ? run.paper->decel_design.wall_time : 0.0);
   summary["limits"] = {{"distance", spec.limits.distance},
                        {"velocity", spec.limits.max_velocity},
                        {"motor_time_constant", spec.limits.motor_time_constant},
                        {"acceleration", spec.limits.acceleration},
                        {"deceleration", spec.limits.deceleration},
                        {"rotary", spec.limits.rotary}};
-  if (combined) {
-    const DesignPoint& pick = combined->decel_design.front[combined->decel_pick];
-    summary["decel_pick"] = {{"index", combined->decel_pick},
+  if (run.paper) {
+    const DesignPoint& pick = run.paper->decel_design.front[run.paper->decel_pick];
+    summary["decel_pick"] = {{"index", run.paper->decel_pick},
                              {"velocity", pick.x[1]},
                              {"decel_time", pick.x[0]},
                              {"travel_time", pick.objectives[0]},
                              {"peak_jerk", pick.objectives[1]}};
-    const BezierDesignProblem accel_only(spec.limits, spec.accel, std::nullopt);
-    const BezierDesignProblem decel_only(spec.limits, *spec.decel, std::nullopt);
-    out.files.emplace_back("pareto.csv", pareto_csv(accel_only, result));
-    out.files.emplace_back("decel_pareto.csv", pareto_csv(decel_only, combined->decel_design));
-  } else {
-    out.files.emplace_back("pareto.csv", pareto_csv(problem, result));
   }
-  out.files.emplace_back(
-      "knee.toml", format_profile_spec(*knee_profile.bezier(), "knee of the Pareto front of " + source));
+  out.files.emplace_back("pareto.csv", front_csv(run.front));
+  if (run.decel_front) out.files.emplace_back("decel_pareto.csv", front_csv(*run.decel_front));
+  out.files.emplace_back("knee.toml", format_profile_spec(run.knee, "knee of the Pareto front of " + source));
   out.files.emplace_back("summary.json", summary.dump(2) + "\n");
   return out;
 }

@@ -34,4 +34,21 @@ nlohmann::ordered_json metrics_json(const Profile& profile) {
   return out;
 }
 
+nlohmann::ordered_json simulation_json(const SimulationResult& r) {
+  nlohmann::ordered_json out;
+  out["travel_time"] = r.travel_time;
+  out["settling_time"] = r.settling_time ? json_number(*r.settling_time) : nullptr;
+  out["settled"] = r.settling_time.has_value();
+  out["move_and_settle"] = r.move_and_settle() ? json_number(*r.move_and_settle()) : nullptr;
+  out["residual_peak"] = r.residual_peak;
+  out["max_tracking_error"] = r.max_tracking_error;
+  out["wafer_slip"] = r.wafer_slip;
+  out["peak_wafer_acceleration"] = r.peak_wafer_acceleration;
+  out["repeats"] = r.repeats;
+  out["repeat_settling_times"] = nlohmann::ordered_json::array();
+  for (const auto& s : r.repeat_settling_times)
+    out["repeat_settling_times"].push_back(s ? json_number(*s) : nullptr);
+  return out;
+}
+
 }  // namespace takt::cli

@@ -32,19 +32,7 @@ int run_simulate(const SimulateOptions& options) {
   const Profile profile = load_profile_spec(options.spec);
   const RobotModel robot = options.robot.empty() ? default_robot() : load_robot_spec(options.robot);
   const SimulationResult r = simulate(profile, robot, !options.out.empty());
-  nlohmann::ordered_json out;
-  out["travel_time"] = r.travel_time;
-  out["settling_time"] = r.settling_time ? json_number(*r.settling_time) : nullptr;
-  out["settled"] = r.settling_time.has_value();
-  out["move_and_settle"] = r.move_and_settle() ? json_number(*r.move_and_settle()) : nullptr;
-  out["residual_peak"] = r.residual_peak;
-  out["max_tracking_error"] = r.max_tracking_error;
-  out["wafer_slip"] = r.wafer_slip;
-  out["peak_wafer_acceleration"] = r.peak_wafer_acceleration;
-  out["repeats"] = r.repeats;
-  out["repeat_settling_times"] = nlohmann::ordered_json::array();
-  for (const auto& s : r.repeat_settling_times)
-    out["repeat_settling_times"].push_back(s ? json_number(*s) : nullptr);
+  const nlohmann::ordered_json out = simulation_json(r);
   if (!options.out.empty()) {
     std::string csv = "t,command,encoder,tracking_error,tip,wafer_slip\n";
     for (const SimulationSample& s : r.timeseries) {

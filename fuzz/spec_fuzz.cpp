@@ -24,7 +24,8 @@ void evaluate(const takt::Profile& p) {
   const takt::ProfileMetrics m = takt::compute_metrics(p);
   const double T = p.duration();
   require(std::isfinite(T) && T > 0.0);
-  require(std::isfinite(m.peak_velocity) && std::isfinite(m.peak_acceleration) && std::isfinite(m.peak_deceleration));
+  require(std::isfinite(m.peak_velocity) && std::isfinite(m.peak_acceleration) &&
+          std::isfinite(m.peak_deceleration));
   const takt::State end = p.at(T);
   require(end.position == p.distance() && end.velocity == 0.0);
   takt::Profile::Hint hint;

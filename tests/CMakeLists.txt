@@ -23,6 +23,7 @@ add_executable(takt_tests
   sim/simulation_test.cpp
   sim/spectrum_test.cpp
   sim/modal_test.cpp
+  sim/settling_model_test.cpp
   ilc/learning_control_test.cpp
   io/profile_spec_test.cpp
   io/csv_table_test.cpp
@@ -70,3 +71,11 @@ endif()
 add_test(NAME install.find_package
   COMMAND ${CMAKE_COMMAND} -E env BUILD=${PROJECT_BINARY_DIR} SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
           "CONSUMER_FLAGS=${consumer_flags}" bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)
+
+# The Python module against the command (pytest, Debian's python3).
+if(TAKT_BUILD_PYTHON)
+  add_test(NAME python.bindings
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python TAKT=$<TARGET_FILE:takt_cli>
+            EXAMPLES=${PROJECT_SOURCE_DIR}/examples PYTHONDONTWRITEBYTECODE=1
+            ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+endif()

@@ -37,7 +37,8 @@ char* put_row(char* out, double t, const State& s) {
 
 }  // namespace
 
-TrajectoryExport write_trajectory_csv(const Profile& profile, double rate, const std::filesystem::path& path) {
+TrajectoryExport write_trajectory_csv(const Profile& profile, double rate,
+                                      const std::filesystem::path& path) {
   const auto rows = double(sample_count(profile, rate, "--rate"));
   if (rows > kMaxSamples) {
     throw InputError("--rate " + format_number(rate) + " Hz would write " + format_number(rows) +

@@ -16,8 +16,9 @@ const Json& member(const Json& root, const char* key, Json::value_t type, std::s
   const auto it = root.find(key);
   if (it == root.end()) throw InputError(std::string(source) + ": " + key + " is missing");
   const bool number = type == Json::value_t::number_float;
-  const bool ok = number ? it->is_number() : it->type() == type || (type == Json::value_t::number_unsigned &&
-                                                                     it->is_number_integer() && *it >= 0);
+  const bool ok = number ? it->is_number()
+                         : it->type() == type || (type == Json::value_t::number_unsigned &&
+                                                  it->is_number_integer() && *it >= 0);
   if (!ok) throw InputError(std::string(source) + ": " + key + " has the wrong type");
   return *it;
 }

@@ -31,7 +31,8 @@ struct TrajectoryManifest {
 [[nodiscard]] std::string format_trajectory_manifest(const TrajectoryManifest& manifest);
 
 /// Throws InputError naming `source` and the key on a missing or wrong key or another format.
-[[nodiscard]] TrajectoryManifest parse_trajectory_manifest(std::string_view json_text, std::string_view source);
+[[nodiscard]] TrajectoryManifest parse_trajectory_manifest(std::string_view json_text,
+                                                           std::string_view source);
 [[nodiscard]] TrajectoryManifest load_trajectory_manifest(const std::filesystem::path& path);
 
 /// The sidecar's path for a CSV: the CSV's path with ".json" appended.

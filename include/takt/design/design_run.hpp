@@ -1,0 +1,38 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "takt/design/nsga2_design.hpp"
+#include "takt/design/paper_asymmetric.hpp"
+#include "takt/io/design_spec.hpp"
+#include "takt/profile/bezier_profile.hpp"
+
+namespace takt {
+
+/// A Pareto front as a table: the columns of pareto.csv (travel_time, peak_jerk, velocity,
+/// accel_time, accel_r1…[, decel_time, decel_r1…]) and one row per design.
+struct FrontTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+/// What one design spec gives (`takt design`): the front, its knee as a profile, and for the paper's
+/// asymmetric method also the decel front it picked from.
+struct DesignRun {
+  DesignSpec spec;
+  DesignResult result;  ///< the front of pareto.csv (the accel design's for the paper's method)
+  std::optional<PaperAsymmetricDesign> paper;
+  FrontTable front;
+  std::optional<FrontTable> decel_front;  ///< decel_pareto.csv (the paper's method)
+  BezierProfile knee;
+  std::string jerk_model;  ///< "exact" or "response-surface"
+  std::string method;      ///< "symmetric", "joint" or "paper"
+};
+
+/// Runs the design a spec asks for. Throws InputError (prefixed with `source`) when it cannot.
+[[nodiscard]] DesignRun run_design(const DesignSpec& spec, const std::string& source,
+                                   const DesignProgress& progress = {});
+
+}  // namespace takt

@@ -1,0 +1,78 @@
+#include "takt/design/design_run.hpp"
+
+#include "takt/design/quintic_jerk_experiment.hpp"
+#include "takt/error.hpp"
+
+namespace takt {
+namespace {
+
+FrontTable front_table(const BezierDesignProblem& problem, const DesignResult& result) {
+  FrontTable table;
+  table.columns = {"travel_time", "peak_jerk", "velocity", "accel_time"};
+  for (size_t i = 0; i < problem.accel_bounds().ratio_min.size(); ++i)
+    table.columns.push_back("accel_r" + std::to_string(i + 1));
+  if (problem.asymmetric()) {
+    table.columns.emplace_back("decel_time");
+    for (size_t i = 0; i < problem.decel_bounds()->ratio_min.size(); ++i)
+      table.columns.push_back("decel_r" + std::to_string(i + 1));
+  }
+  for (const DesignPoint& p : result.front) {
+    // x is (x1, x2, …): the table puts the velocity before the accel time.
+    std::vector<double> row = {p.objectives[0], p.objectives[1], p.x[1], p.x[0]};
+    row.insert(row.end(), p.x.begin() + 2, p.x.end());
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+}  // namespace
+
+DesignRun run_design(const DesignSpec& spec, const std::string& source, const DesignProgress& progress) {
+  BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);
+  if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface) {
+    // The paper's pooled model (Eq 10) of its 20-run experiment, fitted afresh from the ramp math.
+    std::vector<std::vector<double>> z;
+    std::vector<double> jerk;
+    for (const auto& run : quintic_jerk_experiment()) {
+      z.push_back(run.coded);
+      jerk.push_back(run.grid_peak_jerk);
+    }
+    problem.use_jerk_surface(
+        {pool_response_surface(z, jerk), {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}, 650.0});
+  }
+  const bool paper = spec.decel && spec.decel_method == DesignSpec::DecelMethod::kPaper;
+  std::optional<PaperAsymmetricDesign> combined;
+  DesignResult result;
+  std::vector<double> knee_x;
+  try {
+    if (paper) {
+      combined = design_paper_asymmetric(problem, spec.optimizer, progress);
+      result = combined->accel_design;
+      knee_x = combined->x;
+    } else {
+      result = design_nsga2(problem, spec.optimizer, progress);
+      knee_x = result.front[result.knee].x;
+    }
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+  FrontTable front;
+  std::optional<FrontTable> decel_front;
+  if (combined) {
+    front = front_table(BezierDesignProblem(spec.limits, spec.accel, std::nullopt), result);
+    decel_front =
+        front_table(BezierDesignProblem(spec.limits, *spec.decel, std::nullopt), combined->decel_design);
+  } else {
+    front = front_table(problem, result);
+  }
+  return {.spec = spec,
+          .result = std::move(result),
+          .paper = std::move(combined),
+          .front = std::move(front),
+          .decel_front = std::move(decel_front),
+          .knee = problem.profile(knee_x),
+          .jerk_model = problem.uses_jerk_surface() ? "response-surface" : "exact",
+          .method = !spec.decel ? "symmetric" : (paper ? "paper" : "joint")};
+}
+
+}  // namespace takt

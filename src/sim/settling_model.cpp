@@ -1,0 +1,226 @@
+#include "takt/sim/settling_model.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "takt/error.hpp"
+
+namespace takt {
+namespace {
+
+using Complex = std::complex<double>;
+
+// 8-point Gauss–Legendre on [−1, 1]: exact for polynomials of degree 15.
+constexpr std::array<double, 8> kNodes = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                                          -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
+                                          0.7966664774136267,  0.9602898564975363};
+constexpr std::array<double, 8> kWeights = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                                            0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                                            0.2223810344533745, 0.1012285362903763};
+// Oscillation over one sub-interval ≤ π/2: the rule's error on e^{iωτ} is below 1e-10.
+constexpr double kPiecesPerPeriod = 4.0;
+// The backward scan for the last exceedance steps by this share of the shortest period.
+constexpr double kScanPerPeriod = 40.0;
+constexpr double kNeverSettles = 1e6;  // [s]: an undamped residual's envelope
+
+std::vector<double> breakpoints(const Profile& p) {
+  std::vector<double> b = {0.0, p.duration()};
+  if (const BezierProfile* bz = p.bezier()) {
+    b.push_back(bz->accel().time());
+    b.push_back(bz->accel().time() + bz->cruise_time());
+  } else if (const PiecewiseJerkProfile* pw = p.piecewise()) {
+    for (const auto& piece : pw->pieces()) b.push_back(piece.start);
+  } else if (const ShapedProfile* sh = p.shaped()) {
+    const std::vector<double> base = breakpoints(sh->base());
+    for (int i = 0; i < sh->impulses().count; ++i) {
+      for (double t : base) b.push_back(t + sh->impulses().time[size_t(i)]);
+    }
+  }
+  std::sort(b.begin(), b.end());
+  std::vector<double> out;
+  for (double t : b) {
+    if (t < 0.0 || t > p.duration()) continue;
+    if (out.empty() || t - out.back() > 1e-12 * p.duration()) out.push_back(t);
+  }
+  out.back() = p.duration();
+  return out;
+}
+
+}  // namespace
+
+CommandSamples command_samples(const Profile& profile, double shortest_period) {
+  CommandSamples s;
+  s.travel_time = profile.duration();
+  s.distance = profile.distance();
+  const std::vector<double> b = breakpoints(profile);
+  const double longest = shortest_period / kPiecesPerPeriod;
+  for (std::size_t p = 0; p + 1 < b.size(); ++p) {
+    const double length = b[p + 1] - b[p];
+    const auto count = std::max<std::size_t>(1, std::size_t(std::ceil(length / longest)));
+    const double h = length / double(count);
+    s.piece_first.push_back(s.time.size());
+    s.piece_start.push_back(b[p]);
+    s.piece_h.push_back(h);
+    for (std::size_t j = 0; j < count; ++j) {
+      const double centre = b[p] + (double(j) + 0.5) * h;
+      for (std::size_t i = 0; i < kNodes.size(); ++i) {
+        const double t = centre + 0.5 * h * kNodes[i];
+        s.time.push_back(t);
+        s.weight.push_back(0.5 * h * kWeights[i]);
+        s.state.push_back(profile.at(t));
+      }
+    }
+  }
+  s.piece_first.push_back(s.time.size());
+  return s;
+}
+
+SettlingModel::SettlingModel(const RobotModel& robot) : robot_(robot) {
+  robot_.validate();
+  ideal_ = robot_.servo.kind == ServoModel::Kind::kIdeal;
+  const int modes = 2 * int(robot_.modes.size());
+  const int offset = ideal_ ? 0 : 2;
+  const int n = offset + modes;
+  inputs_ = ideal_ ? 1 : 2;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n), b = Eigen::MatrixXd::Zero(n, inputs_);
+  Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(n);
+  // The axis acceleration as a row over (states, inputs): a = v′ for the P servo, the input otherwise.
+  Eigen::RowVectorXd accel_state = Eigen::RowVectorXd::Zero(n),
+                     accel_input = Eigen::RowVectorXd::Zero(inputs_);
+  if (ideal_) {
+    accel_input(0) = 1.0;
+  } else {
+    const double tau = robot_.servo.motor_time_constant, kp = robot_.servo.position_gain;
+    a(0, 1) = 1.0;
+    accel_state(0) = -kp / tau;
+    accel_state(1) = -1.0 / tau;
+    accel_input(0) = kp / tau;
+    accel_input(1) = robot_.servo.velocity_feedforward / tau;
+    a.row(1) = accel_state;
+    b.row(1) = accel_input;
+  }
+  for (std::size_t i = 0; i < robot_.modes.size(); ++i) {
+    const ArmMode& m = robot_.modes[i];
+    const double w = 2.0 * std::numbers::pi * m.frequency;
+    const int r = offset + 2 * int(i);
+    a(r, r + 1) = 1.0;
+    a(r + 1, r) = -w * w;
+    a(r + 1, r + 1) += -2.0 * m.damping * w;
+    a.row(r + 1) += -w * w * m.gain * accel_state;
+    b.row(r + 1) += -w * w * m.gain * accel_input;
+    c(r) = 1.0;
+  }
+  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(a);
+  if (eigen.info() != Eigen::Success) throw InputError("settling model: no eigendecomposition of the robot");
+  const Eigen::MatrixXcd v = eigen.eigenvectors();
+  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(v);
+  const auto& sigma = svd.singularValues();
+  if (!(sigma(sigma.size() - 1) > 1e-10 * sigma(0))) {
+    throw InputError(
+        "settling model: the robot's servo and modes have a repeated eigenvalue (e.g. a critically "
+        "damped servo, 4·Kp·τm = 1); change position_gain or motor_time_constant slightly");
+  }
+  const Eigen::MatrixXcd v_inv = v.inverse();
+  const Eigen::MatrixXcd vb = v_inv * b.cast<Complex>();
+  const Eigen::RowVectorXcd cv = c.cast<Complex>() * v;
+  shortest_period_ = INFINITY;
+  for (int k = 0; k < n; ++k) {
+    lambda_.push_back(eigen.eigenvalues()(k));
+    tip_.push_back(cv(k));
+    for (int j = 0; j < inputs_; ++j) input_.push_back(vb(k, j));
+    steady_.push_back(ideal_ ? Complex(0.0) : v_inv(k, 0));
+    const double im = std::abs(lambda_.back().imag());
+    if (im > 0.0) shortest_period_ = std::min(shortest_period_, 2.0 * std::numbers::pi / im);
+  }
+  // Fast real poles need short pieces too (a time constant as a quarter "period").
+  for (const Complex& l : lambda_)
+    shortest_period_ = std::min(shortest_period_, 2.0 * std::numbers::pi / std::abs(l));
+}
+
+SettlingPrediction SettlingModel::predict(const Profile& profile) const {
+  return predict(command_samples(profile, shortest_period_));
+}
+
+SettlingPrediction SettlingModel::predict(const CommandSamples& s) const {
+  const std::size_t n = lambda_.size();
+  const double T = s.travel_time;
+  // Modal state at T: q_k = Σ w·e^{λ(T−τ)}·(V⁻¹B u(τ))_k, with e^{λ(T−τ)} stepped across each piece's
+  // equal sub-intervals (one exponential per piece and node offset, not per node).
+  std::vector<Complex> q(n, Complex(0.0));
+  for (std::size_t k = 0; k < n; ++k) {
+    const Complex l = lambda_[k];
+    Complex sum(0.0);
+    for (std::size_t p = 0; p + 1 < s.piece_first.size(); ++p) {
+      const double h = s.piece_h[p];
+      std::array<Complex, 8> offset;
+      for (std::size_t i = 0; i < 8; ++i) offset[i] = std::exp(-l * (0.5 * h * kNodes[i]));
+      const Complex step = std::exp(-l * h);
+      Complex centre = std::exp(l * (T - (s.piece_start[p] + 0.5 * h)));
+      for (std::size_t first = s.piece_first[p]; first < s.piece_first[p + 1]; first += 8) {
+        for (std::size_t i = 0; i < 8; ++i) {
+          const State& u = s.state[first + i];
+          const Complex drive = ideal_ ? input_[k] * u.acceleration
+                                       : input_[k * 2] * u.position + input_[k * 2 + 1] * u.velocity;
+          sum += s.weight[first + i] * centre * offset[i] * drive;
+        }
+        centre *= step;
+      }
+    }
+    q[k] = sum - steady_[k] * s.distance;  // relative to the rest state at the distance
+  }
+  // The free response after T: z(σ) = Re Σ c_k e^{λ_k σ}, c_k = (CV)_k q_k; its envelope Σ |c_k| e^{Re λ σ}.
+  std::vector<Complex> c(n);
+  for (std::size_t k = 0; k < n; ++k) c[k] = tip_[k] * q[k];
+  const auto tip = [&](double t) {
+    Complex z(0.0);
+    for (std::size_t k = 0; k < n; ++k) z += c[k] * std::exp(lambda_[k] * t);
+    return z.real();
+  };
+  const auto envelope = [&](double t) {
+    double e = 0.0;
+    for (std::size_t k = 0; k < n; ++k) e += std::abs(c[k]) * std::exp(lambda_[k].real() * t);
+    return e;
+  };
+  const double band = robot_.settling.band;
+  SettlingPrediction out;
+  out.travel_time = T;
+  out.residual_amplitude = envelope(0.0);
+  if (out.residual_amplitude > band) {
+    double slowest = 0.0;
+    for (const Complex& l : lambda_) slowest = std::max(slowest, 1.0 / std::max(-l.real(), 1e-300));
+    double hi = std::min(slowest, kNeverSettles);
+    while (envelope(hi) > band && hi < kNeverSettles) hi = std::min(2.0 * hi, kNeverSettles);
+    double lo = 0.0;
+    for (int i = 0; i < 60 && hi - lo > 1e-7; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (envelope(mid) > band ? lo : hi) = mid;
+    }
+    out.envelope_settling = hi;
+  }
+  // The last exceedance at or before min(envelope crossing, window), scanned backwards; none: settled at 0.
+  const double window = robot_.settling.window;
+  const double start = std::min(out.envelope_settling, window);
+  if (std::abs(tip(window)) > band) return out;  // not settled within the window
+  const double step = shortest_period_ / kScanPerPeriod;
+  double later = start;
+  for (double t = start; t > 0.0;) {
+    const double earlier = std::max(0.0, t - step);
+    if (std::abs(tip(earlier)) > band) {
+      double lo = earlier, hi = later;  // |z(lo)| > band ≥ |z| on (…, hi]: bisect the crossing
+      for (int i = 0; i < 50 && hi - lo > 1e-9; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (std::abs(tip(mid)) > band ? lo : hi) = mid;
+      }
+      out.settling_time = hi;
+      return out;
+    }
+    later = t = earlier;
+  }
+  out.settling_time = 0.0;
+  return out;
+}
+
+}  // namespace takt

@@ -1,0 +1,148 @@
+"""The Python module against the `takt` command on the same inputs: equal numbers, numpy arrays of
+the right shape and dtype, takt's errors as Python exceptions."""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import takt
+
+TAKT = str(Path(os.environ["TAKT"]).resolve())
+EXAMPLES = Path(os.environ["EXAMPLES"]).resolve()
+PROFILES = ["cubic_linear", "quintic_cubic_linear", "cubic_rotational", "scurve_cubic_linear",
+            "time_optimal_linear", "trapezoid_linear", "zvd_cubic_linear"]
+
+
+def command(*args):
+    return subprocess.run([TAKT, *map(str, args)], check=True, capture_output=True, text=True).stdout
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], np.array([[float(v) for v in row] for row in rows[1:]])
+
+
+@pytest.mark.parametrize("name", PROFILES)
+def test_metrics_are_the_commands(name):
+    spec = EXAMPLES / f"{name}.toml"
+    assert takt.Profile.from_file(str(spec)).metrics() == json.loads(command("evaluate", spec))
+
+
+@pytest.mark.parametrize("name", PROFILES)
+def test_samples_are_the_commands_rows(name, tmp_path):
+    spec = EXAMPLES / f"{name}.toml"
+    profile = takt.Profile.from_file(str(spec))
+    array = profile.sample(2000.0)
+    command("sample", spec, "--rate", 2000, "--out", tmp_path / "m.csv")
+    header, rows = read_csv(tmp_path / "m.csv")
+    assert header == ["t", "position", "velocity", "acceleration", "jerk"]
+    assert array.dtype == np.float64 and array.shape == rows.shape and array.shape[1] == 5
+    np.testing.assert_array_equal(array, rows)  # the CSV's numbers round-trip: equal, not close
+    assert array[-1, 0] == profile.duration and array[-1, 1] == profile.distance
+    # at(t) is random access (sample() runs warm-started in time order): equal within the stated
+    # precision (docs/valid-ranges.md), relative to each column's scale.
+    scale = np.max(np.abs(array[:, 1:]), axis=0)
+    for row in array[:: max(1, len(array) // 50)]:
+        assert np.all(np.abs(np.array(profile.at(row[0])) - row[1:]) <= 1e-11 * scale)
+
+
+def test_keyword_profiles_equal_their_spec_files():
+    table9 = takt.bezier(distance=680.0, velocity=748.9721,
+                         accel={"degree": 5, "time": 0.4554, "ratios": [0.16, 0.24, 0.44]},
+                         decel={"degree": 3, "time": 0.7890, "ratios": [0.3972]})
+    pairs = [
+        (table9, "quintic_cubic_linear"),
+        (takt.scurve(distance=680.0, velocity=647.8219, accel={"time": 1.0469, "jerk_fraction": 0.6667}),
+         "scurve_cubic_linear"),
+        (takt.time_optimal(distance=680.0, velocity=800.0, acceleration=1709.0, deceleration=1689.0,
+                           jerk=20000.0), "time_optimal_linear"),
+        (takt.trapezoid(distance=680.0, velocity=800.0, acceleration=1709.0, deceleration=1689.0),
+         "trapezoid_linear"),
+        (takt.bezier(distance=680.0, velocity=647.8219, accel={"degree": 3, "time": 1.0469, "ratios": [0.4032]},
+                     shaper={"kind": "zvd", "frequency": 12.1, "damping": 0.02}), "zvd_cubic_linear"),
+    ]
+    for profile, name in pairs:
+        spec = takt.Profile.from_file(str(EXAMPLES / f"{name}.toml"))
+        assert profile.kind == spec.kind
+        np.testing.assert_array_equal(profile.sample(1000.0), spec.sample(1000.0))
+    # Independent figure: T = x1 + S/x2 for a symmetric Bezier profile.
+    cubic = takt.bezier(distance=680.0, velocity=647.8219, accel={"degree": 3, "time": 1.0469, "ratios": [0.4032]})
+    assert math.isclose(cubic.duration, 1.0469 + 680.0 / 647.8219, rel_tol=1e-15)
+
+
+def test_design_is_the_commands(tmp_path):
+    text = (EXAMPLES / "design_cubic_linear.toml").read_text().replace("generations = 250", "generations = 40")
+    spec = tmp_path / "design.toml"
+    spec.write_text(text)
+    design = takt.design(str(spec))
+    subprocess.run([TAKT, "design", spec, "--out", tmp_path / "out"], check=True, capture_output=True)
+    header, rows = read_csv(tmp_path / "out" / "pareto.csv")
+    assert design.columns == header
+    assert design.front.dtype == np.float64 and design.front.shape == rows.shape
+    np.testing.assert_array_equal(design.front, rows)
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert design.knee.metrics() == summary["knee"]
+    assert design.knee_index == summary["knee_index"] and design.hypervolume == summary["hypervolume"]
+    assert design.knee.to_spec().startswith("kind = \"bezier\"")
+
+
+def test_simulate_and_ilc_are_the_commands(tmp_path):
+    spec = EXAMPLES / "cubic_linear.toml"
+    profile = takt.Profile.from_file(str(spec))
+    assert takt.simulate(profile) == json.loads(command("simulate", spec))
+    robot = EXAMPLES / "robot.toml"
+    result = takt.simulate(profile, str(robot), timeseries=True)
+    assert result["settling_time"] == json.loads(command("simulate", spec, "--robot", robot))["settling_time"]
+    series = result["timeseries"]
+    assert series.dtype == np.float64 and series.ndim == 2 and series.shape[1] == 6
+    learned = takt.ilc(profile, iterations=2)
+    command("ilc", spec, "--iterations", 2, "--out", tmp_path / "ilc")
+    reference = json.loads((tmp_path / "ilc" / "ilc.json").read_text())
+    assert [i["rms_error"] for i in learned["iterations"]] == [i["rms_error"] for i in reference["iterations"]]
+    assert learned["input"].dtype == np.float64 and learned["input"].ndim == 1
+
+
+def test_slip_limits_follow_eq6_and_eq12_13():
+    g = 9806.65
+    assert takt.slip_limits(friction_coefficient=0.21)["acceleration"] == pytest.approx(0.21 * g / 1.2, rel=1e-15)
+    tilted = takt.slip_limits(friction_coefficient=0.21, tilt_accel_deg=0.03711, tilt_decel_deg=0.07433,
+                              wafer_mass=0.128)
+    t1, t2, mu = math.radians(0.03711), math.radians(0.07433), 0.21
+    assert tilted["acceleration"] == pytest.approx(
+        g * (math.sin(t1) + mu * math.cos(t1)) / (math.cos(t1) - mu * math.sin(t1)) / 1.2, rel=1e-12)
+    assert tilted["deceleration"] == pytest.approx(
+        g * (mu * math.cos(t2) - math.sin(t2)) / (math.cos(t2) + mu * math.sin(t2)) / 1.2, rel=1e-12)
+
+
+def test_errors_are_python_exceptions_with_takts_message(tmp_path):
+    with pytest.raises(takt.InputError, match=r"distance must be a finite number in \[1e-06, 1e\+06\]"):
+        takt.bezier(distance=-1.0, velocity=1.0, accel={"degree": 3, "time": 0.5, "ratios": [0.4]})
+    assert issubclass(takt.InputError, ValueError)
+    with pytest.raises(takt.InputError, match="unknown key 'accel.colour'"):
+        takt.bezier(distance=1.0, velocity=1.0, accel={"degree": 3, "time": 0.5, "ratios": [0.4], "colour": 1})
+    with pytest.raises(takt.InputError, match="accel.degree must be an odd integer"):
+        takt.bezier(distance=1.0, velocity=1.0, accel={"degree": 4, "time": 0.5, "ratios": [0.4, 0.5]})
+    bad = tmp_path / "bad.toml"
+    bad.write_text("kind = \"bezier\"\ndistance = 1.0\n")
+    with pytest.raises(takt.InputError, match="bad.toml"):
+        takt.Profile.from_file(str(bad))
+    with pytest.raises(takt.InputError, match="cannot open"):
+        takt.simulate(takt.Profile.from_file(str(EXAMPLES / "cubic_linear.toml")), str(tmp_path / "none.toml"))
+    with pytest.raises(TypeError):
+        takt.bezier(680.0, 700.0, {"degree": 3, "time": 1.0, "ratios": [0.4]})  # keywords only
+
+
+@pytest.mark.parametrize("script", ["design_and_plot.py", "compare_profiles.py"])
+def test_the_example_scripts_run(script, tmp_path):
+    out = tmp_path / "figure.png"
+    env = dict(os.environ, MPLCONFIGDIR=str(tmp_path), PYTHONPATH=str(Path(takt.__file__).parent))
+    subprocess.run([sys.executable, str(EXAMPLES / "python" / script), str(out)], check=True, capture_output=True,
+                   env=env, cwd=tmp_path)
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
