@@ -78,6 +78,7 @@ add_library(takt
   src/design/nsga2_design.cpp
   src/design/paper_asymmetric.cpp
   src/design/design_run.cpp
+  src/design/settling_objective.cpp
   src/metrics/profile_metrics.cpp
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp

@@ -85,7 +85,38 @@ DesignOutputs design_one(const DesignSpec& spec, const std::string& source, cons
                              {"travel_time", pick.objectives[0]},
                              {"peak_jerk", pick.objectives[1]}};
   }
+  summary["objective"] = run.objective;
+  summary["knee"]["settling_time"] = run.knee_settling.settling_time
+                                         ? json_number(*run.knee_settling.settling_time)
+                                         : nlohmann::ordered_json(nullptr);
+  if (run.knee_score) {
+    summary["knee"]["move_and_settle"] = run.knee_score->nominal;
+    if (spec.robust) summary["knee"]["robust_move_and_settle"] = run.knee_score->robust;
+    const auto& best = run.front.rows[run.best];
+    summary["best"] = {{"index", run.best}, {run.front.columns[0], best[0]}, {run.front.columns[1], best[1]}};
+    if (spec.robust) {
+      summary["robust"] = {
+          {"frequency_range", {spec.robust->frequency_lo, spec.robust->frequency_hi}},
+          {"mode", spec.robust->mode == RobustRange::Mode::kWorst ? "worst" : "mean"},
+          {"points", spec.robust->points},
+          {"against", spec.against == SettlingObjective::Against::kJerk ? "jerk" : "robustness"}};
+      if (spec.robust->damping)
+        summary["robust"]["damping_range"] = {spec.robust->damping->first, spec.robust->damping->second};
+    }
+  }
+  std::string sensitivity = "frequency_multiple,frequency,settling_time,move_and_settle,settled\n";
+  for (const SensitivityPoint& p : run.sensitivity) {
+    const auto& s = p.prediction;
+    append_csv_row(sensitivity, {p.multiple, p.frequency, s.settling_time.value_or(s.envelope_settling),
+                                 s.move_and_settle(), s.settling_time ? 1.0 : 0.0});
+  }
   out.files.emplace_back("pareto.csv", front_csv(run.front));
+  out.files.emplace_back("sensitivity.csv", sensitivity);
+  if (run.knee_score) {
+    out.files.emplace_back("best.toml",
+                           format_profile_spec(run.best_profile, "the smallest " + run.front.columns[0] +
+                                                                     " on the Pareto front of " + source));
+  }
   if (run.decel_front) out.files.emplace_back("decel_pareto.csv", front_csv(*run.decel_front));
   out.files.emplace_back("knee.toml", format_profile_spec(run.knee, "knee of the Pareto front of " + source));
   out.files.emplace_back("summary.json", summary.dump(2) + "\n");

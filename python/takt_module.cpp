@@ -24,6 +24,7 @@
 #include "takt/profile/shaped_profile.hpp"
 #include "takt/profile/time_optimal.hpp"
 #include "takt/profile/trapezoid.hpp"
+#include "takt/sim/settling_model.hpp"
 #include "takt/sim/simulation.hpp"
 
 namespace py = pybind11;
@@ -351,6 +352,22 @@ PYBIND11_MODULE(takt, m) {
       py::arg("profile"), py::arg("robot") = py::none(), py::kw_only(), py::arg("timeseries") = false,
       "Run the profile on the robot (a robot file path; None: the built-in robot); keys as `takt simulate`, "
       "with timeseries=True also an (N, 6) array t, command, encoder, tracking_error, tip, wafer_slip");
+
+  m.def(
+      "move_and_settle",
+      [](const takt::Profile& profile, const std::optional<std::string>& robot) {
+        const takt::SettlingPrediction p = takt::SettlingModel(robot_of(robot)).predict(profile);
+        py::dict out;
+        out["travel_time"] = p.travel_time;
+        out["settling_time"] = p.settling_time ? py::cast(*p.settling_time) : py::none();
+        out["envelope_settling"] = p.envelope_settling;
+        out["residual_amplitude"] = p.residual_amplitude;
+        out["move_and_settle"] = p.move_and_settle();
+        return out;
+      },
+      py::arg("profile"), py::arg("robot") = py::none(),
+      "Move-and-settle by the settling model (convolution, no time stepping, no laser noise): travel_time, "
+      "settling_time (None past the window), envelope_settling, residual_amplitude, move_and_settle");
 
   m.def(
       "ilc",

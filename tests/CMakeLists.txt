@@ -20,6 +20,7 @@ add_executable(takt_tests
   design/pareto_test.cpp
   design/nsga2_design_test.cpp
   design/paper_asymmetric_test.cpp
+  design/move_and_settle_test.cpp
   sim/simulation_test.cpp
   sim/spectrum_test.cpp
   sim/modal_test.cpp

@@ -180,7 +180,18 @@ DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) con
   } catch (const InputError&) {
     e.violation = kInvalidShape;
   }
+  e.objectives = {e.travel_time, e.peak_jerk};
+  if (settling_ && e.feasible()) {
+    const SettlingObjective::Score s = settling_->score(Profile(profile(x)));
+    e.move_and_settle = s.nominal;
+    e.objectives = settling_->objectives(s, e.peak_jerk);
+  }
   return e;
+}
+
+std::array<std::string, 2> BezierDesignProblem::objective_names() const {
+  if (settling_) return settling_->names();
+  return {"travel_time", "peak_jerk"};
 }
 
 }  // namespace takt

@@ -2,13 +2,15 @@
 
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/error.hpp"
+#include "takt/io/robot_spec.hpp"
 
 namespace takt {
 namespace {
 
 FrontTable front_table(const BezierDesignProblem& problem, const DesignResult& result) {
   FrontTable table;
-  table.columns = {"travel_time", "peak_jerk", "velocity", "accel_time"};
+  const auto names = problem.objective_names();
+  table.columns = {names[0], names[1], "velocity", "accel_time"};
   for (size_t i = 0; i < problem.accel_bounds().ratio_min.size(); ++i)
     table.columns.push_back("accel_r" + std::to_string(i + 1));
   if (problem.asymmetric()) {
@@ -20,14 +22,17 @@ FrontTable front_table(const BezierDesignProblem& problem, const DesignResult& r
     // x is (x1, x2, …): the table puts the velocity before the accel time.
     std::vector<double> row = {p.objectives[0], p.objectives[1], p.x[1], p.x[0]};
     row.insert(row.end(), p.x.begin() + 2, p.x.end());
+    if (problem.settling_objective()) row.push_back(problem.evaluate(p.x).travel_time);
     table.rows.push_back(std::move(row));
   }
+  if (problem.settling_objective()) table.columns.emplace_back("travel_time");
   return table;
 }
 
 }  // namespace
 
-DesignRun run_design(const DesignSpec& spec, const std::string& source, const DesignProgress& progress) {
+DesignRun run_design(const DesignSpec& spec, const std::string& source, const DesignProgress& progress,
+                     const RobotModel* robot_override) {
   BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);
   if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface) {
     // The paper's pooled model (Eq 10) of its 20-run experiment, fitted afresh from the ramp math.
@@ -39,6 +44,24 @@ DesignRun run_design(const DesignSpec& spec, const std::string& source, const De
     }
     problem.use_jerk_surface(
         {pool_response_surface(z, jerk), {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}, 650.0});
+  }
+  const RobotModel robot = [&] {
+    if (robot_override) return *robot_override;
+    if (!spec.robot_file) return default_robot();
+    try {
+      return load_robot_spec(*spec.robot_file);
+    } catch (const InputError& e) {
+      throw InputError(source + ": robot: " + e.what());
+    }
+  }();
+  std::shared_ptr<const SettlingObjective> settling;
+  if (spec.objective == DesignSpec::Objective::kMoveAndSettle) {
+    try {
+      settling = std::make_shared<const SettlingObjective>(robot, spec.robust, spec.against);
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what());
+    }
+    problem.use_settling_objective(settling);
   }
   const bool paper = spec.decel && spec.decel_method == DesignSpec::DecelMethod::kPaper;
   std::optional<PaperAsymmetricDesign> combined;
@@ -56,6 +79,9 @@ DesignRun run_design(const DesignSpec& spec, const std::string& source, const De
   } catch (const InputError& e) {
     throw InputError(source + ": " + e.what());
   }
+  // The front is sorted by f1; the paper's method's front is the accel design's, whose variables
+  // lack the decel ramp: its best is its combined design.
+  const std::vector<double> best_x = combined ? knee_x : result.front.front().x;
   FrontTable front;
   std::optional<FrontTable> decel_front;
   if (combined) {
@@ -65,14 +91,22 @@ DesignRun run_design(const DesignSpec& spec, const std::string& source, const De
   } else {
     front = front_table(problem, result);
   }
-  return {.spec = spec,
-          .result = std::move(result),
-          .paper = std::move(combined),
-          .front = std::move(front),
-          .decel_front = std::move(decel_front),
-          .knee = problem.profile(knee_x),
-          .jerk_model = problem.uses_jerk_surface() ? "response-surface" : "exact",
-          .method = !spec.decel ? "symmetric" : (paper ? "paper" : "joint")};
+  DesignRun run{.spec = spec,
+                .result = std::move(result),
+                .paper = std::move(combined),
+                .front = std::move(front),
+                .decel_front = std::move(decel_front),
+                .knee = problem.profile(knee_x),
+                .jerk_model = problem.uses_jerk_surface() ? "response-surface" : "exact",
+                .method = !spec.decel ? "symmetric" : (paper ? "paper" : "joint"),
+                .objective = settling ? "move-and-settle" : "jerk",
+                .best_profile = problem.profile(best_x),
+                .robot = robot};
+  const Profile knee(run.knee);
+  run.knee_settling = SettlingModel(robot).predict(knee);
+  if (settling) run.knee_score = settling->score(knee);
+  run.sensitivity = settling_sensitivity(knee, robot);
+  return run;
 }
 
 }  // namespace takt

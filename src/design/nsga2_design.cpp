@@ -25,7 +25,7 @@ constexpr double kPenalty = 1e30;
 constexpr int kMaxThreads = 256;
 
 Objectives score(const DesignEvaluation& e) {
-  if (e.feasible()) return {e.travel_time, e.peak_jerk};
+  if (e.feasible()) return e.objectives;
   const double p = kPenalty * (1.0 + e.violation);
   return {p, p};
 }
@@ -188,7 +188,7 @@ DesignResult design_nsga2(const BezierDesignProblem& problem, const OptimizerOpt
     // Re-evaluated from its own variables: what the front reports is what the design is.
     const DesignEvaluation e = problem.evaluate(p.x);
     if (!e.feasible()) continue;
-    p.objectives = {e.travel_time, e.peak_jerk};
+    p.objectives = e.objectives;
     result.front.push_back(std::move(p));
   }
   if (result.front.empty()) {

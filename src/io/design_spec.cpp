@@ -125,9 +125,78 @@ DesignSpec build(TomlReader& root) {
                          "\")");
       }
     }
-    opt->reject_unknown("(allowed: population, generations, seed, threads, jerk_model)");
+    if (opt->has("objective")) {
+      const std::string o = opt->string("objective");
+      if (o == "jerk") {
+        spec.objective = DesignSpec::Objective::kJerk;
+      } else if (o == "move-and-settle") {
+        spec.objective = DesignSpec::Objective::kMoveAndSettle;
+      } else {
+        throw InputError("optimizer.objective must be \"jerk\" or \"move-and-settle\" (got \"" + o + "\")");
+      }
+    }
+    if (opt->has("against")) {
+      const std::string a = opt->string("against");
+      if (a == "jerk") {
+        spec.against = SettlingObjective::Against::kJerk;
+      } else if (a == "robustness") {
+        spec.against = SettlingObjective::Against::kRobustness;
+      } else {
+        throw InputError("optimizer.against must be \"jerk\" or \"robustness\" (got \"" + a + "\")");
+      }
+    }
+    if (opt->has("robot")) spec.robot_file = opt->string("robot");
+    opt->reject_unknown(
+        "(allowed: population, generations, seed, threads, jerk_model, objective, against, robot)");
   }
-  root.reject_unknown("in a design spec (allowed: distance, limits, slip, accel, decel, optimizer)");
+  if (root.has("robot")) {
+    if (spec.robot_file)
+      throw InputError("give the robot file either as robot or as optimizer.robot, not both");
+    spec.robot_file = root.string("robot");
+  }
+  if (auto robust = root.table("robust")) {
+    RobustRange r;
+    if (robust->has("frequency_range")) {
+      const auto f = robust->numbers("frequency_range");
+      if (f.size() != 2 || !(f[0] > 0.0 && f[0] <= f[1]))
+        throw InputError("robust.frequency_range must be [lo, hi] multiples with 0 < lo <= hi");
+      r.frequency_lo = f[0];
+      r.frequency_hi = f[1];
+    }
+    if (robust->has("damping_range")) {
+      const auto d = robust->numbers("damping_range");
+      if (d.size() != 2 || !(d[0] >= 0.0 && d[0] <= d[1] && d[1] < 1.0))
+        throw InputError("robust.damping_range must be [lo, hi] with 0 <= lo <= hi < 1");
+      r.damping = std::pair{d[0], d[1]};
+    }
+    if (robust->has("mode")) {
+      const std::string m = robust->string("mode");
+      if (m == "worst") {
+        r.mode = RobustRange::Mode::kWorst;
+      } else if (m == "mean") {
+        r.mode = RobustRange::Mode::kMean;
+      } else {
+        throw InputError("robust.mode must be \"worst\" or \"mean\" (got \"" + m + "\")");
+      }
+    }
+    if (robust->has("points")) r.points = integer_in(*robust, "points", 2, 101, r.points);
+    robust->reject_unknown("(allowed: frequency_range, damping_range, mode, points)");
+    spec.robust = r;
+  }
+  if (spec.objective == DesignSpec::Objective::kJerk && (spec.robust || spec.robot_file)) {
+    throw InputError("robust and robot need optimizer.objective = \"move-and-settle\"");
+  }
+  if (spec.objective == DesignSpec::Objective::kMoveAndSettle) {
+    if (spec.decel && spec.decel_method == DesignSpec::DecelMethod::kPaper)
+      throw InputError(
+          "optimizer.objective = \"move-and-settle\" designs both ramps jointly (decel.method = \"joint\")");
+    if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface)
+      throw InputError("optimizer.objective = \"move-and-settle\" needs optimizer.jerk_model = \"exact\"");
+    if (spec.against == SettlingObjective::Against::kRobustness && !spec.robust)
+      throw InputError("optimizer.against = \"robustness\" needs a [robust] table");
+  }
+  root.reject_unknown(
+      "in a design spec (allowed: distance, limits, slip, accel, decel, optimizer, robot, robust)");
   spec.optimizer.validate();
   // Constructing the problem checks the limits and bounds.
   (void)BezierDesignProblem(spec.limits, spec.accel, spec.decel);
@@ -210,12 +279,26 @@ DesignInput parse_design_input(std::string_view toml_text, std::string_view sour
   return input;
 }
 
+namespace {
+
+// A robot file named in a spec is read relative to the spec's folder.
+void resolve_robot(DesignSpec& spec, const std::filesystem::path& path) {
+  if (spec.robot_file && std::filesystem::path(*spec.robot_file).is_relative())
+    spec.robot_file = (path.parent_path() / *spec.robot_file).string();
+}
+
+}  // namespace
+
 DesignInput load_design_input(const std::filesystem::path& path) {
-  return parse_design_input(read_text_file(path), path.string());
+  DesignInput input = parse_design_input(read_text_file(path), path.string());
+  for (auto& move : input.moves) resolve_robot(move.spec, path);
+  return input;
 }
 
 DesignSpec load_design_spec(const std::filesystem::path& path) {
-  return parse_design_spec(read_text_file(path), path.string());
+  DesignSpec spec = parse_design_spec(read_text_file(path), path.string());
+  resolve_robot(spec, path);
+  return spec;
 }
 
 }  // namespace takt

@@ -8,10 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "paper_reference.hpp"
+#include "takt/design/design_run.hpp"
 #include "takt/design/nsga2_design.hpp"
 #include "takt/design/paper_asymmetric.hpp"
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/design/response_surface.hpp"
+#include "takt/design/settling_objective.hpp"
 #include "takt/error.hpp"
 #include "takt/ilc/learning_control.hpp"
 #include "takt/metrics/profile_metrics.hpp"
@@ -21,6 +23,8 @@
 #include "takt/profile/scurve.hpp"
 #include "takt/profile/shaped_profile.hpp"
 #include "takt/profile/time_optimal.hpp"
+#include "takt/profile/trapezoid.hpp"
+#include "takt/sim/settling_model.hpp"
 #include "takt/sim/simulation.hpp"
 #include "takt/sim/spectrum.hpp"
 
@@ -324,6 +328,83 @@ ReportFigure pareto_figure(const MoveStudy& m) {
     f.series.push_back({.name = c.name,
                         .style = Style::kLargePoints,
                         .points = {{c.metrics.travel_time, c.metrics.peak_jerk}}});
+  }
+  return f;
+}
+
+// ---- Beyond the paper: move-and-settle designs, nominal and robust ------------------------------
+
+constexpr double kRobustSpread = 0.2;  // ±20 % of each mode's frequency
+constexpr int kRobustPoints = 5;
+
+void run_settle_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress) {
+  const StudyMove& move = *m.move;
+  DesignSpec d;
+  d.limits = design_limits(move, m.limits.safe);
+  d.accel = default_ramp_bounds(move.degrees.front());
+  d.optimizer = spec.optimizer;
+  d.objective = DesignSpec::Objective::kMoveAndSettle;
+  const std::string degree = degree_name(move.degrees.front());
+  progress("design " + move.name + ": " + degree + " Bezier for move-and-settle");
+  const DesignRun nominal = run_design(d, "study", {}, &m.robot);
+  add_candidate(m, degree + " move-and-settle design", "design", Profile(nominal.best_profile));
+  d.robust = RobustRange{
+      .frequency_lo = 1.0 - kRobustSpread, .frequency_hi = 1.0 + kRobustSpread, .points = kRobustPoints};
+  progress("design " + move.name + ": " + degree +
+           " Bezier for the worst move-and-settle over ±20 % frequency");
+  const DesignRun robust = run_design(d, "study", {}, &m.robot);
+  add_candidate(m, degree + " robust move-and-settle design", "design", Profile(robust.best_profile));
+}
+
+ReportTable settle_table(const MoveStudy& m) {
+  ReportTable t{
+      .id = "move-and-settle-" + m.move->name,
+      .title = "Move-and-settle by the settling model, " + m.move->name +
+               " move: nominal and over the mode's frequency ±20 %",
+      .note =
+          "The settling model (docs/design-spec.md): the convolution of the command with the robot's "
+          "servo and modes, noise-free; the simulation table's settling adds the laser noise. The "
+          "move-and-settle designs minimise the nominal figure, the robust design the worst over "
+          "0.8…1.2 × the frequency. Lower bound: the trapezoid at the slip limits, with no settling."};
+  t.columns = {"profile", "travel_time", "settling_time", "move_and_settle", "worst_move_and_settle_20pct"};
+  const SettlingObjective worst(
+      m.robot,
+      RobustRange{
+          .frequency_lo = 1.0 - kRobustSpread, .frequency_hi = 1.0 + kRobustSpread, .points = kRobustPoints},
+      SettlingObjective::Against::kJerk);
+  const SettlingModel nominal(m.robot);
+  for (const auto& c : m.candidates) {
+    const SettlingPrediction p = nominal.predict(c.profile);
+    t.add_row(
+        {c.name, p.travel_time, cell(p.settling_time), p.move_and_settle(), worst.score(c.profile).robust});
+  }
+  const MotionLimits limits{.velocity = m.move->max_velocity,
+                            .acceleration = m.limits.safe.acceleration,
+                            .deceleration = m.limits.safe.deceleration};
+  const double bound = trapezoid_profile(m.move->distance, limits).duration();
+  t.add_row({"lower bound: trapezoid at the slip limits", bound, 0.0, bound, bound});
+  return t;
+}
+
+ReportFigure sensitivity_figure(const MoveStudy& m) {
+  ReportFigure f{
+      .id = "sensitivity-" + m.move->name,
+      .title = "Settling time against the mode's frequency, " + m.move->name + " move",
+      .caption =
+          "The settling model's settling time (the envelope's beyond the window) with every mode's "
+          "frequency scaled: how each profile copes with an arm whose mode drifts."};
+  f.columns = {"frequency_multiple", "settling_time"};
+  f.panels = {{.x = 0,
+               .y = 1,
+               .x_label = "mode frequency / nominal",
+               .y_label = "settling time [s]",
+               .reference_lines = {m.robot.settling.window}}};
+  for (const auto& c : m.candidates) {
+    if (c.origin == "paper" || c.name.rfind("S-curve", 0) == 0) continue;
+    FigureSeries s{.name = c.name, .style = Style::kLines};
+    for (const SensitivityPoint& p : settling_sensitivity(c.profile, m.robot, 0.6, 1.4, 41))
+      s.points.push_back({p.multiple, p.prediction.settling_time.value_or(p.prediction.envelope_settling)});
+    f.series.push_back(std::move(s));
   }
   return f;
 }
@@ -982,6 +1063,7 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
       run_designs(spec, m, progress);
       run_asymmetric(spec, m, progress);
       add_comparators(spec, m, progress);
+      run_settle_designs(spec, m, progress);
       simulate_all(m, progress);
       recommend(spec, m);
       run_learning(spec, m, progress);
@@ -1025,6 +1107,14 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
                      "are known and which "
                      "were chosen."));
   ReportSection learning{.id = "ilc", .title = "5. Iterative learning control (Fig 10–12)"};
+  ReportSection beyond{.id = "move-and-settle",
+                       .title = "7. Beyond the paper: designing for move-and-settle"};
+  beyond.paragraphs.push_back(html_paragraph(
+      "What a fab pays for is travel plus settling, on arms whose frequency drifts. These designs minimise "
+      "move-and-settle on the robot directly (the settling model: the convolution of each command with the "
+      "servo "
+      "and modes, no time stepping), once for the nominal arm and once for the worst case over ±20 % of its "
+      "frequency, under the same slip limits."));
   for (const MoveStudy& m : moves) {
     design.tables.push_back(design_table(m));
     if (published(*m.move)) design.tables.push_back(paper_exact_table(m));
@@ -1037,6 +1127,8 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
     if (m.move->asymmetric) slip.tables.push_back(asymmetric_table(m));
     simulation.tables.push_back(simulation_table(m));
     simulation.figures.push_back(spectrum_figure(m));
+    beyond.tables.push_back(settle_table(m));
+    beyond.figures.push_back(sensitivity_figure(m));
     if (!m.ilc.empty()) {
       learning.tables.push_back(ilc_table(spec, m));
       learning.figures.push_back(ilc_figure(m));
@@ -1047,7 +1139,7 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
   const ReportTable energy = band_energy_table(moves);
   if (!energy.rows.empty()) simulation.tables.push_back(energy);
   simulation.figures.push_back(settling_figure(moves));
-  report.sections = {design, comparators, slip, simulation, learning, rsm_section(progress)};
+  report.sections = {design, comparators, slip, simulation, learning, rsm_section(progress), beyond};
 
   Json summary;
   summary["title"] = spec.title;

@@ -88,7 +88,11 @@ def test_design_is_the_commands(tmp_path):
     assert design.front.dtype == np.float64 and design.front.shape == rows.shape
     np.testing.assert_array_equal(design.front, rows)
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    assert design.knee.metrics() == summary["knee"]
+    metrics = design.knee.metrics()
+    assert metrics == {key: summary["knee"][key] for key in metrics}  # the summary adds settling_time
+    predicted = takt.move_and_settle(design.knee)
+    assert predicted["settling_time"] == summary["knee"]["settling_time"]
+    assert predicted["move_and_settle"] == pytest.approx(predicted["travel_time"] + predicted["settling_time"])
     assert design.knee_index == summary["knee_index"] and design.hypervolume == summary["hypervolume"]
     assert design.knee.to_spec().startswith("kind = \"bezier\"")
 

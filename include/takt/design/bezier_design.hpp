@@ -1,12 +1,16 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "takt/design/central_composite.hpp"
+#include "takt/design/pareto.hpp"
 #include "takt/design/response_surface.hpp"
+#include "takt/design/settling_objective.hpp"
 #include "takt/profile/bezier_profile.hpp"
 
 namespace takt {
@@ -51,6 +55,9 @@ struct DesignEvaluation {
   /// 0 when feasible; otherwise the sum of relative violations (cruise < 0, peak acceleration or
   /// deceleration over its limit), or kInvalidShape when a ramp's time runs backwards.
   double violation = 0.0;
+  /// What the optimizer minimises: (travel time, peak jerk), or a settling objective's pair.
+  Objectives objectives{};
+  std::optional<double> move_and_settle;  ///< nominal, when a settling objective is set
   [[nodiscard]] bool feasible() const { return violation == 0.0; }
 };
 
@@ -79,6 +86,15 @@ class BezierDesignProblem {
   void use_jerk_surface(JerkSurfaceModel model);
   [[nodiscard]] bool uses_jerk_surface() const { return jerk_surface_.has_value(); }
 
+  /// Optimises move-and-settle (beyond the paper): f1, f2 from the objective, evaluated on the
+  /// feasible candidates' full profiles.
+  void use_settling_objective(std::shared_ptr<const SettlingObjective> objective) {
+    settling_ = std::move(objective);
+  }
+  [[nodiscard]] const SettlingObjective* settling_objective() const { return settling_.get(); }
+  /// Names of the two objectives (the first columns of pareto.csv).
+  [[nodiscard]] std::array<std::string, 2> objective_names() const;
+
   [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const;
   /// The profile x describes (throws InputError when a ramp is invalid).
   [[nodiscard]] BezierProfile profile(const std::vector<double>& x) const;
@@ -91,6 +107,7 @@ class BezierDesignProblem {
   RampDesignBounds accel_;
   std::optional<RampDesignBounds> decel_;
   std::optional<JerkSurfaceModel> jerk_surface_;
+  std::shared_ptr<const SettlingObjective> settling_;
 };
 
 }  // namespace takt

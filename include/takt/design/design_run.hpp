@@ -29,10 +29,20 @@ struct DesignRun {
   BezierProfile knee;
   std::string jerk_model;  ///< "exact" or "response-surface"
   std::string method;      ///< "symmetric", "joint" or "paper"
+  std::string objective;   ///< "jerk" or "move-and-settle"
+  /// The knee on the design's robot (the built-in robot for a jerk design), by the settling model.
+  SettlingPrediction knee_settling;
+  std::optional<SettlingObjective::Score> knee_score;  ///< move-and-settle designs
+  std::size_t best = 0;        ///< the front's smallest f1 (its first point: the front is sorted by f1)
+  BezierProfile best_profile;  ///< that design
+  /// The knee's settling time against the modes' frequency, 0.5…1.5 × nominal.
+  std::vector<SensitivityPoint> sensitivity;
+  RobotModel robot;
 };
 
 /// Runs the design a spec asks for. Throws InputError (prefixed with `source`) when it cannot.
+/// `robot`, when given, replaces the spec's robot file (a study's robot, say).
 [[nodiscard]] DesignRun run_design(const DesignSpec& spec, const std::string& source,
-                                   const DesignProgress& progress = {});
+                                   const DesignProgress& progress = {}, const RobotModel* robot = nullptr);
 
 }  // namespace takt

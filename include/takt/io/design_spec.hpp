@@ -8,6 +8,7 @@
 
 #include "takt/design/bezier_design.hpp"
 #include "takt/design/nsga2_design.hpp"
+#include "takt/design/settling_objective.hpp"
 
 namespace takt {
 
@@ -25,6 +26,12 @@ struct DesignSpec {
   /// The peak-jerk objective: exact ("exact"), or the paper's pooled response surface of the
   /// quintic experiment ("response-surface", symmetric quintic designs).
   enum class JerkModel { kExact, kResponseSurface } jerk_model = JerkModel::kExact;
+  /// What f1 is (beyond the paper): travel time ("jerk": f2 the peak jerk, the paper's design), or
+  /// move-and-settle on the robot ("move-and-settle", f2 per `against`).
+  enum class Objective { kJerk, kMoveAndSettle } objective = Objective::kJerk;
+  SettlingObjective::Against against = SettlingObjective::Against::kJerk;
+  std::optional<std::string> robot_file;  ///< move-and-settle: the robot (the built-in robot when absent)
+  std::optional<RobustRange> robust;      ///< move-and-settle over a frequency / damping range
 };
 
 /// One move of a design batch: its folder name and its spec.

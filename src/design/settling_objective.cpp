@@ -1,0 +1,90 @@
+#include "takt/design/settling_objective.hpp"
+
+#include <algorithm>
+
+#include "takt/error.hpp"
+
+namespace takt {
+
+RobotModel robot_variant(const RobotModel& robot, double multiple, std::optional<double> damping) {
+  RobotModel r = robot;
+  for (ArmMode& m : r.modes) {
+    m.frequency *= multiple;
+    if (damping) m.damping = *damping;
+  }
+  return r;
+}
+
+SettlingObjective::SettlingObjective(const RobotModel& robot, std::optional<RobustRange> robust,
+                                     Against against)
+    : robust_(std::move(robust)), against_(against) {
+  variants_.emplace_back(robot);
+  if (robust_) {
+    const RobustRange& r = *robust_;
+    if (!(r.frequency_lo > 0.0 && r.frequency_lo <= r.frequency_hi))
+      throw InputError("robust.frequency_range must be [lo, hi] with 0 < lo <= hi");
+    if (r.damping &&
+        !(r.damping->first >= 0.0 && r.damping->first <= r.damping->second && r.damping->second < 1.0))
+      throw InputError("robust.damping_range must be [lo, hi] with 0 <= lo <= hi < 1");
+    if (r.points < 2 || r.points > 101) throw InputError("robust.points must be from 2 to 101");
+    std::vector<std::optional<double>> dampings = {std::nullopt};
+    if (r.damping) dampings = {r.damping->first, r.damping->second};
+    for (int i = 0; i < r.points; ++i) {
+      const double multiple = r.frequency_lo + (r.frequency_hi - r.frequency_lo) * i / (r.points - 1);
+      for (const auto& d : dampings) {
+        try {
+          variants_.emplace_back(robot_variant(robot, multiple, d));
+        } catch (const InputError& e) {
+          throw InputError(std::string("robust: the range reaches a robot takt cannot model: ") + e.what());
+        }
+      }
+    }
+  } else if (against_ == Against::kRobustness) {
+    throw InputError("optimizer.against = \"robustness\" needs a [robust] table");
+  }
+  for (const auto& v : variants_) shortest_period_ = std::min(shortest_period_, v.shortest_period());
+}
+
+SettlingObjective::Score SettlingObjective::score(const Profile& profile) const {
+  const CommandSamples samples = command_samples(profile, shortest_period_);
+  Score s;
+  s.nominal = variants_.front().predict(samples).move_and_settle();
+  if (variants_.size() == 1) {
+    s.robust = s.nominal;
+    return s;
+  }
+  double worst = 0.0, sum = 0.0;
+  for (std::size_t i = 1; i < variants_.size(); ++i) {
+    const double m = variants_[i].predict(samples).move_and_settle();
+    worst = std::max(worst, m);
+    sum += m;
+  }
+  s.robust = robust_->mode == RobustRange::Mode::kWorst ? worst : sum / double(variants_.size() - 1);
+  return s;
+}
+
+std::array<double, 2> SettlingObjective::objectives(const Score& s, double peak_jerk) const {
+  if (against_ == Against::kRobustness) return {s.nominal, s.robust};
+  return {s.robust, peak_jerk};
+}
+
+std::array<std::string, 2> SettlingObjective::names() const {
+  const std::string robust_name = !robust_                                     ? "move_and_settle"
+                                  : robust_->mode == RobustRange::Mode::kWorst ? "worst_move_and_settle"
+                                                                               : "mean_move_and_settle";
+  if (against_ == Against::kRobustness) return {"move_and_settle", robust_name};
+  return {robust_name, "peak_jerk"};
+}
+
+std::vector<SensitivityPoint> settling_sensitivity(const Profile& profile, const RobotModel& robot, double lo,
+                                                   double hi, int points) {
+  std::vector<SensitivityPoint> out;
+  for (int i = 0; i < points; ++i) {
+    const double multiple = lo + (hi - lo) * i / std::max(1, points - 1);
+    const RobotModel variant = robot_variant(robot, multiple, std::nullopt);
+    out.push_back({multiple, variant.modes.front().frequency, SettlingModel(variant).predict(profile)});
+  }
+  return out;
+}
+
+}  // namespace takt

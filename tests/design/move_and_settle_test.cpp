@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "support/input_error.hpp"
+#include "takt/design/design_run.hpp"
+#include "takt/design/settling_objective.hpp"
+#include "takt/io/design_spec.hpp"
+#include "takt/io/profile_spec.hpp"
+
+namespace takt {
+namespace {
+
+constexpr const char* kMove = R"(
+distance = 680.0
+[limits]
+velocity = 800.0
+motor_time_constant = 0.42
+acceleration = 1709.14
+[accel]
+degree = 5
+[optimizer]
+objective = "move-and-settle"
+population = 48
+generations = 60
+seed = 3
+threads = 2
+)";
+
+double best_f1(const DesignRun& run) {
+  return run.front.rows.front()[0];
+}
+
+TEST(MoveAndSettleDesign, NeverWorseThanThePapersProfilesInTheSameModel) {
+  const DesignRun run = run_design(parse_design_spec(kMove, "spec"), "spec");
+  ASSERT_EQ(run.front.columns[0], "move_and_settle");
+  const SettlingModel model(default_robot());
+  double best_paper = INFINITY;
+  for (const char* name : {"cubic_linear", "quintic_linear", "quintic_cubic_linear"}) {
+    const Profile p = load_profile_spec(std::string(TAKT_EXAMPLES_DIR) + "/" + name + ".toml");
+    best_paper = std::min(best_paper, model.predict(p).move_and_settle());
+  }
+  EXPECT_LE(best_f1(run), best_paper);
+  // The front's f1 is the design's move-and-settle, recomputed from its profile.
+  EXPECT_NEAR(model.predict(Profile(run.best_profile)).move_and_settle(), best_f1(run), 1e-12);
+  // And the trapezoid at the slip limit (no settling counted) bounds every design from below.
+  EXPECT_GT(best_f1(run), 2 * std::sqrt(680.0 / 1709.14));
+}
+
+TEST(MoveAndSettleDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesigns) {
+  const DesignRun nominal = run_design(parse_design_spec(kMove, "spec"), "spec");
+  const std::string robust_text =
+      std::string(kMove) + "[robust]\nfrequency_range = [0.8, 1.2]\nmode = \"worst\"\npoints = 5\n";
+  const DesignRun robust = run_design(parse_design_spec(robust_text, "spec"), "spec");
+  ASSERT_EQ(robust.front.columns[0], "worst_move_and_settle");
+  const SettlingObjective worst(default_robot(),
+                                RobustRange{.frequency_lo = 0.8, .frequency_hi = 1.2, .points = 5},
+                                SettlingObjective::Against::kJerk);
+  const double nominal_worst = worst.score(Profile(nominal.best_profile)).robust;
+  const double robust_worst = worst.score(Profile(robust.best_profile)).robust;
+  EXPECT_LE(robust_worst, nominal_worst);
+  EXPECT_NEAR(robust_worst, best_f1(robust), 1e-12);
+  // The worst case over a range holding the nominal robot is at least the nominal figure.
+  const SettlingObjective::Score s = worst.score(Profile(robust.best_profile));
+  EXPECT_GE(s.robust, s.nominal - 1e-12);
+}
+
+TEST(MoveAndSettleDesign, SensitivityIsTheSettlingModelAtEachFrequency) {
+  const DesignRun run = run_design(parse_design_spec(kMove, "spec"), "spec");
+  ASSERT_EQ(run.sensitivity.size(), 41u);
+  const SensitivityPoint& mid = run.sensitivity[20];
+  EXPECT_DOUBLE_EQ(mid.multiple, 1.0);
+  EXPECT_DOUBLE_EQ(mid.frequency, default_robot().modes.front().frequency);
+  EXPECT_EQ(mid.prediction.settling_time, run.knee_settling.settling_time);
+}
+
+TEST(MoveAndSettleDesign, SpecKeysAreChecked) {
+  const auto error = [](const std::string& text) {
+    return test::input_error_of([&] { (void)parse_design_spec(text, "s.toml"); });
+  };
+  std::string text = kMove;
+  EXPECT_NE(
+      error(text.replace(text.find("move-and-settle"), 15, "settle")).find("optimizer.objective must be"),
+      std::string::npos);
+  text = kMove;
+  EXPECT_NE(error(text + "[robust]\nfrequency_range = [1.2, 0.8]\n").find("robust.frequency_range"),
+            std::string::npos);
+  text = kMove;
+  text.replace(text.find("objective = \"move-and-settle\""), 29, "objective = \"jerk\"");
+  EXPECT_NE(error(text + "[robust]\nmode = \"worst\"\n").find("need optimizer.objective"), std::string::npos);
+  text = kMove;
+  EXPECT_NE(
+      error(text.replace(text.find("threads = 2"), 11, "against = \"robustness\"")).find("needs a [robust]"),
+      std::string::npos);
+}
+
+}  // namespace
+}  // namespace takt
