@@ -79,6 +79,7 @@ add_library(takt
   src/design/paper_asymmetric.cpp
   src/design/design_run.cpp
   src/design/settling_objective.cpp
+  src/design/time_optimal_design.cpp
   src/metrics/profile_metrics.cpp
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp

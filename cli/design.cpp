@@ -22,6 +22,13 @@ namespace {
 // Every 25 generations, and the last: enough to see it move, not a log.
 constexpr int kProgressEvery = 25;
 
+// A designed profile as a spec file: a Bezier profile's ramps, or a time-optimal profile's limits.
+std::string spec_text(const Profile& profile, const std::optional<MotionLimits>& limits,
+                      const std::string& comment) {
+  if (const BezierProfile* b = profile.bezier()) return format_profile_spec(*b, comment);
+  return format_time_optimal_spec(profile.distance(), *limits, comment);
+}
+
 std::string front_csv(const FrontTable& front) {
   std::string csv;
   for (std::size_t i = 0; i < front.columns.size(); ++i) csv.append(i ? "," : "").append(front.columns[i]);
@@ -113,12 +120,13 @@ DesignOutputs design_one(const DesignSpec& spec, const std::string& source, cons
   out.files.emplace_back("pareto.csv", front_csv(run.front));
   out.files.emplace_back("sensitivity.csv", sensitivity);
   if (run.knee_score) {
-    out.files.emplace_back("best.toml",
-                           format_profile_spec(run.best_profile, "the smallest " + run.front.columns[0] +
-                                                                     " on the Pareto front of " + source));
+    out.files.emplace_back(
+        "best.toml", spec_text(run.best_profile, run.best_limits,
+                               "the smallest " + run.front.columns[0] + " on the Pareto front of " + source));
   }
   if (run.decel_front) out.files.emplace_back("decel_pareto.csv", front_csv(*run.decel_front));
-  out.files.emplace_back("knee.toml", format_profile_spec(run.knee, "knee of the Pareto front of " + source));
+  out.files.emplace_back("knee.toml",
+                         spec_text(run.knee, run.knee_limits, "knee of the Pareto front of " + source));
   out.files.emplace_back("summary.json", summary.dump(2) + "\n");
   return out;
 }

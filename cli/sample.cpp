@@ -23,9 +23,10 @@ CLI::App* add_sample(CLI::App& app, SampleOptions& options) {
   cmd->add_option("spec", options.spec, "Profile spec (TOML), see docs/profile-spec.md")->required();
   cmd->add_option("--rate", options.rate, "Sampling rate [Hz], e.g. 10000 for a 10 kHz servo")->required();
   cmd->add_option("--out", options.out, "Output CSV file")->required();
-  cmd->add_flag("--sidecar", options.sidecar,
-                "Also write OUT.json: the file's SHA-256, sample count, rate, final position and the profile's "
-                "exact peaks, for `takt check`");
+  cmd->add_flag(
+      "--sidecar", options.sidecar,
+      "Also write OUT.json: the file's SHA-256, sample count, rate, final position and the profile's "
+      "exact peaks, for `takt check`");
   return cmd;
 }
 
@@ -73,15 +74,19 @@ CLI::App* add_check(CLI::App& app, CheckOptions& options) {
 int run_check(const CheckOptions& options) {
   const std::filesystem::path csv(options.csv);
   std::optional<TrajectoryManifest> manifest;
-  std::filesystem::path sidecar = options.sidecar.empty() ? manifest_path(csv) : std::filesystem::path(options.sidecar);
+  std::filesystem::path sidecar =
+      options.sidecar.empty() ? manifest_path(csv) : std::filesystem::path(options.sidecar);
   if (!options.no_sidecar && (!options.sidecar.empty() || std::filesystem::exists(sidecar))) {
     manifest = load_trajectory_manifest(sidecar);
   }
   TrajectoryLimits limits{options.velocity, options.acceleration, options.deceleration, options.jerk};
-  for (const auto& [name, value] : {std::pair{"--velocity", limits.velocity}, {"--acceleration", limits.acceleration},
-                                    {"--deceleration", limits.deceleration}, {"--jerk", limits.jerk}}) {
+  for (const auto& [name, value] : {std::pair{"--velocity", limits.velocity},
+                                    {"--acceleration", limits.acceleration},
+                                    {"--deceleration", limits.deceleration},
+                                    {"--jerk", limits.jerk}}) {
     if (value && !(std::isfinite(*value) && *value > 0.0))
-      throw InputError(std::string(name) + " must be a finite number > 0 (got " + format_number(*value) + ")");
+      throw InputError(std::string(name) + " must be a finite number > 0 (got " + format_number(*value) +
+                       ")");
   }
   const TrajectoryCheck check = check_trajectory_csv(csv, manifest, limits);
   nlohmann::ordered_json out;

@@ -189,14 +189,8 @@ Design design_of(const takt::DesignSpec& spec, const std::string& source, const 
     py::gil_scoped_release release;
     run.emplace(takt::run_design(spec, source));
   }
-  Design d{name,
-           run->front.columns,
-           front_array(run->front),
-           std::nullopt,
-           takt::Profile(run->knee),
-           run->result.knee,
-           run->result.hypervolume,
-           run->method};
+  Design d{name,      run->front.columns, front_array(run->front), std::nullopt,
+           run->knee, run->result.knee,   run->result.hypervolume, run->method};
   if (run->decel_front) d.decel_front = front_array(*run->decel_front);
   return d;
 }

@@ -1,8 +1,10 @@
 #include "takt/design/design_run.hpp"
 
 #include "takt/design/quintic_jerk_experiment.hpp"
+#include "takt/design/time_optimal_design.hpp"
 #include "takt/error.hpp"
 #include "takt/io/robot_spec.hpp"
+#include "takt/profile/time_optimal.hpp"
 
 namespace takt {
 namespace {
@@ -31,20 +33,52 @@ FrontTable front_table(const BezierDesignProblem& problem, const DesignResult& r
 
 }  // namespace
 
+void finish(DesignRun& run, const std::shared_ptr<const SettlingObjective>& settling);
+
+namespace {
+
+DesignRun run_time_optimal(const DesignSpec& spec, const std::string& source, const DesignProgress& progress,
+                           const RobotModel& robot,
+                           const std::shared_ptr<const SettlingObjective>& settling) {
+  std::optional<TimeOptimalDesignProblem> problem;
+  DesignResult result;
+  try {
+    problem.emplace(spec.limits, settling);
+    result = design_nsga2(*problem, spec.optimizer, progress);
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+  const auto names = problem->objective_names();
+  FrontTable front;
+  front.columns = {names[0],       names[1], "velocity",   "acceleration",
+                   "deceleration", "jerk",   "decel_jerk", "travel_time"};
+  for (const DesignPoint& p : result.front) {
+    std::vector<double> row = {p.objectives[0], p.objectives[1]};
+    row.insert(row.end(), p.x.begin(), p.x.end());
+    row.push_back(problem->profile(p.x).duration());
+    front.rows.push_back(std::move(row));
+  }
+  const std::vector<double> knee_x = result.front[result.knee].x;
+  const std::vector<double> best_x = result.front.front().x;  // the front is sorted by f1
+  DesignRun run{.spec = spec,
+                .result = std::move(result),
+                .front = std::move(front),
+                .knee = problem->profile(knee_x),
+                .knee_limits = TimeOptimalDesignProblem::motion_limits(knee_x),
+                .jerk_model = "exact",
+                .method = "time-optimal",
+                .objective = "move-and-settle",
+                .best_profile = problem->profile(best_x),
+                .best_limits = TimeOptimalDesignProblem::motion_limits(best_x),
+                .robot = robot};
+  finish(run, settling);
+  return run;
+}
+
+}  // namespace
+
 DesignRun run_design(const DesignSpec& spec, const std::string& source, const DesignProgress& progress,
                      const RobotModel* robot_override) {
-  BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);
-  if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface) {
-    // The paper's pooled model (Eq 10) of its 20-run experiment, fitted afresh from the ramp math.
-    std::vector<std::vector<double>> z;
-    std::vector<double> jerk;
-    for (const auto& run : quintic_jerk_experiment()) {
-      z.push_back(run.coded);
-      jerk.push_back(run.grid_peak_jerk);
-    }
-    problem.use_jerk_surface(
-        {pool_response_surface(z, jerk), {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}, 650.0});
-  }
   const RobotModel robot = [&] {
     if (robot_override) return *robot_override;
     if (!spec.robot_file) return default_robot();
@@ -61,7 +95,21 @@ DesignRun run_design(const DesignSpec& spec, const std::string& source, const De
     } catch (const InputError& e) {
       throw InputError(source + ": " + e.what());
     }
-    problem.use_settling_objective(settling);
+  }
+  if (spec.profile == DesignSpec::ProfileKind::kTimeOptimal)
+    return run_time_optimal(spec, source, progress, robot, settling);
+  BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);
+  if (settling) problem.use_settling_objective(settling);
+  if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface) {
+    // The paper's pooled model (Eq 10) of its 20-run experiment, fitted afresh from the ramp math.
+    std::vector<std::vector<double>> z;
+    std::vector<double> jerk;
+    for (const auto& run : quintic_jerk_experiment()) {
+      z.push_back(run.coded);
+      jerk.push_back(run.grid_peak_jerk);
+    }
+    problem.use_jerk_surface(
+        {pool_response_surface(z, jerk), {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}, 650.0});
   }
   const bool paper = spec.decel && spec.decel_method == DesignSpec::DecelMethod::kPaper;
   std::optional<PaperAsymmetricDesign> combined;
@@ -96,17 +144,22 @@ DesignRun run_design(const DesignSpec& spec, const std::string& source, const De
                 .paper = std::move(combined),
                 .front = std::move(front),
                 .decel_front = std::move(decel_front),
-                .knee = problem.profile(knee_x),
+                .knee = Profile(problem.profile(knee_x)),
                 .jerk_model = problem.uses_jerk_surface() ? "response-surface" : "exact",
                 .method = !spec.decel ? "symmetric" : (paper ? "paper" : "joint"),
                 .objective = settling ? "move-and-settle" : "jerk",
-                .best_profile = problem.profile(best_x),
+                .best_profile = Profile(problem.profile(best_x)),
                 .robot = robot};
-  const Profile knee(run.knee);
+  finish(run, settling);
+  return run;
+}
+
+void finish(DesignRun& run, const std::shared_ptr<const SettlingObjective>& settling) {
+  const Profile& knee = run.knee;
+  const RobotModel& robot = run.robot;
   run.knee_settling = SettlingModel(robot).predict(knee);
   if (settling) run.knee_score = settling->score(knee);
   run.sensitivity = settling_sensitivity(knee, robot);
-  return run;
 }
 
 }  // namespace takt

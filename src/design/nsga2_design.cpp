@@ -32,7 +32,7 @@ Objectives score(const DesignEvaluation& e) {
 
 // The pagmo user-defined problem: two objectives, box bounds, no pagmo-visible constraints.
 struct DesignUdp {
-  const BezierDesignProblem* problem = nullptr;
+  const DesignProblem* problem = nullptr;
   std::atomic<long long>* evaluations = nullptr;
 
   [[nodiscard]] pagmo::vector_double fitness(const pagmo::vector_double& x) const {
@@ -147,7 +147,7 @@ void OptimizerOptions::validate() const {
   }
 }
 
-DesignResult design_nsga2(const BezierDesignProblem& problem, const OptimizerOptions& options,
+DesignResult design_nsga2(const DesignProblem& problem, const OptimizerOptions& options,
                           const DesignProgress& progress) {
   options.validate();
   const auto start = std::chrono::steady_clock::now();

@@ -149,6 +149,14 @@ DesignSpec build(TomlReader& root) {
     opt->reject_unknown(
         "(allowed: population, generations, seed, threads, jerk_model, objective, against, robot)");
   }
+  if (root.has("profile")) {
+    const std::string k = root.string("profile");
+    if (k == "time-optimal") {
+      spec.profile = DesignSpec::ProfileKind::kTimeOptimal;
+    } else if (k != "bezier") {
+      throw InputError("profile must be \"bezier\" or \"time-optimal\" (got \"" + k + "\")");
+    }
+  }
   if (root.has("robot")) {
     if (spec.robot_file)
       throw InputError("give the robot file either as robot or as optimizer.robot, not both");

@@ -133,13 +133,27 @@ Profile parse_profile_spec(std::string_view toml_text, std::string_view source) 
   return read_toml(toml_text, source, [](TomlReader& root) { return build(root); });
 }
 
+namespace {
+
+std::string comment_line(std::string_view comment) {
+  if (comment.empty()) return {};
+  std::string out = "# ";
+  out += comment;
+  return out + '\n';
+}
+
+}  // namespace
+
+std::string format_time_optimal_spec(double distance, const MotionLimits& l, std::string_view comment) {
+  return comment_line(comment) + "kind = \"time-optimal\"\ndistance = " + format_number(distance) +
+         "\n[limits]\nvelocity = " + format_number(l.velocity) +
+         "\nacceleration = " + format_number(l.acceleration) +
+         "\ndeceleration = " + format_number(l.deceleration) + "\njerk = " + format_number(l.jerk) +
+         "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
+}
+
 std::string format_profile_spec(const BezierProfile& profile, std::string_view comment) {
-  std::string out;
-  if (!comment.empty()) {
-    out += "# ";
-    out += comment;
-    out += '\n';
-  }
+  std::string out = comment_line(comment);
   out += "kind = \"bezier\"\ndistance = " + format_number(profile.distance()) +
          "\nvelocity = " + format_number(profile.velocity()) + "\n";
   auto ramp = [&out](const char* table, const BezierRamp& r) {

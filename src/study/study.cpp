@@ -347,13 +347,19 @@ void run_settle_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress
   const std::string degree = degree_name(move.degrees.front());
   progress("design " + move.name + ": " + degree + " Bezier for move-and-settle");
   const DesignRun nominal = run_design(d, "study", {}, &m.robot);
-  add_candidate(m, degree + " move-and-settle design", "design", Profile(nominal.best_profile));
+  add_candidate(m, degree + " move-and-settle design", "design", nominal.best_profile);
   d.robust = RobustRange{
       .frequency_lo = 1.0 - kRobustSpread, .frequency_hi = 1.0 + kRobustSpread, .points = kRobustPoints};
   progress("design " + move.name + ": " + degree +
            " Bezier for the worst move-and-settle over ±20 % frequency");
   const DesignRun robust = run_design(d, "study", {}, &m.robot);
-  add_candidate(m, degree + " robust move-and-settle design", "design", Profile(robust.best_profile));
+  add_candidate(m, degree + " robust move-and-settle design", "design", robust.best_profile);
+  progress("design " + move.name + ": time-optimal S-curve for move-and-settle");
+  DesignSpec t = d;
+  t.robust.reset();
+  t.profile = DesignSpec::ProfileKind::kTimeOptimal;
+  add_candidate(m, "time-optimal move-and-settle design", "design",
+                run_design(t, "study", {}, &m.robot).best_profile);
 }
 
 ReportTable settle_table(const MoveStudy& m) {

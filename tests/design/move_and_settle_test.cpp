@@ -75,6 +75,37 @@ TEST(MoveAndSettleDesign, SensitivityIsTheSettlingModelAtEachFrequency) {
   EXPECT_EQ(mid.prediction.settling_time, run.knee_settling.settling_time);
 }
 
+TEST(MoveAndSettleDesign, TimeOptimalSCurvesBeatTheTimeOptimalComparatorAndRespectTheSlipLimits) {
+  const std::string text = R"(
+profile = "time-optimal"
+distance = 680.0
+[limits]
+velocity = 800.0
+motor_time_constant = 0.42
+acceleration = 1709.14
+deceleration = 1689.0
+[optimizer]
+objective = "move-and-settle"
+population = 48
+generations = 60
+seed = 5
+threads = 2
+)";
+  const DesignRun run = run_design(parse_design_spec(text, "spec"), "spec");
+  ASSERT_EQ(run.front.columns[2], "velocity");
+  ASSERT_TRUE(run.best_limits);
+  const MotionLimits& l = *run.best_limits;
+  EXPECT_LE(l.velocity, 800.0);
+  EXPECT_LE(l.acceleration, 1709.14);
+  EXPECT_LE(l.deceleration, 1689.0);
+  const SettlingModel model(default_robot());
+  // Never worse than the time-optimal S-curve at the slip limits with a fixed jerk (examples/).
+  const Profile comparator = load_profile_spec(std::string(TAKT_EXAMPLES_DIR) + "/time_optimal_linear.toml");
+  EXPECT_LE(best_f1(run), model.predict(comparator).move_and_settle());
+  EXPECT_NEAR(model.predict(run.best_profile).move_and_settle(), best_f1(run), 1e-12);
+  EXPECT_GT(best_f1(run), 2 * std::sqrt(680.0 / 1709.14));
+}
+
 TEST(MoveAndSettleDesign, SpecKeysAreChecked) {
   const auto error = [](const std::string& text) {
     return test::input_error_of([&] { (void)parse_design_spec(text, "s.toml"); });

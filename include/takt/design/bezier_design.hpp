@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "takt/design/central_composite.hpp"
+#include "takt/design/design_problem.hpp"
 #include "takt/design/pareto.hpp"
 #include "takt/design/response_surface.hpp"
 #include "takt/design/settling_objective.hpp"
@@ -48,24 +49,11 @@ struct JerkSurfaceModel {
   double reference = 650.0;          ///< x2/x1² of the experiment [unit/s³]
 };
 
-/// Objectives of one candidate and how far it is from feasible.
-struct DesignEvaluation {
-  double travel_time = 0.0;  ///< f1 [s]
-  double peak_jerk = 0.0;    ///< f2: exact max |jerk| [unit/s³]
-  /// 0 when feasible; otherwise the sum of relative violations (cruise < 0, peak acceleration or
-  /// deceleration over its limit), or kInvalidShape when a ramp's time runs backwards.
-  double violation = 0.0;
-  /// What the optimizer minimises: (travel time, peak jerk), or a settling objective's pair.
-  Objectives objectives{};
-  std::optional<double> move_and_settle;  ///< nominal, when a settling objective is set
-  [[nodiscard]] bool feasible() const { return violation == 0.0; }
-};
-
 /// The paper's design problem (§2.3) for a Bezier profile of any degree pair: decision variables
 /// x = (x1_acc, x2, accel ratios…[, x1_dec, decel ratios…]), objectives (travel time, peak jerk),
 /// constraints cruise ≥ 0, exact peak acceleration/deceleration within the slip limits, t′(u) > 0.
 /// A plain struct: the optimizer wrapper alone knows pagmo.
-class BezierDesignProblem {
+class BezierDesignProblem : public DesignProblem {
  public:
   static constexpr double kInvalidShape = 100.0;
 
@@ -77,9 +65,9 @@ class BezierDesignProblem {
   [[nodiscard]] bool asymmetric() const { return decel_.has_value(); }
   [[nodiscard]] const RampDesignBounds& accel_bounds() const { return accel_; }
   [[nodiscard]] const std::optional<RampDesignBounds>& decel_bounds() const { return decel_; }
-  [[nodiscard]] std::size_t dimension() const;
+  [[nodiscard]] std::size_t dimension() const override;
   /// Lower and upper bounds of x.
-  [[nodiscard]] std::pair<std::vector<double>, std::vector<double>> bounds() const;
+  [[nodiscard]] std::pair<std::vector<double>, std::vector<double>> bounds() const override;
 
   /// Replaces the exact peak jerk objective by a fitted surface (symmetric designs only; throws
   /// InputError otherwise). The constraints stay exact.
@@ -93,9 +81,9 @@ class BezierDesignProblem {
   }
   [[nodiscard]] const SettlingObjective* settling_objective() const { return settling_.get(); }
   /// Names of the two objectives (the first columns of pareto.csv).
-  [[nodiscard]] std::array<std::string, 2> objective_names() const;
+  [[nodiscard]] std::array<std::string, 2> objective_names() const override;
 
-  [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const;
+  [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const override;
   /// The profile x describes (throws InputError when a ramp is invalid).
   [[nodiscard]] BezierProfile profile(const std::vector<double>& x) const;
 

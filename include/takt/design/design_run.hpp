@@ -8,6 +8,8 @@
 #include "takt/design/paper_asymmetric.hpp"
 #include "takt/io/design_spec.hpp"
 #include "takt/profile/bezier_profile.hpp"
+#include "takt/profile/motion_limits.hpp"
+#include "takt/profile/profile.hpp"
 
 namespace takt {
 
@@ -26,15 +28,17 @@ struct DesignRun {
   std::optional<PaperAsymmetricDesign> paper;
   FrontTable front;
   std::optional<FrontTable> decel_front;  ///< decel_pareto.csv (the paper's method)
-  BezierProfile knee;
-  std::string jerk_model;  ///< "exact" or "response-surface"
-  std::string method;      ///< "symmetric", "joint" or "paper"
-  std::string objective;   ///< "jerk" or "move-and-settle"
+  Profile knee;  ///< a Bezier profile, or a time-optimal one (profile = "time-optimal")
+  std::optional<MotionLimits> knee_limits;  ///< the time-optimal knee's limits
+  std::string jerk_model;                   ///< "exact" or "response-surface"
+  std::string method;                       ///< "symmetric", "joint" or "paper"
+  std::string objective;                    ///< "jerk" or "move-and-settle"
   /// The knee on the design's robot (the built-in robot for a jerk design), by the settling model.
   SettlingPrediction knee_settling;
   std::optional<SettlingObjective::Score> knee_score;  ///< move-and-settle designs
-  std::size_t best = 0;        ///< the front's smallest f1 (its first point: the front is sorted by f1)
-  BezierProfile best_profile;  ///< that design
+  std::size_t best = 0;  ///< the front's smallest f1 (its first point: the front is sorted by f1)
+  Profile best_profile;  ///< that design
+  std::optional<MotionLimits> best_limits;
   /// The knee's settling time against the modes' frequency, 0.5…1.5 × nominal.
   std::vector<SensitivityPoint> sensitivity;
   RobotModel robot;

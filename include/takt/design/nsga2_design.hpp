@@ -43,7 +43,7 @@ using DesignProgress = std::function<void(int, int, std::size_t)>;
 /// above any feasible objective, so every feasible design dominates every infeasible one and less
 /// violation dominates more. Only feasible designs reach the front. Same seed, same result, whatever
 /// the thread count. Throws InputError when no feasible design is found.
-[[nodiscard]] DesignResult design_nsga2(const BezierDesignProblem& problem, const OptimizerOptions& options,
+[[nodiscard]] DesignResult design_nsga2(const DesignProblem& problem, const OptimizerOptions& options,
                                         const DesignProgress& progress = {});
 
 }  // namespace takt

@@ -29,6 +29,9 @@ struct DesignSpec {
   /// What f1 is (beyond the paper): travel time ("jerk": f2 the peak jerk, the paper's design), or
   /// move-and-settle on the robot ("move-and-settle", f2 per `against`).
   enum class Objective { kJerk, kMoveAndSettle } objective = Objective::kJerk;
+  /// The kind designed: Bezier ramps (the paper's), or a time-optimal S-curve whose limits are the
+  /// variables ("time-optimal", move-and-settle only).
+  enum class ProfileKind { kBezier, kTimeOptimal } profile = ProfileKind::kBezier;
   SettlingObjective::Against against = SettlingObjective::Against::kJerk;
   std::optional<std::string> robot_file;  ///< move-and-settle: the robot (the built-in robot when absent)
   std::optional<RobustRange> robust;      ///< move-and-settle over a frequency / damping range

@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 
+#include "takt/profile/motion_limits.hpp"
 #include "takt/profile/profile.hpp"
 
 namespace takt {
@@ -15,6 +16,10 @@ namespace takt {
 /// The profile spec (TOML) of a Bezier profile: what `takt evaluate` and `takt sample` read back
 /// as the same profile (numbers written to round-trip exactly).
 [[nodiscard]] std::string format_profile_spec(const BezierProfile& profile, std::string_view comment = {});
+
+/// The profile spec of a time-optimal move under `limits` (what reads back as the same profile).
+[[nodiscard]] std::string format_time_optimal_spec(double distance, const MotionLimits& limits,
+                                                   std::string_view comment = {});
 
 /// Reads and parses a profile spec file.
 [[nodiscard]] Profile load_profile_spec(const std::filesystem::path& path);

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "takt/design/pareto.hpp"
+
+namespace takt {
+
+/// Objectives of one candidate and how far it is from feasible.
+struct DesignEvaluation {
+  double travel_time = 0.0;  ///< f1 [s]
+  double peak_jerk = 0.0;    ///< f2: exact max |jerk| [unit/s³]
+  /// 0 when feasible; otherwise the sum of relative violations (cruise < 0, peak acceleration or
+  /// deceleration over its limit), or kInvalidShape when a ramp's time runs backwards.
+  double violation = 0.0;
+  /// What the optimizer minimises: (travel time, peak jerk), or a settling objective's pair.
+  Objectives objectives{};
+  std::optional<double> move_and_settle;  ///< nominal, when a settling objective is set
+  [[nodiscard]] bool feasible() const { return violation == 0.0; }
+};
+
+/// What NSGA-II needs of a design problem: box bounds on x and the evaluation of a candidate.
+class DesignProblem {
+ public:
+  virtual ~DesignProblem() = default;
+  [[nodiscard]] virtual std::size_t dimension() const = 0;
+  [[nodiscard]] virtual std::pair<std::vector<double>, std::vector<double>> bounds() const = 0;
+  [[nodiscard]] virtual DesignEvaluation evaluate(const std::vector<double>& x) const = 0;
+  /// Names of the two objectives (the first columns of pareto.csv).
+  [[nodiscard]] virtual std::array<std::string, 2> objective_names() const = 0;
+
+ protected:
+  DesignProblem() = default;
+  DesignProblem(const DesignProblem&) = default;
+  DesignProblem& operator=(const DesignProblem&) = default;
+};
+
+}  // namespace takt

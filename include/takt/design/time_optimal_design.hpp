@@ -1,0 +1,35 @@
+#pragma once
+
+#include <memory>
+
+#include "takt/design/bezier_design.hpp"
+#include "takt/design/design_problem.hpp"
+#include "takt/design/settling_objective.hpp"
+#include "takt/profile/motion_limits.hpp"
+#include "takt/profile/profile.hpp"
+
+namespace takt {
+
+/// Move-and-settle design of a time-optimal jerk-limited S-curve (beyond the paper): x = (velocity,
+/// acceleration, deceleration, jerk, decel_jerk), the limits it is made time-optimal under. The slip
+/// limits and v_max bound x, so every candidate respects them (a rotation's √(α² + ω⁴) is checked on
+/// top); the jerks span ramps whose jerk phases last 0.1·tc … 2.5·tc at the slip limit.
+class TimeOptimalDesignProblem : public DesignProblem {
+ public:
+  /// Throws InputError on invalid limits or a missing objective.
+  TimeOptimalDesignProblem(const DesignLimits& limits, std::shared_ptr<const SettlingObjective> objective);
+
+  [[nodiscard]] std::size_t dimension() const override { return 5; }
+  [[nodiscard]] std::pair<std::vector<double>, std::vector<double>> bounds() const override;
+  [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const override;
+  [[nodiscard]] std::array<std::string, 2> objective_names() const override { return objective_->names(); }
+
+  [[nodiscard]] static MotionLimits motion_limits(const std::vector<double>& x);
+  [[nodiscard]] Profile profile(const std::vector<double>& x) const;
+
+ private:
+  DesignLimits limits_;
+  std::shared_ptr<const SettlingObjective> objective_;
+};
+
+}  // namespace takt

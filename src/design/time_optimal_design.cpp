@@ -1,0 +1,72 @@
+#include "takt/design/time_optimal_design.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "takt/error.hpp"
+#include "takt/metrics/profile_metrics.hpp"
+#include "takt/profile/sampling.hpp"
+#include "takt/profile/time_optimal.hpp"
+
+namespace takt {
+namespace {
+
+// Lower ends of the box, as shares of the limits: slower than this is never a move-and-settle optimum.
+constexpr double kLowShare = 0.05;
+// A rotation's √(α² + ω⁴) is checked on samples this many per second (the S-curve's pieces are smooth).
+constexpr double kRotaryRate = 2000.0;
+
+}  // namespace
+
+TimeOptimalDesignProblem::TimeOptimalDesignProblem(const DesignLimits& limits,
+                                                   std::shared_ptr<const SettlingObjective> objective)
+    : limits_(limits), objective_(std::move(objective)) {
+  if (!objective_) throw InputError("a time-optimal design needs optimizer.objective = \"move-and-settle\"");
+  if (!(limits_.acceleration > 0.0 && limits_.deceleration > 0.0 && limits_.max_velocity > 0.0 &&
+        limits_.motor_time_constant > 0.0)) {
+    throw InputError("a time-optimal design needs positive velocity, acceleration, deceleration and tc");
+  }
+}
+
+std::pair<std::vector<double>, std::vector<double>> TimeOptimalDesignProblem::bounds() const {
+  const double tc = limits_.motor_time_constant;
+  const double a = limits_.acceleration, d = limits_.deceleration;
+  return {{kLowShare * limits_.max_velocity, kLowShare * a, kLowShare * d, a / (2.5 * tc), d / (2.5 * tc)},
+          {limits_.max_velocity, a, d, a / (0.1 * tc), d / (0.1 * tc)}};
+}
+
+MotionLimits TimeOptimalDesignProblem::motion_limits(const std::vector<double>& x) {
+  return {.velocity = x[0], .acceleration = x[1], .deceleration = x[2], .jerk = x[3], .decel_jerk = x[4]};
+}
+
+Profile TimeOptimalDesignProblem::profile(const std::vector<double>& x) const {
+  return Profile(ProfileKind::kTimeOptimal, time_optimal_profile(limits_.distance, motion_limits(x)));
+}
+
+DesignEvaluation TimeOptimalDesignProblem::evaluate(const std::vector<double>& x) const {
+  DesignEvaluation e;
+  try {
+    const Profile p = profile(x);
+    const ProfileMetrics m = compute_metrics(p);
+    e.travel_time = m.travel_time;
+    e.peak_jerk = m.peak_jerk;
+    if (limits_.rotary) {
+      double peak = 0.0;
+      for_each_sample(p, kRotaryRate, [&](double, const State& s) {
+        peak = std::max(peak, std::hypot(s.acceleration, s.velocity * s.velocity));
+      });
+      e.violation += std::max(0.0, peak / std::min(limits_.acceleration, limits_.deceleration) - 1.0);
+    }
+    e.objectives = {e.travel_time, e.peak_jerk};
+    if (e.feasible()) {
+      const SettlingObjective::Score s = objective_->score(p);
+      e.move_and_settle = s.nominal;
+      e.objectives = objective_->objectives(s, e.peak_jerk);
+    }
+  } catch (const InputError&) {
+    e.violation = BezierDesignProblem::kInvalidShape;
+  }
+  return e;
+}
+
+}  // namespace takt
