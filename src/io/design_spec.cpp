@@ -203,8 +203,14 @@ DesignSpec build(TomlReader& root) {
     if (spec.against == SettlingObjective::Against::kRobustness && !spec.robust)
       throw InputError("optimizer.against = \"robustness\" needs a [robust] table");
   }
+  if (spec.profile == DesignSpec::ProfileKind::kTimeOptimal) {
+    if (spec.objective != DesignSpec::Objective::kMoveAndSettle)
+      throw InputError("profile = \"time-optimal\" needs optimizer.objective = \"move-and-settle\"");
+    if (root.has("accel") || root.has("decel"))
+      throw InputError("profile = \"time-optimal\" takes no [accel] or [decel]: its limits are the variables");
+  }
   root.reject_unknown(
-      "in a design spec (allowed: distance, limits, slip, accel, decel, optimizer, robot, robust)");
+      "in a design spec (allowed: distance, limits, slip, accel, decel, optimizer, robot, robust, profile)");
   spec.optimizer.validate();
   // Constructing the problem checks the limits and bounds.
   (void)BezierDesignProblem(spec.limits, spec.accel, spec.decel);
