@@ -42,9 +42,14 @@ std::string front_csv(const FrontTable& front) {
 CLI::App* add_design(CLI::App& app, DesignOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "design",
-      "Design Bezier profiles that trade travel time against peak jerk under the wafer-slip limits "
-      "(NSGA-II). "
-      "Writes DIR/pareto.csv (the strict Pareto front), DIR/knee.toml (a profile spec) and DIR/summary.json");
+      "Design profiles with NSGA-II under the wafer-slip limits: Bezier profiles trading travel time against "
+      "peak "
+      "jerk (the paper's), or with optimizer.objective = \"move-and-settle\" Bezier or time-optimal profiles "
+      "for travel + settling on the robot, optionally robust to a drifting mode. Writes DIR/pareto.csv (the "
+      "strict "
+      "Pareto front), DIR/knee.toml (a profile spec), DIR/sensitivity.csv and DIR/summary.json (and "
+      "DIR/best.toml "
+      "for move-and-settle)");
   cmd->add_option("spec", options.spec, "Design spec (TOML), see docs/design-spec.md")->required();
   cmd->add_option("--out", options.out, "Output folder (created if missing)")->required();
   return cmd;

@@ -207,7 +207,8 @@ DesignSpec build(TomlReader& root) {
     if (spec.objective != DesignSpec::Objective::kMoveAndSettle)
       throw InputError("profile = \"time-optimal\" needs optimizer.objective = \"move-and-settle\"");
     if (root.has("accel") || root.has("decel"))
-      throw InputError("profile = \"time-optimal\" takes no [accel] or [decel]: its limits are the variables");
+      throw InputError(
+          "profile = \"time-optimal\" takes no [accel] or [decel]: its limits are the variables");
   }
   root.reject_unknown(
       "in a design spec (allowed: distance, limits, slip, accel, decel, optimizer, robot, robust, profile)");
