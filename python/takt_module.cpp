@@ -109,12 +109,7 @@ takt::Profile shaped(takt::Profile base, const std::optional<py::dict>& shaper) 
   DictReader r(*shaper, "shaper.");
   const std::string kind = r.string("kind", "zv");
   takt::InputShaper s;
-  bool known = false;
-  for (auto k : {takt::InputShaper::Kind::kZv, takt::InputShaper::Kind::kZvd, takt::InputShaper::Kind::kEi,
-                 takt::InputShaper::Kind::kMzv}) {
-    if (takt::to_string(k) == kind) s.kind = k, known = true;
-  }
-  if (!known) throw InputError("shaper.kind must be one of zv, zvd, ei, mzv (got \"" + kind + "\")");
+  s.kind = takt::parse_shaper_kind(kind, "shaper.kind");
   s.frequency = r.number("frequency");
   s.damping = r.optional_number("damping").value_or(0.0);
   s.tolerance = r.optional_number("tolerance").value_or(s.tolerance);

@@ -5,7 +5,7 @@
 
 #include "takt/error.hpp"
 #include "takt/metrics/profile_metrics.hpp"
-#include "takt/profile/sampling.hpp"
+#include "takt/metrics/rotary_acceleration.hpp"
 #include "takt/profile/time_optimal.hpp"
 
 namespace takt {
@@ -51,10 +51,7 @@ DesignEvaluation TimeOptimalDesignProblem::evaluate(const std::vector<double>& x
     e.travel_time = m.travel_time;
     e.peak_jerk = m.peak_jerk;
     if (limits_.rotary) {
-      double peak = 0.0;
-      for_each_sample(p, kRotaryRate, [&](double, const State& s) {
-        peak = std::max(peak, std::hypot(s.acceleration, s.velocity * s.velocity));
-      });
+      const double peak = profile_peak_rotary_acceleration(p, kRotaryRate);
       e.violation += std::max(0.0, peak / std::min(limits_.acceleration, limits_.deceleration) - 1.0);
     }
     e.objectives = {e.travel_time, e.peak_jerk};

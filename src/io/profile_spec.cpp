@@ -72,18 +72,7 @@ std::optional<InputShaper> read_shaper(TomlReader& root) {
   auto t = root.table("shaper");
   if (!t) return std::nullopt;
   InputShaper shaper;
-  const std::string kind = t->string("kind");
-  if (kind == "zv") {
-    shaper.kind = InputShaper::Kind::kZv;
-  } else if (kind == "zvd") {
-    shaper.kind = InputShaper::Kind::kZvd;
-  } else if (kind == "ei") {
-    shaper.kind = InputShaper::Kind::kEi;
-  } else if (kind == "mzv") {
-    shaper.kind = InputShaper::Kind::kMzv;
-  } else {
-    throw InputError("shaper.kind must be one of zv, zvd, ei, mzv (got \"" + kind + "\")");
-  }
+  shaper.kind = parse_shaper_kind(t->string("kind"), "shaper.kind");
   shaper.frequency = t->number("frequency");
   shaper.damping = t->optional_number("damping").value_or(0.0);
   shaper.tolerance = t->optional_number("tolerance").value_or(shaper.tolerance);

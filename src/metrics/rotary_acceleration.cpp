@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "takt/profile/profile.hpp"
+#include "takt/profile/sampling.hpp"
+
 namespace takt {
 namespace {
 
@@ -54,6 +57,17 @@ double ramp_peak_rotary_acceleration(const BezierRamp& ramp) {
     s0 = s1;
     f0 = f1;
   }
+  return peak;
+}
+
+double profile_peak_rotary_acceleration(const Profile& profile, double rate) {
+  if (const BezierProfile* b = profile.bezier()) {
+    return std::max(ramp_peak_rotary_acceleration(b->accel()), ramp_peak_rotary_acceleration(b->decel()));
+  }
+  double peak = 0.0;
+  for_each_sample(profile, rate, [&](double, const State& s) {
+    peak = std::max(peak, std::hypot(s.acceleration, s.velocity * s.velocity));
+  });
   return peak;
 }
 

@@ -21,6 +21,15 @@ std::string_view to_string(InputShaper::Kind kind) {
   return "zv";
 }
 
+InputShaper::Kind parse_shaper_kind(std::string_view name, std::string_view field) {
+  for (auto kind :
+       {InputShaper::Kind::kZv, InputShaper::Kind::kZvd, InputShaper::Kind::kEi, InputShaper::Kind::kMzv}) {
+    if (to_string(kind) == name) return kind;
+  }
+  throw InputError(std::string(field) + " must be one of zv, zvd, ei, mzv (got \"" + std::string(name) +
+                   "\")");
+}
+
 ShaperImpulses shaper_impulses(const InputShaper& s) {
   if (!std::isfinite(s.frequency) || s.frequency <= 0.0) {
     throw InputError("shaper.frequency must be a finite number > 0 Hz (got " + format_number(s.frequency) +

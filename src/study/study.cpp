@@ -146,23 +146,12 @@ RobotModel move_robot(const StudySpec& spec, const StudyMove& move) {
   return robot;
 }
 
-double peak_rotary_acceleration(const Profile& profile) {
-  if (const BezierProfile* b = profile.bezier()) {
-    return std::max(ramp_peak_rotary_acceleration(b->accel()), ramp_peak_rotary_acceleration(b->decel()));
-  }
-  double peak = 0.0;
-  for_each_sample(profile, kRotarySampleRate, [&](double, const State& s) {
-    peak = std::max(peak, std::hypot(s.acceleration, s.velocity * s.velocity));
-  });
-  return peak;
-}
-
 void add_candidate(MoveStudy& m, std::string name, std::string origin, Profile profile,
                    std::optional<double> paper_settling = std::nullopt) {
   Candidate c{.name = std::move(name), .origin = std::move(origin), .profile = std::move(profile)};
   c.metrics = compute_metrics(c.profile);
   if (m.move->rotary()) {
-    c.peak_slip_acceleration = peak_rotary_acceleration(c.profile);
+    c.peak_slip_acceleration = profile_peak_rotary_acceleration(c.profile, kRotarySampleRate);
     c.slip_factor = m.limits.real.acceleration / (c.peak_slip_acceleration * m.limits.radius);
   } else {
     c.slip_factor = std::min(m.limits.real.acceleration / c.metrics.peak_acceleration,

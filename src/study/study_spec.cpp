@@ -96,14 +96,6 @@ StudyMove read_move(TomlReader& m) {
   return move;
 }
 
-InputShaper::Kind shaper_kind(const std::string& name, const std::string& field) {
-  for (auto kind :
-       {InputShaper::Kind::kZv, InputShaper::Kind::kZvd, InputShaper::Kind::kEi, InputShaper::Kind::kMzv}) {
-    if (to_string(kind) == name) return kind;
-  }
-  throw InputError(field + " must be \"zv\", \"zvd\", \"ei\" or \"mzv\" (got \"" + name + "\")");
-}
-
 StudySpec build(TomlReader& root, const std::filesystem::path& base) {
   StudySpec spec;
   spec.title = root.has("title") ? root.string("title") : "takt study";
@@ -168,7 +160,7 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
       throw InputError("comparators.scurve_jerk_fraction must be in (0, 1] (got " +
                        format_number(spec.scurve_jerk_fraction) + ")");
     }
-    if (c->has("shaper")) spec.shaper = shaper_kind(c->string("shaper"), "comparators.shaper");
+    if (c->has("shaper")) spec.shaper = parse_shaper_kind(c->string("shaper"), "comparators.shaper");
     c->reject_unknown("(allowed: scurve_jerk_fraction, shaper)");
   }
   if (auto i = root.table("ilc")) {

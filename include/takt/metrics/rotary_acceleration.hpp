@@ -13,4 +13,9 @@ namespace takt {
 /// bisection to rounding.
 [[nodiscard]] double ramp_peak_rotary_acceleration(const BezierRamp& ramp);
 
+class Profile;
+/// The largest √(α² + ω⁴) over a whole move: exact per ramp for a Bezier profile, otherwise the
+/// largest over samples at `rate` [Hz] (the constant-jerk pieces are smooth between them).
+[[nodiscard]] double profile_peak_rotary_acceleration(const Profile& profile, double rate);
+
 }  // namespace takt

@@ -31,4 +31,7 @@ struct ShaperImpulses {
 /// "zv", "zvd", "ei", "mzv".
 [[nodiscard]] std::string_view to_string(InputShaper::Kind kind);
 
+/// The kind a name gives; InputError "FIELD must be one of zv, zvd, ei, mzv (got …)" otherwise.
+[[nodiscard]] InputShaper::Kind parse_shaper_kind(std::string_view name, std::string_view field);
+
 }  // namespace takt
