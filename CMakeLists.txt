@@ -83,19 +83,38 @@ add_library(takt
   src/metrics/profile_metrics.cpp
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp
-  src/io/profile_spec.cpp
+  src/spec/profile_file.cpp
   src/io/atomic_file.cpp
-  src/io/trajectory_csv.cpp
+  src/export/trajectory_csv.cpp
   src/io/csv_table.cpp
-  src/io/design_spec.cpp
-  src/io/robot_spec.cpp
+  src/spec/design_file.cpp
+  src/spec/robot_file.cpp
   src/io/sha256.cpp
   src/io/trajectory_manifest.cpp
   src/io/trajectory_check.cpp
   src/report/table.cpp
   src/report/figure.cpp
   src/report/html_report.cpp
-  src/study/study_spec.cpp
+  src/report/result_json.cpp
+  src/spec/study_file.cpp
+  src/study/move_study.cpp
+  src/study/steps/designs.cpp
+  src/study/steps/asymmetric.cpp
+  src/study/steps/comparators.cpp
+  src/study/steps/settle_designs.cpp
+  src/study/steps/simulation.cpp
+  src/study/steps/learning.cpp
+  src/study/steps/response_surface.cpp
+  src/study/sections/common.cpp
+  src/study/sections/summary.cpp
+  src/study/sections/designs.cpp
+  src/study/sections/comparators.cpp
+  src/study/sections/slip.cpp
+  src/study/sections/simulation.cpp
+  src/study/sections/learning.cpp
+  src/study/sections/response_surface.cpp
+  src/study/sections/settle.cpp
+  src/study/study_output.cpp
   src/study/study.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp
 )
@@ -110,12 +129,12 @@ target_compile_features(takt PUBLIC cxx_std_20)
 # GCC 12 warns on designated initializers that leave members at their defaults, which is their point.
 set(TAKT_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 target_compile_options(takt PRIVATE ${TAKT_WARNINGS})
-target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo
-  nlohmann_json::nlohmann_json OpenSSL::Crypto)
+target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+  PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo OpenSSL::Crypto)
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/metrics_json.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp)
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(takt_cli PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)

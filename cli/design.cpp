@@ -7,14 +7,14 @@
 #include <optional>
 #include <thread>
 
-#include "metrics_json.hpp"
 #include "takt/design/design_run.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
-#include "takt/io/design_spec.hpp"
-#include "takt/io/profile_spec.hpp"
 #include "takt/metrics/profile_metrics.hpp"
+#include "takt/report/result_json.hpp"
+#include "takt/spec/design_file.hpp"
+#include "takt/spec/profile_file.hpp"
 
 namespace takt::cli {
 namespace {
@@ -64,58 +64,9 @@ struct DesignOutputs {
 };
 
 DesignOutputs design_one(const DesignSpec& spec, const std::string& source, const DesignProgress& progress) {
-  const DesignRun run = run_design(spec, source, progress);
-  const DesignResult& result = run.result;
-  const Profile knee_profile(run.knee);
+  const DesignRun run = run_design(spec, design_robot(spec, source), source, progress);
   DesignOutputs out;
-  nlohmann::ordered_json& summary = out.summary;
-  summary["knee"] = metrics_json(knee_profile);
-  summary["method"] = run.method;
-  summary["jerk_model"] = run.jerk_model;
-  summary["knee_index"] = result.knee;
-  summary["front_size"] = result.front.size();
-  summary["hypervolume"] = result.hypervolume;
-  summary["reference_point"] = {result.reference[0], result.reference[1]};
-  summary["reference_rule"] = "1.1 x the front's largest travel_time and peak_jerk";
-  summary["evaluations"] = result.evaluations + (run.paper ? run.paper->decel_design.evaluations : 0);
-  summary["seed"] = spec.optimizer.seed;
-  summary["population"] = spec.optimizer.population;
-  summary["generations"] = spec.optimizer.generations;
-  summary["threads"] = spec.optimizer.threads;
-  summary["wall_time"] = result.wall_time + (run.paper ? run.paper->decel_design.wall_time : 0.0);
-  summary["limits"] = {{"distance", spec.limits.distance},
-                       {"velocity", spec.limits.max_velocity},
-                       {"motor_time_constant", spec.limits.motor_time_constant},
-                       {"acceleration", spec.limits.acceleration},
-                       {"deceleration", spec.limits.deceleration},
-                       {"rotary", spec.limits.rotary}};
-  if (run.paper) {
-    const DesignPoint& pick = run.paper->decel_design.front[run.paper->decel_pick];
-    summary["decel_pick"] = {{"index", run.paper->decel_pick},
-                             {"velocity", pick.x[1]},
-                             {"decel_time", pick.x[0]},
-                             {"travel_time", pick.objectives[0]},
-                             {"peak_jerk", pick.objectives[1]}};
-  }
-  summary["objective"] = run.objective;
-  summary["knee"]["settling_time"] = run.knee_settling.settling_time
-                                         ? json_number(*run.knee_settling.settling_time)
-                                         : nlohmann::ordered_json(nullptr);
-  if (run.knee_score) {
-    summary["knee"]["move_and_settle"] = run.knee_score->nominal;
-    if (spec.robust) summary["knee"]["robust_move_and_settle"] = run.knee_score->robust;
-    const auto& best = run.front.rows[run.best];
-    summary["best"] = {{"index", run.best}, {run.front.columns[0], best[0]}, {run.front.columns[1], best[1]}};
-    if (spec.robust) {
-      summary["robust"] = {
-          {"frequency_range", {spec.robust->frequency_lo, spec.robust->frequency_hi}},
-          {"mode", spec.robust->mode == RobustRange::Mode::kWorst ? "worst" : "mean"},
-          {"points", spec.robust->points},
-          {"against", spec.against == SettlingObjective::Against::kJerk ? "jerk" : "robustness"}};
-      if (spec.robust->damping)
-        summary["robust"]["damping_range"] = {spec.robust->damping->first, spec.robust->damping->second};
-    }
-  }
+  out.summary = design_summary_json(run);
   std::string sensitivity = "frequency_multiple,frequency,settling_time,move_and_settle,settled\n";
   for (const SensitivityPoint& p : run.sensitivity) {
     const auto& s = p.prediction;
@@ -132,7 +83,7 @@ DesignOutputs design_one(const DesignSpec& spec, const std::string& source, cons
   if (run.decel_front) out.files.emplace_back("decel_pareto.csv", front_csv(*run.decel_front));
   out.files.emplace_back("knee.toml",
                          spec_text(run.knee, run.knee_limits, "knee of the Pareto front of " + source));
-  out.files.emplace_back("summary.json", summary.dump(2) + "\n");
+  out.files.emplace_back("summary.json", out.summary.dump(2) + "\n");
   return out;
 }
 

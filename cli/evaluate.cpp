@@ -2,8 +2,8 @@
 
 #include <iostream>
 
-#include "metrics_json.hpp"
-#include "takt/io/profile_spec.hpp"
+#include "takt/report/result_json.hpp"
+#include "takt/spec/profile_file.hpp"
 
 namespace takt::cli {
 

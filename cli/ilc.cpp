@@ -5,13 +5,13 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "metrics_json.hpp"
 #include "takt/error.hpp"
 #include "takt/ilc/learning_control.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
-#include "takt/io/profile_spec.hpp"
-#include "takt/io/robot_spec.hpp"
+#include "takt/report/result_json.hpp"
+#include "takt/spec/profile_file.hpp"
+#include "takt/spec/robot_file.hpp"
 
 namespace takt::cli {
 namespace {

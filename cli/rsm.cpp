@@ -5,12 +5,12 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "metrics_json.hpp"
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/design/response_surface.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
+#include "takt/report/result_json.hpp"
 
 namespace takt::cli {
 namespace {

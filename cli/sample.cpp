@@ -5,13 +5,13 @@
 #include <nlohmann/json.hpp>
 
 #include "takt/error.hpp"
+#include "takt/export/trajectory_csv.hpp"
 #include "takt/io/atomic_file.hpp"
-#include "takt/io/profile_spec.hpp"
 #include "takt/io/sha256.hpp"
 #include "takt/io/trajectory_check.hpp"
-#include "takt/io/trajectory_csv.hpp"
 #include "takt/io/trajectory_manifest.hpp"
 #include "takt/metrics/profile_metrics.hpp"
+#include "takt/spec/profile_file.hpp"
 
 namespace takt::cli {
 

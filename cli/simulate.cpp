@@ -4,13 +4,13 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "metrics_json.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
-#include "takt/io/profile_spec.hpp"
-#include "takt/io/robot_spec.hpp"
+#include "takt/report/result_json.hpp"
 #include "takt/sim/simulation.hpp"
+#include "takt/spec/profile_file.hpp"
+#include "takt/spec/robot_file.hpp"
 
 namespace takt::cli {
 

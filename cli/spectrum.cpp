@@ -7,9 +7,9 @@
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
-#include "takt/io/profile_spec.hpp"
 #include "takt/profile/sampling.hpp"
 #include "takt/sim/spectrum.hpp"
+#include "takt/spec/profile_file.hpp"
 
 namespace takt::cli {
 namespace {

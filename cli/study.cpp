@@ -6,6 +6,7 @@
 
 #include "takt/error.hpp"
 #include "takt/report/figure.hpp"
+#include "takt/spec/study_file.hpp"
 #include "takt/study/study.hpp"
 
 namespace takt::cli {
@@ -29,13 +30,16 @@ int run_study_command(const StudyOptions& options) {
   const StudySpec spec = options.spec.empty() ? default_study_spec() : load_study_spec(options.spec);
   if (!options.no_plots) require_gnuplot();  // before any work, so that nothing is half written
   const std::string source = options.spec.empty() ? "built-in study" : options.spec;
-  const StudyResult result = [&] {
+  StudyResult result = [&] {
     try {
       return run_study(spec, [](const std::string& line) { std::cerr << "study: " << line << '\n'; });
     } catch (const InputError& e) {
       throw InputError(source + ": " + e.what());
     }
   }();
+  // The effective configuration beside the report: rerunning it reproduces the study.
+  result.report.extra_files.insert(result.report.extra_files.begin(),
+                                   {"study.toml", format_study_spec(spec)});
   std::cerr << "study: writing the report\n";
   write_report(result.report, options.out, !options.no_plots);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

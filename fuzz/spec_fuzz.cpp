@@ -7,12 +7,12 @@
 #include <string_view>
 
 #include "takt/error.hpp"
-#include "takt/io/design_spec.hpp"
-#include "takt/io/profile_spec.hpp"
-#include "takt/io/robot_spec.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/sampling.hpp"
-#include "takt/study/study_spec.hpp"
+#include "takt/spec/design_file.hpp"
+#include "takt/spec/profile_file.hpp"
+#include "takt/spec/robot_file.hpp"
+#include "takt/spec/study_file.hpp"
 
 namespace {
 

@@ -11,21 +11,21 @@
 #include <set>
 #include <string>
 
-#include "../cli/metrics_json.hpp"
 #include "takt/design/design_run.hpp"
 #include "takt/error.hpp"
 #include "takt/ilc/learning_control.hpp"
-#include "takt/io/design_spec.hpp"
-#include "takt/io/profile_spec.hpp"
-#include "takt/io/robot_spec.hpp"
 #include "takt/physics/slip.hpp"
 #include "takt/profile/sampling.hpp"
 #include "takt/profile/scurve.hpp"
 #include "takt/profile/shaped_profile.hpp"
 #include "takt/profile/time_optimal.hpp"
 #include "takt/profile/trapezoid.hpp"
+#include "takt/report/result_json.hpp"
 #include "takt/sim/settling_model.hpp"
 #include "takt/sim/simulation.hpp"
+#include "takt/spec/design_file.hpp"
+#include "takt/spec/profile_file.hpp"
+#include "takt/spec/robot_file.hpp"
 
 namespace py = pybind11;
 using takt::InputError;
@@ -180,9 +180,10 @@ py::array_t<double> front_array(const takt::FrontTable& t) {
 
 Design design_of(const takt::DesignSpec& spec, const std::string& source, const std::string& name) {
   std::optional<takt::DesignRun> run;
+  const takt::RobotModel robot = takt::design_robot(spec, source);
   {
     py::gil_scoped_release release;
-    run.emplace(takt::run_design(spec, source));
+    run.emplace(takt::run_design(spec, robot, source));
   }
   Design d{name,      run->front.columns, front_array(run->front), std::nullopt,
            run->knee, run->result.knee,   run->result.hypervolume, run->method};
@@ -223,7 +224,7 @@ PYBIND11_MODULE(takt, m) {
           "An (N, 5) float64 array: t, position, velocity, acceleration, jerk at t = k/rate, the last row at "
           "exactly the travel time (the rows of `takt sample`)")
       .def(
-          "metrics", [](const takt::Profile& p) { return to_python(takt::cli::metrics_json(p)); },
+          "metrics", [](const takt::Profile& p) { return to_python(takt::metrics_json(p)); },
           "The exact figures, keys as `takt evaluate`")
       .def(
           "to_spec",
@@ -325,7 +326,7 @@ PYBIND11_MODULE(takt, m) {
           py::gil_scoped_release release;
           r.emplace(takt::simulate(profile, model, timeseries));
         }
-        py::dict out = to_python(takt::cli::simulation_json(*r));
+        py::dict out = to_python(takt::simulation_json(*r));
         if (timeseries) {
           py::array_t<double> a = matrix(r->timeseries.size(), 6);
           auto v = a.mutable_unchecked<2>();
@@ -401,11 +402,11 @@ PYBIND11_MODULE(takt, m) {
         if (tilt_accel_deg || tilt_decel_deg || wafer_mass || drag) {
           if (!wafer_mass) throw InputError("wafer_mass is missing (Eq 12-13 need it)");
           l = takt::tilt_slip_limits({.friction_coefficient = friction_coefficient,
+                                      .mass = *wafer_mass,
                                       .tilt_accel_deg = tilt_accel_deg.value_or(0.0),
                                       .tilt_decel_deg = tilt_decel_deg.value_or(0.0),
-                                      .wafer_mass = *wafer_mass,
-                                      .drag = drag.value_or(0.0),
-                                      .safety_factor = safety_factor});
+                                      .drag = drag.value_or(0.0)},
+                                     safety_factor);
         } else {
           l = takt::friction_slip_limits(friction_coefficient, safety_factor);
         }

@@ -26,13 +26,13 @@ add_executable(takt_tests
   sim/modal_test.cpp
   sim/settling_model_test.cpp
   ilc/learning_control_test.cpp
-  io/profile_spec_test.cpp
+  spec/profile_file_test.cpp
   io/csv_table_test.cpp
-  io/design_spec_test.cpp
+  spec/design_file_test.cpp
   io/trajectory_manifest_test.cpp
   report/table_test.cpp
   report/figure_test.cpp
-  study/study_spec_test.cpp
+  spec/study_file_test.cpp
 )
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(takt_tests PRIVATE takt GTest::gtest GTest::gmock rapidcheck Eigen3::Eigen)
@@ -80,3 +80,7 @@ if(TAKT_BUILD_PYTHON)
             EXAMPLES=${PROJECT_SOURCE_DIR}/examples PYTHONDONTWRITEBYTECODE=1
             ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 endif()
+
+# The module order of docs/architecture.md, on every #include (and a self-test of the checker).
+add_test(NAME layers.include_order
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})

@@ -3,7 +3,6 @@
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/design/time_optimal_design.hpp"
 #include "takt/error.hpp"
-#include "takt/io/robot_spec.hpp"
 #include "takt/profile/time_optimal.hpp"
 
 namespace takt {
@@ -77,17 +76,8 @@ DesignRun run_time_optimal(const DesignSpec& spec, const std::string& source, co
 
 }  // namespace
 
-DesignRun run_design(const DesignSpec& spec, const std::string& source, const DesignProgress& progress,
-                     const RobotModel* robot_override) {
-  const RobotModel robot = [&] {
-    if (robot_override) return *robot_override;
-    if (!spec.robot_file) return default_robot();
-    try {
-      return load_robot_spec(*spec.robot_file);
-    } catch (const InputError& e) {
-      throw InputError(source + ": robot: " + e.what());
-    }
-  }();
+DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std::string& source,
+                     const DesignProgress& progress) {
   std::shared_ptr<const SettlingObjective> settling;
   if (spec.objective == DesignSpec::Objective::kMoveAndSettle) {
     try {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "takt/math/bisection.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/profile/sampling.hpp"
 
@@ -11,6 +12,7 @@ namespace {
 
 constexpr int kScan = 512;
 constexpr int kBisections = 60;
+constexpr double kRootWidth = 1e-16;  // in s: a root of the slope to the last bits
 
 }  // namespace
 
@@ -40,18 +42,10 @@ double ramp_peak_rotary_acceleration(const BezierRamp& ramp) {
     const double s1 = lo + (hi - lo) * k / kScan;
     const double f1 = slope_sign(s1);
     if ((f0 > 0.0 && f1 < 0.0) || (f0 < 0.0 && f1 > 0.0)) {
-      double a = s0, b = s1, fa = f0;
-      for (int i = 0; i < kBisections && b - a > 1e-16; ++i) {
-        const double m = 0.5 * (a + b);
-        const double fm = slope_sign(m);
-        if ((fm > 0.0) == (fa > 0.0)) {
-          a = m;
-          fa = fm;
-        } else {
-          b = m;
-        }
-      }
-      peak = std::max(peak, magnitude(0.5 * (a + b)));
+      const bool rising_at_s0 = f0 > 0.0;
+      const auto like_s0 = [&](double s) { return (slope_sign(s) > 0.0) == rising_at_s0; };
+      const Bracket root = bisect({s0, s1}, like_s0, kBisections, kRootWidth);
+      peak = std::max(peak, magnitude(0.5 * (root.lo + root.hi)));
     }
     peak = std::max(peak, magnitude(s1));
     s0 = s1;

@@ -8,26 +8,11 @@
 namespace takt {
 
 std::string_view to_string(InputShaper::Kind kind) {
-  switch (kind) {
-    case InputShaper::Kind::kZv:
-      return "zv";
-    case InputShaper::Kind::kZvd:
-      return "zvd";
-    case InputShaper::Kind::kEi:
-      return "ei";
-    case InputShaper::Kind::kMzv:
-      return "mzv";
-  }
-  return "zv";
+  return name_of(kShaperKinds, kind);
 }
 
 InputShaper::Kind parse_shaper_kind(std::string_view name, std::string_view field) {
-  for (auto kind :
-       {InputShaper::Kind::kZv, InputShaper::Kind::kZvd, InputShaper::Kind::kEi, InputShaper::Kind::kMzv}) {
-    if (to_string(kind) == name) return kind;
-  }
-  throw InputError(std::string(field) + " must be one of zv, zvd, ei, mzv (got \"" + std::string(name) +
-                   "\")");
+  return choose(kShaperKinds, name, field);
 }
 
 ShaperImpulses shaper_impulses(const InputShaper& s) {

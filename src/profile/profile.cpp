@@ -3,17 +3,7 @@
 namespace takt {
 
 std::string_view to_string(ProfileKind kind) {
-  switch (kind) {
-    case ProfileKind::kBezier:
-      return "bezier";
-    case ProfileKind::kSCurve:
-      return "scurve";
-    case ProfileKind::kTimeOptimal:
-      return "time-optimal";
-    case ProfileKind::kTrapezoid:
-      return "trapezoid";
-  }
-  return "unknown";
+  return name_of(kProfileKinds, kind);
 }
 
 double Profile::duration() const {

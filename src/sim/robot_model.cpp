@@ -49,7 +49,7 @@ void RobotModel::validate() const {
 
 RobotModel default_robot() {
   RobotModel robot;  // the defaults of the members are the paper's robot (examples/robot.toml)
-  robot.wafer = WaferModel{0.21, 0.128, 0.03711, 0.07433, 0.0};
+  robot.wafer = kPaperWafer;
   return robot;
 }
 

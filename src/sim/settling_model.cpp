@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "takt/error.hpp"
+#include "takt/math/bisection.hpp"
 
 namespace takt {
 namespace {
@@ -25,6 +26,11 @@ constexpr double kPiecesPerPeriod = 4.0;
 // The backward scan for the last exceedance steps by this share of the shortest period.
 constexpr double kScanPerPeriod = 40.0;
 constexpr double kNeverSettles = 1e6;  // [s]: an undamped residual's envelope
+// Bisections of the settling times: the envelope's band crossing to 0.1 µs, the tip's to 1 ns.
+constexpr int kEnvelopeHalvings = 60;
+constexpr double kEnvelopeSettlingResolution = 1e-7;  // [s]
+constexpr int kCrossingHalvings = 50;
+constexpr double kSettlingTimeResolution = 1e-9;  // [s]
 
 std::vector<double> breakpoints(const Profile& p) {
   std::vector<double> b = {0.0, p.duration()};
@@ -193,12 +199,8 @@ SettlingPrediction SettlingModel::predict(const CommandSamples& s) const {
     for (const Complex& l : lambda_) slowest = std::max(slowest, 1.0 / std::max(-l.real(), 1e-300));
     double hi = std::min(slowest, kNeverSettles);
     while (envelope(hi) > band && hi < kNeverSettles) hi = std::min(2.0 * hi, kNeverSettles);
-    double lo = 0.0;
-    for (int i = 0; i < 60 && hi - lo > 1e-7; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (envelope(mid) > band ? lo : hi) = mid;
-    }
-    out.envelope_settling = hi;
+    const auto above_band = [&](double t) { return envelope(t) > band; };
+    out.envelope_settling = bisect({0.0, hi}, above_band, kEnvelopeHalvings, kEnvelopeSettlingResolution).hi;
   }
   // The last exceedance at or before min(envelope crossing, window), scanned backwards; none: settled at 0.
   const double window = robot_.settling.window;
@@ -209,12 +211,10 @@ SettlingPrediction SettlingModel::predict(const CommandSamples& s) const {
   for (double t = start; t > 0.0;) {
     const double earlier = std::max(0.0, t - step);
     if (std::abs(tip(earlier)) > band) {
-      double lo = earlier, hi = later;  // |z(lo)| > band ≥ |z| on (…, hi]: bisect the crossing
-      for (int i = 0; i < 50 && hi - lo > 1e-9; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (std::abs(tip(mid)) > band ? lo : hi) = mid;
-      }
-      out.settling_time = hi;
+      // |z(earlier)| > band ≥ |z| on (…, later]: bisect the crossing.
+      const auto outside_band = [&](double t) { return std::abs(tip(t)) > band; };
+      out.settling_time =
+          bisect({earlier, later}, outside_band, kCrossingHalvings, kSettlingTimeResolution).hi;
       return out;
     }
     later = t = earlier;

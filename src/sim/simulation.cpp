@@ -118,13 +118,7 @@ SimulationResult run(Command&& command_at, double duration, const RobotModel& ro
 
   Slip slip;
   if (robot.wafer) {
-    TiltSlipModel m;
-    m.friction_coefficient = robot.wafer->friction_coefficient;
-    m.tilt_accel_deg = robot.wafer->tilt_accel_deg;
-    m.tilt_decel_deg = robot.wafer->tilt_decel_deg;
-    m.wafer_mass = robot.wafer->mass;
-    m.drag = robot.wafer->drag;
-    const SlipLimits limits = tilt_slip_limits(m);
+    const SlipLimits limits = tilt_slip_limits(*robot.wafer);  // the real thresholds: no safety factor
     slip.accel_limit = limits.acceleration;
     slip.decel_limit = limits.deceleration;
   }

@@ -1,6 +1,6 @@
 #pragma once
 // The paper's published figures (Electronics 2023, 12, 2157) that the study sets its results beside.
-// Numbers as printed; MATH.md says where the print is read differently.
+// Numbers as printed; docs/method.md says where the print is read differently.
 
 #include <array>
 #include <optional>
@@ -44,7 +44,7 @@ inline const std::vector<PublishedProfile>& rotation_profiles() {
 inline constexpr double kScurveCubicSettling = 0.917;
 inline constexpr double kScurveQuinticSettling = 0.811;
 
-/// The slip limits the paper's results imply (MATH.md §2): linear [mm/s²], rotation [rad/s²], and the
+/// The slip limits the paper's results imply (docs/method.md §2): linear [mm/s²], rotation [rad/s²], and the
 /// deceleration threshold's drop from tilt (§4.1) [mm/s²].
 inline constexpr double kLinearSlipLimit = 1709.0;
 inline constexpr double kRotationSlipLimit = 2.591;
@@ -62,7 +62,7 @@ inline constexpr std::array<BandEnergyRow, 4> kTable7 = {{{3, "rotation", 1.934e
                                                           {5, "rotation", 1.198e8, 1.594e8},
                                                           {5, "linear", 1.171e2, 1.655e1}}};
 
-/// Table 1 (runs 4–6 relabelled, MATH.md §4): coded point and printed response.
+/// Table 1 (runs 4–6 relabelled, docs/method.md §4): coded point and printed response.
 struct Table1Run {
   std::array<double, 3> z;
   double response;

@@ -53,17 +53,28 @@ printf '{"format": "takt-trajectory-1", "file": "move.csv"}\n' >"$work/bad.json"
 expect_error "sidecar missing keys" "bad.json: kind is missing" "$TAKT" check "$work/move.csv" --sidecar "$work/bad.json"
 
 # SIGKILL during a large export (~90 MB at 500 kHz): the target holds the previous file or the
-# complete new one. The first round has no previous file: nothing or the complete file.
+# complete new one. The first round has no previous file: nothing or the complete file. Each round kills
+# once the export's temporary file exists and holds at least a given size (polled, not timed), so the
+# kill lands mid-export however fast or slow the machine; a round whose export ends first still checks
+# the target but does not count as a kill.
 big="$EXAMPLES/cubic_linear.toml"
 "$TAKT" sample "$big" --rate 500000 --out "$work/full.csv" || fail "large export"
 target="$work/export/move.csv"
 mkdir -p "$work/export"
+poll_limit_s=120   # waiting longer than this for the temporary file means the export never started
 interrupted=0
-for delay in 0.02 0.05 0.1 0.15 0.2 0.3; do
+size_of_temporary() { stat -c %s "$work/export"/.move.csv.tmp-* 2>/dev/null | head -n 1; }
+for threshold in 0 1000000 10000000 30000000 60000000; do  # bytes written before the kill
   [ -e "$target" ] && cp "$target" "$work/previous.csv"
   "$TAKT" sample "$big" --rate 500000 --out "$target" &
   pid=$!
-  sleep "$delay"
+  deadline=$((SECONDS + poll_limit_s))
+  while kill -0 "$pid" 2>/dev/null && [ "$SECONDS" -lt "$deadline" ]; do
+    size=$(size_of_temporary)
+    [ -n "$size" ] && [ "$size" -ge "$threshold" ] && break
+    sleep 0.001
+  done
+  [ "$SECONDS" -ge "$deadline" ] && fail "no temporary file of $threshold bytes within ${poll_limit_s}s"
   kill -KILL "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
   if ls "$work/export"/.move.csv.tmp-* >/dev/null 2>&1; then
@@ -73,9 +84,9 @@ for delay in 0.02 0.05 0.1 0.15 0.2 0.3; do
   if [ -e "$target" ]; then
     if [ -e "$work/previous.csv" ]; then
       cmp -s "$target" "$work/previous.csv" || cmp -s "$target" "$work/full.csv" ||
-        fail "after SIGKILL at ${delay}s the target is neither the previous nor the complete file"
+        fail "after SIGKILL at $threshold bytes the target is neither the previous nor the complete file"
     else
-      cmp -s "$target" "$work/full.csv" || fail "after SIGKILL at ${delay}s the target is a partial file"
+      cmp -s "$target" "$work/full.csv" || fail "after SIGKILL at $threshold bytes the target is a partial file"
     fi
   fi
   # The round's end state for the next: a complete previous file, from a small export.

@@ -6,8 +6,8 @@
 #include "support/input_error.hpp"
 #include "takt/design/design_run.hpp"
 #include "takt/design/settling_objective.hpp"
-#include "takt/io/design_spec.hpp"
-#include "takt/io/profile_spec.hpp"
+#include "takt/spec/design_file.hpp"
+#include "takt/spec/profile_file.hpp"
 
 namespace takt {
 namespace {
@@ -33,7 +33,7 @@ double best_f1(const DesignRun& run) {
 }
 
 TEST(MoveAndSettleDesign, NeverWorseThanThePapersProfilesInTheSameModel) {
-  const DesignRun run = run_design(parse_design_spec(kMove, "spec"), "spec");
+  const DesignRun run = run_design(parse_design_spec(kMove, "spec"), default_robot(), "spec");
   ASSERT_EQ(run.front.columns[0], "move_and_settle");
   const SettlingModel model(default_robot());
   double best_paper = INFINITY;
@@ -49,10 +49,10 @@ TEST(MoveAndSettleDesign, NeverWorseThanThePapersProfilesInTheSameModel) {
 }
 
 TEST(MoveAndSettleDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesigns) {
-  const DesignRun nominal = run_design(parse_design_spec(kMove, "spec"), "spec");
+  const DesignRun nominal = run_design(parse_design_spec(kMove, "spec"), default_robot(), "spec");
   const std::string robust_text =
       std::string(kMove) + "[robust]\nfrequency_range = [0.8, 1.2]\nmode = \"worst\"\npoints = 5\n";
-  const DesignRun robust = run_design(parse_design_spec(robust_text, "spec"), "spec");
+  const DesignRun robust = run_design(parse_design_spec(robust_text, "spec"), default_robot(), "spec");
   ASSERT_EQ(robust.front.columns[0], "worst_move_and_settle");
   const SettlingObjective worst(default_robot(),
                                 RobustRange{.frequency_lo = 0.8, .frequency_hi = 1.2, .points = 5},
@@ -67,7 +67,7 @@ TEST(MoveAndSettleDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesign
 }
 
 TEST(MoveAndSettleDesign, SensitivityIsTheSettlingModelAtEachFrequency) {
-  const DesignRun run = run_design(parse_design_spec(kMove, "spec"), "spec");
+  const DesignRun run = run_design(parse_design_spec(kMove, "spec"), default_robot(), "spec");
   ASSERT_EQ(run.sensitivity.size(), 41u);
   const SensitivityPoint& mid = run.sensitivity[20];
   EXPECT_DOUBLE_EQ(mid.multiple, 1.0);
@@ -91,7 +91,7 @@ generations = 60
 seed = 5
 threads = 2
 )";
-  const DesignRun run = run_design(parse_design_spec(text, "spec"), "spec");
+  const DesignRun run = run_design(parse_design_spec(text, "spec"), default_robot(), "spec");
   ASSERT_EQ(run.front.columns[2], "velocity");
   ASSERT_TRUE(run.best_limits);
   const MotionLimits& l = *run.best_limits;

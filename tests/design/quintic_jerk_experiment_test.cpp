@@ -7,7 +7,7 @@
 namespace takt {
 namespace {
 
-// The paper's Table 1 (rows 4–6 relabelled, MATH.md §4), keyed by the coded point: an independent
+// The paper's Table 1 (rows 4–6 relabelled, docs/method.md §4), keyed by the coded point: an independent
 // computation of the quintic ramp's jerk on the grid u = 0, 0.01, …, 1.
 const std::map<std::vector<double>, double> kTable1 = {
     {{1, -1, -1}, 5281.4},  {{1, 1, 1}, 17454.2},  {{0, 0, 0}, 3588.0},    {{1.4, 0, 0}, 9714.3},
@@ -31,7 +31,7 @@ TEST(QuinticJerkExperiment, GridResponsesReproduceTable1) {
 }
 
 TEST(QuinticJerkExperiment, Table5ShapeIsTheBoxCorner) {
-  // MATH.md §4: (0.16, 0.24, 0.44) is z = (−1.4, −1.4, +1.4).
+  // docs/method.md §4: (0.16, 0.24, 0.44) is z = (−1.4, −1.4, +1.4).
   const std::array<double, 3> corner = {-1.4, -1.4, 1.4};
   const std::array<double, 3> table5 = {0.16, 0.24, 0.44};
   for (size_t i = 0; i < 3; ++i) EXPECT_NEAR(kPaperQuinticFactors[i].real(corner[i]), table5[i], 1e-12);

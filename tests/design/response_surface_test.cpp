@@ -10,7 +10,7 @@
 namespace takt {
 namespace {
 
-// The paper's Table 1 with the labelling slip of rows 4–6 corrected (MATH.md §4).
+// The paper's Table 1 with the labelling slip of rows 4–6 corrected (docs/method.md §4).
 const std::vector<std::vector<double>> kRuns = {
     {1, -1, -1},  {1, 1, 1},    {0, 0, 0},  {1.4, 0, 0}, {0, 0, -1.4}, {0, 0, 0},   {0, 0, 0},
     {-1, -1, 1},  {0, -1.4, 0}, {-1, 1, 1}, {-1, 1, -1}, {1, -1, 1},   {0, 0, 0},   {0, 1.4, 0},

@@ -19,18 +19,16 @@ TEST(Slip, FrictionLimitIsMuTimesGOverSafetyFactor) {
 }
 
 TEST(Slip, FlatEndEffectorWithoutDragIsPlainCoulomb) {
-  const SlipLimits l = tilt_slip_limits({.friction_coefficient = 0.3, .wafer_mass = 0.128});
+  const SlipLimits l = tilt_slip_limits({.friction_coefficient = 0.3, .mass = 0.128});
   EXPECT_NEAR(l.acceleration, 0.3 * 9806.65, kTolerance);
   EXPECT_NEAR(l.deceleration, 0.3 * 9806.65, kTolerance);
 }
 
 TEST(Slip, Table8TiltsLowerTheDecelThresholdByAboutTwentyMmPerS2) {
-  // MATH.md §2: the gap is ≈ g·(θ1 + θ2)·(1 + μ²) with the tilts in radians.
+  // docs/method.md §2: the gap is ≈ g·(θ1 + θ2)·(1 + μ²) with the tilts in radians.
   const double mu = 0.21;
-  const SlipLimits l = tilt_slip_limits({.friction_coefficient = mu,
-                                         .tilt_accel_deg = 0.03711,
-                                         .tilt_decel_deg = 0.07433,
-                                         .wafer_mass = 0.128});
+  const SlipLimits l = tilt_slip_limits(
+      {.friction_coefficient = mu, .mass = 0.128, .tilt_accel_deg = 0.03711, .tilt_decel_deg = 0.07433});
   const double theta = (0.03711 + 0.07433) * M_PI / 180.0;
   const double gap = 9806.65 * theta * (1 + mu * mu);
   EXPECT_NEAR(l.acceleration - l.deceleration, gap, 0.01 * gap);
@@ -40,9 +38,8 @@ TEST(Slip, Table8TiltsLowerTheDecelThresholdByAboutTwentyMmPerS2) {
 }
 
 TEST(Slip, DragHelpsAcceleratingAndHurtsDecelerating) {
-  const SlipLimits still = tilt_slip_limits({.friction_coefficient = 0.2, .wafer_mass = 0.128});
-  const SlipLimits windy =
-      tilt_slip_limits({.friction_coefficient = 0.2, .wafer_mass = 0.128, .drag = 0.001});
+  const SlipLimits still = tilt_slip_limits({.friction_coefficient = 0.2, .mass = 0.128});
+  const SlipLimits windy = tilt_slip_limits({.friction_coefficient = 0.2, .mass = 0.128, .drag = 0.001});
   EXPECT_NEAR(windy.acceleration - still.acceleration, 0.001 / 0.128 * 1000.0, kTolerance);
   EXPECT_NEAR(still.deceleration - windy.deceleration, 0.001 / 0.128 * 1000.0, kTolerance);
 }
@@ -54,14 +51,12 @@ TEST(Slip, RejectsNonsense) {
               ThrowsMessage<InputError>(HasSubstr("slip.friction_coefficient")));
   EXPECT_THAT([] { (void)friction_slip_limits(0.2, 0.5); },
               ThrowsMessage<InputError>(HasSubstr("slip.safety_factor")));
-  EXPECT_THAT([] { (void)tilt_slip_limits({.friction_coefficient = 0.2, .wafer_mass = 0.0}); },
+  EXPECT_THAT([] { (void)tilt_slip_limits({.friction_coefficient = 0.2, .mass = 0.0}); },
               ThrowsMessage<InputError>(HasSubstr("slip.wafer_mass")));
-  EXPECT_THAT(
-      [] { (void)tilt_slip_limits({.friction_coefficient = 0.2, .tilt_decel_deg = 45, .wafer_mass = 1}); },
-      ThrowsMessage<InputError>(HasSubstr("slip.tilt_decel_deg")));
-  EXPECT_THAT(
-      [] { (void)tilt_slip_limits({.friction_coefficient = 0.01, .wafer_mass = 0.128, .drag = 0.1}); },
-      ThrowsMessage<InputError>(HasSubstr("slides while decelerating")));
+  EXPECT_THAT([] { (void)tilt_slip_limits({.friction_coefficient = 0.2, .mass = 1, .tilt_decel_deg = 45}); },
+              ThrowsMessage<InputError>(HasSubstr("slip.tilt_decel_deg")));
+  EXPECT_THAT([] { (void)tilt_slip_limits({.friction_coefficient = 0.01, .mass = 0.128, .drag = 0.1}); },
+              ThrowsMessage<InputError>(HasSubstr("slides while decelerating")));
 }
 
 }  // namespace

@@ -55,7 +55,8 @@ TEST(BezierRamp, AreaIsHalfOfBoxWhenPointSymmetric) {
 }
 
 TEST(BezierRamp, CubicMatchesClosedForms) {
-  // MATH.md §1: a(u) = 2·x2·w / (x1·(c + (2 − 6c)·w)), j(u) = 16·x2·c·s / (3·x1²·[(1 − c) − (1 − 3c)·s²]³).
+  // docs/method.md §1: a(u) = 2·x2·w / (x1·(c + (2 − 6c)·w)), j(u) = 16·x2·c·s / (3·x1²·[(1 − c) − (1 −
+  // 3c)·s²]³).
   const double x1 = 1.0469, x2 = 647.8219, c = 0.4032;
   const BezierRamp ramp({3, x1, {c}}, x2, "accel");
   for (double u = 0.0; u <= 1.0; u += 0.05) {

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "takt/io/profile_spec.hpp"
 #include "takt/profile/scurve.hpp"
 #include "takt/profile/shaped_profile.hpp"
 #include "takt/profile/time_optimal.hpp"
 #include "takt/profile/trapezoid.hpp"
 #include "takt/sim/simulation.hpp"
+#include "takt/spec/profile_file.hpp"
 
 namespace takt {
 namespace {

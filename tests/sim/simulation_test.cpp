@@ -8,10 +8,10 @@
 
 #include "support/input_error.hpp"
 #include "takt/error.hpp"
-#include "takt/io/robot_spec.hpp"
 #include "takt/physics/slip.hpp"
 #include "takt/profile/bezier_profile.hpp"
 #include "takt/profile/trapezoid.hpp"
+#include "takt/spec/robot_file.hpp"
 
 namespace takt {
 namespace {
@@ -96,11 +96,10 @@ TEST(Simulation, WaferSlipsOnlyAboveTheThresholdAndMoreForMore) {
   RobotModel robot;
   robot.servo.kind = ServoModel::Kind::kIdeal;
   robot.settling.repeats = 1;
-  robot.wafer = WaferModel{0.21, 0.128, 0.03711, 0.07433, 0.0};
-  const SlipLimits limits = tilt_slip_limits({.friction_coefficient = 0.21,
-                                              .tilt_accel_deg = 0.03711,
-                                              .tilt_decel_deg = 0.07433,
-                                              .wafer_mass = 0.128});
+  const Wafer wafer{
+      .friction_coefficient = 0.21, .mass = 0.128, .tilt_accel_deg = 0.03711, .tilt_decel_deg = 0.07433};
+  robot.wafer = wafer;
+  const SlipLimits limits = tilt_slip_limits(wafer);
   auto slip_at = [&](double share) {
     const Profile p(ProfileKind::kTrapezoid, trapezoid_profile(680.0, {800.0, share * limits.acceleration,
                                                                        share * limits.deceleration, 0, 0}));

@@ -81,7 +81,7 @@ for move in summary["moves"]:
                                rel_tol=1e-12), f"{move['name']} {r['profile']}: move_and_settle != T + settling")
 
 # Independent figures: symmetric Bezier profiles take T = x1 + S/x2 (accel and decel ramps each cover
-# x1·x2/2); the paper's quintic peaks at 1926.36 mm/s² (MATH.md: not at u = 1/2); Eq 6 is μs·g/SF.
+# x1·x2/2); the paper's quintic peaks at 1926.36 mm/s² (docs/method.md §1: not at u = 1/2); Eq 6 is μs·g/SF.
 distances = {"linear": 680.0, "rotation": math.pi / 2}
 for move, distance in distances.items():
     path = folder / "tables" / f"design-{move}.csv"

@@ -1,7 +1,7 @@
 #pragma once
 
 // An independent evaluation of Bezier ramps for tests: control points built from the ratios as
-// MATH.md §1 states them, curves and derivatives by de Casteljau on the hodographs (no power basis).
+// docs/method.md §1 states them, curves and derivatives by de Casteljau on the hodographs (no power basis).
 
 #include <vector>
 

@@ -28,7 +28,7 @@ struct RampDesignBounds {
 /// [0.02, 0.98] and velocity ratios in [0, 1].
 [[nodiscard]] RampDesignBounds default_ramp_bounds(int degree);
 
-/// The move and the limits a design must respect (MATH.md §2).
+/// The move and the limits a design must respect (docs/method.md §2).
 struct DesignLimits {
   double distance = 0.0;             ///< S [unit]
   double max_velocity = 0.0;         ///< v_max [unit/s]

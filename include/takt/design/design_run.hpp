@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "takt/design/design_spec.hpp"
 #include "takt/design/nsga2_design.hpp"
 #include "takt/design/paper_asymmetric.hpp"
-#include "takt/io/design_spec.hpp"
 #include "takt/profile/bezier_profile.hpp"
 #include "takt/profile/motion_limits.hpp"
 #include "takt/profile/profile.hpp"
@@ -44,9 +44,10 @@ struct DesignRun {
   RobotModel robot;
 };
 
-/// Runs the design a spec asks for. Throws InputError (prefixed with `source`) when it cannot.
-/// `robot`, when given, replaces the spec's robot file (a study's robot, say).
-[[nodiscard]] DesignRun run_design(const DesignSpec& spec, const std::string& source,
-                                   const DesignProgress& progress = {}, const RobotModel* robot = nullptr);
+/// Runs the design a spec asks for on `robot` (the spec's robot file read by the caller: the design
+/// settles on it, and a jerk design reports the knee's settling on it). Throws InputError (prefixed
+/// with `source`) when it cannot.
+[[nodiscard]] DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std::string& source,
+                                   const DesignProgress& progress = {});
 
 }  // namespace takt

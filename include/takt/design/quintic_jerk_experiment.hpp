@@ -12,7 +12,7 @@ namespace takt {
 /// response in Table 1 (step 0.01), beside the exact peak.
 [[nodiscard]] double grid_peak_jerk(const BezierRamp& ramp, double step = 0.01);
 
-/// One run of the quintic peak-jerk experiment (paper §2.2, MATH.md §4).
+/// One run of the quintic peak-jerk experiment (paper §2.2, docs/method.md §4).
 struct JerkExperimentRun {
   std::vector<double> coded;     ///< z1, z2, z3
   std::array<double, 3> ratios;  ///< x3, x4, x5

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "takt/choice.hpp"
 #include "takt/sim/settling_model.hpp"
 
 namespace takt {
@@ -15,6 +16,10 @@ struct RobustRange {
   enum class Mode { kWorst, kMean } mode = Mode::kWorst;
   int points = 7;  ///< frequencies sampled across the range (both ends included)
 };
+
+/// The names of `[robust] mode`.
+inline constexpr Choices<RobustRange::Mode, 2> kRobustModes{
+    {{"worst", RobustRange::Mode::kWorst}, {"mean", RobustRange::Mode::kMean}}};
 
 /// The move-and-settle objective of a design: the nominal robot, and when robust, the grid of
 /// robot variants it is scored on. Each evaluation samples the profile once for all variants.
@@ -46,6 +51,10 @@ class SettlingObjective {
   Against against_;
   double shortest_period_ = INFINITY;
 };
+
+/// The names of `optimizer.against`.
+inline constexpr Choices<SettlingObjective::Against, 2> kAgainstChoices{
+    {{"jerk", SettlingObjective::Against::kJerk}, {"robustness", SettlingObjective::Against::kRobustness}}};
 
 /// The robot with every mode's frequency multiplied by `multiple` (and damping set, when given).
 [[nodiscard]] RobotModel robot_variant(const RobotModel& robot, double multiple,

@@ -10,7 +10,7 @@
 
 namespace takt {
 
-/// Settings of frequency-domain iterative learning control (MATH.md §6).
+/// Settings of frequency-domain iterative learning control (docs/method.md §6).
 struct IlcSettings {
   double gain = 1.0;     ///< learning gain a
   double cutoff = 10.0;  ///< Q-filter cut-off [Hz]

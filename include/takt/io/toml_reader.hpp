@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "takt/choice.hpp"
 #include "takt/error.hpp"
 
 namespace takt {
@@ -32,6 +33,11 @@ class TomlReader {
   [[nodiscard]] long long integer(std::string_view key);
   [[nodiscard]] std::string string(std::string_view key);
   [[nodiscard]] std::vector<double> numbers(std::string_view key);
+  /// One of the words `choices` allows, as its value; InputError naming the key and the words otherwise.
+  template <class E, std::size_t N>
+  [[nodiscard]] E choice(std::string_view key, const Choices<E, N>& choices) {
+    return choose(choices, string(key), field(key));
+  }
   /// An array of tables ([[key]]); throws InputError unless every element is a table.
   [[nodiscard]] std::vector<TomlReader> tables(std::string_view key);
   /// A sub-table, or nullopt when absent.

@@ -7,7 +7,7 @@
 
 namespace takt {
 
-/// Rest-to-rest move of the paper: Bezier accel ramp, cruise at x2, Bezier decel ramp (MATH.md §1).
+/// Rest-to-rest move of the paper: Bezier accel ramp, cruise at x2, Bezier decel ramp (docs/method.md §1).
 ///
 /// The decel ramp is an accel-shaped ramp run backwards in time; it has its own degree, time and
 /// ratios (asymmetric) or mirrors the accel ramp (symmetric). The cruise time closes the distance:

@@ -12,7 +12,7 @@
 
 namespace takt {
 
-/// What a user gives for one ramp of a Bezier profile (MATH.md §1).
+/// What a user gives for one ramp of a Bezier profile (docs/method.md §1).
 struct RampShape {
   int degree = 3;              ///< odd Bezier degree n ≥ 3
   double time = 0.0;           ///< ramp time x1 [s]

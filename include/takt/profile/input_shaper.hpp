@@ -3,6 +3,8 @@
 #include <array>
 #include <string_view>
 
+#include "takt/choice.hpp"
+
 namespace takt {
 
 /// An input shaper: impulses whose sum cancels the residual vibration of one mode (beyond the paper).
@@ -13,6 +15,12 @@ struct InputShaper {
   double damping = 0.0;     ///< its damping ratio ζ
   double tolerance = 0.05;  ///< EI only: the residual vibration allowed at the design frequency
 };
+
+/// The shaper kinds' names in files.
+inline constexpr Choices<InputShaper::Kind, 4> kShaperKinds{{{"zv", InputShaper::Kind::kZv},
+                                                             {"zvd", InputShaper::Kind::kZvd},
+                                                             {"ei", InputShaper::Kind::kEi},
+                                                             {"mzv", InputShaper::Kind::kMzv}}};
 
 /// The impulse sequence: amplitudes summing to 1 at increasing times from 0.
 struct ShaperImpulses {

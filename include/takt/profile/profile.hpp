@@ -3,6 +3,7 @@
 #include <string_view>
 #include <variant>
 
+#include "takt/choice.hpp"
 #include "takt/profile/bezier_profile.hpp"
 #include "takt/profile/piecewise_jerk_profile.hpp"
 #include "takt/profile/shaped_profile.hpp"
@@ -12,6 +13,12 @@ namespace takt {
 
 /// The kinds of profile a spec can ask for.
 enum class ProfileKind { kBezier, kSCurve, kTimeOptimal, kTrapezoid };
+
+/// The kinds' names in a spec's `kind` key.
+inline constexpr Choices<ProfileKind, 4> kProfileKinds{{{"bezier", ProfileKind::kBezier},
+                                                        {"scurve", ProfileKind::kSCurve},
+                                                        {"time-optimal", ProfileKind::kTimeOptimal},
+                                                        {"trapezoid", ProfileKind::kTrapezoid}}};
 
 /// Spec name of a kind: "bezier", "scurve", "time-optimal", "trapezoid".
 [[nodiscard]] std::string_view to_string(ProfileKind kind);

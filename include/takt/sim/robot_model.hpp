@@ -3,15 +3,22 @@
 #include <optional>
 #include <vector>
 
+#include "takt/choice.hpp"
+#include "takt/physics/wafer.hpp"
+
 namespace takt {
 
-/// How the axis follows the command (MATH.md §5: a P position loop on the motor encoder).
+/// How the axis follows the command (docs/method.md §5: a P position loop on the motor encoder).
 struct ServoModel {
   enum class Kind { kIdeal, kProportional } kind = Kind::kProportional;
   double position_gain = 60.0;         ///< Kp [1/s]
   double motor_time_constant = 0.005;  ///< velocity-loop / motor lag τm [s]
   double velocity_feedforward = 0.0;   ///< share of the command velocity fed forward, 0..1
 };
+
+/// The servo kinds' names in a robot file: the axis follows the command exactly, or through a P loop.
+inline constexpr Choices<ServoModel::Kind, 2> kServoKinds{
+    {{"ideal", ServoModel::Kind::kIdeal}, {"p", ServoModel::Kind::kProportional}}};
 
 /// One vertical mode of the end effector's tip: z″ + 2ζω z′ + ω² z = −ω²·g·a(t).
 struct ArmMode {
@@ -28,15 +35,6 @@ struct SettlingSpec {
   unsigned seed = 1;    ///< sensor noise seed
 };
 
-/// The wafer on the end effector for the stick-slip simulation (issue 3's slip model, no safety factor).
-struct WaferModel {
-  double friction_coefficient = 0.21;
-  double mass = 0.128;  ///< [kg]
-  double tilt_accel_deg = 0.0;
-  double tilt_decel_deg = 0.0;
-  double drag = 0.0;  ///< [N]
-};
-
 /// A robot axis, its arm and its sensor, simulated at one rate.
 struct RobotModel {
   double rate = 10000.0;  ///< servo and simulation rate [Hz]
@@ -44,7 +42,7 @@ struct RobotModel {
   std::vector<ArmMode> modes = {ArmMode{}};
   double sensor_noise = 0.002;  ///< laser sensor noise, rms [mm]
   SettlingSpec settling;
-  std::optional<WaferModel> wafer;
+  std::optional<Wafer> wafer;  ///< the wafer carried, for the stick-slip simulation
 
   /// Throws InputError naming the first field out of range.
   void validate() const;

@@ -20,7 +20,7 @@ struct SimulationSample {
   double wafer_slip = 0.0;      ///< wafer displacement relative to the end effector [unit]
 };
 
-/// What a profile does on a robot (MATH.md §5).
+/// What a profile does on a robot (docs/method.md §5).
 struct SimulationResult {
   double travel_time = 0.0;  ///< [s]
   /// Mean over the noisy repeats of the time from the end of the commanded motion until the measured

@@ -1,32 +1,26 @@
 #pragma once
 
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "takt/choice.hpp"
 #include "takt/design/nsga2_design.hpp"
 #include "takt/ilc/learning_control.hpp"
+#include "takt/physics/wafer.hpp"
 #include "takt/profile/input_shaper.hpp"
 #include "takt/sim/robot_model.hpp"
 
 namespace takt {
 
-/// The wafer on the end effector: what decides the slip limits (Eq 6 and Eq 12–13) and the wafer the
-/// simulation carries.
-struct StudyWafer {
-  double friction_coefficient = 0.21;
-  double safety_factor = 1.2;
-  double mass = 0.128;              ///< [kg]
-  double tilt_accel_deg = 0.03711;  ///< end-effector droop before accelerating (Table 8) [deg]
-  double tilt_decel_deg = 0.07433;  ///< after decelerating [deg]
-  double drag = 0.0;                ///< [N]
-};
-
 /// Which of the paper's published profiles a move is compared against.
 enum class PaperMove { kNone, kLinear, kRotation };
+
+/// The names of a move's `paper` key.
+inline constexpr Choices<PaperMove, 3> kPaperMoves{
+    {{"linear", PaperMove::kLinear}, {"rotation", PaperMove::kRotation}, {"none", PaperMove::kNone}}};
 
 /// One move of a study.
 struct StudyMove {
@@ -45,7 +39,9 @@ struct StudyMove {
 /// A study (format in docs/study.md): the robot, the wafer, the moves and the settings of each step.
 struct StudySpec {
   std::string title;
-  StudyWafer wafer;
+  Wafer wafer = kPaperWafer;  ///< decides the slip limits; carried by the linear moves' simulation
+  double safety_factor =
+      kDefaultSafetyFactor;  ///< on the slip thresholds, and the margin a profile must keep
   std::vector<StudyMove> moves;
   OptimizerOptions optimizer;
   double scurve_jerk_fraction = 2.0 / 3.0;            ///< of the S-curves matched to the Bezier profiles
@@ -54,20 +50,9 @@ struct StudySpec {
   RobotModel robot;  ///< without its wafer (the study's wafer is added per linear move)
 };
 
-/// The built-in study: the paper's robot and moves (the text of examples/study.toml).
-[[nodiscard]] std::string_view default_study_text();
-[[nodiscard]] StudySpec default_study_spec();
-
-/// Throws InputError whose message starts with `source` and names the key at fault. A robot file
-/// named by `robot_file` is read relative to `base_folder`.
-[[nodiscard]] StudySpec parse_study_spec(std::string_view toml_text, std::string_view source,
-                                         const std::filesystem::path& base_folder = {});
-[[nodiscard]] StudySpec load_study_spec(const std::filesystem::path& path);
-
-/// The study file that reads back as `spec`, every setting written out (the robot inline).
-[[nodiscard]] std::string format_study_spec(const StudySpec& spec);
-
 /// "none", "linear", "rotation".
-[[nodiscard]] std::string_view to_string(PaperMove move);
+[[nodiscard]] constexpr std::string_view to_string(PaperMove move) {
+  return name_of(kPaperMoves, move);
+}
 
 }  // namespace takt

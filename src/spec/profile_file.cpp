@@ -1,4 +1,4 @@
-#include "takt/io/profile_spec.hpp"
+#include "takt/spec/profile_file.hpp"
 
 #include <toml++/toml.h>
 
@@ -72,7 +72,7 @@ std::optional<InputShaper> read_shaper(TomlReader& root) {
   auto t = root.table("shaper");
   if (!t) return std::nullopt;
   InputShaper shaper;
-  shaper.kind = parse_shaper_kind(t->string("kind"), "shaper.kind");
+  shaper.kind = t->choice("kind", kShaperKinds);
   shaper.frequency = t->number("frequency");
   shaper.damping = t->optional_number("damping").value_or(0.0);
   shaper.tolerance = t->optional_number("tolerance").value_or(shaper.tolerance);
@@ -90,30 +90,42 @@ Profile build(TomlReader& root) {
   return Profile(ShapedProfile(std::make_shared<const Profile>(std::move(base)), *shaper));
 }
 
+Profile build_bezier(TomlReader& root, double distance) {
+  const std::string_view kind = to_string(ProfileKind::kBezier);
+  const double velocity = root.number("velocity");
+  const auto [accel, decel] = read_ramps<RampShape>(root, kind, read_bezier_ramp);
+  return Profile(BezierProfile(distance, velocity, accel, decel));
+}
+
+Profile build_scurve(TomlReader& root, double distance) {
+  const std::string_view kind = to_string(ProfileKind::kSCurve);
+  const double velocity = root.number("velocity");
+  const auto [accel, decel] = read_ramps<SCurveRamp>(root, kind, read_scurve_ramp);
+  return {ProfileKind::kSCurve, scurve_profile(distance, velocity, accel, decel)};
+}
+
+// The kinds made from limits alone: time-optimal (with jerk limits) and trapezoid.
+Profile build_limited(TomlReader& root, ProfileKind kind, double distance) {
+  const bool time_optimal = kind == ProfileKind::kTimeOptimal;
+  const MotionLimits limits = read_limits(root, to_string(kind), time_optimal);
+  root.reject_unknown(context(to_string(kind)) + " (allowed: kind, distance, limits, shaper)");
+  if (time_optimal) return {kind, time_optimal_profile(distance, limits)};
+  return {kind, trapezoid_profile(distance, limits)};
+}
+
 Profile build_base(TomlReader& root) {
-  const std::string kind = root.string("kind");
+  const ProfileKind kind = root.choice("kind", kProfileKinds);
   const double distance = root.number("distance");
-  if (kind == "bezier") {
-    const double velocity = root.number("velocity");
-    const auto [accel, decel] = read_ramps<RampShape>(root, kind, read_bezier_ramp);
-    return Profile(BezierProfile(distance, velocity, accel, decel));
+  switch (kind) {
+    case ProfileKind::kBezier:
+      return build_bezier(root, distance);
+    case ProfileKind::kSCurve:
+      return build_scurve(root, distance);
+    case ProfileKind::kTimeOptimal:
+    case ProfileKind::kTrapezoid:
+      return build_limited(root, kind, distance);
   }
-  if (kind == "scurve") {
-    const double velocity = root.number("velocity");
-    const auto [accel, decel] = read_ramps<SCurveRamp>(root, kind, read_scurve_ramp);
-    return {ProfileKind::kSCurve, scurve_profile(distance, velocity, accel, decel)};
-  }
-  if (kind == "time-optimal") {
-    const MotionLimits limits = read_limits(root, kind, true);
-    root.reject_unknown(context(kind) + " (allowed: kind, distance, limits, shaper)");
-    return {ProfileKind::kTimeOptimal, time_optimal_profile(distance, limits)};
-  }
-  if (kind == "trapezoid") {
-    const MotionLimits limits = read_limits(root, kind, false);
-    root.reject_unknown(context(kind) + " (allowed: kind, distance, limits, shaper)");
-    return {ProfileKind::kTrapezoid, trapezoid_profile(distance, limits)};
-  }
-  throw InputError("kind must be one of bezier, scurve, time-optimal, trapezoid (got \"" + kind + "\")");
+  return build_bezier(root, distance);  // unreachable: every kind is handled above
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "takt/io/robot_spec.hpp"
+#include "takt/spec/robot_file.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -13,14 +13,7 @@ RobotModel read_robot(TomlReader& root) {
   RobotModel robot;
   robot.rate = root.optional_number("rate").value_or(robot.rate);
   if (auto servo = root.table("servo")) {
-    const std::string kind = servo->has("kind") ? servo->string("kind") : "p";
-    if (kind == "ideal") {
-      robot.servo.kind = ServoModel::Kind::kIdeal;
-    } else if (kind == "p") {
-      robot.servo.kind = ServoModel::Kind::kProportional;
-    } else {
-      throw InputError("servo.kind must be \"ideal\" or \"p\" (got \"" + kind + "\")");
-    }
+    if (servo->has("kind")) robot.servo.kind = servo->choice("kind", kServoKinds);
     robot.servo.position_gain = servo->optional_number("position_gain").value_or(robot.servo.position_gain);
     robot.servo.motor_time_constant =
         servo->optional_number("motor_time_constant").value_or(robot.servo.motor_time_constant);
@@ -59,7 +52,7 @@ RobotModel read_robot(TomlReader& root) {
     settling->reject_unknown("(allowed: band, window, repeats, seed)");
   }
   if (auto wafer = root.table("wafer")) {
-    WaferModel w;
+    Wafer w;
     w.friction_coefficient = wafer->number("friction_coefficient");
     w.mass = wafer->number("mass");
     w.tilt_accel_deg = wafer->optional_number("tilt_accel_deg").value_or(0.0);
@@ -105,7 +98,7 @@ std::string format_robot_spec(const RobotModel& robot, std::string_view prefix) 
          "\nrepeats = " + std::to_string(robot.settling.repeats) +
          "\nseed = " + std::to_string(robot.settling.seed) + "\n";
   if (robot.wafer) {
-    const WaferModel& w = *robot.wafer;
+    const Wafer& w = *robot.wafer;
     out += "[" + p + "wafer]\nfriction_coefficient = " + format_number(w.friction_coefficient) +
            "\nmass = " + format_number(w.mass) + "\ntilt_accel_deg = " + format_number(w.tilt_accel_deg) +
            "\ntilt_decel_deg = " + format_number(w.tilt_decel_deg) + "\ndrag = " + format_number(w.drag) +

@@ -1,4 +1,4 @@
-#include "takt/io/profile_spec.hpp"
+#include "takt/spec/profile_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

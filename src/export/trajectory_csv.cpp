@@ -1,4 +1,4 @@
-#include "takt/io/trajectory_csv.hpp"
+#include "takt/export/trajectory_csv.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "takt/io/design_spec.hpp"
+#include "takt/spec/design_file.hpp"
 
 #include <toml++/toml.h>
 
@@ -9,11 +9,10 @@
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
 #include "takt/physics/slip.hpp"
+#include "takt/spec/robot_file.hpp"
 
 namespace takt {
 namespace {
-
-constexpr double kDefaultSafetyFactor = 1.2;  // the paper's (§2.1.2)
 
 int integer_in(TomlReader& t, std::string_view key, long long lo, long long hi, long long fallback) {
   if (!t.has(key)) return int(fallback);
@@ -32,16 +31,7 @@ RampDesignBounds read_ramp(TomlReader ramp, DesignSpec::DecelMethod* method) {
   RampDesignBounds b = default_ramp_bounds(degree);
   if (ramp.has("ratio_min")) b.ratio_min = ramp.numbers("ratio_min");
   if (ramp.has("ratio_max")) b.ratio_max = ramp.numbers("ratio_max");
-  if (method && ramp.has("method")) {
-    const std::string m = ramp.string("method");
-    if (m == "joint") {
-      *method = DesignSpec::DecelMethod::kJoint;
-    } else if (m == "paper") {
-      *method = DesignSpec::DecelMethod::kPaper;
-    } else {
-      throw InputError(ramp.field("method") + " must be \"joint\" or \"paper\" (got \"" + m + "\")");
-    }
-  }
+  if (method && ramp.has("method")) *method = ramp.choice("method", kDecelMethods);
   ramp.reject_unknown(method ? "in a design ramp (allowed: degree, ratio_min, ratio_max, method)"
                              : "in a design ramp (allowed: degree, ratio_min, ratio_max)");
   return b;
@@ -57,14 +47,13 @@ SlipLimits read_slip(TomlReader slip, std::optional<double>& radius) {
   SlipLimits limits;
   if (slip.has("tilt_accel_deg") || slip.has("tilt_decel_deg") || slip.has("drag") ||
       slip.has("wafer_mass")) {
-    TiltSlipModel m;
-    m.friction_coefficient = mu;
-    m.safety_factor = safety;
-    m.tilt_accel_deg = slip.optional_number("tilt_accel_deg").value_or(0.0);
-    m.tilt_decel_deg = slip.optional_number("tilt_decel_deg").value_or(0.0);
-    m.drag = slip.optional_number("drag").value_or(0.0);
-    m.wafer_mass = slip.number("wafer_mass");
-    limits = tilt_slip_limits(m);
+    Wafer w;
+    w.friction_coefficient = mu;
+    w.tilt_accel_deg = slip.optional_number("tilt_accel_deg").value_or(0.0);
+    w.tilt_decel_deg = slip.optional_number("tilt_decel_deg").value_or(0.0);
+    w.drag = slip.optional_number("drag").value_or(0.0);
+    w.mass = slip.number("wafer_mass");
+    limits = tilt_slip_limits(w, safety);
   } else {
     limits = friction_slip_limits(mu, safety);
   }
@@ -110,53 +99,21 @@ DesignSpec build(TomlReader& root) {
         unsigned(integer_in(*opt, "seed", 0, std::numeric_limits<int>::max(), spec.optimizer.seed));
     spec.optimizer.threads = integer_in(*opt, "threads", 1, 256, spec.optimizer.threads);
     if (opt->has("jerk_model")) {
-      const std::string m = opt->string("jerk_model");
-      if (m == "exact") {
-        spec.jerk_model = DesignSpec::JerkModel::kExact;
-      } else if (m == "response-surface") {
-        spec.jerk_model = DesignSpec::JerkModel::kResponseSurface;
-        if (spec.accel.degree != 5 || spec.decel) {
-          throw InputError(
-              "optimizer.jerk_model = \"response-surface\" is the paper's quintic model: it needs "
-              "accel.degree = 5 and no [decel]");
-        }
-      } else {
-        throw InputError("optimizer.jerk_model must be \"exact\" or \"response-surface\" (got \"" + m +
-                         "\")");
+      spec.jerk_model = opt->choice("jerk_model", kJerkModels);
+      if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface &&
+          (spec.accel.degree != 5 || spec.decel)) {
+        throw InputError(
+            "optimizer.jerk_model = \"response-surface\" is the paper's quintic model: it needs "
+            "accel.degree = 5 and no [decel]");
       }
     }
-    if (opt->has("objective")) {
-      const std::string o = opt->string("objective");
-      if (o == "jerk") {
-        spec.objective = DesignSpec::Objective::kJerk;
-      } else if (o == "move-and-settle") {
-        spec.objective = DesignSpec::Objective::kMoveAndSettle;
-      } else {
-        throw InputError("optimizer.objective must be \"jerk\" or \"move-and-settle\" (got \"" + o + "\")");
-      }
-    }
-    if (opt->has("against")) {
-      const std::string a = opt->string("against");
-      if (a == "jerk") {
-        spec.against = SettlingObjective::Against::kJerk;
-      } else if (a == "robustness") {
-        spec.against = SettlingObjective::Against::kRobustness;
-      } else {
-        throw InputError("optimizer.against must be \"jerk\" or \"robustness\" (got \"" + a + "\")");
-      }
-    }
+    if (opt->has("objective")) spec.objective = opt->choice("objective", kObjectives);
+    if (opt->has("against")) spec.against = opt->choice("against", kAgainstChoices);
     if (opt->has("robot")) spec.robot_file = opt->string("robot");
     opt->reject_unknown(
         "(allowed: population, generations, seed, threads, jerk_model, objective, against, robot)");
   }
-  if (root.has("profile")) {
-    const std::string k = root.string("profile");
-    if (k == "time-optimal") {
-      spec.profile = DesignSpec::ProfileKind::kTimeOptimal;
-    } else if (k != "bezier") {
-      throw InputError("profile must be \"bezier\" or \"time-optimal\" (got \"" + k + "\")");
-    }
-  }
+  if (root.has("profile")) spec.profile = root.choice("profile", kDesignProfileKinds);
   if (root.has("robot")) {
     if (spec.robot_file)
       throw InputError("give the robot file either as robot or as optimizer.robot, not both");
@@ -177,16 +134,7 @@ DesignSpec build(TomlReader& root) {
         throw InputError("robust.damping_range must be [lo, hi] with 0 <= lo <= hi < 1");
       r.damping = std::pair{d[0], d[1]};
     }
-    if (robust->has("mode")) {
-      const std::string m = robust->string("mode");
-      if (m == "worst") {
-        r.mode = RobustRange::Mode::kWorst;
-      } else if (m == "mean") {
-        r.mode = RobustRange::Mode::kMean;
-      } else {
-        throw InputError("robust.mode must be \"worst\" or \"mean\" (got \"" + m + "\")");
-      }
-    }
+    if (robust->has("mode")) r.mode = robust->choice("mode", kRobustModes);
     if (robust->has("points")) r.points = integer_in(*robust, "points", 2, 101, r.points);
     robust->reject_unknown("(allowed: frequency_range, damping_range, mode, points)");
     spec.robust = r;
@@ -314,6 +262,15 @@ DesignSpec load_design_spec(const std::filesystem::path& path) {
   DesignSpec spec = parse_design_spec(read_text_file(path), path.string());
   resolve_robot(spec, path);
   return spec;
+}
+
+RobotModel design_robot(const DesignSpec& spec, const std::string& source) {
+  if (!spec.robot_file) return default_robot();
+  try {
+    return load_robot_spec(*spec.robot_file);
+  } catch (const InputError& e) {
+    throw InputError(source + ": robot: " + e.what());
+  }
 }
 
 }  // namespace takt

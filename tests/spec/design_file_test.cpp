@@ -1,4 +1,4 @@
-#include "takt/io/design_spec.hpp"
+#include "takt/spec/design_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

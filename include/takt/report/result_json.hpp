@@ -2,10 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "takt/design/design_run.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/sim/simulation.hpp"
 
-namespace takt::cli {
+namespace takt {
 
 /// A profile's exact figures with the keys of `takt evaluate` (an unbounded jerk is null).
 nlohmann::ordered_json metrics_json(const Profile& profile);
@@ -13,7 +14,11 @@ nlohmann::ordered_json metrics_json(const Profile& profile);
 /// A simulation's figures with the keys of `takt simulate` (an unsettled time is null).
 nlohmann::ordered_json simulation_json(const SimulationResult& result);
 
+/// A design's summary.json (`takt design`): the knee's figures, the front, the optimizer's settings
+/// and the limits, and for move-and-settle designs the best design and the robust range.
+nlohmann::ordered_json design_summary_json(const DesignRun& run);
+
 /// A number, or null where JSON has none (NaN, ±inf).
 nlohmann::ordered_json json_number(double value);
 
-}  // namespace takt::cli
+}  // namespace takt

@@ -1,11 +1,9 @@
 #pragma once
 
-#include <filesystem>
 #include <optional>
 #include <string>
-#include <string_view>
-#include <vector>
 
+#include "takt/choice.hpp"
 #include "takt/design/bezier_design.hpp"
 #include "takt/design/nsga2_design.hpp"
 #include "takt/design/settling_objective.hpp"
@@ -37,23 +35,15 @@ struct DesignSpec {
   std::optional<RobustRange> robust;      ///< move-and-settle over a frequency / damping range
 };
 
-/// One move of a design batch: its folder name and its spec.
-struct NamedDesignSpec {
-  std::string name;
-  DesignSpec spec;
-};
-
-/// A design file: one spec, or a batch (a `[[move]]` array, each move a spec of its own with a
-/// `name`; the file's other keys are defaults every move starts from).
-struct DesignInput {
-  bool batch = false;
-  std::vector<NamedDesignSpec> moves;  ///< one unnamed move when not a batch
-};
-
-/// Throws InputError whose message starts with `source` and names the key at fault.
-[[nodiscard]] DesignSpec parse_design_spec(std::string_view toml_text, std::string_view source);
-[[nodiscard]] DesignSpec load_design_spec(const std::filesystem::path& path);
-[[nodiscard]] DesignInput parse_design_input(std::string_view toml_text, std::string_view source);
-[[nodiscard]] DesignInput load_design_input(const std::filesystem::path& path);
+/// The names of the design spec's choices, as its keys take them.
+inline constexpr Choices<DesignSpec::DecelMethod, 2> kDecelMethods{
+    {{"joint", DesignSpec::DecelMethod::kJoint}, {"paper", DesignSpec::DecelMethod::kPaper}}};
+inline constexpr Choices<DesignSpec::JerkModel, 2> kJerkModels{
+    {{"exact", DesignSpec::JerkModel::kExact},
+     {"response-surface", DesignSpec::JerkModel::kResponseSurface}}};
+inline constexpr Choices<DesignSpec::Objective, 2> kObjectives{
+    {{"jerk", DesignSpec::Objective::kJerk}, {"move-and-settle", DesignSpec::Objective::kMoveAndSettle}}};
+inline constexpr Choices<DesignSpec::ProfileKind, 2> kDesignProfileKinds{
+    {{"bezier", DesignSpec::ProfileKind::kBezier}, {"time-optimal", DesignSpec::ProfileKind::kTimeOptimal}}};
 
 }  // namespace takt

@@ -1,4 +1,4 @@
-#include "takt/study/study_spec.hpp"
+#include "takt/spec/study_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "support/input_error.hpp"
-#include "takt/io/robot_spec.hpp"
+#include "takt/spec/robot_file.hpp"
 
 namespace takt {
 namespace {
@@ -40,7 +40,7 @@ TEST(StudySpec, TheDefaultIsThePapersCase) {
   EXPECT_EQ(rotation.radius, 660.0);
   EXPECT_EQ(rotation.paper, PaperMove::kRotation);
   EXPECT_EQ(spec.wafer.friction_coefficient, 0.21);
-  EXPECT_EQ(spec.wafer.safety_factor, 1.2);
+  EXPECT_EQ(spec.safety_factor, 1.2);
   EXPECT_EQ(spec.wafer.tilt_decel_deg, 0.07433);
   // The study's robot is the built-in robot without its wafer (the study's [wafer] replaces it).
   RobotModel builtin = default_robot();

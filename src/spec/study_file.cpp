@@ -1,14 +1,14 @@
-#include "takt/study/study_spec.hpp"
+#include "takt/spec/study_file.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <set>
 
 #include "takt/error.hpp"
-#include "takt/io/robot_spec.hpp"
 #include "takt/io/toml_reader.hpp"
 #include "takt/physics/slip.hpp"
 #include "takt/profile/bezier_ramp.hpp"
+#include "takt/spec/robot_file.hpp"
 
 namespace takt {
 namespace {
@@ -68,17 +68,7 @@ StudyMove read_move(TomlReader& m) {
     if (pair.size() != 2) throw InputError(m.field("asymmetric") + " must be [accel degree, decel degree]");
     move.asymmetric = {pair[0], pair[1]};
   }
-  if (m.has("paper")) {
-    const std::string paper = m.string("paper");
-    if (paper == "linear") {
-      move.paper = PaperMove::kLinear;
-    } else if (paper == "rotation") {
-      move.paper = PaperMove::kRotation;
-    } else if (paper != "none") {
-      throw InputError(m.field("paper") + " must be \"linear\", \"rotation\" or \"none\" (got \"" + paper +
-                       "\")");
-    }
-  }
+  if (m.has("paper")) move.paper = m.choice("paper", kPaperMoves);
   // The paper's profiles were made for its own moves: compared with any other they mean nothing.
   if (move.paper == PaperMove::kLinear &&
       (move.rotary() || std::fabs(move.distance - kPaperLinearDistance) > 1e-9)) {
@@ -100,10 +90,10 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
   StudySpec spec;
   spec.title = root.has("title") ? root.string("title") : "takt study";
   if (auto w = root.table("wafer")) {
-    StudyWafer& wafer = spec.wafer;
+    Wafer& wafer = spec.wafer;
     wafer.friction_coefficient =
         w->optional_number("friction_coefficient").value_or(wafer.friction_coefficient);
-    wafer.safety_factor = w->optional_number("safety_factor").value_or(wafer.safety_factor);
+    spec.safety_factor = w->optional_number("safety_factor").value_or(spec.safety_factor);
     wafer.mass = w->optional_number("mass").value_or(wafer.mass);
     wafer.tilt_accel_deg = w->optional_number("tilt_accel_deg").value_or(wafer.tilt_accel_deg);
     wafer.tilt_decel_deg = w->optional_number("tilt_decel_deg").value_or(wafer.tilt_decel_deg);
@@ -114,7 +104,7 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
       if (!ok) throw InputError(w->field(key) + " must be " + rule + " (got " + format_number(value) + ")");
     };
     require(wafer.friction_coefficient > 0.0, "friction_coefficient", "> 0", wafer.friction_coefficient);
-    require(wafer.safety_factor >= 1.0, "safety_factor", ">= 1", wafer.safety_factor);
+    require(spec.safety_factor >= 1.0, "safety_factor", ">= 1", spec.safety_factor);
     require(wafer.mass > 0.0, "mass", "> 0 kg", wafer.mass);
     require(wafer.tilt_accel_deg >= 0.0 && wafer.tilt_accel_deg <= 10.0, "tilt_accel_deg",
             "in [0, 10] degrees", wafer.tilt_accel_deg);
@@ -122,12 +112,7 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
             "in [0, 10] degrees", wafer.tilt_decel_deg);
     require(wafer.drag >= 0.0, "drag", ">= 0 N", wafer.drag);
     try {
-      (void)tilt_slip_limits({.friction_coefficient = wafer.friction_coefficient,
-                              .tilt_accel_deg = wafer.tilt_accel_deg,
-                              .tilt_decel_deg = wafer.tilt_decel_deg,
-                              .wafer_mass = wafer.mass,
-                              .drag = wafer.drag,
-                              .safety_factor = wafer.safety_factor});
+      (void)tilt_slip_limits(wafer, spec.safety_factor);
     } catch (const InputError& e) {
       throw InputError(std::string("wafer: ") + e.what());
     }
@@ -160,7 +145,7 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
       throw InputError("comparators.scurve_jerk_fraction must be in (0, 1] (got " +
                        format_number(spec.scurve_jerk_fraction) + ")");
     }
-    if (c->has("shaper")) spec.shaper = parse_shaper_kind(c->string("shaper"), "comparators.shaper");
+    if (c->has("shaper")) spec.shaper = c->choice("shaper", kShaperKinds);
     c->reject_unknown("(allowed: scurve_jerk_fraction, shaper)");
   }
   if (auto i = root.table("ilc")) {
@@ -216,18 +201,6 @@ std::string toml_string(const std::string& text) {
 
 }  // namespace
 
-std::string_view to_string(PaperMove move) {
-  switch (move) {
-    case PaperMove::kLinear:
-      return "linear";
-    case PaperMove::kRotation:
-      return "rotation";
-    case PaperMove::kNone:
-      break;
-  }
-  return "none";
-}
-
 StudySpec parse_study_spec(std::string_view toml_text, std::string_view source,
                            const std::filesystem::path& base) {
   return read_toml(toml_text, source, [&](TomlReader& root) { return build(root, base); });
@@ -244,9 +217,9 @@ StudySpec default_study_spec() {
 std::string format_study_spec(const StudySpec& spec) {
   std::string out = "# The effective configuration of a takt study: every setting, the robot inline.\n";
   out += "title = " + toml_string(spec.title) + "\n\n[wafer]\n";
-  const StudyWafer& w = spec.wafer;
+  const Wafer& w = spec.wafer;
   out += "friction_coefficient = " + format_number(w.friction_coefficient) +
-         "\nsafety_factor = " + format_number(w.safety_factor) + "\nmass = " + format_number(w.mass) +
+         "\nsafety_factor = " + format_number(spec.safety_factor) + "\nmass = " + format_number(w.mass) +
          "\ntilt_accel_deg = " + format_number(w.tilt_accel_deg) +
          "\ntilt_decel_deg = " + format_number(w.tilt_decel_deg) + "\ndrag = " + format_number(w.drag) + "\n";
   for (const StudyMove& m : spec.moves) {

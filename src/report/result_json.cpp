@@ -1,0 +1,120 @@
+#include "takt/report/result_json.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "takt/metrics/profile_metrics.hpp"
+
+namespace takt {
+
+nlohmann::ordered_json json_number(double value) {
+  if (std::isfinite(value)) return value;
+  return nullptr;
+}
+
+nlohmann::ordered_json metrics_json(const Profile& profile) {
+  const ProfileMetrics m = compute_metrics(profile);
+  nlohmann::ordered_json out;
+  out["kind"] = std::string(to_string(profile.kind()));
+  out["travel_time"] = m.travel_time;
+  out["distance"] = m.distance;
+  out["peak_velocity"] = m.peak_velocity;
+  out["peak_acceleration"] = m.peak_acceleration;
+  out["peak_deceleration"] = m.peak_deceleration;
+  out["peak_jerk"] = json_number(m.peak_jerk);
+  out["accel_time"] = m.accel_time;
+  out["cruise_time"] = m.cruise_time;
+  out["decel_time"] = m.decel_time;
+  if (const ShapedProfile* s = profile.shaped()) {
+    out["shaper"] = {{"kind", std::string(to_string(s->shaper().kind))},
+                     {"frequency", s->shaper().frequency},
+                     {"damping", s->shaper().damping},
+                     {"added_time", s->impulses().duration()}};
+  }
+  return out;
+}
+
+nlohmann::ordered_json simulation_json(const SimulationResult& r) {
+  nlohmann::ordered_json out;
+  out["travel_time"] = r.travel_time;
+  out["settling_time"] = r.settling_time ? json_number(*r.settling_time) : nullptr;
+  out["settled"] = r.settling_time.has_value();
+  out["move_and_settle"] = r.move_and_settle() ? json_number(*r.move_and_settle()) : nullptr;
+  out["residual_peak"] = r.residual_peak;
+  out["max_tracking_error"] = r.max_tracking_error;
+  out["wafer_slip"] = r.wafer_slip;
+  out["peak_wafer_acceleration"] = r.peak_wafer_acceleration;
+  out["repeats"] = r.repeats;
+  out["repeat_settling_times"] = nlohmann::ordered_json::array();
+  for (const auto& s : r.repeat_settling_times)
+    out["repeat_settling_times"].push_back(s ? json_number(*s) : nullptr);
+  return out;
+}
+
+namespace {
+
+constexpr const char* kReferenceRule = "1.1 x the front's largest travel_time and peak_jerk";
+
+void add_front(nlohmann::ordered_json& summary, const DesignRun& run) {
+  const DesignResult& result = run.result;
+  const DesignSpec& spec = run.spec;
+  summary["knee"] = metrics_json(run.knee);
+  summary["method"] = run.method;
+  summary["jerk_model"] = run.jerk_model;
+  summary["knee_index"] = result.knee;
+  summary["front_size"] = result.front.size();
+  summary["hypervolume"] = result.hypervolume;
+  summary["reference_point"] = {result.reference[0], result.reference[1]};
+  summary["reference_rule"] = kReferenceRule;
+  summary["evaluations"] = result.evaluations + (run.paper ? run.paper->decel_design.evaluations : 0);
+  summary["seed"] = spec.optimizer.seed;
+  summary["population"] = spec.optimizer.population;
+  summary["generations"] = spec.optimizer.generations;
+  summary["threads"] = spec.optimizer.threads;
+  summary["wall_time"] = result.wall_time + (run.paper ? run.paper->decel_design.wall_time : 0.0);
+  summary["limits"] = {{"distance", spec.limits.distance},
+                       {"velocity", spec.limits.max_velocity},
+                       {"motor_time_constant", spec.limits.motor_time_constant},
+                       {"acceleration", spec.limits.acceleration},
+                       {"deceleration", spec.limits.deceleration},
+                       {"rotary", spec.limits.rotary}};
+  if (run.paper) {
+    const DesignPoint& pick = run.paper->decel_design.front[run.paper->decel_pick];
+    summary["decel_pick"] = {{"index", run.paper->decel_pick},
+                             {"velocity", pick.x[1]},
+                             {"decel_time", pick.x[0]},
+                             {"travel_time", pick.objectives[0]},
+                             {"peak_jerk", pick.objectives[1]}};
+  }
+}
+
+void add_settling(nlohmann::ordered_json& summary, const DesignRun& run) {
+  const DesignSpec& spec = run.spec;
+  summary["objective"] = run.objective;
+  summary["knee"]["settling_time"] = run.knee_settling.settling_time
+                                         ? json_number(*run.knee_settling.settling_time)
+                                         : nlohmann::ordered_json(nullptr);
+  if (!run.knee_score) return;
+  summary["knee"]["move_and_settle"] = run.knee_score->nominal;
+  if (spec.robust) summary["knee"]["robust_move_and_settle"] = run.knee_score->robust;
+  const auto& best = run.front.rows[run.best];
+  summary["best"] = {{"index", run.best}, {run.front.columns[0], best[0]}, {run.front.columns[1], best[1]}};
+  if (!spec.robust) return;
+  summary["robust"] = {{"frequency_range", {spec.robust->frequency_lo, spec.robust->frequency_hi}},
+                       {"mode", name_of(kRobustModes, spec.robust->mode)},
+                       {"points", spec.robust->points},
+                       {"against", name_of(kAgainstChoices, spec.against)}};
+  if (spec.robust->damping)
+    summary["robust"]["damping_range"] = {spec.robust->damping->first, spec.robust->damping->second};
+}
+
+}  // namespace
+
+nlohmann::ordered_json design_summary_json(const DesignRun& run) {
+  nlohmann::ordered_json summary;
+  add_front(summary, run);
+  add_settling(summary, run);
+  return summary;
+}
+
+}  // namespace takt

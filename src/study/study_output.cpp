@@ -1,0 +1,70 @@
+#include "study_output.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "takt/report/table.hpp"
+
+namespace takt::study {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json candidate_json(const Candidate& c) {
+  const auto number = [](std::optional<double> v) { return v ? Json(*v) : Json(nullptr); };
+  return {{"profile", c.name},
+          {"origin", to_string(c.origin)},
+          {"travel_time", c.metrics.travel_time},
+          {"settling_time", number(c.sim.settling_time)},
+          {"move_and_settle", number(c.sim.move_and_settle())},
+          {"slip_margin", c.slip_factor},
+          {"peak_acceleration", c.metrics.peak_acceleration},
+          {"peak_deceleration", c.metrics.peak_deceleration},
+          {"peak_jerk", std::isfinite(c.metrics.peak_jerk) ? Json(c.metrics.peak_jerk) : Json(nullptr)}};
+}
+
+Json move_json(const StudySpec& spec, const MoveStudy& m) {
+  Json move{{"name", m.move->name}, {"unit", m.move->unit()}, {"rotary", m.move->rotary()}};
+  move["recommended"] = m.recommended ? candidate_json(m.candidates[*m.recommended]) : Json(nullptr);
+  move["required_safety_factor"] = spec.safety_factor;
+  move["acceleration_limit"] = m.limits.safe.acceleration;
+  move["deceleration_limit"] = m.limits.safe.deceleration;
+  move["candidates"] = Json::array();
+  for (const auto& c : m.candidates) {
+    Json j = candidate_json(c);
+    j["verdict"] = verdict_text(c.verdict);
+    move["candidates"].push_back(j);
+  }
+  return move;
+}
+
+}  // namespace
+
+std::string summary_json(const StudySpec& spec, const std::vector<MoveStudy>& moves, double wall_time) {
+  Json summary;
+  summary["title"] = spec.title;
+  summary["moves"] = Json::array();
+  for (const MoveStudy& m : moves) summary["moves"].push_back(move_json(spec, m));
+  summary["seed"] = spec.optimizer.seed;
+  summary["wall_time"] = wall_time;
+  return summary.dump(2) + "\n";
+}
+
+std::string summary_text(const std::vector<MoveStudy>& moves) {
+  std::string text;
+  for (const MoveStudy& m : moves) {
+    text += m.move->name + ": ";
+    if (!m.recommended) {
+      text += "no profile settles within the window and keeps the wafer from slipping\n";
+      continue;
+    }
+    const Candidate& c = m.candidates[*m.recommended];
+    text += c.name + " (travel " + format_significant(c.metrics.travel_time, 5) + " s, settling " +
+            format_significant(*c.sim.settling_time * 1000.0, 4) + " ms, move-and-settle " +
+            format_significant(*c.sim.move_and_settle(), 5) + " s, slip margin " +
+            format_significant(c.slip_factor, 4) + ")\n";
+  }
+  return text;
+}
+
+}  // namespace takt::study

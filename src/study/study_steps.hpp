@@ -1,0 +1,53 @@
+#pragma once
+// The study's steps: each computes into the MoveStudy model (or its own result) and writes no text
+// but its progress line. run_study calls them in order; the report's sections read what they found.
+
+#include <optional>
+#include <vector>
+
+#include "move_study.hpp"
+#include "takt/design/bezier_design.hpp"
+#include "takt/design/quintic_jerk_experiment.hpp"
+#include "takt/design/response_surface.hpp"
+#include "takt/study/study.hpp"
+
+namespace takt::study {
+
+/// A move's study before any step: its slip limits and the robot as the move sees it.
+[[nodiscard]] MoveStudy start_move(const StudySpec& spec, const StudyMove& move);
+
+/// Adds a candidate: its exact metrics and its slip margin against the move's real thresholds.
+Candidate& add_candidate(MoveStudy& m, std::string name, const CandidateKey& key, Origin origin,
+                         Profile profile, std::optional<double> paper_settling = std::nullopt);
+
+/// The design limits of a move under slip limits `slip`.
+[[nodiscard]] DesignLimits design_limits(const StudyMove& move, const SlipLimits& slip);
+
+/// Step 1: the paper's published profiles and the symmetric NSGA-II designs per degree.
+void add_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress);
+/// Step 3: the asymmetric design by the paper's method and jointly.
+void add_asymmetric_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress);
+/// Step 2: the matched S-curves, the time-optimal S-curve and its shaped form.
+void add_comparators(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress);
+/// Step 7: the Bezier and time-optimal designs for move-and-settle, nominal and robust.
+void add_settle_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress);
+/// Step 4: every candidate on the simulated robot, its residual spectra and band energies.
+void simulate_candidates(MoveStudy& m, const StudyProgress& progress);
+/// Step 4's verdicts: which candidates qualify and which one is recommended.
+void recommend(const StudySpec& spec, MoveStudy& m);
+/// Step 5: ILC on the Bezier candidates of degree ≤ 5 (the paper's, or the designs without them).
+void learn(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress);
+
+/// Step 6's findings: the quintic peak-jerk experiment and its two fits.
+struct ResponseSurfaceStudy {
+  std::vector<JerkExperimentRun> runs;
+  ResponseSurface full;    ///< the full quadratic
+  ResponseSurface pooled;  ///< the pooled model
+};
+/// Step 6: the paper's response-surface experiment.
+[[nodiscard]] ResponseSurfaceStudy run_response_surface(const StudyProgress& progress);
+
+/// The robust range the study's move-and-settle designs and tables use: ±20 % of the frequency.
+[[nodiscard]] RobustRange study_robust_range();
+
+}  // namespace takt::study
