@@ -54,9 +54,9 @@ CLI::App* add_ilc(CLI::App& app, IlcOptions& options) {
       "Writes DIR/ilc.json (iterations: rms_error, max_error, settling_time; converged) and DIR/input.csv");
   cmd->add_option("spec", options.spec, "Profile spec (TOML)")->required();
   cmd->add_option("--robot", options.robot, "Robot file (TOML); default: the built-in robot");
-  cmd->add_option("--iterations", options.iterations, "Learning iterations (default 5)");
-  cmd->add_option("--gain", options.gain, "Learning gain a (default 1.0)");
-  cmd->add_option("--cutoff", options.cutoff, "Q-filter cut-off [Hz] (default 10)");
+  cmd->add_option("--iterations", options.iterations, "Learning iterations")->capture_default_str();
+  cmd->add_option("--gain", options.gain, "Learning gain a")->capture_default_str();
+  cmd->add_option("--cutoff", options.cutoff, "Q-filter cut-off [Hz]")->capture_default_str();
   cmd->add_option("--out", options.out, "Output folder")->required();
   return cmd;
 }
@@ -105,8 +105,8 @@ CLI::App* add_ilc_step(CLI::App& app, IlcStepOptions& options) {
   cmd->add_option("--reference", options.reference, "The profile's command, REF.csv")->required();
   cmd->add_option("--input", options.input, "The input that was run, IN.csv")->required();
   cmd->add_option("--measured", options.measured, "The encoder log of that run, ENC.csv")->required();
-  cmd->add_option("--gain", options.gain, "Learning gain a (default 1.0)");
-  cmd->add_option("--cutoff", options.cutoff, "Q-filter cut-off [Hz] (default 10)");
+  cmd->add_option("--gain", options.gain, "Learning gain a")->capture_default_str();
+  cmd->add_option("--cutoff", options.cutoff, "Q-filter cut-off [Hz]")->capture_default_str();
   cmd->add_option("--out", options.out, "The next input, NEXT.csv")->required();
   return cmd;
 }

@@ -3,15 +3,17 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "takt/ilc/learning_control.hpp"
+
 namespace takt::cli {
 
 struct IlcOptions {
   std::string spec;
   std::string robot;
   std::string out;
-  int iterations = 5;
-  double gain = 1.0;
-  double cutoff = 10.0;
+  int iterations = IlcSettings{}.iterations;
+  double gain = IlcSettings{}.gain;
+  double cutoff = IlcSettings{}.cutoff;
 };
 
 struct IlcStepOptions {
@@ -19,8 +21,8 @@ struct IlcStepOptions {
   std::string input;
   std::string measured;
   std::string out;
-  double gain = 1.0;
-  double cutoff = 10.0;
+  double gain = IlcSettings{}.gain;
+  double cutoff = IlcSettings{}.cutoff;
 };
 
 /// `takt ilc SPEC.toml --robot ROBOT.toml --iterations N [--gain A] [--cutoff HZ] --out DIR`.

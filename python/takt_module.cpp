@@ -99,7 +99,8 @@ takt::RampShape ramp_shape(const py::dict& d, const std::string& name) {
 
 takt::SCurveRamp scurve_ramp(const py::dict& d, const std::string& name) {
   DictReader r(d, name + ".");
-  takt::SCurveRamp ramp{r.number("time"), r.optional_number("jerk_fraction").value_or(2.0 / 3.0)};
+  takt::SCurveRamp ramp{r.number("time"),
+                        r.optional_number("jerk_fraction").value_or(takt::kDefaultJerkFraction)};
   r.reject_unknown();
   return ramp;
 }
@@ -135,7 +136,8 @@ py::array_t<double> matrix(std::size_t rows, std::size_t columns) {
 
 py::array_t<double> sample_array(const takt::Profile& p, double rate) {
   const std::size_t n = takt::sample_count(p, rate, "rate");
-  if (double(n) > takt::kMaxSamples) throw InputError("rate gives more than 1e8 samples");
+  if (double(n) > takt::kMaxSamples)
+    throw InputError("rate gives more than " + takt::format_number(takt::kMaxSamples) + " samples");
   py::array_t<double> out = matrix(n, 5);
   auto a = out.mutable_unchecked<2>();
   py::ssize_t k = 0;
@@ -191,9 +193,8 @@ Design design_of(const takt::DesignSpec& spec, const std::string& source, const 
   return d;
 }
 
-}  // namespace
-
-PYBIND11_MODULE(takt, m) {
+// The module's doc and takt.InputError (a ValueError) for every bad input.
+void register_errors(py::module_& m) {
   m.doc() = "takt: motion profiles for wafer-transfer robots (design, exact metrics, simulation, ILC)";
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
@@ -203,7 +204,10 @@ PYBIND11_MODULE(takt, m) {
       input_error(e.what());
     }
   });
+}
 
+// takt.Profile: a profile from a spec file, its state at t, samples, metrics, spec text.
+void bind_profile(py::module_& m) {
   py::class_<takt::Profile>(m, "Profile", "A rest-to-rest 1-DoF move (any kind)")
       .def_static(
           "from_file", [](const std::string& path) { return takt::load_profile_spec(path); }, py::arg("path"),
@@ -237,7 +241,10 @@ PYBIND11_MODULE(takt, m) {
         return "<takt.Profile " + std::string(takt::to_string(p.kind())) + ", " +
                takt::format_number(p.distance()) + " in " + takt::format_number(p.duration()) + " s>";
       });
+}
 
+// The profile makers, by keywords: bezier, scurve, time_optimal, trapezoid.
+void bind_profile_kinds(py::module_& m) {
   m.def(
       "bezier",
       [](double distance, double velocity, const py::dict& accel, const std::optional<py::dict>& decel,
@@ -294,7 +301,10 @@ PYBIND11_MODULE(takt, m) {
       py::kw_only(), py::arg("distance"), py::arg("velocity"), py::arg("acceleration"),
       py::arg("deceleration") = py::none(), py::arg("shaper") = py::none(),
       "The trapezoidal velocity profile at the limits (unbounded jerk)");
+}
 
+// takt.Design and takt.design(path).
+void bind_design(py::module_& m) {
   py::class_<Design>(m, "Design", "A design's strict Pareto front and its knee")
       .def_readonly("name", &Design::name)
       .def_readonly("columns", &Design::columns, "the front's columns (those of pareto.csv)")
@@ -316,7 +326,10 @@ PYBIND11_MODULE(takt, m) {
         return out;
       },
       py::arg("path"), "Run the design spec at path (docs/design-spec.md); a batch gives {name: Design}");
+}
 
+// takt.simulate and takt.move_and_settle.
+void bind_simulation(py::module_& m) {
   m.def(
       "simulate",
       [](const takt::Profile& profile, const std::optional<std::string>& robot, bool timeseries) {
@@ -358,7 +371,10 @@ PYBIND11_MODULE(takt, m) {
       py::arg("profile"), py::arg("robot") = py::none(),
       "Move-and-settle by the settling model (convolution, no time stepping, no laser noise): travel_time, "
       "settling_time (None past the window), envelope_settling, residual_amplitude, move_and_settle");
+}
 
+// takt.ilc.
+void bind_ilc(py::module_& m) {
   m.def(
       "ilc",
       [](const takt::Profile& profile, const std::optional<std::string>& robot, int iterations, double gain,
@@ -389,11 +405,15 @@ PYBIND11_MODULE(takt, m) {
         out["input"] = input;
         return out;
       },
-      py::arg("profile"), py::arg("robot") = py::none(), py::kw_only(), py::arg("iterations") = 5,
-      py::arg("gain") = 1.0, py::arg("cutoff") = 10.0,
+      py::arg("profile"), py::arg("robot") = py::none(), py::kw_only(),
+      py::arg("iterations") = takt::IlcSettings{}.iterations, py::arg("gain") = takt::IlcSettings{}.gain,
+      py::arg("cutoff") = takt::IlcSettings{}.cutoff,
       "Frequency-domain ILC of the profile's input on the simulated robot: status, per-iteration errors and "
       "settling, and the learned input (t = k/rate)");
+}
 
+// takt.slip_limits.
+void bind_slip_limits(py::module_& m) {
   m.def(
       "slip_limits",
       [](double friction_coefficient, double safety_factor, std::optional<double> tilt_accel_deg,
@@ -415,8 +435,20 @@ PYBIND11_MODULE(takt, m) {
         out["deceleration"] = l.deceleration;
         return out;
       },
-      py::kw_only(), py::arg("friction_coefficient"), py::arg("safety_factor") = 1.2,
+      py::kw_only(), py::arg("friction_coefficient"), py::arg("safety_factor") = takt::kDefaultSafetyFactor,
       py::arg("tilt_accel_deg") = py::none(), py::arg("tilt_decel_deg") = py::none(),
       py::arg("wafer_mass") = py::none(), py::arg("drag") = py::none(),
       "Slip acceleration limits [mm/s^2]: Eq 6 (mu g / SF), or with tilt / drag Eq 12-13 over SF");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(takt, m) {
+  register_errors(m);
+  bind_profile(m);
+  bind_profile_kinds(m);
+  bind_design(m);
+  bind_simulation(m);
+  bind_ilc(m);
+  bind_slip_limits(m);
 }

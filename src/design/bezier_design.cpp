@@ -12,7 +12,7 @@ namespace takt {
 namespace {
 
 // Ramp times span tc … 2.5·tc and the velocity floor is S/(2·2.5·tc) (Eq 7).
-constexpr double kRampTimeSpan = 2.5;
+constexpr double kRampTimeSpan = kMaxRampTimeMultiple;
 
 bool is_time_ratio(size_t index) {
   return index == 0 || index % 2 == 1;
@@ -75,19 +75,19 @@ BezierDesignProblem::BezierDesignProblem(const DesignLimits& limits, RampDesignB
                                          std::optional<RampDesignBounds> decel)
     : limits_(limits), accel_(std::move(accel)), decel_(std::move(decel)) {
   require_positive(limits_.distance, "distance");
-  require_positive(limits_.max_velocity, "limits.velocity");
+  require_positive(limits_.velocity, "limits.velocity");
   require_positive(limits_.motor_time_constant, "limits.motor_time_constant");
   require_positive(limits_.acceleration, "limits.acceleration");
   require_positive(limits_.deceleration, "limits.deceleration");
   check_bounds(accel_, "accel");
   if (decel_) check_bounds(*decel_, "decel");
   const double v_floor = limits_.distance / (2.0 * kRampTimeSpan * limits_.motor_time_constant);
-  if (v_floor > limits_.max_velocity) {
+  if (v_floor > limits_.velocity) {
     throw InputError(
         "infeasible limits: covering distance " + format_number(limits_.distance) +
         " with ramps of at most 2.5·tc = " + format_number(kRampTimeSpan * limits_.motor_time_constant) +
         " s needs a velocity of at least " + format_number(v_floor) + " > limits.velocity " +
-        format_number(limits_.max_velocity));
+        format_number(limits_.velocity));
   }
 }
 
@@ -98,7 +98,7 @@ std::size_t BezierDesignProblem::dimension() const {
 std::pair<std::vector<double>, std::vector<double>> BezierDesignProblem::bounds() const {
   const double tc = limits_.motor_time_constant;
   std::vector<double> lo = {tc, limits_.distance / (2.0 * kRampTimeSpan * tc)};
-  std::vector<double> hi = {kRampTimeSpan * tc, limits_.max_velocity};
+  std::vector<double> hi = {kRampTimeSpan * tc, limits_.velocity};
   lo.insert(lo.end(), accel_.ratio_min.begin(), accel_.ratio_min.end());
   hi.insert(hi.end(), accel_.ratio_max.begin(), accel_.ratio_max.end());
   if (decel_) {

@@ -201,7 +201,7 @@ DesignResult design_nsga2(const DesignProblem& problem, const OptimizerOptions& 
   result.knee = knee_index(objectives);
   Objectives worst{0.0, 0.0};
   for (const auto& o : objectives) worst = {std::max(worst[0], o[0]), std::max(worst[1], o[1])};
-  result.reference = {1.1 * worst[0], 1.1 * worst[1]};
+  result.reference = {kHypervolumeReferenceScale * worst[0], kHypervolumeReferenceScale * worst[1]};
   result.hypervolume = hypervolume(objectives, result.reference);
   result.evaluations = evaluations.load();
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -13,6 +13,8 @@ namespace {
 
 // Lower ends of the box, as shares of the limits: slower than this is never a move-and-settle optimum.
 constexpr double kLowShare = 0.05;
+// The jerk box: ramps whose jerk phases last from this many tc up to the longest ramp (2.5·tc).
+constexpr double kShortestJerkPhase = 0.1;
 // A rotation's √(α² + ω⁴) is checked on samples this many per second (the S-curve's pieces are smooth).
 constexpr double kRotaryRate = 2000.0;
 
@@ -22,7 +24,7 @@ TimeOptimalDesignProblem::TimeOptimalDesignProblem(const DesignLimits& limits,
                                                    std::shared_ptr<const SettlingObjective> objective)
     : limits_(limits), objective_(std::move(objective)) {
   if (!objective_) throw InputError("a time-optimal design needs optimizer.objective = \"move-and-settle\"");
-  if (!(limits_.acceleration > 0.0 && limits_.deceleration > 0.0 && limits_.max_velocity > 0.0 &&
+  if (!(limits_.acceleration > 0.0 && limits_.deceleration > 0.0 && limits_.velocity > 0.0 &&
         limits_.motor_time_constant > 0.0)) {
     throw InputError("a time-optimal design needs positive velocity, acceleration, deceleration and tc");
   }
@@ -31,8 +33,9 @@ TimeOptimalDesignProblem::TimeOptimalDesignProblem(const DesignLimits& limits,
 std::pair<std::vector<double>, std::vector<double>> TimeOptimalDesignProblem::bounds() const {
   const double tc = limits_.motor_time_constant;
   const double a = limits_.acceleration, d = limits_.deceleration;
-  return {{kLowShare * limits_.max_velocity, kLowShare * a, kLowShare * d, a / (2.5 * tc), d / (2.5 * tc)},
-          {limits_.max_velocity, a, d, a / (0.1 * tc), d / (0.1 * tc)}};
+  return {{kLowShare * limits_.velocity, kLowShare * a, kLowShare * d, a / (kMaxRampTimeMultiple * tc),
+           d / (kMaxRampTimeMultiple * tc)},
+          {limits_.velocity, a, d, a / (kShortestJerkPhase * tc), d / (kShortestJerkPhase * tc)}};
 }
 
 MotionLimits TimeOptimalDesignProblem::motion_limits(const std::vector<double>& x) {

@@ -43,117 +43,172 @@ TrajectoryCheck check_trajectory_csv(const std::filesystem::path& csv,
   return result;
 }
 
-TrajectoryCheck check_trajectory(std::istream& in, const std::string& name,
-                                 const std::optional<TrajectoryManifest>& manifest,
-                                 const TrajectoryLimits& limits) {
-  const auto fail = [&](long long line, const std::string& why) -> void {
-    throw InputError(name + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + why);
-  };
-  TrajectoryCheck result;
-  std::string line;
-  if (!std::getline(in, line)) fail(1, "empty file (expected the header " + std::string(kHeader) + ")");
-  if (line != kHeader)
-    fail(1, "header must be " + std::string(kHeader) + " (got '" + line.substr(0, 80) + "')");
-  std::array<double, 5> row{}, previous{};
-  long long number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    // getline stops at the end of the file without a newline only on a last line cut short.
-    if (in.eof()) fail(number, "the last line has no newline: the file is cut short");
+namespace {
+
+using Row = std::array<double, 5>;  // t, position, velocity, acceleration, jerk
+
+// One pass over a trajectory file: each row parsed and checked against the one before, the limits
+// and the sidecar; the first fault throws, naming the file and the line.
+class TrajectoryChecker {
+ public:
+  TrajectoryChecker(const std::string& name, const std::optional<TrajectoryManifest>& manifest,
+                    const TrajectoryLimits& limits)
+      : name_(name), manifest_(manifest), limits_(limits) {}
+
+  [[noreturn]] void fail(long long line, const std::string& why) const {
+    throw InputError(name_ + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + why);
+  }
+
+  void check_header(std::istream& in) const {
+    std::string line;
+    if (!std::getline(in, line)) fail(1, "empty file (expected the header " + std::string(kHeader) + ")");
+    if (line != kHeader)
+      fail(1, "header must be " + std::string(kHeader) + " (got '" + line.substr(0, 80) + "')");
+  }
+
+  void check_rows(std::istream& in) {
+    std::string line;
+    while (std::getline(in, line)) {
+      ++number_;
+      // getline stops at the end of the file without a newline only on a last line cut short.
+      if (in.eof()) fail(number_, "the last line has no newline: the file is cut short");
+      const Row row = parse(line);
+      check_sequence(result_.samples++, row);
+      check_peaks(row);
+      previous_ = row;
+    }
+    if (in.bad()) fail(0, "read failed");
+  }
+
+  TrajectoryCheck finish() {
+    check_end();
+    if (manifest_) check_against_manifest();
+    return result_;
+  }
+
+ private:
+  Row parse(const std::string& line) const {
+    Row row{};
     const char* p = line.data();
     const char* end = p + line.size();
-    for (std::size_t c = 0; c < 5; ++c) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
       const auto [next, error] = std::from_chars(p, end, row[c]);
       if (error != std::errc() || !std::isfinite(row[c])) {
-        fail(number, std::string("column ") + kColumns[c] + " is not a finite number");
+        fail(number_, std::string("column ") + kColumns[c] + " is not a finite number");
       }
       p = next;
-      if (c < 4) {
-        if (p == end || *p != ',') fail(number, "expected 5 comma-separated numbers");
+      if (c + 1 < row.size()) {
+        if (p == end || *p != ',') fail(number_, "expected 5 comma-separated numbers");
         ++p;
       }
     }
-    if (p != end) fail(number, "expected 5 comma-separated numbers (extra text at the end)");
-    const long long k = result.samples++;
-    const double t = row[0], x = row[1], v = row[2], a = row[3], j = row[4];
+    if (p != end) fail(number_, "expected 5 comma-separated numbers (extra text at the end)");
+    return row;
+  }
+
+  // Rest at the start, time increasing (on the sidecar's grid), position never going back.
+  void check_sequence(long long k, const Row& row) const {
+    const double t = row[0], x = row[1], v = row[2], a = row[3];
     if (k == 0) {
-      if (t != 0.0) fail(number, "the first row must be at t = 0");
-      if (x != 0.0 || v != 0.0 || a != 0.0) fail(number, "the move must start at rest at position 0");
+      if (t != 0.0) fail(number_, "the first row must be at t = 0");
+      if (x != 0.0 || v != 0.0 || a != 0.0) fail(number_, "the move must start at rest at position 0");
     } else {
-      if (!(t > previous[0]))
-        fail(number,
-             "time must increase (t = " + format_number(t) + " after " + format_number(previous[0]) + ")");
-      if (x < previous[1] - kRelative * std::max(1.0, std::fabs(x))) fail(number, "position goes back");
+      if (!(t > previous_[0]))
+        fail(number_,
+             "time must increase (t = " + format_number(t) + " after " + format_number(previous_[0]) + ")");
+      if (x < previous_[1] - kRelative * std::max(1.0, std::fabs(x))) fail(number_, "position goes back");
     }
-    if (manifest) {
-      const double grid = double(k) / manifest->rate;
-      const bool on_grid = std::fabs(t - grid) <= kRelative * std::max(1.0, t) / manifest->rate;
-      const bool last_step =
-          t == manifest->travel_time && t - previous[0] <= (1.0 + kRelative) / manifest->rate;
-      if (!on_grid && !last_step) {
-        fail(number,
-             "t = " + format_number(t) + " is off the sidecar's grid k/rate = " + format_number(grid));
-      }
+    if (!manifest_) return;
+    const double grid = double(k) / manifest_->rate;
+    const bool on_grid = std::fabs(t - grid) <= kRelative * std::max(1.0, t) / manifest_->rate;
+    const bool last_step =
+        t == manifest_->travel_time && t - previous_[0] <= (1.0 + kRelative) / manifest_->rate;
+    if (!on_grid && !last_step) {
+      fail(number_, "t = " + format_number(t) + " is off the sidecar's grid k/rate = " + format_number(grid));
     }
-    result.peak_velocity = std::max(result.peak_velocity, v);
-    result.peak_acceleration = std::max(result.peak_acceleration, a);
-    result.peak_deceleration = std::max(result.peak_deceleration, -a);
-    result.peak_jerk = std::max(result.peak_jerk, std::fabs(j));
-    if (v < -kRelative * std::max(1.0, result.peak_velocity)) fail(number, "velocity is negative");
-    const auto over = [&](double value, double limit, const char* what, const char* whose) {
-      if (!within(value, limit)) {
-        fail(number, std::string(what) + " " + format_number(value) + " exceeds " + whose + " " +
-                         format_number(limit));
-      }
-    };
-    if (limits.velocity) over(v, *limits.velocity, "velocity", "the limit");
-    if (limits.acceleration) over(a, *limits.acceleration, "acceleration", "the limit");
-    if (limits.deceleration) over(-a, *limits.deceleration, "deceleration", "the limit");
-    if (limits.jerk) over(std::fabs(j), *limits.jerk, "|jerk|", "the limit");
-    if (manifest) {
-      over(v, manifest->peak_velocity, "velocity", "the profile's peak");
-      over(a, manifest->peak_acceleration, "acceleration", "the profile's peak");
-      over(-a, manifest->peak_deceleration, "deceleration", "the profile's peak");
-      if (manifest->peak_jerk) over(std::fabs(j), *manifest->peak_jerk, "|jerk|", "the profile's peak");
-    }
-    previous = row;
   }
-  if (in.bad()) fail(0, "read failed");
-  if (result.samples < 2) fail(number, "fewer than two rows: not a move");
-  const double scale = std::max(1.0, result.peak_velocity);
-  if (std::fabs(previous[2]) > kRelative * scale ||
-      std::fabs(previous[3]) > kRelative * std::max(1.0, result.peak_acceleration))
-    fail(number, "the move must end at rest (velocity and acceleration 0): the file may be cut short");
-  result.travel_time = previous[0];
-  result.final_position = previous[1];
-  result.checks.push_back("header, " + std::to_string(result.samples) + " rows of 5 finite numbers");
-  result.checks.push_back("time from 0, strictly increasing");
-  result.checks.push_back("at rest at both ends, position never going back");
-  if (limits.velocity || limits.acceleration || limits.deceleration || limits.jerk)
-    result.checks.push_back("within the given limits");
-  if (manifest) {
-    if (result.samples != manifest->samples) {
-      fail(number,
-           std::to_string(result.samples) + " rows, the sidecar states " + std::to_string(manifest->samples));
+
+  void over(double value, double limit, const char* what, const char* whose) const {
+    if (!within(value, limit)) {
+      fail(number_,
+           std::string(what) + " " + format_number(value) + " exceeds " + whose + " " + format_number(limit));
     }
-    if (result.final_position != manifest->final_position) {
-      fail(number, "final position " + format_number(result.final_position) + ", the sidecar states " +
-                       format_number(manifest->final_position));
+  }
+
+  // The running peaks, and each row within the given limits and the sidecar's peaks.
+  void check_peaks(const Row& row) {
+    const double v = row[2], a = row[3], j = row[4];
+    result_.peak_velocity = std::max(result_.peak_velocity, v);
+    result_.peak_acceleration = std::max(result_.peak_acceleration, a);
+    result_.peak_deceleration = std::max(result_.peak_deceleration, -a);
+    result_.peak_jerk = std::max(result_.peak_jerk, std::fabs(j));
+    if (v < -kRelative * std::max(1.0, result_.peak_velocity)) fail(number_, "velocity is negative");
+    if (limits_.velocity) over(v, *limits_.velocity, "velocity", "the limit");
+    if (limits_.acceleration) over(a, *limits_.acceleration, "acceleration", "the limit");
+    if (limits_.deceleration) over(-a, *limits_.deceleration, "deceleration", "the limit");
+    if (limits_.jerk) over(std::fabs(j), *limits_.jerk, "|jerk|", "the limit");
+    if (!manifest_) return;
+    over(v, manifest_->peak_velocity, "velocity", "the profile's peak");
+    over(a, manifest_->peak_acceleration, "acceleration", "the profile's peak");
+    over(-a, manifest_->peak_deceleration, "deceleration", "the profile's peak");
+    if (manifest_->peak_jerk) over(std::fabs(j), *manifest_->peak_jerk, "|jerk|", "the profile's peak");
+  }
+
+  void check_end() {
+    if (result_.samples < 2) fail(number_, "fewer than two rows: not a move");
+    const double scale = std::max(1.0, result_.peak_velocity);
+    if (std::fabs(previous_[2]) > kRelative * scale ||
+        std::fabs(previous_[3]) > kRelative * std::max(1.0, result_.peak_acceleration))
+      fail(number_, "the move must end at rest (velocity and acceleration 0): the file may be cut short");
+    result_.travel_time = previous_[0];
+    result_.final_position = previous_[1];
+    result_.checks.push_back("header, " + std::to_string(result_.samples) + " rows of 5 finite numbers");
+    result_.checks.push_back("time from 0, strictly increasing");
+    result_.checks.push_back("at rest at both ends, position never going back");
+    if (limits_.velocity || limits_.acceleration || limits_.deceleration || limits_.jerk)
+      result_.checks.push_back("within the given limits");
+  }
+
+  void check_against_manifest() {
+    const TrajectoryManifest& m = *manifest_;
+    if (result_.samples != m.samples) {
+      fail(number_,
+           std::to_string(result_.samples) + " rows, the sidecar states " + std::to_string(m.samples));
     }
-    if (std::fabs(result.final_position - manifest->distance) >
-        kRelative * std::max(1.0, manifest->distance)) {
-      fail(number, "final position " + format_number(result.final_position) + " is not the distance " +
-                       format_number(manifest->distance));
+    if (result_.final_position != m.final_position) {
+      fail(number_, "final position " + format_number(result_.final_position) + ", the sidecar states " +
+                        format_number(m.final_position));
     }
-    if (result.travel_time != manifest->travel_time) {
-      fail(number, "ends at t = " + format_number(result.travel_time) + ", the sidecar states " +
-                       format_number(manifest->travel_time));
+    if (std::fabs(result_.final_position - m.distance) > kRelative * std::max(1.0, m.distance)) {
+      fail(number_, "final position " + format_number(result_.final_position) + " is not the distance " +
+                        format_number(m.distance));
     }
-    result.checks.push_back(
+    if (result_.travel_time != m.travel_time) {
+      fail(number_, "ends at t = " + format_number(result_.travel_time) + ", the sidecar states " +
+                        format_number(m.travel_time));
+    }
+    result_.checks.push_back(
         "sample count, grid k/rate, travel time and final position as the sidecar states");
-    result.checks.push_back("within the profile's exact peaks");
+    result_.checks.push_back("within the profile's exact peaks");
   }
-  return result;
+
+  const std::string& name_;
+  const std::optional<TrajectoryManifest>& manifest_;
+  const TrajectoryLimits& limits_;
+  TrajectoryCheck result_;
+  Row previous_{};
+  long long number_ = 1;  // the line last read
+};
+
+}  // namespace
+
+TrajectoryCheck check_trajectory(std::istream& in, const std::string& name,
+                                 const std::optional<TrajectoryManifest>& manifest,
+                                 const TrajectoryLimits& limits) {
+  TrajectoryChecker checker(name, manifest, limits);
+  checker.check_header(in);
+  checker.check_rows(in);
+  return checker.finish();
 }
 
 }  // namespace takt

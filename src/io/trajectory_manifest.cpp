@@ -72,7 +72,8 @@ TrajectoryManifest parse_trajectory_manifest(std::string_view text, std::string_
   m.kind = member(j, "kind", Json::value_t::string, source).get<std::string>();
   m.rate = finite(j, "rate", source);
   const auto samples = member(j, "samples", Json::value_t::number_unsigned, source).get<std::uint64_t>();
-  if (samples > std::uint64_t(1e8)) throw InputError(std::string(source) + ": samples must be at most 1e8");
+  if (samples > std::uint64_t(kMaxSamples))
+    throw InputError(std::string(source) + ": samples must be at most 1e8");
   m.samples = (long long)samples;
   m.travel_time = finite(j, "travel_time", source);
   m.distance = finite(j, "distance", source);

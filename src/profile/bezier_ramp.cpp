@@ -30,6 +30,14 @@ bool is_time_ratio(int index) {
 BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view field, TimeTable table)
     : degree_(shape.degree), time_(shape.time), velocity_(velocity) {
   const std::string f(field);
+  take_shape(shape, f);
+  build_polynomials();
+  check_time_runs_forward(f);
+  bound_newton_error();
+  if (table == TimeTable::kBuild) build_table();
+}
+
+void BezierRamp::take_shape(const RampShape& shape, const std::string& f) {
   if (degree_ < kMinDegree || degree_ > kMaxDegree || degree_ % 2 == 0) {
     throw InputError(f + ".degree must be an odd integer from " + std::to_string(kMinDegree) + " to " +
                      std::to_string(kMaxDegree) + " (got " + std::to_string(degree_) + ")");
@@ -51,18 +59,21 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
     }
     ratios_[size_t(i)] = r;
   }
+}
 
+// t(u), v(u), their derivatives, the jerk's numerator and the position, about u = ½ (docs/method.md
+// §1), copied into the evaluation kernel's layout.
+void BezierRamp::build_polynomials() {
   const ControlPolygon polygon = control_points();
-  const std::vector<double>& xs = polygon.times;
-  const std::vector<double>& ys = polygon.velocities;
-  t_ = Polynomial::from_bernstein(xs, kCenter);
-  v_ = Polynomial::from_bernstein(ys, kCenter);
+  t_ = Polynomial::from_bernstein(polygon.times, kCenter);
+  v_ = Polynomial::from_bernstein(polygon.velocities, kCenter);
   dt_ = t_.derivative();
   ddt_ = dt_.derivative();
   dv_ = v_.derivative();
-  const Polynomial& ddt = ddt_;
-  jerk_numerator_ = dv_.derivative() * dt_ - dv_ * ddt;
+  jerk_numerator_ = dv_.derivative() * dt_ - dv_ * ddt_;
   jerk_numerator_slope_ = jerk_numerator_.derivative();
+  const Polynomial antiderivative = (v_ * dt_).integral();
+  position_ = antiderivative - Polynomial(std::array{antiderivative(-kCenter)});
   detail::with_degree(degree_, [&](auto n) {
     using L = detail::RampLayout<n>;
     static_assert(detail::RampLayout<kMaxDegree>::kSize == kKernelSize);
@@ -77,18 +88,15 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
     put(dv_, L::kDv);
     put(jerk_numerator_, L::kJerkNum);
     put(jerk_numerator_slope_, L::kJerkNum1);
+    put(position_, L::kPosition);
   });
-  const Polynomial antiderivative = (v_ * dt_).integral();
-  position_ = antiderivative - Polynomial(std::array{antiderivative(-kCenter)});
-  detail::with_degree(degree_, [&](auto n) {
-    const auto c = position_.coefficients();
-    std::copy(c.begin(), c.end(), kernel_.begin() + detail::RampLayout<n>::kPosition);
-  });
+}
 
-  // The smallest t′ lies at an end or where t″ vanishes.
+// The smallest t′ lies at an end or where t″ vanishes; it must stay clearly positive.
+void BezierRamp::check_time_runs_forward(const std::string& f) {
   min_dt_ = std::min(time_derivative(0.0), time_derivative(1.0));
   double min_at = time_derivative(0.0) <= time_derivative(1.0) ? 0.0 : 1.0;
-  for (const double s : interval_roots(ddt, -kCenter, 1.0 - kCenter)) {
+  for (const double s : interval_roots(ddt_, -kCenter, 1.0 - kCenter)) {
     if (dt_(s) < min_dt_) {
       min_dt_ = dt_(s);
       min_at = s + kCenter;
@@ -99,17 +107,17 @@ BezierRamp::BezierRamp(const RampShape& shape, double velocity, std::string_view
                      ".ratios make time run backwards inside the ramp (t'(u) = " + format_number(min_dt_) +
                      " s at u = " + format_number(min_at) + "; it must stay > 0): spread the time ratios");
   }
+}
 
-  // Newton's error after a step δ is at most C·δ², C = max|t″| / (2·min t′); |t″| peaks at an end
-  // or where t‴ vanishes.
-  double max_ddt = std::max(std::abs(ddt(-kCenter)), std::abs(ddt(1.0 - kCenter)));
-  for (const double s : interval_roots(ddt.derivative(), -kCenter, 1.0 - kCenter)) {
-    max_ddt = std::max(max_ddt, std::abs(ddt(s)));
+// Newton's error after a step δ is at most C·δ², C = max|t″| / (2·min t′); |t″| peaks at an end
+// or where t‴ vanishes (docs/method.md §8).
+void BezierRamp::bound_newton_error() {
+  double max_ddt = std::max(std::abs(ddt_(-kCenter)), std::abs(ddt_(1.0 - kCenter)));
+  for (const double s : interval_roots(ddt_.derivative(), -kCenter, 1.0 - kCenter)) {
+    max_ddt = std::max(max_ddt, std::abs(ddt_(s)));
   }
   const double contraction = max_ddt / (2.0 * min_dt_);
   step_tolerance_ = contraction > 0.0 ? std::sqrt(kTargetParameterError / contraction) : 1.0;
-
-  if (table == TimeTable::kBuild) build_table();
 }
 
 void BezierRamp::build_table() {

@@ -53,7 +53,8 @@ nlohmann::ordered_json simulation_json(const SimulationResult& r) {
 
 namespace {
 
-constexpr const char* kReferenceRule = "1.1 x the front's largest travel_time and peak_jerk";
+const std::string kReferenceRule =
+    format_number(kHypervolumeReferenceScale) + " x the front's largest travel_time and peak_jerk";
 
 void add_front(nlohmann::ordered_json& summary, const DesignRun& run) {
   const DesignResult& result = run.result;
@@ -73,7 +74,7 @@ void add_front(nlohmann::ordered_json& summary, const DesignRun& run) {
   summary["threads"] = spec.optimizer.threads;
   summary["wall_time"] = result.wall_time + (run.paper ? run.paper->decel_design.wall_time : 0.0);
   summary["limits"] = {{"distance", spec.limits.distance},
-                       {"velocity", spec.limits.max_velocity},
+                       {"velocity", spec.limits.velocity},
                        {"motor_time_constant", spec.limits.motor_time_constant},
                        {"acceleration", spec.limits.acceleration},
                        {"deceleration", spec.limits.deceleration},

@@ -108,76 +108,44 @@ long long simulation_steps(double duration, const RobotModel& robot) {
 
 namespace {
 
-// The simulation proper, for any command: `command(k)` is the commanded state at t = k/rate.
-template <class Command>
-SimulationResult run(Command&& command_at, double duration, const RobotModel& robot, bool keep_timeseries) {
-  robot.validate();
-  const double dt = 1.0 / robot.rate;
-  const long long steps = simulation_steps(duration, robot);
-  const auto end_of_move = static_cast<long long>(std::ceil(duration * robot.rate));
-
+// The wafer's stick-slip at the robot wafer's real thresholds (no safety factor); none: never slips.
+Slip wafer_slip(const RobotModel& robot) {
   Slip slip;
   if (robot.wafer) {
-    const SlipLimits limits = tilt_slip_limits(*robot.wafer);  // the real thresholds: no safety factor
+    const SlipLimits limits = tilt_slip_limits(*robot.wafer);
     slip.accel_limit = limits.acceleration;
     slip.decel_limit = limits.deceleration;
   }
+  return slip;
+}
 
-  // Servo: states (x, v) of the axis and the modes; the velocity command v_c is held over a step.
-  const bool ideal = robot.servo.kind == ServoModel::Kind::kIdeal;
-  const int n_modes = 2 * int(robot.modes.size());
-  ModeChain modes(robot.modes, dt);
-  DiscreteLti servo;
-  if (!ideal) {
-    // States (x, v, modes); input the velocity command v_c, held over the step.
-    const int n = 2 + n_modes;
-    const int size = n + 1;
-    const double tau = robot.servo.motor_time_constant;
-    std::vector<double> m(size_t(size * size), 0.0);
-    m[size_t(0 * size + 1)] = 1.0;
-    m[size_t(1 * size + 1)] = -1.0 / tau;
-    m[size_t(1 * size + n)] = 1.0 / tau;
-    add_modes(m, size, 2, n, 1.0 / tau, 1, robot.modes);
-    servo = DiscreteLti(m, n, 1, dt);
-  }
+// The P servo's linear system: states (x, v, modes), input the velocity command v_c held over a step.
+DiscreteLti servo_system(const RobotModel& robot, int n_modes, double dt) {
+  const int n = 2 + n_modes;
+  const int size = n + 1;
+  const double tau = robot.servo.motor_time_constant;
+  std::vector<double> m(size_t(size * size), 0.0);
+  m[size_t(0 * size + 1)] = 1.0;
+  m[size_t(1 * size + 1)] = -1.0 / tau;
+  m[size_t(1 * size + n)] = 1.0 / tau;
+  add_modes(m, size, 2, n, 1.0 / tau, 1, robot.modes);
+  return DiscreteLti(m, n, 1, dt);
+}
 
-  SimulationResult result;
-  result.travel_time = duration;
-  result.repeats = robot.settling.repeats;
-  std::vector<double> tip(size_t(steps) + 1, 0.0);
-  for (long long k = 0; k <= steps; ++k) {
-    const double t = double(k) * dt;
-    const State command = command_at(k);
-    double encoder, accel;
-    if (ideal) {
-      encoder = command.position;
-      accel = command.acceleration;
-      if (k < steps) tip[size_t(k) + 1] = modes.step(command.acceleration, command.jerk);
-    } else {
-      const auto before = servo.state();
-      encoder = before[0];
-      const double v_c = robot.servo.position_gain * (command.position - encoder) +
-                         robot.servo.velocity_feedforward * command.velocity;
-      accel = (v_c - before[1]) / robot.servo.motor_time_constant;
-      const auto after = servo.step(std::span(&v_c, 1));
-      double z = 0.0;
-      for (int r = 2; r < 2 + n_modes; r += 2) z += after[size_t(r)];
-      if (k < steps) tip[size_t(k) + 1] = z;
-    }
-    const double wafer_accel = slip.step(accel, dt);
-    result.peak_wafer_acceleration = std::max(result.peak_wafer_acceleration, std::abs(wafer_accel));
-    result.max_tracking_error = std::max(result.max_tracking_error, std::abs(command.position - encoder));
-    if (k >= end_of_move) result.residual_peak = std::max(result.residual_peak, std::abs(tip[size_t(k)]));
-    if (keep_timeseries) {
-      result.timeseries.push_back(
-          {t, command.position, encoder, command.position - encoder, tip[size_t(k)], slip.displacement});
-    }
-  }
-  result.wafer_slip = std::abs(slip.displacement);
+// One servo tick: what the encoder reads, the axis' acceleration, and the tip one tick later.
+struct Tick {
+  double encoder = 0.0;
+  double acceleration = 0.0;
+  double next_tip = 0.0;
+};
 
-  // Settling over noisy repeats of the laser reading. The noise of sample k in repeat r is a pure
-  // function of (seed, r, k), so the window is scanned from its end back to the last sample outside
-  // the band and no earlier sample is drawn.
+// Settling over noisy repeats of the laser reading. The noise of sample k in repeat r is a pure
+// function of (seed, r, k), so the window is scanned from its end back to the last sample outside
+// the band and no earlier sample is drawn.
+void settle_repeats(const std::vector<double>& tip, long long end_of_move, double duration,
+                    const RobotModel& robot, SimulationResult& result) {
+  const long long steps = static_cast<long long>(tip.size()) - 1;
+  const double dt = 1.0 / robot.rate;
   double total = 0.0;
   bool all_settled = true;
   for (int r = 0; r < robot.settling.repeats; ++r) {
@@ -199,6 +167,59 @@ SimulationResult run(Command&& command_at, double duration, const RobotModel& ro
     result.repeat_settling_times.push_back(settling);
   }
   if (all_settled && robot.settling.repeats > 0) result.settling_time = total / robot.settling.repeats;
+}
+
+// The simulation proper, for any command: `command(k)` is the commanded state at t = k/rate.
+template <class Command>
+SimulationResult run(Command&& command_at, double duration, const RobotModel& robot, bool keep_timeseries) {
+  robot.validate();
+  const double dt = 1.0 / robot.rate;
+  const long long steps = simulation_steps(duration, robot);
+  const auto end_of_move = static_cast<long long>(std::ceil(duration * robot.rate));
+  Slip slip = wafer_slip(robot);
+  // Ideal servo: the modes are driven by the command's acceleration; P servo: one system of the
+  // axis and the modes, the velocity command v_c held over a step.
+  const bool ideal = robot.servo.kind == ServoModel::Kind::kIdeal;
+  const int n_modes = 2 * int(robot.modes.size());
+  ModeChain modes(robot.modes, dt);
+  DiscreteLti servo;
+  if (!ideal) servo = servo_system(robot, n_modes, dt);
+  const auto tick = [&](const State& command) {
+    if (ideal)
+      return Tick{command.position, command.acceleration, modes.step(command.acceleration, command.jerk)};
+    const auto before = servo.state();
+    const double encoder = before[0];
+    const double v_c = robot.servo.position_gain * (command.position - encoder) +
+                       robot.servo.velocity_feedforward * command.velocity;
+    const double accel = (v_c - before[1]) / robot.servo.motor_time_constant;
+    const auto after = servo.step(std::span(&v_c, 1));
+    double z = 0.0;
+    for (int r = 2; r < 2 + n_modes; r += 2) z += after[size_t(r)];
+    return Tick{encoder, accel, z};
+  };
+
+  SimulationResult result;
+  result.travel_time = duration;
+  result.repeats = robot.settling.repeats;
+  std::vector<double> tip(size_t(steps) + 1, 0.0);
+  for (long long k = 0; k <= steps; ++k) {
+    const double t = double(k) * dt;
+    const State command = command_at(k);
+    // The last tick's system step is not taken: nothing reads the tip after the window.
+    const Tick now = k < steps || !ideal ? tick(command) : Tick{command.position, command.acceleration, 0.0};
+    if (k < steps) tip[size_t(k) + 1] = now.next_tip;
+    const double encoder = now.encoder;
+    const double wafer_accel = slip.step(now.acceleration, dt);
+    result.peak_wafer_acceleration = std::max(result.peak_wafer_acceleration, std::abs(wafer_accel));
+    result.max_tracking_error = std::max(result.max_tracking_error, std::abs(command.position - encoder));
+    if (k >= end_of_move) result.residual_peak = std::max(result.residual_peak, std::abs(tip[size_t(k)]));
+    if (keep_timeseries) {
+      result.timeseries.push_back(
+          {t, command.position, encoder, command.position - encoder, tip[size_t(k)], slip.displacement});
+    }
+  }
+  result.wafer_slip = std::abs(slip.displacement);
+  settle_repeats(tip, end_of_move, duration, robot, result);
   return result;
 }
 

@@ -14,6 +14,14 @@
 namespace takt {
 namespace {
 
+// What a design spec's integers may be.
+constexpr long long kMinPopulation = 8;  // NSGA-II needs a few parents per front
+constexpr long long kMaxPopulation = 100000;
+constexpr long long kMaxGenerations = 1000000;
+constexpr long long kMaxThreads = 256;
+constexpr long long kMaxRobustPoints = 101;
+constexpr int kDefaultDegree = 3;  // the paper's cubic, when a spec names no degree
+
 int integer_in(TomlReader& t, std::string_view key, long long lo, long long hi, long long fallback) {
   if (!t.has(key)) return int(fallback);
   const long long v = t.integer(key);
@@ -25,7 +33,8 @@ int integer_in(TomlReader& t, std::string_view key, long long lo, long long hi, 
 }
 
 RampDesignBounds read_ramp(TomlReader ramp, DesignSpec::DecelMethod* method) {
-  const int degree = integer_in(ramp, "degree", BezierRamp::kMinDegree, BezierRamp::kMaxDegree, 3);
+  const int degree =
+      integer_in(ramp, "degree", BezierRamp::kMinDegree, BezierRamp::kMaxDegree, kDefaultDegree);
   if (degree % 2 == 0)
     throw InputError(ramp.field("degree") + " must be odd (got " + std::to_string(degree) + ")");
   RampDesignBounds b = default_ramp_bounds(degree);
@@ -63,12 +72,12 @@ SlipLimits read_slip(TomlReader slip, std::optional<double>& radius) {
   return limits;
 }
 
-DesignSpec build(TomlReader& root) {
-  DesignSpec spec;
+// The move and its limits: distance, [limits], and the slip limits from [limits] or [slip].
+void read_move(TomlReader& root, DesignSpec& spec) {
   spec.limits.distance = root.number("distance");
   auto limits = root.table("limits");
   if (!limits) throw InputError("limits is missing (a [limits] table with velocity and motor_time_constant)");
-  spec.limits.max_velocity = limits->number("velocity");
+  spec.limits.velocity = limits->number("velocity");
   spec.limits.motor_time_constant = limits->number("motor_time_constant");
   const auto accel_limit = limits->optional_number("acceleration");
   const auto decel_limit = limits->optional_number("deceleration");
@@ -89,56 +98,53 @@ DesignSpec build(TomlReader& root) {
     spec.limits.acceleration = *accel_limit;
     spec.limits.deceleration = decel_limit.value_or(*accel_limit);
   }
-  auto accel = root.table("accel");
-  spec.accel = accel ? read_ramp(*accel, nullptr) : default_ramp_bounds(3);
-  if (auto decel = root.table("decel")) spec.decel = read_ramp(*decel, &spec.decel_method);
-  if (auto opt = root.table("optimizer")) {
-    spec.optimizer.population = integer_in(*opt, "population", 8, 100000, spec.optimizer.population);
-    spec.optimizer.generations = integer_in(*opt, "generations", 1, 1000000, spec.optimizer.generations);
-    spec.optimizer.seed =
-        unsigned(integer_in(*opt, "seed", 0, std::numeric_limits<int>::max(), spec.optimizer.seed));
-    spec.optimizer.threads = integer_in(*opt, "threads", 1, 256, spec.optimizer.threads);
-    if (opt->has("jerk_model")) {
-      spec.jerk_model = opt->choice("jerk_model", kJerkModels);
-      if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface &&
-          (spec.accel.degree != 5 || spec.decel)) {
-        throw InputError(
-            "optimizer.jerk_model = \"response-surface\" is the paper's quintic model: it needs "
-            "accel.degree = 5 and no [decel]");
-      }
+}
+
+void read_optimizer(TomlReader& opt, DesignSpec& spec) {
+  OptimizerOptions& o = spec.optimizer;
+  o.population = integer_in(opt, "population", kMinPopulation, kMaxPopulation, o.population);
+  o.generations = integer_in(opt, "generations", 1, kMaxGenerations, o.generations);
+  o.seed = unsigned(integer_in(opt, "seed", 0, std::numeric_limits<int>::max(), o.seed));
+  o.threads = integer_in(opt, "threads", 1, kMaxThreads, o.threads);
+  if (opt.has("jerk_model")) {
+    spec.jerk_model = opt.choice("jerk_model", kJerkModels);
+    if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface &&
+        (spec.accel.degree != 5 || spec.decel)) {
+      throw InputError(
+          "optimizer.jerk_model = \"response-surface\" is the paper's quintic model: it needs "
+          "accel.degree = 5 and no [decel]");
     }
-    if (opt->has("objective")) spec.objective = opt->choice("objective", kObjectives);
-    if (opt->has("against")) spec.against = opt->choice("against", kAgainstChoices);
-    if (opt->has("robot")) spec.robot_file = opt->string("robot");
-    opt->reject_unknown(
-        "(allowed: population, generations, seed, threads, jerk_model, objective, against, robot)");
   }
-  if (root.has("profile")) spec.profile = root.choice("profile", kDesignProfileKinds);
-  if (root.has("robot")) {
-    if (spec.robot_file)
-      throw InputError("give the robot file either as robot or as optimizer.robot, not both");
-    spec.robot_file = root.string("robot");
+  if (opt.has("objective")) spec.objective = opt.choice("objective", kObjectives);
+  if (opt.has("against")) spec.against = opt.choice("against", kAgainstChoices);
+  if (opt.has("robot")) spec.robot_file = opt.string("robot");
+  opt.reject_unknown(
+      "(allowed: population, generations, seed, threads, jerk_model, objective, against, robot)");
+}
+
+RobustRange read_robust(TomlReader& robust) {
+  RobustRange r;
+  if (robust.has("frequency_range")) {
+    const auto f = robust.numbers("frequency_range");
+    if (f.size() != 2 || !(f[0] > 0.0 && f[0] <= f[1]))
+      throw InputError("robust.frequency_range must be [lo, hi] multiples with 0 < lo <= hi");
+    r.frequency_lo = f[0];
+    r.frequency_hi = f[1];
   }
-  if (auto robust = root.table("robust")) {
-    RobustRange r;
-    if (robust->has("frequency_range")) {
-      const auto f = robust->numbers("frequency_range");
-      if (f.size() != 2 || !(f[0] > 0.0 && f[0] <= f[1]))
-        throw InputError("robust.frequency_range must be [lo, hi] multiples with 0 < lo <= hi");
-      r.frequency_lo = f[0];
-      r.frequency_hi = f[1];
-    }
-    if (robust->has("damping_range")) {
-      const auto d = robust->numbers("damping_range");
-      if (d.size() != 2 || !(d[0] >= 0.0 && d[0] <= d[1] && d[1] < 1.0))
-        throw InputError("robust.damping_range must be [lo, hi] with 0 <= lo <= hi < 1");
-      r.damping = std::pair{d[0], d[1]};
-    }
-    if (robust->has("mode")) r.mode = robust->choice("mode", kRobustModes);
-    if (robust->has("points")) r.points = integer_in(*robust, "points", 2, 101, r.points);
-    robust->reject_unknown("(allowed: frequency_range, damping_range, mode, points)");
-    spec.robust = r;
+  if (robust.has("damping_range")) {
+    const auto d = robust.numbers("damping_range");
+    if (d.size() != 2 || !(d[0] >= 0.0 && d[0] <= d[1] && d[1] < 1.0))
+      throw InputError("robust.damping_range must be [lo, hi] with 0 <= lo <= hi < 1");
+    r.damping = std::pair{d[0], d[1]};
   }
+  if (robust.has("mode")) r.mode = robust.choice("mode", kRobustModes);
+  if (robust.has("points")) r.points = integer_in(robust, "points", 2, kMaxRobustPoints, r.points);
+  robust.reject_unknown("(allowed: frequency_range, damping_range, mode, points)");
+  return r;
+}
+
+// The keys that only make sense together.
+void check_combinations(TomlReader& root, const DesignSpec& spec) {
   if (spec.objective == DesignSpec::Objective::kJerk && (spec.robust || spec.robot_file)) {
     throw InputError("robust and robot need optimizer.objective = \"move-and-settle\"");
   }
@@ -158,6 +164,23 @@ DesignSpec build(TomlReader& root) {
       throw InputError(
           "profile = \"time-optimal\" takes no [accel] or [decel]: its limits are the variables");
   }
+}
+
+DesignSpec build(TomlReader& root) {
+  DesignSpec spec;
+  read_move(root, spec);
+  auto accel = root.table("accel");
+  spec.accel = accel ? read_ramp(*accel, nullptr) : default_ramp_bounds(kDefaultDegree);
+  if (auto decel = root.table("decel")) spec.decel = read_ramp(*decel, &spec.decel_method);
+  if (auto opt = root.table("optimizer")) read_optimizer(*opt, spec);
+  if (root.has("profile")) spec.profile = root.choice("profile", kDesignProfileKinds);
+  if (root.has("robot")) {
+    if (spec.robot_file)
+      throw InputError("give the robot file either as robot or as optimizer.robot, not both");
+    spec.robot_file = root.string("robot");
+  }
+  if (auto robust = root.table("robust")) spec.robust = read_robust(*robust);
+  check_combinations(root, spec);
   root.reject_unknown(
       "in a design spec (allowed: distance, limits, slip, accel, decel, optimizer, robot, robust, profile)");
   spec.optimizer.validate();

@@ -16,6 +16,13 @@ namespace {
 // The paper's moves, which its published profiles belong to.
 constexpr double kPaperLinearDistance = 680.0;
 constexpr double kPaperRotation = std::numbers::pi / 2;
+constexpr const char* kDefaultTitle = "takt study";
+constexpr double kMaxTiltDeg = 10.0;  // beyond it a droop is a wrong unit, not a drooping blade
+// Bounds that only keep the integer casts defined (the settings' own validation reports the range).
+constexpr long long kMaxCount = 1000000;
+constexpr long long kMaxThreadsRead = 1024;
+constexpr long long kMaxIterationsRead = 1000;
+constexpr long long kMaxSeed = 4294967295LL;
 
 double positive(TomlReader& t, std::string_view key, std::string_view unit) {
   const double v = t.number(key);
@@ -55,7 +62,7 @@ StudyMove read_move(TomlReader& m) {
   move.radius = m.optional_number("radius");
   const std::string unit = move.radius ? "rad" : "mm";
   move.distance = positive(m, "distance", unit);
-  move.max_velocity = positive(m, "velocity", unit + "/s");
+  move.velocity = positive(m, "velocity", unit + "/s");
   move.motor_time_constant = positive(m, "motor_time_constant", "s");
   if (move.radius && !(*move.radius > 0.0))
     throw InputError(m.field("radius") + " must be > 0 mm (got " + format_number(*move.radius) + ")");
@@ -86,37 +93,36 @@ StudyMove read_move(TomlReader& m) {
   return move;
 }
 
-StudySpec build(TomlReader& root, const std::filesystem::path& base) {
-  StudySpec spec;
-  spec.title = root.has("title") ? root.string("title") : "takt study";
-  if (auto w = root.table("wafer")) {
-    Wafer& wafer = spec.wafer;
-    wafer.friction_coefficient =
-        w->optional_number("friction_coefficient").value_or(wafer.friction_coefficient);
-    spec.safety_factor = w->optional_number("safety_factor").value_or(spec.safety_factor);
-    wafer.mass = w->optional_number("mass").value_or(wafer.mass);
-    wafer.tilt_accel_deg = w->optional_number("tilt_accel_deg").value_or(wafer.tilt_accel_deg);
-    wafer.tilt_decel_deg = w->optional_number("tilt_decel_deg").value_or(wafer.tilt_decel_deg);
-    wafer.drag = w->optional_number("drag").value_or(wafer.drag);
-    w->reject_unknown(
-        "(allowed: friction_coefficient, safety_factor, mass, tilt_accel_deg, tilt_decel_deg, drag)");
-    const auto require = [&](bool ok, const char* key, const std::string& rule, double value) {
-      if (!ok) throw InputError(w->field(key) + " must be " + rule + " (got " + format_number(value) + ")");
-    };
-    require(wafer.friction_coefficient > 0.0, "friction_coefficient", "> 0", wafer.friction_coefficient);
-    require(spec.safety_factor >= 1.0, "safety_factor", ">= 1", spec.safety_factor);
-    require(wafer.mass > 0.0, "mass", "> 0 kg", wafer.mass);
-    require(wafer.tilt_accel_deg >= 0.0 && wafer.tilt_accel_deg <= 10.0, "tilt_accel_deg",
-            "in [0, 10] degrees", wafer.tilt_accel_deg);
-    require(wafer.tilt_decel_deg >= 0.0 && wafer.tilt_decel_deg <= 10.0, "tilt_decel_deg",
-            "in [0, 10] degrees", wafer.tilt_decel_deg);
-    require(wafer.drag >= 0.0, "drag", ">= 0 N", wafer.drag);
-    try {
-      (void)tilt_slip_limits(wafer, spec.safety_factor);
-    } catch (const InputError& e) {
-      throw InputError(std::string("wafer: ") + e.what());
-    }
+// [wafer]: every key optional over the paper's wafer, checked against the tilt thresholds.
+void read_wafer(TomlReader& w, StudySpec& spec) {
+  Wafer& wafer = spec.wafer;
+  wafer.friction_coefficient = w.optional_number("friction_coefficient").value_or(wafer.friction_coefficient);
+  spec.safety_factor = w.optional_number("safety_factor").value_or(spec.safety_factor);
+  wafer.mass = w.optional_number("mass").value_or(wafer.mass);
+  wafer.tilt_accel_deg = w.optional_number("tilt_accel_deg").value_or(wafer.tilt_accel_deg);
+  wafer.tilt_decel_deg = w.optional_number("tilt_decel_deg").value_or(wafer.tilt_decel_deg);
+  wafer.drag = w.optional_number("drag").value_or(wafer.drag);
+  w.reject_unknown(
+      "(allowed: friction_coefficient, safety_factor, mass, tilt_accel_deg, tilt_decel_deg, drag)");
+  const auto require = [&](bool ok, const char* key, const std::string& rule, double value) {
+    if (!ok) throw InputError(w.field(key) + " must be " + rule + " (got " + format_number(value) + ")");
+  };
+  require(wafer.friction_coefficient > 0.0, "friction_coefficient", "> 0", wafer.friction_coefficient);
+  require(spec.safety_factor >= 1.0, "safety_factor", ">= 1", spec.safety_factor);
+  require(wafer.mass > 0.0, "mass", "> 0 kg", wafer.mass);
+  require(wafer.tilt_accel_deg >= 0.0 && wafer.tilt_accel_deg <= kMaxTiltDeg, "tilt_accel_deg",
+          "in [0, 10] degrees", wafer.tilt_accel_deg);
+  require(wafer.tilt_decel_deg >= 0.0 && wafer.tilt_decel_deg <= kMaxTiltDeg, "tilt_decel_deg",
+          "in [0, 10] degrees", wafer.tilt_decel_deg);
+  require(wafer.drag >= 0.0, "drag", ">= 0 N", wafer.drag);
+  try {
+    (void)tilt_slip_limits(wafer, spec.safety_factor);
+  } catch (const InputError& e) {
+    throw InputError(std::string("wafer: ") + e.what());
   }
+}
+
+void read_moves(TomlReader& root, StudySpec& spec) {
   if (!root.has("move")) throw InputError("move is missing (one [[move]] table per move)");
   std::set<std::string> names;
   for (TomlReader m : root.tables("move")) {
@@ -125,60 +131,81 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
       throw InputError(m.field("name") + " \"" + spec.moves.back().name + "\" names two moves");
   }
   if (spec.moves.empty()) throw InputError("move must hold at least one move");
-  if (auto o = root.table("optimizer")) {
-    OptimizerOptions& opt = spec.optimizer;
-    if (o->has("population")) opt.population = int(std::clamp(o->integer("population"), -1LL, 1000000LL));
-    if (o->has("generations")) opt.generations = int(std::clamp(o->integer("generations"), -1LL, 1000000LL));
-    if (o->has("seed")) {
-      const long long seed = o->integer("seed");
-      if (seed < 0 || seed > 4294967295LL) throw InputError("optimizer.seed must be from 0 to 4294967295");
-      opt.seed = unsigned(seed);
-    }
-    if (o->has("threads")) opt.threads = int(std::clamp(o->integer("threads"), -1LL, 1024LL));
-    o->reject_unknown("(allowed: population, generations, seed, threads)");
-    opt.validate();  // its messages name optimizer.KEY
+}
+
+// Out-of-range integers are clamped only to keep the casts defined; validate() reports them.
+void read_optimizer(TomlReader& o, OptimizerOptions& opt) {
+  if (o.has("population")) opt.population = int(std::clamp(o.integer("population"), -1LL, kMaxCount));
+  if (o.has("generations")) opt.generations = int(std::clamp(o.integer("generations"), -1LL, kMaxCount));
+  if (o.has("seed")) {
+    const long long seed = o.integer("seed");
+    if (seed < 0 || seed > kMaxSeed) throw InputError("optimizer.seed must be from 0 to 4294967295");
+    opt.seed = unsigned(seed);
   }
-  if (auto c = root.table("comparators")) {
-    spec.scurve_jerk_fraction =
-        c->optional_number("scurve_jerk_fraction").value_or(spec.scurve_jerk_fraction);
-    if (!(spec.scurve_jerk_fraction > 0.0 && spec.scurve_jerk_fraction <= 1.0)) {
-      throw InputError("comparators.scurve_jerk_fraction must be in (0, 1] (got " +
-                       format_number(spec.scurve_jerk_fraction) + ")");
-    }
-    if (c->has("shaper")) spec.shaper = c->choice("shaper", kShaperKinds);
-    c->reject_unknown("(allowed: scurve_jerk_fraction, shaper)");
+  if (o.has("threads")) opt.threads = int(std::clamp(o.integer("threads"), -1LL, kMaxThreadsRead));
+  o.reject_unknown("(allowed: population, generations, seed, threads)");
+  opt.validate();  // its messages name optimizer.KEY
+}
+
+void read_comparators(TomlReader& c, StudySpec& spec) {
+  spec.scurve_jerk_fraction = c.optional_number("scurve_jerk_fraction").value_or(spec.scurve_jerk_fraction);
+  if (!(spec.scurve_jerk_fraction > 0.0 && spec.scurve_jerk_fraction <= 1.0)) {
+    throw InputError("comparators.scurve_jerk_fraction must be in (0, 1] (got " +
+                     format_number(spec.scurve_jerk_fraction) + ")");
   }
-  if (auto i = root.table("ilc")) {
-    if (i->has("iterations")) spec.ilc.iterations = int(std::clamp(i->integer("iterations"), -1LL, 1000LL));
-    spec.ilc.gain = i->optional_number("gain").value_or(spec.ilc.gain);
-    spec.ilc.cutoff = i->optional_number("cutoff").value_or(spec.ilc.cutoff);
-    i->reject_unknown("(allowed: iterations, gain, cutoff)");
-    try {
-      spec.ilc.validate();
-    } catch (const InputError& e) {
-      // Its messages name the command's options (--gain); here they are keys of [ilc].
-      std::string what = e.what();
-      if (what.rfind("--", 0) == 0) what.erase(0, 2);
-      throw InputError("ilc." + what);
-    }
+  if (c.has("shaper")) spec.shaper = c.choice("shaper", kShaperKinds);
+  c.reject_unknown("(allowed: scurve_jerk_fraction, shaper)");
+}
+
+void read_ilc(TomlReader& i, IlcSettings& ilc) {
+  if (i.has("iterations"))
+    ilc.iterations = int(std::clamp(i.integer("iterations"), -1LL, kMaxIterationsRead));
+  ilc.gain = i.optional_number("gain").value_or(ilc.gain);
+  ilc.cutoff = i.optional_number("cutoff").value_or(ilc.cutoff);
+  i.reject_unknown("(allowed: iterations, gain, cutoff)");
+  try {
+    ilc.validate();
+  } catch (const InputError& e) {
+    // Its messages name the command's options (--gain); here they are keys of [ilc].
+    std::string what = e.what();
+    if (what.rfind("--", 0) == 0) what.erase(0, 2);
+    throw InputError("ilc." + what);
   }
+}
+
+// The robot inline ([robot]), from a file (robot_file, relative to `base`), or the built-in one;
+// without a wafer either way (the study's is its [wafer]).
+RobotModel read_study_robot(TomlReader& root, const std::filesystem::path& base) {
   if (root.has("robot") && root.has("robot_file"))
     throw InputError("give the robot either as [robot] or as robot_file, not both");
   if (auto r = root.table("robot")) {
     if (r->has("wafer")) throw InputError("robot.wafer: the study's wafer is its [wafer] table");
     try {
-      spec.robot = read_robot(*r);
+      return read_robot(*r);
     } catch (const InputError& e) {
       throw InputError(std::string("robot.") + e.what());
     }
-  } else if (root.has("robot_file")) {
-    const std::filesystem::path file = base / root.string("robot_file");
-    spec.robot = load_robot_spec(file);
-    if (spec.robot.wafer) throw InputError(file.string() + ": wafer: the study's wafer is its [wafer] table");
-  } else {
-    spec.robot = default_robot();
-    spec.robot.wafer.reset();
   }
+  if (root.has("robot_file")) {
+    const std::filesystem::path file = base / root.string("robot_file");
+    RobotModel robot = load_robot_spec(file);
+    if (robot.wafer) throw InputError(file.string() + ": wafer: the study's wafer is its [wafer] table");
+    return robot;
+  }
+  RobotModel robot = default_robot();
+  robot.wafer.reset();
+  return robot;
+}
+
+StudySpec build(TomlReader& root, const std::filesystem::path& base) {
+  StudySpec spec;
+  spec.title = root.has("title") ? root.string("title") : kDefaultTitle;
+  if (auto w = root.table("wafer")) read_wafer(*w, spec);
+  read_moves(root, spec);
+  if (auto o = root.table("optimizer")) read_optimizer(*o, spec.optimizer);
+  if (auto c = root.table("comparators")) read_comparators(*c, spec);
+  if (auto i = root.table("ilc")) read_ilc(*i, spec.ilc);
+  spec.robot = read_study_robot(root, base);
   root.reject_unknown(
       "in a study (allowed: title, wafer, move, optimizer, comparators, ilc, robot, robot_file)");
   return spec;
@@ -224,7 +251,7 @@ std::string format_study_spec(const StudySpec& spec) {
          "\ntilt_decel_deg = " + format_number(w.tilt_decel_deg) + "\ndrag = " + format_number(w.drag) + "\n";
   for (const StudyMove& m : spec.moves) {
     out += "\n[[move]]\nname = " + toml_string(m.name) + "\ndistance = " + format_number(m.distance) +
-           "\nvelocity = " + format_number(m.max_velocity) +
+           "\nvelocity = " + format_number(m.velocity) +
            "\nmotor_time_constant = " + format_number(m.motor_time_constant) + "\n";
     if (m.radius) out += "radius = " + format_number(*m.radius) + "\n";
     out += "degrees = " + numbers(m.degrees) + "\n";

@@ -64,7 +64,7 @@ std::vector<Objectives> cubic_grid_front(const DesignLimits& l) {
   for (int i = 0; i <= kGrid; ++i) {
     const double x1 = tc + 1.5 * tc * i / kGrid;
     for (int k = 0; k <= kGrid; ++k) {
-      const double x2 = l.distance / (5 * tc) + (l.max_velocity - l.distance / (5 * tc)) * k / kGrid;
+      const double x2 = l.distance / (5 * tc) + (l.velocity - l.distance / (5 * tc)) * k / kGrid;
       if (x1 * x2 > l.distance) continue;
       const double c_max = std::min(0.99, 1.0 - x2 / (x1 * l.acceleration));
       if (c_max < 0.375) continue;

@@ -35,7 +35,7 @@ double log_uniform(double lo, double hi) {
 }
 
 struct Expectation {
-  double max_velocity;
+  double velocity;
   double max_acceleration;
   double max_deceleration;
   double max_jerk;  // +inf when unbounded
@@ -68,7 +68,7 @@ void check_profile(const Profile& p, const Expectation& bound) {
   }
 
   // The figures respect the outside bounds.
-  RC_ASSERT(m.peak_velocity <= bound.max_velocity * (1 + kPeakSlack));
+  RC_ASSERT(m.peak_velocity <= bound.velocity * (1 + kPeakSlack));
   RC_ASSERT(m.peak_acceleration <= bound.max_acceleration * (1 + kPeakSlack));
   RC_ASSERT(m.peak_deceleration <= bound.max_deceleration * (1 + kPeakSlack));
   RC_ASSERT(m.peak_jerk <= bound.max_jerk * (1 + kPeakSlack));

@@ -38,9 +38,9 @@ TEST(DesignSpec, BatchMovesStartFromTheDefaultsAndOverrideKeyByKey) {
   const DesignSpec& b = input.moves[1].spec;
   EXPECT_EQ(input.moves[1].name, "b");
   EXPECT_EQ(a.limits.distance, 680.0);
-  EXPECT_EQ(a.limits.max_velocity, 800.0);
+  EXPECT_EQ(a.limits.velocity, 800.0);
   EXPECT_EQ(a.limits.deceleration, 1709.14);  // defaults to the acceleration limit
-  EXPECT_EQ(b.limits.max_velocity, 1.2);
+  EXPECT_EQ(b.limits.velocity, 1.2);
   EXPECT_EQ(b.limits.motor_time_constant, 0.42);  // from the defaults
   EXPECT_EQ(b.limits.deceleration, 1500.0);
   EXPECT_EQ(b.accel.degree, 5);

@@ -29,7 +29,7 @@ TEST(StudySpec, TheDefaultIsThePapersCase) {
   const StudyMove& linear = spec.moves[0];
   EXPECT_EQ(linear.name, "linear");
   EXPECT_EQ(linear.distance, 680.0);
-  EXPECT_EQ(linear.max_velocity, 800.0);
+  EXPECT_EQ(linear.velocity, 800.0);
   EXPECT_EQ(linear.motor_time_constant, 0.42);
   EXPECT_FALSE(linear.rotary());
   ASSERT_TRUE(linear.asymmetric);

@@ -28,10 +28,13 @@ struct RampDesignBounds {
 /// [0.02, 0.98] and velocity ratios in [0, 1].
 [[nodiscard]] RampDesignBounds default_ramp_bounds(int degree);
 
+/// The longest ramp a design may have, in motor time constants tc (Eq 7: tc ≤ x1 ≤ 2.5·tc).
+inline constexpr double kMaxRampTimeMultiple = 2.5;
+
 /// The move and the limits a design must respect (docs/method.md §2).
 struct DesignLimits {
   double distance = 0.0;             ///< S [unit]
-  double max_velocity = 0.0;         ///< v_max [unit/s]
+  double velocity = 0.0;             ///< v_max, the velocity limit [unit/s]
   double motor_time_constant = 0.0;  ///< tc [s]: tc ≤ ramp time ≤ 2.5·tc
   double acceleration = 0.0;         ///< slip limit while accelerating [unit/s²]
   double deceleration = 0.0;         ///< slip limit while decelerating [unit/s²]

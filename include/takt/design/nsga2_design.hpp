@@ -25,6 +25,9 @@ struct DesignPoint {
   Objectives objectives;  ///< travel time [s], peak jerk [unit/s³]
 };
 
+/// The hypervolume's reference point, per objective: this multiple of the front's worst value.
+inline constexpr double kHypervolumeReferenceScale = 1.1;
+
 /// What a design run found.
 struct DesignResult {
   std::vector<DesignPoint> front;  ///< the strict Pareto front of every feasible design met, by travel time

@@ -7,6 +7,9 @@
 
 namespace takt {
 
+/// Most samples one export may hold (a 10-minute move at 100 kHz is 6·10⁷).
+inline constexpr double kMaxSamples = 1e8;
+
 /// The sidecar of an exported trajectory (`takt sample --sidecar`, `FILE.csv.json`): what a
 /// controller may rely on, and what `takt check` verifies the CSV against.
 struct TrajectoryManifest {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -101,6 +102,11 @@ class BezierRamp {
   // Room for every polynomial of a degree-15 ramp, laid out flat for the evaluation kernel.
   static constexpr int kKernelSize = 162;
 
+  // The constructor's steps, in order.
+  void take_shape(const RampShape& shape, const std::string& field);
+  void build_polynomials();
+  void check_time_runs_forward(const std::string& field);
+  void bound_newton_error();
   void build_table();
   [[nodiscard]] bool tabulated() const { return cells_per_second_ > 0.0; }
 

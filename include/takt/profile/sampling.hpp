@@ -4,12 +4,10 @@
 #include <string_view>
 #include <vector>
 
+#include "takt/io/trajectory_manifest.hpp"  // kMaxSamples
 #include "takt/profile/profile.hpp"
 
 namespace takt {
-
-/// Most samples one export may hold (a 10-minute move at 100 kHz is 6·10⁷).
-inline constexpr double kMaxSamples = 1e8;
 
 /// One row of a sampled move.
 struct Sample {

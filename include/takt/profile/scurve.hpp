@@ -6,10 +6,13 @@
 
 namespace takt {
 
+/// The share of an S-curve ramp spent at non-zero jerk when none is given (the study's comparators).
+inline constexpr double kDefaultJerkFraction = 2.0 / 3.0;
+
 /// One ramp of the paper's S-curve comparator: trapezoidal acceleration over a given ramp time.
 struct SCurveRamp {
-  double time = 0.0;                 ///< ramp time [s]
-  double jerk_fraction = 2.0 / 3.0;  ///< share of the ramp spent at non-zero jerk, in (0, 1]
+  double time = 0.0;                            ///< ramp time [s]
+  double jerk_fraction = kDefaultJerkFraction;  ///< share of the ramp spent at non-zero jerk, in (0, 1]
 };
 
 /// The paper's comparator (§3.2): an S-curve with trapezoidal acceleration that reaches the cruise

@@ -11,6 +11,7 @@
 #include "takt/ilc/learning_control.hpp"
 #include "takt/physics/wafer.hpp"
 #include "takt/profile/input_shaper.hpp"
+#include "takt/profile/scurve.hpp"
 #include "takt/sim/robot_model.hpp"
 
 namespace takt {
@@ -26,7 +27,7 @@ inline constexpr Choices<PaperMove, 3> kPaperMoves{
 struct StudyMove {
   std::string name;
   double distance = 0.0;                          ///< [mm], or [rad] for a rotation
-  double max_velocity = 0.0;                      ///< v_max [unit/s]
+  double velocity = 0.0;                          ///< v_max, the velocity limit [unit/s]
   double motor_time_constant = 0.0;               ///< tc [s]
   std::optional<double> radius;                   ///< a rotation: the wafer centre's radius [mm]
   std::vector<int> degrees = {3, 5};              ///< symmetric Bezier designs
@@ -44,8 +45,8 @@ struct StudySpec {
       kDefaultSafetyFactor;  ///< on the slip thresholds, and the margin a profile must keep
   std::vector<StudyMove> moves;
   OptimizerOptions optimizer;
-  double scurve_jerk_fraction = 2.0 / 3.0;            ///< of the S-curves matched to the Bezier profiles
-  InputShaper::Kind shaper = InputShaper::Kind::kZv;  ///< shapes the time-optimal comparator
+  double scurve_jerk_fraction = kDefaultJerkFraction;  ///< of the S-curves matched to the Bezier profiles
+  InputShaper::Kind shaper = InputShaper::Kind::kZv;   ///< shapes the time-optimal comparator
   IlcSettings ilc;
   RobotModel robot;  ///< without its wafer (the study's wafer is added per linear move)
 };

@@ -30,7 +30,7 @@ ReportTable settle_table(const MoveStudy& m) {
     t.add_row(
         {c.name, p.travel_time, cell(p.settling_time), p.move_and_settle(), worst.score(c.profile).robust});
   }
-  const MotionLimits limits{.velocity = m.move->max_velocity,
+  const MotionLimits limits{.velocity = m.move->velocity,
                             .acceleration = m.limits.safe.acceleration,
                             .deceleration = m.limits.safe.deceleration};
   const double bound = trapezoid_profile(m.move->distance, limits).duration();
@@ -54,7 +54,8 @@ ReportFigure sensitivity_figure(const MoveStudy& m) {
   for (const auto& c : m.candidates) {
     if (c.origin == Origin::kPaper || c.key.role == Role::kMatchedSCurve) continue;
     FigureSeries s{.name = c.name, .style = Style::kLines};
-    for (const SensitivityPoint& p : settling_sensitivity(c.profile, m.robot, kSweepLo, kSweepHi, kSweepPoints))
+    for (const SensitivityPoint& p :
+         settling_sensitivity(c.profile, m.robot, kSweepLo, kSweepHi, kSweepPoints))
       s.points.push_back({p.multiple, p.prediction.settling_time.value_or(p.prediction.envelope_settling)});
     f.series.push_back(std::move(s));
   }
@@ -64,7 +65,8 @@ ReportFigure sensitivity_figure(const MoveStudy& m) {
 }  // namespace
 
 ReportSection settle_section(const std::vector<MoveStudy>& moves) {
-  ReportSection beyond{.id = "move-and-settle", .title = "7. Beyond the paper: designing for move-and-settle"};
+  ReportSection beyond{.id = "move-and-settle",
+                       .title = "7. Beyond the paper: designing for move-and-settle"};
   beyond.paragraphs.push_back(html_paragraph(
       "What a fab pays for is travel plus settling, on arms whose frequency drifts. These designs minimise "
       "move-and-settle on the robot directly (the settling model: the convolution of each command with the "

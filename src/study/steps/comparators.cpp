@@ -32,7 +32,8 @@ void add_matched_scurves(const StudySpec& spec, MoveStudy& m) {
   // Copies: adding a candidate moves the others.
   std::vector<std::tuple<int, std::string, BezierProfile>> bases;
   for (int degree : move.degrees) {
-    if (const Candidate* c = matched_base(m, degree)) bases.emplace_back(degree, c->name, *c->profile.bezier());
+    if (const Candidate* c = matched_base(m, degree))
+      bases.emplace_back(degree, c->name, *c->profile.bezier());
   }
   for (const auto& [degree, base, b] : bases) {
     const double ramp = b.duration() - move.distance / b.velocity();
@@ -52,7 +53,7 @@ void add_comparators(const StudySpec& spec, MoveStudy& m, const StudyProgress& p
   add_matched_scurves(spec, m);
   // The time-optimal S-curve under the same slip limits, with the jerk of the first design's knee.
   const double jerk = find(m, {Role::kSymmetricDesign, move.degrees.front()})->metrics.peak_jerk;
-  const MotionLimits limits{.velocity = move.max_velocity,
+  const MotionLimits limits{.velocity = move.velocity,
                             .acceleration = m.limits.safe.acceleration,
                             .deceleration = m.limits.safe.deceleration,
                             .jerk = jerk,

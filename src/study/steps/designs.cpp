@@ -79,7 +79,7 @@ Candidate& add_candidate(MoveStudy& m, std::string name, const CandidateKey& key
 }
 
 DesignLimits design_limits(const StudyMove& move, const SlipLimits& slip) {
-  return {move.distance,     move.max_velocity, move.motor_time_constant,
+  return {move.distance,     move.velocity,     move.motor_time_constant,
           slip.acceleration, slip.deceleration, move.rotary()};
 }
 
@@ -87,9 +87,9 @@ void add_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress& progr
   const StudyMove& move = *m.move;
   if (const auto* profiles = published(move)) {
     for (const auto& p : *profiles) {
-      Candidate& c = add_candidate(m, std::string(p.name),
-                                   {Role::kPublished, p.accel_degree, p.decel_degree}, Origin::kPaper,
-                                   Profile(published_profile(move.distance, p)), p.measured_settling);
+      Candidate& c =
+          add_candidate(m, std::string(p.name), {Role::kPublished, p.accel_degree, p.decel_degree},
+                        Origin::kPaper, Profile(published_profile(move.distance, p)), p.measured_settling);
       c.published = &p;
     }
   }
