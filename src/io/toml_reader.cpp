@@ -2,9 +2,11 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "takt/error.hpp"
 
@@ -139,10 +141,20 @@ std::optional<TomlReader> TomlReader::table(std::string_view key) {
   return TomlReader(*sub, field(key) + ".");
 }
 
-void TomlReader::reject_unknown(std::string_view context) const {
+void TomlReader::reject_unknown(std::string_view context,
+                                std::initializer_list<std::string_view> allowed) const {
+  for (const std::string& key : used_) {
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      throw std::logic_error("the reader of '" + field(key) + "' read a key its allowed list lacks");
+  }
+  std::string list = "(allowed: ";
+  for (auto it = allowed.begin(); it != allowed.end(); ++it)
+    list += (it == allowed.begin() ? "" : ", ") + std::string(*it);
+  list += ")";
   for (const auto& [key, node] : *table_) {
     if (!used_.contains(key.str())) {
-      throw InputError("unknown key '" + field(key.str()) + "' " + std::string(context));
+      throw InputError("unknown key '" + field(key.str()) + "' " +
+                       (context.empty() ? list : std::string(context) + " " + list));
     }
   }
 }

@@ -41,8 +41,11 @@ RampDesignBounds read_ramp(TomlReader ramp, DesignSpec::DecelMethod* method) {
   if (ramp.has("ratio_min")) b.ratio_min = ramp.numbers("ratio_min");
   if (ramp.has("ratio_max")) b.ratio_max = ramp.numbers("ratio_max");
   if (method && ramp.has("method")) *method = ramp.choice("method", kDecelMethods);
-  ramp.reject_unknown(method ? "in a design ramp (allowed: degree, ratio_min, ratio_max, method)"
-                             : "in a design ramp (allowed: degree, ratio_min, ratio_max)");
+  if (method) {
+    ramp.reject_unknown("in a design ramp", {"degree", "ratio_min", "ratio_max", "method"});
+  } else {
+    ramp.reject_unknown("in a design ramp", {"degree", "ratio_min", "ratio_max"});
+  }
   return b;
 }
 
@@ -66,9 +69,8 @@ SlipLimits read_slip(TomlReader slip, std::optional<double>& radius) {
   } else {
     limits = friction_slip_limits(mu, safety);
   }
-  slip.reject_unknown(
-      "(allowed: friction_coefficient, safety_factor, tilt_accel_deg, tilt_decel_deg, drag, wafer_mass, "
-      "radius)");
+  slip.reject_unknown("", {"friction_coefficient", "safety_factor", "tilt_accel_deg", "tilt_decel_deg",
+                           "drag", "wafer_mass", "radius"});
   return limits;
 }
 
@@ -81,7 +83,7 @@ void read_move(TomlReader& root, DesignSpec& spec) {
   spec.limits.motor_time_constant = limits->number("motor_time_constant");
   const auto accel_limit = limits->optional_number("acceleration");
   const auto decel_limit = limits->optional_number("deceleration");
-  limits->reject_unknown("(allowed: velocity, motor_time_constant, acceleration, deceleration)");
+  limits->reject_unknown("", {"velocity", "motor_time_constant", "acceleration", "deceleration"});
   if (auto slip = root.table("slip")) {
     if (accel_limit || decel_limit) {
       throw InputError(
@@ -119,7 +121,7 @@ void read_optimizer(TomlReader& opt, DesignSpec& spec) {
   if (opt.has("against")) spec.against = opt.choice("against", kAgainstChoices);
   if (opt.has("robot")) spec.robot_file = opt.string("robot");
   opt.reject_unknown(
-      "(allowed: population, generations, seed, threads, jerk_model, objective, against, robot)");
+      "", {"population", "generations", "seed", "threads", "jerk_model", "objective", "against", "robot"});
 }
 
 RobustRange read_robust(TomlReader& robust) {
@@ -139,7 +141,7 @@ RobustRange read_robust(TomlReader& robust) {
   }
   if (robust.has("mode")) r.mode = robust.choice("mode", kRobustModes);
   if (robust.has("points")) r.points = integer_in(robust, "points", 2, kMaxRobustPoints, r.points);
-  robust.reject_unknown("(allowed: frequency_range, damping_range, mode, points)");
+  robust.reject_unknown("", {"frequency_range", "damping_range", "mode", "points"});
   return r;
 }
 
@@ -181,8 +183,8 @@ DesignSpec build(TomlReader& root) {
   }
   if (auto robust = root.table("robust")) spec.robust = read_robust(*robust);
   check_combinations(root, spec);
-  root.reject_unknown(
-      "in a design spec (allowed: distance, limits, slip, accel, decel, optimizer, robot, robust, profile)");
+  root.reject_unknown("in a design spec", {"distance", "limits", "slip", "accel", "decel", "optimizer",
+                                           "robot", "robust", "profile"});
   spec.optimizer.validate();
   // Constructing the problem checks the limits and bounds.
   (void)BezierDesignProblem(spec.limits, spec.accel, spec.decel);

@@ -21,7 +21,7 @@ RampShape read_bezier_ramp(TomlReader ramp, std::string_view kind) {
   // Out-of-range degrees are reported by BezierRamp; clamping only keeps the cast defined.
   const int degree = int(std::clamp(ramp.integer("degree"), -1000LL, 1000LL));
   RampShape shape{degree, ramp.number("time"), ramp.numbers("ratios")};
-  ramp.reject_unknown(context(kind) + " (allowed: degree, time, ratios)");
+  ramp.reject_unknown(context(kind), {"degree", "time", "ratios"});
   return shape;
 }
 
@@ -29,7 +29,7 @@ SCurveRamp read_scurve_ramp(TomlReader ramp, std::string_view kind) {
   SCurveRamp r;
   r.time = ramp.number("time");
   if (auto fraction = ramp.optional_number("jerk_fraction")) r.jerk_fraction = *fraction;
-  ramp.reject_unknown(context(kind) + " (allowed: time, jerk_fraction)");
+  ramp.reject_unknown(context(kind), {"time", "jerk_fraction"});
   return r;
 }
 
@@ -44,9 +44,11 @@ MotionLimits read_limits(TomlReader& root, std::string_view kind, bool with_jerk
     l.jerk = limits->number("jerk");
     l.decel_jerk = limits->optional_number("decel_jerk").value_or(l.jerk);
   }
-  limits->reject_unknown(context(kind) +
-                         (with_jerk ? " (allowed: velocity, acceleration, deceleration, jerk, decel_jerk)"
-                                    : " (allowed: velocity, acceleration, deceleration)"));
+  if (with_jerk) {
+    limits->reject_unknown(context(kind), {"velocity", "acceleration", "deceleration", "jerk", "decel_jerk"});
+  } else {
+    limits->reject_unknown(context(kind), {"velocity", "acceleration", "deceleration"});
+  }
   return l;
 }
 
@@ -64,7 +66,7 @@ std::pair<Ramp, std::optional<Ramp>> read_ramps(TomlReader& root, std::string_vi
   Ramp accel = read(required_table(root, "accel", kind), kind);
   std::optional<Ramp> decel;
   if (auto d = root.table("decel")) decel = read(*d, kind);
-  root.reject_unknown(context(kind) + " (allowed: kind, distance, velocity, accel, decel, shaper)");
+  root.reject_unknown(context(kind), {"kind", "distance", "velocity", "accel", "decel", "shaper"});
   return {std::move(accel), std::move(decel)};
 }
 
@@ -76,7 +78,7 @@ std::optional<InputShaper> read_shaper(TomlReader& root) {
   shaper.frequency = t->number("frequency");
   shaper.damping = t->optional_number("damping").value_or(0.0);
   shaper.tolerance = t->optional_number("tolerance").value_or(shaper.tolerance);
-  t->reject_unknown("(allowed: kind, frequency, damping, tolerance)");
+  t->reject_unknown("", {"kind", "frequency", "damping", "tolerance"});
   (void)shaper_impulses(shaper);  // validates
   return shaper;
 }
@@ -108,7 +110,7 @@ Profile build_scurve(TomlReader& root, double distance) {
 Profile build_limited(TomlReader& root, ProfileKind kind, double distance) {
   const bool time_optimal = kind == ProfileKind::kTimeOptimal;
   const MotionLimits limits = read_limits(root, to_string(kind), time_optimal);
-  root.reject_unknown(context(to_string(kind)) + " (allowed: kind, distance, limits, shaper)");
+  root.reject_unknown(context(to_string(kind)), {"kind", "distance", "limits", "shaper"});
   if (time_optimal) return {kind, time_optimal_profile(distance, limits)};
   return {kind, trapezoid_profile(distance, limits)};
 }

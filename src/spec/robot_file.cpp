@@ -19,7 +19,7 @@ RobotModel read_robot(TomlReader& root) {
         servo->optional_number("motor_time_constant").value_or(robot.servo.motor_time_constant);
     robot.servo.velocity_feedforward =
         servo->optional_number("velocity_feedforward").value_or(robot.servo.velocity_feedforward);
-    servo->reject_unknown("(allowed: kind, position_gain, motor_time_constant, velocity_feedforward)");
+    servo->reject_unknown("", {"kind", "position_gain", "motor_time_constant", "velocity_feedforward"});
   }
   if (root.has("mode")) {
     robot.modes.clear();
@@ -29,13 +29,13 @@ RobotModel read_robot(TomlReader& root) {
       m.frequency = mode.number("frequency");
       m.damping = mode.number("damping");
       m.gain = mode.number("gain");
-      mode.reject_unknown("(allowed: frequency, damping, gain)");
+      mode.reject_unknown("", {"frequency", "damping", "gain"});
       robot.modes.push_back(m);
     }
   }
   if (auto sensor = root.table("sensor")) {
     robot.sensor_noise = sensor->optional_number("noise").value_or(robot.sensor_noise);
-    sensor->reject_unknown("(allowed: noise)");
+    sensor->reject_unknown("", {"noise"});
   }
   if (auto settling = root.table("settling")) {
     robot.settling.band = settling->optional_number("band").value_or(robot.settling.band);
@@ -49,7 +49,7 @@ RobotModel read_robot(TomlReader& root) {
       }
       robot.settling.seed = unsigned(seed);
     }
-    settling->reject_unknown("(allowed: band, window, repeats, seed)");
+    settling->reject_unknown("", {"band", "window", "repeats", "seed"});
   }
   if (auto wafer = root.table("wafer")) {
     Wafer w;
@@ -58,10 +58,10 @@ RobotModel read_robot(TomlReader& root) {
     w.tilt_accel_deg = wafer->optional_number("tilt_accel_deg").value_or(0.0);
     w.tilt_decel_deg = wafer->optional_number("tilt_decel_deg").value_or(0.0);
     w.drag = wafer->optional_number("drag").value_or(0.0);
-    wafer->reject_unknown("(allowed: friction_coefficient, mass, tilt_accel_deg, tilt_decel_deg, drag)");
+    wafer->reject_unknown("", {"friction_coefficient", "mass", "tilt_accel_deg", "tilt_decel_deg", "drag"});
     robot.wafer = w;
   }
-  root.reject_unknown("in a robot file (allowed: rate, servo, mode, sensor, settling, wafer)");
+  root.reject_unknown("in a robot file", {"rate", "servo", "mode", "sensor", "settling", "wafer"});
   robot.validate();
   return robot;
 }

@@ -87,9 +87,8 @@ StudyMove read_move(TomlReader& m) {
         m.field("paper") +
         " = \"rotation\" needs the paper's move: distance = 1.5707963267948966 rad with a radius");
   }
-  m.reject_unknown(
-      "in a move (allowed: name, distance, velocity, motor_time_constant, radius, degrees, "
-      "asymmetric, paper)");
+  m.reject_unknown("in a move", {"name", "distance", "velocity", "motor_time_constant", "radius", "degrees",
+                                 "asymmetric", "paper"});
   return move;
 }
 
@@ -103,7 +102,7 @@ void read_wafer(TomlReader& w, StudySpec& spec) {
   wafer.tilt_decel_deg = w.optional_number("tilt_decel_deg").value_or(wafer.tilt_decel_deg);
   wafer.drag = w.optional_number("drag").value_or(wafer.drag);
   w.reject_unknown(
-      "(allowed: friction_coefficient, safety_factor, mass, tilt_accel_deg, tilt_decel_deg, drag)");
+      "", {"friction_coefficient", "safety_factor", "mass", "tilt_accel_deg", "tilt_decel_deg", "drag"});
   const auto require = [&](bool ok, const char* key, const std::string& rule, double value) {
     if (!ok) throw InputError(w.field(key) + " must be " + rule + " (got " + format_number(value) + ")");
   };
@@ -143,7 +142,7 @@ void read_optimizer(TomlReader& o, OptimizerOptions& opt) {
     opt.seed = unsigned(seed);
   }
   if (o.has("threads")) opt.threads = int(std::clamp(o.integer("threads"), -1LL, kMaxThreadsRead));
-  o.reject_unknown("(allowed: population, generations, seed, threads)");
+  o.reject_unknown("", {"population", "generations", "seed", "threads"});
   opt.validate();  // its messages name optimizer.KEY
 }
 
@@ -154,7 +153,7 @@ void read_comparators(TomlReader& c, StudySpec& spec) {
                      format_number(spec.scurve_jerk_fraction) + ")");
   }
   if (c.has("shaper")) spec.shaper = c.choice("shaper", kShaperKinds);
-  c.reject_unknown("(allowed: scurve_jerk_fraction, shaper)");
+  c.reject_unknown("", {"scurve_jerk_fraction", "shaper"});
 }
 
 void read_ilc(TomlReader& i, IlcSettings& ilc) {
@@ -162,7 +161,7 @@ void read_ilc(TomlReader& i, IlcSettings& ilc) {
     ilc.iterations = int(std::clamp(i.integer("iterations"), -1LL, kMaxIterationsRead));
   ilc.gain = i.optional_number("gain").value_or(ilc.gain);
   ilc.cutoff = i.optional_number("cutoff").value_or(ilc.cutoff);
-  i.reject_unknown("(allowed: iterations, gain, cutoff)");
+  i.reject_unknown("", {"iterations", "gain", "cutoff"});
   try {
     ilc.validate();
   } catch (const InputError& e) {
@@ -206,8 +205,8 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
   if (auto c = root.table("comparators")) read_comparators(*c, spec);
   if (auto i = root.table("ilc")) read_ilc(*i, spec.ilc);
   spec.robot = read_study_robot(root, base);
-  root.reject_unknown(
-      "in a study (allowed: title, wafer, move, optimizer, comparators, ilc, robot, robot_file)");
+  root.reject_unknown("in a study",
+                      {"title", "wafer", "move", "optimizer", "comparators", "ilc", "robot", "robot_file"});
   return spec;
 }
 

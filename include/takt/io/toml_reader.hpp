@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
 #include <set>
 #include <string>
@@ -43,8 +44,10 @@ class TomlReader {
   /// A sub-table, or nullopt when absent.
   [[nodiscard]] std::optional<TomlReader> table(std::string_view key);
 
-  /// Throws InputError for the first key no reader asked for; `context` says what was being read.
-  void reject_unknown(std::string_view context) const;
+  /// Throws InputError "unknown key 'FIELD' CONTEXT (allowed: A, B, …)" for the first key no reader
+  /// asked for; `context` says what was being read ("" for nothing). `allowed` is the table's keys,
+  /// the one list of them: a reader that read a key outside it has a bug (std::logic_error).
+  void reject_unknown(std::string_view context, std::initializer_list<std::string_view> allowed) const;
   /// The full dotted name of a key of this table.
   [[nodiscard]] std::string field(std::string_view key) const { return prefix_ + std::string(key); }
 
