@@ -1,13 +1,25 @@
 #!/usr/bin/env bash
 # Every file in tests/data/bad/ through the command that reads it: exit status 2, one line on stderr
 # beginning 'error:' that names the file (with the key or line and the reason), and no output at the
-# target path. Progress lines may come first (design, study); the error is the last line.
+# target path. Progress lines may come first (design, study); the error is the last line. Each case
+# states the words its error must contain: a TOML file in its first line, `# expect: A | B` (each
+# piece must appear), any other file in a sibling NAME.expect, one piece per line.
 set -u
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 files=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# The pieces of text BAD's error must contain, one per line.
+expectations() {
+  local bad=$1
+  if [[ $bad == *.toml ]]; then
+    head -n 1 "$bad" | grep '^# expect: ' | sed 's/^# expect: //' | sed 's/ | /\n/g'
+  elif [ -f "$bad.expect" ]; then
+    cat "$bad.expect"
+  fi
+}
 
 # run BAD TARGET COMMAND...: the command must refuse BAD and leave TARGET absent.
 run() {
@@ -24,6 +36,13 @@ run() {
     fail "$name: message '$(tail -n 1 "$work/err")'"
   [ "$(wc -l <"$work/err")" -eq 1 ] || grep -q '^design:\|^study:' "$work/err" ||
     fail "$name: stderr has $(wc -l <"$work/err") lines"
+  local expected
+  expected=$(expectations "$bad")
+  [ -n "$expected" ] || fail "$name: states no expected message (# expect: … or $name.expect)"
+  while IFS= read -r piece; do
+    [ -z "$piece" ] || tail -n 1 "$work/err" | grep -qF -- "$piece" ||
+      fail "$name: the message '$(tail -n 1 "$work/err")' lacks '$piece'"
+  done <<<"$expected"
   [ -e "$target" ] && fail "$name: wrote $target"
   [ -s "$work/out" ] && fail "$name: printed output"
   ls -a "$work" | grep -q 'tmp-' && fail "$name: a temporary file was left behind"
