@@ -25,6 +25,12 @@ constexpr std::array<const char*, 14> kColours = {"#1f77b4", "#d62728", "#2ca02c
 constexpr const char* kMargins = "set lmargin at screen 0.09\nset rmargin at screen 0.64\n";
 constexpr int kWidth = 960;
 constexpr int kPanelHeight = 300;
+// The legend sits right of the first panel, one entry a row: the panel grows to hold every entry, so
+// that gnuplot never wraps the legend into a second column over the curves.
+constexpr int kKeyRowHeight = 22;
+constexpr int kKeyPadding = 110;
+// Bar charts: the legend above the bars, the rotated category labels below them.
+constexpr int kBarHeight = 680;
 
 std::string number_text(double value) {
   if (!std::isfinite(value)) return "";
@@ -115,11 +121,11 @@ std::string xy_plots(const ReportFigure& f, const std::filesystem::path& csv) {
 
 std::string bar_plots(const ReportFigure& f, const std::filesystem::path& csv) {
   std::ostringstream gp;
-  gp << "set title " << quoted(f.title) << "\nset ylabel " << quoted(f.bar_label) << "\nunset xlabel\n"
+  gp << "set title " << quoted(f.title) << " offset 0,2\nset ylabel " << quoted(f.bar_label) << "\nunset xlabel\n"
      << "set style data histograms\nset style histogram clustered gap 1\n"
      << "set style fill solid 0.85 border -1\nset boxwidth 0.9\nset yrange [0:*]\n"
-     << "set lmargin 26\nset rmargin 4\nset bmargin 15\n"
-     << "set xtics rotate by 50 right nomirror\nset key inside left top vertical Left reverse\n"
+     << "set lmargin 26\nset rmargin 4\nset bmargin 21\n"
+     << "set xtics rotate by 50 right nomirror\nset tmargin 5\nset key at graph 0.5, graph 1.02 center bottom horizontal Left reverse\n"
      << "set grid ytics\nplot ";
   for (std::size_t i = 0; i < f.series.size(); ++i) {
     gp << (i ? ", " : "") << (i ? std::string("\"\"") : quoted(csv.string())) << " using " << (i + 2)
@@ -161,7 +167,8 @@ std::string figure_csv(const ReportFigure& f) {
 
 std::string figure_gnuplot_script(const ReportFigure& f, const std::filesystem::path& csv,
                                   const std::filesystem::path& svg, const std::filesystem::path& png) {
-  const int height = f.bars ? 560 : kPanelHeight * int(std::max<std::size_t>(1, f.panels.size())) + 40;
+  const int panel = std::max(kPanelHeight, kKeyRowHeight * int(f.series.size()) + kKeyPadding);
+  const int height = f.bars ? kBarHeight : panel * int(std::max<std::size_t>(1, f.panels.size())) + 40;
   const std::string body = f.bars ? bar_plots(f, csv) : xy_plots(f, csv);
   std::ostringstream gp;
   gp << "# " << f.title << " (takt study; data: " << csv.filename().string() << ")\n"

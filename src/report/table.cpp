@@ -111,7 +111,10 @@ std::string table_html(const ReportTable& table, int digits) {
   std::string html = "<div class=\"table\"><table id=\"table-" + table.id + "\">\n<caption>" +
                      html_escape(table.title) + " <a class=\"csv\" href=\"tables/" + table.id +
                      ".csv\">CSV</a></caption>\n<thead><tr>";
-  for (const auto& c : table.columns) html += "<th>" + html_escape(c) + "</th>";
+  if (!table.headings.empty() && table.headings.size() != table.columns.size())
+    throw std::logic_error("table " + table.id + ": one heading per column");
+  const auto& headings = table.headings.empty() ? table.columns : table.headings;
+  for (const auto& h : headings) html += "<th>" + html_escape(h) + "</th>";
   html += "</tr></thead>\n<tbody>\n";
   for (const auto& row : table.rows) {
     html += "<tr>";

@@ -18,6 +18,10 @@ using Style = FigureSeries::Style;
 /// How far `value` is from `reference` [%].
 [[nodiscard]] double percent_difference(double value, double reference);
 
+/// Gives a table its page headings: each column name in words, with its unit (`unit`: the move's
+/// length unit, mm or rad). The CSV files keep the names.
+void add_headings(ReportTable& table, const std::string& unit);
+
 /// A figure's group of candidates: "paper" (the paper's profiles and their S-curves), "takt" (the
 /// rest), or "" (all, when the move is not the paper's).
 struct FigureGroup {

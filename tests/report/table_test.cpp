@@ -42,6 +42,19 @@ TEST(ReportTable, HtmlEscapesAndLinksItsCsv) {
   EXPECT_NE(html.find("class=\"empty\""), std::string::npos);
 }
 
+TEST(ReportTable, PageShowsHeadingsAndCsvKeepsNames) {
+  ReportTable t{.id = "t", .title = "T", .columns = {"travel_time", "peak_jerk"}};
+  t.add_row({1.5, 2.0});
+  EXPECT_NE(table_html(t).find("<th>travel_time</th>"), std::string::npos);  // no headings: the names
+  t.headings = {"travel time [s]", "peak jerk [mm/s³]"};
+  const std::string html = table_html(t);
+  EXPECT_NE(html.find("<th>travel time [s]</th><th>peak jerk [mm/s³]</th>"), std::string::npos);
+  EXPECT_EQ(html.find("travel_time"), std::string::npos);
+  EXPECT_EQ(table_csv(t).substr(0, table_csv(t).find('\n')), "travel_time,peak_jerk");
+  t.headings.pop_back();
+  EXPECT_THROW((void)table_html(t), std::logic_error);
+}
+
 TEST(ReportTable, SignificantDigits) {
   EXPECT_EQ(format_significant(1926.355688, 5), "1926.4");
   EXPECT_EQ(format_significant(2.0, 5), "2");

@@ -39,6 +39,13 @@ for link in parser.links:
         continue
     check(not re.match(r"^[a-z]+:", link), f"index.html links outside its folder: {link}")
     check((folder / link).is_file(), f"index.html links {link}, which is missing")
+# The page's column headers are words (with units), not the CSV's machine names.
+headers = re.findall(r"<th>([^<]*)</th>", html)
+check(len(headers) > 100, f"index.html has only {len(headers)} column headers")
+machine = sorted({h for h in headers if "_" in h})
+check(not machine, f"column headers still machine names: {machine[:5]}")
+check("travel time [s]" in headers and "peak acceleration [mm/s²]" in headers,
+      "the tables lack the worded headers with units")
 for extra in ("study.toml", "summary.json"):
     check((folder / extra).is_file(), f"{extra} is missing")
 

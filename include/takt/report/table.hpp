@@ -12,10 +12,11 @@ using TableCell = std::variant<std::monostate, std::string, double>;
 
 /// A report table: what the HTML shows and what `tables/ID.csv` holds, from one source.
 struct ReportTable {
-  std::string id;     ///< file stem of tables/ID.csv; letters, digits, '_' and '-'
-  std::string title;  ///< caption
-  std::string note;   ///< a sentence under the table (may be empty)
-  std::vector<std::string> columns;
+  std::string id;                     ///< file stem of tables/ID.csv; letters, digits, '_' and '-'
+  std::string title;                  ///< caption
+  std::string note;                   ///< a sentence under the table (may be empty)
+  std::vector<std::string> columns;   ///< the CSV header: machine names
+  std::vector<std::string> headings;  ///< what the page shows above each column; empty: the names
   std::vector<std::vector<TableCell>> rows;
 
   /// Appends a row; throws std::logic_error unless it has one cell per column.

@@ -12,7 +12,7 @@ ReportTable profiles_table(const StudySpec& spec, const MoveStudy& m) {
   ReportTable t{
       .id = "profiles-" + move.name,
       .title = "Every profile of the " + move.name + " move: exact figures (" + move.unit() + ", s)",
-      .note = std::string("slip_factor: the real slip threshold over the profile's peak (") +
+      .note = std::string("Slip margin: the real slip threshold over the profile's peak (") +
               (move.rotary() ? "√(α² + ω⁴)·r against μs·g"
                              : "acceleration against a_s1, deceleration against a_s2 of Eq 12–13") +
               "), i.e. the safety factor the profile keeps; the study asks for " +
@@ -26,6 +26,7 @@ ReportTable profiles_table(const StudySpec& spec, const MoveStudy& m) {
                c.metrics.travel_time, c.metrics.peak_velocity, c.metrics.peak_acceleration,
                c.metrics.peak_deceleration, cell(c.metrics.peak_jerk), c.slip_factor});
   }
+  add_headings(t, move.unit());
   return t;
 }
 
@@ -64,7 +65,8 @@ ReportSection comparators_section(const StudySpec& spec, const std::vector<MoveS
                      std::string(to_string(spec.shaper)) + " input shaper tuned to the robot's first mode."));
   for (const MoveStudy& m : moves) {
     comparators.tables.push_back(profiles_table(spec, m));
-    for (const FigureGroup& group : figure_groups(m)) comparators.figures.push_back(profiles_figure(m, group));
+    for (const FigureGroup& group : figure_groups(m))
+      comparators.figures.push_back(profiles_figure(m, group));
   }
   return comparators;
 }

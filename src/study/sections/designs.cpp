@@ -13,9 +13,8 @@ ReportTable design_table(const MoveStudy& m) {
                 .note = "Designed under the friction limit of Eq 6 (" +
                         format_significant(m.limits.design.acceleration, 5) + " " + move.unit() +
                         "/s²), peak acceleration computed exactly. Paper rows: the published parameters "
-                        "evaluated exactly; printed_travel_time is what the paper prints, and "
-                        "design_vs_printed_percent how far the "
-                        "design's travel time is from it."};
+                        "evaluated exactly, beside the travel time the paper prints and how far the design's "
+                        "travel time is from it."};
   t.columns = {"profile",
                "accel_time",
                "velocity",
@@ -41,6 +40,7 @@ ReportTable design_table(const MoveStudy& m) {
                  percent_difference(knee->metrics.travel_time, printed)});
     }
   }
+  add_headings(t, move.unit());
   return t;
 }
 
@@ -64,6 +64,7 @@ ReportTable paper_exact_table(const MoveStudy& m) {
     t.add_row({c.name, c.published->printed_travel_time, c.metrics.travel_time, peak, implied,
                percent_difference(peak, implied)});
   }
+  add_headings(t, move.unit());
   return t;
 }
 
@@ -87,8 +88,10 @@ ReportFigure pareto_figure(const MoveStudy& m) {
                .x_label = "travel time [s]",
                .y_label = "peak jerk [" + move.unit() + "/s^3]",
                .log_y = true}};
-  for (const auto& [degree, result] : m.designs) f.series.push_back(front_series(degree_name(degree) + " front", result));
-  for (const auto& [name, result] : m.asymmetric_fronts) f.series.push_back(front_series(name + " front", result));
+  for (const auto& [degree, result] : m.designs)
+    f.series.push_back(front_series(degree_name(degree) + " front", result));
+  for (const auto& [name, result] : m.asymmetric_fronts)
+    f.series.push_back(front_series(name + " front", result));
   for (const auto& c : m.candidates) {
     if (c.origin == Origin::kComparator) continue;
     f.series.push_back({.name = c.name,

@@ -20,6 +20,7 @@ ReportTable ilc_table(const StudySpec& spec, const MoveStudy& m) {
                  k + 1 == l.run.iterations.size() ? l.run.status : std::string()});
     }
   }
+  add_headings(t, m.move->unit());
   return t;
 }
 

@@ -9,7 +9,16 @@ namespace {
 
 ReportTable experiment_table(const ResponseSurfaceStudy& rsm) {
   ReportTable t1{.id = "rsm-table1", .title = "Table 1: the experiment, the paper's responses and takt's"};
-  t1.columns = {"run", "z1", "z2", "z3", "x3", "x4", "x5", "paper_response", "grid_peak_jerk", "difference",
+  t1.columns = {"run",
+                "z1",
+                "z2",
+                "z3",
+                "x3",
+                "x4",
+                "x5",
+                "paper_response",
+                "grid_peak_jerk",
+                "difference",
                 "exact_peak_jerk"};
   for (std::size_t i = 0; i < rsm.runs.size(); ++i) {
     const auto& r = rsm.runs[i];
@@ -21,6 +30,7 @@ ReportTable experiment_table(const ResponseSurfaceStudy& rsm) {
                 cell(printed), r.grid_peak_jerk,
                 printed ? TableCell(r.grid_peak_jerk - *printed) : TableCell{}, r.exact_peak_jerk});
   }
+  add_headings(t1, "mm");
   return t1;
 }
 
@@ -38,13 +48,15 @@ ReportTable determination_table(const ResponseSurfaceStudy& rsm) {
   };
   fit_row("initial (full quadratic)", rsm.full, paper::kInitialFit);
   fit_row("final (pooled)", rsm.pooled, paper::kFinalFit);
+  add_headings(t2, "mm");
   return t2;
 }
 
 ReportTable anova_table(std::string id, std::string title, const ResponseSurface& s,
                         const std::vector<paper::AnovaRow>& published_rows) {
   ReportTable t{.id = std::move(id), .title = std::move(title)};
-  t.columns = {"term", "df", "adj_ss", "adj_ms", "f", "p", "paper_adj_ss", "paper_f", "paper_p", "f_difference"};
+  t.columns = {"term", "df",           "adj_ss",  "adj_ms",  "f",
+               "p",    "paper_adj_ss", "paper_f", "paper_p", "f_difference"};
   for (const AnovaRow& r : s.anova) {
     const paper::AnovaRow* p = nullptr;
     for (const auto& row : published_rows) {
@@ -55,6 +67,7 @@ ReportTable anova_table(std::string id, std::string title, const ResponseSurface
                p ? cell(p->p) : TableCell{},
                p && p->f && std::isfinite(r.f) ? TableCell(r.f - *p->f) : TableCell{}});
   }
+  add_headings(t, "mm");
   return t;
 }
 
@@ -73,6 +86,7 @@ ReportSection response_surface_section(const ResponseSurfaceStudy& rsm) {
   coefficients.columns = {"term", "coefficient"};
   for (std::size_t i = 0; i < rsm.pooled.terms.size(); ++i)
     coefficients.add_row({rsm.pooled.terms[i].name(), rsm.pooled.coefficients[i]});
+  add_headings(coefficients, "mm");
   s.tables = {experiment_table(rsm), determination_table(rsm),
               anova_table("rsm-table3", "Table 3: ANOVA of the initial model", rsm.full, paper::table3()),
               anova_table("rsm-table4", "Table 4: ANOVA of the final model", rsm.pooled, paper::table4()),

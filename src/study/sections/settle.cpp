@@ -35,6 +35,7 @@ ReportTable settle_table(const MoveStudy& m) {
                             .deceleration = m.limits.safe.deceleration};
   const double bound = trapezoid_profile(m.move->distance, limits).duration();
   t.add_row({"lower bound: trapezoid at the slip limits", bound, 0.0, bound, bound});
+  add_headings(t, m.move->unit());
   return t;
 }
 

@@ -16,7 +16,7 @@ ReportTable simulation_table(const MoveStudy& m) {
       .title = "Simulation of every profile, " + move.name +
                " move (Table 6 beside the paper's measured "
                "settling times; Table 7's bands of the residual vibration)",
-      .note = "settling_time: mean over " + std::to_string(m.robot.settling.repeats) +
+      .note = "Settling time: the mean over " + std::to_string(m.robot.settling.repeats) +
               " noisy repeats of the time after the move until the tip stays within ±" +
               format_significant(m.robot.settling.band * 1000.0, 3) +
               " µm; empty when a repeat does "
@@ -39,6 +39,7 @@ ReportTable simulation_table(const MoveStudy& m) {
                move.rotary() ? TableCell{} : TableCell(c.sim.wafer_slip), c.residual_wide, c.residual_narrow,
                c.slip_factor, verdict_text(c.verdict)});
   }
+  add_headings(t, move.unit());
   return t;
 }
 
@@ -62,6 +63,7 @@ ReportTable band_energy_table(const std::vector<MoveStudy>& moves) {
                  b->input_narrow / s->input_narrow, row.bezier, row.comparison, row.bezier / row.comparison});
     }
   }
+  add_headings(t, "mm");
   return t;
 }
 
@@ -142,7 +144,8 @@ ReportSection simulation_section(const StudySpec& spec, const std::vector<MoveSt
                      "are known and which "
                      "were chosen."));
   for (const MoveStudy& m : moves) {
-    for (const FigureGroup& group : figure_groups(m)) simulation.figures.push_back(residual_figure(m, false, group));
+    for (const FigureGroup& group : figure_groups(m))
+      simulation.figures.push_back(residual_figure(m, false, group));
     simulation.tables.push_back(simulation_table(m));
     simulation.figures.push_back(spectrum_figure(m));
   }

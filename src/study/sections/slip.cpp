@@ -20,8 +20,10 @@ void add_tilt_thresholds(ReportTable& t, const std::vector<MoveStudy>& moves) {
   for (const MoveStudy& m : moves) {
     if (m.move->rotary()) continue;
     const SlipLimits& real = m.limits.real;
-    t.add_row({"a_s1 accelerating (Eq 12), no SF", "mm/s²", real.acceleration, std::monostate{}, std::monostate{}});
-    t.add_row({"a_s2 decelerating (Eq 13), no SF", "mm/s²", real.deceleration, std::monostate{}, std::monostate{}});
+    t.add_row(
+        {"a_s1 accelerating (Eq 12), no SF", "mm/s²", real.acceleration, std::monostate{}, std::monostate{}});
+    t.add_row(
+        {"a_s2 decelerating (Eq 13), no SF", "mm/s²", real.deceleration, std::monostate{}, std::monostate{}});
     t.add_row({"a_s1 − a_s2", "mm/s²", real.acceleration - real.deceleration, paper::kTiltThresholdDrop,
                percent_difference(real.acceleration - real.deceleration, paper::kTiltThresholdDrop)});
     t.add_row({"a_s1/SF (accel limit of the asymmetric design)", "mm/s²", m.limits.safe.acceleration,
@@ -37,9 +39,9 @@ ReportTable slip_table(const StudySpec& spec, const std::vector<MoveStudy>& move
   ReportTable t{
       .id = "slip-thresholds",
       .title = "Slip thresholds: Eq 6 and the tilted end effector of Eq 12–13 (Table 8)",
-      .note = "μs = " + format_significant(w.friction_coefficient, 4) + ", SF = " +
-              format_significant(spec.safety_factor, 4) + ", θ1 = " + format_significant(w.tilt_accel_deg, 4) +
-              "°, θ2 = " + format_significant(w.tilt_decel_deg, 4) +
+      .note = "μs = " + format_significant(w.friction_coefficient, 4) +
+              ", SF = " + format_significant(spec.safety_factor, 4) + ", θ1 = " +
+              format_significant(w.tilt_accel_deg, 4) + "°, θ2 = " + format_significant(w.tilt_decel_deg, 4) +
               "°, m = " + format_significant(w.mass, 4) + " kg, F_D = " + format_significant(w.drag, 4) +
               " N. The paper's figures: its results imply 1709 mm/s² and 2.591 rad/s²; §4.1 puts the "
               "decelerating threshold about 20 mm/s² below the accelerating one."};
@@ -49,6 +51,7 @@ ReportTable slip_table(const StudySpec& spec, const std::vector<MoveStudy>& move
              percent_difference(friction.acceleration, paper::kLinearSlipLimit)});
   add_rotation_limits(t, moves);
   add_tilt_thresholds(t, moves);
+  add_headings(t, "mm");
   return t;
 }
 
@@ -74,13 +77,15 @@ ReportTable asymmetric_table(const MoveStudy& m) {
                ratios_text(b->decel().ratios()), c.metrics.travel_time, c.metrics.peak_acceleration,
                c.metrics.peak_deceleration, c.metrics.peak_jerk, cell(printed)});
   }
+  add_headings(t, move.unit());
   return t;
 }
 
 }  // namespace
 
 ReportSection slip_section(const StudySpec& spec, const std::vector<MoveStudy>& moves) {
-  ReportSection slip{.id = "slip", .title = "3. Slip thresholds and the asymmetric design (Table 8, Table 9)"};
+  ReportSection slip{.id = "slip",
+                     .title = "3. Slip thresholds and the asymmetric design (Table 8, Table 9)"};
   slip.tables.push_back(slip_table(spec, moves));
   for (const MoveStudy& m : moves) {
     if (m.move->asymmetric) slip.tables.push_back(asymmetric_table(m));

@@ -35,7 +35,8 @@ const Candidate* runner_up(const MoveStudy& m) {
 
 std::string recommendation_text(const MoveStudy& m) {
   const Candidate& best = m.candidates[*m.recommended];
-  std::string text = best.name + " settles in " + format_significant(*best.sim.settling_time * 1000.0, 3) + " ms";
+  std::string text =
+      best.name + " settles in " + format_significant(*best.sim.settling_time * 1000.0, 3) + " ms";
   if (const Candidate* second = runner_up(m)) {
     text += " and finishes " +
             format_significant(*second->sim.move_and_settle() - *best.sim.move_and_settle(), 3) +
@@ -72,7 +73,8 @@ std::string model_caveat(const MoveStudy& m) {
   for (const auto& c : m.candidates) {
     if (!c.paper_settling) continue;
     const double measured = *c.paper_settling;
-    if (c.sim.settling_time && std::fabs(*c.sim.settling_time - measured) <= kModelAgreement * measured) continue;
+    if (c.sim.settling_time && std::fabs(*c.sim.settling_time - measured) <= kModelAgreement * measured)
+      continue;
     if (!c.sim.settling_time && measured > m.robot.settling.window) continue;  // both outlast the window
     parts += (parts.empty() ? "" : "; ") + c.name + " (measured " + format_significant(measured * 1000.0, 3) +
              " ms, model " +
@@ -92,10 +94,11 @@ std::string quintic_excess(const MoveStudy& m) {
   if (m.move->paper == PaperMove::kNone || !q) return {};
   const double peak = m.move->rotary() ? q->peak_slip_acceleration : q->metrics.peak_acceleration;
   const double limit = m.move->rotary() ? paper::kRotationSlipLimit : paper::kLinearSlipLimit;
-  return "The paper's quintic profile for the " + m.move->name + " move peaks at " + format_significant(peak, 5) +
-         " " + m.move->unit() + "/s² when computed exactly: " +
-         format_significant(percent_difference(peak, limit), 3) + " % " + (peak > limit ? "over" : "under") +
-         " its own limit of " + format_significant(limit, 4) + " " + m.move->unit() + "/s².";
+  return "The paper's quintic profile for the " + m.move->name + " move peaks at " +
+         format_significant(peak, 5) + " " + m.move->unit() +
+         "/s² when computed exactly: " + format_significant(percent_difference(peak, limit), 3) + " % " +
+         (peak > limit ? "over" : "under") + " its own limit of " + format_significant(limit, 4) + " " +
+         m.move->unit() + "/s².";
 }
 
 ReportTable recommendation_table(const std::vector<MoveStudy>& moves) {
