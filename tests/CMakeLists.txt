@@ -33,8 +33,19 @@ add_executable(takt_tests
   report/table_test.cpp
   report/figure_test.cpp
   spec/study_file_test.cpp
+  study/study_steps_test.cpp
+  io/toml_reader_test.cpp
+  io/atomic_file_test.cpp
+  export/trajectory_csv_test.cpp
+  report/html_report_test.cpp
+  math/bisection_test.cpp
+  sim/discrete_lti_test.cpp
+  sim/robot_model_test.cpp
+  design/bezier_design_test.cpp
+  design/time_optimal_design_test.cpp
 )
-target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The study's steps and sections are the library's own (src/study/*.hpp); their tests reach them there.
+target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(takt_tests PRIVATE takt GTest::gtest GTest::gmock rapidcheck Eigen3::Eigen)
 target_compile_definitions(takt_tests PRIVATE TAKT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 include(GoogleTest)

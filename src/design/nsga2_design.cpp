@@ -22,7 +22,6 @@ namespace {
 
 // Far above any feasible objective (seconds, unit/s³) yet leaving v resolvable to ~1e-12.
 constexpr double kPenalty = 1e30;
-constexpr int kMaxThreads = 256;
 
 Objectives score(const DesignEvaluation& e) {
   if (e.feasible()) return e.objectives;
@@ -142,7 +141,7 @@ void OptimizerOptions::validate() const {
   }
   if (generations < 1)
     throw InputError("optimizer.generations must be >= 1 (got " + std::to_string(generations) + ")");
-  if (threads < 1 || threads > kMaxThreads) {
+  if (threads < 1 || threads > OptimizerOptions::kMaxThreads) {
     throw InputError("optimizer.threads must be from 1 to 256 (got " + std::to_string(threads) + ")");
   }
 }

@@ -18,7 +18,6 @@ namespace {
 constexpr long long kMinPopulation = 8;  // NSGA-II needs a few parents per front
 constexpr long long kMaxPopulation = 100000;
 constexpr long long kMaxGenerations = 1000000;
-constexpr long long kMaxThreads = 256;
 constexpr long long kMaxRobustPoints = 101;
 constexpr int kDefaultDegree = 3;  // the paper's cubic, when a spec names no degree
 
@@ -107,7 +106,7 @@ void read_optimizer(TomlReader& opt, DesignSpec& spec) {
   o.population = integer_in(opt, "population", kMinPopulation, kMaxPopulation, o.population);
   o.generations = integer_in(opt, "generations", 1, kMaxGenerations, o.generations);
   o.seed = unsigned(integer_in(opt, "seed", 0, std::numeric_limits<int>::max(), o.seed));
-  o.threads = integer_in(opt, "threads", 1, kMaxThreads, o.threads);
+  o.threads = integer_in(opt, "threads", 1, OptimizerOptions::kMaxThreads, o.threads);
   if (opt.has("jerk_model")) {
     spec.jerk_model = opt.choice("jerk_model", kJerkModels);
     if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface &&

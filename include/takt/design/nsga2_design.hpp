@@ -14,6 +14,7 @@ struct OptimizerOptions {
   int generations = 250;
   unsigned seed = 1;
   int threads = 1;  ///< fitness evaluations in parallel; results do not depend on it
+  static constexpr int kMaxThreads = 256;
 
   /// Throws InputError naming the option at fault.
   void validate() const;
