@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "support/input_error.hpp"
+#include "support/paper_moves.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 
 namespace takt {
@@ -11,15 +12,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// The paper's linear move under its Eq 6 limit.
-constexpr DesignLimits kLinear{.distance = 680.0,
-                               .velocity = 800.0,
-                               .motor_time_constant = 0.42,
-                               .acceleration = 1709.0,
-                               .deceleration = 1709.0};
-
 TEST(BezierDesignProblem, BoundsAreTheMotorRangesOfEq7) {
-  const BezierDesignProblem p(kLinear, default_ramp_bounds(3), std::nullopt);
+  const BezierDesignProblem p(test::kPaperLinearLimits, default_ramp_bounds(3), std::nullopt);
   const auto [lo, hi] = p.bounds();
   ASSERT_EQ(p.dimension(), 3u);  // x1, x2, x3
   EXPECT_EQ(lo[0], 0.42);
@@ -29,7 +23,7 @@ TEST(BezierDesignProblem, BoundsAreTheMotorRangesOfEq7) {
 }
 
 TEST(BezierDesignProblem, EvaluatesTheTravelTimeOfEq3AndTheExactPeaks) {
-  const BezierDesignProblem p(kLinear, default_ramp_bounds(3), std::nullopt);
+  const BezierDesignProblem p(test::kPaperLinearLimits, default_ramp_bounds(3), std::nullopt);
   const std::vector<double> x = {1.0469, 647.8219, 0.4032};  // the paper's Table 5 cubic
   const DesignEvaluation e = p.evaluate(x);
   EXPECT_NEAR(e.travel_time, 1.0469 + 680.0 / 647.8219, 1e-12);  // f1 = x1 + S/x2
@@ -40,7 +34,7 @@ TEST(BezierDesignProblem, EvaluatesTheTravelTimeOfEq3AndTheExactPeaks) {
 }
 
 TEST(BezierDesignProblem, ViolationsGrowWithTheExcess) {
-  const BezierDesignProblem p(kLinear, default_ramp_bounds(3), std::nullopt);
+  const BezierDesignProblem p(test::kPaperLinearLimits, default_ramp_bounds(3), std::nullopt);
   const DesignEvaluation a_little = p.evaluate({0.5, 700.0, 0.4});
   const DesignEvaluation a_lot = p.evaluate({0.43, 800.0, 0.4});
   EXPECT_FALSE(a_little.feasible());
@@ -48,7 +42,7 @@ TEST(BezierDesignProblem, ViolationsGrowWithTheExcess) {
 }
 
 TEST(BezierDesignProblem, InfeasibleLimitsAreRefusedWithTheCause) {
-  DesignLimits slow = kLinear;
+  DesignLimits slow = test::kPaperLinearLimits;
   slow.velocity = 100.0;
   EXPECT_THAT(
       test::input_error_of([&] { (void)BezierDesignProblem(slow, default_ramp_bounds(3), std::nullopt); }),

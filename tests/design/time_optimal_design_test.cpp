@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "support/input_error.hpp"
+#include "support/paper_moves.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/sim/settling_model.hpp"
 
@@ -12,11 +13,12 @@ namespace {
 
 using ::testing::HasSubstr;
 
-constexpr DesignLimits kLinear{.distance = 680.0,
-                               .velocity = 800.0,
-                               .motor_time_constant = 0.42,
-                               .acceleration = 1709.0,
-                               .deceleration = 1600.0};
+// The paper's linear move with a lower deceleration threshold, as the tilt gives.
+constexpr DesignLimits kLinear = [] {
+  DesignLimits l = test::kPaperLinearLimits;
+  l.deceleration = 1600.0;
+  return l;
+}();
 
 std::shared_ptr<const SettlingObjective> nominal() {
   return std::make_shared<const SettlingObjective>(default_robot(), std::nullopt,

@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "support/files.hpp"
 #include "support/input_error.hpp"
 #include "takt/io/sha256.hpp"
 #include "takt/io/trajectory_check.hpp"
@@ -29,13 +29,6 @@ Profile move() {
           trapezoid_profile(100.0, {.velocity = 200.0, .acceleration = 1000.0, .deceleration = 800.0})};
 }
 
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string check_error(const std::string& csv, const TrajectoryLimits& limits = {}) {
   std::istringstream in(csv);
   return test::input_error_of([&] { (void)check_trajectory(in, "m.csv", std::nullopt, limits); });
@@ -44,10 +37,9 @@ std::string check_error(const std::string& csv, const TrajectoryLimits& limits =
 class TrajectoryCsv : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("takt-trajectory-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = test::scratch_folder("trajectory");
     written_ = write_trajectory_csv(move(), kRate, dir_ / "m.csv");
-    text_ = text_of(dir_ / "m.csv");
+    text_ = test::text_of(dir_ / "m.csv");
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;

@@ -5,9 +5,8 @@
 #include <sys/stat.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "support/files.hpp"
 #include "support/input_error.hpp"
 
 namespace takt {
@@ -16,27 +15,12 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-// A fresh, empty folder of this test's own.
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("takt-atomic-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string contents(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::size_t entries(const fs::path& dir) {
   return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
 TEST(AtomicFile, TheTargetAppearsOnlyOnCommit) {
-  const fs::path dir = scratch("commit");
+  const fs::path dir = test::scratch_folder("atomic-commit");
   const fs::path target = dir / "out.csv";
   {
     AtomicFile file(target, "--out");
@@ -46,26 +30,26 @@ TEST(AtomicFile, TheTargetAppearsOnlyOnCommit) {
     file.write("1,2\n");
     file.commit();
   }
-  EXPECT_EQ(contents(target), "a,b\n1,2\n");
+  EXPECT_EQ(test::text_of(target), "a,b\n1,2\n");
   EXPECT_EQ(entries(dir), 1u);
   fs::remove_all(dir);
 }
 
 TEST(AtomicFile, UncommittedLeavesThePreviousFileAndNoTemporary) {
-  const fs::path dir = scratch("abandon");
+  const fs::path dir = test::scratch_folder("atomic-abandon");
   const fs::path target = dir / "out.csv";
   write_file_atomically(target, "previous\n", "--out");
   {
     AtomicFile file(target, "--out");
     file.write("half of a new fi");
   }  // destroyed uncommitted, as when an error unwinds the export
-  EXPECT_EQ(contents(target), "previous\n");
+  EXPECT_EQ(test::text_of(target), "previous\n");
   EXPECT_EQ(entries(dir), 1u);
   fs::remove_all(dir);
 }
 
 TEST(AtomicFile, KeepsTheUmasksPermissions) {
-  const fs::path dir = scratch("mode");
+  const fs::path dir = test::scratch_folder("atomic-mode");
   const mode_t mask = ::umask(0);
   ::umask(mask);
   write_file_atomically(dir / "f", "x", "--out");
@@ -78,7 +62,7 @@ TEST(AtomicFile, KeepsTheUmasksPermissions) {
 TEST(AtomicFile, AFolderThatCannotTakeTheFileIsAnInputErrorNamingTheOption) {
   EXPECT_THAT(test::input_error_of([] { AtomicFile f("/nonexistent-folder/x.csv", "--out"); }),
               HasSubstr("--out: cannot create a file in '/nonexistent-folder'"));
-  const fs::path dir = scratch("folder");
+  const fs::path dir = test::scratch_folder("atomic-folder");
   write_file_atomically(dir / "plain", "x", "--out");
   EXPECT_THAT(test::input_error_of([&] { create_output_folder(dir / "plain" / "sub", "--out"); }),
               HasSubstr("--out: cannot create folder"));

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "support/files.hpp"
 
 namespace takt {
 namespace {
@@ -25,13 +25,6 @@ Report small_report() {
   return r;
 }
 
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(HtmlReport, OnePageWithEscapedTextNavigationAndLocalLinksOnly) {
   const std::string html = report_html(small_report(), false);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
@@ -47,14 +40,13 @@ TEST(HtmlReport, OnePageWithEscapedTextNavigationAndLocalLinksOnly) {
 }
 
 TEST(HtmlReport, WritesTablesFigureDataExtraFilesAndThePageLast) {
-  const fs::path dir = fs::temp_directory_path() / ("takt-report-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = test::scratch_folder("report") / "out";
   write_report(small_report(), dir, false);
-  EXPECT_EQ(text_of(dir / "tables" / "speeds.csv"), "profile,travel_time\na,1.25\n");
+  EXPECT_EQ(test::text_of(dir / "tables" / "speeds.csv"), "profile,travel_time\na,1.25\n");
   EXPECT_TRUE(fs::exists(dir / "figures" / "curve.csv"));
-  EXPECT_EQ(text_of(dir / "summary.json"), "{}\n");
-  EXPECT_EQ(text_of(dir / "index.html"), report_html(small_report(), false));
-  fs::remove_all(dir);
+  EXPECT_EQ(test::text_of(dir / "summary.json"), "{}\n");
+  EXPECT_EQ(test::text_of(dir / "index.html"), report_html(small_report(), false));
+  fs::remove_all(dir.parent_path());
 }
 
 TEST(HtmlReport, DuplicateOrUnsafeIdsAreBugs) {

@@ -6,21 +6,15 @@
 #include <numbers>
 #include <sstream>
 
+#include "support/files.hpp"
 #include "support/input_error.hpp"
 #include "takt/spec/robot_file.hpp"
 
 namespace takt {
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(StudySpec, TheBuiltInStudyIsExamplesStudyToml) {
-  EXPECT_EQ(default_study_text(), read(TAKT_EXAMPLES_DIR "/study.toml"));
+  EXPECT_EQ(default_study_text(), test::text_of(TAKT_EXAMPLES_DIR "/study.toml"));
 }
 
 TEST(StudySpec, TheDefaultIsThePapersCase) {
