@@ -39,8 +39,9 @@ CLI::App* add_spectrum(CLI::App& app, SpectrumOptions& options) {
   cmd->add_option("--signal", options.signal, "velocity (default) or acceleration")
       ->check(CLI::IsMember({"velocity", "acceleration"}));
   cmd->add_option("--band", options.band, "Band F1:F2 [Hz], e.g. 11.5:12.5")->required();
-  cmd->add_option("--rate", options.rate, "Sampling rate [Hz] (default 1000)");
-  cmd->add_option("--resolution", options.resolution, "Zero-pad to this bin width [Hz] (default 0.01)");
+  cmd->add_option("--rate", options.rate, "Sampling rate [Hz]")->capture_default_str();
+  cmd->add_option("--resolution", options.resolution, "Zero-pad to this bin width [Hz]")
+      ->capture_default_str();
   cmd->add_flag("--hann", options.hann, "Apply a Hann window (a rest-to-rest profile needs none)");
   cmd->add_option("--out", options.out, "Folder for spectrum.csv (frequency,energy)");
   return cmd;

@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "takt/sim/spectrum.hpp"
+
 namespace takt::cli {
 
 struct SpectrumOptions {
@@ -10,8 +12,8 @@ struct SpectrumOptions {
   std::string signal = "velocity";
   std::string band;
   std::string out;
-  double rate = 1000.0;
-  double resolution = 0.01;
+  double rate = kProfileSpectrumRate;
+  double resolution = kProfileSpectrumResolution;
   bool hann = false;
 };
 

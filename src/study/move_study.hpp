@@ -24,8 +24,8 @@ namespace takt::study {
 // What the study reads off every simulation (docs/method.md §5), for the steps and the sections.
 inline constexpr double kWideBand[2] = {11.5, 12.5};    ///< Hz, the paper's Riemann sum (§3.3)
 inline constexpr double kNarrowBand[2] = {11.9, 12.1};  ///< Hz, Table 7
-inline constexpr double kSpectrumResolution = 0.01;     ///< Hz, zero padding of the spectra
-inline constexpr double kInputRate = 1000.0;            ///< Hz, sampling of the input profiles' spectra
+inline constexpr double kSpectrumResolution = kProfileSpectrumResolution;  ///< Hz, zero padding
+inline constexpr double kInputRate = kProfileSpectrumRate;  ///< Hz, sampling of the input profiles' spectra
 
 /// Where a candidate comes from: the paper's published parameters, one of the study's designs, or a
 /// comparator built to match them.

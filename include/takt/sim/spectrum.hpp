@@ -15,6 +15,11 @@ struct Spectrum {
 };
 
 /// Options for energy_spectrum.
+/// How a profile's own spectrum is taken when nothing else is asked (`takt spectrum`, the study's
+/// Table 7): the command sampled at 1 kHz, zero-padded to 0.01 Hz bins.
+inline constexpr double kProfileSpectrumRate = 1000.0;      ///< [Hz]
+inline constexpr double kProfileSpectrumResolution = 0.01;  ///< [Hz]
+
 struct SpectrumOptions {
   bool hann = true;         ///< apply a Hann window to each segment (the paper: to each 500 ms record)
   double resolution = 0.0;  ///< zero-pad to at most this bin width [Hz]; 0: no padding beyond a power of 2
