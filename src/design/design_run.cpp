@@ -64,9 +64,9 @@ DesignRun run_time_optimal(const DesignSpec& spec, const std::string& source, co
                 .front = std::move(front),
                 .knee = problem->profile(knee_x),
                 .knee_limits = TimeOptimalDesignProblem::motion_limits(knee_x),
-                .jerk_model = "exact",
+                .jerk_model = std::string(name_of(kJerkModels, DesignSpec::JerkModel::kExact)),
                 .method = "time-optimal",
-                .objective = "move-and-settle",
+                .objective = std::string(name_of(kObjectives, DesignSpec::Objective::kMoveAndSettle)),
                 .best_profile = problem->profile(best_x),
                 .best_limits = TimeOptimalDesignProblem::motion_limits(best_x),
                 .robot = robot};
@@ -135,9 +135,12 @@ DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std:
                 .front = std::move(front),
                 .decel_front = std::move(decel_front),
                 .knee = Profile(problem.profile(knee_x)),
-                .jerk_model = problem.uses_jerk_surface() ? "response-surface" : "exact",
+                .jerk_model = std::string(name_of(kJerkModels, problem.uses_jerk_surface()
+                                                                   ? DesignSpec::JerkModel::kResponseSurface
+                                                                   : DesignSpec::JerkModel::kExact)),
                 .method = !spec.decel ? "symmetric" : (paper ? "paper" : "joint"),
-                .objective = settling ? "move-and-settle" : "jerk",
+                .objective = std::string(name_of(kObjectives, settling ? DesignSpec::Objective::kMoveAndSettle
+                                                                       : DesignSpec::Objective::kJerk)),
                 .best_profile = Profile(problem.profile(best_x)),
                 .robot = robot};
   finish(run, settling);
