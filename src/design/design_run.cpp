@@ -98,8 +98,8 @@ DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std:
       z.push_back(run.coded);
       jerk.push_back(run.grid_peak_jerk);
     }
-    problem.use_jerk_surface(
-        {pool_response_surface(z, jerk), {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}, 650.0});
+    problem.use_jerk_surface({.surface = pool_response_surface(z, jerk),
+                              .factors = {kPaperQuinticFactors.begin(), kPaperQuinticFactors.end()}});
   }
   const bool paper = spec.decel && spec.decel_method == DesignSpec::DecelMethod::kPaper;
   std::optional<PaperAsymmetricDesign> combined;

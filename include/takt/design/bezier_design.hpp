@@ -10,6 +10,7 @@
 #include "takt/design/central_composite.hpp"
 #include "takt/design/design_problem.hpp"
 #include "takt/design/pareto.hpp"
+#include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/design/response_surface.hpp"
 #include "takt/design/settling_objective.hpp"
 #include "takt/profile/bezier_profile.hpp"
@@ -49,7 +50,9 @@ struct DesignLimits {
 struct JerkSurfaceModel {
   ResponseSurface surface;
   std::vector<CodedFactor> factors;  ///< one per accel ratio
-  double reference = 650.0;          ///< x2/x1² of the experiment [unit/s³]
+  double reference =
+      kPaperExperimentVelocity /
+      (kPaperExperimentRampTime * kPaperExperimentRampTime);  ///< x2/x1² of the experiment [unit/s³]
 };
 
 /// The paper's design problem (§2.3) for a Bezier profile of any degree pair: decision variables

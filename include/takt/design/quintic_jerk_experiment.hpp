@@ -21,12 +21,17 @@ struct JerkExperimentRun {
 };
 
 /// The paper's coding: x3 = 0.30 + 0.10·z1, x4 = 0.45 + 0.15·z2, x5 = 0.30 + 0.10·z3.
+/// The ramp the paper's experiment ran: x1 = 1 s, x2 = 650 mm/s (§2.2).
+inline constexpr double kPaperExperimentRampTime = 1.0;    ///< [s]
+inline constexpr double kPaperExperimentVelocity = 650.0;  ///< [mm/s]
+
 inline const std::array<CodedFactor, 3> kPaperQuinticFactors = {{{0.30, 0.10}, {0.45, 0.15}, {0.30, 0.10}}};
 
 /// Runs the central composite design on a quintic ramp of time x1 [s] and velocity x2 [unit/s]
 /// (the paper: x1 = 1 s, x2 = 650 mm/s, so x2/x1² = 650).
 [[nodiscard]] std::vector<JerkExperimentRun> quintic_jerk_experiment(
     const CentralCompositeDesign& design = {},
-    const std::array<CodedFactor, 3>& factors = kPaperQuinticFactors, double x1 = 1.0, double x2 = 650.0);
+    const std::array<CodedFactor, 3>& factors = kPaperQuinticFactors, double x1 = kPaperExperimentRampTime,
+    double x2 = kPaperExperimentVelocity);
 
 }  // namespace takt
