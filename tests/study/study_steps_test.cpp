@@ -95,6 +95,25 @@ TEST(StudySteps, ComparatorsMatchTheirBaseAndTheShaperDelaysTheTimeOptimal) {
   EXPECT_LE(shaped->metrics.peak_acceleration, optimal->metrics.peak_acceleration * (1 + 1e-12));
 }
 
+TEST(StudySteps, AsymmetricDesignsKeepTheTiltThresholdsBothWays) {
+  const StudySpec spec = small_study();
+  const StudyMove& move = move_named(spec, "linear");
+  ASSERT_TRUE(move.asymmetric.has_value());
+  const auto [accel_degree, decel_degree] = *move.asymmetric;
+  MoveStudy m = start_move(spec, move);
+  add_asymmetric_designs(spec, m, kQuiet);
+  ASSERT_EQ(m.asymmetric_fronts.size(), 1u);
+  for (const Role role : {Role::kAsymmetricPaperMethod, Role::kAsymmetricJoint}) {
+    const Candidate* c = find(m, {role, accel_degree, decel_degree});
+    ASSERT_NE(c, nullptr);
+    const BezierProfile& b = *c->profile.bezier();
+    EXPECT_EQ(b.accel().degree(), accel_degree);
+    EXPECT_EQ(b.decel().degree(), decel_degree);
+    EXPECT_LE(c->metrics.peak_acceleration, m.limits.safe.acceleration * (1 + 1e-9));
+    EXPECT_LE(c->metrics.peak_deceleration, m.limits.safe.deceleration * (1 + 1e-9));
+  }
+}
+
 // A candidate with the figures the verdicts read, and nothing else.
 Candidate judged(const std::string& name, double slip_factor, std::optional<double> settling,
                  double slip = 0.0) {
