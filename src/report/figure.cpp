@@ -121,11 +121,13 @@ std::string xy_plots(const ReportFigure& f, const std::filesystem::path& csv) {
 
 std::string bar_plots(const ReportFigure& f, const std::filesystem::path& csv) {
   std::ostringstream gp;
-  gp << "set title " << quoted(f.title) << " offset 0,2\nset ylabel " << quoted(f.bar_label) << "\nunset xlabel\n"
+  gp << "set title " << quoted(f.title) << " offset 0,2\nset ylabel " << quoted(f.bar_label)
+     << "\nunset xlabel\n"
      << "set style data histograms\nset style histogram clustered gap 1\n"
      << "set style fill solid 0.85 border -1\nset boxwidth 0.9\nset yrange [0:*]\n"
      << "set lmargin 26\nset rmargin 4\nset bmargin 21\n"
-     << "set xtics rotate by 50 right nomirror\nset tmargin 5\nset key at graph 0.5, graph 1.02 center bottom horizontal Left reverse\n"
+     << "set xtics rotate by 50 right nomirror\nset tmargin 5\nset key at graph 0.5, graph 1.02 center "
+        "bottom horizontal Left reverse\n"
      << "set grid ytics\nplot ";
   for (std::size_t i = 0; i < f.series.size(); ++i) {
     gp << (i ? ", " : "") << (i ? std::string("\"\"") : quoted(csv.string())) << " using " << (i + 2)

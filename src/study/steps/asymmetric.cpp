@@ -13,8 +13,9 @@ void add_asymmetric_designs(const StudySpec& spec, MoveStudy& m, const StudyProg
                                     default_ramp_bounds(decel_degree));
   progress("design " + move.name + ": " + pair + " Bezier, the paper's method");
   const PaperAsymmetricDesign paper_way = design_paper_asymmetric(problem, spec.optimizer);
-  add_candidate(m, pair + " design (paper's method)", {Role::kAsymmetricPaperMethod, accel_degree, decel_degree},
-                Origin::kDesign, Profile(problem.profile(paper_way.x)));
+  add_candidate(m, pair + " design (paper's method)",
+                {Role::kAsymmetricPaperMethod, accel_degree, decel_degree}, Origin::kDesign,
+                Profile(problem.profile(paper_way.x)));
   progress("design " + move.name + ": " + pair + " Bezier, joint optimization");
   DesignResult joint = design_nsga2(problem, spec.optimizer);
   add_candidate(m, pair + " design (joint)", {Role::kAsymmetricJoint, accel_degree, decel_degree},

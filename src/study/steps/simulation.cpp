@@ -31,14 +31,16 @@ void measure_spectra(Candidate& c, const RobotModel& robot) {
   c.residual_narrow = band_energy(c.residual_spectrum, kNarrowBand[0], kNarrowBand[1]);
   std::vector<double> velocity;
   for (const Sample& s : sample(c.profile, kInputRate)) velocity.push_back(s.state.velocity);
-  const Spectrum input = energy_spectrum({velocity}, kInputRate, {.hann = false, .resolution = kSpectrumResolution});
+  const Spectrum input =
+      energy_spectrum({velocity}, kInputRate, {.hann = false, .resolution = kSpectrumResolution});
   c.input_narrow = band_energy(input, kNarrowBand[0], kNarrowBand[1]);
 }
 
 Verdict judge(const Candidate& c, double safety_factor) {
   if (c.slip_factor < safety_factor * (1.0 - kSlipTolerance))
     return {.kind = Verdict::Kind::kSlipMargin, .value = c.slip_factor, .required = safety_factor};
-  if (c.sim.wafer_slip > kWaferSlipTolerance) return {.kind = Verdict::Kind::kWaferSlips, .value = c.sim.wafer_slip};
+  if (c.sim.wafer_slip > kWaferSlipTolerance)
+    return {.kind = Verdict::Kind::kWaferSlips, .value = c.sim.wafer_slip};
   if (!c.sim.settling_time) return {.kind = Verdict::Kind::kNotSettled};
   return {.kind = Verdict::Kind::kEligible};
 }
