@@ -147,15 +147,15 @@ void TomlReader::reject_unknown(std::string_view context,
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
       throw std::logic_error("the reader of '" + field(key) + "' read a key its allowed list lacks");
   }
-  std::string list = "(allowed: ";
-  for (auto it = allowed.begin(); it != allowed.end(); ++it)
-    list += (it == allowed.begin() ? "" : ", ") + std::string(*it);
-  list += ")";
   for (const auto& [key, node] : *table_) {
-    if (!used_.contains(key.str())) {
-      throw InputError("unknown key '" + field(key.str()) + "' " +
-                       (context.empty() ? list : std::string(context) + " " + list));
-    }
+    if (used_.contains(key.str())) continue;
+    // Worded only for the message: a table read without fault builds no text.
+    std::string list = "(allowed: ";
+    for (auto it = allowed.begin(); it != allowed.end(); ++it)
+      list += (it == allowed.begin() ? "" : ", ") + std::string(*it);
+    list += ")";
+    throw InputError("unknown key '" + field(key.str()) + "' " +
+                     (context.empty() ? list : std::string(context) + " " + list));
   }
 }
 

@@ -5,15 +5,7 @@
 namespace takt::study {
 
 std::string_view to_string(Origin origin) {
-  switch (origin) {
-    case Origin::kPaper:
-      return "paper";
-    case Origin::kDesign:
-      return "design";
-    case Origin::kComparator:
-      return "comparator";
-  }
-  return "design";
+  return name_of(kOrigins, origin);
 }
 
 std::string verdict_text(const Verdict& verdict) {

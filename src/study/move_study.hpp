@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "paper_reference.hpp"
+#include "takt/choice.hpp"
 #include "takt/design/nsga2_design.hpp"
 #include "takt/ilc/learning_control.hpp"
 #include "takt/metrics/profile_metrics.hpp"
@@ -30,6 +31,10 @@ inline constexpr double kInputRate = kProfileSpectrumRate;  ///< Hz, sampling of
 /// Where a candidate comes from: the paper's published parameters, one of the study's designs, or a
 /// comparator built to match them.
 enum class Origin { kPaper, kDesign, kComparator };
+
+/// The origins' words in tables and summary.json.
+inline constexpr Choices<Origin, 3> kOrigins{
+    {{"paper", Origin::kPaper}, {"design", Origin::kDesign}, {"comparator", Origin::kComparator}}};
 
 /// The origin's word in tables and summary.json.
 [[nodiscard]] std::string_view to_string(Origin origin);

@@ -50,6 +50,7 @@ TEST(TimeOptimalDesignProblem, EvaluatesTheProfileItsLimitsMakeOnTheRobot) {
   EXPECT_LE(m.peak_deceleration, 1600.0 * (1 + 1e-12));
   EXPECT_NEAR(m.peak_jerk, 20000.0, 1e-9 * 20000.0);
   ASSERT_TRUE(e.move_and_settle.has_value());
+  EXPECT_GT(*e.move_and_settle, m.travel_time);  // the arm rings after the move: settling takes time
   EXPECT_DOUBLE_EQ(*e.move_and_settle, SettlingModel(default_robot()).predict(profile).move_and_settle());
   EXPECT_EQ(TimeOptimalDesignProblem::motion_limits(x).decel_jerk, 15000.0);
 }
