@@ -61,7 +61,11 @@ add_library(takt
   src/profile/sampling.cpp
   src/profile/input_shaper.cpp
   src/profile/shaped_profile.cpp
+  src/profile/synchronization.cpp
   src/physics/slip.cpp
+  src/coordinated/move.cpp
+  src/coordinated/wafer_extremes.cpp
+  src/coordinated/move_metrics.cpp
   src/metrics/ramp_extrema.cpp
   src/sim/robot_model.cpp
   src/sim/discrete_lti.cpp
@@ -84,8 +88,10 @@ add_library(takt
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp
   src/spec/profile_file.cpp
+  src/spec/move_file.cpp
   src/io/atomic_file.cpp
   src/export/trajectory_csv.cpp
+  src/export/move_csv.cpp
   src/io/csv_table.cpp
   src/spec/design_file.cpp
   src/spec/robot_file.cpp

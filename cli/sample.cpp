@@ -5,12 +5,16 @@
 #include <nlohmann/json.hpp>
 
 #include "takt/error.hpp"
+#include "takt/export/move_csv.hpp"
 #include "takt/export/trajectory_csv.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/sha256.hpp"
 #include "takt/io/trajectory_check.hpp"
 #include "takt/io/trajectory_manifest.hpp"
+#include "takt/io/toml_reader.hpp"
 #include "takt/metrics/profile_metrics.hpp"
+#include "takt/report/result_json.hpp"
+#include "takt/spec/move_file.hpp"
 #include "takt/spec/profile_file.hpp"
 
 namespace takt::cli {
@@ -19,7 +23,9 @@ CLI::App* add_sample(CLI::App& app, SampleOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "sample",
       "Write the trajectory as CSV (t,position,velocity,acceleration,jerk) at t = k/rate, with a last "
-      "row at exactly the travel time where position = distance. The file appears whole or not at all.");
+      "row at exactly the travel time where position = distance. A move file (docs/move-spec.md) gives "
+      "t,r,theta,z, the axes' velocities and accelerations, wafer_x, wafer_y, wafer_acceleration, slip_margin. "
+      "The file appears whole or not at all.");
   cmd->add_option("spec", options.spec, "Profile spec (TOML), see docs/profile-spec.md")->required();
   cmd->add_option("--rate", options.rate, "Sampling rate [Hz], e.g. 10000 for a 10 kHz servo")->required();
   cmd->add_option("--out", options.out, "Output CSV file")->required();
@@ -30,8 +36,39 @@ CLI::App* add_sample(CLI::App& app, SampleOptions& options) {
   return cmd;
 }
 
+namespace {
+
+// A move's sidecar: what was written and the move's exact wafer figures.
+std::string move_manifest(const SampleOptions& options, const Move& move, const TrajectoryExport& written) {
+  const nlohmann::ordered_json figures = move_metrics_json(move);
+  nlohmann::ordered_json m;
+  m["file"] = std::filesystem::path(options.out).filename().string();
+  m["kind"] = "move";
+  m["columns"] = kMoveCsvHeader;
+  m["rate"] = options.rate;
+  m["samples"] = written.samples;
+  m["travel_time"] = written.travel_time;
+  m["sha256"] = written.sha256;
+  m["spec_sha256"] = sha256_of_file(options.spec);
+  m["target"] = {{"r", move.target()[Axis::kR]}, {"theta", move.target()[Axis::kTheta]}, {"z", move.target()[Axis::kZ]}};
+  for (const char* key : {"sync", "peak_wafer_acceleration", "peak_wafer_acceleration_time", "min_slip_margin", "slip_ok"})
+    m[key] = figures[key];
+  return m.dump(2) + "\n";
+}
+
+int sample_move(const SampleOptions& options, const Move& move) {
+  const std::filesystem::path out(options.out);
+  const TrajectoryExport written = write_move_csv(move, options.rate, out);
+  if (options.sidecar) write_file_atomically(manifest_path(out), move_manifest(options, move, written), "--out");
+  return 0;
+}
+
+}  // namespace
+
 int run_sample(const SampleOptions& options) {
-  const Profile profile = load_profile_spec(options.spec);
+  const std::string text = read_text_file(options.spec);
+  if (is_move_text(text)) return sample_move(options, make_move(parse_move_spec(text, options.spec), options.spec));
+  const Profile profile = parse_profile_spec(text, options.spec);
   const std::filesystem::path out(options.out);
   const TrajectoryExport written = write_trajectory_csv(profile, options.rate, out);
   if (options.sidecar) {

@@ -3,9 +3,38 @@
 #include <cmath>
 #include <string>
 
+#include "takt/coordinated/move_metrics.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 
 namespace takt {
+
+nlohmann::ordered_json move_metrics_json(const Move& move) {
+  const MoveMetrics m = compute_move_metrics(move);
+  nlohmann::ordered_json out;
+  out["kind"] = "move";
+  out["travel_time"] = m.travel_time;
+  out["sync"] = name_of(kSyncs, move.sync());
+  nlohmann::ordered_json axes;
+  for (const Axis a : kAllAxes) {
+    const AxisMetrics& x = m.axes[a];
+    axes[std::string(to_string(a))] = {{"start_time", x.start_time},
+                                       {"travel_time", x.travel_time},
+                                       {"distance", x.distance},
+                                       {"peak_velocity", x.peak_velocity},
+                                       {"peak_acceleration", x.peak_acceleration},
+                                       {"peak_deceleration", x.peak_deceleration},
+                                       {"peak_jerk", json_number(x.peak_jerk)}};
+  }
+  out["axes"] = axes;
+  out["peak_wafer_acceleration"] = m.peak_wafer_acceleration;
+  out["peak_wafer_acceleration_time"] = m.peak_wafer_acceleration_time;
+  out["slip_limit"] = m.slip_limit;
+  out["min_slip_margin"] = m.min_slip_margin ? nlohmann::ordered_json(*m.min_slip_margin) : nullptr;
+  out["slip_ok"] = m.slip_ok;
+  out["friction_coefficient"] = move.wafer().friction_coefficient;
+  out["safety_factor"] = move.wafer().safety_factor;
+  return out;
+}
 
 nlohmann::ordered_json json_number(double value) {
   if (std::isfinite(value)) return value;

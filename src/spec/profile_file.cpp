@@ -7,8 +7,7 @@
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
 #include "takt/profile/scurve.hpp"
-#include "takt/profile/time_optimal.hpp"
-#include "takt/profile/trapezoid.hpp"
+#include "takt/profile/synchronization.hpp"
 
 namespace takt {
 namespace {
@@ -52,6 +51,13 @@ MotionLimits read_limits(TomlReader& root, std::string_view kind, bool with_jerk
   return l;
 }
 
+// Where a table places its move: a profile file gives `distance`; an axis of a move file has
+// `offset` instead and its distance from start and target.
+struct Placement {
+  std::string_view key;
+  std::optional<double> distance;
+};
+
 TomlReader required_table(TomlReader& root, std::string_view key, std::string_view kind) {
   auto table = root.table(key);
   if (!table)
@@ -62,11 +68,12 @@ TomlReader required_table(TomlReader& root, std::string_view key, std::string_vi
 
 // The accel ramp and the optional decel ramp of a bezier or scurve spec.
 template <class Ramp, class Read>
-std::pair<Ramp, std::optional<Ramp>> read_ramps(TomlReader& root, std::string_view kind, Read read) {
+std::pair<Ramp, std::optional<Ramp>> read_ramps(TomlReader& root, std::string_view kind, std::string_view place,
+                                                 Read read) {
   Ramp accel = read(required_table(root, "accel", kind), kind);
   std::optional<Ramp> decel;
   if (auto d = root.table("decel")) decel = read(*d, kind);
-  root.reject_unknown(context(kind), {"kind", "distance", "velocity", "accel", "decel", "shaper"});
+  root.reject_unknown(context(kind), {"kind", place, "velocity", "accel", "decel", "shaper"});
   return {std::move(accel), std::move(decel)};
 }
 
@@ -83,57 +90,59 @@ std::optional<InputShaper> read_shaper(TomlReader& root) {
   return shaper;
 }
 
-Profile build_base(TomlReader& root);
+SpecifiedProfile build_base(TomlReader& root, const Placement& place);
 
-Profile build(TomlReader& root) {
+SpecifiedProfile build(TomlReader& root, const Placement& place) {
   const std::optional<InputShaper> shaper = read_shaper(root);
-  Profile base = build_base(root);
-  if (!shaper) return base;
-  return Profile(ShapedProfile(std::make_shared<const Profile>(std::move(base)), *shaper));
+  SpecifiedProfile made = build_base(root, place);
+  if (shaper) made.profile = Profile(ShapedProfile(std::make_shared<const Profile>(std::move(made.profile)), *shaper));
+  return made;
 }
 
-Profile build_bezier(TomlReader& root, double distance) {
+Profile build_bezier(TomlReader& root, double distance, std::string_view place) {
   const std::string_view kind = to_string(ProfileKind::kBezier);
   const double velocity = root.number("velocity");
-  const auto [accel, decel] = read_ramps<RampShape>(root, kind, read_bezier_ramp);
+  const auto [accel, decel] = read_ramps<RampShape>(root, kind, place, read_bezier_ramp);
   return Profile(BezierProfile(distance, velocity, accel, decel));
 }
 
-Profile build_scurve(TomlReader& root, double distance) {
+Profile build_scurve(TomlReader& root, double distance, std::string_view place) {
   const std::string_view kind = to_string(ProfileKind::kSCurve);
   const double velocity = root.number("velocity");
-  const auto [accel, decel] = read_ramps<SCurveRamp>(root, kind, read_scurve_ramp);
+  const auto [accel, decel] = read_ramps<SCurveRamp>(root, kind, place, read_scurve_ramp);
   return {ProfileKind::kSCurve, scurve_profile(distance, velocity, accel, decel)};
 }
 
 // The kinds made from limits alone: time-optimal (with jerk limits) and trapezoid.
-Profile build_limited(TomlReader& root, ProfileKind kind, double distance) {
-  const bool time_optimal = kind == ProfileKind::kTimeOptimal;
-  const MotionLimits limits = read_limits(root, to_string(kind), time_optimal);
-  root.reject_unknown(context(to_string(kind)), {"kind", "distance", "limits", "shaper"});
-  if (time_optimal) return {kind, time_optimal_profile(distance, limits)};
-  return {kind, trapezoid_profile(distance, limits)};
+SpecifiedProfile build_limited(TomlReader& root, ProfileKind kind, double distance, std::string_view place) {
+  const MotionLimits limits = read_limits(root, to_string(kind), kind == ProfileKind::kTimeOptimal);
+  root.reject_unknown(context(to_string(kind)), {"kind", place, "limits", "shaper"});
+  return {limit_driven_profile(kind, distance, limits), limits};
 }
 
-Profile build_base(TomlReader& root) {
+SpecifiedProfile build_base(TomlReader& root, const Placement& place) {
   const ProfileKind kind = root.choice("kind", kProfileKinds);
-  const double distance = root.number("distance");
+  const double distance = place.distance ? *place.distance : root.number("distance");
   switch (kind) {
     case ProfileKind::kBezier:
-      return build_bezier(root, distance);
+      return {build_bezier(root, distance, place.key), std::nullopt};
     case ProfileKind::kSCurve:
-      return build_scurve(root, distance);
+      return {build_scurve(root, distance, place.key), std::nullopt};
     case ProfileKind::kTimeOptimal:
     case ProfileKind::kTrapezoid:
-      return build_limited(root, kind, distance);
+      return build_limited(root, kind, distance, place.key);
   }
-  return build_bezier(root, distance);  // unreachable: every kind is handled above
+  return {build_bezier(root, distance, place.key), std::nullopt};  // unreachable: every kind is handled above
 }
 
 }  // namespace
 
 Profile parse_profile_spec(std::string_view toml_text, std::string_view source) {
-  return read_toml(toml_text, source, [](TomlReader& root) { return build(root); });
+  return read_toml(toml_text, source, [](TomlReader& root) { return build(root, {"distance", std::nullopt}).profile; });
+}
+
+SpecifiedProfile read_axis_profile(TomlReader& table, double distance) {
+  return build(table, {"offset", distance});
 }
 
 namespace {

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "takt/coordinated/move.hpp"
 #include "takt/design/design_run.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/sim/simulation.hpp"
@@ -10,6 +11,10 @@ namespace takt {
 
 /// A profile's exact figures with the keys of `takt evaluate` (an unbounded jerk is null).
 nlohmann::ordered_json metrics_json(const Profile& profile);
+
+/// A coordinated move's exact figures with the keys of `takt evaluate` on a move file
+/// (docs/move-spec.md): travel time, sync, every axis, the wafer's peak acceleration and slip margin.
+nlohmann::ordered_json move_metrics_json(const Move& move);
 
 /// A simulation's figures with the keys of `takt simulate` (an unsettled time is null).
 nlohmann::ordered_json simulation_json(const SimulationResult& result);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -8,6 +9,14 @@
 #include "takt/profile/profile.hpp"
 
 namespace takt {
+
+class TomlReader;
+
+/// A profile as a table describes it, with the limits a limit-driven kind was made under.
+struct SpecifiedProfile {
+  Profile profile;
+  std::optional<MotionLimits> limits;
+};
 
 /// Builds the profile a TOML profile spec describes (format in docs/profile-spec.md). Throws
 /// InputError whose message starts with `source` and names the key at fault.
@@ -20,6 +29,10 @@ namespace takt {
 /// The profile spec of a time-optimal move under `limits` (what reads back as the same profile).
 [[nodiscard]] std::string format_time_optimal_spec(double distance, const MotionLimits& limits,
                                                    std::string_view comment = {});
+
+/// The profile of one axis of a move file (docs/move-spec.md): the keys of a profile spec, with
+/// `offset` (read by the caller) in place of `distance`, which is given.
+[[nodiscard]] SpecifiedProfile read_axis_profile(TomlReader& table, double distance);
 
 /// Reads and parses a profile spec file.
 [[nodiscard]] Profile load_profile_spec(const std::filesystem::path& path);

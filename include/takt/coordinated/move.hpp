@@ -1,0 +1,137 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "takt/choice.hpp"
+#include "takt/physics/slip.hpp"
+#include "takt/physics/wafer.hpp"
+#include "takt/physics/wafer_acceleration.hpp"
+#include "takt/profile/motion_limits.hpp"
+#include "takt/profile/profile.hpp"
+
+namespace takt {
+
+/// The axes of a polar R-θ-Z robot: radius r [mm], angle θ [rad], height z [mm] (positive up).
+enum class Axis { kR, kTheta, kZ };
+inline constexpr std::size_t kAxisCount = 3;
+inline constexpr Choices<Axis, kAxisCount> kAxes{{{"r", Axis::kR}, {"theta", Axis::kTheta}, {"z", Axis::kZ}}};
+inline constexpr std::array<Axis, kAxisCount> kAllAxes{Axis::kR, Axis::kTheta, Axis::kZ};
+
+/// How the axes of a move are timed together (docs/method.md §13, Ruckig's meanings): `time` — every
+/// axis ends when the slowest does; `phase` — one normalized profile for all, so the move is a
+/// straight line in (r, θ, z); `none` — each axis on its own profile from its own offset.
+enum class Sync { kTime, kPhase, kNone };
+inline constexpr Choices<Sync, 3> kSyncs{{{"time", Sync::kTime}, {"phase", Sync::kPhase}, {"none", Sync::kNone}}};
+
+/// A value per axis, indexed by Axis.
+template <class T>
+struct PerAxis {
+  std::array<T, kAxisCount> values{};
+  [[nodiscard]] T& operator[](Axis a) { return values[std::size_t(a)]; }
+  [[nodiscard]] const T& operator[](Axis a) const { return values[std::size_t(a)]; }
+};
+
+/// A pose of the wafer centre: r [mm] from the rotation axis, θ [rad], z [mm].
+using PolarPoint = PerAxis<double>;
+
+/// What holds the wafer: static friction on the blade, kept with a safety factor.
+struct SlipCondition {
+  double friction_coefficient = Wafer{}.friction_coefficient;
+  double safety_factor = kDefaultSafetyFactor;
+  double gravity = kStandardGravityMm;  ///< [mm/s²]
+  /// μ·g/SF: the horizontal acceleration allowed on a level, unaccelerated blade [mm/s²].
+  [[nodiscard]] double slip_limit() const { return friction_coefficient * gravity / safety_factor; }
+};
+
+/// One axis as a move file gives it: its profile over |target − start| (any kind, rest to rest), the
+/// limits a limit-driven kind was made under (for synchronizing it), and its start offset.
+struct AxisSpec {
+  Profile profile;
+  std::optional<MotionLimits> limits;
+  double offset = 0.0;  ///< [s] after the move's start; sync = none only
+};
+
+/// A coordinated move before synchronization: the file's content (docs/move-spec.md).
+struct MoveSpec {
+  PolarPoint start;
+  PolarPoint target;
+  Sync sync = Sync::kTime;
+  SlipCondition wafer;
+  PerAxis<std::optional<AxisSpec>> axes;  ///< none for an axis that stands still
+};
+
+/// One moving axis after synchronization: q(t) = start + scale·p(t − start_time), scale = ±1 for
+/// its own profile, Δ/|Δ_ref| when it follows the normalized phase profile.
+struct AxisMotion {
+  Profile profile;
+  double start = 0.0;
+  double scale = 1.0;
+  double start_time = 0.0;  ///< [s]
+};
+
+/// The state of every axis at one instant (absolute positions, signed rates) and the wafer's
+/// horizontal acceleration.
+struct MoveState {
+  PerAxis<State> axes;
+  WaferAcceleration wafer;
+};
+
+/// A synchronized rest-to-rest R-θ-Z move: a value, cheap to share across threads.
+class Move {
+ public:
+  /// Synchronizes the axes as `spec.sync` says. Throws InputError naming the key at fault ("sync",
+  /// "axis.theta.offset", "start.r", "wafer.safety_factor", …) when the spec cannot be synchronized.
+  explicit Move(const MoveSpec& spec);
+
+  [[nodiscard]] double duration() const { return duration_; }  ///< [s]
+  [[nodiscard]] Sync sync() const { return sync_; }
+  [[nodiscard]] const PolarPoint& start() const { return start_; }
+  [[nodiscard]] const PolarPoint& target() const { return target_; }
+  [[nodiscard]] const SlipCondition& wafer() const { return wafer_; }
+  /// The axis' motion, or nullptr when it stands still.
+  [[nodiscard]] const AxisMotion* axis(Axis a) const { return axes_[a] ? &*axes_[a] : nullptr; }
+
+  /// The state at time t [s]; before the start and after the end every axis is at rest.
+  [[nodiscard]] MoveState at(double t) const {
+    MoveState s;
+    for (const Axis a : kAllAxes) s.axes[a] = axis_state(a, t);
+    const State& r = s.axes[Axis::kR];
+    const State& th = s.axes[Axis::kTheta];
+    s.wafer = wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration});
+    return s;
+  }
+
+ private:
+  [[nodiscard]] State axis_state(Axis a, double t) const {
+    const std::optional<AxisMotion>& m = axes_[a];
+    if (!m) return {start_[a], 0.0, 0.0, 0.0};
+    const double local = t - m->start_time;
+    // At the end exactly at the target, whatever the rounding of start + scale·distance.
+    if (!(local < m->profile.duration())) return {target_[a], 0.0, 0.0, 0.0};
+    const State p = m->profile.at(local);
+    return {m->start + m->scale * p.position, m->scale * p.velocity, m->scale * p.acceleration,
+            m->scale * p.jerk};
+  }
+
+  PolarPoint start_;
+  PolarPoint target_;
+  Sync sync_ = Sync::kTime;
+  SlipCondition wafer_;
+  PerAxis<std::optional<AxisMotion>> axes_;
+  double duration_ = 0.0;
+};
+
+/// "r", "theta", "z".
+[[nodiscard]] inline std::string_view to_string(Axis a) {
+  return name_of(kAxes, a);
+}
+
+/// The key of an axis' table in a move file: "axis.r", "axis.theta", "axis.z".
+[[nodiscard]] inline std::string axis_field(Axis a) {
+  return "axis." + std::string(to_string(a));
+}
+
+}  // namespace takt

@@ -1,0 +1,26 @@
+#pragma once
+
+#include "takt/coordinated/move.hpp"
+
+namespace takt {
+
+/// The wafer's extremes over a whole move, found exactly (docs/method.md §13): the largest
+/// horizontal acceleration and the smallest slip margin μ·(g + z̈)/|a|.
+struct WaferExtremes {
+  double peak_acceleration = 0.0;  ///< max √(a_r² + a_θ²) [mm/s²]
+  double peak_time = 0.0;          ///< the earliest time of that maximum [s]
+  double min_margin = 0.0;         ///< +∞ when the wafer never accelerates; 0 where it lifts off
+  double min_margin_time = 0.0;    ///< [s]
+};
+
+/// Between the axes' breakpoints every constant-jerk axis (time-optimal, trapezoid, S-curve, and
+/// shaped ones) is a cubic in t, so |a|² is a polynomial and its extremes lie at the roots of its
+/// derivative or the ends; those are found as roots. Stretches where a Bezier axis moves are scanned
+/// densely and every local extreme refined by Brent's method to rounding. `gravity` replaces the
+/// move's g (the design scales a move in time by scaling g).
+[[nodiscard]] WaferExtremes wafer_extremes(const Move& move, double gravity);
+[[nodiscard]] inline WaferExtremes wafer_extremes(const Move& move) {
+  return wafer_extremes(move, move.wafer().gravity);
+}
+
+}  // namespace takt

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <string_view>
+
+#include "takt/coordinated/move.hpp"
+#include "takt/export/trajectory_csv.hpp"
+
+namespace takt {
+
+/// The columns of a sampled move, in order (docs/move-spec.md).
+inline constexpr std::string_view kMoveCsvHeader =
+    "t,r,theta,z,r_velocity,theta_velocity,z_velocity,r_acceleration,theta_acceleration,z_acceleration,"
+    "wafer_x,wafer_y,wafer_acceleration,slip_margin";
+inline constexpr std::size_t kMoveCsvColumns = 14;
+
+/// Calls f(t, row) for t = k/rate (every k/rate < T) and once at exactly t = T with every axis at
+/// its target; the row holds the CSV's columns. Throws InputError (naming `field`) on a bad rate or
+/// more than kMaxSamples rows.
+void for_each_move_row(const Move& move, double rate, std::string_view field,
+                       const std::function<void(const std::array<double, kMoveCsvColumns>&)>& f);
+
+/// Writes the rows of for_each_move_row as CSV, atomically; `final_position` of the result is r at
+/// the end. Throws InputError on a bad rate or a failed write.
+TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path);
+
+}  // namespace takt

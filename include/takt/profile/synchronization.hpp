@@ -1,0 +1,34 @@
+#pragma once
+
+#include <optional>
+
+#include "takt/profile/motion_limits.hpp"
+#include "takt/profile/profile.hpp"
+
+namespace takt {
+
+/// The same move run k times slower: p(t/k), so velocities scale by 1/k, accelerations by 1/k² and
+/// jerks by 1/k³. A Bezier profile keeps its shape (cruise velocity/k, ramp times ·k); a constant-jerk
+/// profile keeps its segments, stretched; a shaped profile scales its base and keeps its shaper.
+/// Throws InputError when the result leaves the valid ranges.
+[[nodiscard]] Profile time_scaled(const Profile& profile, double k);
+
+/// The profile rebuilt to last exactly `duration` [s] ≥ its own (time synchronization, docs/method.md
+/// §13). Limit-driven kinds (time-optimal, trapezoid) keep their acceleration and jerk limits in
+/// `limits` and get the one velocity limit below their peak that makes the travel time `duration`
+/// (the travel time falls strictly as that limit rises, so it is unique). Bezier and S-curve profiles
+/// are time-scaled. A shaper keeps its impulse times: the base is resynchronized to
+/// `duration` − the shaper's span. Throws InputError when `duration` is shorter than the profile or a
+/// limit-driven profile comes without its limits.
+[[nodiscard]] Profile with_travel_time(const Profile& profile, const std::optional<MotionLimits>& limits,
+                                       double duration);
+
+/// Is this a kind the time-optimal or trapezoid builder makes from limits alone?
+[[nodiscard]] inline bool limit_driven(ProfileKind kind) {
+  return kind == ProfileKind::kTimeOptimal || kind == ProfileKind::kTrapezoid;
+}
+
+/// The profile a limit-driven kind makes for a distance under limits.
+[[nodiscard]] Profile limit_driven_profile(ProfileKind kind, double distance, const MotionLimits& limits);
+
+}  // namespace takt

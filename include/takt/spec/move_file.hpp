@@ -1,0 +1,29 @@
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "takt/coordinated/move.hpp"
+
+namespace takt {
+
+/// Does this TOML text say `kind = "move"` at its root (docs/move-spec.md)? False for any other
+/// kind and for text that does not parse (its reader reports that).
+[[nodiscard]] bool is_move_text(std::string_view toml_text);
+
+/// The move spec a parsed move file holds; InputError "SOURCE: FIELD …" naming the key at fault.
+[[nodiscard]] MoveSpec read_move_spec(const toml::table& table, std::string_view source);
+[[nodiscard]] MoveSpec parse_move_spec(std::string_view toml_text, std::string_view source);
+/// Reads, parses and synchronizes a move file.
+[[nodiscard]] Move load_move(const std::filesystem::path& path);
+/// The synchronized move of a spec; InputError prefixed with `source`.
+[[nodiscard]] Move make_move(const MoveSpec& spec, std::string_view source);
+
+/// A move file for a spec whose moving axes are all time-optimal or trapezoid profiles without a
+/// shaper (what a design writes): reads back as the same move, numbers round-tripping exactly.
+[[nodiscard]] std::string format_move_spec(const MoveSpec& spec, std::string_view comment = {});
+
+}  // namespace takt

@@ -1,0 +1,166 @@
+#include "takt/coordinated/move.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "takt/error.hpp"
+#include "takt/profile/synchronization.hpp"
+#include "takt/profile/valid_ranges.hpp"
+
+namespace takt {
+namespace {
+
+void require_finite(const std::string& field, double value) {
+  if (!std::isfinite(value)) throw InputError(field + " must be a finite number (got " + format_number(value) + ")");
+}
+
+void validate_points(const MoveSpec& spec) {
+  for (const Axis a : kAllAxes) {
+    require_finite("start." + std::string(to_string(a)), spec.start[a]);
+    require_finite("target." + std::string(to_string(a)), spec.target[a]);
+  }
+  // Every profile kind moves monotonically from start to target, so the radius stays between them.
+  for (const auto& [point, name] : {std::pair{&spec.start, "start"}, {&spec.target, "target"}}) {
+    if ((*point)[Axis::kR] < 0.0)
+      throw InputError(std::string(name) + ".r must be >= 0 (a radius from the rotation axis; got " +
+                       format_number((*point)[Axis::kR]) + ")");
+  }
+}
+
+void validate_wafer(const SlipCondition& w) {
+  if (!(std::isfinite(w.friction_coefficient) && w.friction_coefficient > 0.0))
+    throw InputError("wafer.friction_coefficient must be a finite number > 0 (got " +
+                     format_number(w.friction_coefficient) + ")");
+  if (!(std::isfinite(w.safety_factor) && w.safety_factor >= 1.0))
+    throw InputError("wafer.safety_factor must be a finite number >= 1 (got " + format_number(w.safety_factor) +
+                     ")");
+  if (!(std::isfinite(w.gravity) && w.gravity > 0.0)) throw InputError("wafer.gravity must be > 0");
+}
+
+// Each moving axis' spec: a profile over |Δ|, an offset only where sync = none.
+void validate_axes(const MoveSpec& spec) {
+  for (const Axis a : kAllAxes) {
+    const std::optional<AxisSpec>& axis = spec.axes[a];
+    const double delta = std::abs(spec.target[a] - spec.start[a]);
+    if (!axis) {
+      if (delta > 0.0)
+        throw InputError(axis_field(a) + " is missing (the axis moves from start to target, so it needs a profile)");
+      continue;
+    }
+    if (delta == 0.0) throw InputError(axis_field(a) + ": the axis stands still (start = target), so it takes no profile");
+    const double tolerance = 1e-12 * delta;
+    if (std::abs(axis->profile.distance() - delta) > tolerance)
+      throw InputError(axis_field(a) + ": the profile's distance must be |target − start| = " + format_number(delta));
+    require_finite(axis_field(a) + ".offset", axis->offset);
+    if (axis->offset < 0.0)
+      throw InputError(axis_field(a) + ".offset must be >= 0 (got " + format_number(axis->offset) + ")");
+    if (axis->offset != 0.0 && spec.sync != Sync::kNone)
+      throw InputError(axis_field(a) + ".offset is only for sync = \"none\" (sync is \"" +
+                       std::string(name_of(kSyncs, spec.sync)) + "\")");
+  }
+}
+
+double direction(const MoveSpec& spec, Axis a) {
+  return spec.target[a] >= spec.start[a] ? 1.0 : -1.0;
+}
+
+using Axes = PerAxis<std::optional<AxisMotion>>;
+
+// Every axis ends when the slowest does: each is rebuilt for the longest travel time.
+void synchronize_time(const MoveSpec& spec, Axes& axes) {
+  double slowest = 0.0;
+  for (const Axis a : kAllAxes) {
+    if (axes[a]) slowest = std::max(slowest, axes[a]->profile.duration());
+  }
+  for (const Axis a : kAllAxes) {
+    if (axes[a]) axes[a]->profile = with_travel_time(axes[a]->profile, spec.axes[a]->limits, slowest);
+  }
+}
+
+std::optional<InputShaper> shaper_of(const Profile& p) {
+  if (const ShapedProfile* s = p.shaped()) return s->shaper();
+  return std::nullopt;
+}
+
+bool same(const std::optional<InputShaper>& a, const std::optional<InputShaper>& b) {
+  if (!a || !b) return !a && !b;
+  return a->kind == b->kind && a->frequency == b->frequency && a->damping == b->damping &&
+         a->tolerance == b->tolerance;
+}
+
+// Phase sync can make one normalized profile only from axes of one limit-driven kind with one shaper.
+void require_phase_compatible(const MoveSpec& spec, Axis reference) {
+  const Profile& ref = spec.axes[reference]->profile;
+  for (const Axis a : kAllAxes) {
+    if (!spec.axes[a]) continue;
+    const Profile& p = spec.axes[a]->profile;
+    if (!limit_driven(p.kind()) || p.kind() != ref.kind())
+      throw InputError("sync = \"phase\" needs every moving axis of one limit-driven kind (time-optimal or "
+                       "trapezoid): " + axis_field(reference) + " is " + std::string(to_string(ref.kind())) +
+                       ", " + axis_field(a) + " is " + std::string(to_string(p.kind())));
+    if (!spec.axes[a]->limits)
+      throw InputError("sync = \"phase\" needs the limits of " + axis_field(a) + "'s " +
+                       std::string(to_string(p.kind())) + " profile");
+    if (!same(shaper_of(p), shaper_of(ref)))
+      throw InputError("sync = \"phase\" needs the same [shaper] on every moving axis (" + axis_field(a) +
+                       " differs from " + axis_field(reference) + ")");
+  }
+}
+
+// The limits of the path parameter s ∈ [0, D] (D = |Δ| of the reference axis): each axis follows
+// Δ/D·s, so each of its limits allows s that limit·D/|Δ|; the tightest axis rules.
+MotionLimits path_limits(const MoveSpec& spec, Axis reference) {
+  const double d = std::abs(spec.target[reference] - spec.start[reference]);
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  MotionLimits l{kNone, kNone, kNone, kNone, kNone};
+  for (const Axis a : kAllAxes) {
+    if (!spec.axes[a]) continue;
+    const MotionLimits& m = *spec.axes[a]->limits;
+    const double share = d / std::abs(spec.target[a] - spec.start[a]);
+    l.velocity = std::min(l.velocity, m.velocity * share);
+    l.acceleration = std::min(l.acceleration, m.acceleration * share);
+    l.deceleration = std::min(l.deceleration, m.deceleration * share);
+    l.jerk = std::min(l.jerk, m.jerk * share);
+    l.decel_jerk = std::min(l.decel_jerk, m.decel_jerk * share);
+  }
+  return l;
+}
+
+// One time-optimal (or trapezoid) s(t) under the tightest scaled limits; each axis at start + Δ/D·s.
+void synchronize_phase(const MoveSpec& spec, Axes& axes) {
+  const Axis* first = std::find_if(kAllAxes.begin(), kAllAxes.end(), [&](Axis a) { return bool(spec.axes[a]); });
+  if (first == kAllAxes.end()) return;
+  const Axis reference = *first;
+  require_phase_compatible(spec, reference);
+  const double d = std::abs(spec.target[reference] - spec.start[reference]);
+  const Profile& ref = spec.axes[reference]->profile;
+  Profile s = limit_driven_profile(ref.kind(), d, path_limits(spec, reference));
+  if (const auto shaper = shaper_of(ref)) s = Profile(ShapedProfile(std::make_shared<const Profile>(s), *shaper));
+  for (const Axis a : kAllAxes) {
+    if (!axes[a]) continue;
+    axes[a]->profile = s;
+    axes[a]->scale = (spec.target[a] - spec.start[a]) / d;
+  }
+}
+
+}  // namespace
+
+Move::Move(const MoveSpec& spec)
+    : start_(spec.start), target_(spec.target), sync_(spec.sync), wafer_(spec.wafer) {
+  validate_points(spec);
+  validate_wafer(spec.wafer);
+  validate_axes(spec);
+  for (const Axis a : kAllAxes) {
+    if (const auto& axis = spec.axes[a])
+      axes_[a] = AxisMotion{axis->profile, spec.start[a], direction(spec, a), axis->offset};
+  }
+  if (sync_ == Sync::kTime) synchronize_time(spec, axes_);
+  if (sync_ == Sync::kPhase) synchronize_phase(spec, axes_);
+  for (const Axis a : kAllAxes) {
+    if (const auto& m = axes_[a]) duration_ = std::max(duration_, m->start_time + m->profile.duration());
+  }
+}
+
+}  // namespace takt

@@ -1,0 +1,197 @@
+#include "takt/coordinated/wafer_extremes.hpp"
+
+#include <algorithm>
+#include <array>
+#include <boost/math/tools/minima.hpp>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "takt/math/interval_roots.hpp"
+#include "takt/math/polynomial.hpp"
+
+namespace takt {
+namespace {
+
+// Points per smooth stretch where a Bezier axis moves, before each local extreme is refined.
+constexpr int kScanPoints = 64;
+// Brent's method locates an extreme to √ε in t, which gives its value to rounding.
+constexpr int kBrentBits = std::numeric_limits<double>::digits / 2;
+constexpr std::uintmax_t kMaxBrentIterations = 100;
+// Values this close to the extreme count as reaching it (for "the earliest time" under rounding).
+constexpr double kTieShare = 1e-12;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Is the profile's position a cubic in t near t (a constant-jerk piece, a Bezier profile's rest or
+// cruise), rather than inside a Bezier ramp, whose time is a polynomial of its own parameter?
+bool cubic_near(const Profile& p, double t) {
+  if (const ShapedProfile* s = p.shaped()) {
+    for (int i = 0; i < s->impulses().count; ++i) {
+      if (!cubic_near(s->base(), t - s->impulses().time[std::size_t(i)])) return false;
+    }
+    return true;
+  }
+  const BezierProfile* b = p.bezier();
+  if (b == nullptr) return true;
+  const bool in_accel = t > 0.0 && t < b->accel().time();
+  const bool in_decel = t > b->accel().time() + b->cruise_time() && t < b->duration();
+  return !in_accel && !in_decel;
+}
+
+bool cubic_stretch(const Move& move, double t) {
+  for (const Axis a : kAllAxes) {
+    const AxisMotion* m = move.axis(a);
+    if (m != nullptr && !cubic_near(m->profile, t - m->start_time)) return false;
+  }
+  return true;
+}
+
+// The times where some derivative of the profile's position may jump or its formula changes.
+void add_breakpoints(const Profile& p, double offset, std::vector<double>& out) {
+  if (const ShapedProfile* s = p.shaped()) {
+    for (int i = 0; i < s->impulses().count; ++i)
+      add_breakpoints(s->base(), offset + s->impulses().time[std::size_t(i)], out);
+    return;
+  }
+  out.push_back(offset);
+  out.push_back(offset + p.duration());
+  if (const PiecewiseJerkProfile* pw = p.piecewise()) {
+    for (const auto& piece : pw->pieces()) out.push_back(offset + piece.start);
+  } else if (const BezierProfile* b = p.bezier()) {
+    out.push_back(offset + b->accel().time());
+    out.push_back(offset + b->accel().time() + b->cruise_time());
+  }
+}
+
+// Every candidate extreme seen, so that the earliest of equal extremes can be told apart from rounding.
+class Extremes {
+ public:
+  void acceleration(double t, double value) { accelerations_.push_back({t, value}); }
+  void margin(double t, double value) { margins_.push_back({t, value}); }
+
+  [[nodiscard]] WaferExtremes result() const {
+    WaferExtremes e{0.0, 0.0, kInfinity, 0.0};
+    for (const auto& [t, v] : accelerations_) e.peak_acceleration = std::max(e.peak_acceleration, v);
+    for (const auto& [t, v] : margins_) e.min_margin = std::min(e.min_margin, v);
+    e.peak_time = earliest(accelerations_, [&](double v) { return v >= e.peak_acceleration * (1.0 - kTieShare); });
+    e.min_margin_time = earliest(margins_, [&](double v) { return v <= e.min_margin * (1.0 + kTieShare); });
+    return e;
+  }
+
+ private:
+  using Candidates = std::vector<std::pair<double, double>>;
+  template <class Reaches>
+  static double earliest(const Candidates& c, Reaches reaches) {
+    double t = kInfinity;
+    for (const auto& [time, v] : c) {
+      if (reaches(v)) t = std::min(t, time);
+    }
+    return std::isfinite(t) ? t : 0.0;
+  }
+  Candidates accelerations_;
+  Candidates margins_;
+};
+
+Polynomial cubic_about_midpoint(const State& s) {
+  const std::array<double, 4> c{s.position, s.velocity, s.acceleration / 2.0, s.jerk / 6.0};
+  return Polynomial(c);
+}
+
+Polynomial constant(double value) {
+  const std::array<double, 1> c{value};
+  return Polynomial(c);
+}
+
+// The extremes of a stretch [a, b] where every axis is a cubic in σ = t − (a + b)/2: |a|² = F(σ)
+// peaks at a root of F′ or an end; the margin μ(g + z̈)/√F is least where 2·z⃛·F − (g + z̈)·F′ = 0
+// or at an end, and 0 where g + z̈ ≤ 0 (z̈ is linear, so at an end if anywhere).
+void polynomial_stretch(const Move& move, double a, double b, double gravity, Extremes& out) {
+  const double mid = 0.5 * (a + b);
+  const double half = 0.5 * (b - a);
+  const MoveState s = move.at(mid);
+  const Polynomial r = cubic_about_midpoint(s.axes[Axis::kR]);
+  const Polynomial dr = r.derivative();
+  const Polynomial dth = cubic_about_midpoint(s.axes[Axis::kTheta]).derivative();
+  const Polynomial ddz = cubic_about_midpoint(s.axes[Axis::kZ]).derivative().derivative();
+  const Polynomial radial = dr.derivative() - r * dth * dth;
+  const Polynomial tangential = r * dth.derivative() + 2.0 * (dr * dth);
+  const Polynomial f = radial * radial + tangential * tangential;
+  const Polynomial df = f.derivative();
+  const auto magnitude = [&](double x) { return std::sqrt(std::max(0.0, f(x))); };
+  std::vector<double> peaks = interval_roots(df, -half, half);
+  peaks.insert(peaks.begin(), -half);
+  peaks.push_back(half);
+  for (const double x : peaks) out.acceleration(mid + x, magnitude(x));
+
+  const Polynomial normal = constant(gravity) + ddz;
+  const double mu = move.wafer().friction_coefficient;
+  if (!(normal(-half) > 0.0)) out.margin(a, 0.0);
+  if (!(normal(half) > 0.0)) out.margin(b, 0.0);
+  std::vector<double> lows = interval_roots(2.0 * (ddz.derivative() * f) - normal * df, -half, half);
+  lows.insert(lows.begin(), -half);
+  lows.push_back(half);
+  for (const double x : lows) out.margin(mid + x, slip_margin(mu, gravity, ddz(x), magnitude(x)));
+}
+
+double margin_at(const Move& move, double t, double gravity) {
+  const MoveState s = move.at(t);
+  return slip_margin(move.wafer().friction_coefficient, gravity, s.axes[Axis::kZ].acceleration,
+                     s.wafer.magnitude());
+}
+
+// A stretch where a Bezier axis moves: scanned at kScanPoints, each local extreme refined by Brent.
+void scanned_stretch(const Move& move, double a, double b, double gravity, Extremes& out) {
+  std::array<double, kScanPoints + 1> t{};
+  std::array<double, kScanPoints + 1> acc{};
+  std::array<double, kScanPoints + 1> margin{};
+  for (int i = 0; i <= kScanPoints; ++i) {
+    t[std::size_t(i)] = i == kScanPoints ? b : a + (b - a) * i / kScanPoints;
+    acc[std::size_t(i)] = move.at(t[std::size_t(i)]).wafer.magnitude();
+    margin[std::size_t(i)] = margin_at(move, t[std::size_t(i)], gravity);
+    out.acceleration(t[std::size_t(i)], acc[std::size_t(i)]);
+    out.margin(t[std::size_t(i)], margin[std::size_t(i)]);
+  }
+  for (std::size_t i = 1; i < kScanPoints; ++i) {
+    std::uintmax_t iterations = kMaxBrentIterations;
+    if (acc[i] >= acc[i - 1] && acc[i] >= acc[i + 1] && acc[i] > 0.0) {
+      const auto [x, v] = boost::math::tools::brent_find_minima(
+          [&](double x) { return -move.at(x).wafer.magnitude(); }, t[i - 1], t[i + 1], kBrentBits, iterations);
+      out.acceleration(x, -v);
+    }
+    iterations = kMaxBrentIterations;
+    if (margin[i] <= margin[i - 1] && margin[i] <= margin[i + 1] && std::isfinite(margin[i])) {
+      const auto [x, v] = boost::math::tools::brent_find_minima(
+          [&](double x) { return margin_at(move, x, gravity); }, t[i - 1], t[i + 1], kBrentBits, iterations);
+      out.margin(x, v);
+    }
+  }
+}
+
+}  // namespace
+
+WaferExtremes wafer_extremes(const Move& move, double gravity) {
+  std::vector<double> breaks{0.0, move.duration()};
+  for (const Axis a : kAllAxes) {
+    if (const AxisMotion* m = move.axis(a)) add_breakpoints(m->profile, m->start_time, breaks);
+  }
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  Extremes out;
+  out.acceleration(0.0, move.at(0.0).wafer.magnitude());
+  out.margin(0.0, margin_at(move, 0.0, gravity));
+  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const double a = std::max(0.0, breaks[i]);
+    const double b = std::min(move.duration(), breaks[i + 1]);
+    if (!(b > a)) continue;
+    if (cubic_stretch(move, 0.5 * (a + b))) {
+      polynomial_stretch(move, a, b, gravity, out);
+    } else {
+      scanned_stretch(move, a, b, gravity, out);
+    }
+  }
+  return out.result();
+}
+
+}  // namespace takt

@@ -1,0 +1,89 @@
+#include "takt/export/move_csv.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "takt/error.hpp"
+#include "takt/io/atomic_file.hpp"
+#include "takt/io/csv_table.hpp"
+#include "takt/io/sha256.hpp"
+#include "takt/io/trajectory_manifest.hpp"
+
+namespace takt {
+namespace {
+
+// Rows are written in chunks of this many, so that a long move never sits whole in memory.
+constexpr int kRowsPerChunk = 256;
+
+// The number of rows: every k with k/rate < T, found by the division the loop uses, plus the end.
+double row_count(double duration, double rate, std::string_view field) {
+  if (!std::isfinite(rate) || rate <= 0.0)
+    throw InputError(std::string(field) + " must be a finite number > 0 Hz (got " + format_number(rate) + ")");
+  if (!(duration * rate < kMaxSamples)) return duration * rate;
+  auto k = static_cast<long long>(std::max(0.0, std::floor(duration * rate) - 2));
+  while (double(k) / rate < duration) ++k;
+  return double(k) + 1;
+}
+
+std::array<double, kMoveCsvColumns> row(const Move& move, double t, const MoveState& s) {
+  const State& r = s.axes[Axis::kR];
+  const State& th = s.axes[Axis::kTheta];
+  const State& z = s.axes[Axis::kZ];
+  const double a = s.wafer.magnitude();
+  const auto plain = [](double v) { return v == 0.0 ? 0.0 : v; };  // −0 is written 0
+  const SlipCondition& w = move.wafer();
+  const std::array<double, kMoveCsvColumns> values{
+      t, r.position, th.position, z.position, r.velocity, th.velocity, z.velocity, r.acceleration,
+      th.acceleration, z.acceleration, r.position * std::cos(th.position), r.position * std::sin(th.position), a,
+      slip_margin(w.friction_coefficient, w.gravity, z.acceleration, a)};
+  std::array<double, kMoveCsvColumns> row{};
+  for (std::size_t i = 0; i < kMoveCsvColumns; ++i) row[i] = plain(values[i]);
+  return row;
+}
+
+}  // namespace
+
+void for_each_move_row(const Move& move, double rate, std::string_view field,
+                       const std::function<void(const std::array<double, kMoveCsvColumns>&)>& f) {
+  const double duration = move.duration();
+  const double rows = row_count(duration, rate, field);
+  if (rows > kMaxSamples) {
+    throw InputError(std::string(field) + " " + format_number(rate) + " Hz would give " + format_number(rows) +
+                     " rows for a " + format_number(duration) + " s move (at most " + format_number(kMaxSamples) +
+                     ")");
+  }
+  for (long long k = 0;; ++k) {
+    const double t = double(k) / rate;  // not accumulated: no drift over long moves
+    if (!(t < duration)) break;
+    f(row(move, t, move.at(t)));
+  }
+  f(row(move, duration, move.at(duration)));
+}
+
+TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path) {
+  std::string chunk(kMoveCsvHeader);
+  chunk += '\n';
+  AtomicFile file(path, "--out");
+  Sha256 sha;
+  TrajectoryExport written;
+  int in_chunk = 0;
+  const auto flush = [&] {
+    sha.update(chunk);
+    file.write(chunk);
+    chunk.clear();
+    in_chunk = 0;
+  };
+  for_each_move_row(move, rate, "--rate", [&](const std::array<double, kMoveCsvColumns>& values) {
+    append_csv_row(chunk, values);
+    ++written.samples;
+    written.travel_time = values[0];
+    written.final_position = values[1];
+    if (++in_chunk == kRowsPerChunk) flush();
+  });
+  flush();
+  file.commit();
+  written.sha256 = sha.hex_digest();
+  return written;
+}
+
+}  // namespace takt

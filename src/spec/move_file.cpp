@@ -1,0 +1,146 @@
+#include "takt/spec/move_file.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "takt/error.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/profile/synchronization.hpp"
+#include "takt/spec/profile_file.hpp"
+
+namespace takt {
+namespace {
+
+constexpr std::string_view kMoveKind = "move";
+
+PolarPoint read_point(TomlReader& root, std::string_view key) {
+  auto table = root.table(key);
+  if (!table) throw InputError(std::string(key) + " is missing (a [" + std::string(key) + "] table with r, theta, z is required)");
+  PolarPoint p;
+  p[Axis::kR] = table->number("r");
+  p[Axis::kTheta] = table->optional_number("theta").value_or(0.0);
+  p[Axis::kZ] = table->optional_number("z").value_or(0.0);
+  table->reject_unknown("", {"r", "theta", "z"});
+  return p;
+}
+
+SlipCondition read_wafer(TomlReader& root) {
+  SlipCondition w;
+  auto table = root.table("wafer");
+  if (!table) return w;
+  w.friction_coefficient = table->optional_number("friction_coefficient").value_or(w.friction_coefficient);
+  w.safety_factor = table->optional_number("safety_factor").value_or(w.safety_factor);
+  table->reject_unknown("", {"friction_coefficient", "safety_factor"});
+  return w;
+}
+
+// A moving axis' table: `offset`, then a profile spec's keys over |Δ| (a `distance` key is an error).
+AxisSpec read_axis(TomlReader table, Axis a, double distance) {
+  const double offset = table.optional_number("offset").value_or(0.0);
+  if (table.has("distance"))
+    throw InputError(table.field("distance") + " is not allowed in a move (the distance of " + axis_field(a) +
+                     " is |target − start|)");
+  SpecifiedProfile made = read_axis_profile(table, distance);
+  return {std::move(made.profile), made.limits, offset};
+}
+
+PerAxis<std::optional<AxisSpec>> read_axes(TomlReader& root, const PolarPoint& start, const PolarPoint& target) {
+  PerAxis<std::optional<AxisSpec>> axes;
+  auto table = root.table("axis");
+  if (!table) return axes;
+  for (const Axis a : kAllAxes) {
+    const double distance = std::abs(target[a] - start[a]);
+    auto axis = table->table(to_string(a));
+    // A still axis' table, if any, is not read: it has nothing to move.
+    if (axis && distance > 0.0) axes[a] = read_axis(*axis, a, distance);
+  }
+  table->reject_unknown("(an axis of a polar robot)", {"r", "theta", "z"});
+  return axes;
+}
+
+MoveSpec read_root(TomlReader& root) {
+  if (root.string("kind") != kMoveKind) throw InputError("kind must be \"move\"");
+  MoveSpec spec;
+  if (root.has("sync")) spec.sync = root.choice("sync", kSyncs);
+  spec.start = read_point(root, "start");
+  spec.target = read_point(root, "target");
+  spec.wafer = read_wafer(root);
+  spec.axes = read_axes(root, spec.start, spec.target);
+  root.reject_unknown("in a move file", {"kind", "sync", "start", "target", "wafer", "axis"});
+  return spec;
+}
+
+}  // namespace
+
+bool is_move_text(std::string_view toml_text) {
+  try {
+    const toml::table table = toml::parse(toml_text);
+    const auto kind = table["kind"].value<std::string>();
+    return kind && *kind == kMoveKind;
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
+MoveSpec read_move_spec(const toml::table& table, std::string_view source) {
+  try {
+    TomlReader root(table, "");
+    return read_root(root);
+  } catch (const InputError& e) {
+    throw InputError(std::string(source) + ": " + e.what());
+  }
+}
+
+MoveSpec parse_move_spec(std::string_view toml_text, std::string_view source) {
+  return read_move_spec(parse_toml(toml_text, source), source);
+}
+
+Move make_move(const MoveSpec& spec, std::string_view source) {
+  try {
+    return Move(spec);
+  } catch (const InputError& e) {
+    throw InputError(std::string(source) + ": " + e.what());
+  }
+}
+
+Move load_move(const std::filesystem::path& path) {
+  return make_move(parse_move_spec(read_text_file(path), path.string()), path.string());
+}
+
+namespace {
+
+std::string point_table(std::string_view name, const PolarPoint& p) {
+  return "[" + std::string(name) + "]\nr = " + format_number(p[Axis::kR]) + "\ntheta = " +
+         format_number(p[Axis::kTheta]) + "\nz = " + format_number(p[Axis::kZ]) + "\n";
+}
+
+std::string axis_table(Axis a, const AxisSpec& axis, bool with_offset) {
+  if (!limit_driven(axis.profile.kind()) || !axis.limits || axis.profile.shaped())
+    throw std::logic_error("format_move_spec writes limit-driven axes without a shaper only");
+  const MotionLimits& l = *axis.limits;
+  const std::string name = axis_field(a);
+  std::string out = "[" + name + "]\nkind = \"" + std::string(to_string(axis.profile.kind())) + "\"\n";
+  if (with_offset) out += "offset = " + format_number(axis.offset) + "\n";
+  out += "[" + name + ".limits]\nvelocity = " + format_number(l.velocity) +
+         "\nacceleration = " + format_number(l.acceleration) + "\ndeceleration = " + format_number(l.deceleration) + "\n";
+  if (axis.profile.kind() == ProfileKind::kTimeOptimal)
+    out += "jerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
+  return out;
+}
+
+}  // namespace
+
+std::string format_move_spec(const MoveSpec& spec, std::string_view comment) {
+  std::string out;
+  if (!comment.empty()) out += "# " + std::string(comment) + "\n";
+  out += "kind = \"move\"\nsync = \"" + std::string(name_of(kSyncs, spec.sync)) + "\"\n";
+  out += point_table("start", spec.start) + point_table("target", spec.target);
+  out += "[wafer]\nfriction_coefficient = " + format_number(spec.wafer.friction_coefficient) +
+         "\nsafety_factor = " + format_number(spec.wafer.safety_factor) + "\n";
+  for (const Axis a : kAllAxes) {
+    if (spec.axes[a]) out += axis_table(a, *spec.axes[a], spec.sync == Sync::kNone);
+  }
+  return out;
+}
+
+}  // namespace takt
