@@ -84,11 +84,15 @@ add_library(takt
   src/design/design_run.cpp
   src/design/settling_objective.cpp
   src/design/time_optimal_design.cpp
+  src/design/move_scaling.cpp
+  src/design/move_design_problem.cpp
+  src/design/move_design.cpp
   src/metrics/profile_metrics.cpp
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp
   src/spec/profile_file.cpp
   src/spec/move_file.cpp
+  src/spec/move_design_file.cpp
   src/io/atomic_file.cpp
   src/export/trajectory_csv.cpp
   src/export/move_csv.cpp

@@ -8,13 +8,17 @@
 #include <thread>
 
 #include "takt/design/design_run.hpp"
+#include "takt/design/move_design.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/report/result_json.hpp"
 #include "takt/spec/design_file.hpp"
+#include "takt/spec/move_design_file.hpp"
+#include "takt/spec/move_file.hpp"
 #include "takt/spec/profile_file.hpp"
+#include "takt/io/toml_reader.hpp"
 
 namespace takt::cli {
 namespace {
@@ -94,7 +98,34 @@ void write_outputs(const std::filesystem::path& dir, const DesignOutputs& output
 
 }  // namespace
 
+namespace {
+
+// A move design (kind = "move"): DIR/best.toml, a move file, and DIR/summary.json.
+int run_move_design(const DesignOptions& options, const std::string& text) {
+  const MoveDesignSpec spec = parse_move_design_spec(text, options.spec);
+  const MoveDesign design = [&] {
+    try {
+      return design_move(spec);
+    } catch (const InputError& e) {
+      throw InputError(options.spec + ": " + e.what());
+    }
+  }();
+  const nlohmann::ordered_json summary = move_design_summary_json(design, spec.optimizer);
+  const std::filesystem::path dir(options.out);
+  write_outputs(dir, {{{"best.toml", format_move_spec(design.best, "the fastest slip-safe move found for " + options.spec)},
+                       {"summary.json", summary.dump(2) + "\n"}},
+                      summary});
+  std::cerr << "design: travel time " << summary["travel_time"] << " s, sequential " << summary["sequential_time"]
+            << " s (saving " << summary["saving_percent"] << " %), min slip margin " << summary["min_slip_margin"]
+            << "; wrote " << dir.string() << "/\n";
+  return 0;
+}
+
+}  // namespace
+
 int run_design(const DesignOptions& options) {
+  const std::string text = read_text_file(options.spec);
+  if (is_move_text(text)) return run_move_design(options, text);
   const DesignInput input = load_design_input(options.spec);
   const std::filesystem::path dir(options.out);
   if (!input.batch) {

@@ -147,10 +147,14 @@ void synchronize_phase(const MoveSpec& spec, Axes& axes) {
 
 }  // namespace
 
-Move::Move(const MoveSpec& spec)
-    : start_(spec.start), target_(spec.target), sync_(spec.sync), wafer_(spec.wafer) {
+void validate_ends(const MoveSpec& spec) {
   validate_points(spec);
   validate_wafer(spec.wafer);
+}
+
+Move::Move(const MoveSpec& spec)
+    : start_(spec.start), target_(spec.target), sync_(spec.sync), wafer_(spec.wafer) {
+  validate_ends(spec);
   validate_axes(spec);
   for (const Axis a : kAllAxes) {
     if (const auto& axis = spec.axes[a])

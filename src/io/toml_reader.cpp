@@ -141,6 +141,16 @@ std::optional<TomlReader> TomlReader::table(std::string_view key) {
   return TomlReader(*sub, field(key) + ".");
 }
 
+int TomlReader::integer_in(std::string_view key, long long lo, long long hi, long long fallback) {
+  if (!has(key)) return int(fallback);
+  const long long v = integer(key);
+  if (v < lo || v > hi) {
+    throw InputError(field(key) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) + " (got " +
+                     std::to_string(v) + ")");
+  }
+  return int(v);
+}
+
 void TomlReader::reject_unknown(std::string_view context,
                                 std::initializer_list<std::string_view> allowed) const {
   for (const std::string& key : used_) {

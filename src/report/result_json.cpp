@@ -36,6 +36,25 @@ nlohmann::ordered_json move_metrics_json(const Move& move) {
   return out;
 }
 
+nlohmann::ordered_json move_design_summary_json(const MoveDesign& d, const OptimizerOptions& o) {
+  constexpr double kPercent = 100.0;
+  nlohmann::ordered_json out;
+  out["travel_time"] = d.travel_time;
+  out["sequential_time"] = d.sequential_time;
+  out["synchronized_time"] = d.synchronized_time;
+  out["saving_percent"] = (1.0 - d.travel_time / d.sequential_time) * kPercent;
+  out["min_slip_margin"] = json_number(d.min_slip_margin);
+  out["evaluations"] = d.evaluations;
+  out["wall_time"] = d.wall_time;
+  out["seed"] = o.seed;
+  out["synchronized_scale"] = d.synchronized_scale;
+  out["synchronized_saving_percent"] = (1.0 - d.synchronized_time / d.sequential_time) * kPercent;
+  out["population"] = o.population;
+  out["generations"] = o.generations;
+  out["threads"] = o.threads;
+  return out;
+}
+
 nlohmann::ordered_json json_number(double value) {
   if (std::isfinite(value)) return value;
   return nullptr;

@@ -12,6 +12,7 @@
 #include "takt/spec/robot_file.hpp"
 
 namespace takt {
+
 namespace {
 
 // What a design spec's integers may be.
@@ -21,19 +22,20 @@ constexpr long long kMaxGenerations = 1000000;
 constexpr long long kMaxRobustPoints = 101;
 constexpr int kDefaultDegree = 3;  // the paper's cubic, when a spec names no degree
 
-int integer_in(TomlReader& t, std::string_view key, long long lo, long long hi, long long fallback) {
-  if (!t.has(key)) return int(fallback);
-  const long long v = t.integer(key);
-  if (v < lo || v > hi) {
-    throw InputError(t.field(key) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                     " (got " + std::to_string(v) + ")");
-  }
-  return int(v);
+}  // namespace
+
+void read_optimizer_options(TomlReader& opt, OptimizerOptions& o) {
+  o.population = opt.integer_in("population", kMinPopulation, kMaxPopulation, o.population);
+  o.generations = opt.integer_in("generations", 1, kMaxGenerations, o.generations);
+  o.seed = unsigned(opt.integer_in("seed", 0, std::numeric_limits<int>::max(), o.seed));
+  o.threads = opt.integer_in("threads", 1, OptimizerOptions::kMaxThreads, o.threads);
 }
+
+namespace {
 
 RampDesignBounds read_ramp(TomlReader ramp, DesignSpec::DecelMethod* method) {
   const int degree =
-      integer_in(ramp, "degree", BezierRamp::kMinDegree, BezierRamp::kMaxDegree, kDefaultDegree);
+      ramp.integer_in("degree", BezierRamp::kMinDegree, BezierRamp::kMaxDegree, kDefaultDegree);
   if (degree % 2 == 0)
     throw InputError(ramp.field("degree") + " must be odd (got " + std::to_string(degree) + ")");
   RampDesignBounds b = default_ramp_bounds(degree);
@@ -102,11 +104,7 @@ void read_move(TomlReader& root, DesignSpec& spec) {
 }
 
 void read_optimizer(TomlReader& opt, DesignSpec& spec) {
-  OptimizerOptions& o = spec.optimizer;
-  o.population = integer_in(opt, "population", kMinPopulation, kMaxPopulation, o.population);
-  o.generations = integer_in(opt, "generations", 1, kMaxGenerations, o.generations);
-  o.seed = unsigned(integer_in(opt, "seed", 0, std::numeric_limits<int>::max(), o.seed));
-  o.threads = integer_in(opt, "threads", 1, OptimizerOptions::kMaxThreads, o.threads);
+  read_optimizer_options(opt, spec.optimizer);
   if (opt.has("jerk_model")) {
     spec.jerk_model = opt.choice("jerk_model", kJerkModels);
     if (spec.jerk_model == DesignSpec::JerkModel::kResponseSurface &&
@@ -139,7 +137,7 @@ RobustRange read_robust(TomlReader& robust) {
     r.damping = std::pair{d[0], d[1]};
   }
   if (robust.has("mode")) r.mode = robust.choice("mode", kRobustModes);
-  if (robust.has("points")) r.points = integer_in(robust, "points", 2, kMaxRobustPoints, r.points);
+  if (robust.has("points")) r.points = robust.integer_in("points", 2, kMaxRobustPoints, r.points);
   robust.reject_unknown("", {"frequency_range", "damping_range", "mode", "points"});
   return r;
 }

@@ -13,7 +13,9 @@ namespace {
 
 constexpr std::string_view kMoveKind = "move";
 
-PolarPoint read_point(TomlReader& root, std::string_view key) {
+}  // namespace
+
+PolarPoint read_polar_point(TomlReader& root, std::string_view key) {
   auto table = root.table(key);
   if (!table) throw InputError(std::string(key) + " is missing (a [" + std::string(key) + "] table with r, theta, z is required)");
   PolarPoint p;
@@ -24,7 +26,7 @@ PolarPoint read_point(TomlReader& root, std::string_view key) {
   return p;
 }
 
-SlipCondition read_wafer(TomlReader& root) {
+SlipCondition read_slip_condition(TomlReader& root) {
   SlipCondition w;
   auto table = root.table("wafer");
   if (!table) return w;
@@ -34,14 +36,23 @@ SlipCondition read_wafer(TomlReader& root) {
   return w;
 }
 
+namespace {
+
 // A moving axis' table: `offset`, then a profile spec's keys over |Δ| (a `distance` key is an error).
 AxisSpec read_axis(TomlReader table, Axis a, double distance) {
   const double offset = table.optional_number("offset").value_or(0.0);
   if (table.has("distance"))
     throw InputError(table.field("distance") + " is not allowed in a move (the distance of " + axis_field(a) +
                      " is |target − start|)");
-  SpecifiedProfile made = read_axis_profile(table, distance);
-  return {std::move(made.profile), made.limits, offset};
+  try {
+    SpecifiedProfile made = read_axis_profile(table, distance);
+    return {std::move(made.profile), made.limits, offset};
+  } catch (const InputError& e) {
+    // The reader's own messages name the dotted key; the profile builders' name the key in the table.
+    const std::string what = e.what();
+    if (what.starts_with(table.field(""))) throw;
+    throw InputError(axis_field(a) + ": " + what);
+  }
 }
 
 PerAxis<std::optional<AxisSpec>> read_axes(TomlReader& root, const PolarPoint& start, const PolarPoint& target) {
@@ -62,9 +73,9 @@ MoveSpec read_root(TomlReader& root) {
   if (root.string("kind") != kMoveKind) throw InputError("kind must be \"move\"");
   MoveSpec spec;
   if (root.has("sync")) spec.sync = root.choice("sync", kSyncs);
-  spec.start = read_point(root, "start");
-  spec.target = read_point(root, "target");
-  spec.wafer = read_wafer(root);
+  spec.start = read_polar_point(root, "start");
+  spec.target = read_polar_point(root, "target");
+  spec.wafer = read_slip_condition(root);
   spec.axes = read_axes(root, spec.start, spec.target);
   root.reject_unknown("in a move file", {"kind", "sync", "start", "target", "wafer", "axis"});
   return spec;

@@ -32,9 +32,12 @@ SCurveRamp read_scurve_ramp(TomlReader ramp, std::string_view kind) {
   return r;
 }
 
+}  // namespace
+
 MotionLimits read_limits(TomlReader& root, std::string_view kind, bool with_jerk) {
   auto limits = root.table("limits");
-  if (!limits) throw InputError("limits is missing (a [limits] table is required " + context(kind) + ")");
+  if (!limits)
+    throw InputError(root.field("limits") + " is missing (a [limits] table is required " + context(kind) + ")");
   MotionLimits l;
   l.velocity = limits->number("velocity");
   l.acceleration = limits->number("acceleration");
@@ -50,6 +53,8 @@ MotionLimits read_limits(TomlReader& root, std::string_view kind, bool with_jerk
   }
   return l;
 }
+
+namespace {
 
 // Where a table places its move: a profile file gives `distance`; an axis of a move file has
 // `offset` instead and its distance from start and target.

@@ -63,6 +63,10 @@ struct MoveSpec {
   PerAxis<std::optional<AxisSpec>> axes;  ///< none for an axis that stands still
 };
 
+/// Throws InputError naming start.*, target.* or wafer.* when a move's ends or wafer are invalid
+/// (a radius below 0, a non-finite coordinate, μ ≤ 0, SF < 1): what Move checks before its axes.
+void validate_ends(const MoveSpec& spec);
+
 /// One moving axis after synchronization: q(t) = start + scale·p(t − start_time), scale = ±1 for
 /// its own profile, Δ/|Δ_ref| when it follows the normalized phase profile.
 struct AxisMotion {

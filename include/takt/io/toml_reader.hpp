@@ -32,6 +32,8 @@ class TomlReader {
   [[nodiscard]] double number(std::string_view key);
   [[nodiscard]] std::optional<double> optional_number(std::string_view key);
   [[nodiscard]] long long integer(std::string_view key);
+  /// An integer in [lo, hi], or `fallback` when the key is absent; InputError naming the range otherwise.
+  [[nodiscard]] int integer_in(std::string_view key, long long lo, long long hi, long long fallback);
   [[nodiscard]] std::string string(std::string_view key);
   [[nodiscard]] std::vector<double> numbers(std::string_view key);
   /// One of the words `choices` allows, as its value; InputError naming the key and the words otherwise.

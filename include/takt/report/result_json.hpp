@@ -4,6 +4,7 @@
 
 #include "takt/coordinated/move.hpp"
 #include "takt/design/design_run.hpp"
+#include "takt/design/move_design.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/sim/simulation.hpp"
 
@@ -15,6 +16,10 @@ nlohmann::ordered_json metrics_json(const Profile& profile);
 /// A coordinated move's exact figures with the keys of `takt evaluate` on a move file
 /// (docs/move-spec.md): travel time, sync, every axis, the wafer's peak acceleration and slip margin.
 nlohmann::ordered_json move_metrics_json(const Move& move);
+
+/// A move design's summary.json (docs/move-spec.md): travel_time, sequential_time,
+/// synchronized_time, saving_percent, min_slip_margin, evaluations, wall_time, seed and settings.
+nlohmann::ordered_json move_design_summary_json(const MoveDesign& design, const OptimizerOptions& optimizer);
 
 /// A simulation's figures with the keys of `takt simulate` (an unsettled time is null).
 nlohmann::ordered_json simulation_json(const SimulationResult& result);

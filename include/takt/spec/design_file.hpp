@@ -24,6 +24,12 @@ struct DesignInput {
   std::vector<NamedDesignSpec> moves;  ///< one unnamed move when not a batch
 };
 
+class TomlReader;
+
+/// The optimizer settings every design file shares: population, generations, seed, threads (each
+/// absent key keeps its value in `options`).
+void read_optimizer_options(TomlReader& optimizer, OptimizerOptions& options);
+
 /// The robot a design spec names: its robot file, or the built-in robot. Throws InputError
 /// "SOURCE: robot: …" when the file cannot be read.
 [[nodiscard]] RobotModel design_robot(const DesignSpec& spec, const std::string& source);

@@ -10,6 +10,13 @@
 
 namespace takt {
 
+class TomlReader;
+
+/// The [start] or [target] table of a move file: r (required), theta and z (0 when absent).
+[[nodiscard]] PolarPoint read_polar_point(TomlReader& root, std::string_view key);
+/// The optional [wafer] table: friction_coefficient and safety_factor (0.21 and 1.2 when absent).
+[[nodiscard]] SlipCondition read_slip_condition(TomlReader& root);
+
 /// Does this TOML text say `kind = "move"` at its root (docs/move-spec.md)? False for any other
 /// kind and for text that does not parse (its reader reports that).
 [[nodiscard]] bool is_move_text(std::string_view toml_text);

@@ -34,6 +34,10 @@ struct SpecifiedProfile {
 /// `offset` (read by the caller) in place of `distance`, which is given.
 [[nodiscard]] SpecifiedProfile read_axis_profile(TomlReader& table, double distance);
 
+/// The `limits` table of a table read for `kind` (velocity, acceleration, optional deceleration, and
+/// with_jerk: jerk, optional decel_jerk); InputError naming the key when it is missing or wrong.
+[[nodiscard]] MotionLimits read_limits(TomlReader& owner, std::string_view kind, bool with_jerk);
+
 /// Reads and parses a profile spec file.
 [[nodiscard]] Profile load_profile_spec(const std::filesystem::path& path);
 

@@ -1,0 +1,233 @@
+#include "takt/design/move_design.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <thread>
+
+#include "move_design_problem.hpp"
+#include "takt/coordinated/wafer_extremes.hpp"
+#include "takt/design/move_scaling.hpp"
+#include "takt/error.hpp"
+#include "takt/math/bisection.hpp"
+#include "takt/profile/time_optimal.hpp"
+
+namespace takt {
+namespace {
+
+// Independent populations, each its own seed: spread over the threads, they give the same result
+// whatever the thread count, and restarts guard against a population stuck in a local optimum.
+constexpr int kPopulations = 4;
+// SaDE's variant (rand/1/exp) and its self-adaptation (jDE); it stops early once the population's
+// travel times and variables agree to these.
+constexpr unsigned kDeVariant = 2;
+constexpr unsigned kDeAdaptation = 1;
+constexpr double kDeTolerance = 1e-9;
+// The synchronized baseline: the common factor found to this width, from this least factor.
+constexpr double kScaleWidth = 1e-9;
+constexpr double kLeastCommonScale = 1e-4;
+constexpr int kMaxHalvings = 60;
+
+struct MoveUdp {
+  const MoveDesignProblem* problem = nullptr;
+  [[nodiscard]] pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    return {problem->travel_time(x)};
+  }
+  [[nodiscard]] std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return problem->bounds();
+  }
+};
+
+struct Found {
+  std::vector<double> x;
+  double travel_time = 0.0;
+  long long evaluations = 0;
+};
+
+Found evolve_one(const MoveDesignProblem& problem, const OptimizerOptions& o, unsigned seed,
+                 const std::vector<std::vector<double>>& seeds) {
+  pagmo::problem prob{MoveUdp{&problem}};
+  const auto random_members = std::size_t(std::max<long long>(0, o.population - (long long)seeds.size()));
+  pagmo::population pop(prob, random_members, seed);
+  for (const auto& x : seeds) pop.push_back(x);
+  const pagmo::sade algo(unsigned(o.generations), kDeVariant, kDeAdaptation, kDeTolerance, kDeTolerance, false, seed);
+  pop = algo.evolve(pop);
+  return {pop.champion_x(), pop.champion_f()[0], (long long)pop.get_problem().get_fevals()};
+}
+
+// kPopulations runs, seeds seed, seed + 1, …, on the option's threads; the fastest (the first of equals).
+Found evolve(const MoveDesignProblem& problem, const OptimizerOptions& o,
+             const std::vector<std::vector<double>>& seeds) {
+  std::vector<Found> found(kPopulations);
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> errors(kPopulations);
+  const auto work = [&] {
+    for (int i = next++; i < kPopulations; i = next++) {
+      try {
+        found[std::size_t(i)] = evolve_one(problem, o, o.seed + unsigned(i), seeds);
+      } catch (...) {
+        errors[std::size_t(i)] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(o.threads, kPopulations); ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  Found best = found.front();
+  long long evaluations = 0;
+  for (const Found& f : found) {
+    evaluations += f.evaluations;
+    if (f.travel_time < best.travel_time) best = f;
+  }
+  best.evaluations = evaluations;
+  return best;
+}
+
+double distance(const MoveDesignSpec& spec, Axis a) {
+  return std::abs(spec.target[a] - spec.start[a]);
+}
+
+// One axis alone, the fastest slip-safe time-optimal move within its drive limits.
+struct Alone {
+  MotionLimits limits;
+  double time = 0.0;
+};
+
+Alone alone(const MoveDesignSpec& spec, Axis a, const MotionLimits& limits) {
+  return {limits, time_optimal_profile(distance(spec, a), limits).duration()};
+}
+
+// r alone: the wafer sees |r̈| only, so the slip limit caps the acceleration and deceleration.
+Alone radial_alone(const MoveDesignSpec& spec) {
+  MotionLimits l = *spec.drive[Axis::kR];
+  const double slip = spec.wafer.slip_limit() / (1.0 + kSlipSlack);
+  l.acceleration = std::min(l.acceleration, slip);
+  l.deceleration = std::min(l.deceleration, slip);
+  return alone(spec, Axis::kR, l);
+}
+
+// z alone: no horizontal acceleration; only the downward acceleration is capped, at g/SF.
+Alone vertical_alone(const MoveDesignSpec& spec) {
+  MotionLimits l = *spec.drive[Axis::kZ];
+  const double down = spec.wafer.gravity / spec.wafer.safety_factor / (1.0 + kSlipSlack);
+  double& downward = spec.target[Axis::kZ] > spec.start[Axis::kZ] ? l.deceleration : l.acceleration;
+  downward = std::min(downward, down);
+  return alone(spec, Axis::kZ, l);
+}
+
+// θ alone at a radius: the wafer sees r·√(α² + ω⁴); the fastest such profile is itself a design.
+Alone rotary_alone(const MoveDesignSpec& spec, double radius, long long& evaluations) {
+  MoveDesignSpec one = spec;
+  one.start[Axis::kR] = one.target[Axis::kR] = radius;
+  one.target[Axis::kZ] = one.start[Axis::kZ];
+  one.drive = {};
+  one.drive[Axis::kTheta] = spec.drive[Axis::kTheta];
+  const MoveDesignProblem problem(one);
+  PerAxis<MotionLimits> full;
+  full[Axis::kTheta] = *spec.drive[Axis::kTheta];
+  const Found f = evolve(problem, spec.optimizer, {problem.variables_of(time_optimal_move(one, full, {}, Sync::kNone))});
+  evaluations += f.evaluations;
+  const MoveSpec best = problem.candidate(f.x);
+  return {*best.axes[Axis::kTheta]->limits, best.axes[Axis::kTheta]->profile.duration()};
+}
+
+// The axes one after another: r, and θ before or after it (the faster), then z.
+void sequential(const MoveDesignSpec& spec, MoveDesign& out) {
+  PerAxis<std::optional<Alone>> axes;
+  std::vector<Axis> order;
+  if (spec.drive[Axis::kR]) axes[Axis::kR] = radial_alone(spec);
+  if (spec.drive[Axis::kTheta]) {
+    const Alone first = rotary_alone(spec, spec.start[Axis::kR], out.evaluations);
+    const bool r_moves = bool(spec.drive[Axis::kR]);
+    const Alone after = r_moves ? rotary_alone(spec, spec.target[Axis::kR], out.evaluations) : first;
+    const bool theta_first = first.time <= after.time;
+    axes[Axis::kTheta] = theta_first ? first : after;
+    order = theta_first ? std::vector{Axis::kTheta, Axis::kR} : std::vector{Axis::kR, Axis::kTheta};
+  } else {
+    order = {Axis::kR};
+  }
+  order.push_back(Axis::kZ);
+  PerAxis<MotionLimits> limits;
+  PerAxis<double> offsets;
+  double t = 0.0;
+  for (const Axis a : order) {
+    if (!axes[a] && a == Axis::kZ && spec.drive[Axis::kZ]) axes[a] = vertical_alone(spec);
+    if (!axes[a]) continue;
+    limits[a] = axes[a]->limits;
+    offsets[a] = t;
+    t += axes[a]->time;
+  }
+  out.sequential = time_optimal_move(spec, limits, offsets, Sync::kNone);
+  out.sequential_time = Move(out.sequential).duration();
+}
+
+// Sync = time with every drive limit times one factor c, the largest c ≤ 1 that keeps the wafer.
+void synchronized(const MoveDesignSpec& spec, MoveDesign& out) {
+  const auto move_at = [&](double c) {
+    PerAxis<MotionLimits> limits;
+    for (const Axis a : kAllAxes) {
+      if (const auto& d = spec.drive[a])
+        limits[a] = {c * d->velocity, c * d->acceleration, c * d->deceleration, c * d->jerk, c * d->decel_jerk};
+    }
+    return Move(time_optimal_move(spec, limits, {}, Sync::kTime));
+  };
+  double c = 1.0;
+  if (!slip_safe(move_at(c))) {
+    if (!slip_safe(move_at(kLeastCommonScale)))
+      throw InputError("wafer: no common share of the drive limits keeps the wafer (tried down to " +
+                       format_number(kLeastCommonScale) + ")");
+    const auto safe = [&](double share) { return slip_safe(move_at(share)); };
+    c = bisect(Bracket{kLeastCommonScale, 1.0}, safe, kMaxHalvings, kScaleWidth).lo;
+  }
+  out.synchronized_scale = c;
+  out.synchronized_time = move_at(c).duration();
+}
+
+void validate(const MoveDesignSpec& spec) {
+  validate_ends(MoveSpec{spec.start, spec.target, Sync::kNone, spec.wafer, {}});
+  bool any = false;
+  for (const Axis a : kAllAxes) {
+    const bool moves = distance(spec, a) > 0.0;
+    if (moves && !spec.drive[a])
+      throw InputError(axis_field(a) + ".limits is missing (the axis moves, so it needs its drive limits)");
+    any = any || moves;
+  }
+  if (!any) throw InputError("target: equals start, so there is no move to design");
+  spec.optimizer.validate();
+}
+
+}  // namespace
+
+MoveDesign design_move(const MoveDesignSpec& given) {
+  const auto started = std::chrono::steady_clock::now();
+  MoveDesignSpec spec = given;
+  validate(spec);
+  for (const Axis a : kAllAxes) {
+    if (distance(spec, a) == 0.0) spec.drive[a].reset();
+  }
+  MoveDesign out;
+  sequential(spec, out);
+  synchronized(spec, out);
+  const MoveDesignProblem problem(spec);
+  const Found f = evolve(problem, spec.optimizer, {problem.variables_of(out.sequential)});
+  out.evaluations += f.evaluations;
+  out.best = problem.candidate(f.x);
+  out.travel_time = Move(out.best).duration();
+  if (!(out.travel_time < out.sequential_time)) {
+    out.best = out.sequential;
+    out.travel_time = out.sequential_time;
+  }
+  out.min_slip_margin = wafer_extremes(Move(out.best)).min_margin;
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+}  // namespace takt

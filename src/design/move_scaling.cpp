@@ -1,0 +1,94 @@
+#include "takt/design/move_scaling.hpp"
+
+#include <algorithm>
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <cstdint>
+
+#include "takt/coordinated/wafer_extremes.hpp"
+#include "takt/error.hpp"
+#include "takt/metrics/profile_metrics.hpp"
+
+namespace takt {
+namespace {
+
+// Doublings allowed when bracketing the scale of a move with z moving (2^60: far past any move).
+constexpr int kMaxDoublings = 60;
+constexpr std::uintmax_t kMaxRootIterations = 100;
+// The scale is wanted to this share; finer changes nothing a user can see.
+constexpr int kScaleBits = 40;
+
+// The most negative z̈ of the move [mm/s²] (0 when z stands still or never accelerates down).
+double lowest_z_acceleration(const Move& move) {
+  const AxisMotion* z = move.axis(Axis::kZ);
+  if (z == nullptr) return 0.0;
+  const ProfileMetrics m = compute_metrics(z->profile);
+  const double s = std::abs(z->scale);
+  return -(z->scale > 0.0 ? m.peak_deceleration : m.peak_acceleration) * s;
+}
+
+// The least k at which the scaled move keeps z̈/k² ≥ −g/SF.
+double lift_off_scale(const Move& move) {
+  const double down = std::max(0.0, -lowest_z_acceleration(move));
+  return std::sqrt(down * move.wafer().safety_factor / move.wafer().gravity);
+}
+
+double margin_at_scale(const Move& move, double k) {
+  return wafer_extremes(move, move.wafer().gravity * k * k).min_margin;
+}
+
+}  // namespace
+
+MotionLimits time_scaled_limits(const MotionLimits& l, double k) {
+  return {l.velocity / k, l.acceleration / (k * k), l.deceleration / (k * k), l.jerk / (k * k * k),
+          l.decel_jerk / (k * k * k)};
+}
+
+double drive_scale(const MotionLimits& l, const MotionLimits& drive) {
+  return std::max({l.velocity / drive.velocity, std::sqrt(l.acceleration / drive.acceleration),
+                   std::sqrt(l.deceleration / drive.deceleration), std::cbrt(l.jerk / drive.jerk),
+                   std::cbrt(l.decel_jerk / drive.decel_jerk)});
+}
+
+bool slip_safe(const Move& move) {
+  const SlipCondition& w = move.wafer();
+  return wafer_extremes(move).min_margin >= w.safety_factor &&
+         lowest_z_acceleration(move) >= -w.gravity / w.safety_factor;
+}
+
+double slip_scale(const Move& move, double floor) {
+  const double sf = move.wafer().safety_factor;
+  floor = std::max(floor, lift_off_scale(move));
+  if (move.axis(Axis::kZ) == nullptr) {
+    const double margin = wafer_extremes(move).min_margin;
+    if (!std::isfinite(margin)) return floor;
+    return std::max(floor, std::sqrt(sf / margin) * (1.0 + kSlipSlack));
+  }
+  const auto gap = [&](double k) { return margin_at_scale(move, k) - sf; };
+  // Bracket from the estimate that ignores z's share of the normal force.
+  const double level = wafer_extremes(move).min_margin;
+  double start = std::isfinite(level) && level > 0.0 ? std::sqrt(sf / level) : 1.0;
+  start = std::max(start, floor);
+  double lo = start;
+  double hi = start;
+  if (gap(start) >= 0.0) {
+    for (int i = 0; i < kMaxDoublings && lo > floor && gap(lo) >= 0.0; ++i) {
+      hi = lo;
+      lo = std::max(floor, lo / 2.0);
+    }
+    if (gap(lo) >= 0.0) return lo;
+  } else {
+    for (int i = 0; i < kMaxDoublings && gap(hi) < 0.0; ++i) {
+      lo = hi;
+      hi *= 2.0;
+    }
+    if (gap(hi) < 0.0) throw InputError("no slower run of the move keeps the wafer");
+  }
+  std::uintmax_t iterations = kMaxRootIterations;
+  const auto [a, b] =
+      boost::math::tools::toms748_solve(gap, lo, hi, boost::math::tools::eps_tolerance<double>(kScaleBits), iterations);
+  (void)a;
+  return b * (1.0 + kSlipSlack);
+}
+
+}  // namespace takt
