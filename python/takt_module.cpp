@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "python_json.hpp"
 #include "takt/design/design_run.hpp"
 #include "takt/error.hpp"
 #include "takt/ilc/learning_control.hpp"
@@ -24,6 +25,8 @@
 #include "takt/sim/settling_model.hpp"
 #include "takt/sim/simulation.hpp"
 #include "takt/spec/design_file.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/spec/move_file.hpp"
 #include "takt/spec/profile_file.hpp"
 #include "takt/spec/robot_file.hpp"
 
@@ -32,10 +35,7 @@ using takt::InputError;
 
 namespace {
 
-// nlohmann JSON → Python objects, through the json module: the same keys and values the command prints.
-py::object to_python(const nlohmann::ordered_json& j) {
-  return py::module_::import("json").attr("loads")(j.dump());
-}
+using takt::python::to_python;
 
 // Keyword dictionaries mirror the spec's tables; unknown keys are errors as in a spec file.
 class DictReader {
@@ -318,6 +318,7 @@ void bind_design(py::module_& m) {
   m.def(
       "design",
       [](const std::string& path) -> py::object {
+        if (takt::is_move_text(takt::read_text_file(path))) return takt::python::move_design_of(path);
         const takt::DesignInput input = takt::load_design_input(path);
         if (!input.batch) return py::cast(design_of(input.moves.front().spec, path, ""));
         py::dict out;
@@ -325,7 +326,9 @@ void bind_design(py::module_& m) {
           out[py::str(move.name)] = design_of(move.spec, path + ": move \"" + move.name + "\"", move.name);
         return out;
       },
-      py::arg("path"), "Run the design spec at path (docs/design-spec.md); a batch gives {name: Design}");
+      py::arg("path"),
+      "Run the design spec at path (docs/design-spec.md); a batch gives {name: Design}; a move design "
+      "(kind = \"move\", docs/move-spec.md) gives summary.json's keys with best (a Move) and best_spec");
 }
 
 // takt.simulate and takt.move_and_settle.
@@ -448,6 +451,7 @@ PYBIND11_MODULE(takt, m) {
   bind_profile(m);
   bind_profile_kinds(m);
   bind_design(m);
+  takt::python::bind_moves(m);
   bind_simulation(m);
   bind_ilc(m);
   bind_slip_limits(m);

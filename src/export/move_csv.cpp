@@ -25,7 +25,10 @@ double row_count(double duration, double rate, std::string_view field) {
   return double(k) + 1;
 }
 
-std::array<double, kMoveCsvColumns> row(const Move& move, double t, const MoveState& s) {
+}  // namespace
+
+std::array<double, kMoveCsvColumns> move_row(const Move& move, double t) {
+  const MoveState s = move.at(t);
   const State& r = s.axes[Axis::kR];
   const State& th = s.axes[Axis::kTheta];
   const State& z = s.axes[Axis::kZ];
@@ -41,8 +44,6 @@ std::array<double, kMoveCsvColumns> row(const Move& move, double t, const MoveSt
   return row;
 }
 
-}  // namespace
-
 void for_each_move_row(const Move& move, double rate, std::string_view field,
                        const std::function<void(const std::array<double, kMoveCsvColumns>&)>& f) {
   const double duration = move.duration();
@@ -55,9 +56,9 @@ void for_each_move_row(const Move& move, double rate, std::string_view field,
   for (long long k = 0;; ++k) {
     const double t = double(k) / rate;  // not accumulated: no drift over long moves
     if (!(t < duration)) break;
-    f(row(move, t, move.at(t)));
+    f(move_row(move, t));
   }
-  f(row(move, duration, move.at(duration)));
+  f(move_row(move, duration));
 }
 
 TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path) {

@@ -16,6 +16,9 @@ inline constexpr std::string_view kMoveCsvHeader =
     "wafer_x,wafer_y,wafer_acceleration,slip_margin";
 inline constexpr std::size_t kMoveCsvColumns = 14;
 
+/// One row of the CSV at time t: the columns of kMoveCsvHeader (a −0 written 0).
+[[nodiscard]] std::array<double, kMoveCsvColumns> move_row(const Move& move, double t);
+
 /// Calls f(t, row) for t = k/rate (every k/rate < T) and once at exactly t = T with every axis at
 /// its target; the row holds the CSV's columns. Throws InputError (naming `field`) on a bad rate or
 /// more than kMaxSamples rows.

@@ -1,0 +1,141 @@
+// takt.Move and takt.move: coordinated R-θ-Z moves from a move file or a dict of the same tables
+// (docs/move-spec.md), with the numbers of `takt evaluate` and `takt sample`.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+#include <toml++/toml.h>
+
+#include <string>
+
+#include "python_json.hpp"
+#include "takt/design/move_design.hpp"
+#include "takt/error.hpp"
+#include "takt/export/move_csv.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/report/result_json.hpp"
+#include "takt/spec/move_design_file.hpp"
+#include "takt/spec/move_file.hpp"
+
+namespace py = pybind11;
+
+namespace takt::python {
+namespace {
+
+constexpr std::string_view kDictSource = "move";
+
+toml::array to_toml_array(const py::handle& items, const std::string& field);
+
+// A dict of a move file's tables as the TOML table the file would hold.
+toml::table to_toml(const py::dict& d, const std::string& prefix) {
+  toml::table t;
+  for (const auto& [k, v] : d) {
+    const std::string key = py::str(k);
+    const std::string field = prefix + key;
+    if (py::isinstance<py::dict>(v)) {
+      t.insert(key, to_toml(py::reinterpret_borrow<py::dict>(v), field + "."));
+    } else if (py::isinstance<py::bool_>(v)) {
+      t.insert(key, v.cast<bool>());
+    } else if (py::isinstance<py::int_>(v)) {
+      t.insert(key, v.cast<long long>());
+    } else if (py::isinstance<py::float_>(v)) {
+      t.insert(key, v.cast<double>());
+    } else if (py::isinstance<py::str>(v)) {
+      t.insert(key, v.cast<std::string>());
+    } else if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+      t.insert(key, to_toml_array(v, field));
+    } else {
+      throw InputError(field + " must be a number, string, list or dict (got " +
+                       std::string(py::str(py::type::of(v).attr("__name__"))) + ")");
+    }
+  }
+  return t;
+}
+
+toml::array to_toml_array(const py::handle& items, const std::string& field) {
+  toml::array a;
+  for (const py::handle item : py::iterable(py::reinterpret_borrow<py::object>(items))) {
+    if (!py::isinstance<py::float_>(item) && !py::isinstance<py::int_>(item))
+      throw InputError(field + " must hold numbers only");
+    a.push_back(item.cast<double>());
+  }
+  return a;
+}
+
+Move move_of(const py::object& spec) {
+  if (py::isinstance<py::dict>(spec)) {
+    const toml::table table = to_toml(py::reinterpret_borrow<py::dict>(spec), "");
+    return make_move(read_move_spec(table, kDictSource), kDictSource);
+  }
+  return load_move(spec.cast<std::string>());
+}
+
+py::dict state_of(const Move& move, double t) {
+  const auto row = move_row(move, t);
+  py::dict out;
+  std::string_view header = kMoveCsvHeader;
+  for (std::size_t i = 0; i < kMoveCsvColumns; ++i) {
+    const std::size_t comma = header.find(',');
+    if (i > 0) out[py::str(std::string(header.substr(0, comma)))] = row[i];
+    header.remove_prefix(comma == std::string_view::npos ? header.size() : comma + 1);
+  }
+  return out;
+}
+
+py::array_t<double> sample_of(const Move& move, double rate) {
+  std::vector<std::array<double, kMoveCsvColumns>> rows;
+  {
+    py::gil_scoped_release release;
+    for_each_move_row(move, rate, "rate", [&](const std::array<double, kMoveCsvColumns>& r) { rows.push_back(r); });
+  }
+  py::array_t<double> out({py::ssize_t(rows.size()), py::ssize_t(kMoveCsvColumns)});
+  auto a = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (std::size_t c = 0; c < kMoveCsvColumns; ++c) a(py::ssize_t(k), py::ssize_t(c)) = rows[k][c];
+  }
+  return out;
+}
+
+py::dict point_of(const PolarPoint& p) {
+  py::dict out;
+  for (const Axis a : kAllAxes) out[py::str(std::string(to_string(a)))] = p[a];
+  return out;
+}
+
+}  // namespace
+
+py::object move_design_of(const std::string& path) {
+  const MoveDesignSpec spec = load_move_design_spec(path);
+  std::optional<MoveDesign> d;
+  {
+    py::gil_scoped_release release;
+    d.emplace(design_move(spec));
+  }
+  py::dict out = to_python(move_design_summary_json(*d, spec.optimizer));
+  out["best"] = py::cast(Move(d->best));
+  out["best_spec"] = format_move_spec(d->best);
+  return out;
+}
+
+void bind_moves(py::module_& m) {
+  py::class_<Move>(m, "Move", "A synchronized rest-to-rest R-theta-Z move (docs/move-spec.md)")
+      .def_property_readonly("duration", &Move::duration, "travel time [s]")
+      .def_property_readonly("sync", [](const Move& mv) { return std::string(name_of(kSyncs, mv.sync())); })
+      .def_property_readonly("start", [](const Move& mv) { return point_of(mv.start()); })
+      .def_property_readonly("target", [](const Move& mv) { return point_of(mv.target()); })
+      .def("at", &state_of, py::arg("t"),
+           "The state at time t [s]: a dict with the CSV's columns after t (r, theta, z, their velocities and "
+           "accelerations, wafer_x, wafer_y, wafer_acceleration, slip_margin)")
+      .def("sample", &sample_of, py::arg("rate"),
+           "An (N, 14) float64 array with the columns of `takt sample` on a move file, the last row at exactly "
+           "the travel time")
+      .def(
+          "metrics", [](const Move& mv) { return to_python(move_metrics_json(mv)); },
+          "The exact figures, keys as `takt evaluate` on a move file")
+      .def("__repr__", [](const Move& mv) {
+        return "<takt.Move sync " + std::string(name_of(kSyncs, mv.sync())) + ", " + format_number(mv.duration()) +
+               " s>";
+      });
+  m.def("move", &move_of, py::arg("spec"),
+        "A coordinated move from a move file's path or a dict of its tables (docs/move-spec.md)");
+}
+
+}  // namespace takt::python
