@@ -165,6 +165,32 @@ Move::Move(const MoveSpec& spec)
   for (const Axis a : kAllAxes) {
     if (const auto& m = axes_[a]) duration_ = std::max(duration_, m->start_time + m->profile.duration());
   }
+  lay_out_lanes();
+}
+
+void Move::lay_out_lanes() {
+  for (const Axis a : kAllAxes) {
+    Lane& lane = lanes_[std::size_t(a)];
+    lane.start = start_[a];
+    lane.target = target_[a];
+    const std::optional<AxisMotion>& m = axes_[a];
+    if (!m) continue;
+    lane.moving = true;
+    lane.scale = m->scale;
+    lane.start_time = m->start_time;
+    lane.duration = m->profile.duration();
+    const PiecewiseJerkProfile* p = m->profile.piecewise();
+    if (p == nullptr) continue;
+    lane.tabulated = true;
+    lane.piece_start.fill(std::numeric_limits<double>::infinity());
+    std::size_t k = 0;
+    for (const auto& piece : p->pieces()) {
+      const State& e = piece.entry;
+      lane.piece_start[k] = piece.start;
+      lane.cubic[k++] = {m->start + m->scale * e.position, m->scale * e.velocity, m->scale * e.acceleration / 2.0,
+                         m->scale * e.jerk / 6.0};
+    }
+  }
 }
 
 }  // namespace takt

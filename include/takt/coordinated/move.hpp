@@ -100,31 +100,57 @@ class Move {
 
   /// The state at time t [s]; before the start and after the end every axis is at rest.
   [[nodiscard]] MoveState at(double t) const {
-    MoveState s;
-    for (const Axis a : kAllAxes) s.axes[a] = axis_state(a, t);
-    const State& r = s.axes[Axis::kR];
-    const State& th = s.axes[Axis::kTheta];
-    s.wafer = wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration});
-    return s;
+    constexpr auto kR = std::size_t(Axis::kR), kTheta = std::size_t(Axis::kTheta), kZ = std::size_t(Axis::kZ);
+    const State r = lane_state(lanes_[kR], kR, t);
+    const State th = lane_state(lanes_[kTheta], kTheta, t);
+    const State z = lane_state(lanes_[kZ], kZ, t);
+    return {{{r, th, z}}, wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
   }
 
  private:
-  [[nodiscard]] State axis_state(Axis a, double t) const {
-    const std::optional<AxisMotion>& m = axes_[a];
-    if (!m) return {start_[a], 0.0, 0.0, 0.0};
-    const double local = t - m->start_time;
+  /// One axis laid out for at(t), side by side with the others (a Profile may hold a large Bezier
+  /// table, and a call per axis costs more than the arithmetic). A constant-jerk axis is a table of
+  /// its pieces, each position cubic already placed (start + scale·p) as c0 + c1·dt + c2·dt² + c3·dt³.
+  struct Lane {
+    static constexpr std::size_t kPieces = PiecewiseJerkProfile::kMaxSegments;
+    bool moving = false;
+    bool tabulated = false;
+    double start = 0.0;
+    double target = 0.0;
+    double scale = 1.0;
+    double start_time = 0.0;
+    double duration = 0.0;
+    std::array<double, kPieces> piece_start{};  ///< +∞ past the last piece
+    std::array<std::array<double, 4>, kPieces> cubic{};
+  };
+
+  [[nodiscard]] State lane_state(const Lane& lane, std::size_t i, double t) const {
+    if (!lane.moving) return {lane.start, 0.0, 0.0, 0.0};
+    const double local = t - lane.start_time;
+    if (!(local > 0.0)) return {lane.start, 0.0, 0.0, 0.0};
     // At the end exactly at the target, whatever the rounding of start + scale·distance.
-    if (!(local < m->profile.duration())) return {target_[a], 0.0, 0.0, 0.0};
-    const State p = m->profile.at(local);
-    return {m->start + m->scale * p.position, m->scale * p.velocity, m->scale * p.acceleration,
-            m->scale * p.jerk};
+    if (!(local < lane.duration)) return {lane.target, 0.0, 0.0, 0.0};
+    if (lane.tabulated) {
+      std::size_t k = 0;  // the last piece started by `local`, counted without branches
+      for (std::size_t n = 1; n < Lane::kPieces; ++n) k += std::size_t(local >= lane.piece_start[n]);
+      const auto& c = lane.cubic[k];
+      const double dt = local - lane.piece_start[k];
+      const double dt2 = dt * dt;  // Estrin's scheme: shorter dependency chains than Horner's
+      return {(c[0] + c[1] * dt) + dt2 * (c[2] + c[3] * dt), (c[1] + 2.0 * c[2] * dt) + 3.0 * c[3] * dt2,
+              2.0 * c[2] + 6.0 * c[3] * dt, 6.0 * c[3]};
+    }
+    const State p = axes_.values[i]->profile.at(local);
+    return {lane.start + lane.scale * p.position, lane.scale * p.velocity, lane.scale * p.acceleration,
+            lane.scale * p.jerk};
   }
+  void lay_out_lanes();
 
   PolarPoint start_;
   PolarPoint target_;
   Sync sync_ = Sync::kTime;
   SlipCondition wafer_;
   PerAxis<std::optional<AxisMotion>> axes_;
+  std::array<Lane, kAxisCount> lanes_{};
   double duration_ = 0.0;
 };
 
