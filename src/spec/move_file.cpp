@@ -121,8 +121,11 @@ Move load_move(const std::filesystem::path& path) {
 namespace {
 
 std::string point_table(std::string_view name, const PolarPoint& p) {
-  return "[" + std::string(name) + "]\nr = " + format_number(p[Axis::kR]) + "\ntheta = " +
-         format_number(p[Axis::kTheta]) + "\nz = " + format_number(p[Axis::kZ]) + "\n";
+  std::string out = "[";
+  out += name;
+  out += "]\n";
+  for (const Axis a : kAllAxes) out += std::string(to_string(a)) + " = " + format_number(p[a]) + "\n";
+  return out;
 }
 
 std::string axis_table(Axis a, const AxisSpec& axis, bool with_offset) {
