@@ -178,7 +178,7 @@ void Move::lay_out_lanes() {
     lane.moving = true;
     lane.scale = m->scale;
     lane.start_time = m->start_time;
-    lane.duration = m->profile.duration();
+    lane.end_time = m->start_time + m->profile.duration();
     const PiecewiseJerkProfile* p = m->profile.piecewise();
     if (p == nullptr) continue;
     lane.tabulated = true;

@@ -153,19 +153,28 @@ void scanned_stretch(const Move& move, double a, double b, double gravity, Extre
     out.acceleration(t[std::size_t(i)], acc[std::size_t(i)]);
     out.margin(t[std::size_t(i)], margin[std::size_t(i)]);
   }
-  for (std::size_t i = 1; i < kScanPoints; ++i) {
+  // Each sampled local extreme, the ends included (an extreme just inside an end shows there only),
+  // refined over the samples either side of it.
+  const auto refine = [&](std::size_t i, const auto& values, const auto& f, bool highest) {
+    const double v = values[i];
+    const bool left = i == 0 || (highest ? v >= values[i - 1] : v <= values[i - 1]);
+    const bool right = i == kScanPoints || (highest ? v >= values[i + 1] : v <= values[i + 1]);
+    if (!left || !right || !std::isfinite(v)) return;
     std::uintmax_t iterations = kMaxBrentIterations;
-    if (acc[i] >= acc[i - 1] && acc[i] >= acc[i + 1] && acc[i] > 0.0) {
-      const auto [x, v] = boost::math::tools::brent_find_minima(
-          [&](double x) { return -move.at(x).wafer.magnitude(); }, t[i - 1], t[i + 1], kBrentBits, iterations);
-      out.acceleration(x, -v);
+    const double lo = t[i == 0 ? 0 : i - 1];
+    const double hi = t[i == kScanPoints ? i : i + 1];
+    const auto [x, fx] = boost::math::tools::brent_find_minima(f, lo, hi, kBrentBits, iterations);
+    if (highest) {
+      out.acceleration(x, -fx);
+    } else {
+      out.margin(x, fx);
     }
-    iterations = kMaxBrentIterations;
-    if (margin[i] <= margin[i - 1] && margin[i] <= margin[i + 1] && std::isfinite(margin[i])) {
-      const auto [x, v] = boost::math::tools::brent_find_minima(
-          [&](double x) { return margin_at(move, x, gravity); }, t[i - 1], t[i + 1], kBrentBits, iterations);
-      out.margin(x, v);
-    }
+  };
+  const auto negative_acceleration = [&](double x) { return -move.at(x).wafer.magnitude(); };
+  const auto margin_of = [&](double x) { return margin_at(move, x, gravity); };
+  for (std::size_t i = 0; i <= kScanPoints; ++i) {
+    if (acc[i] > 0.0) refine(i, acc, negative_acceleration, true);
+    refine(i, margin, margin_of, false);
   }
 }
 

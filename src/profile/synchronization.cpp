@@ -69,7 +69,9 @@ Profile with_travel_time(const Profile& profile, const std::optional<MotionLimit
   if (!(duration >= profile.duration()))
     throw InputError("cannot synchronize: the travel time asked for is shorter than the profile's own");
   if (const ShapedProfile* s = profile.shaped()) {
-    const Profile base = with_travel_time(s->base(), limits, duration - s->impulses().duration());
+    // (base + span) − span may round below base: the slowest axis keeps its base as it is.
+    const double base_duration = std::max(s->base().duration(), duration - s->impulses().duration());
+    const Profile base = with_travel_time(s->base(), limits, base_duration);
     return Profile(ShapedProfile(std::make_shared<const Profile>(base), s->shaper()));
   }
   if (duration == profile.duration()) return profile;

@@ -119,7 +119,7 @@ class Move {
     double target = 0.0;
     double scale = 1.0;
     double start_time = 0.0;
-    double duration = 0.0;
+    double end_time = 0.0;  ///< start_time + the profile's duration, as the move's duration takes it
     std::array<double, kPieces> piece_start{};  ///< +∞ past the last piece
     std::array<std::array<double, 4>, kPieces> cubic{};
   };
@@ -129,7 +129,7 @@ class Move {
     const double local = t - lane.start_time;
     if (!(local > 0.0)) return {lane.start, 0.0, 0.0, 0.0};
     // At the end exactly at the target, whatever the rounding of start + scale·distance.
-    if (!(local < lane.duration)) return {lane.target, 0.0, 0.0, 0.0};
+    if (!(t < lane.end_time)) return {lane.target, 0.0, 0.0, 0.0};
     if (lane.tabulated) {
       std::size_t k = 0;  // the last piece started by `local`, counted without branches
       for (std::size_t n = 1; n < Lane::kPieces; ++n) k += std::size_t(local >= lane.piece_start[n]);
