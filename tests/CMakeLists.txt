@@ -45,6 +45,9 @@ add_executable(takt_tests
   design/time_optimal_design_test.cpp
   coordinated/move_test.cpp
   coordinated/move_properties_test.cpp
+  export/move_csv_test.cpp
+  spec/move_file_test.cpp
+  design/move_design_test.cpp
 )
 # The study's steps and sections are the library's own (src/study/*.hpp); their tests reach them there.
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
