@@ -12,6 +12,7 @@ trap 'rm -rf "$work"' EXIT
 # Every example evaluates to a JSON object with every key.
 for spec in "$EXAMPLES"/*.toml; do
   grep -qE '^kind = "(bezier|scurve|time-optimal|trapezoid)"' "$spec" || continue
+  grep -q '^kind = "move"' "$spec" && continue  # a coordinated move: checked below
   check
   if ! out=$("$TAKT" evaluate "$spec" 2>"$work/err"); then
     fail "evaluate $spec: $(cat "$work/err")"
@@ -158,6 +159,43 @@ head -n 100 "$work/enc.csv" >"$work/enc_short.csv"
 check
 "$TAKT" ilc "$EXAMPLES/cubic_linear.toml" --gain -1 --out "$work/ilc_bad" 2>"$work/err"
 [ $? -eq 2 ] && grep -q '^error: --gain' "$work/err" || fail "ilc: negative gain: $(cat "$work/err")"
+
+# A coordinated move: evaluate's keys, sample's header and last row, a design that beats the axes one by one.
+check
+if out=$("$TAKT" evaluate "$EXAMPLES/move.toml" 2>"$work/err"); then
+  for key in kind travel_time sync axes start_time peak_wafer_acceleration peak_wafer_acceleration_time \
+             slip_limit min_slip_margin slip_ok; do
+    grep -q "\"$key\":" <<<"$out" || fail "evaluate move: no key $key"
+  done
+  grep -q '"kind": "move"' <<<"$out" || fail "evaluate move: kind"
+else
+  fail "evaluate move: $(cat "$work/err")"
+fi
+check
+if "$TAKT" sample "$EXAMPLES/move.toml" --rate 1000 --out "$work/move.csv" --sidecar 2>"$work/err"; then
+  header="t,r,theta,z,r_velocity,theta_velocity,z_velocity,r_acceleration,theta_acceleration,z_acceleration,wafer_x,wafer_y,wafer_acceleration,slip_margin"
+  [ "$(head -n 1 "$work/move.csv")" = "$header" ] || fail "sample move header: $(head -n 1 "$work/move.csv")"
+  [ "$(tail -n 1 "$work/move.csv" | cut -d, -f2-4)" = "350,1.5707963267948966,8" ] ||
+    fail "sample move last row: $(tail -n 1 "$work/move.csv")"
+  grep -q '"sha256"' "$work/move.csv.json" || fail "sample move sidecar"
+else
+  fail "sample move: $(cat "$work/err")"
+fi
+check
+if "$TAKT" design "$EXAMPLES/move_design.toml" --out "$work/move_design" 2>"$work/err"; then
+  summary="$work/move_design/summary.json"
+  for key in travel_time sequential_time synchronized_time saving_percent min_slip_margin evaluations wall_time seed; do
+    grep -q "\"$key\":" "$summary" || fail "move design: no key $key"
+  done
+  saving=$(sed -n 's/.*"saving_percent": *\([0-9.]*\).*/\1/p' "$summary")
+  awk -v s="$saving" 'BEGIN { exit !(s >= 25) }' || fail "move design saving $saving % (target 25 %)"
+  designed=$(sed -n 's/.*"travel_time": *\([0-9.]*\).*/\1/p' "$summary" | head -n 1)
+  back=$("$TAKT" evaluate "$work/move_design/best.toml" | sed -n 's/^  "travel_time": *\([0-9.]*\).*/\1/p')
+  [ "$designed" = "$back" ] || fail "move design: best.toml evaluates to $back s, the summary says $designed s"
+  "$TAKT" evaluate "$work/move_design/best.toml" | grep -q '"slip_ok": true' || fail "move design: best.toml slips"
+else
+  fail "design move: $(cat "$work/err")"
+fi
 
 # Bad options.
 check

@@ -28,5 +28,14 @@ for example in design_cubic_linear design_quintic_cubic_paper design_cubic_rotat
   done
   [ "$(wc -l <"$work/$example/one/pareto.csv")" -gt 10 ] || fail "$example: a front of fewer than 10 designs"
 done
+# A move design: the same best.toml and summary on 1 and 2 threads.
+for threads in 1 2; do
+  sed "s/^threads = .*/threads = $threads/" "$EXAMPLES/move_design.toml" >"$work/move-$threads.toml"
+  "$TAKT" design "$work/move-$threads.toml" --out "$work/move/$threads" 2>/dev/null || fail "move design: $threads threads"
+done
+cmp -s <(grep -v '^#' "$work/move/1/best.toml") <(grep -v '^#' "$work/move/2/best.toml") || fail "move design: best.toml differs"
+[ "$(strip "$work/move/1/summary.json")" = "$(strip "$work/move/2/summary.json")" ] ||
+  fail "move design: summary.json differs beyond threads and wall_time"
+
 echo "determinism: $failures failed"
 [ "$failures" -eq 0 ]
