@@ -150,3 +150,55 @@ def test_the_example_scripts_run(script, tmp_path):
     subprocess.run([sys.executable, str(EXAMPLES / "python" / script), str(out)], check=True, capture_output=True,
                    env=env, cwd=tmp_path)
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+MOVE_COLUMNS = ["t", "r", "theta", "z", "r_velocity", "theta_velocity", "z_velocity", "r_acceleration",
+                "theta_acceleration", "z_acceleration", "wafer_x", "wafer_y", "wafer_acceleration", "slip_margin"]
+
+
+def test_a_move_is_the_commands(tmp_path):
+    spec = EXAMPLES / "move.toml"
+    move = takt.move(str(spec))
+    assert move.metrics() == json.loads(command("evaluate", spec))
+    command("sample", spec, "--rate", 1000, "--out", tmp_path / "m.csv")
+    header, rows = read_csv(tmp_path / "m.csv")
+    array = move.sample(1000.0)
+    assert header == MOVE_COLUMNS
+    assert array.dtype == np.float64 and array.shape == rows.shape
+    np.testing.assert_array_equal(array, rows)
+    state = move.at(0.5)
+    assert list(state) == MOVE_COLUMNS[1:]
+    assert state["r"] == array[500, 1] and state["wafer_acceleration"] == array[500, 12]
+    assert move.duration == array[-1, 0] and move.target == {"r": 350.0, "theta": 1.5707963267948966, "z": 8.0}
+
+
+def test_a_move_from_a_dict_equals_its_file():
+    as_dict = {
+        "kind": "move", "sync": "phase",
+        "start": {"r": 660.0, "theta": 0.0}, "target": {"r": 350.0, "theta": 1.0},
+        "wafer": {"friction_coefficient": 0.3},
+        "axis": {"r": {"kind": "time-optimal", "limits": {"velocity": 800, "acceleration": 3000, "jerk": 30000}},
+                 "theta": {"kind": "time-optimal", "limits": {"velocity": 3, "acceleration": 8, "jerk": 80}}},
+    }
+    move = takt.move(as_dict)
+    assert move.sync == "phase"
+    metrics = move.metrics()
+    assert metrics["friction_coefficient"] == 0.3
+    assert metrics["axes"]["z"]["distance"] == 0.0
+    with pytest.raises(takt.InputError, match="axis.r.speed"):
+        takt.move({**as_dict, "axis": {**as_dict["axis"], "r": {**as_dict["axis"]["r"], "speed": 1}}})
+    with pytest.raises(takt.InputError, match="start.r"):
+        takt.move({**as_dict, "start": {"r": -1.0}})
+
+
+def test_a_move_design_is_the_commands(tmp_path):
+    spec = tmp_path / "d.toml"
+    spec.write_text((EXAMPLES / "move_design.toml").read_text() + "generations = 40\n")
+    command("design", spec, "--out", tmp_path / "out")
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    design = takt.design(str(spec))
+    for key in ["travel_time", "sequential_time", "synchronized_time", "saving_percent", "min_slip_margin",
+                "evaluations", "seed"]:
+        assert design[key] == summary[key], key
+    assert design["best"].duration == summary["travel_time"]
+    assert design["best_spec"] == "".join((tmp_path / "out" / "best.toml").read_text().splitlines(True)[1:])
