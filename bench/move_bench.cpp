@@ -12,8 +12,8 @@
 namespace {
 
 takt::AxisSpec time_optimal_axis(double distance, const takt::MotionLimits& limits) {
-  return {takt::Profile(takt::ProfileKind::kTimeOptimal, takt::time_optimal_profile(distance, limits)), limits,
-          0.0};
+  return {takt::Profile(takt::ProfileKind::kTimeOptimal, takt::time_optimal_profile(distance, limits)),
+          limits, 0.0};
 }
 
 // examples/move.toml: 660 → 350 mm, a quarter turn, 8 mm up, every axis ending with the slowest.

@@ -12,13 +12,13 @@
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
+#include "takt/io/toml_reader.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/report/result_json.hpp"
 #include "takt/spec/design_file.hpp"
 #include "takt/spec/move_design_file.hpp"
 #include "takt/spec/move_file.hpp"
 #include "takt/spec/profile_file.hpp"
-#include "takt/io/toml_reader.hpp"
 
 namespace takt::cli {
 namespace {
@@ -112,12 +112,14 @@ int run_move_design(const DesignOptions& options, const std::string& text) {
   }();
   const nlohmann::ordered_json summary = move_design_summary_json(design, spec.optimizer);
   const std::filesystem::path dir(options.out);
-  write_outputs(dir, {{{"best.toml", format_move_spec(design.best, "the fastest slip-safe move found for " + options.spec)},
-                       {"summary.json", summary.dump(2) + "\n"}},
-                      summary});
-  std::cerr << "design: travel time " << summary["travel_time"] << " s, sequential " << summary["sequential_time"]
-            << " s (saving " << summary["saving_percent"] << " %), min slip margin " << summary["min_slip_margin"]
-            << "; wrote " << dir.string() << "/\n";
+  write_outputs(
+      dir,
+      {{{"best.toml", format_move_spec(design.best, "the fastest slip-safe move found for " + options.spec)},
+        {"summary.json", summary.dump(2) + "\n"}},
+       summary});
+  std::cerr << "design: travel time " << summary["travel_time"] << " s, sequential "
+            << summary["sequential_time"] << " s (saving " << summary["saving_percent"]
+            << " %), min slip margin " << summary["min_slip_margin"] << "; wrote " << dir.string() << "/\n";
   return 0;
 }
 

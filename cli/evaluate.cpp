@@ -16,14 +16,17 @@ CLI::App* add_evaluate(CLI::App& app, EvaluateOptions& options) {
       "peak_acceleration, peak_deceleration (magnitude), peak_jerk (max |j|, null when unbounded), "
       "accel_time, cruise_time, decel_time [s]. A move file (kind = \"move\", docs/move-spec.md) gives its "
       "travel_time, sync, every axis' figures, peak_wafer_acceleration, min_slip_margin and slip_ok");
-  cmd->add_option("spec", options.spec, "Profile spec or move file (TOML), see docs/profile-spec.md and docs/move-spec.md")->required();
+  cmd->add_option("spec", options.spec,
+                  "Profile spec or move file (TOML), see docs/profile-spec.md and docs/move-spec.md")
+      ->required();
   return cmd;
 }
 
 int run_evaluate(const EvaluateOptions& options) {
   const std::string text = read_text_file(options.spec);
   if (is_move_text(text)) {
-    std::cout << move_metrics_json(make_move(parse_move_spec(text, options.spec), options.spec)).dump(2) << '\n';
+    std::cout << move_metrics_json(make_move(parse_move_spec(text, options.spec), options.spec)).dump(2)
+              << '\n';
   } else {
     std::cout << metrics_json(parse_profile_spec(text, options.spec)).dump(2) << '\n';
   }

@@ -9,9 +9,9 @@
 #include "takt/export/trajectory_csv.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/sha256.hpp"
+#include "takt/io/toml_reader.hpp"
 #include "takt/io/trajectory_check.hpp"
 #include "takt/io/trajectory_manifest.hpp"
-#include "takt/io/toml_reader.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/report/result_json.hpp"
 #include "takt/spec/move_file.hpp"
@@ -24,7 +24,8 @@ CLI::App* add_sample(CLI::App& app, SampleOptions& options) {
       "sample",
       "Write the trajectory as CSV (t,position,velocity,acceleration,jerk) at t = k/rate, with a last "
       "row at exactly the travel time where position = distance. A move file (docs/move-spec.md) gives "
-      "t,r,theta,z, the axes' velocities and accelerations, wafer_x, wafer_y, wafer_acceleration, slip_margin. "
+      "t,r,theta,z, the axes' velocities and accelerations, wafer_x, wafer_y, wafer_acceleration, "
+      "slip_margin. "
       "The file appears whole or not at all.");
   cmd->add_option("spec", options.spec, "Profile spec (TOML), see docs/profile-spec.md")->required();
   cmd->add_option("--rate", options.rate, "Sampling rate [Hz], e.g. 10000 for a 10 kHz servo")->required();
@@ -50,8 +51,10 @@ std::string move_manifest(const SampleOptions& options, const Move& move, const 
   m["travel_time"] = written.travel_time;
   m["sha256"] = written.sha256;
   m["spec_sha256"] = sha256_of_file(options.spec);
-  m["target"] = {{"r", move.target()[Axis::kR]}, {"theta", move.target()[Axis::kTheta]}, {"z", move.target()[Axis::kZ]}};
-  for (const char* key : {"sync", "peak_wafer_acceleration", "peak_wafer_acceleration_time", "min_slip_margin", "slip_ok"})
+  m["target"] = {
+      {"r", move.target()[Axis::kR]}, {"theta", move.target()[Axis::kTheta]}, {"z", move.target()[Axis::kZ]}};
+  for (const char* key :
+       {"sync", "peak_wafer_acceleration", "peak_wafer_acceleration_time", "min_slip_margin", "slip_ok"})
     m[key] = figures[key];
   return m.dump(2) + "\n";
 }
@@ -59,7 +62,8 @@ std::string move_manifest(const SampleOptions& options, const Move& move, const 
 int sample_move(const SampleOptions& options, const Move& move) {
   const std::filesystem::path out(options.out);
   const TrajectoryExport written = write_move_csv(move, options.rate, out);
-  if (options.sidecar) write_file_atomically(manifest_path(out), move_manifest(options, move, written), "--out");
+  if (options.sidecar)
+    write_file_atomically(manifest_path(out), move_manifest(options, move, written), "--out");
   return 0;
 }
 
@@ -67,7 +71,8 @@ int sample_move(const SampleOptions& options, const Move& move) {
 
 int run_sample(const SampleOptions& options) {
   const std::string text = read_text_file(options.spec);
-  if (is_move_text(text)) return sample_move(options, make_move(parse_move_spec(text, options.spec), options.spec));
+  if (is_move_text(text))
+    return sample_move(options, make_move(parse_move_spec(text, options.spec), options.spec));
   const Profile profile = parse_profile_spec(text, options.spec);
   const std::filesystem::path out(options.out);
   const TrajectoryExport written = write_trajectory_csv(profile, options.rate, out);

@@ -84,7 +84,8 @@ py::array_t<double> sample_of(const Move& move, double rate) {
   std::vector<std::array<double, kMoveCsvColumns>> rows;
   {
     py::gil_scoped_release release;
-    for_each_move_row(move, rate, "rate", [&](const std::array<double, kMoveCsvColumns>& r) { rows.push_back(r); });
+    for_each_move_row(move, rate, "rate",
+                      [&](const std::array<double, kMoveCsvColumns>& r) { rows.push_back(r); });
   }
   py::array_t<double> out({py::ssize_t(rows.size()), py::ssize_t(kMoveCsvColumns)});
   auto a = out.mutable_unchecked<2>();
@@ -121,18 +122,20 @@ void bind_moves(py::module_& m) {
       .def_property_readonly("sync", [](const Move& mv) { return std::string(name_of(kSyncs, mv.sync())); })
       .def_property_readonly("start", [](const Move& mv) { return point_of(mv.start()); })
       .def_property_readonly("target", [](const Move& mv) { return point_of(mv.target()); })
-      .def("at", &state_of, py::arg("t"),
-           "The state at time t [s]: a dict with the CSV's columns after t (r, theta, z, their velocities and "
-           "accelerations, wafer_x, wafer_y, wafer_acceleration, slip_margin)")
+      .def(
+          "at", &state_of, py::arg("t"),
+          "The state at time t [s]: a dict with the CSV's columns after t (r, theta, z, their velocities and "
+          "accelerations, wafer_x, wafer_y, wafer_acceleration, slip_margin)")
       .def("sample", &sample_of, py::arg("rate"),
-           "An (N, 14) float64 array with the columns of `takt sample` on a move file, the last row at exactly "
+           "An (N, 14) float64 array with the columns of `takt sample` on a move file, the last row at "
+           "exactly "
            "the travel time")
       .def(
           "metrics", [](const Move& mv) { return to_python(move_metrics_json(mv)); },
           "The exact figures, keys as `takt evaluate` on a move file")
       .def("__repr__", [](const Move& mv) {
-        return "<takt.Move sync " + std::string(name_of(kSyncs, mv.sync())) + ", " + format_number(mv.duration()) +
-               " s>";
+        return "<takt.Move sync " + std::string(name_of(kSyncs, mv.sync())) + ", " +
+               format_number(mv.duration()) + " s>";
       });
   m.def("move", &move_of, py::arg("spec"),
         "A coordinated move from a move file's path or a dict of its tables (docs/move-spec.md)");

@@ -13,7 +13,8 @@ namespace takt {
 namespace {
 
 void require_finite(const std::string& field, double value) {
-  if (!std::isfinite(value)) throw InputError(field + " must be a finite number (got " + format_number(value) + ")");
+  if (!std::isfinite(value))
+    throw InputError(field + " must be a finite number (got " + format_number(value) + ")");
 }
 
 void validate_points(const MoveSpec& spec) {
@@ -34,8 +35,8 @@ void validate_wafer(const SlipCondition& w) {
     throw InputError("wafer.friction_coefficient must be a finite number > 0 (got " +
                      format_number(w.friction_coefficient) + ")");
   if (!(std::isfinite(w.safety_factor) && w.safety_factor >= 1.0))
-    throw InputError("wafer.safety_factor must be a finite number >= 1 (got " + format_number(w.safety_factor) +
-                     ")");
+    throw InputError("wafer.safety_factor must be a finite number >= 1 (got " +
+                     format_number(w.safety_factor) + ")");
   if (!(std::isfinite(w.gravity) && w.gravity > 0.0)) throw InputError("wafer.gravity must be > 0");
 }
 
@@ -46,13 +47,16 @@ void validate_axes(const MoveSpec& spec) {
     const double delta = std::abs(spec.target[a] - spec.start[a]);
     if (!axis) {
       if (delta > 0.0)
-        throw InputError(axis_field(a) + " is missing (the axis moves from start to target, so it needs a profile)");
+        throw InputError(axis_field(a) +
+                         " is missing (the axis moves from start to target, so it needs a profile)");
       continue;
     }
-    if (delta == 0.0) throw InputError(axis_field(a) + ": the axis stands still (start = target), so it takes no profile");
+    if (delta == 0.0)
+      throw InputError(axis_field(a) + ": the axis stands still (start = target), so it takes no profile");
     const double tolerance = 1e-12 * delta;
     if (std::abs(axis->profile.distance() - delta) > tolerance)
-      throw InputError(axis_field(a) + ": the profile's distance must be |target − start| = " + format_number(delta));
+      throw InputError(axis_field(a) +
+                       ": the profile's distance must be |target − start| = " + format_number(delta));
     require_finite(axis_field(a) + ".offset", axis->offset);
     if (axis->offset < 0.0)
       throw InputError(axis_field(a) + ".offset must be >= 0 (got " + format_number(axis->offset) + ")");
@@ -97,9 +101,11 @@ void require_phase_compatible(const MoveSpec& spec, Axis reference) {
     if (!spec.axes[a]) continue;
     const Profile& p = spec.axes[a]->profile;
     if (!limit_driven(p.kind()) || p.kind() != ref.kind())
-      throw InputError("sync = \"phase\" needs every moving axis of one limit-driven kind (time-optimal or "
-                       "trapezoid): " + axis_field(reference) + " is " + std::string(to_string(ref.kind())) +
-                       ", " + axis_field(a) + " is " + std::string(to_string(p.kind())));
+      throw InputError(
+          "sync = \"phase\" needs every moving axis of one limit-driven kind (time-optimal or "
+          "trapezoid): " +
+          axis_field(reference) + " is " + std::string(to_string(ref.kind())) + ", " + axis_field(a) +
+          " is " + std::string(to_string(p.kind())));
     if (!spec.axes[a]->limits)
       throw InputError("sync = \"phase\" needs the limits of " + axis_field(a) + "'s " +
                        std::string(to_string(p.kind())) + " profile");
@@ -130,14 +136,16 @@ MotionLimits path_limits(const MoveSpec& spec, Axis reference) {
 
 // One time-optimal (or trapezoid) s(t) under the tightest scaled limits; each axis at start + Δ/D·s.
 void synchronize_phase(const MoveSpec& spec, Axes& axes) {
-  const Axis* first = std::find_if(kAllAxes.begin(), kAllAxes.end(), [&](Axis a) { return bool(spec.axes[a]); });
+  const Axis* first =
+      std::find_if(kAllAxes.begin(), kAllAxes.end(), [&](Axis a) { return bool(spec.axes[a]); });
   if (first == kAllAxes.end()) return;
   const Axis reference = *first;
   require_phase_compatible(spec, reference);
   const double d = std::abs(spec.target[reference] - spec.start[reference]);
   const Profile& ref = spec.axes[reference]->profile;
   Profile s = limit_driven_profile(ref.kind(), d, path_limits(spec, reference));
-  if (const auto shaper = shaper_of(ref)) s = Profile(ShapedProfile(std::make_shared<const Profile>(s), *shaper));
+  if (const auto shaper = shaper_of(ref))
+    s = Profile(ShapedProfile(std::make_shared<const Profile>(s), *shaper));
   for (const Axis a : kAllAxes) {
     if (!axes[a]) continue;
     axes[a]->profile = s;
@@ -187,8 +195,8 @@ void Move::lay_out_lanes() {
     for (const auto& piece : p->pieces()) {
       const State& e = piece.entry;
       lane.piece_start[k] = piece.start;
-      lane.cubic[k++] = {m->start + m->scale * e.position, m->scale * e.velocity, m->scale * e.acceleration / 2.0,
-                         m->scale * e.jerk / 6.0};
+      lane.cubic[k++] = {m->start + m->scale * e.position, m->scale * e.velocity,
+                         m->scale * e.acceleration / 2.0, m->scale * e.jerk / 6.0};
     }
   }
 }

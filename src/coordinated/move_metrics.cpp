@@ -11,8 +11,9 @@ namespace {
 AxisMetrics axis_metrics(const AxisMotion& m) {
   const ProfileMetrics p = compute_metrics(m.profile);
   const double s = std::abs(m.scale);
-  return {m.start_time,         p.travel_time,         s * p.distance, s * p.peak_velocity,
-          s * p.peak_acceleration, s * p.peak_deceleration, s * p.peak_jerk};
+  return {m.start_time,        p.travel_time,           s * p.distance,
+          s * p.peak_velocity, s * p.peak_acceleration, s * p.peak_deceleration,
+          s * p.peak_jerk};
 }
 
 }  // namespace

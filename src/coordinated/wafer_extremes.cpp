@@ -75,7 +75,8 @@ class Extremes {
     WaferExtremes e{0.0, 0.0, kInfinity, 0.0};
     for (const auto& [t, v] : accelerations_) e.peak_acceleration = std::max(e.peak_acceleration, v);
     for (const auto& [t, v] : margins_) e.min_margin = std::min(e.min_margin, v);
-    e.peak_time = earliest(accelerations_, [&](double v) { return v >= e.peak_acceleration * (1.0 - kTieShare); });
+    e.peak_time =
+        earliest(accelerations_, [&](double v) { return v >= e.peak_acceleration * (1.0 - kTieShare); });
     e.min_margin_time = earliest(margins_, [&](double v) { return v <= e.min_margin * (1.0 + kTieShare); });
     return e;
   }

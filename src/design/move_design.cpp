@@ -54,7 +54,8 @@ Found evolve_one(const MoveDesignProblem& problem, const OptimizerOptions& o, un
   const auto random_members = std::size_t(std::max<long long>(0, o.population - (long long)seeds.size()));
   pagmo::population pop(prob, random_members, seed);
   for (const auto& x : seeds) pop.push_back(x);
-  const pagmo::sade algo(unsigned(o.generations), kDeVariant, kDeAdaptation, kDeTolerance, kDeTolerance, false, seed);
+  const pagmo::sade algo(unsigned(o.generations), kDeVariant, kDeAdaptation, kDeTolerance, kDeTolerance,
+                         false, seed);
   pop = algo.evolve(pop);
   return {pop.champion_x(), pop.champion_f()[0], (long long)pop.get_problem().get_fevals()};
 }
@@ -133,7 +134,8 @@ Alone rotary_alone(const MoveDesignSpec& spec, double radius, long long& evaluat
   const MoveDesignProblem problem(one);
   PerAxis<MotionLimits> full;
   full[Axis::kTheta] = *spec.drive[Axis::kTheta];
-  const Found f = evolve(problem, spec.optimizer, {problem.variables_of(time_optimal_move(one, full, {}, Sync::kNone))});
+  const Found f =
+      evolve(problem, spec.optimizer, {problem.variables_of(time_optimal_move(one, full, {}, Sync::kNone))});
   evaluations += f.evaluations;
   const MoveSpec best = problem.candidate(f.x);
   return {*best.axes[Axis::kTheta]->limits, best.axes[Axis::kTheta]->profile.duration()};
@@ -175,7 +177,8 @@ void synchronized(const MoveDesignSpec& spec, MoveDesign& out) {
     PerAxis<MotionLimits> limits;
     for (const Axis a : kAllAxes) {
       if (const auto& d = spec.drive[a])
-        limits[a] = {c * d->velocity, c * d->acceleration, c * d->deceleration, c * d->jerk, c * d->decel_jerk};
+        limits[a] = {c * d->velocity, c * d->acceleration, c * d->deceleration, c * d->jerk,
+                     c * d->decel_jerk};
     }
     return Move(time_optimal_move(spec, limits, {}, Sync::kTime));
   };

@@ -94,7 +94,8 @@ std::vector<double> MoveDesignProblem::variables_of(const MoveSpec& move) const 
     const MotionLimits& l = *move.axes[a]->limits;
     const MotionLimits& d = *spec_.drive[a];
     const double shares[kShares] = {l.velocity / d.velocity, l.acceleration / d.acceleration,
-                                    l.deceleration / d.deceleration, l.jerk / d.jerk, l.decel_jerk / d.decel_jerk};
+                                    l.deceleration / d.deceleration, l.jerk / d.jerk,
+                                    l.decel_jerk / d.decel_jerk};
     for (std::size_t k = 0; k < kShares; ++k) x[i * kShares + k] = std::clamp(shares[k], kLowShare, 1.0);
     summed += move.axes[a]->profile.duration();
   }

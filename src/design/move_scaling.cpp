@@ -85,8 +85,8 @@ double slip_scale(const Move& move, double floor) {
     if (gap(hi) < 0.0) throw InputError("no slower run of the move keeps the wafer");
   }
   std::uintmax_t iterations = kMaxRootIterations;
-  const auto [a, b] =
-      boost::math::tools::toms748_solve(gap, lo, hi, boost::math::tools::eps_tolerance<double>(kScaleBits), iterations);
+  const auto [a, b] = boost::math::tools::toms748_solve(
+      gap, lo, hi, boost::math::tools::eps_tolerance<double>(kScaleBits), iterations);
   (void)a;
   return b * (1.0 + kSlipSlack);
 }

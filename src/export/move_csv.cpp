@@ -18,7 +18,8 @@ constexpr int kRowsPerChunk = 256;
 // The number of rows: every k with k/rate < T, found by the division the loop uses, plus the end.
 double row_count(double duration, double rate, std::string_view field) {
   if (!std::isfinite(rate) || rate <= 0.0)
-    throw InputError(std::string(field) + " must be a finite number > 0 Hz (got " + format_number(rate) + ")");
+    throw InputError(std::string(field) + " must be a finite number > 0 Hz (got " + format_number(rate) +
+                     ")");
   if (!(duration * rate < kMaxSamples)) return duration * rate;
   auto k = static_cast<long long>(std::max(0.0, std::floor(duration * rate) - 2));
   while (double(k) / rate < duration) ++k;
@@ -36,8 +37,19 @@ std::array<double, kMoveCsvColumns> move_row(const Move& move, double t) {
   const auto plain = [](double v) { return v == 0.0 ? 0.0 : v; };  // −0 is written 0
   const SlipCondition& w = move.wafer();
   const std::array<double, kMoveCsvColumns> values{
-      t, r.position, th.position, z.position, r.velocity, th.velocity, z.velocity, r.acceleration,
-      th.acceleration, z.acceleration, r.position * std::cos(th.position), r.position * std::sin(th.position), a,
+      t,
+      r.position,
+      th.position,
+      z.position,
+      r.velocity,
+      th.velocity,
+      z.velocity,
+      r.acceleration,
+      th.acceleration,
+      z.acceleration,
+      r.position * std::cos(th.position),
+      r.position * std::sin(th.position),
+      a,
       slip_margin(w.friction_coefficient, w.gravity, z.acceleration, a)};
   std::array<double, kMoveCsvColumns> row{};
   for (std::size_t i = 0; i < kMoveCsvColumns; ++i) row[i] = plain(values[i]);
@@ -49,9 +61,9 @@ void for_each_move_row(const Move& move, double rate, std::string_view field,
   const double duration = move.duration();
   const double rows = row_count(duration, rate, field);
   if (rows > kMaxSamples) {
-    throw InputError(std::string(field) + " " + format_number(rate) + " Hz would give " + format_number(rows) +
-                     " rows for a " + format_number(duration) + " s move (at most " + format_number(kMaxSamples) +
-                     ")");
+    throw InputError(std::string(field) + " " + format_number(rate) + " Hz would give " +
+                     format_number(rows) + " rows for a " + format_number(duration) + " s move (at most " +
+                     format_number(kMaxSamples) + ")");
   }
   for (long long k = 0;; ++k) {
     const double t = double(k) / rate;  // not accumulated: no drift over long moves

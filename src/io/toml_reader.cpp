@@ -145,8 +145,8 @@ int TomlReader::integer_in(std::string_view key, long long lo, long long hi, lon
   if (!has(key)) return int(fallback);
   const long long v = integer(key);
   if (v < lo || v > hi) {
-    throw InputError(field(key) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) + " (got " +
-                     std::to_string(v) + ")");
+    throw InputError(field(key) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                     " (got " + std::to_string(v) + ")");
   }
   return int(v);
 }

@@ -18,7 +18,8 @@ constexpr std::uintmax_t kMaxRootIterations = 200;
 PiecewiseJerkProfile stretched(const PiecewiseJerkProfile& p, double k) {
   std::vector<JerkSegment> segments;
   for (const PiecewiseJerkProfile::Piece& piece : p.pieces()) {
-    segments.push_back({piece.duration * k, piece.entry.acceleration / (k * k), piece.entry.jerk / (k * k * k)});
+    segments.push_back(
+        {piece.duration * k, piece.entry.acceleration / (k * k), piece.entry.jerk / (k * k * k)});
   }
   const Phases& ph = p.phases();
   return {p.distance(), segments, {ph.accel * k, ph.cruise * k, ph.decel * k}};
@@ -40,7 +41,8 @@ Profile with_velocity_for(const Profile& profile, MotionLimits limits, double du
   const double hi = limits.velocity;
   const double lo = profile.distance() / duration;
   std::uintmax_t iterations = kMaxRootIterations;
-  const auto [a, b] = boost::math::tools::toms748_solve(travel_time_gap, lo, hi, boost::math::tools::eps_tolerance<double>(), iterations);
+  const auto [a, b] = boost::math::tools::toms748_solve(
+      travel_time_gap, lo, hi, boost::math::tools::eps_tolerance<double>(), iterations);
   // Of the two ends, the one whose travel time is not shorter than asked.
   const double v = travel_time_gap(b) >= 0.0 ? b : a;
   limits.velocity = v;
@@ -76,7 +78,9 @@ Profile with_travel_time(const Profile& profile, const std::optional<MotionLimit
   }
   if (duration == profile.duration()) return profile;
   if (limit_driven(profile.kind())) {
-    if (!limits) throw InputError("cannot synchronize a " + std::string(to_string(profile.kind())) + " profile without its limits");
+    if (!limits)
+      throw InputError("cannot synchronize a " + std::string(to_string(profile.kind())) +
+                       " profile without its limits");
     return with_velocity_for(profile, *limits, duration);
   }
   return time_scaled(profile, duration / profile.duration());

@@ -16,7 +16,8 @@ constexpr std::string_view kDesignedKind = "time-optimal";
 // A moving axis' drive limits; its `kind`, if given, must be the one kind designed.
 MotionLimits read_drive(TomlReader axis) {
   if (axis.has("kind") && axis.string("kind") != kDesignedKind)
-    throw InputError(axis.field("kind") + " must be \"time-optimal\" in a move design (its limits are the variables)");
+    throw InputError(axis.field("kind") +
+                     " must be \"time-optimal\" in a move design (its limits are the variables)");
   const MotionLimits limits = read_limits(axis, kDesignedKind, true);
   try {
     validate(limits, true);

@@ -17,7 +17,9 @@ constexpr std::string_view kMoveKind = "move";
 
 PolarPoint read_polar_point(TomlReader& root, std::string_view key) {
   auto table = root.table(key);
-  if (!table) throw InputError(std::string(key) + " is missing (a [" + std::string(key) + "] table with r, theta, z is required)");
+  if (!table)
+    throw InputError(std::string(key) + " is missing (a [" + std::string(key) +
+                     "] table with r, theta, z is required)");
   PolarPoint p;
   p[Axis::kR] = table->number("r");
   p[Axis::kTheta] = table->optional_number("theta").value_or(0.0);
@@ -55,7 +57,8 @@ AxisSpec read_axis(TomlReader table, Axis a, double distance) {
   }
 }
 
-PerAxis<std::optional<AxisSpec>> read_axes(TomlReader& root, const PolarPoint& start, const PolarPoint& target) {
+PerAxis<std::optional<AxisSpec>> read_axes(TomlReader& root, const PolarPoint& start,
+                                           const PolarPoint& target) {
   PerAxis<std::optional<AxisSpec>> axes;
   auto table = root.table("axis");
   if (!table) return axes;
@@ -136,7 +139,8 @@ std::string axis_table(Axis a, const AxisSpec& axis, bool with_offset) {
   std::string out = "[" + name + "]\nkind = \"" + std::string(to_string(axis.profile.kind())) + "\"\n";
   if (with_offset) out += "offset = " + format_number(axis.offset) + "\n";
   out += "[" + name + ".limits]\nvelocity = " + format_number(l.velocity) +
-         "\nacceleration = " + format_number(l.acceleration) + "\ndeceleration = " + format_number(l.deceleration) + "\n";
+         "\nacceleration = " + format_number(l.acceleration) +
+         "\ndeceleration = " + format_number(l.deceleration) + "\n";
   if (axis.profile.kind() == ProfileKind::kTimeOptimal)
     out += "jerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
   return out;

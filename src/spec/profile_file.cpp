@@ -37,7 +37,8 @@ SCurveRamp read_scurve_ramp(TomlReader ramp, std::string_view kind) {
 MotionLimits read_limits(TomlReader& root, std::string_view kind, bool with_jerk) {
   auto limits = root.table("limits");
   if (!limits)
-    throw InputError(root.field("limits") + " is missing (a [limits] table is required " + context(kind) + ")");
+    throw InputError(root.field("limits") + " is missing (a [limits] table is required " + context(kind) +
+                     ")");
   MotionLimits l;
   l.velocity = limits->number("velocity");
   l.acceleration = limits->number("acceleration");
@@ -73,8 +74,8 @@ TomlReader required_table(TomlReader& root, std::string_view key, std::string_vi
 
 // The accel ramp and the optional decel ramp of a bezier or scurve spec.
 template <class Ramp, class Read>
-std::pair<Ramp, std::optional<Ramp>> read_ramps(TomlReader& root, std::string_view kind, std::string_view place,
-                                                 Read read) {
+std::pair<Ramp, std::optional<Ramp>> read_ramps(TomlReader& root, std::string_view kind,
+                                                std::string_view place, Read read) {
   Ramp accel = read(required_table(root, "accel", kind), kind);
   std::optional<Ramp> decel;
   if (auto d = root.table("decel")) decel = read(*d, kind);
@@ -100,7 +101,8 @@ SpecifiedProfile build_base(TomlReader& root, const Placement& place);
 SpecifiedProfile build(TomlReader& root, const Placement& place) {
   const std::optional<InputShaper> shaper = read_shaper(root);
   SpecifiedProfile made = build_base(root, place);
-  if (shaper) made.profile = Profile(ShapedProfile(std::make_shared<const Profile>(std::move(made.profile)), *shaper));
+  if (shaper)
+    made.profile = Profile(ShapedProfile(std::make_shared<const Profile>(std::move(made.profile)), *shaper));
   return made;
 }
 
@@ -143,7 +145,9 @@ SpecifiedProfile build_base(TomlReader& root, const Placement& place) {
 }  // namespace
 
 Profile parse_profile_spec(std::string_view toml_text, std::string_view source) {
-  return read_toml(toml_text, source, [](TomlReader& root) { return build(root, {"distance", std::nullopt}).profile; });
+  return read_toml(toml_text, source, [](TomlReader& root) {
+    return build(root, {"distance", std::nullopt}).profile;
+  });
 }
 
 SpecifiedProfile read_axis_profile(TomlReader& table, double distance) {

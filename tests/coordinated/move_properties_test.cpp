@@ -91,8 +91,9 @@ RandomMove random_move() {
     m.limit_driven_only = m.limit_driven_only && (kind == Kind::kTimeOptimal || kind == Kind::kTrapezoid);
     Profile p = random_profile(kind, distance, l);
     const bool shaped = s.sync == Sync::kPhase ? phase_shaped : *rc::gen::inRange(0, 5) == 0;
-    const InputShaper shaper =
-        s.sync == Sync::kPhase ? phase_shaper : InputShaper{InputShaper::Kind::kZvd, uniform(2.0, 30.0), 0.05};
+    const InputShaper shaper = s.sync == Sync::kPhase
+                                   ? phase_shaper
+                                   : InputShaper{InputShaper::Kind::kZvd, uniform(2.0, 30.0), 0.05};
     if (shaped) p = Profile(ShapedProfile(std::make_shared<const Profile>(p), shaper));
     const double offset = s.sync == Sync::kNone ? uniform(0.0, 0.5) : 0.0;
     s.axes[a] = AxisSpec{p, l, offset};

@@ -2,6 +2,8 @@
 // one-axis rotary check), a pure radial move |r̈|, z changes only the margin; the synchronizations
 // keep their promises (end together within the limits, a straight line, offsets); the exact peak and
 // margin agree with a dense bracketed search and bound every sample.
+#include "takt/coordinated/move.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 
 #include "support/dense_search.hpp"
 #include "support/input_error.hpp"
-#include "takt/coordinated/move.hpp"
 #include "takt/coordinated/move_metrics.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/metrics/profile_metrics.hpp"
@@ -76,8 +77,10 @@ TEST(Move, PureRotationIsRadiusTimesTheRotaryPeak) {
   spec.axes[Axis::kTheta] = bezier(1.2, 2.0, 0.5);
   const Move move(spec);
   const BezierProfile& b = *spec.axes[Axis::kTheta]->profile.bezier();
-  const double per_radius = std::max(ramp_peak_rotary_acceleration(b.accel()), ramp_peak_rotary_acceleration(b.decel()));
-  EXPECT_NEAR(wafer_extremes(move).peak_acceleration, 500.0 * per_radius, kExactAgreement * 500.0 * per_radius);
+  const double per_radius =
+      std::max(ramp_peak_rotary_acceleration(b.accel()), ramp_peak_rotary_acceleration(b.decel()));
+  EXPECT_NEAR(wafer_extremes(move).peak_acceleration, 500.0 * per_radius,
+              kExactAgreement * 500.0 * per_radius);
 
   // A time-optimal rotation: against a dense search over the θ profile on its own.
   spec.axes[Axis::kTheta] = time_optimal(1.2, kRotary);
@@ -117,7 +120,8 @@ TEST(Move, VerticalMotionChangesOnlyTheMargin) {
     const MoveState sb = b.at(t);
     EXPECT_NEAR(sa.wafer.magnitude(), sb.wafer.magnitude(), kRounding * (1 + sa.wafer.magnitude()));
     if (sa.wafer.magnitude() == 0.0) continue;  // cruising: both margins infinite
-    EXPECT_NEAR(margin_from_axes(sb) / margin_from_axes(sa), (kG + sb.axes[Axis::kZ].acceleration) / kG, kRounding);
+    EXPECT_NEAR(margin_from_axes(sb) / margin_from_axes(sa), (kG + sb.axes[Axis::kZ].acceleration) / kG,
+                kRounding);
   }
   const MoveMetrics ma = compute_move_metrics(a);
   const MoveMetrics mb = compute_move_metrics(b);
@@ -147,7 +151,8 @@ TEST(Move, TimeSyncEndsEveryAxisTogetherWithinItsLimits) {
   spec.axes[Axis::kZ] = trapezoid(8.0, kVertical);
   const Move move(spec);
   const double T = move.duration();
-  for (const Axis a : kAllAxes) EXPECT_NEAR(move.axis(a)->profile.duration(), T, kRounding * T) << to_string(a);
+  for (const Axis a : kAllAxes)
+    EXPECT_NEAR(move.axis(a)->profile.duration(), T, kRounding * T) << to_string(a);
   const ProfileMetrics r = compute_metrics(move.axis(Axis::kR)->profile);
   EXPECT_LE(r.peak_velocity, kRadial.velocity);
   EXPECT_LE(r.peak_acceleration, kRadial.acceleration * (1 + kRounding));
@@ -174,7 +179,9 @@ TEST(Move, PhaseSyncMovesOnAStraightLine) {
   const Move move(spec);
   for (int k = 0; k <= 1000; ++k) {
     const MoveState s = move.at(move.duration() * k / 1000.0);
-    const auto share = [&](Axis a) { return (s.axes[a].position - spec.start[a]) / (spec.target[a] - spec.start[a]); };
+    const auto share = [&](Axis a) {
+      return (s.axes[a].position - spec.start[a]) / (spec.target[a] - spec.start[a]);
+    };
     EXPECT_NEAR(share(Axis::kR), share(Axis::kTheta), kRounding);
     EXPECT_NEAR(share(Axis::kR), share(Axis::kZ), kRounding);
   }
@@ -254,7 +261,8 @@ TEST(Move, ExactExtremesAgreeWithADenseSearch) {
   spec.axes[Axis::kR] = bezier(310.0, 500.0, 0.4, 0.05);
   spec.axes[Axis::kZ] = trapezoid(8.0, kVertical);
   expect_exact_extremes(Move(spec));
-  spec.axes[Axis::kR] = {Profile(ProfileKind::kSCurve, scurve_profile(310.0, 600.0, {0.3, 0.5})), std::nullopt, 0.0};
+  spec.axes[Axis::kR] = {Profile(ProfileKind::kSCurve, scurve_profile(310.0, 600.0, {0.3, 0.5})),
+                         std::nullopt, 0.0};
   expect_exact_extremes(Move(spec));
 }
 

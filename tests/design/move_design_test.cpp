@@ -85,7 +85,8 @@ TEST(MoveDesign, BaselinesAreWhatTheySay) {
   const AxisMotion* first = theta_first ? th : r;
   const AxisMotion* second = theta_first ? r : th;
   EXPECT_EQ(second->start_time, first->profile.duration());
-  EXPECT_NEAR(d.sequential_time, r->profile.duration() + th->profile.duration(), kRounding * d.sequential_time);
+  EXPECT_NEAR(d.sequential_time, r->profile.duration() + th->profile.duration(),
+              kRounding * d.sequential_time);
   // r alone: the time-optimal move at the slip limit is the fastest, and the design's r is it.
   const double slip = spec.wafer.slip_limit();
   const MotionLimits r_alone{800.0, slip, slip, 30000.0, 30000.0};
@@ -96,7 +97,8 @@ TEST(MoveDesign, BaselinesAreWhatTheySay) {
     MoveSpec m{spec.start, spec.target, Sync::kTime, spec.wafer, {}};
     for (const Axis a : {Axis::kR, Axis::kTheta}) {
       const MotionLimits& l = *spec.drive[a];
-      const MotionLimits s{c * l.velocity, c * l.acceleration, c * l.deceleration, c * l.jerk, c * l.decel_jerk};
+      const MotionLimits s{c * l.velocity, c * l.acceleration, c * l.deceleration, c * l.jerk,
+                           c * l.decel_jerk};
       m.axes[a] = AxisSpec{Profile(ProfileKind::kTimeOptimal,
                                    time_optimal_profile(std::abs(spec.target[a] - spec.start[a]), s)),
                            s, 0.0};
@@ -130,10 +132,12 @@ TEST(MoveDesign, TimeScalingKeepsTheMarginAtTheSafetyFactor) {
   spec.target[Axis::kTheta] = 2.0;
   spec.sync = Sync::kNone;
   const MotionLimits l{4.0, 12.0, 12.0, 100.0, 100.0};
-  spec.axes[Axis::kTheta] = AxisSpec{Profile(ProfileKind::kTimeOptimal, time_optimal_profile(2.0, l)), l, 0.0};
+  spec.axes[Axis::kTheta] =
+      AxisSpec{Profile(ProfileKind::kTimeOptimal, time_optimal_profile(2.0, l)), l, 0.0};
   const double k = slip_scale(Move(spec), 0.0);
   const MotionLimits slower = time_scaled_limits(l, k);
-  spec.axes[Axis::kTheta] = AxisSpec{Profile(ProfileKind::kTimeOptimal, time_optimal_profile(2.0, slower)), slower, 0.0};
+  spec.axes[Axis::kTheta] =
+      AxisSpec{Profile(ProfileKind::kTimeOptimal, time_optimal_profile(2.0, slower)), slower, 0.0};
   const Move scaled(spec);
   EXPECT_NEAR(*compute_move_metrics(scaled).min_slip_margin, 1.2, 1e-8);
   EXPECT_TRUE(slip_safe(scaled));
@@ -148,19 +152,23 @@ TEST(MoveDesign, RefusesWhatItCannotDesign) {
   test::expect_input_error([&] { (void)design_move(missing); }, {"axis.theta.limits is missing"});
   test::expect_input_error(
       [] {
-        (void)parse_move_design_spec("kind = \"move\"\n[start]\nr = 1\n[target]\nr = 2\n[axis.r]\nkind = \"bezier\"\n",
-                                     "d.toml");
+        (void)parse_move_design_spec(
+            "kind = \"move\"\n[start]\nr = 1\n[target]\nr = 2\n[axis.r]\nkind = \"bezier\"\n", "d.toml");
       },
       {"d.toml", "axis.r.kind", "time-optimal"});
   test::expect_input_error(
       [] {
         (void)parse_move_design_spec(
-            "kind = \"move\"\n[start]\nr = 1\n[target]\nr = 2\n[axis.r.limits]\nvelocity = 1\nacceleration = 1\n",
+            "kind = \"move\"\n[start]\nr = 1\n[target]\nr = 2\n[axis.r.limits]\nvelocity = 1\nacceleration = "
+            "1\n",
             "d.toml");
       },
       {"d.toml", "axis.r.limits.jerk is missing"});
   test::expect_input_error(
-      [] { (void)parse_move_design_spec("kind = \"move\"\n[start]\nr = 1\n[target]\nr = 2\n[optimizer]\nmutation = 1\n", "d.toml"); },
+      [] {
+        (void)parse_move_design_spec(
+            "kind = \"move\"\n[start]\nr = 1\n[target]\nr = 2\n[optimizer]\nmutation = 1\n", "d.toml");
+      },
       {"optimizer.mutation", "allowed: population, generations, seed, threads"});
 }
 

@@ -86,8 +86,10 @@ TEST(MoveFile, ADesignedMoveReadsBackAsTheSameMove) {
   spec.sync = Sync::kNone;
   spec.wafer.safety_factor = 1.3;
   const MotionLimits r{519.1, 772.4, 1097.8, 14060.0, 2060.3};
-  const MotionLimits th{2.3432545397018902, 2.3176878997621873, 4.239664993278141, 50.467677024722974, 23.4339};
-  spec.axes[Axis::kR] = AxisSpec{Profile(ProfileKind::kTimeOptimal, time_optimal_profile(360.0, r)), r, 0.0040792280177609185};
+  const MotionLimits th{2.3432545397018902, 2.3176878997621873, 4.239664993278141, 50.467677024722974,
+                        23.4339};
+  spec.axes[Axis::kR] =
+      AxisSpec{Profile(ProfileKind::kTimeOptimal, time_optimal_profile(360.0, r)), r, 0.0040792280177609185};
   spec.axes[Axis::kTheta] =
       AxisSpec{Profile(ProfileKind::kTimeOptimal, time_optimal_profile(3.141592653589793, th)), th, 0.0};
   const std::string text = format_move_spec(spec, "a design");

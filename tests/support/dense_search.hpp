@@ -41,7 +41,8 @@ DenseMax dense_max(F&& f, double lo, double hi, int points) {
     const bool peak = i > 0 && i < points && v[std::size_t(i)] >= v[std::size_t(i - 1)] &&
                       v[std::size_t(i)] >= v[std::size_t(i + 1)];
     if (!peak) continue;
-    const DenseMax refined = golden_max(f, lo + (hi - lo) * (i - 1) / points, lo + (hi - lo) * (i + 1) / points);
+    const DenseMax refined =
+        golden_max(f, lo + (hi - lo) * (i - 1) / points, lo + (hi - lo) * (i + 1) / points);
     if (refined.value > best.value) best = refined;
   }
   return best;

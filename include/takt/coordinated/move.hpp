@@ -24,7 +24,8 @@ inline constexpr std::array<Axis, kAxisCount> kAllAxes{Axis::kR, Axis::kTheta, A
 /// axis ends when the slowest does; `phase` — one normalized profile for all, so the move is a
 /// straight line in (r, θ, z); `none` — each axis on its own profile from its own offset.
 enum class Sync { kTime, kPhase, kNone };
-inline constexpr Choices<Sync, 3> kSyncs{{{"time", Sync::kTime}, {"phase", Sync::kPhase}, {"none", Sync::kNone}}};
+inline constexpr Choices<Sync, 3> kSyncs{
+    {{"time", Sync::kTime}, {"phase", Sync::kPhase}, {"none", Sync::kNone}}};
 
 /// A value per axis, indexed by Axis.
 template <class T>
@@ -104,7 +105,8 @@ class Move {
     const State r = lane_state(lanes_[kR], kR, t);
     const State th = lane_state(lanes_[kTheta], kTheta, t);
     const State z = lane_state(lanes_[kZ], kZ, t);
-    return {{{r, th, z}}, wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
+    return {{{r, th, z}},
+            wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
   }
 
  private:

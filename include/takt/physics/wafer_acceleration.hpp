@@ -17,9 +17,9 @@ struct WaferAcceleration {
 
 /// The polar kinematics of one instant: radius r and its rates, the angle's rates.
 struct PolarMotion {
-  double r = 0.0;              ///< [mm]
-  double r_velocity = 0.0;     ///< ṙ [mm/s]
-  double r_acceleration = 0.0; ///< r̈ [mm/s²]
+  double r = 0.0;                   ///< [mm]
+  double r_velocity = 0.0;          ///< ṙ [mm/s]
+  double r_acceleration = 0.0;      ///< r̈ [mm/s²]
   double theta_velocity = 0.0;      ///< θ̇ [rad/s]
   double theta_acceleration = 0.0;  ///< θ̈ [rad/s²]
 };
