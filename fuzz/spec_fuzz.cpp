@@ -1,15 +1,18 @@
-// libFuzzer target: every TOML reader (profile, design, robot, study), and for a profile spec that
-// parses, its construction and evaluation. A parser may refuse input only with InputError; a
+// libFuzzer target: every TOML reader (profile, move, move design, design, robot, study), and for a
+// profile spec or a move file that parses, its construction and evaluation. A parser may refuse input only with InputError; a
 // profile that parses must be rest to rest with finite figures.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
 
+#include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/error.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/sampling.hpp"
 #include "takt/spec/design_file.hpp"
+#include "takt/spec/move_design_file.hpp"
+#include "takt/spec/move_file.hpp"
 #include "takt/spec/profile_file.hpp"
 #include "takt/spec/robot_file.hpp"
 #include "takt/spec/study_file.hpp"
@@ -36,6 +39,14 @@ void evaluate(const takt::Profile& p) {
   }
 }
 
+// A move that parses: at its target at the end, finite exact extremes.
+void evaluate_move(const takt::Move& move) {
+  const takt::WaferExtremes e = takt::wafer_extremes(move);
+  require(std::isfinite(move.duration()) && std::isfinite(e.peak_acceleration));
+  const takt::MoveState end = move.at(move.duration());
+  for (const takt::Axis a : takt::kAllAxes) require(end.axes[a].position == move.target()[a]);
+}
+
 template <class F>
 void refused_cleanly(F&& f) {
   try {
@@ -49,6 +60,8 @@ void refused_cleanly(F&& f) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   refused_cleanly([&] { evaluate(takt::parse_profile_spec(text, "fuzz")); });
+  refused_cleanly([&] { evaluate_move(takt::make_move(takt::parse_move_spec(text, "fuzz"), "fuzz")); });
+  refused_cleanly([&] { (void)takt::parse_move_design_spec(text, "fuzz"); });
   refused_cleanly([&] { (void)takt::parse_design_input(text, "fuzz"); });
   refused_cleanly([&] { (void)takt::parse_robot_spec(text, "fuzz"); });
   refused_cleanly([&] { (void)takt::parse_study_spec(text, "fuzz"); });
