@@ -7,10 +7,12 @@
 
 #include "takt/error.hpp"
 #include "takt/profile/synchronization.hpp"
-#include "takt/profile/valid_ranges.hpp"
 
 namespace takt {
 namespace {
+
+// An axis profile's distance may differ from |target − start| by rounding only.
+constexpr double kDistanceAgreement = 1e-12;
 
 void require_finite(const std::string& field, double value) {
   if (!std::isfinite(value))
@@ -53,8 +55,7 @@ void validate_axes(const MoveSpec& spec) {
     }
     if (delta == 0.0)
       throw InputError(axis_field(a) + ": the axis stands still (start = target), so it takes no profile");
-    const double tolerance = 1e-12 * delta;
-    if (std::abs(axis->profile.distance() - delta) > tolerance)
+    if (std::abs(axis->profile.distance() - delta) > kDistanceAgreement * delta)
       throw InputError(axis_field(a) +
                        ": the profile's distance must be |target − start| = " + format_number(delta));
     require_finite(axis_field(a) + ".offset", axis->offset);
@@ -183,7 +184,6 @@ void Move::lay_out_lanes() {
     lane.target = target_[a];
     const std::optional<AxisMotion>& m = axes_[a];
     if (!m) continue;
-    lane.moving = true;
     lane.scale = m->scale;
     lane.start_time = m->start_time;
     lane.end_time = m->start_time + m->profile.duration();

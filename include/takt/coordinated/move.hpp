@@ -115,19 +115,17 @@ class Move {
   /// its pieces, each position cubic already placed (start + scale·p) as c0 + c1·dt + c2·dt² + c3·dt³.
   struct Lane {
     static constexpr std::size_t kPieces = PiecewiseJerkProfile::kMaxSegments;
-    bool moving = false;
     bool tabulated = false;
     double start = 0.0;
     double target = 0.0;
     double scale = 1.0;
     double start_time = 0.0;
-    double end_time = 0.0;  ///< start_time + the profile's duration, as the move's duration takes it
+    double end_time = 0.0;  ///< start_time + the profile's duration (0 for a still axis: always at its target)
     std::array<double, kPieces> piece_start{};  ///< +∞ past the last piece
     std::array<std::array<double, 4>, kPieces> cubic{};
   };
 
   [[nodiscard]] State lane_state(const Lane& lane, std::size_t i, double t) const {
-    if (!lane.moving) return {lane.start, 0.0, 0.0, 0.0};
     const double local = t - lane.start_time;
     if (!(local > 0.0)) return {lane.start, 0.0, 0.0, 0.0};
     // At the end exactly at the target, whatever the rounding of start + scale·distance.
