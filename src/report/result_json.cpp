@@ -1,7 +1,9 @@
 #include "takt/report/result_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "takt/coordinated/move_metrics.hpp"
 #include "takt/metrics/profile_metrics.hpp"
@@ -47,6 +49,15 @@ nlohmann::ordered_json move_design_summary_json(const MoveDesign& d, const Optim
   out["evaluations"] = d.evaluations;
   out["wall_time"] = d.wall_time;
   out["seed"] = o.seed;
+  std::vector<std::pair<double, std::string>> order;  // the sequential move's axes by start time
+  for (const Axis a : kAllAxes) {
+    if (d.sequential.axes[a]) order.emplace_back(d.sequential.axes[a]->offset, std::string(to_string(a)));
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  nlohmann::ordered_json names = nlohmann::ordered_json::array();
+  for (const auto& [offset, name] : order) names.push_back(name);
+  out["sequential_order"] = names;
   out["synchronized_scale"] = d.synchronized_scale;
   out["synchronized_saving_percent"] = (1.0 - d.synchronized_time / d.sequential_time) * kPercent;
   out["population"] = o.population;

@@ -184,7 +184,8 @@ fi
 check
 if "$TAKT" design "$EXAMPLES/move_design.toml" --out "$work/move_design" 2>"$work/err"; then
   summary="$work/move_design/summary.json"
-  for key in travel_time sequential_time synchronized_time saving_percent min_slip_margin evaluations wall_time seed; do
+  for key in travel_time sequential_time synchronized_time saving_percent min_slip_margin evaluations wall_time seed \
+             sequential_order; do
     grep -q "\"$key\":" "$summary" || fail "move design: no key $key"
   done
   saving=$(sed -n 's/.*"saving_percent": *\([0-9.]*\).*/\1/p' "$summary")
