@@ -20,8 +20,8 @@ inline constexpr std::size_t kAxisCount = 3;
 inline constexpr Choices<Axis, kAxisCount> kAxes{{{"r", Axis::kR}, {"theta", Axis::kTheta}, {"z", Axis::kZ}}};
 inline constexpr std::array<Axis, kAxisCount> kAllAxes{Axis::kR, Axis::kTheta, Axis::kZ};
 
-/// How the axes of a move are timed together (docs/method.md §13, Ruckig's meanings): `time` — every
-/// axis ends when the slowest does; `phase` — one normalized profile for all, so the move is a
+/// How the axes of a move are timed together (docs/method.md §13, the usual motion-library meanings): `time`
+/// — every axis ends when the slowest does; `phase` — one normalized profile for all, so the move is a
 /// straight line in (r, θ, z); `none` — each axis on its own profile from its own offset.
 enum class Sync { kTime, kPhase, kNone };
 inline constexpr Choices<Sync, 3> kSyncs{
@@ -120,7 +120,8 @@ class Move {
     double target = 0.0;
     double scale = 1.0;
     double start_time = 0.0;
-    double end_time = 0.0;  ///< start_time + the profile's duration (0 for a still axis: always at its target)
+    double end_time =
+        0.0;  ///< start_time + the profile's duration (0 for a still axis: always at its target)
     std::array<double, kPieces> piece_start{};  ///< +∞ past the last piece
     std::array<std::array<double, 4>, kPieces> cubic{};
   };
