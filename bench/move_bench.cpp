@@ -29,13 +29,19 @@ takt::Move three_axis_move() {
   return takt::Move(spec);
 }
 
+// 4096 random times over [0, duration] (a power of two: the loops wrap with a mask).
+std::vector<double> random_times(double duration) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> time(0.0, duration);
+  std::vector<double> times(4096);
+  for (double& t : times) t = time(rng);
+  return times;
+}
+
 // One Move::at(t) per iteration at random times over the move.
 void BM_MoveAt(benchmark::State& state) {
   const takt::Move move = three_axis_move();
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> time(0.0, move.duration());
-  std::vector<double> times(4096);
-  for (double& t : times) t = time(rng);
+  const std::vector<double> times = random_times(move.duration());
   std::size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(move.at(times[k]));
@@ -50,16 +56,11 @@ void BM_MoveWaferExtremes(benchmark::State& state) {
 }
 BENCHMARK(BM_MoveWaferExtremes)->Unit(benchmark::kMicrosecond);
 
-}  // namespace
-namespace {
 // One time-optimal axis alone, at random times (what Move::at does three times).
 void BM_TimeOptimalRandomAt(benchmark::State& state) {
   const takt::Profile p(takt::ProfileKind::kTimeOptimal,
                         takt::time_optimal_profile(310.0, {800.0, 3000.0, 3000.0, 30000.0, 30000.0}));
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> time(0.0, p.duration());
-  std::vector<double> times(4096);
-  for (double& t : times) t = time(rng);
+  const std::vector<double> times = random_times(p.duration());
   std::size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(p.at(times[k]));

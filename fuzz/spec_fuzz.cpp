@@ -1,6 +1,6 @@
 // libFuzzer target: every TOML reader (profile, move, move design, design, robot, study), and for a
-// profile spec or a move file that parses, its construction and evaluation. A parser may refuse input only with InputError; a
-// profile that parses must be rest to rest with finite figures.
+// profile spec or a move file that parses, its construction and evaluation. A parser may refuse input only
+// with InputError; a profile that parses must be rest to rest with finite figures.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>

@@ -50,37 +50,40 @@ std::pair<std::vector<double>, std::vector<double>> MoveDesignProblem::bounds() 
 }
 
 MoveDesignProblem::Scaled MoveDesignProblem::scaled(const std::vector<double>& x) const {
-  PerAxis<MotionLimits> limits;
-  PerAxis<double> offsets;
+  Scaled out;
   double floor = 0.0;
-  double summed = 0.0;
   for (std::size_t i = 0; i < moving_.size(); ++i) {
     const Axis a = moving_[i];
-    limits[a] = shared(*spec_.drive[a], &x[i * kShares]);
-    floor = std::max(floor, drive_scale(limits[a], *spec_.drive[a]));
-    summed += time_optimal_profile(std::abs(spec_.target[a] - spec_.start[a]), limits[a]).duration();
+    out.limits[a] = shared(*spec_.drive[a], &x[i * kShares]);
+    floor = std::max(floor, drive_scale(out.limits[a], *spec_.drive[a]));
   }
+  MoveSpec move = time_optimal_move(spec_, out.limits, {}, Sync::kNone);
   if (moving_.size() > 1) {
+    double summed = 0.0;
+    for (const Axis a : moving_) summed += move.axes[a]->profile.duration();
     double earliest = summed;
     for (std::size_t i = 0; i < moving_.size(); ++i) {
-      offsets[moving_[i]] = x[moving_.size() * kShares + i] * summed;
-      earliest = std::min(earliest, offsets[moving_[i]]);
+      out.offsets[moving_[i]] = x[moving_.size() * kShares + i] * summed;
+      earliest = std::min(earliest, out.offsets[moving_[i]]);
     }
-    for (const Axis a : moving_) offsets[a] -= earliest;
+    for (const Axis a : moving_) move.axes[a]->offset = out.offsets[a] -= earliest;
   }
-  const Move unscaled(time_optimal_move(spec_, limits, offsets, Sync::kNone));
-  const double k = slip_scale(unscaled, floor);
-  for (const Axis a : moving_) {
-    limits[a] = time_scaled_limits(limits[a], k);
-    offsets[a] *= k;
-  }
-  return {time_optimal_move(spec_, limits, offsets, Sync::kNone), k, unscaled.duration()};
+  const Move unscaled(move);
+  out.scale = slip_scale(unscaled, floor);
+  out.unscaled_time = unscaled.duration();
+  return out;
 }
 
 MoveSpec MoveDesignProblem::candidate(const std::vector<double>& x) const {
-  return scaled(x).spec;
+  Scaled s = scaled(x);
+  for (const Axis a : moving_) {
+    s.limits[a] = time_scaled_limits(s.limits[a], s.scale);
+    s.offsets[a] *= s.scale;
+  }
+  return time_optimal_move(spec_, s.limits, s.offsets, Sync::kNone);
 }
 
+// The hot path: the travel time of the move run k times slower is k times the unscaled one.
 double MoveDesignProblem::travel_time(const std::vector<double>& x) const {
   const Scaled s = scaled(x);
   return s.unscaled_time * s.scale;

@@ -26,8 +26,10 @@ class MoveDesignProblem {
   [[nodiscard]] std::vector<double> variables_of(const MoveSpec& move) const;
 
  private:
+  /// A candidate before it is run slower: its limits and offsets, the scale that makes it feasible.
   struct Scaled {
-    MoveSpec spec;
+    PerAxis<MotionLimits> limits;
+    PerAxis<double> offsets;
     double scale = 1.0;
     double unscaled_time = 0.0;
   };

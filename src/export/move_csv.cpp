@@ -8,23 +8,13 @@
 #include "takt/io/csv_table.hpp"
 #include "takt/io/sha256.hpp"
 #include "takt/io/trajectory_manifest.hpp"
+#include "takt/profile/sampling.hpp"
 
 namespace takt {
 namespace {
 
 // Rows are written in chunks of this many, so that a long move never sits whole in memory.
 constexpr int kRowsPerChunk = 256;
-
-// The number of rows: every k with k/rate < T, found by the division the loop uses, plus the end.
-double row_count(double duration, double rate, std::string_view field) {
-  if (!std::isfinite(rate) || rate <= 0.0)
-    throw InputError(std::string(field) + " must be a finite number > 0 Hz (got " + format_number(rate) +
-                     ")");
-  if (!(duration * rate < kMaxSamples)) return duration * rate;
-  auto k = static_cast<long long>(std::max(0.0, std::floor(duration * rate) - 2));
-  while (double(k) / rate < duration) ++k;
-  return double(k) + 1;
-}
 
 }  // namespace
 
@@ -59,7 +49,7 @@ std::array<double, kMoveCsvColumns> move_row(const Move& move, double t) {
 void for_each_move_row(const Move& move, double rate, std::string_view field,
                        const std::function<void(const std::array<double, kMoveCsvColumns>&)>& f) {
   const double duration = move.duration();
-  const double rows = row_count(duration, rate, field);
+  const double rows = double(sample_count(duration, rate, field));  // the rows of a one-axis export
   if (rows > kMaxSamples) {
     throw InputError(std::string(field) + " " + format_number(rate) + " Hz would give " +
                      format_number(rows) + " rows for a " + format_number(duration) + " s move (at most " +

@@ -9,11 +9,14 @@
 namespace takt {
 
 std::size_t sample_count(const Profile& profile, double rate, std::string_view field) {
+  return sample_count(profile.duration(), rate, field);
+}
+
+std::size_t sample_count(double duration, double rate, std::string_view field) {
   if (!std::isfinite(rate) || rate <= 0.0) {
     throw InputError(std::string(field) + " must be a finite number > 0 Hz (got " + format_number(rate) +
                      ")");
   }
-  const double duration = profile.duration();
   if (!(duration * rate < 1e15)) return SIZE_MAX;
   // The first k with k/rate ≥ T, found by the same division for_each_sample uses, so that the two
   // agree even when T·rate falls on an integer.

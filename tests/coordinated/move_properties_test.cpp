@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 
+#include "support/polar_wafer.hpp"
 #include "takt/coordinated/move.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/error.hpp"
@@ -101,13 +102,6 @@ RandomMove random_move() {
   return m;
 }
 
-double wafer_from_axes(const MoveState& s) {
-  const State& r = s.axes[Axis::kR];
-  const State& th = s.axes[Axis::kTheta];
-  return std::hypot(r.acceleration - r.position * th.velocity * th.velocity,
-                    r.position * th.acceleration + 2.0 * r.velocity * th.velocity);
-}
-
 void check_ends(const Move& move, const MoveSpec& s) {
   const MoveState first = move.at(0.0);
   const MoveState last = move.at(move.duration());
@@ -164,12 +158,10 @@ TEST(MoveProperties, EveryMoveKeepsItsEndsSyncLimitsAndExtremes) {
       const double t = uniform(0.0, move.duration());
       const MoveState s = move.at(t);
       check_sync(move, m.spec, s);
-      const double a = wafer_from_axes(s);
+      const double a = test::wafer_from_axes(s);
       RC_ASSERT(std::abs(s.wafer.magnitude() - a) <= kRounding * (1.0 + a));
       RC_ASSERT(a <= e.peak_acceleration * (1 + kSlack) + kRounding);
-      const double normal = kStandardGravityMm + s.axes[Axis::kZ].acceleration;
-      const double margin = normal <= 0.0 ? 0.0 : (a == 0.0 ? INFINITY : mu * normal / a);
-      RC_ASSERT(e.min_margin <= margin * (1 + kSlack));
+      RC_ASSERT(e.min_margin <= test::margin_from_axes(s, mu, kStandardGravityMm) * (1 + kSlack));
     }
   });
   EXPECT_TRUE(ok);

@@ -11,6 +11,7 @@
 
 #include "support/dense_search.hpp"
 #include "support/input_error.hpp"
+#include "support/polar_wafer.hpp"
 #include "takt/coordinated/move_metrics.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/metrics/profile_metrics.hpp"
@@ -57,19 +58,10 @@ MoveSpec polar(double r0, double r1, double th0, double th1, double z0, double z
   return s;
 }
 
-// √(a_r² + a_θ²) recomputed from the axes' states alone (the formulas, written out here).
-double wafer_from_axes(const MoveState& s) {
-  const State& r = s.axes[Axis::kR];
-  const State& th = s.axes[Axis::kTheta];
-  return std::hypot(r.acceleration - r.position * th.velocity * th.velocity,
-                    r.position * th.acceleration + 2.0 * r.velocity * th.velocity);
-}
+using test::wafer_from_axes;
 
 double margin_from_axes(const MoveState& s) {
-  const double a = wafer_from_axes(s);
-  const double normal = kG + s.axes[Axis::kZ].acceleration;
-  if (normal <= 0.0) return 0.0;
-  return a == 0.0 ? INFINITY : kMu * normal / a;
+  return test::margin_from_axes(s, kMu, kG);
 }
 
 TEST(Move, PureRotationIsRadiusTimesTheRotaryPeak) {

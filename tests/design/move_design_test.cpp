@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "support/input_error.hpp"
+#include "support/polar_wafer.hpp"
 #include "takt/coordinated/move_metrics.hpp"
 #include "takt/design/move_scaling.hpp"
 #include "takt/metrics/profile_metrics.hpp"
@@ -37,12 +38,7 @@ double least_sampled_margin(const Move& move) {
   double least = INFINITY;
   const double mu = move.wafer().friction_coefficient;
   for (long long k = 0; double(k) / kRate <= move.duration(); ++k) {
-    const MoveState s = move.at(double(k) / kRate);
-    const State& r = s.axes[Axis::kR];
-    const State& th = s.axes[Axis::kTheta];
-    const double a = std::hypot(r.acceleration - r.position * th.velocity * th.velocity,
-                                r.position * th.acceleration + 2.0 * r.velocity * th.velocity);
-    if (a > 0.0) least = std::min(least, mu * (kStandardGravityMm + s.axes[Axis::kZ].acceleration) / a);
+    least = std::min(least, test::margin_from_axes(move.at(double(k) / kRate), mu, kStandardGravityMm));
   }
   return least;
 }

@@ -12,6 +12,7 @@
 
 #include "support/files.hpp"
 #include "support/input_error.hpp"
+#include "support/polar_wafer.hpp"
 #include "takt/io/sha256.hpp"
 #include "takt/spec/move_file.hpp"
 
@@ -74,7 +75,7 @@ TEST_F(MoveCsv, RowsCloseOnTheTargetAndRecomputeFromTheirOwnColumns) {
     const auto& row = table.rows[k];
     if (k + 1 < table.rows.size()) EXPECT_DOUBLE_EQ(row[0], double(k) / kRate);
     const double r = row[1], th = row[2], dr = row[4], dth = row[5], ddz = row[9];
-    const double a = std::hypot(row[7] - r * dth * dth, r * row[8] + 2.0 * dr * dth);
+    const double a = test::horizontal_acceleration(r, dr, row[7], dth, row[8]);
     EXPECT_NEAR(row[12], a, 1e-9 * (1.0 + a));
     EXPECT_NEAR(row[10], r * std::cos(th), 1e-9 * r);
     EXPECT_NEAR(row[11], r * std::sin(th), 1e-9 * r);

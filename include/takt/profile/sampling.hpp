@@ -18,6 +18,8 @@ struct Sample {
 /// Number of samples at `rate` [Hz]: t = k/rate for every k with k/rate < T, plus the end at T.
 /// Throws InputError (naming `field`) unless rate is finite and > 0.
 [[nodiscard]] std::size_t sample_count(const Profile& profile, double rate, std::string_view field = "rate");
+/// The same for any move lasting `duration` [s] (SIZE_MAX when it would not fit in a count).
+[[nodiscard]] std::size_t sample_count(double duration, double rate, std::string_view field = "rate");
 
 /// Calls f(t, state) at t = k/rate in order for every k/rate < T (warm-started), then once at
 /// exactly t = T with the move at rest at its distance. Allocation-free.
