@@ -66,6 +66,7 @@ add_library(takt
   src/coordinated/move.cpp
   src/coordinated/wafer_extremes.cpp
   src/coordinated/move_metrics.cpp
+  src/coordinated/path.cpp
   src/metrics/ramp_extrema.cpp
   src/sim/robot_model.cpp
   src/sim/discrete_lti.cpp
@@ -92,6 +93,7 @@ add_library(takt
   src/io/toml_reader.cpp
   src/spec/profile_file.cpp
   src/spec/move_file.cpp
+  src/spec/path_file.cpp
   src/spec/move_design_file.cpp
   src/io/atomic_file.cpp
   src/export/trajectory_csv.cpp

@@ -15,6 +15,7 @@
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/report/result_json.hpp"
 #include "takt/spec/move_file.hpp"
+#include "takt/spec/path_file.hpp"
 #include "takt/spec/profile_file.hpp"
 
 namespace takt::cli {
@@ -25,9 +26,9 @@ CLI::App* add_sample(CLI::App& app, SampleOptions& options) {
       "Write the trajectory as CSV (t,position,velocity,acceleration,jerk) at t = k/rate, with a last "
       "row at exactly the travel time where position = distance. A move file (docs/move-spec.md) gives "
       "t,r,theta,z, the axes' velocities and accelerations, wafer_x, wafer_y, wafer_acceleration, "
-      "slip_margin. "
+      "slip_margin; a path file (docs/cell-spec.md) the same columns. "
       "The file appears whole or not at all.");
-  cmd->add_option("spec", options.spec, "Profile spec (TOML), see docs/profile-spec.md")->required();
+  cmd->add_option("spec", options.spec, "Profile spec, move or path file (TOML), see docs/profile-spec.md")->required();
   cmd->add_option("--rate", options.rate, "Sampling rate [Hz], e.g. 10000 for a 10 kHz servo")->required();
   cmd->add_option("--out", options.out, "Output CSV file")->required();
   cmd->add_flag(
@@ -39,12 +40,13 @@ CLI::App* add_sample(CLI::App& app, SampleOptions& options) {
 
 namespace {
 
-// A move's sidecar: what was written and the move's exact wafer figures.
-std::string move_manifest(const SampleOptions& options, const Move& move, const TrajectoryExport& written) {
-  const nlohmann::ordered_json figures = move_metrics_json(move);
+// A move's or a path's sidecar: what was written and its exact wafer figures.
+template <class Motion>
+std::string move_manifest(const SampleOptions& options, const Motion& move, const TrajectoryExport& written,
+                          const nlohmann::ordered_json& figures) {
   nlohmann::ordered_json m;
   m["file"] = std::filesystem::path(options.out).filename().string();
-  m["kind"] = "move";
+  m["kind"] = figures["kind"];
   m["columns"] = kMoveCsvHeader;
   m["rate"] = options.rate;
   m["samples"] = written.samples;
@@ -59,11 +61,12 @@ std::string move_manifest(const SampleOptions& options, const Move& move, const 
   return m.dump(2) + "\n";
 }
 
-int sample_move(const SampleOptions& options, const Move& move) {
+template <class Motion, class Figures>
+int sample_move(const SampleOptions& options, const Motion& move, Figures figures) {
   const std::filesystem::path out(options.out);
   const TrajectoryExport written = write_move_csv(move, options.rate, out);
   if (options.sidecar)
-    write_file_atomically(manifest_path(out), move_manifest(options, move, written), "--out");
+    write_file_atomically(manifest_path(out), move_manifest(options, move, written, figures(move)), "--out");
   return 0;
 }
 
@@ -72,7 +75,9 @@ int sample_move(const SampleOptions& options, const Move& move) {
 int run_sample(const SampleOptions& options) {
   const std::string text = read_text_file(options.spec);
   if (is_move_text(text))
-    return sample_move(options, make_move(parse_move_spec(text, options.spec), options.spec));
+    return sample_move(options, make_move(parse_move_spec(text, options.spec), options.spec), move_metrics_json);
+  if (is_path_text(text))
+    return sample_move(options, make_path(parse_path_spec(text, options.spec), options.spec), path_metrics_json);
   const Profile profile = parse_profile_spec(text, options.spec);
   const std::filesystem::path out(options.out);
   const TrajectoryExport written = write_trajectory_csv(profile, options.rate, out);

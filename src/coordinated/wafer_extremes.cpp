@@ -40,10 +40,12 @@ bool cubic_near(const Profile& p, double t) {
   return !in_accel && !in_decel;
 }
 
-bool cubic_stretch(const Move& move, double t) {
+template <class Motion>
+bool cubic_stretch(const Motion& motion, double t) {
   for (const Axis a : kAllAxes) {
-    const AxisMotion* m = move.axis(a);
-    if (m != nullptr && !cubic_near(m->profile, t - m->start_time)) return false;
+    for (const AxisMotion& m : motion.segments(a)) {
+      if (!cubic_near(m.profile, t - m.start_time)) return false;
+    }
   }
   return true;
 }
@@ -108,7 +110,8 @@ Polynomial constant(double value) {
 // The extremes of a stretch [a, b] where every axis is a cubic in σ = t − (a + b)/2: |a|² = F(σ)
 // peaks at a root of F′ or an end; the margin μ(g + z̈)/√F is least where 2·z⃛·F − (g + z̈)·F′ = 0
 // or at an end, and 0 where g + z̈ ≤ 0 (z̈ is linear, so at an end if anywhere).
-void polynomial_stretch(const Move& move, double a, double b, double gravity, Extremes& out) {
+template <class Motion>
+void polynomial_stretch(const Motion& move, double a, double b, double gravity, Extremes& out) {
   const double mid = 0.5 * (a + b);
   const double half = 0.5 * (b - a);
   const MoveState s = move.at(mid);
@@ -136,14 +139,16 @@ void polynomial_stretch(const Move& move, double a, double b, double gravity, Ex
   for (const double x : lows) out.margin(mid + x, slip_margin(mu, gravity, ddz(x), magnitude(x)));
 }
 
-double margin_at(const Move& move, double t, double gravity) {
+template <class Motion>
+double margin_at(const Motion& move, double t, double gravity) {
   const MoveState s = move.at(t);
   return slip_margin(move.wafer().friction_coefficient, gravity, s.axes[Axis::kZ].acceleration,
                      s.wafer.magnitude());
 }
 
 // A stretch where a Bezier axis moves: scanned at kScanPoints, each local extreme refined by Brent.
-void scanned_stretch(const Move& move, double a, double b, double gravity, Extremes& out) {
+template <class Motion>
+void scanned_stretch(const Motion& move, double a, double b, double gravity, Extremes& out) {
   std::array<double, kScanPoints + 1> t{};
   std::array<double, kScanPoints + 1> acc{};
   std::array<double, kScanPoints + 1> margin{};
@@ -179,12 +184,12 @@ void scanned_stretch(const Move& move, double a, double b, double gravity, Extre
   }
 }
 
-}  // namespace
-
-WaferExtremes wafer_extremes(const Move& move, double gravity) {
+// Between all breakpoints of all axes every stretch is smooth: a polynomial, or scanned.
+template <class Motion>
+WaferExtremes extremes_of(const Motion& move, double gravity) {
   std::vector<double> breaks{0.0, move.duration()};
   for (const Axis a : kAllAxes) {
-    if (const AxisMotion* m = move.axis(a)) add_breakpoints(m->profile, m->start_time, breaks);
+    for (const AxisMotion& m : move.segments(a)) add_breakpoints(m.profile, m.start_time, breaks);
   }
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
@@ -202,6 +207,16 @@ WaferExtremes wafer_extremes(const Move& move, double gravity) {
     }
   }
   return out.result();
+}
+
+}  // namespace
+
+WaferExtremes wafer_extremes(const Move& move, double gravity) {
+  return extremes_of(move, gravity);
+}
+
+WaferExtremes wafer_extremes(const Path& path, double gravity) {
+  return extremes_of(path, gravity);
 }
 
 }  // namespace takt

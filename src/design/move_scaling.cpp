@@ -19,47 +19,41 @@ constexpr std::uintmax_t kMaxRootIterations = 100;
 constexpr int kScaleBits = 40;
 
 // The most negative z̈ of the move [mm/s²] (0 when z stands still or never accelerates down).
-double lowest_z_acceleration(const Move& move) {
-  const AxisMotion* z = move.axis(Axis::kZ);
-  if (z == nullptr) return 0.0;
-  const ProfileMetrics m = compute_metrics(z->profile);
-  const double s = std::abs(z->scale);
-  return -(z->scale > 0.0 ? m.peak_deceleration : m.peak_acceleration) * s;
+template <class Motion>
+double lowest_z_acceleration(const Motion& move) {
+  double lowest = 0.0;
+  for (const AxisMotion& z : move.segments(Axis::kZ)) {
+    const ProfileMetrics m = compute_metrics(z.profile);
+    const double s = std::abs(z.scale);
+    lowest = std::min(lowest, -(z.scale > 0.0 ? m.peak_deceleration : m.peak_acceleration) * s);
+  }
+  return lowest;
 }
 
 // The least k at which the scaled move keeps z̈/k² ≥ −g/SF.
-double lift_off_scale(const Move& move) {
+template <class Motion>
+double lift_off_scale(const Motion& move) {
   const double down = std::max(0.0, -lowest_z_acceleration(move));
   return std::sqrt(down * move.wafer().safety_factor / move.wafer().gravity);
 }
 
-double margin_at_scale(const Move& move, double k) {
+template <class Motion>
+double margin_at_scale(const Motion& move, double k) {
   return wafer_extremes(move, move.wafer().gravity * k * k).min_margin;
 }
 
-}  // namespace
-
-MotionLimits time_scaled_limits(const MotionLimits& l, double k) {
-  return {l.velocity / k, l.acceleration / (k * k), l.deceleration / (k * k), l.jerk / (k * k * k),
-          l.decel_jerk / (k * k * k)};
-}
-
-double drive_scale(const MotionLimits& l, const MotionLimits& drive) {
-  return std::max({l.velocity / drive.velocity, std::sqrt(l.acceleration / drive.acceleration),
-                   std::sqrt(l.deceleration / drive.deceleration), std::cbrt(l.jerk / drive.jerk),
-                   std::cbrt(l.decel_jerk / drive.decel_jerk)});
-}
-
-bool slip_safe(const Move& move) {
+template <class Motion>
+bool safe(const Motion& move) {
   const SlipCondition& w = move.wafer();
   return wafer_extremes(move).min_margin >= w.safety_factor &&
          lowest_z_acceleration(move) >= -w.gravity / w.safety_factor;
 }
 
-double slip_scale(const Move& move, double floor) {
+template <class Motion>
+double scale_of(const Motion& move, double floor) {
   const double sf = move.wafer().safety_factor;
   floor = std::max(floor, lift_off_scale(move));
-  if (move.axis(Axis::kZ) == nullptr) {
+  if (move.segments(Axis::kZ).empty()) {
     const double margin = wafer_extremes(move).min_margin;
     if (!std::isfinite(margin)) return floor;
     return std::max(floor, std::sqrt(sf / margin) * (1.0 + kSlipSlack));
@@ -89,6 +83,35 @@ double slip_scale(const Move& move, double floor) {
       gap, lo, hi, boost::math::tools::eps_tolerance<double>(kScaleBits), iterations);
   (void)a;
   return b * (1.0 + kSlipSlack);
+}
+
+}  // namespace
+
+MotionLimits time_scaled_limits(const MotionLimits& l, double k) {
+  return {l.velocity / k, l.acceleration / (k * k), l.deceleration / (k * k), l.jerk / (k * k * k),
+          l.decel_jerk / (k * k * k)};
+}
+
+double drive_scale(const MotionLimits& l, const MotionLimits& drive) {
+  return std::max({l.velocity / drive.velocity, std::sqrt(l.acceleration / drive.acceleration),
+                   std::sqrt(l.deceleration / drive.deceleration), std::cbrt(l.jerk / drive.jerk),
+                   std::cbrt(l.decel_jerk / drive.decel_jerk)});
+}
+
+bool slip_safe(const Move& move) {
+  return safe(move);
+}
+
+bool slip_safe(const Path& path) {
+  return safe(path);
+}
+
+double slip_scale(const Move& move, double floor) {
+  return scale_of(move, floor);
+}
+
+double slip_scale(const Path& path, double floor) {
+  return scale_of(path, floor);
 }
 
 }  // namespace takt

@@ -16,9 +16,8 @@ namespace {
 // Rows are written in chunks of this many, so that a long move never sits whole in memory.
 constexpr int kRowsPerChunk = 256;
 
-}  // namespace
-
-std::array<double, kMoveCsvColumns> move_row(const Move& move, double t) {
+template <class Motion>
+std::array<double, kMoveCsvColumns> row_of(const Motion& move, double t) {
   const MoveState s = move.at(t);
   const State& r = s.axes[Axis::kR];
   const State& th = s.axes[Axis::kTheta];
@@ -46,8 +45,8 @@ std::array<double, kMoveCsvColumns> move_row(const Move& move, double t) {
   return row;
 }
 
-void for_each_move_row(const Move& move, double rate, std::string_view field,
-                       const std::function<void(const std::array<double, kMoveCsvColumns>&)>& f) {
+template <class Motion>
+void each_row(const Motion& move, double rate, std::string_view field, const MoveRowSink& f) {
   const double duration = move.duration();
   const double rows = double(sample_count(duration, rate, field));  // the rows of a one-axis export
   if (rows > kMaxSamples) {
@@ -58,12 +57,13 @@ void for_each_move_row(const Move& move, double rate, std::string_view field,
   for (long long k = 0;; ++k) {
     const double t = double(k) / rate;  // not accumulated: no drift over long moves
     if (!(t < duration)) break;
-    f(move_row(move, t));
+    f(row_of(move, t));
   }
-  f(move_row(move, duration));
+  f(row_of(move, duration));
 }
 
-TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path) {
+template <class Motion>
+TrajectoryExport write_csv(const Motion& move, double rate, const std::filesystem::path& path) {
   std::string chunk(kMoveCsvHeader);
   chunk += '\n';
   AtomicFile file(path, "--out");
@@ -76,7 +76,7 @@ TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesy
     chunk.clear();
     in_chunk = 0;
   };
-  for_each_move_row(move, rate, "--rate", [&](const std::array<double, kMoveCsvColumns>& values) {
+  each_row(move, rate, "--rate", [&](const std::array<double, kMoveCsvColumns>& values) {
     append_csv_row(chunk, values);
     ++written.samples;
     written.travel_time = values[0];
@@ -87,6 +87,32 @@ TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesy
   file.commit();
   written.sha256 = sha.hex_digest();
   return written;
+}
+
+}  // namespace
+
+std::array<double, kMoveCsvColumns> move_row(const Move& move, double t) {
+  return row_of(move, t);
+}
+
+std::array<double, kMoveCsvColumns> move_row(const Path& path, double t) {
+  return row_of(path, t);
+}
+
+void for_each_move_row(const Move& move, double rate, std::string_view field, const MoveRowSink& f) {
+  each_row(move, rate, field, f);
+}
+
+void for_each_move_row(const Path& path, double rate, std::string_view field, const MoveRowSink& f) {
+  each_row(path, rate, field, f);
+}
+
+TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path) {
+  return write_csv(move, rate, path);
+}
+
+TrajectoryExport write_move_csv(const Path& motion, double rate, const std::filesystem::path& path) {
+  return write_csv(motion, rate, path);
 }
 
 }  // namespace takt

@@ -153,6 +153,10 @@ int TomlReader::integer_in(std::string_view key, long long lo, long long hi, lon
 
 void TomlReader::reject_unknown(std::string_view context,
                                 std::initializer_list<std::string_view> allowed) const {
+  reject_unknown(context, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+}
+
+void TomlReader::reject_unknown(std::string_view context, std::span<const std::string_view> allowed) const {
   for (const std::string& key : used_) {
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
       throw std::logic_error("the reader of '" + field(key) + "' read a key its allowed list lacks");
@@ -166,6 +170,15 @@ void TomlReader::reject_unknown(std::string_view context,
     list += ")";
     throw InputError("unknown key '" + field(key.str()) + "' " +
                      (context.empty() ? list : std::string(context) + " " + list));
+  }
+}
+
+std::optional<std::string> toml_kind(std::string_view toml_text) {
+  try {
+    const toml::table table = toml::parse(toml_text);
+    return table["kind"].value<std::string>();
+  } catch (const toml::parse_error&) {
+    return std::nullopt;
   }
 }
 

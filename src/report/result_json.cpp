@@ -10,12 +10,16 @@
 
 namespace takt {
 
-nlohmann::ordered_json move_metrics_json(const Move& move) {
+namespace {
+
+// The figures of a move or a path (both have a move file's keys).
+template <class Motion>
+nlohmann::ordered_json motion_figures_json(const Motion& move, std::string_view kind, Sync sync) {
   const MoveMetrics m = compute_move_metrics(move);
   nlohmann::ordered_json out;
-  out["kind"] = "move";
+  out["kind"] = kind;
   out["travel_time"] = m.travel_time;
-  out["sync"] = name_of(kSyncs, move.sync());
+  out["sync"] = name_of(kSyncs, sync);
   nlohmann::ordered_json axes;
   for (const Axis a : kAllAxes) {
     const AxisMetrics& x = m.axes[a];
@@ -35,6 +39,18 @@ nlohmann::ordered_json move_metrics_json(const Move& move) {
   out["slip_ok"] = m.slip_ok;
   out["friction_coefficient"] = move.wafer().friction_coefficient;
   out["safety_factor"] = move.wafer().safety_factor;
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json move_metrics_json(const Move& move) {
+  return motion_figures_json(move, "move", move.sync());
+}
+
+nlohmann::ordered_json path_metrics_json(const Path& path) {
+  nlohmann::ordered_json out = motion_figures_json(path, "path", Sync::kNone);
+  for (const Axis a : kAllAxes) out["axes"][std::string(to_string(a))]["segments"] = path.segments(a).size();
   return out;
 }
 

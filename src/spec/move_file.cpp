@@ -87,13 +87,7 @@ MoveSpec read_root(TomlReader& root) {
 }  // namespace
 
 bool is_move_text(std::string_view toml_text) {
-  try {
-    const toml::table table = toml::parse(toml_text);
-    const auto kind = table["kind"].value<std::string>();
-    return kind && *kind == kMoveKind;
-  } catch (const toml::parse_error&) {
-    return false;
-  }
+  return toml_kind(toml_text) == kMoveKind;
 }
 
 MoveSpec read_move_spec(const toml::table& table, std::string_view source) {

@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
@@ -60,8 +61,15 @@ namespace {
 // Where a table places its move: a profile file gives `distance`; an axis of a move file has
 // `offset` instead and its distance from start and target.
 struct Placement {
-  std::string_view key;
+  std::vector<std::string_view> keys;  ///< the table's keys that place the move, read by its caller
   std::optional<double> distance;
+  /// The keys a table may hold: `kind`, the placement's, then the kind's own.
+  [[nodiscard]] std::vector<std::string_view> allowed(std::initializer_list<std::string_view> own) const {
+    std::vector<std::string_view> out{"kind"};
+    out.insert(out.end(), keys.begin(), keys.end());
+    out.insert(out.end(), own.begin(), own.end());
+    return out;
+  }
 };
 
 TomlReader required_table(TomlReader& root, std::string_view key, std::string_view kind) {
@@ -75,11 +83,11 @@ TomlReader required_table(TomlReader& root, std::string_view key, std::string_vi
 // The accel ramp and the optional decel ramp of a bezier or scurve spec.
 template <class Ramp, class Read>
 std::pair<Ramp, std::optional<Ramp>> read_ramps(TomlReader& root, std::string_view kind,
-                                                std::string_view place, Read read) {
+                                                const Placement& place, Read read) {
   Ramp accel = read(required_table(root, "accel", kind), kind);
   std::optional<Ramp> decel;
   if (auto d = root.table("decel")) decel = read(*d, kind);
-  root.reject_unknown(context(kind), {"kind", place, "velocity", "accel", "decel", "shaper"});
+  root.reject_unknown(context(kind), place.allowed({"velocity", "accel", "decel", "shaper"}));
   return {std::move(accel), std::move(decel)};
 }
 
@@ -106,14 +114,14 @@ SpecifiedProfile build(TomlReader& root, const Placement& place) {
   return made;
 }
 
-Profile build_bezier(TomlReader& root, double distance, std::string_view place) {
+Profile build_bezier(TomlReader& root, double distance, const Placement& place) {
   const std::string_view kind = to_string(ProfileKind::kBezier);
   const double velocity = root.number("velocity");
   const auto [accel, decel] = read_ramps<RampShape>(root, kind, place, read_bezier_ramp);
   return Profile(BezierProfile(distance, velocity, accel, decel));
 }
 
-Profile build_scurve(TomlReader& root, double distance, std::string_view place) {
+Profile build_scurve(TomlReader& root, double distance, const Placement& place) {
   const std::string_view kind = to_string(ProfileKind::kSCurve);
   const double velocity = root.number("velocity");
   const auto [accel, decel] = read_ramps<SCurveRamp>(root, kind, place, read_scurve_ramp);
@@ -121,9 +129,9 @@ Profile build_scurve(TomlReader& root, double distance, std::string_view place) 
 }
 
 // The kinds made from limits alone: time-optimal (with jerk limits) and trapezoid.
-SpecifiedProfile build_limited(TomlReader& root, ProfileKind kind, double distance, std::string_view place) {
+SpecifiedProfile build_limited(TomlReader& root, ProfileKind kind, double distance, const Placement& place) {
   const MotionLimits limits = read_limits(root, to_string(kind), kind == ProfileKind::kTimeOptimal);
-  root.reject_unknown(context(to_string(kind)), {"kind", place, "limits", "shaper"});
+  root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "shaper"}));
   return {limit_driven_profile(kind, distance, limits), limits};
 }
 
@@ -132,26 +140,30 @@ SpecifiedProfile build_base(TomlReader& root, const Placement& place) {
   const double distance = place.distance ? *place.distance : root.number("distance");
   switch (kind) {
     case ProfileKind::kBezier:
-      return {build_bezier(root, distance, place.key), std::nullopt};
+      return {build_bezier(root, distance, place), std::nullopt};
     case ProfileKind::kSCurve:
-      return {build_scurve(root, distance, place.key), std::nullopt};
+      return {build_scurve(root, distance, place), std::nullopt};
     case ProfileKind::kTimeOptimal:
     case ProfileKind::kTrapezoid:
-      return build_limited(root, kind, distance, place.key);
+      return build_limited(root, kind, distance, place);
   }
-  return {build_bezier(root, distance, place.key), std::nullopt};  // unreachable: every kind is handled above
+  return {build_bezier(root, distance, place), std::nullopt};  // unreachable: every kind is handled above
 }
 
 }  // namespace
 
 Profile parse_profile_spec(std::string_view toml_text, std::string_view source) {
   return read_toml(toml_text, source, [](TomlReader& root) {
-    return build(root, {"distance", std::nullopt}).profile;
+    return build(root, {{"distance"}, std::nullopt}).profile;
   });
 }
 
 SpecifiedProfile read_axis_profile(TomlReader& table, double distance) {
-  return build(table, {"offset", distance});
+  return build(table, {{"offset"}, distance});
+}
+
+SpecifiedProfile read_segment_profile(TomlReader& table, double distance) {
+  return build(table, {{"target", "start_time"}, distance});
 }
 
 namespace {

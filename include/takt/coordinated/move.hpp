@@ -3,6 +3,7 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "takt/choice.hpp"
@@ -98,6 +99,10 @@ class Move {
   [[nodiscard]] const SlipCondition& wafer() const { return wafer_; }
   /// The axis' motion, or nullptr when it stands still.
   [[nodiscard]] const AxisMotion* axis(Axis a) const { return axes_[a] ? &*axes_[a] : nullptr; }
+  /// The axis' motion as a list of segments: none or one (what a path has several of).
+  [[nodiscard]] std::span<const AxisMotion> segments(Axis a) const {
+    return axes_[a] ? std::span<const AxisMotion>(&*axes_[a], 1) : std::span<const AxisMotion>{};
+  }
 
   /// The state at time t [s]; before the start and after the end every axis is at rest.
   [[nodiscard]] MoveState at(double t) const {

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "takt/coordinated/move.hpp"
+#include "takt/coordinated/path.hpp"
 
 namespace takt {
 
@@ -29,5 +30,8 @@ struct MoveMetrics {
 };
 
 [[nodiscard]] MoveMetrics compute_move_metrics(const Move& move);
+/// The same keys for a path: per axis from its first segment's start to its last one's end, the
+/// distance summed over the segments, the peaks the largest of any.
+[[nodiscard]] MoveMetrics compute_move_metrics(const Path& path);
 
 }  // namespace takt

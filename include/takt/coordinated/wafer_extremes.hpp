@@ -1,6 +1,7 @@
 #pragma once
 
 #include "takt/coordinated/move.hpp"
+#include "takt/coordinated/path.hpp"
 
 namespace takt {
 
@@ -21,6 +22,11 @@ struct WaferExtremes {
 [[nodiscard]] WaferExtremes wafer_extremes(const Move& move, double gravity);
 [[nodiscard]] inline WaferExtremes wafer_extremes(const Move& move) {
   return wafer_extremes(move, move.wafer().gravity);
+}
+/// The same over a path's segments.
+[[nodiscard]] WaferExtremes wafer_extremes(const Path& path, double gravity);
+[[nodiscard]] inline WaferExtremes wafer_extremes(const Path& path) {
+  return wafer_extremes(path, path.wafer().gravity);
 }
 
 }  // namespace takt

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "takt/coordinated/move.hpp"
+#include "takt/coordinated/path.hpp"
 #include "takt/profile/motion_limits.hpp"
 
 namespace takt {
@@ -20,10 +21,13 @@ inline constexpr double kSlipSlack = 1e-9;
 /// Does the move keep the wafer: min_slip_margin ≥ SF, and z̈ ≥ −g/SF (the same factor against
 /// lifting off, docs/method.md §13)?
 [[nodiscard]] bool slip_safe(const Move& move);
+[[nodiscard]] bool slip_safe(const Path& path);
 
 /// The least k ≥ `floor` at which the move, run k times slower, is slip-safe, raised by kSlipSlack.
 /// Slower runs scale every acceleration by 1/k² while g stays, so the margin at every instant,
 /// μ(g·k² + z̈)/|a|, rises with k: with z still k = √(SF/margin), otherwise a bracketed root.
 [[nodiscard]] double slip_scale(const Move& move, double floor);
+/// The same for a path: every segment k times slower, every start time k times later.
+[[nodiscard]] double slip_scale(const Path& path, double floor);
 
 }  // namespace takt

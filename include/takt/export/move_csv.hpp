@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "takt/coordinated/move.hpp"
+#include "takt/coordinated/path.hpp"
 #include "takt/export/trajectory_csv.hpp"
 
 namespace takt {
@@ -16,17 +17,23 @@ inline constexpr std::string_view kMoveCsvHeader =
     "wafer_x,wafer_y,wafer_acceleration,slip_margin";
 inline constexpr std::size_t kMoveCsvColumns = 14;
 
+/// What receives the rows of a sampled move, one at a time.
+using MoveRowSink = std::function<void(const std::array<double, kMoveCsvColumns>&)>;
+
 /// One row of the CSV at time t: the columns of kMoveCsvHeader (a −0 written 0).
 [[nodiscard]] std::array<double, kMoveCsvColumns> move_row(const Move& move, double t);
+[[nodiscard]] std::array<double, kMoveCsvColumns> move_row(const Path& path, double t);
 
 /// Calls f(t, row) for t = k/rate (every k/rate < T) and once at exactly t = T with every axis at
 /// its target; the row holds the CSV's columns. Throws InputError (naming `field`) on a bad rate or
 /// more than kMaxSamples rows.
-void for_each_move_row(const Move& move, double rate, std::string_view field,
-                       const std::function<void(const std::array<double, kMoveCsvColumns>&)>& f);
+void for_each_move_row(const Move& move, double rate, std::string_view field, const MoveRowSink& f);
+void for_each_move_row(const Path& path, double rate, std::string_view field, const MoveRowSink& f);
 
 /// Writes the rows of for_each_move_row as CSV, atomically; `final_position` of the result is r at
 /// the end. Throws InputError on a bad rate or a failed write.
 TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path);
+/// The same for a path (docs/cell-spec.md): its columns are a move's.
+TrajectoryExport write_move_csv(const Path& path, double rate, const std::filesystem::path& out);
 
 }  // namespace takt

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,6 +51,8 @@ class TomlReader {
   /// asked for; `context` says what was being read ("" for nothing). `allowed` is the table's keys,
   /// the one list of them: a reader that read a key outside it has a bug (std::logic_error).
   void reject_unknown(std::string_view context, std::initializer_list<std::string_view> allowed) const;
+  /// The same with a list built at run time.
+  void reject_unknown(std::string_view context, std::span<const std::string_view> allowed) const;
   /// The full dotted name of a key of this table.
   [[nodiscard]] std::string field(std::string_view key) const { return prefix_ + std::string(key); }
 
@@ -58,6 +61,10 @@ class TomlReader {
   std::string prefix_;
   std::set<std::string, std::less<>> used_;
 };
+
+/// The `kind` string at the root of TOML text, or nullopt when it has none or does not parse (its
+/// reader reports that).
+[[nodiscard]] std::optional<std::string> toml_kind(std::string_view toml_text);
 
 /// Runs read(reader of the root table) on parsed TOML, prefixing any InputError with `source`.
 template <class Read>

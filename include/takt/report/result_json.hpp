@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "takt/coordinated/move.hpp"
+#include "takt/coordinated/path.hpp"
 #include "takt/design/design_run.hpp"
 #include "takt/design/move_design.hpp"
 #include "takt/profile/profile.hpp"
@@ -16,6 +17,9 @@ nlohmann::ordered_json metrics_json(const Profile& profile);
 /// A coordinated move's exact figures with the keys of `takt evaluate` on a move file
 /// (docs/move-spec.md): travel time, sync, every axis, the wafer's peak acceleration and slip margin.
 nlohmann::ordered_json move_metrics_json(const Move& move);
+/// A path's figures with the same keys (kind "path", sync "none": its segments are timed each on its
+/// own), and per axis the number of its segments (docs/cell-spec.md).
+nlohmann::ordered_json path_metrics_json(const Path& path);
 
 /// A move design's summary.json (docs/move-spec.md): travel_time, sequential_time,
 /// synchronized_time, saving_percent, min_slip_margin, evaluations, wall_time, seed and settings.

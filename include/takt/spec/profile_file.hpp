@@ -34,6 +34,10 @@ struct SpecifiedProfile {
 /// `offset` (read by the caller) in place of `distance`, which is given.
 [[nodiscard]] SpecifiedProfile read_axis_profile(TomlReader& table, double distance);
 
+/// The profile of one segment of a path file (docs/cell-spec.md): the keys of a profile spec, with
+/// `target` and `start_time` (read by the caller) in place of `distance`, which is given.
+[[nodiscard]] SpecifiedProfile read_segment_profile(TomlReader& table, double distance);
+
 /// The `limits` table of a table read for `kind` (velocity, acceleration, optional deceleration, and
 /// with_jerk: jerk, optional decel_jerk); InputError naming the key when it is missing or wrong.
 [[nodiscard]] MotionLimits read_limits(TomlReader& owner, std::string_view kind, bool with_jerk);

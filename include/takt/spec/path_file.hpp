@@ -1,0 +1,29 @@
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "takt/coordinated/path.hpp"
+
+namespace takt {
+
+/// Does this TOML text say `kind = "path"` at its root (docs/cell-spec.md)?
+[[nodiscard]] bool is_path_text(std::string_view toml_text);
+
+/// The path spec a parsed path file holds; InputError "SOURCE: FIELD …" naming the key at fault.
+[[nodiscard]] PathSpec read_path_spec(const toml::table& table, std::string_view source);
+[[nodiscard]] PathSpec parse_path_spec(std::string_view toml_text, std::string_view source);
+/// The checked path of a spec; InputError prefixed with `source`.
+[[nodiscard]] Path make_path(const PathSpec& spec, std::string_view source);
+/// Reads, parses and checks a path file.
+[[nodiscard]] Path load_path(const std::filesystem::path& path);
+
+/// A path file for a spec whose segments are all time-optimal or trapezoid profiles without a
+/// shaper, with their limits (what a transfer design writes): it reads back as the same path, numbers
+/// round-tripping exactly.
+[[nodiscard]] std::string format_path_spec(const PathSpec& spec, std::string_view comment = {});
+
+}  // namespace takt

@@ -1,0 +1,104 @@
+#include "takt/coordinated/path.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "takt/error.hpp"
+
+namespace takt {
+namespace {
+
+// A segment's profile distance may differ from |target − previous| by rounding only; a segment may
+// start this much before the previous one ends (a time written back from a sum of durations).
+constexpr double kDistanceAgreement = 1e-12;
+constexpr double kTimeAgreement = 1e-12;
+
+void require_finite(const std::string& field, double value) {
+  if (!std::isfinite(value))
+    throw InputError(field + " must be a finite number (got " + format_number(value) + ")");
+}
+
+void check_segment(Axis a, std::size_t i, const PathSegmentSpec& s, double from, double previous_end) {
+  const std::string field = segment_field(a, i);
+  require_finite(field + ".target", s.target);
+  require_finite(field + ".start_time", s.start_time);
+  if (s.start_time < 0.0)
+    throw InputError(field + ".start_time must be >= 0 (got " + format_number(s.start_time) + ")");
+  if (s.start_time < previous_end - kTimeAgreement * std::max(1.0, previous_end))
+    throw InputError(field + ".start_time " + format_number(s.start_time) +
+                     " overlaps the axis' previous segment, which ends at " + format_number(previous_end));
+  const double delta = std::abs(s.target - from);
+  if (delta == 0.0)
+    throw InputError(field + ".target equals the axis' position before it (" + format_number(from) +
+                     "): a segment must move");
+  if (std::abs(s.profile.distance() - delta) > kDistanceAgreement * delta)
+    throw InputError(field + ": the profile's distance must be |target − previous position| = " +
+                     format_number(delta));
+  if (a == Axis::kR && s.target < 0.0)
+    throw InputError(field + ".target must be >= 0 (a radius from the rotation axis; got " +
+                     format_number(s.target) + ")");
+}
+
+}  // namespace
+
+std::string segment_field(Axis a, std::size_t index) {
+  return axis_field(a) + ".segment[" + std::to_string(index) + "]";
+}
+
+Path::Path(const PathSpec& spec) : start_(spec.start), target_(spec.start), wafer_(spec.wafer) {
+  validate_ends(MoveSpec{spec.start, spec.start, Sync::kNone, spec.wafer, {}});
+  for (const Axis a : kAllAxes) {
+    double position = spec.start[a];
+    double end = 0.0;
+    for (std::size_t i = 0; i < spec.axes[a].size(); ++i) {
+      const PathSegmentSpec& s = spec.axes[a][i];
+      check_segment(a, i, s, position, end);
+      const double direction = s.target >= position ? 1.0 : -1.0;
+      axes_[a].push_back(AxisMotion{s.profile, position, direction, s.start_time});
+      targets_[a].push_back(s.target);
+      position = s.target;
+      end = s.start_time + s.profile.duration();
+    }
+  }
+  finish();
+}
+
+Path::Path(const Move& move) : start_(move.start()), target_(move.start()), wafer_(move.wafer()) {
+  for (const Axis a : kAllAxes) {
+    if (const AxisMotion* m = move.axis(a)) {
+      axes_[a].push_back(*m);
+      targets_[a].push_back(move.target()[a]);
+    }
+  }
+  finish();
+}
+
+void Path::finish() {
+  for (const Axis a : kAllAxes) {
+    if (!targets_[a].empty()) target_[a] = targets_[a].back();
+    for (const AxisMotion& m : axes_[a]) duration_ = std::max(duration_, m.start_time + m.profile.duration());
+  }
+}
+
+State Path::axis_at(Axis a, double t) const {
+  const std::vector<AxisMotion>& segments = axes_[a];
+  // The last segment started by t (a path has a few segments per axis).
+  std::size_t k = segments.size();
+  while (k > 0 && segments[k - 1].start_time > t) --k;
+  if (k == 0) return {start_[a], 0.0, 0.0, 0.0};
+  const AxisMotion& m = segments[k - 1];
+  // The end computed as duration() computes it: at the path's end exactly at rest on the target.
+  if (!(t < m.start_time + m.profile.duration())) return {targets_[a][k - 1], 0.0, 0.0, 0.0};
+  const State p = m.profile.at(t - m.start_time);
+  return {m.start + m.scale * p.position, m.scale * p.velocity, m.scale * p.acceleration, m.scale * p.jerk};
+}
+
+MoveState Path::at(double t) const {
+  const State r = axis_at(Axis::kR, t);
+  const State th = axis_at(Axis::kTheta, t);
+  const State z = axis_at(Axis::kZ, t);
+  return {{{r, th, z}},
+          wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
+}
+
+}  // namespace takt

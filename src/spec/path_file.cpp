@@ -1,0 +1,124 @@
+#include "takt/spec/path_file.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "takt/error.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/profile/synchronization.hpp"
+#include "takt/spec/move_file.hpp"
+#include "takt/spec/profile_file.hpp"
+
+namespace takt {
+namespace {
+
+constexpr std::string_view kPathKind = "path";
+
+// One [[axis.X.segment]]: its target, its start time (the previous segment's end when absent), and
+// a profile spec's keys over |target − from|.
+PathSegmentSpec read_segment(TomlReader& table, double from, double previous_end) {
+  const double target = table.number("target");
+  const double start_time = table.optional_number("start_time").value_or(previous_end);
+  const double distance = std::abs(target - from);
+  if (distance == 0.0)
+    throw InputError(table.field("target") + " equals the axis' position before it (" + format_number(from) +
+                     "): a segment must move");
+  try {
+    SpecifiedProfile made = read_segment_profile(table, distance);
+    return {target, start_time, std::move(made.profile), made.limits};
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.starts_with(table.field(""))) throw;
+    const std::string field = table.field("");
+    throw InputError(field.substr(0, field.size() - 1) + ": " + what);
+  }
+}
+
+std::vector<PathSegmentSpec> read_segments(TomlReader& axis, double from) {
+  std::vector<PathSegmentSpec> out;
+  double end = 0.0;
+  for (TomlReader segment : axis.tables("segment")) {
+    out.push_back(read_segment(segment, from, end));
+    from = out.back().target;
+    end = out.back().start_time + out.back().profile.duration();
+  }
+  axis.reject_unknown("(a path axis holds [[segment]] tables)", {"segment"});
+  return out;
+}
+
+PathSpec read_root(TomlReader& root) {
+  if (root.string("kind") != kPathKind) throw InputError("kind must be \"path\"");
+  PathSpec spec;
+  spec.start = read_polar_point(root, "start");
+  spec.wafer = read_slip_condition(root);
+  if (auto axes = root.table("axis")) {
+    for (const Axis a : kAllAxes) {
+      if (auto axis = axes->table(to_string(a))) spec.axes[a] = read_segments(*axis, spec.start[a]);
+    }
+    axes->reject_unknown("(an axis of a polar robot)", {"r", "theta", "z"});
+  }
+  root.reject_unknown("in a path file", {"kind", "start", "wafer", "axis"});
+  return spec;
+}
+
+std::string segment_table(Axis a, const PathSegmentSpec& s) {
+  if (!limit_driven(s.profile.kind()) || !s.limits || s.profile.shaped())
+    throw std::logic_error("format_path_spec writes limit-driven segments without a shaper only");
+  const MotionLimits& l = *s.limits;
+  const std::string name = axis_field(a) + ".segment";
+  std::string out = "[[" + name + "]]\ntarget = " + format_number(s.target) +
+                    "\nstart_time = " + format_number(s.start_time) + "\nkind = \"" +
+                    std::string(to_string(s.profile.kind())) + "\"\n";
+  out += "[" + name + ".limits]\nvelocity = " + format_number(l.velocity) +
+         "\nacceleration = " + format_number(l.acceleration) +
+         "\ndeceleration = " + format_number(l.deceleration) + "\n";
+  if (s.profile.kind() == ProfileKind::kTimeOptimal)
+    out += "jerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
+  return out;
+}
+
+}  // namespace
+
+bool is_path_text(std::string_view toml_text) {
+  return toml_kind(toml_text) == kPathKind;
+}
+
+PathSpec read_path_spec(const toml::table& table, std::string_view source) {
+  try {
+    TomlReader root(table, "");
+    return read_root(root);
+  } catch (const InputError& e) {
+    throw InputError(std::string(source) + ": " + e.what());
+  }
+}
+
+PathSpec parse_path_spec(std::string_view toml_text, std::string_view source) {
+  return read_path_spec(parse_toml(toml_text, source), source);
+}
+
+Path make_path(const PathSpec& spec, std::string_view source) {
+  try {
+    return Path(spec);
+  } catch (const InputError& e) {
+    throw InputError(std::string(source) + ": " + e.what());
+  }
+}
+
+Path load_path(const std::filesystem::path& path) {
+  return make_path(parse_path_spec(read_text_file(path), path.string()), path.string());
+}
+
+std::string format_path_spec(const PathSpec& spec, std::string_view comment) {
+  std::string out;
+  if (!comment.empty()) out += "# " + std::string(comment) + "\n";
+  out += "kind = \"path\"\n[start]\n";
+  for (const Axis a : kAllAxes) out += std::string(to_string(a)) + " = " + format_number(spec.start[a]) + "\n";
+  out += "[wafer]\nfriction_coefficient = " + format_number(spec.wafer.friction_coefficient) +
+         "\nsafety_factor = " + format_number(spec.wafer.safety_factor) + "\n";
+  for (const Axis a : kAllAxes) {
+    for (const PathSegmentSpec& s : spec.axes[a]) out += segment_table(a, s);
+  }
+  return out;
+}
+
+}  // namespace takt
