@@ -69,6 +69,8 @@ add_library(takt
   src/coordinated/path.cpp
   src/metrics/ramp_extrema.cpp
   src/sim/robot_model.cpp
+  src/sim/arm_model.cpp
+  src/sim/arm_simulation.cpp
   src/sim/discrete_lti.cpp
   src/sim/simulation.cpp
   src/sim/spectrum.cpp

@@ -22,6 +22,7 @@ add_executable(takt_tests
   design/paper_asymmetric_test.cpp
   design/move_and_settle_test.cpp
   sim/simulation_test.cpp
+  sim/arm_simulation_test.cpp
   sim/spectrum_test.cpp
   sim/modal_test.cpp
   sim/settling_model_test.cpp

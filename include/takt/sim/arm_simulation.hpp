@@ -1,0 +1,79 @@
+#pragma once
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "takt/coordinated/path.hpp"
+#include "takt/sim/arm_model.hpp"
+
+namespace takt {
+
+/// How the modes' frequencies follow the extension within a run: discretized afresh at every step
+/// from the r of that step (exact), or taken from a table of discretizations on a grid of r (fast:
+/// what a design's search uses; its results are then verified per step).
+enum class FrequencyModel { kPerStep, kTabulated };
+
+/// One servo tick of an arm run.
+struct ArmSample {
+  double t = 0.0;  ///< [s]
+  PerAxis<double> command;
+  PerAxis<double> actual;  ///< each axis as its servo follows the command
+  std::array<double, kDirectionCount> deflection{};  ///< the tip's deflection per direction [mm]
+  double deflection_magnitude = 0.0;                 ///< |deflection| [mm]
+};
+
+/// What a path does on an arm (docs/cell-spec.md).
+struct ArmRun {
+  double settle_from = 0.0;  ///< [s]: settling counts from here (the end of the motion)
+  /// From settle_from until |deflection| stays within the band, noise-free; none when it does not
+  /// within the settling window.
+  std::optional<double> settling_time;
+  std::array<double, kDirectionCount> residual_peak{};  ///< max |deflection| per direction after settle_from
+  double residual_magnitude = 0.0;                      ///< max |deflection vector| after settle_from
+  PerAxis<double> max_tracking_error;                   ///< max |command − actual| per axis
+  double peak_wafer_acceleration = 0.0;  ///< of the axes' actual motion [mm/s²]
+  double min_slip_margin = std::numeric_limits<double>::infinity();  ///< the same, μ(g + z̈)/|a|
+  std::vector<ArmSample> timeseries;     ///< filled on request
+};
+
+/// An arm discretized at one rate: the servo's exact step and the modes' steps (per step, or a table
+/// over [r_lo, r_hi]). Immutable: one serves runs on many threads.
+class ArmDynamics {
+ public:
+  ArmDynamics(const ArmModel& arm, double rate, FrequencyModel model, double r_lo, double r_hi);
+
+  [[nodiscard]] const ArmModel& arm() const { return arm_; }
+  [[nodiscard]] double rate() const { return rate_; }
+
+  /// One mode's exact step for input u(τ) = p + q·τ + e·exp(−τ/τm) over a step: the state (d, d′)
+  /// advances as x ← Φ·x + Γ·(p, q, e).
+  struct ModeStep {
+    std::array<double, 4> phi{};
+    std::array<double, 6> gamma{};
+    double frequency = 0.0;
+  };
+  [[nodiscard]] ModeStep discretize(std::size_t mode, double frequency) const;
+  /// The step of `mode` at extension r: from the table, or nullptr when this arm is discretized per step.
+  [[nodiscard]] const ModeStep* tabulated(std::size_t mode, double r) const;
+  /// The servo's exact step for a velocity command held over a step: (x, v) ← Φ·(x, v) + Γ·v_c.
+  [[nodiscard]] const std::array<double, 6>& servo_step() const { return servo_; }
+
+ private:
+  ArmModel arm_;
+  double rate_ = 0.0;
+  double r_lo_ = 0.0;
+  double spacing_ = 1.0;
+  std::vector<std::vector<ModeStep>> table_;  // per mode, per grid radius; empty when per step
+  std::array<double, 6> servo_{};
+};
+
+/// Runs the path on the arm from t = 0 until the settling window after `settle_from` has passed.
+/// Each axis follows its command through the servo; each mode is driven by the wafer acceleration of
+/// the axes' actual motion, exact for the servo's own acceleration within a step and first-order
+/// hold for the rest (the centripetal and Coriolis terms).
+[[nodiscard]] ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from,
+                                  bool keep_timeseries = false);
+
+}  // namespace takt
