@@ -90,6 +90,7 @@ add_library(takt
   src/design/move_scaling.cpp
   src/design/move_design_problem.cpp
   src/design/move_design.cpp
+  src/design/population_search.cpp
   src/metrics/profile_metrics.cpp
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp

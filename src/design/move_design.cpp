@@ -1,17 +1,13 @@
 #include "takt/design/move_design.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <pagmo/algorithms/sade.hpp>
-#include <pagmo/population.hpp>
-#include <pagmo/problem.hpp>
-#include <thread>
 
 #include "move_design_problem.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/design/move_scaling.hpp"
+#include "takt/design/population_search.hpp"
 #include "takt/error.hpp"
 #include "takt/math/bisection.hpp"
 #include "takt/profile/time_optimal.hpp"
@@ -19,28 +15,10 @@
 namespace takt {
 namespace {
 
-// Independent populations, each its own seed: spread over the threads, they give the same result
-// whatever the thread count, and restarts guard against a population stuck in a local optimum.
-constexpr int kPopulations = 4;
-// SaDE's variant (rand/1/exp) and its self-adaptation (jDE); it stops early once the population's
-// travel times and variables agree to these.
-constexpr unsigned kDeVariant = 2;
-constexpr unsigned kDeAdaptation = 1;
-constexpr double kDeTolerance = 1e-9;
 // The synchronized baseline: the common factor found to this width, from this least factor.
 constexpr double kScaleWidth = 1e-9;
 constexpr double kLeastCommonScale = 1e-4;
 constexpr int kMaxHalvings = 60;
-
-struct MoveUdp {
-  const MoveDesignProblem* problem = nullptr;
-  [[nodiscard]] pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    return {problem->travel_time(x)};
-  }
-  [[nodiscard]] std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    return problem->bounds();
-  }
-};
 
 struct Found {
   std::vector<double> x;
@@ -48,48 +26,12 @@ struct Found {
   long long evaluations = 0;
 };
 
-Found evolve_one(const MoveDesignProblem& problem, const OptimizerOptions& o, unsigned seed,
-                 const std::vector<std::vector<double>>& seeds) {
-  pagmo::problem prob{MoveUdp{&problem}};
-  const auto random_members = std::size_t(std::max<long long>(0, o.population - (long long)seeds.size()));
-  pagmo::population pop(prob, random_members, seed);
-  for (const auto& x : seeds) pop.push_back(x);
-  const pagmo::sade algo(unsigned(o.generations), kDeVariant, kDeAdaptation, kDeTolerance, kDeTolerance,
-                         false, seed);
-  pop = algo.evolve(pop);
-  return {pop.champion_x(), pop.champion_f()[0], (long long)pop.get_problem().get_fevals()};
-}
-
-// kPopulations runs, seeds seed, seed + 1, …, on the option's threads; the fastest (the first of equals).
 Found evolve(const MoveDesignProblem& problem, const OptimizerOptions& o,
              const std::vector<std::vector<double>>& seeds) {
-  std::vector<Found> found(kPopulations);
-  std::atomic<int> next{0};
-  std::vector<std::exception_ptr> errors(kPopulations);
-  const auto work = [&] {
-    for (int i = next++; i < kPopulations; i = next++) {
-      try {
-        found[std::size_t(i)] = evolve_one(problem, o, o.seed + unsigned(i), seeds);
-      } catch (...) {
-        errors[std::size_t(i)] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(o.threads, kPopulations); ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
-  Found best = found.front();
-  long long evaluations = 0;
-  for (const Found& f : found) {
-    evaluations += f.evaluations;
-    if (f.travel_time < best.travel_time) best = f;
-  }
-  best.evaluations = evaluations;
-  return best;
+  const auto [lower, upper] = problem.bounds();
+  const SearchProblem search{[&](const std::vector<double>& x) { return problem.travel_time(x); }, lower, upper};
+  const SearchResult r = population_search(search, o, seeds);
+  return {r.x, r.value, r.evaluations};
 }
 
 double distance(const MoveDesignSpec& spec, Axis a) {

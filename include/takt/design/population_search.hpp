@@ -1,0 +1,33 @@
+#pragma once
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "takt/design/nsga2_design.hpp"
+
+namespace takt {
+
+/// A single-objective search over a box: the objective of a variable vector, and the box.
+struct SearchProblem {
+  std::function<double(const std::vector<double>&)> objective;
+  std::vector<double> lower;
+  std::vector<double> upper;
+};
+
+/// The best point a search met.
+struct SearchResult {
+  std::vector<double> x;
+  double value = 0.0;
+  long long evaluations = 0;
+};
+
+/// Self-adaptive differential evolution (pagmo's SaDE with jDE adaptation) over independent
+/// populations, each with its own seed (options.seed, seed + 1, …) and each seeded with `seeds`;
+/// the populations are spread over options.threads, so the result never depends on the thread
+/// count. Returns the best point (the first of equals, in population order). The objective must be
+/// safe to call from several threads at once.
+[[nodiscard]] SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& options,
+                                             const std::vector<std::vector<double>>& seeds);
+
+}  // namespace takt

@@ -1,0 +1,78 @@
+#include "takt/design/population_search.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <thread>
+
+namespace takt {
+namespace {
+
+// Independent populations, each its own seed: spread over the threads, they give the same result
+// whatever the thread count, and restarts guard against a population stuck in a local optimum.
+constexpr int kPopulations = 4;
+// SaDE's variant (rand/1/exp) and its self-adaptation (jDE); it stops early once the population's
+// objectives and variables agree to these.
+constexpr unsigned kDeVariant = 2;
+constexpr unsigned kDeAdaptation = 1;
+constexpr double kDeTolerance = 1e-9;
+
+struct Udp {
+  const SearchProblem* problem = nullptr;
+  [[nodiscard]] pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    return {problem->objective(x)};
+  }
+  [[nodiscard]] std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {problem->lower, problem->upper};
+  }
+};
+
+SearchResult evolve_one(const SearchProblem& problem, const OptimizerOptions& o, unsigned seed,
+                        const std::vector<std::vector<double>>& seeds) {
+  pagmo::problem prob{Udp{&problem}};
+  const auto random_members = std::size_t(std::max<long long>(0, o.population - (long long)seeds.size()));
+  pagmo::population pop(prob, random_members, seed);
+  for (const auto& x : seeds) pop.push_back(x);
+  const pagmo::sade algo(unsigned(o.generations), kDeVariant, kDeAdaptation, kDeTolerance, kDeTolerance,
+                         false, seed);
+  pop = algo.evolve(pop);
+  return {pop.champion_x(), pop.champion_f()[0], (long long)pop.get_problem().get_fevals()};
+}
+
+}  // namespace
+
+SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& o,
+                               const std::vector<std::vector<double>>& seeds) {
+  std::vector<SearchResult> found(kPopulations);
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> errors(kPopulations);
+  const auto work = [&] {
+    for (int i = next++; i < kPopulations; i = next++) {
+      try {
+        found[std::size_t(i)] = evolve_one(problem, o, o.seed + unsigned(i), seeds);
+      } catch (...) {
+        errors[std::size_t(i)] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(o.threads, kPopulations); ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  SearchResult best = found.front();
+  long long evaluations = 0;
+  for (const SearchResult& f : found) {
+    evaluations += f.evaluations;
+    if (f.value < best.value) best = f;
+  }
+  best.evaluations = evaluations;
+  return best;
+}
+
+}  // namespace takt
