@@ -77,6 +77,10 @@ add_library(takt
   src/sim/modal.cpp
   src/sim/settling_model.cpp
   src/ilc/learning_control.cpp
+  src/cell/cell.cpp
+  src/cell/transfer_leg.cpp
+  src/cell/transfer_schedule.cpp
+  src/cell/transfer_design.cpp
   src/design/central_composite.cpp
   src/design/response_surface.cpp
   src/design/quintic_jerk_experiment.cpp
@@ -98,6 +102,7 @@ add_library(takt
   src/spec/move_file.cpp
   src/spec/path_file.cpp
   src/spec/move_design_file.cpp
+  src/spec/cell_file.cpp
   src/io/atomic_file.cpp
   src/export/trajectory_csv.cpp
   src/export/move_csv.cpp
@@ -111,6 +116,7 @@ add_library(takt
   src/report/figure.cpp
   src/report/html_report.cpp
   src/report/result_json.cpp
+  src/report/cell_json.cpp
   src/spec/study_file.cpp
   src/study/move_study.cpp
   src/study/steps/designs.cpp
@@ -149,7 +155,7 @@ target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nloh
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp)
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(takt_cli PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)

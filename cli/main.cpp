@@ -16,6 +16,7 @@
 #include "spectrum.hpp"
 #include "study.hpp"
 #include "takt/error.hpp"
+#include "transfer.hpp"
 
 namespace {
 
@@ -42,6 +43,7 @@ int run(int argc, char** argv) {
   takt::cli::IlcStepOptions ilc_step;
   takt::cli::RsmOptions rsm;
   takt::cli::StudyOptions study;
+  takt::cli::TransferOptions transfer;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
       {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
@@ -54,6 +56,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_ilc_step(app, ilc_step), [&] { return takt::cli::run_ilc_step(ilc_step); }},
       {takt::cli::add_rsm(app, rsm), [&] { return takt::cli::run_rsm(rsm); }},
       {takt::cli::add_study(app, study), [&] { return takt::cli::run_study_command(study); }},
+      {takt::cli::add_transfer(app, transfer), [&] { return takt::cli::run_transfer(transfer); }},
   };
   try {
     app.parse(argc, argv);

@@ -114,6 +114,30 @@ std::vector<double> TomlReader::numbers(std::string_view key) {
   return values;
 }
 
+bool TomlReader::holds_array(std::string_view key) const {
+  const toml::node* node = table_->get(key);
+  return node != nullptr && node->is_array();
+}
+
+std::vector<std::vector<double>> TomlReader::number_rows(std::string_view key) {
+  const toml::node* node = table_->get(key);
+  if (!node) throw InputError(field(key) + " is missing (an array of arrays of numbers is required)");
+  used_.emplace(key);
+  const auto* array = node->as_array();
+  if (!array || array->empty())
+    throw InputError(field(key) + " must be a non-empty array of arrays of numbers");
+  std::vector<std::vector<double>> rows;
+  for (size_t i = 0; i < array->size(); ++i) {
+    const std::string at = field(key) + "[" + std::to_string(i) + "]";
+    const auto* row = (*array)[i].as_array();
+    if (!row) throw InputError(at + " must be an array of numbers (got " + type_name((*array)[i]) + ")");
+    std::vector<double> values;
+    for (size_t j = 0; j < row->size(); ++j) values.push_back(as_finite((*row)[j], at + "[" + std::to_string(j) + "]"));
+    rows.push_back(std::move(values));
+  }
+  return rows;
+}
+
 std::vector<TomlReader> TomlReader::tables(std::string_view key) {
   const toml::node* node = table_->get(key);
   if (!node) throw InputError(field(key) + " is missing (an array of tables is required)");

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "takt/math/bisection.hpp"
 #include "takt/physics/slip.hpp"
 #include "takt/physics/wafer_acceleration.hpp"
 
@@ -193,36 +194,40 @@ std::optional<double> settling_of(const std::vector<double>& size, long long fir
   return outside < 0 ? 0.0 : std::max(0.0, double(outside + 1) * dt - settle_from);
 }
 
-}  // namespace
+// The ticks 0 … last of a run: its figures, |deflection| per tick, the modes' states after it.
+struct Ticks {
+  ArmRun run;
+  std::vector<double> size;
+  std::vector<ModeState> modes;
+  double radius = 0.0;  // r of the last tick
+};
 
-ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from, bool keep_timeseries) {
+Ticks run_ticks(const Path& path, const ArmDynamics& arm, double settle_from, long long last, bool keep_timeseries) {
   const double dt = 1.0 / arm.rate();
-  const auto steps = static_cast<long long>(std::ceil((settle_from + arm.arm().settling.window) * arm.rate()));
   const auto first = static_cast<long long>(std::ceil(settle_from * arm.rate()));
   PerAxis<AxisServo> servos{{AxisServo(arm, path.start()[Axis::kR]), AxisServo(arm, path.start()[Axis::kTheta]),
                              AxisServo(arm, path.start()[Axis::kZ])}};
-  std::vector<ModeState> modes(arm.arm().modes.size());
-  std::vector<double> size(std::size_t(steps) + 1, 0.0);
-  ArmRun run;
+  Ticks out{{}, std::vector<double>(std::size_t(last) + 1, 0.0), std::vector<ModeState>(arm.arm().modes.size()),
+            path.start()[Axis::kR]};
+  ArmRun& run = out.run;
   run.settle_from = settle_from;
   const SlipCondition& wafer = path.wafer();
   MoveState now = path.at(0.0);
-  for (long long k = 0; k <= steps; ++k) {
-    const double t = double(k) * dt;
+  for (long long k = 0; k <= last; ++k) {
     const MoveState next = path.at(double(k + 1) * dt);
     PerAxis<AxisStep> s;
     for (const Axis a : kAllAxes) s[a] = servos[a].step(now.axes[a], next.axes[a]);
-    const std::array<double, kDirectionCount> deflection = advance_modes(arm, modes, s);
+    const std::array<double, kDirectionCount> deflection = advance_modes(arm, out.modes, s);
     const double d = magnitude(deflection);
-    size[std::size_t(k)] = d;
+    out.size[std::size_t(k)] = d;
+    out.radius = s[Axis::kR].x1;
     const WaferAcceleration w = wafer_acceleration(
         {s[Axis::kR].x0, s[Axis::kR].v0, s[Axis::kR].a0, s[Axis::kTheta].v0, s[Axis::kTheta].a0});
     run.peak_wafer_acceleration = std::max(run.peak_wafer_acceleration, w.magnitude());
     run.min_slip_margin = std::min(run.min_slip_margin, slip_margin(wafer.friction_coefficient, wafer.gravity,
                                                                     s[Axis::kZ].a0, w.magnitude()));
     for (const Axis a : kAllAxes)
-      run.max_tracking_error[a] =
-          std::max(run.max_tracking_error[a], std::abs(now.axes[a].position - s[a].x0));
+      run.max_tracking_error[a] = std::max(run.max_tracking_error[a], std::abs(now.axes[a].position - s[a].x0));
     if (k >= first) {
       for (const Direction dir : kAllDirections)
         run.residual_peak[index_of(dir)] =
@@ -230,7 +235,7 @@ ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from
       run.residual_magnitude = std::max(run.residual_magnitude, d);
     }
     if (keep_timeseries) {
-      ArmSample sample{t, {}, {}, deflection, d};
+      ArmSample sample{double(k) * dt, {}, {}, deflection, d};
       for (const Axis a : kAllAxes) {
         sample.command[a] = now.axes[a].position;
         sample.actual[a] = s[a].x0;
@@ -239,8 +244,60 @@ ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from
     }
     now = next;
   }
-  run.settling_time = settling_of(size, first, settle_from, arm.arm().settling.band, dt);
-  return run;
+  return out;
+}
+
+// The free decay's envelope from the modes' states at extension r: per direction the sum of each
+// mode's amplitude √(d² + ((d′ + σd)/ω_d)²) decaying as exp(−σt), σ = ζω; the magnitude bound is the
+// directions' root sum of squares.
+double envelope(const ArmDynamics& arm, const std::vector<ModeState>& modes, double r, double t) {
+  std::array<double, kDirectionCount> per{};
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    const ArmModeSpec& spec = arm.arm().modes[i];
+    const double w = 2.0 * std::numbers::pi * spec.frequency.at(r);
+    const double sigma = spec.damping * w;
+    const double wd = w * std::sqrt(1.0 - spec.damping * spec.damping);
+    const double b = (modes[i].dd + sigma * modes[i].d) / wd;
+    per[index_of(spec.direction)] += std::hypot(modes[i].d, b) * std::exp(-sigma * t);
+  }
+  return magnitude(per);
+}
+
+// The envelope's bound is this tight in time [s]: far below a servo tick.
+constexpr double kEnvelopeWidth = 1e-6;
+constexpr int kEnvelopeHalvings = 80;
+
+}  // namespace
+
+ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from, bool keep_timeseries) {
+  const auto steps = static_cast<long long>(std::ceil((settle_from + arm.arm().settling.window) * arm.rate()));
+  const auto first = static_cast<long long>(std::ceil(settle_from * arm.rate()));
+  Ticks ticks = run_ticks(path, arm, settle_from, steps, keep_timeseries);
+  ticks.run.settling_time = settling_of(ticks.size, first, settle_from, arm.arm().settling.band, 1.0 / arm.rate());
+  return std::move(ticks.run);
+}
+
+ArmRun settling_bound(const Path& path, const ArmDynamics& arm, double settle_from, double tail) {
+  const double window = arm.arm().settling.window;
+  const double band = arm.arm().settling.band;
+  const double simulated = std::min(tail, window);
+  const auto steps = static_cast<long long>(std::ceil((settle_from + simulated) * arm.rate()));
+  const auto first = static_cast<long long>(std::ceil(settle_from * arm.rate()));
+  Ticks ticks = run_ticks(path, arm, settle_from, steps, false);
+  const double dt = 1.0 / arm.rate();
+  // Within the simulated stretch: the last tick outside the band (its end counts as outside).
+  std::optional<double> sampled = settling_of(ticks.size, first, settle_from, band, dt);
+  const double stop = double(steps) * dt - settle_from;
+  const auto above = [&](double t) { return envelope(arm, ticks.modes, ticks.radius, t) > band; };
+  double decay = 0.0;
+  if (above(0.0)) {
+    if (above(window - stop)) return std::move(ticks.run);  // unsettled within the window
+    decay = bisect(Bracket{0.0, window - stop}, above, kEnvelopeHalvings, kEnvelopeWidth).hi;
+  }
+  ticks.run.settling_time = decay > 0.0 ? stop + decay : sampled.value_or(stop);
+  ticks.run.residual_magnitude =
+      std::max(ticks.run.residual_magnitude, envelope(arm, ticks.modes, ticks.radius, 0.0));
+  return std::move(ticks.run);
 }
 
 }  // namespace takt

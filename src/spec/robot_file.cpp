@@ -9,8 +9,28 @@
 
 namespace takt {
 
-RobotModel read_robot(TomlReader& root) {
-  RobotModel robot;
+namespace {
+
+void read_settling(TomlReader& root, SettlingSpec& out) {
+  if (auto settling = root.table("settling")) {
+    out.band = settling->optional_number("band").value_or(out.band);
+    out.window = settling->optional_number("window").value_or(out.window);
+    if (settling->has("repeats"))
+      out.repeats = int(std::clamp(settling->integer("repeats"), -1LL, 1000000LL));
+    if (settling->has("seed")) {
+      const long long seed = settling->integer("seed");
+      if (seed < 0 || seed > std::numeric_limits<unsigned>::max()) {
+        throw InputError("settling.seed must be from 0 to 4294967295 (got " + std::to_string(seed) + ")");
+      }
+      out.seed = unsigned(seed);
+    }
+    settling->reject_unknown("", {"band", "window", "repeats", "seed"});
+  }
+}
+
+}  // namespace
+
+void read_servo_and_settling(TomlReader& root, RobotModel& robot) {
   robot.rate = root.optional_number("rate").value_or(robot.rate);
   if (auto servo = root.table("servo")) {
     if (servo->has("kind")) robot.servo.kind = servo->choice("kind", kServoKinds);
@@ -21,6 +41,16 @@ RobotModel read_robot(TomlReader& root) {
         servo->optional_number("velocity_feedforward").value_or(robot.servo.velocity_feedforward);
     servo->reject_unknown("", {"kind", "position_gain", "motor_time_constant", "velocity_feedforward"});
   }
+  if (auto sensor = root.table("sensor")) {
+    robot.sensor_noise = sensor->optional_number("noise").value_or(robot.sensor_noise);
+    sensor->reject_unknown("", {"noise"});
+  }
+  read_settling(root, robot.settling);
+}
+
+RobotModel read_robot(TomlReader& root) {
+  RobotModel robot;
+  read_servo_and_settling(root, robot);
   if (root.has("mode")) {
     robot.modes.clear();
     const auto modes = root.tables("mode");
@@ -32,24 +62,6 @@ RobotModel read_robot(TomlReader& root) {
       mode.reject_unknown("", {"frequency", "damping", "gain"});
       robot.modes.push_back(m);
     }
-  }
-  if (auto sensor = root.table("sensor")) {
-    robot.sensor_noise = sensor->optional_number("noise").value_or(robot.sensor_noise);
-    sensor->reject_unknown("", {"noise"});
-  }
-  if (auto settling = root.table("settling")) {
-    robot.settling.band = settling->optional_number("band").value_or(robot.settling.band);
-    robot.settling.window = settling->optional_number("window").value_or(robot.settling.window);
-    if (settling->has("repeats"))
-      robot.settling.repeats = int(std::clamp(settling->integer("repeats"), -1LL, 1000000LL));
-    if (settling->has("seed")) {
-      const long long seed = settling->integer("seed");
-      if (seed < 0 || seed > std::numeric_limits<unsigned>::max()) {
-        throw InputError("settling.seed must be from 0 to 4294967295 (got " + std::to_string(seed) + ")");
-      }
-      robot.settling.seed = unsigned(seed);
-    }
-    settling->reject_unknown("", {"band", "window", "repeats", "seed"});
   }
   if (auto wafer = root.table("wafer")) {
     Wafer w;

@@ -37,6 +37,10 @@ class TomlReader {
   [[nodiscard]] int integer_in(std::string_view key, long long lo, long long hi, long long fallback);
   [[nodiscard]] std::string string(std::string_view key);
   [[nodiscard]] std::vector<double> numbers(std::string_view key);
+  /// Is the key's value an array (of any elements)?
+  [[nodiscard]] bool holds_array(std::string_view key) const;
+  /// An array of arrays of finite numbers ([[250.0, 19.0], [660.0, 12.1]]); rows may differ in length.
+  [[nodiscard]] std::vector<std::vector<double>> number_rows(std::string_view key);
   /// One of the words `choices` allows, as its value; InputError naming the key and the words otherwise.
   template <class E, std::size_t N>
   [[nodiscard]] E choice(std::string_view key, const Choices<E, N>& choices) {

@@ -76,4 +76,11 @@ class ArmDynamics {
 [[nodiscard]] ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from,
                                   bool keep_timeseries = false);
 
+/// A fast upper bound on the settling, for a search: the run is simulated until `tail` after
+/// settle_from (the servo has caught up by then), and the rest bounded by the modes' free decay from
+/// their states there (each mode's amplitude under exp(−ζωt) at the last extension). Its
+/// settling_time is ≥ the simulated one up to the step's rounding; none when the bound leaves the band
+/// only after the window.
+[[nodiscard]] ArmRun settling_bound(const Path& path, const ArmDynamics& arm, double settle_from, double tail);
+
 }  // namespace takt

@@ -1,0 +1,73 @@
+#include "transfer.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "takt/cell/transfer_design.hpp"
+#include "takt/export/move_csv.hpp"
+#include "takt/io/atomic_file.hpp"
+#include "takt/report/cell_json.hpp"
+#include "takt/spec/cell_file.hpp"
+#include "takt/spec/path_file.hpp"
+
+namespace takt::cli {
+
+void CellSearchOptions::add_to(CLI::App& cmd) {
+  optimizer = default_transfer_optimizer();
+  optimizer.threads = int(std::max(1U, std::thread::hardware_concurrency()));
+  cmd.add_option("--seed", optimizer.seed, "Seed of the search (the result depends on it, never on --threads)")
+      ->capture_default_str();
+  cmd.add_option("--threads", optimizer.threads, "Threads for the search (default: the machine's cores)");
+  cmd.add_option("--population", optimizer.population, "Members of each of the search's populations")
+      ->capture_default_str();
+  cmd.add_option("--generations", optimizer.generations, "Generations of each population")->capture_default_str();
+}
+
+CLI::App* add_transfer(CLI::App& app, TransferOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "transfer",
+      "Design the fastest transfer of a wafer between two stations of a cell (docs/cell-spec.md): retract, "
+      "turn, change height and extend overlapped within the keep-out rules, the wafer slip-safe, placed once "
+      "the arm has settled. Writes DIR/summary.json, DIR/trajectory.csv (the move CSV's columns at the "
+      "cell's rate) and DIR/transfer.toml (a path file)");
+  cmd->add_option("cell", options.cell, "Cell file (TOML), see docs/cell-spec.md")->required();
+  cmd->add_option("--from", options.from, "Station the wafer is picked at")->required();
+  cmd->add_option("--to", options.to, "Station the wafer is placed at")->required();
+  cmd->add_option("--out", options.out, "Output folder")->required();
+  options.search.add_to(*cmd);
+  return cmd;
+}
+
+int run_transfer(const TransferOptions& options) {
+  const Cell cell = load_cell(options.cell);
+  const TransferLeg leg = plan_leg(cell, cell.station(options.from, "--from"), cell.station(options.to, "--to"),
+                                   true, std::nullopt, "--to");
+  std::cerr << "transfer: " << leg.from.name << " → " << leg.to.name << ", searching "
+            << options.search.optimizer.population << " × " << options.search.optimizer.generations
+            << " on " << options.search.optimizer.threads << " threads\n";
+  const TransferDesign design = [&] {
+    try {
+      return design_transfer(cell, leg, options.search.optimizer);
+    } catch (const InputError& e) {
+      throw InputError(options.cell + ": " + e.what());
+    }
+  }();
+  const nlohmann::ordered_json summary = transfer_summary_json(design, options.search.optimizer);
+  const Path path(design.designed.path);
+  const std::filesystem::path dir(options.out);
+  create_output_folder(dir, "--out");
+  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
+  write_file_atomically(dir / "transfer.toml",
+                        format_path_spec(design.designed.path, "the transfer " + leg.from.name + " → " +
+                                                                   leg.to.name + " designed for " + options.cell),
+                        "--out");
+  (void)write_move_csv(path, cell.arm.rate, dir / "trajectory.csv");
+  std::cerr << "transfer: " << summary["transfer_time"] << " s, sequential " << summary["sequential_time"]
+            << " s (saving " << summary["saving_percent"] << " %), min slip margin " << summary["min_slip_margin"]
+            << ", keep-out " << (design.designed.keep_out.ok ? "kept" : "BROKEN") << "; wrote " << dir.string()
+            << "/\n";
+  return 0;
+}
+
+}  // namespace takt::cli

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "takt/design/nsga2_design.hpp"
+
+namespace takt::cli {
+
+/// The search options a cell command shares: seed, threads, population, generations.
+struct CellSearchOptions {
+  OptimizerOptions optimizer;
+  /// Adds --seed, --threads, --population, --generations to a command.
+  void add_to(CLI::App& cmd);
+};
+
+struct TransferOptions {
+  std::string cell;
+  std::string from;
+  std::string to;
+  std::string out;
+  CellSearchOptions search;
+};
+
+/// `takt transfer CELL.toml --from A --to B --out DIR`: the fastest slip-safe, keep-out-safe transfer.
+CLI::App* add_transfer(CLI::App& app, TransferOptions& options);
+int run_transfer(const TransferOptions& options);
+
+}  // namespace takt::cli

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "takt/coordinated/move.hpp"
+#include "takt/sim/arm_model.hpp"
+
+namespace takt {
+
+/// A station the robot serves (docs/cell-spec.md): where the wafer centre sits, how far out the
+/// blade is clear of it, and how high it places.
+struct Station {
+  std::string name;
+  double theta = 0.0;         ///< [rad]
+  double radius = 0.0;        ///< the wafer centre when at the station [mm]
+  double clearance = 0.0;     ///< the blade is clear of the station for r ≤ clearance [mm]
+  double z = 0.0;             ///< the placing height [mm]
+  double stroke = 0.0;        ///< lift to pick, lower to place [mm]
+  double process_time = 0.0;  ///< the wafer stays this long [s]
+};
+
+/// A work cell: a polar robot with its drive limits and arm, the wafer it carries, its stations.
+struct Cell {
+  ArmModel arm;
+  double home_radius = 0.0;  ///< fully retracted: r never goes below [mm]
+  PerAxis<MotionLimits> limits;
+  std::optional<std::array<double, 2>> theta_range;  ///< θ stays within [lo, hi] when given
+  SlipCondition wafer;
+  std::vector<Station> stations;
+
+  /// Throws InputError naming the field at fault ("station[2].clearance", …).
+  void validate() const;
+  /// The station of that name; InputError "FIELD: no station 'NAME' (stations: …)" otherwise.
+  [[nodiscard]] const Station& station(std::string_view name, std::string_view field) const;
+};
+
+}  // namespace takt

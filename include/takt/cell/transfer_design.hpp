@@ -1,0 +1,52 @@
+#pragma once
+
+#include <optional>
+
+#include "takt/cell/transfer_leg.hpp"
+#include "takt/coordinated/path.hpp"
+#include "takt/design/nsga2_design.hpp"
+#include "takt/sim/arm_simulation.hpp"
+
+namespace takt {
+
+/// The transfer design's optimizer settings when none are given: enough for its 23 variables to
+/// settle within a few seconds a leg on two cores (docs/cell-spec.md).
+inline constexpr int kTransferPopulation = 20;
+inline constexpr int kTransferGenerations = 120;
+[[nodiscard]] inline OptimizerOptions default_transfer_optimizer() {
+  return {.population = kTransferPopulation, .generations = kTransferGenerations};
+}
+
+/// A transfer as the arm runs it, verified on the exact per-step model (docs/cell-spec.md).
+struct TransferRun {
+  PathSpec path;              ///< the motion to the placement (or the pick), the final stroke included
+  double transfer_time = 0.0;  ///< start to wafer placed (or picked) [s]
+  double travel_time = 0.0;    ///< start until r reaches to.radius [s]
+  double settling_time = 0.0;  ///< from then until the tip's deflection stays within the band [s]
+  double stroke_time = 0.0;    ///< the final stroke's duration [s]
+  std::optional<double> min_slip_margin;  ///< none for an empty leg (no wafer carried while moving)
+  double peak_wafer_acceleration = 0.0;   ///< [mm/s²], of the commanded motion
+  KeepOutCheck keep_out;
+  ArmRun arm;  ///< the verified run of the travel and the settling window
+};
+
+/// The fastest transfer of a leg, and the sequential one it is measured against.
+struct TransferDesign {
+  TransferLeg leg;
+  TransferRun designed;
+  TransferRun sequential;  ///< retract to the deepest clearance, turn, change height, extend, settle, stroke
+  long long evaluations = 0;
+  double wall_time = 0.0;  ///< [s]
+};
+
+/// Designs the leg's transfer (docs/method.md §14): the retract depth, each segment's limits and how
+/// far the segments overlap, for the least time to placement on the arm model. Throws InputError
+/// when the cell leaves no slip-safe transfer or the arm does not settle within its window.
+[[nodiscard]] TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg,
+                                             const OptimizerOptions& optimizer);
+
+/// The fastest sequential transfer of a leg alone (what a cycle's figures compare with).
+[[nodiscard]] TransferRun sequential_transfer(const Cell& cell, const TransferLeg& leg,
+                                              const OptimizerOptions& optimizer);
+
+}  // namespace takt

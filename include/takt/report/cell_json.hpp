@@ -1,0 +1,17 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "takt/cell/transfer_design.hpp"
+
+namespace takt {
+
+/// A transfer design's summary.json (docs/cell-spec.md): transfer_time, sequential_time,
+/// saving_percent, travel_time, settling_time, min_slip_margin, peak_wafer_acceleration,
+/// keep_out_ok, retract_radius, and what the run was.
+nlohmann::ordered_json transfer_summary_json(const TransferDesign& design, const OptimizerOptions& optimizer);
+
+/// One transfer's figures (a leg of a cycle, or either side of a design).
+nlohmann::ordered_json transfer_run_json(const TransferRun& run);
+
+}  // namespace takt

@@ -1,0 +1,260 @@
+#include "takt/cell/transfer_design.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "takt/coordinated/wafer_extremes.hpp"
+#include "takt/design/move_design.hpp"
+#include "takt/design/move_scaling.hpp"
+#include "takt/design/population_search.hpp"
+#include "takt/error.hpp"
+#include "takt/profile/synchronization.hpp"
+#include "transfer_schedule.hpp"
+
+namespace takt {
+namespace {
+
+// The search's settling model: the arm at this rate with tabulated frequencies (its result is then
+// verified per step at the cell's rate). 1 kHz keeps a 20 Hz mode and a 5 ms motor lag exact to
+// well under a millisecond of settling.
+constexpr double kSearchRate = 1000.0;
+// The least share of a drive limit a segment may use: slower segments never pay.
+constexpr double kLeastShare = 0.05;
+constexpr std::size_t kLimitShares = 5;
+// Variables: the retract depth, five shares per travel segment, the turn's and height's delays.
+constexpr std::size_t kDimension = 1 + kLimitShares * kTravelSegments + 2;
+// A candidate that does not settle within the window costs the window and more, the more it rings.
+constexpr double kUnsettledWeight = 1.0;
+
+MotionLimits shares_of(const MotionLimits& drive, const double* x) {
+  return {drive.velocity * x[0], drive.acceleration * x[1], drive.deceleration * x[2], drive.jerk * x[3],
+          drive.decel_jerk * x[4]};
+}
+
+// z alone with the wafer on the blade: the downward acceleration capped at g/SF (lift-off).
+MotionLimits vertical_limits(const Cell& cell, double from, double to) {
+  MotionLimits l = cell.limits[Axis::kZ];
+  const double down = cell.wafer.gravity / cell.wafer.safety_factor / (1.0 + kSlipSlack);
+  double& downward = to > from ? l.deceleration : l.acceleration;
+  downward = std::min(downward, down);
+  return l;
+}
+
+MotionLimits stroke_limits(const Cell& cell, const TransferLeg& leg) {
+  return vertical_limits(cell, leg.z_clear, leg.z_final);
+}
+
+// r alone with the wafer: |r̈| ≤ μg/SF.
+MotionLimits radial_limits(const Cell& cell) {
+  MotionLimits l = cell.limits[Axis::kR];
+  const double slip = cell.wafer.slip_limit() / (1.0 + kSlipSlack);
+  l.acceleration = std::min(l.acceleration, slip);
+  l.deceleration = std::min(l.deceleration, slip);
+  return l;
+}
+
+// θ alone at radius r with the wafer: the fastest slip-safe time-optimal turn is itself a design.
+MotionLimits turn_limits(const Cell& cell, const TransferLeg& leg, double r, const OptimizerOptions& o,
+                         long long& evaluations) {
+  MoveDesignSpec spec;
+  spec.start = leg.start;
+  spec.start[Axis::kR] = r;
+  spec.target = spec.start;
+  spec.target[Axis::kTheta] = leg.theta_target;
+  spec.wafer = cell.wafer;
+  spec.drive[Axis::kTheta] = cell.limits[Axis::kTheta];
+  spec.optimizer = o;
+  const MoveDesign d = design_move(spec);
+  evaluations += d.evaluations;
+  return *d.best.axes[Axis::kTheta]->limits;
+}
+
+// The sequential transfer's segments: each alone, time-optimal at its slip-safe limits when loaded
+// (at the drive limits when empty).
+TransferShape sequential_shape(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& o,
+                               long long& evaluations) {
+  TransferShape s;
+  s.retract_radius = std::max(cell.home_radius, leg.deepest_clearance);
+  const bool turns = leg.theta_target != leg.start[Axis::kTheta];
+  auto& l = s.limits;
+  l[std::size_t(TravelSegment::kRetract)] = leg.loaded ? radial_limits(cell) : cell.limits[Axis::kR];
+  l[std::size_t(TravelSegment::kExtend)] = l[std::size_t(TravelSegment::kRetract)];
+  l[std::size_t(TravelSegment::kTurn)] = leg.loaded && turns
+                                             ? turn_limits(cell, leg, s.retract_radius, o, evaluations)
+                                             : cell.limits[Axis::kTheta];
+  l[std::size_t(TravelSegment::kHeight)] =
+      leg.loaded ? vertical_limits(cell, leg.start[Axis::kZ], leg.z_clear) : cell.limits[Axis::kZ];
+  return s;
+}
+
+// The settling after `end` of a travel on an arm: noise-free, or none within the window.
+ArmRun settle(const PathSpec& travel, const ArmDynamics& arm, bool keep) {
+  return simulate_arm(Path(travel), arm, travel_end(travel), keep);
+}
+
+double stroke_duration(const Cell& cell, const TransferLeg& leg) {
+  if (!leg.has_stroke()) return 0.0;
+  return limit_driven_profile(ProfileKind::kTimeOptimal, std::abs(leg.z_final - leg.z_clear),
+                              stroke_limits(cell, leg))
+      .duration();
+}
+
+// The travel verified on the exact model: settled, then the final stroke; the figures of the whole.
+TransferRun verify(const Cell& cell, const TransferLeg& leg, const PathSpec& travel, const ArmDynamics& exact) {
+  TransferRun out;
+  out.arm = settle(travel, exact, true);
+  if (!out.arm.settling_time)
+    throw InputError("robot.settling.window: the arm does not settle within " +
+                     format_number(cell.arm.settling.window) + " s after the transfer " + leg.from.name + " → " +
+                     leg.to.name + " (residual " + format_number(out.arm.residual_magnitude) + " mm)");
+  out.travel_time = travel_end(travel);
+  out.settling_time = *out.arm.settling_time;
+  out.path = with_stroke(travel, leg, out.travel_time + out.settling_time, stroke_limits(cell, leg));
+  const Path whole(out.path);
+  out.stroke_time = stroke_duration(cell, leg);
+  out.transfer_time = whole.duration();
+  const WaferExtremes e = wafer_extremes(whole);
+  out.peak_wafer_acceleration = e.peak_acceleration;
+  if (leg.loaded && std::isfinite(e.min_margin)) out.min_slip_margin = e.min_margin;
+  out.keep_out = check_keep_out(whole, leg, cell);
+  return out;
+}
+
+// The search simulates this long after the travel, until the servo has caught up with its command
+// (that many of its time constants), and bounds the rest by the modes' free decay.
+constexpr double kServoTimeConstants = 15.0;
+constexpr double kIdealServoTail = 0.01;  // [s]
+
+double servo_tail(const ServoModel& s) {
+  if (s.kind == ServoModel::Kind::kIdeal) return kIdealServoTail;
+  return kServoTimeConstants * (1.0 / s.position_gain + s.motor_time_constant);
+}
+
+// The search rate: kSearchRate, raised for stiff modes (ten steps a period at least), never above
+// the cell's own.
+constexpr double kStepsPerPeriod = 10.0;
+
+double search_rate(const Cell& cell) {
+  double highest = 0.0;
+  for (const ArmModeSpec& m : cell.arm.modes) highest = std::max(highest, m.frequency.highest());
+  return std::min(cell.arm.rate, std::max(kSearchRate, kStepsPerPeriod * highest));
+}
+
+// The variables of a transfer and what they make (docs/method.md §14). Every candidate runs k times
+// slower with the least k that keeps the drive limits and, loaded, the wafer; its objective is the
+// time to placement on the search's settling model.
+class TransferProblem {
+ public:
+  TransferProblem(const Cell& cell, const TransferLeg& leg)
+      : cell_(cell),
+        leg_(leg),
+        fast_(cell.arm, search_rate(cell), FrequencyModel::kTabulated, cell.home_radius,
+              std::max(leg.from.radius, leg.to.radius)),
+        stroke_(stroke_duration(cell, leg)),
+        tail_(servo_tail(cell.arm.servo)) {}
+
+  [[nodiscard]] SearchProblem search() const {
+    std::vector<double> lower(kDimension, kLeastShare), upper(kDimension, 1.0);
+    lower.front() = lower[kDimension - 2] = lower[kDimension - 1] = 0.0;
+    return {[this](const std::vector<double>& x) { return objective(x); }, lower, upper};
+  }
+
+  [[nodiscard]] TransferShape shape(const std::vector<double>& x) const {
+    TransferShape s;
+    const double deepest = std::max(cell_.home_radius, leg_.deepest_clearance);
+    s.retract_radius = cell_.home_radius + x[0] * (deepest - cell_.home_radius);
+    for (const TravelSegment seg : kAllTravelSegments) {
+      const std::size_t i = std::size_t(seg);
+      s.limits[i] = shares_of(cell_.limits[axis_of(seg)], &x[1 + kLimitShares * i]);
+    }
+    s.turn_delay = x[kDimension - 2];
+    s.height_delay = x[kDimension - 1];
+    return s;
+  }
+
+  // The candidate's travel, run at its scale.
+  [[nodiscard]] PathSpec travel(const std::vector<double>& x) const {
+    const TransferShape s = shape(x);
+    double floor = 0.0;
+    for (const TravelSegment seg : kAllTravelSegments)
+      floor = std::max(floor, drive_scale(s.limits[std::size_t(seg)], cell_.limits[axis_of(seg)]));
+    double k = floor;
+    if (leg_.loaded) k = slip_scale(Path(overlapped_travel(leg_, cell_.wafer, s)), floor);
+    return overlapped_travel(leg_, cell_.wafer, slowed(s, k));
+  }
+
+  [[nodiscard]] double objective(const std::vector<double>& x) const {
+    const PathSpec t = travel(x);
+    const ArmRun run = settling_bound(Path(t), fast_, travel_end(t), tail_);
+    const double window = cell_.arm.settling.window;
+    const double settling =
+        run.settling_time ? *run.settling_time
+                          : window * (1.0 + kUnsettledWeight * run.residual_magnitude / cell_.arm.settling.band);
+    return travel_end(t) + settling + stroke_;
+  }
+
+  [[nodiscard]] std::vector<double> variables_of(const TransferShape& s, double delay) const {
+    std::vector<double> x(kDimension, delay);
+    const double deepest = std::max(cell_.home_radius, leg_.deepest_clearance);
+    x[0] = deepest > cell_.home_radius ? (s.retract_radius - cell_.home_radius) / (deepest - cell_.home_radius) : 1.0;
+    for (const TravelSegment seg : kAllTravelSegments) {
+      const std::size_t i = std::size_t(seg);
+      const MotionLimits& l = s.limits[i];
+      const MotionLimits& d = cell_.limits[axis_of(seg)];
+      const double shares[kLimitShares] = {l.velocity / d.velocity, l.acceleration / d.acceleration,
+                                           l.deceleration / d.deceleration, l.jerk / d.jerk,
+                                           l.decel_jerk / d.decel_jerk};
+      for (std::size_t k = 0; k < kLimitShares; ++k)
+        x[1 + kLimitShares * i + k] = std::clamp(shares[k], kLeastShare, 1.0);
+    }
+    return x;
+  }
+
+ private:
+  const Cell& cell_;
+  const TransferLeg& leg_;
+  ArmDynamics fast_;
+  double stroke_;
+  double tail_;
+};
+
+ArmDynamics exact_arm(const Cell& cell, const TransferLeg& leg) {
+  return ArmDynamics(cell.arm, cell.arm.rate, FrequencyModel::kPerStep, cell.home_radius,
+                     std::max(leg.from.radius, leg.to.radius));
+}
+
+TransferRun sequential_run(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& o,
+                           const ArmDynamics& exact, long long& evaluations, TransferShape& shape) {
+  shape = sequential_shape(cell, leg, o, evaluations);
+  return verify(cell, leg, sequential_travel(leg, cell.wafer, shape), exact);
+}
+
+}  // namespace
+
+TransferRun sequential_transfer(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& optimizer) {
+  long long evaluations = 0;
+  TransferShape shape;
+  return sequential_run(cell, leg, optimizer, exact_arm(cell, leg), evaluations, shape);
+}
+
+TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& optimizer) {
+  const auto started = std::chrono::steady_clock::now();
+  optimizer.validate();
+  TransferDesign out;
+  out.leg = leg;
+  const ArmDynamics exact = exact_arm(cell, leg);
+  TransferShape sequential;
+  out.sequential = sequential_run(cell, leg, optimizer, exact, out.evaluations, sequential);
+  const TransferProblem problem(cell, leg);
+  const SearchResult found = population_search(
+      problem.search(), optimizer, {problem.variables_of(sequential, 1.0), problem.variables_of(sequential, 0.0)});
+  out.evaluations += found.evaluations;
+  out.designed = verify(cell, leg, problem.travel(found.x), exact);
+  // The search's model is not the verified one: never hand back more than the sequential transfer.
+  if (out.sequential.transfer_time < out.designed.transfer_time) out.designed = out.sequential;
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+}  // namespace takt

@@ -1,0 +1,59 @@
+#include "takt/report/cell_json.hpp"
+
+#include <algorithm>
+
+namespace takt {
+namespace {
+
+constexpr double kPercent = 100.0;
+
+double least_radius(const PathSpec& path) {
+  double r = path.start[Axis::kR];
+  for (const PathSegmentSpec& s : path.axes[Axis::kR]) r = std::min(r, s.target);
+  return r;
+}
+
+}  // namespace
+
+nlohmann::ordered_json transfer_run_json(const TransferRun& run) {
+  nlohmann::ordered_json out;
+  out["transfer_time"] = run.transfer_time;
+  out["travel_time"] = run.travel_time;
+  out["settling_time"] = run.settling_time;
+  out["stroke_time"] = run.stroke_time;
+  out["min_slip_margin"] = run.min_slip_margin ? nlohmann::ordered_json(*run.min_slip_margin) : nullptr;
+  out["peak_wafer_acceleration"] = run.peak_wafer_acceleration;
+  out["keep_out_ok"] = run.keep_out.ok;
+  if (!run.keep_out.ok) out["keep_out_violation"] = run.keep_out.violation;
+  out["retract_radius"] = least_radius(run.path);
+  out["residual_peak"] = run.arm.residual_magnitude;
+  return out;
+}
+
+nlohmann::ordered_json transfer_summary_json(const TransferDesign& d, const OptimizerOptions& o) {
+  nlohmann::ordered_json out;
+  out["from"] = d.leg.from.name;
+  out["to"] = d.leg.to.name;
+  out["loaded"] = d.leg.loaded;
+  out["transfer_time"] = d.designed.transfer_time;
+  out["sequential_time"] = d.sequential.transfer_time;
+  out["saving_percent"] = (1.0 - d.designed.transfer_time / d.sequential.transfer_time) * kPercent;
+  const nlohmann::ordered_json designed = transfer_run_json(d.designed);
+  for (const auto& [key, value] : designed.items()) {
+    if (key != "transfer_time") out[key] = value;
+  }
+  out["theta_start"] = d.leg.start[Axis::kTheta];
+  out["theta_target"] = d.leg.theta_target;
+  out["stations_passed"] = nlohmann::ordered_json::array();
+  for (const Station& s : d.leg.passed) out["stations_passed"].push_back(s.name);
+  out["sequential"] = transfer_run_json(d.sequential);
+  out["evaluations"] = d.evaluations;
+  out["wall_time"] = d.wall_time;
+  out["seed"] = o.seed;
+  out["population"] = o.population;
+  out["generations"] = o.generations;
+  out["threads"] = o.threads;
+  return out;
+}
+
+}  // namespace takt

@@ -1,0 +1,102 @@
+#include "takt/spec/cell_file.hpp"
+
+#include "takt/error.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/spec/move_file.hpp"
+#include "takt/spec/profile_file.hpp"
+#include "takt/spec/robot_file.hpp"
+
+namespace takt {
+namespace {
+
+// A mode's frequency: one number, or an array of (r, f) pairs.
+FrequencyCurve read_frequency(TomlReader& mode) {
+  if (!mode.holds_array("frequency")) return FrequencyCurve{{{0.0, mode.number("frequency")}}};
+  FrequencyCurve curve;
+  curve.points.clear();
+  for (const std::vector<double>& pair : mode.number_rows("frequency")) {
+    if (pair.size() != 2)
+      throw InputError(mode.field("frequency") + " must be one number [Hz] or an array of [r, f] pairs");
+    curve.points.emplace_back(pair[0], pair[1]);
+  }
+  return curve;
+}
+
+ArmModeSpec read_mode(TomlReader& mode) {
+  ArmModeSpec m;
+  m.direction = mode.choice("direction", kDirections);
+  m.driven_by = mode.has("driven_by") ? mode.choice("driven_by", kDirections) : m.direction;
+  m.frequency = read_frequency(mode);
+  m.damping = mode.number("damping");
+  m.gain = mode.number("gain");
+  mode.reject_unknown("", {"direction", "driven_by", "frequency", "damping", "gain"});
+  return m;
+}
+
+void read_robot_table(TomlReader& robot, Cell& cell) {
+  RobotModel servo_and_settling;
+  read_servo_and_settling(robot, servo_and_settling);
+  cell.arm.rate = servo_and_settling.rate;
+  cell.arm.servo = servo_and_settling.servo;
+  cell.arm.sensor_noise = servo_and_settling.sensor_noise;
+  cell.arm.settling = servo_and_settling.settling;
+  cell.home_radius = robot.number("home_radius");
+  if (robot.has("theta_range")) {
+    const std::vector<double> range = robot.numbers("theta_range");
+    if (range.size() != 2) throw InputError(robot.field("theta_range") + " must be [lo, hi] [rad]");
+    cell.theta_range = std::array<double, 2>{range[0], range[1]};
+  }
+  auto axes = robot.table("axis");
+  if (!axes) throw InputError(robot.field("axis") + " is missing (the drive limits of r, theta and z)");
+  for (const Axis a : kAllAxes) {
+    auto axis = axes->table(to_string(a));
+    if (!axis)
+      throw InputError(axes->field(to_string(a)) + " is missing (a [" + axes->field(to_string(a)) +
+                       ".limits] table is required)");
+    cell.limits[a] = read_limits(*axis, "a drive", true);
+    axis->reject_unknown("", {"limits"});
+  }
+  axes->reject_unknown("(an axis of a polar robot)", {"r", "theta", "z"});
+  cell.arm.modes.clear();
+  for (TomlReader mode : robot.tables("mode")) cell.arm.modes.push_back(read_mode(mode));
+  robot.reject_unknown("in a cell's [robot]",
+                       {"rate", "servo", "sensor", "settling", "home_radius", "theta_range", "axis", "mode"});
+}
+
+Station read_station(TomlReader& t) {
+  Station s;
+  s.name = t.string("name");
+  s.theta = t.number("theta");
+  s.radius = t.number("radius");
+  s.clearance = t.number("clearance");
+  s.z = t.optional_number("z").value_or(0.0);
+  s.stroke = t.optional_number("stroke").value_or(0.0);
+  s.process_time = t.optional_number("process_time").value_or(0.0);
+  t.reject_unknown("", {"name", "theta", "radius", "clearance", "z", "stroke", "process_time"});
+  return s;
+}
+
+Cell read_root(TomlReader& root) {
+  if (root.string("kind") != "cell") throw InputError("kind must be \"cell\"");
+  Cell cell;
+  auto robot = root.table("robot");
+  if (!robot) throw InputError("robot is missing (a [robot] table is required)");
+  read_robot_table(*robot, cell);
+  cell.wafer = read_slip_condition(root);
+  for (TomlReader station : root.tables("station")) cell.stations.push_back(read_station(station));
+  root.reject_unknown("in a cell file", {"kind", "robot", "wafer", "station"});
+  cell.validate();
+  return cell;
+}
+
+}  // namespace
+
+Cell parse_cell_spec(std::string_view toml_text, std::string_view source) {
+  return read_toml(toml_text, source, [](TomlReader& root) { return read_root(root); });
+}
+
+Cell load_cell(const std::filesystem::path& path) {
+  return parse_cell_spec(read_text_file(path), path.string());
+}
+
+}  // namespace takt
