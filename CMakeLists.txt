@@ -81,6 +81,7 @@ add_library(takt
   src/cell/transfer_leg.cpp
   src/cell/transfer_schedule.cpp
   src/cell/transfer_design.cpp
+  src/cell/cycle.cpp
   src/design/central_composite.cpp
   src/design/response_surface.cpp
   src/design/quintic_jerk_experiment.cpp
@@ -155,7 +156,7 @@ target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nloh
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp)
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(takt_cli PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)

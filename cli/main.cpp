@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "cycle.hpp"
 #include "design.hpp"
 #include "evaluate.hpp"
 #include "ilc.hpp"
@@ -44,6 +45,7 @@ int run(int argc, char** argv) {
   takt::cli::RsmOptions rsm;
   takt::cli::StudyOptions study;
   takt::cli::TransferOptions transfer;
+  takt::cli::CycleOptions cycle;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
       {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
@@ -57,6 +59,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_rsm(app, rsm), [&] { return takt::cli::run_rsm(rsm); }},
       {takt::cli::add_study(app, study), [&] { return takt::cli::run_study_command(study); }},
       {takt::cli::add_transfer(app, transfer), [&] { return takt::cli::run_transfer(transfer); }},
+      {takt::cli::add_cycle(app, cycle), [&] { return takt::cli::run_cycle(cycle); }},
   };
   try {
     app.parse(argc, argv);

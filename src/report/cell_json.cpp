@@ -30,6 +30,45 @@ nlohmann::ordered_json transfer_run_json(const TransferRun& run) {
   return out;
 }
 
+nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& o) {
+  nlohmann::ordered_json out;
+  out["route"] = c.route;
+  out["legs"] = nlohmann::ordered_json::array();
+  for (const CycleLeg& leg : c.legs) {
+    nlohmann::ordered_json l;
+    l["from"] = leg.leg.from.name;
+    l["to"] = leg.leg.to.name;
+    l["loaded"] = leg.leg.loaded;
+    l["transfer_time"] = leg.designed.transfer_time;
+    l["start_time"] = leg.start_time;
+    l["sequential_time"] = leg.sequential.transfer_time;
+    l["travel_time"] = leg.designed.travel_time;
+    l["settling_time"] = leg.designed.settling_time;
+    l["min_slip_margin"] = leg.designed.min_slip_margin ? nlohmann::ordered_json(*leg.designed.min_slip_margin) : nullptr;
+    l["keep_out_ok"] = leg.designed.keep_out.ok;
+    out["legs"].push_back(l);
+  }
+  out["robot_cycle_time"] = c.robot_cycle_time;
+  out["sequential_robot_cycle_time"] = c.sequential_robot_cycle_time;
+  nlohmann::ordered_json exchange, process;
+  for (const StationExchange& e : c.exchange) {
+    exchange[e.station] = e.exchange;
+    process[e.station] = e.process_time;
+  }
+  out["exchange"] = exchange;
+  out["process_time"] = process;
+  out["bottleneck"] = c.bottleneck;
+  out["cycle_time"] = c.cycle_time;
+  out["wafers_per_hour"] = c.wafers_per_hour;
+  out["evaluations"] = c.evaluations;
+  out["wall_time"] = c.wall_time;
+  out["seed"] = o.seed;
+  out["population"] = o.population;
+  out["generations"] = o.generations;
+  out["threads"] = o.threads;
+  return out;
+}
+
 nlohmann::ordered_json transfer_summary_json(const TransferDesign& d, const OptimizerOptions& o) {
   nlohmann::ordered_json out;
   out["from"] = d.leg.from.name;

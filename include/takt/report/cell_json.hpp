@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "takt/cell/cycle.hpp"
 #include "takt/cell/transfer_design.hpp"
 
 namespace takt {
@@ -13,5 +14,9 @@ nlohmann::ordered_json transfer_summary_json(const TransferDesign& design, const
 
 /// One transfer's figures (a leg of a cycle, or either side of a design).
 nlohmann::ordered_json transfer_run_json(const TransferRun& run);
+
+/// A cycle's cycle.json (docs/cell-spec.md): legs (from, to, loaded, transfer_time, …),
+/// robot_cycle_time, exchange (per station), bottleneck, cycle_time, wafers_per_hour.
+nlohmann::ordered_json cycle_json(const CycleResult& cycle, const OptimizerOptions& optimizer);
 
 }  // namespace takt
