@@ -7,10 +7,16 @@
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
+#include "takt/io/toml_reader.hpp"
 #include "takt/report/result_json.hpp"
 #include "takt/sim/simulation.hpp"
 #include "takt/spec/profile_file.hpp"
 #include "takt/spec/robot_file.hpp"
+#include "takt/report/cell_json.hpp"
+#include "takt/sim/arm_simulation.hpp"
+#include "takt/spec/cell_file.hpp"
+#include "takt/spec/move_file.hpp"
+#include "takt/spec/path_file.hpp"
 
 namespace takt::cli {
 
@@ -20,7 +26,11 @@ CLI::App* add_simulate(CLI::App& app, SimulateOptions& options) {
       "Run a profile on the simulated robot (servo loop, arm modes, laser sensor, wafer) and print JSON: "
       "travel_time, settling_time, move_and_settle (null when not settled in the window), residual_peak, "
       "max_tracking_error, wafer_slip, peak_wafer_acceleration, repeats");
-  cmd->add_option("spec", options.spec, "Profile spec (TOML)")->required();
+  cmd->add_option("spec", options.spec, "Profile spec (TOML); with --cell a move or path file")->required();
+  cmd->add_option("--cell", options.cell,
+                  "Cell file (docs/cell-spec.md): run a move or path file on the cell's three servo axes and "
+                  "arm; prints travel_time, settling_time, move_and_settle, residual_peak and residual (per "
+                  "direction), max_tracking_error (per axis), min_slip_margin, slip_ok");
   cmd->add_option("--robot", options.robot,
                   "Robot file (TOML, docs/robot-model.md); default: the built-in robot");
   cmd->add_option("--out", options.out,
@@ -28,7 +38,43 @@ CLI::App* add_simulate(CLI::App& app, SimulateOptions& options) {
   return cmd;
 }
 
+namespace {
+
+Path motion_of(const std::string& spec) {
+  const std::string text = read_text_file(spec);
+  if (is_move_text(text)) return Path(make_move(parse_move_spec(text, spec), spec));
+  if (is_path_text(text)) return make_path(parse_path_spec(text, spec), spec);
+  throw InputError(spec + ": kind must be \"move\" or \"path\" with --cell");
+}
+
+int run_on_cell(const SimulateOptions& options) {
+  const Cell cell = load_cell(options.cell);
+  const Path path = motion_of(options.spec);
+  double r_lo = path.start()[Axis::kR], r_hi = r_lo;
+  for (const double r : path.segment_targets(Axis::kR)) {
+    r_lo = std::min(r_lo, r);
+    r_hi = std::max(r_hi, r);
+  }
+  const ArmDynamics arm(cell.arm, cell.arm.rate, FrequencyModel::kPerStep, r_lo, r_hi);
+  const ArmRun run = simulate_arm(path, arm, path.duration(), !options.out.empty());
+  if (!options.out.empty()) {
+    std::string csv = "t,r,theta,z,r_actual,theta_actual,z_actual,radial,tangential,vertical,deflection\n";
+    for (const ArmSample& s : run.timeseries) {
+      append_csv_row(csv, {s.t, s.command[Axis::kR], s.command[Axis::kTheta], s.command[Axis::kZ],
+                           s.actual[Axis::kR], s.actual[Axis::kTheta], s.actual[Axis::kZ], s.deflection[0],
+                           s.deflection[1], s.deflection[2], s.deflection_magnitude});
+    }
+    create_output_folder(options.out, "--out");
+    write_file_atomically(std::filesystem::path(options.out) / "timeseries.csv", csv, "--out");
+  }
+  std::cout << arm_run_json(run, path).dump(2) << '\n';
+  return 0;
+}
+
+}  // namespace
+
 int run_simulate(const SimulateOptions& options) {
+  if (!options.cell.empty()) return run_on_cell(options);
   const Profile profile = load_profile_spec(options.spec);
   const RobotModel robot = options.robot.empty() ? default_robot() : load_robot_spec(options.robot);
   const SimulationResult r = simulate(profile, robot, !options.out.empty());

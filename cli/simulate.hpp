@@ -9,6 +9,7 @@ struct SimulateOptions {
   std::string spec;
   std::string robot;  // empty: the built-in robot
   std::string out;    // empty: no time series
+  std::string cell;   // a cell file: the move or path runs on its arm
 };
 
 /// `takt simulate SPEC.toml [--robot ROBOT.toml] [--out DIR]`: the profile on the simulated robot.

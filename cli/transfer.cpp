@@ -18,10 +18,20 @@ void CellSearchOptions::add_to(CLI::App& cmd) {
   optimizer.threads = int(std::max(1U, std::thread::hardware_concurrency()));
   cmd.add_option("--seed", optimizer.seed, "Seed of the search (the result depends on it, never on --threads)")
       ->capture_default_str();
-  cmd.add_option("--threads", optimizer.threads, "Threads for the search (default: the machine's cores)");
-  cmd.add_option("--population", optimizer.population, "Members of each of the search's populations")
-      ->capture_default_str();
-  cmd.add_option("--generations", optimizer.generations, "Generations of each population")->capture_default_str();
+  const CLI::Validator multiple_of_four(
+      [](std::string& value) {
+        return std::stoll(value) % 4 == 0 ? std::string() : std::string("must be a multiple of 4");
+      },
+      "MULTIPLE OF 4");
+  cmd.add_option("--population", optimizer.population, "Members of each of the search's populations (8, 12, …)")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 100000))
+      ->check(multiple_of_four);
+  cmd.add_option("--generations", optimizer.generations, "Generations of each population")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  cmd.add_option("--threads", optimizer.threads, "Threads for the search (default: the machine's cores)")
+      ->check(CLI::Range(1, OptimizerOptions::kMaxThreads));
 }
 
 CLI::App* add_transfer(CLI::App& app, TransferOptions& options) {

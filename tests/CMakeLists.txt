@@ -49,6 +49,8 @@ add_executable(takt_tests
   export/move_csv_test.cpp
   spec/move_file_test.cpp
   design/move_design_test.cpp
+  cell/transfer_test.cpp
+  cell/cycle_test.cpp
 )
 # The study's steps and sections are the library's own (src/study/*.hpp); their tests reach them there.
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

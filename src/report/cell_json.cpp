@@ -1,6 +1,9 @@
 #include "takt/report/cell_json.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "takt/coordinated/wafer_extremes.hpp"
 
 namespace takt {
 namespace {
@@ -27,6 +30,28 @@ nlohmann::ordered_json transfer_run_json(const TransferRun& run) {
   if (!run.keep_out.ok) out["keep_out_violation"] = run.keep_out.violation;
   out["retract_radius"] = least_radius(run.path);
   out["residual_peak"] = run.arm.residual_magnitude;
+  return out;
+}
+
+nlohmann::ordered_json arm_run_json(const ArmRun& run, const Path& path) {
+  const WaferExtremes e = wafer_extremes(path);
+  nlohmann::ordered_json out;
+  out["travel_time"] = path.duration();
+  out["settling_time"] = run.settling_time ? nlohmann::ordered_json(*run.settling_time) : nullptr;
+  out["move_and_settle"] =
+      run.settling_time ? nlohmann::ordered_json(path.duration() + *run.settling_time) : nullptr;
+  out["residual_peak"] = run.residual_magnitude;
+  nlohmann::ordered_json residual, tracking;
+  for (const Direction d : kAllDirections) residual[std::string(to_string(d))] = run.residual_peak[std::size_t(d)];
+  for (const Axis a : kAllAxes) tracking[std::string(to_string(a))] = run.max_tracking_error[a];
+  out["residual"] = residual;
+  out["max_tracking_error"] = tracking;
+  out["min_slip_margin"] = std::isfinite(e.min_margin) ? nlohmann::ordered_json(e.min_margin) : nullptr;
+  out["slip_ok"] = !(e.min_margin < path.wafer().safety_factor);
+  out["peak_wafer_acceleration"] = e.peak_acceleration;
+  out["simulated_peak_wafer_acceleration"] = run.peak_wafer_acceleration;
+  out["simulated_min_slip_margin"] =
+      std::isfinite(run.min_slip_margin) ? nlohmann::ordered_json(run.min_slip_margin) : nullptr;
   return out;
 }
 

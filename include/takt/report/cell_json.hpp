@@ -15,6 +15,9 @@ nlohmann::ordered_json transfer_summary_json(const TransferDesign& design, const
 /// One transfer's figures (a leg of a cycle, or either side of a design).
 nlohmann::ordered_json transfer_run_json(const TransferRun& run);
 
+/// What `takt simulate --cell` prints: a path's run on a cell's arm (docs/cell-spec.md).
+nlohmann::ordered_json arm_run_json(const ArmRun& run, const Path& path);
+
 /// A cycle's cycle.json (docs/cell-spec.md): legs (from, to, loaded, transfer_time, …),
 /// robot_cycle_time, exchange (per station), bottleneck, cycle_time, wafers_per_hour.
 nlohmann::ordered_json cycle_json(const CycleResult& cycle, const OptimizerOptions& optimizer);

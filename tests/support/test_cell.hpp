@@ -1,0 +1,33 @@
+#pragma once
+// A small four-station cell for the cell tests: stations 90° apart, a soft vertical mode driven by
+// the radial acceleration, and a quick search.
+#include <numbers>
+
+#include "takt/cell/cell.hpp"
+#include "takt/design/nsga2_design.hpp"
+
+namespace takt::test {
+
+inline Cell test_cell() {
+  Cell c;
+  c.arm.rate = 2000.0;
+  c.arm.modes = {{Direction::kVertical, Direction::kRadial, FrequencyCurve{{{250.0, 19.0}, {700.0, 12.0}}}, 0.05,
+                  0.001}};
+  c.arm.settling.window = 4.0;
+  c.home_radius = 250.0;
+  c.limits[Axis::kR] = {800.0, 3000.0, 3000.0, 30000.0, 30000.0};
+  c.limits[Axis::kTheta] = {4.0, 12.0, 12.0, 100.0, 100.0};
+  c.limits[Axis::kZ] = {100.0, 1000.0, 1000.0, 20000.0, 20000.0};
+  const double q = std::numbers::pi / 2.0;
+  c.stations = {{"a", 0.0, 600.0, 420.0, 0.0, 5.0, 0.0},
+                {"b", q, 640.0, 450.0, 30.0, 5.0, 1.0},
+                {"c", 2 * q, 700.0, 480.0, 60.0, 8.0, 20.0},
+                {"d", 3 * q, 620.0, 440.0, 10.0, 5.0, 0.0}};
+  return c;
+}
+
+inline OptimizerOptions quick_search() {
+  return {.population = 12, .generations = 20, .seed = 3, .threads = 2};
+}
+
+}  // namespace takt::test
