@@ -72,6 +72,11 @@ foreach(name bad_inputs exports determinism)
             DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh)
 endforeach()
 
+# The cell commands end to end; a transfer's rows checked by a reader of their own.
+add_test(NAME cli.cell
+  COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+          HERE=${CMAKE_CURRENT_SOURCE_DIR}/cli bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cell_test.sh)
+
 # The study end to end (the built-in default, a reduced rerun, bad study files) and in a browser.
 add_test(NAME study.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples

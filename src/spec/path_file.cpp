@@ -27,9 +27,10 @@ PathSegmentSpec read_segment(TomlReader& table, double from, double previous_end
     SpecifiedProfile made = read_segment_profile(table, distance);
     return {target, start_time, std::move(made.profile), made.limits};
   } catch (const InputError& e) {
+    // The reader's messages name the dotted key; the profile builders' name the key in the table.
     const std::string what = e.what();
-    if (what.starts_with(table.field(""))) throw;
     const std::string field = table.field("");
+    if (what.find(field) != std::string::npos) throw;
     throw InputError(field.substr(0, field.size() - 1) + ": " + what);
   }
 }
@@ -37,12 +38,14 @@ PathSegmentSpec read_segment(TomlReader& table, double from, double previous_end
 std::vector<PathSegmentSpec> read_segments(TomlReader& axis, double from) {
   std::vector<PathSegmentSpec> out;
   double end = 0.0;
+  constexpr std::string_view kContext = "(a path axis holds [[segment]] tables)";
+  if (!axis.has("segment")) axis.reject_unknown(kContext, {"segment"});  // a stray key is the likelier fault
   for (TomlReader segment : axis.tables("segment")) {
     out.push_back(read_segment(segment, from, end));
     from = out.back().target;
     end = out.back().start_time + out.back().profile.duration();
   }
-  axis.reject_unknown("(a path axis holds [[segment]] tables)", {"segment"});
+  axis.reject_unknown(kContext, {"segment"});
   return out;
 }
 

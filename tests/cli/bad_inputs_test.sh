@@ -55,6 +55,10 @@ done
 for bad in "$DATA"/bad/design/*.toml; do
   run "$bad" "$work/design" "$TAKT" design "$bad" --out "$work/design"
 done
+for bad in "$DATA"/bad/cell/*.toml; do
+  run "$bad" "$work/transfer" "$TAKT" transfer "$bad" --from foup --to aligner --out "$work/transfer"
+  run "$bad" "$work/cycle" "$TAKT" cycle "$bad" --route foup,aligner,foup --out "$work/cycle"
+done
 for bad in "$DATA"/bad/robot/*.toml; do
   run "$bad" "$work/sim" "$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --robot "$bad" --out "$work/sim"
 done

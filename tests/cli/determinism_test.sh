@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Same seed, same bytes: `takt design` on 1 and 2 threads, and twice on the same count, writes
+# Same seed, same bytes: `takt design` and `takt transfer` on 1 and 2 threads, and twice on the same count, writes
 # byte-identical fronts and knees (knee.toml's comment names its source file, which differs here);
 # summary.json differs only in the run's own threads and wall_time.
 set -u
@@ -36,6 +36,16 @@ done
 cmp -s <(grep -v '^#' "$work/move/1/best.toml") <(grep -v '^#' "$work/move/2/best.toml") || fail "move design: best.toml differs"
 [ "$(strip "$work/move/1/summary.json")" = "$(strip "$work/move/2/summary.json")" ] ||
   fail "move design: summary.json differs beyond threads and wall_time"
+# A transfer: the same path file, rows and summary on 1 and 2 threads.
+for threads in 1 2; do
+  "$TAKT" transfer "$EXAMPLES/cell.toml" --from foup --to chamber --population 12 --generations 20 \
+    --threads "$threads" --out "$work/transfer/$threads" 2>/dev/null || fail "transfer: $threads threads"
+done
+for f in transfer.toml trajectory.csv; do
+  cmp -s "$work/transfer/1/$f" "$work/transfer/2/$f" || fail "transfer: $f differs"
+done
+[ "$(strip "$work/transfer/1/summary.json")" = "$(strip "$work/transfer/2/summary.json")" ] ||
+  fail "transfer: summary.json differs beyond threads and wall_time"
 
 echo "determinism: $failures failed"
 [ "$failures" -eq 0 ]
