@@ -24,7 +24,9 @@ constexpr std::string_view kDictSource = "move";
 
 toml::array to_toml_array(const py::handle& items, const std::string& field);
 
-// A dict of a move file's tables as the TOML table the file would hold.
+}  // namespace
+
+// A dict of a file's tables as the TOML table the file would hold.
 toml::table to_toml(const py::dict& d, const std::string& prefix) {
   toml::table t;
   for (const auto& [k, v] : d) {
@@ -50,12 +52,23 @@ toml::table to_toml(const py::dict& d, const std::string& prefix) {
   return t;
 }
 
+namespace {
+
+// A list of numbers, of lists of numbers ((r, f) pairs), or of dicts (an array of tables).
 toml::array to_toml_array(const py::handle& items, const std::string& field) {
   toml::array a;
+  std::size_t i = 0;
   for (const py::handle item : py::iterable(py::reinterpret_borrow<py::object>(items))) {
-    if (!py::isinstance<py::float_>(item) && !py::isinstance<py::int_>(item))
-      throw InputError(field + " must hold numbers only");
-    a.push_back(item.cast<double>());
+    const std::string at = field + "[" + std::to_string(i++) + "]";
+    if (py::isinstance<py::dict>(item)) {
+      a.push_back(to_toml(py::reinterpret_borrow<py::dict>(item), at + "."));
+    } else if (py::isinstance<py::list>(item) || py::isinstance<py::tuple>(item)) {
+      a.push_back(to_toml_array(item, at));
+    } else if (py::isinstance<py::float_>(item) || py::isinstance<py::int_>(item)) {
+      a.push_back(item.cast<double>());
+    } else {
+      throw InputError(field + " must hold numbers, lists or dicts");
+    }
   }
   return a;
 }
@@ -80,7 +93,10 @@ py::dict state_of(const Move& move, double t) {
   return out;
 }
 
-py::array_t<double> sample_of(const Move& move, double rate) {
+}  // namespace
+
+template <class Motion>
+py::array_t<double> rows_of(const Motion& move, double rate) {
   std::vector<std::array<double, kMoveCsvColumns>> rows;
   {
     py::gil_scoped_release release;
@@ -94,6 +110,11 @@ py::array_t<double> sample_of(const Move& move, double rate) {
   }
   return out;
 }
+
+template py::array_t<double> rows_of(const Move& move, double rate);
+template py::array_t<double> rows_of(const Path& path, double rate);
+
+namespace {
 
 py::dict point_of(const PolarPoint& p) {
   py::dict out;
@@ -126,7 +147,7 @@ void bind_moves(py::module_& m) {
           "at", &state_of, py::arg("t"),
           "The state at time t [s]: a dict with the CSV's columns after t (r, theta, z, their velocities and "
           "accelerations, wafer_x, wafer_y, wafer_acceleration, slip_margin)")
-      .def("sample", &sample_of, py::arg("rate"),
+      .def("sample", &rows_of<Move>, py::arg("rate"),
            "An (N, 14) float64 array with the columns of `takt sample` on a move file, the last row at "
            "exactly "
            "the travel time")

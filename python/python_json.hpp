@@ -2,7 +2,11 @@
 // Shared by the module's binding files: JSON results as Python objects.
 #include <pybind11/pybind11.h>
 
+#include <pybind11/numpy.h>
+#include <toml++/toml.h>
+
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace takt::python {
 
@@ -10,6 +14,17 @@ namespace takt::python {
 inline pybind11::object to_python(const nlohmann::ordered_json& j) {
   return pybind11::module_::import("json").attr("loads")(j.dump());
 }
+
+/// A dict of a file's tables (nested dicts, lists of numbers, of pairs or of dicts) as the TOML table
+/// the file would hold; InputError naming the key (after `prefix`) of a value TOML cannot hold.
+toml::table to_toml(const pybind11::dict& d, const std::string& prefix);
+
+/// The rows of `takt sample` on a move or a path as an (N, 14) float64 array.
+template <class Motion>
+pybind11::array_t<double> rows_of(const Motion& motion, double rate);
+
+/// Binds takt.transfer and takt.cycle (python/cell_bindings.cpp).
+void bind_cells(pybind11::module_& m);
 
 /// Binds takt.Move, takt.move and the move design (python/move_bindings.cpp).
 void bind_moves(pybind11::module_& m);

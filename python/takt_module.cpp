@@ -452,6 +452,7 @@ PYBIND11_MODULE(takt, m) {
   bind_profile_kinds(m);
   bind_design(m);
   takt::python::bind_moves(m);
+  takt::python::bind_cells(m);
   bind_simulation(m);
   bind_ilc(m);
   bind_slip_limits(m);

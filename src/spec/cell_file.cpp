@@ -91,8 +91,17 @@ Cell read_root(TomlReader& root) {
 
 }  // namespace
 
+Cell read_cell_spec(const toml::table& table, std::string_view source) {
+  try {
+    TomlReader root(table, "");
+    return read_root(root);
+  } catch (const InputError& e) {
+    throw InputError(std::string(source) + ": " + e.what());
+  }
+}
+
 Cell parse_cell_spec(std::string_view toml_text, std::string_view source) {
-  return read_toml(toml_text, source, [](TomlReader& root) { return read_root(root); });
+  return read_cell_spec(parse_toml(toml_text, source), source);
 }
 
 Cell load_cell(const std::filesystem::path& path) {

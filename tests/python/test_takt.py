@@ -202,3 +202,37 @@ def test_a_move_design_is_the_commands(tmp_path):
         assert design[key] == summary[key], key
     assert design["best"].duration == summary["travel_time"]
     assert design["best_spec"] == "".join((tmp_path / "out" / "best.toml").read_text().splitlines(True)[1:])
+
+
+QUICK = ["--population", "12", "--generations", "15", "--threads", "2"]
+
+
+def test_a_transfer_is_the_commands(tmp_path):
+    command("transfer", EXAMPLES / "cell.toml", "--from", "foup", "--to", "aligner", "--out", tmp_path / "t", *QUICK)
+    summary = json.loads((tmp_path / "t" / "summary.json").read_text())
+    result = takt.transfer(str(EXAMPLES / "cell.toml"), "foup", "aligner", population=12, generations=15, threads=1)
+    for key in ["transfer_time", "sequential_time", "saving_percent", "travel_time", "settling_time",
+                "min_slip_margin", "peak_wafer_acceleration", "keep_out_ok", "retract_radius"]:
+        assert result[key] == summary[key], key
+    with open(tmp_path / "t" / "trajectory.csv") as f:
+        header = f.readline().strip().split(",")
+        rows = np.loadtxt(f, delimiter=",")
+    assert header == MOVE_COLUMNS
+    assert result["trajectory"].shape == rows.shape
+    np.testing.assert_array_equal(result["trajectory"], rows)
+    assert result["path_spec"] == "".join((tmp_path / "t" / "transfer.toml").read_text().splitlines(True)[1:])
+
+
+def test_a_cycle_from_a_dict_counts_wafers_per_hour():
+    import tomllib
+    cell = tomllib.loads((EXAMPLES / "cell.toml").read_text())
+    cycle = takt.cycle(cell, ["foup", "aligner", "foup"], population=12, generations=10)
+    assert cycle["wafers_per_hour"] == pytest.approx(3600.0 / cycle["cycle_time"], rel=1e-12)
+    assert sum(leg["transfer_time"] for leg in cycle["legs"]) == pytest.approx(cycle["robot_cycle_time"], rel=1e-12)
+    assert cycle["trajectory"].shape[1] == 14
+    assert cycle["trajectory"][-1, 0] == pytest.approx(cycle["robot_cycle_time"], rel=1e-12)
+    with pytest.raises(takt.InputError, match="station\\[0\\].clearance"):
+        takt.cycle({**cell, "station": [{**cell["station"][0], "clearance": 900.0}] + cell["station"][1:]},
+                   ["foup", "aligner", "foup"])
+    with pytest.raises(takt.InputError, match="--route"):
+        takt.cycle(cell, ["foup", "attic"])
