@@ -48,6 +48,7 @@ add_executable(takt_tests
   coordinated/move_properties_test.cpp
   export/move_csv_test.cpp
   spec/move_file_test.cpp
+  spec/cell_file_test.cpp
   design/move_design_test.cpp
   cell/transfer_test.cpp
   cell/cycle_test.cpp

@@ -109,3 +109,68 @@ Cell load_cell(const std::filesystem::path& path) {
 }
 
 }  // namespace takt
+
+namespace takt {
+
+Cell default_cell() {
+  return parse_cell_spec(default_cell_text(), "built-in cell");
+}
+
+namespace {
+
+std::string limits_table(Axis a, const MotionLimits& l) {
+  return "[robot.axis." + std::string(to_string(a)) + ".limits]\nvelocity = " + format_number(l.velocity) +
+         "\nacceleration = " + format_number(l.acceleration) + "\ndeceleration = " + format_number(l.deceleration) +
+         "\njerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
+}
+
+std::string mode_table(const ArmModeSpec& m) {
+  std::string out = "[[robot.mode]]\ndirection = \"" + std::string(to_string(m.direction)) + "\"\ndriven_by = \"" +
+                    std::string(to_string(m.driven_by)) + "\"\nfrequency = ";
+  if (m.frequency.constant()) {
+    out += format_number(m.frequency.points.front().second);
+  } else {
+    out += "[";
+    for (std::size_t i = 0; i < m.frequency.points.size(); ++i)
+      out += std::string(i ? ", " : "") + "[" + format_number(m.frequency.points[i].first) + ", " +
+             format_number(m.frequency.points[i].second) + "]";
+    out += "]";
+  }
+  return out + "\ndamping = " + format_number(m.damping) + "\ngain = " + format_number(m.gain) + "\n";
+}
+
+std::string station_table(const Station& s) {
+  std::string name;
+  for (const char c : s.name) name += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+  return "[[station]]\nname = \"" + name + "\"\ntheta = " + format_number(s.theta) +
+         "\nradius = " + format_number(s.radius) + "\nclearance = " + format_number(s.clearance) +
+         "\nz = " + format_number(s.z) + "\nstroke = " + format_number(s.stroke) +
+         "\nprocess_time = " + format_number(s.process_time) + "\n";
+}
+
+}  // namespace
+
+std::string format_cell_spec(const Cell& cell, std::string_view comment) {
+  std::string out;
+  if (!comment.empty()) out += "# " + std::string(comment) + "\n";
+  out += "kind = \"cell\"\n";
+  // The robot file's writer gives [robot] with its rate, then servo, sensor and settling (no modes:
+  // the arm's are written below); the cell's own [robot] keys go in after the rate.
+  const RobotModel robot{.rate = cell.arm.rate, .servo = cell.arm.servo, .modes = {},
+                         .sensor_noise = cell.arm.sensor_noise, .settling = cell.arm.settling};
+  std::string keys = "home_radius = " + format_number(cell.home_radius) + "\n";
+  if (cell.theta_range)
+    keys += "theta_range = [" + format_number((*cell.theta_range)[0]) + ", " +
+            format_number((*cell.theta_range)[1]) + "]\n";
+  std::string robot_tables = format_robot_spec(robot, "robot.");
+  robot_tables.insert(robot_tables.find("[robot.servo]"), keys);
+  out += robot_tables;
+  for (const Axis a : kAllAxes) out += limits_table(a, cell.limits[a]);
+  for (const ArmModeSpec& m : cell.arm.modes) out += mode_table(m);
+  out += "[wafer]\nfriction_coefficient = " + format_number(cell.wafer.friction_coefficient) +
+         "\nsafety_factor = " + format_number(cell.wafer.safety_factor) + "\n";
+  for (const Station& s : cell.stations) out += station_table(s);
+  return out;
+}
+
+}  // namespace takt

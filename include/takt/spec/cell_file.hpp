@@ -15,4 +15,11 @@ namespace takt {
 [[nodiscard]] Cell parse_cell_spec(std::string_view toml_text, std::string_view source);
 [[nodiscard]] Cell load_cell(const std::filesystem::path& path);
 
+/// The built-in cell: examples/cell.toml, compiled in (the study's transfers run on it by default).
+[[nodiscard]] std::string_view default_cell_text();
+[[nodiscard]] Cell default_cell();
+
+/// The cell file that reads back as `cell` (numbers round-trip exactly).
+[[nodiscard]] std::string format_cell_spec(const Cell& cell, std::string_view comment = {});
+
 }  // namespace takt
