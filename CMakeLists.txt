@@ -136,6 +136,8 @@ add_library(takt
   src/study/sections/learning.cpp
   src/study/sections/response_surface.cpp
   src/study/sections/settle.cpp
+  src/study/sections/transfers.cpp
+  src/study/steps/transfers.cpp
   src/study/study_output.cpp
   src/study/study.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp

@@ -114,6 +114,23 @@ std::vector<double> TomlReader::numbers(std::string_view key) {
   return values;
 }
 
+std::vector<std::string> TomlReader::strings(std::string_view key) {
+  const toml::node* node = table_->get(key);
+  if (!node) throw InputError(field(key) + " is missing (an array of strings is required)");
+  used_.emplace(key);
+  const auto* array = node->as_array();
+  if (!array) throw InputError(field(key) + " must be an array of strings (got " + type_name(*node) + ")");
+  std::vector<std::string> values;
+  for (size_t i = 0; i < array->size(); ++i) {
+    const auto* s = (*array)[i].as_string();
+    if (!s)
+      throw InputError(field(key) + "[" + std::to_string(i) + "] must be a string (got " + type_name((*array)[i]) +
+                       ")");
+    values.push_back(s->get());
+  }
+  return values;
+}
+
 bool TomlReader::holds_array(std::string_view key) const {
   const toml::node* node = table_->get(key);
   return node != nullptr && node->is_array();

@@ -8,6 +8,8 @@
 #include "takt/io/toml_reader.hpp"
 #include "takt/physics/slip.hpp"
 #include "takt/profile/bezier_ramp.hpp"
+#include "takt/cell/transfer_design.hpp"
+#include "takt/spec/cell_file.hpp"
 #include "takt/spec/robot_file.hpp"
 
 namespace takt {
@@ -196,6 +198,28 @@ RobotModel read_study_robot(TomlReader& root, const std::filesystem::path& base)
   return robot;
 }
 
+// [cell]: the route, the cell (a file relative to the study, or the built-in one) and its search.
+StudyCell read_study_cell(TomlReader& c, const std::filesystem::path& base, int threads) {
+  StudyCell out;
+  out.route = c.strings("route");
+  if (c.has("file")) {
+    out.file = c.string("file");
+    out.cell = load_cell(base / out.file);
+  } else {
+    out.cell = default_cell();
+  }
+  out.search = default_transfer_optimizer();
+  out.search.population = c.integer_in("population", 8, 100000, out.search.population);
+  out.search.generations = c.integer_in("generations", 1, 1000000, out.search.generations);
+  out.search.seed = unsigned(c.integer_in("seed", 0, 4294967295LL, out.search.seed));
+  out.search.threads = threads;
+  c.reject_unknown("", {"route", "file", "population", "generations", "seed"});
+  if (out.search.population % 4 != 0)
+    throw InputError(c.field("population") + " must be a multiple of 4 (got " +
+                     std::to_string(out.search.population) + ")");
+  return out;
+}
+
 StudySpec build(TomlReader& root, const std::filesystem::path& base) {
   StudySpec spec;
   spec.title = root.has("title") ? root.string("title") : kDefaultTitle;
@@ -205,8 +229,9 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
   if (auto c = root.table("comparators")) read_comparators(*c, spec);
   if (auto i = root.table("ilc")) read_ilc(*i, spec.ilc);
   spec.robot = read_study_robot(root, base);
+  if (auto c = root.table("cell")) spec.cell = read_study_cell(*c, base, spec.optimizer.threads);
   root.reject_unknown("in a study",
-                      {"title", "wafer", "move", "optimizer", "comparators", "ilc", "robot", "robot_file"});
+                      {"title", "wafer", "move", "optimizer", "comparators", "ilc", "robot", "robot_file", "cell"});
   return spec;
 }
 
@@ -268,6 +293,16 @@ std::string format_study_spec(const StudySpec& spec) {
   RobotModel robot = spec.robot;
   robot.wafer.reset();
   out += format_robot_spec(robot, "robot.");
+  if (spec.cell) {
+    std::string route;
+    for (const std::string& s : spec.cell->route) route += (route.empty() ? "" : ", ") + toml_string(s);
+    const OptimizerOptions& c = spec.cell->search;
+    if (!spec.cell->file.empty()) out += "\n[cell]\nfile = \"" + std::string(kStudyCellFile) + "\"";
+    else out += "\n[cell]";
+    out += "\nroute = [" + route + "]\npopulation = " +
+           std::to_string(c.population) + "\ngenerations = " + std::to_string(c.generations) +
+           "\nseed = " + std::to_string(c.seed) + "\n";
+  }
   return out;
 }
 

@@ -41,6 +41,7 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
   std::vector<MoveStudy> moves;
   for (const StudyMove& move : spec.moves) moves.push_back(study_move(spec, move, progress));
   const ResponseSurfaceStudy rsm = run_response_surface(progress);
+  const std::optional<CellStudy> cell = study_cell(spec, progress);
 
   StudyResult result;
   Report& report = result.report;
@@ -50,9 +51,10 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
                      slip_section(spec, moves),     simulation_section(spec, moves),
                      learning_section(spec, moves), response_surface_section(rsm),
                      settle_section(moves)};
+  if (cell) report.sections.push_back(transfer_section(*cell));
   const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  result.summary_json = summary_json(spec, moves, wall_time);
-  result.summary_text = summary_text(moves);
+  result.summary_json = summary_json(spec, moves, cell, wall_time);
+  result.summary_text = summary_text(moves, cell);
   report.extra_files = {{"summary.json", result.summary_json}};
   return result;
 }

@@ -38,19 +38,40 @@ Json move_json(const StudySpec& spec, const MoveStudy& m) {
   return move;
 }
 
+Json cell_json(const CellStudy& c) {
+  const CycleResult& r = c.cycle;
+  Json out{{"route", r.route},
+           {"robot_cycle_time", r.robot_cycle_time},
+           {"sequential_robot_cycle_time", r.sequential_robot_cycle_time},
+           {"cycle_time", r.cycle_time},
+           {"bottleneck", r.bottleneck},
+           {"wafers_per_hour", r.wafers_per_hour}};
+  out["legs"] = Json::array();
+  for (const CycleLeg& leg : r.legs) {
+    out["legs"].push_back({{"from", leg.leg.from.name},
+                           {"to", leg.leg.to.name},
+                           {"loaded", leg.leg.loaded},
+                           {"transfer_time", leg.designed.transfer_time},
+                           {"sequential_time", leg.sequential.transfer_time}});
+  }
+  return out;
+}
+
 }  // namespace
 
-std::string summary_json(const StudySpec& spec, const std::vector<MoveStudy>& moves, double wall_time) {
+std::string summary_json(const StudySpec& spec, const std::vector<MoveStudy>& moves,
+                         const std::optional<CellStudy>& cell, double wall_time) {
   Json summary;
   summary["title"] = spec.title;
   summary["moves"] = Json::array();
   for (const MoveStudy& m : moves) summary["moves"].push_back(move_json(spec, m));
+  if (cell) summary["cell"] = cell_json(*cell);
   summary["seed"] = spec.optimizer.seed;
   summary["wall_time"] = wall_time;
   return summary.dump(2) + "\n";
 }
 
-std::string summary_text(const std::vector<MoveStudy>& moves) {
+std::string summary_text(const std::vector<MoveStudy>& moves, const std::optional<CellStudy>& cell) {
   std::string text;
   for (const MoveStudy& m : moves) {
     text += m.move->name + ": ";
@@ -63,6 +84,14 @@ std::string summary_text(const std::vector<MoveStudy>& moves) {
             format_significant(*c.sim.settling_time * 1000.0, 4) + " ms, move-and-settle " +
             format_significant(*c.sim.move_and_settle(), 5) + " s, slip margin " +
             format_significant(c.slip_factor, 4) + ")\n";
+  }
+  if (cell) {
+    const CycleResult& r = cell->cycle;
+    std::string route;
+    for (const std::string& s : r.route) route += (route.empty() ? "" : ",") + s;
+    text += "cell: route " + route + ", " + format_significant(r.wafers_per_hour, 4) + " wafers per hour (robot cycle " +
+            format_significant(r.robot_cycle_time, 4) + " s, sequential " +
+            format_significant(r.sequential_robot_cycle_time, 4) + " s; bottleneck " + r.bottleneck + ")\n";
   }
   return text;
 }

@@ -42,5 +42,6 @@ struct FigureGroup {
 [[nodiscard]] ReportSection learning_section(const StudySpec& spec, const std::vector<MoveStudy>& moves);
 [[nodiscard]] ReportSection response_surface_section(const ResponseSurfaceStudy& rsm);
 [[nodiscard]] ReportSection settle_section(const std::vector<MoveStudy>& moves);
+[[nodiscard]] ReportSection transfer_section(const CellStudy& cell);
 
 }  // namespace takt::study

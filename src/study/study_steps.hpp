@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "move_study.hpp"
+#include "takt/cell/cycle.hpp"
 #include "takt/design/bezier_design.hpp"
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/design/response_surface.hpp"
@@ -46,6 +47,14 @@ struct ResponseSurfaceStudy {
 };
 /// Step 6: the paper's response-surface experiment.
 [[nodiscard]] ResponseSurfaceStudy run_response_surface(const StudyProgress& progress);
+
+/// Step 8's findings: the cell's cycle, every leg designed against its sequential transfer.
+struct CellStudy {
+  const StudyCell* spec = nullptr;
+  CycleResult cycle;
+};
+/// Step 8: the cell's route as a single-blade robot serves it (none without a [cell] table).
+[[nodiscard]] std::optional<CellStudy> study_cell(const StudySpec& spec, const StudyProgress& progress);
 
 /// The robust range the study's move-and-settle designs and tables use: ±20 % of the frequency.
 [[nodiscard]] RobustRange study_robust_range();

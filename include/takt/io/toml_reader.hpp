@@ -37,6 +37,7 @@ class TomlReader {
   [[nodiscard]] int integer_in(std::string_view key, long long lo, long long hi, long long fallback);
   [[nodiscard]] std::string string(std::string_view key);
   [[nodiscard]] std::vector<double> numbers(std::string_view key);
+  [[nodiscard]] std::vector<std::string> strings(std::string_view key);
   /// Is the key's value an array (of any elements)?
   [[nodiscard]] bool holds_array(std::string_view key) const;
   /// An array of arrays of finite numbers ([[250.0, 19.0], [660.0, 12.1]]); rows may differ in length.

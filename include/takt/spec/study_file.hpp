@@ -18,7 +18,9 @@ namespace takt {
                                          const std::filesystem::path& base_folder = {});
 [[nodiscard]] StudySpec load_study_spec(const std::filesystem::path& path);
 
-/// The study file that reads back as `spec`, every setting written out (the robot inline).
+/// The study file that reads back as `spec`, every setting written out (the robot inline; a cell read
+/// from a file as kStudyCellFile beside it, which format_cell_spec writes; the built-in cell by name).
 [[nodiscard]] std::string format_study_spec(const StudySpec& spec);
+inline constexpr std::string_view kStudyCellFile = "cell.toml";
 
 }  // namespace takt

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "takt/cell/cell.hpp"
 #include "takt/choice.hpp"
 #include "takt/design/nsga2_design.hpp"
 #include "takt/ilc/learning_control.hpp"
@@ -37,6 +38,15 @@ struct StudyMove {
   [[nodiscard]] std::string unit() const { return rotary() ? "rad" : "mm"; }
 };
 
+/// The study's station transfers (docs/study.md, [cell]): a cell, the route its robot serves, and the
+/// search each leg's design runs.
+struct StudyCell {
+  Cell cell;
+  std::vector<std::string> route;
+  std::string file;  ///< the cell file it was read from, relative to the study; empty: the built-in cell
+  OptimizerOptions search;
+};
+
 /// A study (format in docs/study.md): the robot, the wafer, the moves and the settings of each step.
 struct StudySpec {
   std::string title;
@@ -49,6 +59,7 @@ struct StudySpec {
   InputShaper::Kind shaper = InputShaper::Kind::kZv;   ///< shapes the time-optimal comparator
   IlcSettings ilc;
   RobotModel robot;  ///< without its wafer (the study's wafer is added per linear move)
+  std::optional<StudyCell> cell;  ///< none: no transfer section
 };
 
 /// "none", "linear", "rotation".
