@@ -147,7 +147,9 @@ add_library(takt::takt ALIAS takt)
 # The built-in study is examples/study.toml itself, compiled in: the file users copy is the default.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/study.toml TAKT_DEFAULT_STUDY)
 configure_file(cmake/default_study.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp @ONLY)
-# The built-in cell (the study's transfers) is examples/cell.toml, compiled in the same way.
+# The built-in cell (the study's transfers) is examples/cell.toml, compiled in the same way; editing
+# either example reconfigures.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS examples/study.toml examples/cell.toml)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/cell.toml TAKT_DEFAULT_CELL)
 configure_file(cmake/default_cell.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cell.cpp @ONLY)
 target_include_directories(takt PUBLIC
