@@ -1,5 +1,5 @@
-// libFuzzer target: every TOML reader (profile, move, move design, design, robot, study), and for a
-// profile spec or a move file that parses, its construction and evaluation. A parser may refuse input only
+// libFuzzer target: every TOML reader (profile, move, path, move design, design, robot, cell, study), and
+// for a profile spec, a move or a path file that parses, its construction and evaluation. A parser may refuse input only
 // with InputError; a profile that parses must be rest to rest with finite figures.
 #include <cmath>
 #include <cstdint>
@@ -10,9 +10,11 @@
 #include "takt/error.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/sampling.hpp"
+#include "takt/spec/cell_file.hpp"
 #include "takt/spec/design_file.hpp"
 #include "takt/spec/move_design_file.hpp"
 #include "takt/spec/move_file.hpp"
+#include "takt/spec/path_file.hpp"
 #include "takt/spec/profile_file.hpp"
 #include "takt/spec/robot_file.hpp"
 #include "takt/spec/study_file.hpp"
@@ -47,6 +49,14 @@ void evaluate_move(const takt::Move& move) {
   for (const takt::Axis a : takt::kAllAxes) require(end.axes[a].position == move.target()[a]);
 }
 
+// A path that parses: at its target at the end, finite exact extremes.
+void evaluate_path(const takt::Path& path) {
+  const takt::WaferExtremes e = takt::wafer_extremes(path);
+  require(std::isfinite(path.duration()) && std::isfinite(e.peak_acceleration));
+  const takt::MoveState end = path.at(path.duration());
+  for (const takt::Axis a : takt::kAllAxes) require(end.axes[a].position == path.target()[a]);
+}
+
 template <class F>
 void refused_cleanly(F&& f) {
   try {
@@ -61,6 +71,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   refused_cleanly([&] { evaluate(takt::parse_profile_spec(text, "fuzz")); });
   refused_cleanly([&] { evaluate_move(takt::make_move(takt::parse_move_spec(text, "fuzz"), "fuzz")); });
+  refused_cleanly([&] { evaluate_path(takt::make_path(takt::parse_path_spec(text, "fuzz"), "fuzz")); });
+  refused_cleanly([&] { (void)takt::parse_cell_spec(text, "fuzz"); });
   refused_cleanly([&] { (void)takt::parse_move_design_spec(text, "fuzz"); });
   refused_cleanly([&] { (void)takt::parse_design_input(text, "fuzz"); });
   refused_cleanly([&] { (void)takt::parse_robot_spec(text, "fuzz"); });
