@@ -19,7 +19,8 @@ struct Designed {
 const Designed& designed() {
   static const Designed d = [] {
     const takt::Cell cell = takt::default_cell();
-    const takt::TransferLeg leg = takt::plan_leg(cell, cell.stations[0], cell.stations[2], true, std::nullopt, "to");
+    const takt::TransferLeg leg =
+        takt::plan_leg(cell, cell.stations[0], cell.stations[2], true, std::nullopt, "to");
     const takt::TransferDesign design =
         takt::design_transfer(cell, leg, {.population = 12, .generations = 20, .seed = 1, .threads = 2});
     takt::PathSpec travel = design.designed.path;
@@ -42,14 +43,16 @@ BENCHMARK(BM_CellPathAt);
 
 void BM_CellArmRunPerStep(benchmark::State& state) {
   const Designed& d = designed();
-  const takt::ArmDynamics arm(d.cell.arm, d.cell.arm.rate, takt::FrequencyModel::kPerStep, d.cell.home_radius, 700.0);
+  const takt::ArmDynamics arm(d.cell.arm, d.cell.arm.rate, takt::FrequencyModel::kPerStep, d.cell.home_radius,
+                              700.0);
   for (auto _ : state) benchmark::DoNotOptimize(takt::simulate_arm(d.travel, arm, d.travel_time));
 }
 BENCHMARK(BM_CellArmRunPerStep)->Unit(benchmark::kMillisecond);
 
 void BM_CellSettlingBoundFast(benchmark::State& state) {
   const Designed& d = designed();
-  const takt::ArmDynamics arm(d.cell.arm, 1000.0, takt::FrequencyModel::kTabulated, d.cell.home_radius, 700.0);
+  const takt::ArmDynamics arm(d.cell.arm, 1000.0, takt::FrequencyModel::kTabulated, d.cell.home_radius,
+                              700.0);
   for (auto _ : state) benchmark::DoNotOptimize(takt::settling_bound(d.travel, arm, d.travel_time, 0.4));
 }
 BENCHMARK(BM_CellSettlingBoundFast)->Unit(benchmark::kMicrosecond);

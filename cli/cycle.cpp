@@ -19,7 +19,8 @@ CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
       "robot_cycle_time, exchange, bottleneck, cycle_time, wafers_per_hour) and DIR/cycle.csv (one robot "
       "cycle, the move CSV's columns at the cell's rate)");
   cmd->add_option("cell", options.cell, "Cell file (TOML), see docs/cell-spec.md")->required();
-  cmd->add_option("--route", options.route, "Stations in the order a wafer visits them, e.g. foup,aligner,foup")
+  cmd->add_option("--route", options.route,
+                  "Stations in the order a wafer visits them, e.g. foup,aligner,foup")
       ->required()
       ->delimiter(',');
   cmd->add_option("--out", options.out, "Output folder")->required();

@@ -28,7 +28,8 @@ CLI::App* add_sample(CLI::App& app, SampleOptions& options) {
       "t,r,theta,z, the axes' velocities and accelerations, wafer_x, wafer_y, wafer_acceleration, "
       "slip_margin; a path file (docs/cell-spec.md) the same columns. "
       "The file appears whole or not at all.");
-  cmd->add_option("spec", options.spec, "Profile spec, move or path file (TOML), see docs/profile-spec.md")->required();
+  cmd->add_option("spec", options.spec, "Profile spec, move or path file (TOML), see docs/profile-spec.md")
+      ->required();
   cmd->add_option("--rate", options.rate, "Sampling rate [Hz], e.g. 10000 for a 10 kHz servo")->required();
   cmd->add_option("--out", options.out, "Output CSV file")->required();
   cmd->add_flag(
@@ -75,9 +76,11 @@ int sample_move(const SampleOptions& options, const Motion& move, Figures figure
 int run_sample(const SampleOptions& options) {
   const std::string text = read_text_file(options.spec);
   if (is_move_text(text))
-    return sample_move(options, make_move(parse_move_spec(text, options.spec), options.spec), move_metrics_json);
+    return sample_move(options, make_move(parse_move_spec(text, options.spec), options.spec),
+                       move_metrics_json);
   if (is_path_text(text))
-    return sample_move(options, make_path(parse_path_spec(text, options.spec), options.spec), path_metrics_json);
+    return sample_move(options, make_path(parse_path_spec(text, options.spec), options.spec),
+                       path_metrics_json);
   const Profile profile = parse_profile_spec(text, options.spec);
   const std::filesystem::path out(options.out);
   const TrajectoryExport written = write_trajectory_csv(profile, options.rate, out);

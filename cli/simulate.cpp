@@ -8,15 +8,15 @@
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
 #include "takt/io/toml_reader.hpp"
-#include "takt/report/result_json.hpp"
-#include "takt/sim/simulation.hpp"
-#include "takt/spec/profile_file.hpp"
-#include "takt/spec/robot_file.hpp"
 #include "takt/report/cell_json.hpp"
+#include "takt/report/result_json.hpp"
 #include "takt/sim/arm_simulation.hpp"
+#include "takt/sim/simulation.hpp"
 #include "takt/spec/cell_file.hpp"
 #include "takt/spec/move_file.hpp"
 #include "takt/spec/path_file.hpp"
+#include "takt/spec/profile_file.hpp"
+#include "takt/spec/robot_file.hpp"
 
 namespace takt::cli {
 

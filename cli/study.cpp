@@ -42,9 +42,10 @@ int run_study_command(const StudyOptions& options) {
   result.report.extra_files.insert(result.report.extra_files.begin(),
                                    {"study.toml", format_study_spec(spec)});
   if (spec.cell && !spec.cell->file.empty())
-    result.report.extra_files.insert(result.report.extra_files.begin() + 1,
-                                     {std::string(kStudyCellFile),
-                                      format_cell_spec(spec.cell->cell, "the cell of the study's transfers")});
+    result.report.extra_files.insert(
+        result.report.extra_files.begin() + 1,
+        {std::string(kStudyCellFile),
+         format_cell_spec(spec.cell->cell, "the cell of the study's transfers")});
   std::cerr << "study: writing the report\n";
   write_report(result.report, options.out, !options.no_plots);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

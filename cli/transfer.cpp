@@ -16,14 +16,16 @@ namespace takt::cli {
 void CellSearchOptions::add_to(CLI::App& cmd) {
   optimizer = default_transfer_optimizer();
   optimizer.threads = int(std::max(1U, std::thread::hardware_concurrency()));
-  cmd.add_option("--seed", optimizer.seed, "Seed of the search (the result depends on it, never on --threads)")
+  cmd.add_option("--seed", optimizer.seed,
+                 "Seed of the search (the result depends on it, never on --threads)")
       ->capture_default_str();
   const CLI::Validator multiple_of_four(
       [](std::string& value) {
         return std::stoll(value) % 4 == 0 ? std::string() : std::string("must be a multiple of 4");
       },
       "MULTIPLE OF 4");
-  cmd.add_option("--population", optimizer.population, "Members of each of the search's populations (8, 12, …)")
+  cmd.add_option("--population", optimizer.population,
+                 "Members of each of the search's populations (8, 12, …)")
       ->capture_default_str()
       ->check(CLI::Range(8, 100000))
       ->check(multiple_of_four);
@@ -51,11 +53,11 @@ CLI::App* add_transfer(CLI::App& app, TransferOptions& options) {
 
 int run_transfer(const TransferOptions& options) {
   const Cell cell = load_cell(options.cell);
-  const TransferLeg leg = plan_leg(cell, cell.station(options.from, "--from"), cell.station(options.to, "--to"),
-                                   true, std::nullopt, "--to");
+  const TransferLeg leg = plan_leg(cell, cell.station(options.from, "--from"),
+                                   cell.station(options.to, "--to"), true, std::nullopt, "--to");
   std::cerr << "transfer: " << leg.from.name << " → " << leg.to.name << ", searching "
-            << options.search.optimizer.population << " × " << options.search.optimizer.generations
-            << " on " << options.search.optimizer.threads << " threads\n";
+            << options.search.optimizer.population << " × " << options.search.optimizer.generations << " on "
+            << options.search.optimizer.threads << " threads\n";
   const TransferDesign design = [&] {
     try {
       return design_transfer(cell, leg, options.search.optimizer);
@@ -68,15 +70,16 @@ int run_transfer(const TransferOptions& options) {
   const std::filesystem::path dir(options.out);
   create_output_folder(dir, "--out");
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
-  write_file_atomically(dir / "transfer.toml",
-                        format_path_spec(design.designed.path, "the transfer " + leg.from.name + " → " +
-                                                                   leg.to.name + " designed for " + options.cell),
-                        "--out");
+  write_file_atomically(
+      dir / "transfer.toml",
+      format_path_spec(design.designed.path, "the transfer " + leg.from.name + " → " + leg.to.name +
+                                                 " designed for " + options.cell),
+      "--out");
   (void)write_move_csv(path, cell.arm.rate, dir / "trajectory.csv");
   std::cerr << "transfer: " << summary["transfer_time"] << " s, sequential " << summary["sequential_time"]
-            << " s (saving " << summary["saving_percent"] << " %), min slip margin " << summary["min_slip_margin"]
-            << ", keep-out " << (design.designed.keep_out.ok ? "kept" : "BROKEN") << "; wrote " << dir.string()
-            << "/\n";
+            << " s (saving " << summary["saving_percent"] << " %), min slip margin "
+            << summary["min_slip_margin"] << ", keep-out "
+            << (design.designed.keep_out.ok ? "kept" : "BROKEN") << "; wrote " << dir.string() << "/\n";
   return 0;
 }
 

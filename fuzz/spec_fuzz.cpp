@@ -1,6 +1,6 @@
 // libFuzzer target: every TOML reader (profile, move, path, move design, design, robot, cell, study), and
-// for a profile spec, a move or a path file that parses, its construction and evaluation. A parser may refuse input only
-// with InputError; a profile that parses must be rest to rest with finite figures.
+// for a profile spec, a move or a path file that parses, its construction and evaluation. A parser may refuse
+// input only with InputError; a profile that parses must be rest to rest with finite figures.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>

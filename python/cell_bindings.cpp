@@ -28,7 +28,8 @@ Cell cell_of(const py::object& spec) {
   return load_cell(spec.cast<std::string>());
 }
 
-OptimizerOptions search_of(unsigned seed, int threads, std::optional<int> population, std::optional<int> generations) {
+OptimizerOptions search_of(unsigned seed, int threads, std::optional<int> population,
+                           std::optional<int> generations) {
   OptimizerOptions o = default_transfer_optimizer();
   o.seed = seed;
   o.threads = threads > 0 ? threads : int(std::max(1U, std::thread::hardware_concurrency()));
@@ -41,7 +42,8 @@ py::object transfer_of(const py::object& spec, const std::string& from, const st
                        int threads, std::optional<int> population, std::optional<int> generations) {
   const Cell cell = cell_of(spec);
   const OptimizerOptions o = search_of(seed, threads, population, generations);
-  const TransferLeg leg = plan_leg(cell, cell.station(from, "from_"), cell.station(to, "to"), true, std::nullopt, "to");
+  const TransferLeg leg =
+      plan_leg(cell, cell.station(from, "from_"), cell.station(to, "to"), true, std::nullopt, "to");
   std::optional<TransferDesign> d;
   {
     py::gil_scoped_release release;

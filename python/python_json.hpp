@@ -1,8 +1,7 @@
 #pragma once
 // Shared by the module's binding files: JSON results as Python objects.
-#include <pybind11/pybind11.h>
-
 #include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
 #include <toml++/toml.h>
 
 #include <nlohmann/json.hpp>

@@ -13,8 +13,10 @@ void require(bool ok, const std::string& field, const std::string& rule, double 
 }
 
 void validate_limits(const MotionLimits& l, const std::string& field) {
-  for (const auto& [value, key] : {std::pair{l.velocity, "velocity"}, {l.acceleration, "acceleration"},
-                                   {l.deceleration, "deceleration"}, {l.jerk, "jerk"},
+  for (const auto& [value, key] : {std::pair{l.velocity, "velocity"},
+                                   {l.acceleration, "acceleration"},
+                                   {l.deceleration, "deceleration"},
+                                   {l.jerk, "jerk"},
                                    {l.decel_jerk, "decel_jerk"}})
     require(std::isfinite(value) && value > 0.0, field + "." + key, "a finite number > 0", value);
 }
@@ -25,8 +27,8 @@ void validate_station(const Station& s, const std::string& at, double home_radiu
           "a finite number >= robot.home_radius = " + format_number(home_radius), s.radius);
   require(std::isfinite(s.clearance) && s.clearance >= home_radius && s.clearance <= s.radius,
           at + ".clearance",
-          "within [robot.home_radius, radius] = [" + format_number(home_radius) + ", " + format_number(s.radius) +
-              "]",
+          "within [robot.home_radius, radius] = [" + format_number(home_radius) + ", " +
+              format_number(s.radius) + "]",
           s.clearance);
   require(std::isfinite(s.z), at + ".z", "a finite number [mm]", s.z);
   require(std::isfinite(s.stroke) && s.stroke >= 0.0, at + ".stroke", "a finite number >= 0 mm", s.stroke);
@@ -44,7 +46,8 @@ void Cell::validate() const {
   }
   require(std::isfinite(home_radius) && home_radius >= 0.0, "robot.home_radius", "a finite number >= 0 mm",
           home_radius);
-  for (const Axis a : kAllAxes) validate_limits(limits[a], "robot.axis." + std::string(to_string(a)) + ".limits");
+  for (const Axis a : kAllAxes)
+    validate_limits(limits[a], "robot.axis." + std::string(to_string(a)) + ".limits");
   if (theta_range) {
     const auto [lo, hi] = *theta_range;
     require(std::isfinite(lo) && std::isfinite(hi) && lo < hi, "robot.theta_range",

@@ -15,7 +15,8 @@ namespace {
 constexpr std::string_view kRouteField = "--route";
 
 std::vector<const Station*> route_stations(const Cell& cell, const std::vector<std::string>& route) {
-  if (route.size() < 2) throw InputError("--route must name at least two stations (got " + std::to_string(route.size()) + ")");
+  if (route.size() < 2)
+    throw InputError("--route must name at least two stations (got " + std::to_string(route.size()) + ")");
   std::vector<const Station*> out;
   std::set<std::string> seen;
   for (std::size_t i = 0; i < route.size(); ++i) {
@@ -24,7 +25,8 @@ std::vector<const Station*> route_stations(const Cell& cell, const std::vector<s
       throw InputError("--route: station '" + route[i] + "' twice in a row");
     const bool closes = i + 1 == route.size() && route[i] == route.front();
     if (!seen.insert(route[i]).second && !closes)
-      throw InputError("--route: station '" + route[i] + "' is visited twice (only the first may close the route)");
+      throw InputError("--route: station '" + route[i] +
+                       "' is visited twice (only the first may close the route)");
   }
   return out;
 }
@@ -53,8 +55,8 @@ CycleLeg lift_in_place(const Cell& cell, const Station& s, double theta) {
   return out;
 }
 
-CycleLeg design_leg(const Cell& cell, const Station& from, const Station& to, bool loaded, std::optional<double> theta,
-                    const OptimizerOptions& o, long long& evaluations) {
+CycleLeg design_leg(const Cell& cell, const Station& from, const Station& to, bool loaded,
+                    std::optional<double> theta, const OptimizerOptions& o, long long& evaluations) {
   if (from.name == to.name) return lift_in_place(cell, from, theta.value_or(from.theta));
   const TransferLeg leg = plan_leg(cell, from, to, loaded, theta, kRouteField);
   const TransferDesign d = design_transfer(cell, leg, o);
@@ -64,8 +66,9 @@ CycleLeg design_leg(const Cell& cell, const Station& from, const Station& to, bo
 
 // The legs in the pull schedule's order: L_{k−1}, E_{k−1}, …, L_0, E_0, with L_i = S_i → S_{i+1} and
 // E_i the empty leg from S_{i+1} to the next pick, S_{i−1} (S_{k−1} after L_0).
-std::vector<CycleLeg> cycle_legs(const Cell& cell, const std::vector<const Station*>& s, const OptimizerOptions& o,
-                                 const CycleProgress& progress, long long& evaluations) {
+std::vector<CycleLeg> cycle_legs(const Cell& cell, const std::vector<const Station*>& s,
+                                 const OptimizerOptions& o, const CycleProgress& progress,
+                                 long long& evaluations) {
   const std::size_t k = s.size() - 1;
   std::vector<CycleLeg> legs;
   std::optional<double> theta;
@@ -73,7 +76,8 @@ std::vector<CycleLeg> cycle_legs(const Cell& cell, const std::vector<const Stati
   for (std::size_t n = 0; n < k; ++n) {
     const std::size_t i = k - 1 - n;
     const std::size_t next_pick = (i + k - 1) % k;
-    for (const auto& [from, to, loaded] : {std::tuple{s[i], s[i + 1], true}, {s[i + 1], s[next_pick], false}}) {
+    for (const auto& [from, to, loaded] :
+         {std::tuple{s[i], s[i + 1], true}, {s[i + 1], s[next_pick], false}}) {
       if (progress) progress(std::string(loaded ? "loaded " : "empty ") + from->name + " → " + to->name);
       CycleLeg leg = design_leg(cell, *from, *to, loaded, theta, o, evaluations);
       leg.start_time = t;

@@ -101,13 +101,15 @@ double stroke_duration(const Cell& cell, const TransferLeg& leg) {
 }
 
 // The travel verified on the exact model: settled, then the final stroke; the figures of the whole.
-TransferRun verify(const Cell& cell, const TransferLeg& leg, const PathSpec& travel, const ArmDynamics& exact) {
+TransferRun verify(const Cell& cell, const TransferLeg& leg, const PathSpec& travel,
+                   const ArmDynamics& exact) {
   TransferRun out;
   out.arm = settle(travel, exact, true);
   if (!out.arm.settling_time)
     throw InputError("robot.settling.window: the arm does not settle within " +
-                     format_number(cell.arm.settling.window) + " s after the transfer " + leg.from.name + " → " +
-                     leg.to.name + " (residual " + format_number(out.arm.residual_magnitude) + " mm)");
+                     format_number(cell.arm.settling.window) + " s after the transfer " + leg.from.name +
+                     " → " + leg.to.name + " (residual " + format_number(out.arm.residual_magnitude) +
+                     " mm)");
   out.travel_time = travel_end(travel);
   out.settling_time = *out.arm.settling_time;
   out.path = with_stroke(travel, leg, out.travel_time + out.settling_time, stroke_limits(cell, leg));
@@ -189,15 +191,18 @@ class TransferProblem {
     const ArmRun run = settling_bound(Path(t), fast_, travel_end(t), tail_);
     const double window = cell_.arm.settling.window;
     const double settling =
-        run.settling_time ? *run.settling_time
-                          : window * (1.0 + kUnsettledWeight * run.residual_magnitude / cell_.arm.settling.band);
+        run.settling_time
+            ? *run.settling_time
+            : window * (1.0 + kUnsettledWeight * run.residual_magnitude / cell_.arm.settling.band);
     return travel_end(t) + settling + stroke_;
   }
 
   [[nodiscard]] std::vector<double> variables_of(const TransferShape& s, double delay) const {
     std::vector<double> x(kDimension, delay);
     const double deepest = std::max(cell_.home_radius, leg_.deepest_clearance);
-    x[0] = deepest > cell_.home_radius ? (s.retract_radius - cell_.home_radius) / (deepest - cell_.home_radius) : 1.0;
+    x[0] = deepest > cell_.home_radius
+               ? (s.retract_radius - cell_.home_radius) / (deepest - cell_.home_radius)
+               : 1.0;
     for (const TravelSegment seg : kAllTravelSegments) {
       const std::size_t i = std::size_t(seg);
       const MotionLimits& l = s.limits[i];
@@ -247,8 +252,9 @@ TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const O
   TransferShape sequential;
   out.sequential = sequential_run(cell, leg, optimizer, exact, out.evaluations, sequential);
   const TransferProblem problem(cell, leg);
-  const SearchResult found = population_search(
-      problem.search(), optimizer, {problem.variables_of(sequential, 1.0), problem.variables_of(sequential, 0.0)});
+  const SearchResult found =
+      population_search(problem.search(), optimizer,
+                        {problem.variables_of(sequential, 1.0), problem.variables_of(sequential, 0.0)});
   out.evaluations += found.evaluations;
   out.designed = verify(cell, leg, problem.travel(found.x), exact);
   // The search's model is not the verified one: never hand back more than the sequential transfer.

@@ -34,7 +34,8 @@ double target_angle(const Cell& cell, const Station& to, double start, std::stri
   }
   const auto [lo, hi] = *cell.theta_range;
   if (start < lo - kRuleTolerance || start > hi + kRuleTolerance)
-    throw InputError(std::string(field) + ": θ = " + format_number(start) + " lies outside robot.theta_range");
+    throw InputError(std::string(field) + ": θ = " + format_number(start) +
+                     " lies outside robot.theta_range");
   // Every value of to.theta within the range; the shortest turn, a tie positive.
   std::optional<double> best;
   for (double t = first_at_or_above(to.theta, lo); t <= hi; t += kTurn) {
@@ -147,7 +148,8 @@ KeepOutCheck check_keep_out(const Path& path, const TransferLeg& leg, const Cell
   for (std::size_t i = 0; i < times.size(); ++i) {
     const State& th = states[i].axes[Axis::kTheta];
     const State& z = states[i].axes[Axis::kZ];
-    if (i < first_clear && !(near(th.position, leg.start[Axis::kTheta]) && near(z.position, leg.start[Axis::kZ])))
+    if (i < first_clear &&
+        !(near(th.position, leg.start[Axis::kTheta]) && near(z.position, leg.start[Axis::kZ])))
       fail("θ or z moves before r reaches the clearance of " + leg.from.name + at_time(times[i], r_of(i)));
     if (i > last_clear && times[i] < stroke &&
         !(near(th.position, leg.theta_target) && near(z.position, leg.z_clear)))
@@ -162,7 +164,8 @@ KeepOutCheck check_keep_out(const Path& path, const TransferLeg& leg, const Cell
   }
   const PolarPoint end = leg.end();
   for (const Axis a : kAllAxes) {
-    if (!near(path.start()[a], leg.start[a])) fail(std::string(to_string(a)) + " does not start where the leg does");
+    if (!near(path.start()[a], leg.start[a]))
+      fail(std::string(to_string(a)) + " does not start where the leg does");
     if (!near(path.target()[a], end[a])) fail(std::string(to_string(a)) + " does not end where the leg does");
   }
   return out;

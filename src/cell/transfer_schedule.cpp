@@ -29,7 +29,8 @@ struct Placed {
     if (!profile || !(travelled > 0.0)) return 0.0;
     if (travelled >= profile->distance()) return profile->duration();
     const auto short_of = [&](double t) { return profile->at(t).position < travelled; };
-    return bisect(Bracket{0.0, profile->duration()}, short_of, kMaxHalvings, kTimeShare * profile->duration()).hi;
+    return bisect(Bracket{0.0, profile->duration()}, short_of, kMaxHalvings, kTimeShare * profile->duration())
+        .hi;
   }
 };
 
@@ -47,7 +48,8 @@ std::array<Placed, kTravelSegments> segments_of(const TransferLeg& leg, const Tr
           placed(shape.retract_radius, leg.to.radius, limits(TravelSegment::kExtend))};
 }
 
-PathSpec path_of(const TransferLeg& leg, const SlipCondition& wafer, const std::array<Placed, kTravelSegments>& s,
+PathSpec path_of(const TransferLeg& leg, const SlipCondition& wafer,
+                 const std::array<Placed, kTravelSegments>& s,
                  const std::array<MotionLimits, kTravelSegments>& limits) {
   PathSpec spec;
   spec.start = leg.start;
@@ -112,7 +114,8 @@ PathSpec overlapped_travel(const TransferLeg& leg, const SlipCondition& wafer, c
     const double through = inside_until(leg.to.clearance);
     extend_start = std::max({extend_start, turn.end_time() - through, height.end_time() - through});
     for (const Station& c : leg.passed)
-      extend_start = std::max(extend_start, turn.start_time + turn_time_at(turn, c) - inside_until(c.clearance));
+      extend_start =
+          std::max(extend_start, turn.start_time + turn_time_at(turn, c) - inside_until(c.clearance));
   } else {
     extend_start = std::max({extend_start, turn.end_time(), height.end_time()});
   }
@@ -138,9 +141,11 @@ double travel_end(const PathSpec& travel) {
   return end;
 }
 
-PathSpec with_stroke(PathSpec travel, const TransferLeg& leg, double stroke_start, const MotionLimits& limits) {
+PathSpec with_stroke(PathSpec travel, const TransferLeg& leg, double stroke_start,
+                     const MotionLimits& limits) {
   if (!leg.has_stroke()) return travel;
-  const Profile p = limit_driven_profile(ProfileKind::kTimeOptimal, std::abs(leg.z_final - leg.z_clear), limits);
+  const Profile p =
+      limit_driven_profile(ProfileKind::kTimeOptimal, std::abs(leg.z_final - leg.z_clear), limits);
   travel.axes[Axis::kZ].push_back({leg.z_final, stroke_start, p, limits});
   return travel;
 }

@@ -32,8 +32,8 @@ void check_segment(Axis a, std::size_t i, const PathSegmentSpec& s, double from,
     throw InputError(field + ".target equals the axis' position before it (" + format_number(from) +
                      "): a segment must move");
   if (std::abs(s.profile.distance() - delta) > kDistanceAgreement * delta)
-    throw InputError(field + ": the profile's distance must be |target − previous position| = " +
-                     format_number(delta));
+    throw InputError(
+        field + ": the profile's distance must be |target − previous position| = " + format_number(delta));
   if (a == Axis::kR && s.target < 0.0)
     throw InputError(field + ".target must be >= 0 (a radius from the rotation axis; got " +
                      format_number(s.target) + ")");

@@ -29,7 +29,8 @@ struct Found {
 Found evolve(const MoveDesignProblem& problem, const OptimizerOptions& o,
              const std::vector<std::vector<double>>& seeds) {
   const auto [lower, upper] = problem.bounds();
-  const SearchProblem search{[&](const std::vector<double>& x) { return problem.travel_time(x); }, lower, upper};
+  const SearchProblem search{[&](const std::vector<double>& x) { return problem.travel_time(x); }, lower,
+                             upper};
   const SearchResult r = population_search(search, o, seeds);
   return {r.x, r.value, r.evaluations};
 }

@@ -124,8 +124,8 @@ std::vector<std::string> TomlReader::strings(std::string_view key) {
   for (size_t i = 0; i < array->size(); ++i) {
     const auto* s = (*array)[i].as_string();
     if (!s)
-      throw InputError(field(key) + "[" + std::to_string(i) + "] must be a string (got " + type_name((*array)[i]) +
-                       ")");
+      throw InputError(field(key) + "[" + std::to_string(i) + "] must be a string (got " +
+                       type_name((*array)[i]) + ")");
     values.push_back(s->get());
   }
   return values;
@@ -149,7 +149,8 @@ std::vector<std::vector<double>> TomlReader::number_rows(std::string_view key) {
     const auto* row = (*array)[i].as_array();
     if (!row) throw InputError(at + " must be an array of numbers (got " + type_name((*array)[i]) + ")");
     std::vector<double> values;
-    for (size_t j = 0; j < row->size(); ++j) values.push_back(as_finite((*row)[j], at + "[" + std::to_string(j) + "]"));
+    for (size_t j = 0; j < row->size(); ++j)
+      values.push_back(as_finite((*row)[j], at + "[" + std::to_string(j) + "]"));
     rows.push_back(std::move(values));
   }
   return rows;

@@ -42,7 +42,8 @@ nlohmann::ordered_json arm_run_json(const ArmRun& run, const Path& path) {
       run.settling_time ? nlohmann::ordered_json(path.duration() + *run.settling_time) : nullptr;
   out["residual_peak"] = run.residual_magnitude;
   nlohmann::ordered_json residual, tracking;
-  for (const Direction d : kAllDirections) residual[std::string(to_string(d))] = run.residual_peak[std::size_t(d)];
+  for (const Direction d : kAllDirections)
+    residual[std::string(to_string(d))] = run.residual_peak[std::size_t(d)];
   for (const Axis a : kAllAxes) tracking[std::string(to_string(a))] = run.max_tracking_error[a];
   out["residual"] = residual;
   out["max_tracking_error"] = tracking;
@@ -69,7 +70,8 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
     l["sequential_time"] = leg.sequential.transfer_time;
     l["travel_time"] = leg.designed.travel_time;
     l["settling_time"] = leg.designed.settling_time;
-    l["min_slip_margin"] = leg.designed.min_slip_margin ? nlohmann::ordered_json(*leg.designed.min_slip_margin) : nullptr;
+    l["min_slip_margin"] =
+        leg.designed.min_slip_margin ? nlohmann::ordered_json(*leg.designed.min_slip_margin) : nullptr;
     l["keep_out_ok"] = leg.designed.keep_out.ok;
     out["legs"].push_back(l);
   }

@@ -11,8 +11,9 @@ namespace takt {
 double FrequencyCurve::at(double r) const {
   if (r <= points.front().first) return points.front().second;
   if (r >= points.back().first) return points.back().second;
-  const auto after = std::upper_bound(points.begin(), points.end(), r,
-                                      [](double x, const std::pair<double, double>& p) { return x < p.first; });
+  const auto after =
+      std::upper_bound(points.begin(), points.end(), r,
+                       [](double x, const std::pair<double, double>& p) { return x < p.first; });
   const auto before = after - 1;
   const double share = (r - before->first) / (after->first - before->first);
   return before->second + share * (after->second - before->second);
@@ -30,7 +31,8 @@ double FrequencyCurve::highest() const {
 
 void ArmModel::validate() const {
   // The servo, sensor and settling keys are a robot's; its checks apply to every mode at its extremes.
-  RobotModel robot{.rate = rate, .servo = servo, .modes = {}, .sensor_noise = sensor_noise, .settling = settling};
+  RobotModel robot{
+      .rate = rate, .servo = servo, .modes = {}, .sensor_noise = sensor_noise, .settling = settling};
   if (modes.empty()) throw InputError("mode: at least one [[mode]] is required");
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const ArmModeSpec& m = modes[i];
@@ -61,7 +63,10 @@ void ArmModel::validate() const {
 }
 
 ArmModel arm_of(const RobotModel& robot, Direction direction) {
-  ArmModel arm{.rate = robot.rate, .servo = robot.servo, .modes = {}, .sensor_noise = robot.sensor_noise,
+  ArmModel arm{.rate = robot.rate,
+               .servo = robot.servo,
+               .modes = {},
+               .sensor_noise = robot.sensor_noise,
                .settling = robot.settling};
   for (const ArmMode& m : robot.modes)
     arm.modes.push_back({direction, direction, FrequencyCurve{{{0.0, m.frequency}}}, m.damping, m.gain});

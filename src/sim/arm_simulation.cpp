@@ -46,7 +46,8 @@ ArmDynamics::ArmDynamics(const ArmModel& arm, double rate, FrequencyModel model,
     if (f.constant()) {
       steps.push_back(discretize(i, f.at(0.0)));
     } else if (model == FrequencyModel::kTabulated) {
-      for (std::size_t k = 0; k < points; ++k) steps.push_back(discretize(i, f.at(r_lo + double(k) * kTableSpacing)));
+      for (std::size_t k = 0; k < points; ++k)
+        steps.push_back(discretize(i, f.at(r_lo + double(k) * kTableSpacing)));
     }
     table_.push_back(std::move(steps));
   }
@@ -98,8 +99,8 @@ class AxisServo {
   AxisStep step(const State& now, const State& next) {
     const ServoModel& s = arm_->arm().servo;
     if (s.kind == ServoModel::Kind::kIdeal)
-      return {now.position, now.velocity, now.acceleration, now.jerk, next.position, next.velocity,
-              next.acceleration, 0.0};
+      return {now.position,  now.velocity,  now.acceleration,  now.jerk,
+              next.position, next.velocity, next.acceleration, 0.0};
     const double v_c = s.position_gain * (now.position - x_) + s.velocity_feedforward * now.velocity;
     const auto& p = arm_->servo_step();
     AxisStep out;
@@ -202,12 +203,16 @@ struct Ticks {
   double radius = 0.0;  // r of the last tick
 };
 
-Ticks run_ticks(const Path& path, const ArmDynamics& arm, double settle_from, long long last, bool keep_timeseries) {
+Ticks run_ticks(const Path& path, const ArmDynamics& arm, double settle_from, long long last,
+                bool keep_timeseries) {
   const double dt = 1.0 / arm.rate();
   const auto first = static_cast<long long>(std::ceil(settle_from * arm.rate()));
-  PerAxis<AxisServo> servos{{AxisServo(arm, path.start()[Axis::kR]), AxisServo(arm, path.start()[Axis::kTheta]),
+  PerAxis<AxisServo> servos{{AxisServo(arm, path.start()[Axis::kR]),
+                             AxisServo(arm, path.start()[Axis::kTheta]),
                              AxisServo(arm, path.start()[Axis::kZ])}};
-  Ticks out{{}, std::vector<double>(std::size_t(last) + 1, 0.0), std::vector<ModeState>(arm.arm().modes.size()),
+  Ticks out{{},
+            std::vector<double>(std::size_t(last) + 1, 0.0),
+            std::vector<ModeState>(arm.arm().modes.size()),
             path.start()[Axis::kR]};
   ArmRun& run = out.run;
   run.settle_from = settle_from;
@@ -227,7 +232,8 @@ Ticks run_ticks(const Path& path, const ArmDynamics& arm, double settle_from, lo
     run.min_slip_margin = std::min(run.min_slip_margin, slip_margin(wafer.friction_coefficient, wafer.gravity,
                                                                     s[Axis::kZ].a0, w.magnitude()));
     for (const Axis a : kAllAxes)
-      run.max_tracking_error[a] = std::max(run.max_tracking_error[a], std::abs(now.axes[a].position - s[a].x0));
+      run.max_tracking_error[a] =
+          std::max(run.max_tracking_error[a], std::abs(now.axes[a].position - s[a].x0));
     if (k >= first) {
       for (const Direction dir : kAllDirections)
         run.residual_peak[index_of(dir)] =
@@ -270,10 +276,12 @@ constexpr int kEnvelopeHalvings = 80;
 }  // namespace
 
 ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from, bool keep_timeseries) {
-  const auto steps = static_cast<long long>(std::ceil((settle_from + arm.arm().settling.window) * arm.rate()));
+  const auto steps =
+      static_cast<long long>(std::ceil((settle_from + arm.arm().settling.window) * arm.rate()));
   const auto first = static_cast<long long>(std::ceil(settle_from * arm.rate()));
   Ticks ticks = run_ticks(path, arm, settle_from, steps, keep_timeseries);
-  ticks.run.settling_time = settling_of(ticks.size, first, settle_from, arm.arm().settling.band, 1.0 / arm.rate());
+  ticks.run.settling_time =
+      settling_of(ticks.size, first, settle_from, arm.arm().settling.band, 1.0 / arm.rate());
   return std::move(ticks.run);
 }
 

@@ -120,13 +120,14 @@ namespace {
 
 std::string limits_table(Axis a, const MotionLimits& l) {
   return "[robot.axis." + std::string(to_string(a)) + ".limits]\nvelocity = " + format_number(l.velocity) +
-         "\nacceleration = " + format_number(l.acceleration) + "\ndeceleration = " + format_number(l.deceleration) +
-         "\njerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
+         "\nacceleration = " + format_number(l.acceleration) +
+         "\ndeceleration = " + format_number(l.deceleration) + "\njerk = " + format_number(l.jerk) +
+         "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
 }
 
 std::string mode_table(const ArmModeSpec& m) {
-  std::string out = "[[robot.mode]]\ndirection = \"" + std::string(to_string(m.direction)) + "\"\ndriven_by = \"" +
-                    std::string(to_string(m.driven_by)) + "\"\nfrequency = ";
+  std::string out = "[[robot.mode]]\ndirection = \"" + std::string(to_string(m.direction)) +
+                    "\"\ndriven_by = \"" + std::string(to_string(m.driven_by)) + "\"\nfrequency = ";
   if (m.frequency.constant()) {
     out += format_number(m.frequency.points.front().second);
   } else {
@@ -156,8 +157,11 @@ std::string format_cell_spec(const Cell& cell, std::string_view comment) {
   out += "kind = \"cell\"\n";
   // The robot file's writer gives [robot] with its rate, then servo, sensor and settling (no modes:
   // the arm's are written below); the cell's own [robot] keys go in after the rate.
-  const RobotModel robot{.rate = cell.arm.rate, .servo = cell.arm.servo, .modes = {},
-                         .sensor_noise = cell.arm.sensor_noise, .settling = cell.arm.settling};
+  const RobotModel robot{.rate = cell.arm.rate,
+                         .servo = cell.arm.servo,
+                         .modes = {},
+                         .sensor_noise = cell.arm.sensor_noise,
+                         .settling = cell.arm.settling};
   std::string keys = "home_radius = " + format_number(cell.home_radius) + "\n";
   if (cell.theta_range)
     keys += "theta_range = [" + format_number((*cell.theta_range)[0]) + ", " +

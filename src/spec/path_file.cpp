@@ -115,7 +115,8 @@ std::string format_path_spec(const PathSpec& spec, std::string_view comment) {
   std::string out;
   if (!comment.empty()) out += "# " + std::string(comment) + "\n";
   out += "kind = \"path\"\n[start]\n";
-  for (const Axis a : kAllAxes) out += std::string(to_string(a)) + " = " + format_number(spec.start[a]) + "\n";
+  for (const Axis a : kAllAxes)
+    out += std::string(to_string(a)) + " = " + format_number(spec.start[a]) + "\n";
   out += "[wafer]\nfriction_coefficient = " + format_number(spec.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(spec.wafer.safety_factor) + "\n";
   for (const Axis a : kAllAxes) {

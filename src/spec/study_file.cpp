@@ -4,11 +4,11 @@
 #include <numbers>
 #include <set>
 
+#include "takt/cell/transfer_design.hpp"
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
 #include "takt/physics/slip.hpp"
 #include "takt/profile/bezier_ramp.hpp"
-#include "takt/cell/transfer_design.hpp"
 #include "takt/spec/cell_file.hpp"
 #include "takt/spec/robot_file.hpp"
 
@@ -230,8 +230,8 @@ StudySpec build(TomlReader& root, const std::filesystem::path& base) {
   if (auto i = root.table("ilc")) read_ilc(*i, spec.ilc);
   spec.robot = read_study_robot(root, base);
   if (auto c = root.table("cell")) spec.cell = read_study_cell(*c, base, spec.optimizer.threads);
-  root.reject_unknown("in a study",
-                      {"title", "wafer", "move", "optimizer", "comparators", "ilc", "robot", "robot_file", "cell"});
+  root.reject_unknown("in a study", {"title", "wafer", "move", "optimizer", "comparators", "ilc", "robot",
+                                     "robot_file", "cell"});
   return spec;
 }
 
@@ -297,11 +297,12 @@ std::string format_study_spec(const StudySpec& spec) {
     std::string route;
     for (const std::string& s : spec.cell->route) route += (route.empty() ? "" : ", ") + toml_string(s);
     const OptimizerOptions& c = spec.cell->search;
-    if (!spec.cell->file.empty()) out += "\n[cell]\nfile = \"" + std::string(kStudyCellFile) + "\"";
-    else out += "\n[cell]";
-    out += "\nroute = [" + route + "]\npopulation = " +
-           std::to_string(c.population) + "\ngenerations = " + std::to_string(c.generations) +
-           "\nseed = " + std::to_string(c.seed) + "\n";
+    if (!spec.cell->file.empty())
+      out += "\n[cell]\nfile = \"" + std::string(kStudyCellFile) + "\"";
+    else
+      out += "\n[cell]";
+    out += "\nroute = [" + route + "]\npopulation = " + std::to_string(c.population) +
+           "\ngenerations = " + std::to_string(c.generations) + "\nseed = " + std::to_string(c.seed) + "\n";
   }
   return out;
 }

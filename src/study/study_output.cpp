@@ -89,8 +89,8 @@ std::string summary_text(const std::vector<MoveStudy>& moves, const std::optiona
     const CycleResult& r = cell->cycle;
     std::string route;
     for (const std::string& s : r.route) route += (route.empty() ? "" : ",") + s;
-    text += "cell: route " + route + ", " + format_significant(r.wafers_per_hour, 4) + " wafers per hour (robot cycle " +
-            format_significant(r.robot_cycle_time, 4) + " s, sequential " +
+    text += "cell: route " + route + ", " + format_significant(r.wafers_per_hour, 4) +
+            " wafers per hour (robot cycle " + format_significant(r.robot_cycle_time, 4) + " s, sequential " +
             format_significant(r.sequential_robot_cycle_time, 4) + " s; bottleneck " + r.bottleneck + ")\n";
   }
   return text;

@@ -27,9 +27,10 @@ TEST(Cycle, LegsSumToTheRobotCycleAndWafersPerHourFollow) {
   // Station b: its wafer leaves on b → c (leg 2), the empty leg after it, and a → b (leg 4) refills it.
   ASSERT_EQ(r.exchange.size(), 3u);
   EXPECT_EQ(r.exchange[1].station, "b");
-  EXPECT_NEAR(r.exchange[1].exchange,
-              r.legs[2].designed.transfer_time + r.legs[3].designed.transfer_time + r.legs[4].designed.transfer_time,
-              1e-9);
+  EXPECT_NEAR(
+      r.exchange[1].exchange,
+      r.legs[2].designed.transfer_time + r.legs[3].designed.transfer_time + r.legs[4].designed.transfer_time,
+      1e-9);
   // c processes for 20 s: longer than the robot's cycle, so c paces the cell.
   EXPECT_EQ(r.bottleneck, "c");
   EXPECT_NEAR(r.cycle_time, 20.0 + r.exchange[2].exchange, 1e-9);
@@ -38,18 +39,28 @@ TEST(Cycle, LegsSumToTheRobotCycleAndWafersPerHourFollow) {
   EXPECT_NEAR(path.duration(), r.robot_cycle_time, 1e-9);
   EXPECT_NEAR(path.target()[Axis::kR], path.start()[Axis::kR], 1e-12);
   EXPECT_NEAR(path.target()[Axis::kZ], path.start()[Axis::kZ], 1e-12);
-  EXPECT_NEAR(std::remainder(path.target()[Axis::kTheta] - path.start()[Axis::kTheta], 2 * std::numbers::pi), 0.0,
-              1e-12);
+  EXPECT_NEAR(std::remainder(path.target()[Axis::kTheta] - path.start()[Axis::kTheta], 2 * std::numbers::pi),
+              0.0, 1e-12);
 }
 
 TEST(Cycle, RouteErrorsNameTheRoute) {
   const Cell c = test::test_cell();
   test::expect_input_error([&] { (void)design_cycle(c, {"a"}, test::quick_search()); }, {"--route", "two"});
-  test::expect_input_error([&] { (void)design_cycle(c, {"a", "x"}, test::quick_search()); }, {"--route", "'x'"});
-  test::expect_input_error([&] { (void)design_cycle(c, {"a", "b", "b"}, test::quick_search()); },
-                           {"--route", "twice in a row"});
-  test::expect_input_error([&] { (void)design_cycle(c, {"a", "b", "a", "c"}, test::quick_search()); },
-                           {"--route", "visited twice"});
+  test::expect_input_error(
+      [&] {
+        (void)design_cycle(c, {"a", "x"}, test::quick_search());
+      },
+      {"--route", "'x'"});
+  test::expect_input_error(
+      [&] {
+        (void)design_cycle(c, {"a", "b", "b"}, test::quick_search());
+      },
+      {"--route", "twice in a row"});
+  test::expect_input_error(
+      [&] {
+        (void)design_cycle(c, {"a", "b", "a", "c"}, test::quick_search());
+      },
+      {"--route", "visited twice"});
 }
 
 }  // namespace

@@ -1,15 +1,14 @@
-#include "takt/cell/transfer_design.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <numbers>
+#include <vector>
 
 #include "support/input_error.hpp"
 #include "support/polar_wafer.hpp"
 #include "support/test_cell.hpp"
+#include "takt/cell/transfer_design.hpp"
 #include "takt/export/move_csv.hpp"
 
 namespace takt {
@@ -87,7 +86,8 @@ void expect_rules_kept(const Cell& c, const TransferLeg& l, const PathSpec& spec
     }
     // The slip margin from the columns' own formula (r, θ rates and accelerations, z̈).
     const double a = test::horizontal_acceleration(r, row[4], row[7], row[5], row[8]);
-    if (l.loaded && a > 0.0) EXPECT_GE(c.wafer.friction_coefficient * (c.wafer.gravity + row[9]) / a, sf * (1 - 1e-6)) << t;
+    if (l.loaded && a > 0.0)
+      EXPECT_GE(c.wafer.friction_coefficient * (c.wafer.gravity + row[9]) / a, sf * (1 - 1e-6)) << t;
   });
   EXPECT_TRUE(arrived_inside);
   const PolarPoint end = l.end();
@@ -129,7 +129,8 @@ TEST(TransferDesign, StationsAtOneAngleMakeAPureRadialAndVerticalTransfer) {
   const TransferDesign d = design_transfer(c, leg(c, "a", "b"), quick_search());
   EXPECT_TRUE(d.designed.path.axes[Axis::kTheta].empty());
   const Path path(d.designed.path);
-  for (double t = 0.0; t <= path.duration(); t += 1e-3) EXPECT_EQ(path.at(t).axes[Axis::kTheta].position, 0.0);
+  for (double t = 0.0; t <= path.duration(); t += 1e-3)
+    EXPECT_EQ(path.at(t).axes[Axis::kTheta].position, 0.0);
 }
 
 TEST(TransferDesign, NothingToOverlapMakesTheSequentialTransfer) {
@@ -143,7 +144,8 @@ TEST(TransferDesign, NothingToOverlapMakesTheSequentialTransfer) {
   // The axes move one at a time, as in the sequential transfer: no segment starts before another ends.
   std::vector<std::pair<double, double>> spans;
   for (const Axis a : kAllAxes) {
-    for (const PathSegmentSpec& s : d.designed.path.axes[a]) spans.emplace_back(s.start_time, s.start_time + s.profile.duration());
+    for (const PathSegmentSpec& s : d.designed.path.axes[a])
+      spans.emplace_back(s.start_time, s.start_time + s.profile.duration());
   }
   std::sort(spans.begin(), spans.end());
   for (std::size_t i = 1; i < spans.size(); ++i) EXPECT_GE(spans[i].first, spans[i - 1].second - 1e-9) << i;

@@ -30,11 +30,13 @@ RobotModel quiet_robot(ServoModel::Kind kind) {
 
 // θ and z still, one mode of constant frequency: the arm run is the one-axis simulation.
 void expect_same_as_one_axis(ServoModel::Kind kind) {
-  const Profile p = limit_driven_profile(ProfileKind::kTimeOptimal, 300.0, {800.0, 3000.0, 3000.0, 30000.0, 30000.0});
+  const Profile p =
+      limit_driven_profile(ProfileKind::kTimeOptimal, 300.0, {800.0, 3000.0, 3000.0, 30000.0, 30000.0});
   const RobotModel robot = quiet_robot(kind);
   const SimulationResult one = simulate(p, robot, true);
   const Path path = radial_path(p, 300.0);
-  const ArmDynamics arm(arm_of(robot, Direction::kRadial), robot.rate, FrequencyModel::kPerStep, 300.0, 600.0);
+  const ArmDynamics arm(arm_of(robot, Direction::kRadial), robot.rate, FrequencyModel::kPerStep, 300.0,
+                        600.0);
   const ArmRun run = simulate_arm(path, arm, p.duration(), true);
   ASSERT_EQ(run.timeseries.size(), one.timeseries.size());
   double largest = 0.0;
@@ -77,10 +79,11 @@ TEST(ArmSimulation, SteadyTurnDeflectsTheRadialModeByItsCentripetalAcceleration)
 
 // The per-step and the tabulated models agree closely on a mode whose frequency varies with r.
 TEST(ArmSimulation, TabulatedFrequenciesFollowThePerStepModel) {
-  const Profile p = limit_driven_profile(ProfileKind::kTimeOptimal, 400.0, {800.0, 3000.0, 3000.0, 30000.0, 30000.0});
+  const Profile p =
+      limit_driven_profile(ProfileKind::kTimeOptimal, 400.0, {800.0, 3000.0, 3000.0, 30000.0, 30000.0});
   ArmModel arm;
-  arm.modes = {{Direction::kVertical, Direction::kRadial, FrequencyCurve{{{250.0, 19.0}, {660.0, 12.1}}}, 0.02,
-                0.0041}};
+  arm.modes = {{Direction::kVertical, Direction::kRadial, FrequencyCurve{{{250.0, 19.0}, {660.0, 12.1}}},
+                0.02, 0.0041}};
   const Path path = radial_path(p, 250.0);
   const ArmRun exact =
       simulate_arm(path, ArmDynamics(arm, 10000.0, FrequencyModel::kPerStep, 250.0, 650.0), p.duration());

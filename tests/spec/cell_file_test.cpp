@@ -26,7 +26,8 @@ TEST(CellFile, TheBuiltInCellIsTheExample) {
 TEST(CellFile, WritesWhatReadsBackTheSame) {
   Cell c = test::test_cell();
   c.theta_range = std::array<double, 2>{-0.25, 4.5};
-  c.arm.modes.push_back({Direction::kTangential, Direction::kRadial, FrequencyCurve{{{0.0, 30.1}}}, 0.1, 0.0002});
+  c.arm.modes.push_back(
+      {Direction::kTangential, Direction::kRadial, FrequencyCurve{{{0.0, 30.1}}}, 0.1, 0.0002});
   c.stations[1].name = "load \"lock\"";
   const std::string text = format_cell_spec(c, "written");
   const Cell back = parse_cell_spec(text, "written.toml");

@@ -11,8 +11,8 @@ namespace takt::test {
 inline Cell test_cell() {
   Cell c;
   c.arm.rate = 2000.0;
-  c.arm.modes = {{Direction::kVertical, Direction::kRadial, FrequencyCurve{{{250.0, 19.0}, {700.0, 12.0}}}, 0.05,
-                  0.001}};
+  c.arm.modes = {{Direction::kVertical, Direction::kRadial, FrequencyCurve{{{250.0, 19.0}, {700.0, 12.0}}},
+                  0.05, 0.001}};
   c.arm.settling.window = 4.0;
   c.home_radius = 250.0;
   c.limits[Axis::kR] = {800.0, 3000.0, 3000.0, 30000.0, 30000.0};

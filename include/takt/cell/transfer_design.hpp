@@ -19,7 +19,7 @@ inline constexpr int kTransferGenerations = 120;
 
 /// A transfer as the arm runs it, verified on the exact per-step model (docs/cell-spec.md).
 struct TransferRun {
-  PathSpec path;              ///< the motion to the placement (or the pick), the final stroke included
+  PathSpec path;               ///< the motion to the placement (or the pick), the final stroke included
   double transfer_time = 0.0;  ///< start to wafer placed (or picked) [s]
   double travel_time = 0.0;    ///< start until r reaches to.radius [s]
   double settling_time = 0.0;  ///< from then until the tip's deflection stays within the band [s]

@@ -16,11 +16,11 @@ struct TransferLeg {
   Station from;
   Station to;
   bool loaded = true;
-  PolarPoint start;            ///< r = from.radius, θ (continuous), z: the blade's height at the start
-  double theta_target = 0.0;   ///< to.theta turned the shorter way (or within the cell's θ range)
-  double z_clear = 0.0;        ///< the blade's height while extending into `to`
-  double z_final = 0.0;        ///< after the final stroke (lowered to place, lifted to pick)
-  std::vector<Station> passed;  ///< the stations θ sweeps past on the way
+  PolarPoint start;                ///< r = from.radius, θ (continuous), z: the blade's height at the start
+  double theta_target = 0.0;       ///< to.theta turned the shorter way (or within the cell's θ range)
+  double z_clear = 0.0;            ///< the blade's height while extending into `to`
+  double z_final = 0.0;            ///< after the final stroke (lowered to place, lifted to pick)
+  std::vector<Station> passed;     ///< the stations θ sweeps past on the way
   double deepest_clearance = 0.0;  ///< the least clearance of from, to and the stations passed [mm]
 
   /// Where the leg ends: extended at `to`, after the final stroke.

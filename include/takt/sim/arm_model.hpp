@@ -13,10 +13,11 @@ namespace takt {
 /// radial (along the arm, a_r), tangential (across it, a_θ), vertical (z̈).
 enum class Direction { kRadial, kTangential, kVertical };
 inline constexpr std::size_t kDirectionCount = 3;
-inline constexpr Choices<Direction, kDirectionCount> kDirections{
-    {{"radial", Direction::kRadial}, {"tangential", Direction::kTangential}, {"vertical", Direction::kVertical}}};
-inline constexpr std::array<Direction, kDirectionCount> kAllDirections{Direction::kRadial, Direction::kTangential,
-                                                                       Direction::kVertical};
+inline constexpr Choices<Direction, kDirectionCount> kDirections{{{"radial", Direction::kRadial},
+                                                                  {"tangential", Direction::kTangential},
+                                                                  {"vertical", Direction::kVertical}}};
+inline constexpr std::array<Direction, kDirectionCount> kAllDirections{
+    Direction::kRadial, Direction::kTangential, Direction::kVertical};
 
 /// A mode's natural frequency against the arm's extension: (r [mm], f [Hz]) points in increasing r,
 /// linear between them and held at the end values outside (one point: a constant frequency).
@@ -43,7 +44,8 @@ struct ArmModel {
   double rate = RobotModel{}.rate;  ///< servo and simulation rate [Hz]
   ServoModel servo;
   std::vector<ArmModeSpec> modes{ArmModeSpec{}};
-  double sensor_noise = RobotModel{}.sensor_noise;  ///< read for the robot file's keys; settling is noise-free
+  double sensor_noise =
+      RobotModel{}.sensor_noise;  ///< read for the robot file's keys; settling is noise-free
   SettlingSpec settling;
 
   /// Throws InputError naming the first field out of range ("mode[1].frequency", …).

@@ -19,7 +19,7 @@ enum class FrequencyModel { kPerStep, kTabulated };
 struct ArmSample {
   double t = 0.0;  ///< [s]
   PerAxis<double> command;
-  PerAxis<double> actual;  ///< each axis as its servo follows the command
+  PerAxis<double> actual;                            ///< each axis as its servo follows the command
   std::array<double, kDirectionCount> deflection{};  ///< the tip's deflection per direction [mm]
   double deflection_magnitude = 0.0;                 ///< |deflection| [mm]
 };
@@ -33,9 +33,9 @@ struct ArmRun {
   std::array<double, kDirectionCount> residual_peak{};  ///< max |deflection| per direction after settle_from
   double residual_magnitude = 0.0;                      ///< max |deflection vector| after settle_from
   PerAxis<double> max_tracking_error;                   ///< max |command − actual| per axis
-  double peak_wafer_acceleration = 0.0;  ///< of the axes' actual motion [mm/s²]
+  double peak_wafer_acceleration = 0.0;                 ///< of the axes' actual motion [mm/s²]
   double min_slip_margin = std::numeric_limits<double>::infinity();  ///< the same, μ(g + z̈)/|a|
-  std::vector<ArmSample> timeseries;     ///< filled on request
+  std::vector<ArmSample> timeseries;                                 ///< filled on request
 };
 
 /// An arm discretized at one rate: the servo's exact step and the modes' steps (per step, or a table
@@ -81,6 +81,7 @@ class ArmDynamics {
 /// their states there (each mode's amplitude under exp(−ζωt) at the last extension). Its
 /// settling_time is ≥ the simulated one up to the step's rounding; none when the bound leaves the band
 /// only after the window.
-[[nodiscard]] ArmRun settling_bound(const Path& path, const ArmDynamics& arm, double settle_from, double tail);
+[[nodiscard]] ArmRun settling_bound(const Path& path, const ArmDynamics& arm, double settle_from,
+                                    double tail);
 
 }  // namespace takt

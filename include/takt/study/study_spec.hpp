@@ -58,7 +58,7 @@ struct StudySpec {
   double scurve_jerk_fraction = kDefaultJerkFraction;  ///< of the S-curves matched to the Bezier profiles
   InputShaper::Kind shaper = InputShaper::Kind::kZv;   ///< shapes the time-optimal comparator
   IlcSettings ilc;
-  RobotModel robot;  ///< without its wafer (the study's wafer is added per linear move)
+  RobotModel robot;               ///< without its wafer (the study's wafer is added per linear move)
   std::optional<StudyCell> cell;  ///< none: no transfer section
 };
 

@@ -27,31 +27,44 @@ std::vector<const CycleLeg*> loaded_legs(const CellStudy& c) {
 }
 
 ReportTable legs_table(const CellStudy& c) {
-  ReportTable t{.id = "transfers",
-                .title = "Transfers of the route, sequential and designed (the robot's order)",
-                .note = "Sequential: retract to the smallest clearance, turn, change height, extend, settle, lower — "
-                        "each alone at its slip-safe limits. Designed: the same segments overlapped within the "
-                        "keep-out rules, the wafer slip-safe, placed on a settled blade; verified per step on the "
-                        "arm. Empty legs run at the drive limits and end with the pick."};
-  t.columns = {"leg", "loaded", "sequential_time", "transfer_time", "saving_percent", "travel_time",
-               "settling_time", "min_slip_margin", "retract_radius", "keep_out_ok"};
-  t.headings = {"leg", "carries a wafer", "sequential [s]", "designed [s]", "saving [%]", "designed travel [s]",
-                "designed settling [s]", "min slip margin", "retract radius [mm]", "keep-out kept"};
+  ReportTable t{
+      .id = "transfers",
+      .title = "Transfers of the route, sequential and designed (the robot's order)",
+      .note =
+          "Sequential: retract to the smallest clearance, turn, change height, extend, settle, lower — "
+          "each alone at its slip-safe limits. Designed: the same segments overlapped within the "
+          "keep-out rules, the wafer slip-safe, placed on a settled blade; verified per step on the "
+          "arm. Empty legs run at the drive limits and end with the pick."};
+  t.columns = {"leg",         "loaded",        "sequential_time", "transfer_time",  "saving_percent",
+               "travel_time", "settling_time", "min_slip_margin", "retract_radius", "keep_out_ok"};
+  t.headings = {"leg",
+                "carries a wafer",
+                "sequential [s]",
+                "designed [s]",
+                "saving [%]",
+                "designed travel [s]",
+                "designed settling [s]",
+                "min slip margin",
+                "retract radius [mm]",
+                "keep-out kept"};
   for (const CycleLeg& leg : c.cycle.legs) {
     const TransferRun& d = leg.designed;
     t.add_row({leg_name(leg), leg.leg.loaded ? "yes" : "no", leg.sequential.transfer_time, d.transfer_time,
-               (1.0 - d.transfer_time / leg.sequential.transfer_time) * kPercent, d.travel_time, d.settling_time,
-               cell(d.min_slip_margin), d.keep_out.min_radius, d.keep_out.ok ? "yes" : "no"});
+               (1.0 - d.transfer_time / leg.sequential.transfer_time) * kPercent, d.travel_time,
+               d.settling_time, cell(d.min_slip_margin), d.keep_out.min_radius,
+               d.keep_out.ok ? "yes" : "no"});
   }
   return t;
 }
 
 ReportTable cycle_table(const CellStudy& c) {
   const CycleResult& r = c.cycle;
-  ReportTable t{.id = "cycle",
-                .title = "The route's cycle in the pull schedule: a single-blade robot, a wafer at every station",
-                .note = "Cycle time = max(robot cycle, max over stations of process time + exchange); wafers per "
-                        "hour = 3600 / cycle time. Sequential: the same schedule with every leg sequential."};
+  ReportTable t{
+      .id = "cycle",
+      .title = "The route's cycle in the pull schedule: a single-blade robot, a wafer at every station",
+      .note =
+          "Cycle time = max(robot cycle, max over stations of process time + exchange); wafers per "
+          "hour = 3600 / cycle time. Sequential: the same schedule with every leg sequential."};
   t.columns = {"figure", "designed", "sequential"};
   t.add_row({"robot cycle time [s]", r.robot_cycle_time, r.sequential_robot_cycle_time});
   for (const StationExchange& e : r.exchange)
@@ -85,13 +98,15 @@ std::vector<double> plane_point(double, const MoveState& s) {
 ReportFigure plane_figure(const CellStudy& c) {
   ReportFigure f{.id = "transfer-plane",
                  .title = "The wafer's path in the plane, loaded legs",
-                 .caption = "The wafer centre seen from above, designed (lines) and sequential (dashed), with each "
-                            "station's clearance circle: inside it the blade is clear of that station."};
+                 .caption =
+                     "The wafer centre seen from above, designed (lines) and sequential (dashed), with each "
+                     "station's clearance circle: inside it the blade is clear of that station."};
   f.columns = {"x", "y"};
   f.panels = {{.x = 0, .y = 1, .x_label = "x [mm]", .y_label = "y [mm]"}};
   for (const CycleLeg* leg : loaded_legs(c)) {
     f.series.push_back(sampled(leg_name(*leg) + " designed", Style::kLines, leg->designed.path, plane_point));
-    f.series.push_back(sampled(leg_name(*leg) + " sequential", Style::kDashed, leg->sequential.path, plane_point));
+    f.series.push_back(
+        sampled(leg_name(*leg) + " sequential", Style::kDashed, leg->sequential.path, plane_point));
   }
   FigureSeries stations{.name = "stations", .style = Style::kLargePoints};
   for (const Station& s : c.spec->cell.stations) {
@@ -110,8 +125,9 @@ ReportFigure plane_figure(const CellStudy& c) {
 ReportFigure axes_figure(const CycleLeg& leg) {
   ReportFigure f{.id = "transfer-axes",
                  .title = "r, θ and z against time, " + leg_name(leg),
-                 .caption = "Designed (lines) and sequential (dashed): the turn and the height change run while r "
-                            "is inside the clearances, the placement after the settling."};
+                 .caption =
+                     "Designed (lines) and sequential (dashed): the turn and the height change run while r "
+                     "is inside the clearances, the placement after the settling."};
   f.columns = {"t", "r", "theta", "z"};
   f.panels = {{.x = 0, .y = 1, .x_label = "time [s]", .y_label = "r [mm]"},
               {.x = 0, .y = 2, .x_label = "time [s]", .y_label = "θ [rad]"},
@@ -130,14 +146,17 @@ ReportFigure axes_figure(const CycleLeg& leg) {
 ReportFigure acceleration_figure(const CycleLeg& leg, const SlipCondition& w) {
   ReportFigure f{.id = "transfer-wafer-acceleration",
                  .title = "The wafer's acceleration against its limit, " + leg_name(leg),
-                 .caption = "|a| = √(a_r² + a_θ²) of the designed and the sequential transfer, and the designed "
-                            "one's limit μ(g + z̈)/SF: the design rides the limit where it pays."};
+                 .caption =
+                     "|a| = √(a_r² + a_θ²) of the designed and the sequential transfer, and the designed "
+                     "one's limit μ(g + z̈)/SF: the design rides the limit where it pays."};
   f.columns = {"t", "acceleration"};
   f.panels = {{.x = 0, .y = 1, .x_label = "time [s]", .y_label = "wafer acceleration [mm/s²]"}};
-  const auto magnitude = [](double t, const MoveState& s) { return std::vector<double>{t, s.wafer.magnitude()}; };
+  const auto magnitude = [](double t, const MoveState& s) {
+    return std::vector<double>{t, s.wafer.magnitude()};
+  };
   const auto limit = [&](double t, const MoveState& s) {
-    return std::vector<double>{t, w.friction_coefficient * (w.gravity + s.axes[Axis::kZ].acceleration) /
-                                      w.safety_factor};
+    return std::vector<double>{
+        t, w.friction_coefficient * (w.gravity + s.axes[Axis::kZ].acceleration) / w.safety_factor};
   };
   f.series.push_back(sampled("designed", Style::kLines, leg.designed.path, magnitude));
   f.series.push_back(sampled("sequential", Style::kDashed, leg.sequential.path, magnitude));
@@ -155,7 +174,8 @@ FigureSeries residual_series(std::string name, Style style, const TransferRun& r
   for (std::size_t k = 0; k < run.arm.timeseries.size(); k += every) {
     const ArmSample& a = run.arm.timeseries[k];
     const double after = a.t - run.travel_time;
-    if (after >= 0.0 && after <= run.settling_time + kResidualTail) s.points.push_back({after, a.deflection_magnitude});
+    if (after >= 0.0 && after <= run.settling_time + kResidualTail)
+      s.points.push_back({after, a.deflection_magnitude});
   }
   return s;
 }
@@ -163,11 +183,15 @@ FigureSeries residual_series(std::string name, Style style, const TransferRun& r
 ReportFigure residual_figure(const CycleLeg& leg, const ArmModel& arm) {
   ReportFigure f{.id = "transfer-residual",
                  .title = "The tip's planar residual after the travel, " + leg_name(leg),
-                 .caption = "|deflection| (the modes summed per direction) from the end of the travel, on the "
-                            "exact per-step arm model, with the settling band: the placement starts once it "
-                            "stays inside."};
+                 .caption =
+                     "|deflection| (the modes summed per direction) from the end of the travel, on the "
+                     "exact per-step arm model, with the settling band: the placement starts once it "
+                     "stays inside."};
   f.columns = {"t", "deflection"};
-  f.panels = {{.x = 0, .y = 1, .x_label = "time after the travel [s]", .y_label = "|deflection| [mm]",
+  f.panels = {{.x = 0,
+               .y = 1,
+               .x_label = "time after the travel [s]",
+               .y_label = "|deflection| [mm]",
                .reference_lines = {arm.settling.band}}};
   f.series.push_back(residual_series("designed", Style::kLines, leg.designed, arm.rate));
   f.series.push_back(residual_series("sequential", Style::kDashed, leg.sequential, arm.rate));
@@ -177,12 +201,16 @@ ReportFigure residual_figure(const CycleLeg& leg, const ArmModel& arm) {
 }  // namespace
 
 ReportSection transfer_section(const CellStudy& c) {
-  ReportSection s{.id = "transfers", .title = "8. Beyond the paper: station-to-station transfers and throughput"};
-  s.paragraphs.push_back(html_paragraph(
-      "A fab pays for transfers, not single moves: pick at one station, retract, turn, change height, extend into "
-      "the next and place. Run one after another as a robot is taught axis by axis, or overlapped wherever the "
-      "blade is clear of the stations (docs/cell-spec.md): the wafer's slip condition then couples the axes, and "
-      "the arm, whose modes soften as it extends, must settle before the wafer is set down."));
+  ReportSection s{.id = "transfers",
+                  .title = "8. Beyond the paper: station-to-station transfers and throughput"};
+  s.paragraphs.push_back(
+      html_paragraph("A fab pays for transfers, not single moves: pick at one station, retract, turn, change "
+                     "height, extend into "
+                     "the next and place. Run one after another as a robot is taught axis by axis, or "
+                     "overlapped wherever the "
+                     "blade is clear of the stations (docs/cell-spec.md): the wafer's slip condition then "
+                     "couples the axes, and "
+                     "the arm, whose modes soften as it extends, must settle before the wafer is set down."));
   s.tables = {legs_table(c), cycle_table(c)};
   s.figures.push_back(plane_figure(c));
   const std::vector<const CycleLeg*> loaded = loaded_legs(c);
