@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "takt/design/move_scaling.hpp"
 #include "takt/error.hpp"
 #include "takt/profile/synchronization.hpp"
 #include "transfer_schedule.hpp"
@@ -45,9 +46,8 @@ CycleLeg lift_in_place(const Cell& cell, const Station& s, double theta) {
   run.path.start = out.leg.start;
   run.path.wafer = cell.wafer;
   if (s.stroke > 0.0) {
-    MotionLimits l = cell.limits[Axis::kZ];
-    l.deceleration = std::min(l.deceleration, cell.wafer.gravity / cell.wafer.safety_factor);
-    run.path = with_stroke(run.path, out.leg, 0.0, l);
+    run.path =
+        with_stroke(run.path, out.leg, 0.0, vertical_slip_limits(cell.limits[Axis::kZ], cell.wafer, true));
     run.stroke_time = run.transfer_time = Path(run.path).duration();
   }
   run.keep_out.min_radius = s.radius;

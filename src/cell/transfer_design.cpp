@@ -32,26 +32,12 @@ MotionLimits shares_of(const MotionLimits& drive, const double* x) {
           drive.decel_jerk * x[4]};
 }
 
-// z alone with the wafer on the blade: the downward acceleration capped at g/SF (lift-off).
 MotionLimits vertical_limits(const Cell& cell, double from, double to) {
-  MotionLimits l = cell.limits[Axis::kZ];
-  const double down = cell.wafer.gravity / cell.wafer.safety_factor / (1.0 + kSlipSlack);
-  double& downward = to > from ? l.deceleration : l.acceleration;
-  downward = std::min(downward, down);
-  return l;
+  return vertical_slip_limits(cell.limits[Axis::kZ], cell.wafer, to > from);
 }
 
 MotionLimits stroke_limits(const Cell& cell, const TransferLeg& leg) {
   return vertical_limits(cell, leg.z_clear, leg.z_final);
-}
-
-// r alone with the wafer: |r̈| ≤ μg/SF.
-MotionLimits radial_limits(const Cell& cell) {
-  MotionLimits l = cell.limits[Axis::kR];
-  const double slip = cell.wafer.slip_limit() / (1.0 + kSlipSlack);
-  l.acceleration = std::min(l.acceleration, slip);
-  l.deceleration = std::min(l.deceleration, slip);
-  return l;
 }
 
 // θ alone at radius r with the wafer: the fastest slip-safe time-optimal turn is itself a design.
@@ -78,7 +64,8 @@ TransferShape sequential_shape(const Cell& cell, const TransferLeg& leg, const O
   s.retract_radius = std::max(cell.home_radius, leg.deepest_clearance);
   const bool turns = leg.theta_target != leg.start[Axis::kTheta];
   auto& l = s.limits;
-  l[std::size_t(TravelSegment::kRetract)] = leg.loaded ? radial_limits(cell) : cell.limits[Axis::kR];
+  l[std::size_t(TravelSegment::kRetract)] =
+      leg.loaded ? radial_slip_limits(cell.limits[Axis::kR], cell.wafer) : cell.limits[Axis::kR];
   l[std::size_t(TravelSegment::kExtend)] = l[std::size_t(TravelSegment::kRetract)];
   l[std::size_t(TravelSegment::kTurn)] = leg.loaded && turns
                                              ? turn_limits(cell, leg, s.retract_radius, o, evaluations)

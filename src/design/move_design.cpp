@@ -51,20 +51,13 @@ Alone alone(const MoveDesignSpec& spec, Axis a, const MotionLimits& limits) {
 
 // r alone: the wafer sees |r̈| only, so the slip limit caps the acceleration and deceleration.
 Alone radial_alone(const MoveDesignSpec& spec) {
-  MotionLimits l = *spec.drive[Axis::kR];
-  const double slip = spec.wafer.slip_limit() / (1.0 + kSlipSlack);
-  l.acceleration = std::min(l.acceleration, slip);
-  l.deceleration = std::min(l.deceleration, slip);
-  return alone(spec, Axis::kR, l);
+  return alone(spec, Axis::kR, radial_slip_limits(*spec.drive[Axis::kR], spec.wafer));
 }
 
 // z alone: no horizontal acceleration; only the downward acceleration is capped, at g/SF.
 Alone vertical_alone(const MoveDesignSpec& spec) {
-  MotionLimits l = *spec.drive[Axis::kZ];
-  const double down = spec.wafer.gravity / spec.wafer.safety_factor / (1.0 + kSlipSlack);
-  double& downward = spec.target[Axis::kZ] > spec.start[Axis::kZ] ? l.deceleration : l.acceleration;
-  downward = std::min(downward, down);
-  return alone(spec, Axis::kZ, l);
+  const bool upward = spec.target[Axis::kZ] > spec.start[Axis::kZ];
+  return alone(spec, Axis::kZ, vertical_slip_limits(*spec.drive[Axis::kZ], spec.wafer, upward));
 }
 
 // θ alone at a radius: the wafer sees r·√(α² + ω⁴); the fastest such profile is itself a design.

@@ -98,6 +98,22 @@ double drive_scale(const MotionLimits& l, const MotionLimits& drive) {
                    std::cbrt(l.decel_jerk / drive.decel_jerk)});
 }
 
+MotionLimits radial_slip_limits(const MotionLimits& drive, const SlipCondition& wafer) {
+  MotionLimits l = drive;
+  const double slip = wafer.slip_limit() / (1.0 + kSlipSlack);
+  l.acceleration = std::min(l.acceleration, slip);
+  l.deceleration = std::min(l.deceleration, slip);
+  return l;
+}
+
+MotionLimits vertical_slip_limits(const MotionLimits& drive, const SlipCondition& wafer, bool upward) {
+  MotionLimits l = drive;
+  const double down = wafer.gravity / wafer.safety_factor / (1.0 + kSlipSlack);
+  double& downward = upward ? l.deceleration : l.acceleration;
+  downward = std::min(downward, down);
+  return l;
+}
+
 bool slip_safe(const Move& move) {
   return safe(move);
 }

@@ -18,6 +18,14 @@ namespace takt {
 /// below it.
 inline constexpr double kSlipSlack = 1e-9;
 
+/// One axis alone with the wafer on the blade, at its fastest slip-safe limits within `drive`: r sees
+/// |r̈| only, so its acceleration and deceleration are capped at μg/SF; z sees no horizontal
+/// acceleration, so only its downward acceleration is capped, at g/SF (lift-off). Both lowered by
+/// kSlipSlack.
+[[nodiscard]] MotionLimits radial_slip_limits(const MotionLimits& drive, const SlipCondition& wafer);
+[[nodiscard]] MotionLimits vertical_slip_limits(const MotionLimits& drive, const SlipCondition& wafer,
+                                                bool upward);
+
 /// Does the move keep the wafer: min_slip_margin ≥ SF, and z̈ ≥ −g/SF (the same factor against
 /// lifting off, docs/method.md §13)?
 [[nodiscard]] bool slip_safe(const Move& move);
