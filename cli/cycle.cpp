@@ -43,8 +43,8 @@ int run_cycle(const CycleOptions& options) {
   const nlohmann::ordered_json summary = cycle_json(cycle, options.search.optimizer);
   const std::filesystem::path dir(options.out);
   create_output_folder(dir, "--out");
+  (void)write_move_csv(Path(cycle.trajectory), cell.arm.rate, dir / "cycle.csv");  // the large file first
   write_file_atomically(dir / "cycle.json", summary.dump(2) + "\n", "--out");
-  (void)write_move_csv(Path(cycle.trajectory), cell.arm.rate, dir / "cycle.csv");
   std::cerr << "cycle: robot " << summary["robot_cycle_time"] << " s a cycle (sequential "
             << summary["sequential_robot_cycle_time"] << " s), bottleneck " << summary["bottleneck"] << ", "
             << summary["wafers_per_hour"] << " wafers per hour; wrote " << dir.string() << "/\n";

@@ -68,14 +68,14 @@ int run_transfer(const TransferOptions& options) {
   const nlohmann::ordered_json summary = transfer_summary_json(design, options.search.optimizer);
   const Path path(design.designed.path);
   const std::filesystem::path dir(options.out);
-  create_output_folder(dir, "--out");
-  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
-  write_file_atomically(
-      dir / "transfer.toml",
+  const std::string path_file =
       format_path_spec(design.designed.path, "the transfer " + leg.from.name + " → " + leg.to.name +
-                                                 " designed for " + options.cell),
-      "--out");
+                                                 " designed for " + options.cell);
+  // The large file first: should it fail, nothing else has been written.
+  create_output_folder(dir, "--out");
   (void)write_move_csv(path, cell.arm.rate, dir / "trajectory.csv");
+  write_file_atomically(dir / "transfer.toml", path_file, "--out");
+  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
   std::cerr << "transfer: " << summary["transfer_time"] << " s, sequential " << summary["sequential_time"]
             << " s (saving " << summary["saving_percent"] << " %), min slip margin "
             << summary["min_slip_margin"] << ", keep-out "
