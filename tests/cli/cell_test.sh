@@ -58,6 +58,52 @@ else
   fail "cycle: $(cat "$work/err")"
 fi
 
+# One mode of constant frequency, θ and z still: a radial move on the cell's arm is the one-axis
+# simulation of the same profile on the same robot (noise-free, so that both settle alike).
+check
+cat >"$work/robot.toml" <<'TOML'
+rate = 10000
+[servo]
+kind = "p"
+position_gain = 60.0
+motor_time_constant = 0.005
+[[mode]]
+frequency = 12.1
+damping = 0.02
+gain = 0.0041
+[sensor]
+noise = 0.0
+[settling]
+band = 0.05
+window = 3.0
+repeats = 1
+TOML
+sed -e '/^\[\[robot.mode\]\]/,/^gain/d' -e 's/^window = .*/window = 3.0/' "$cell" >"$work/one_mode.toml"
+cat >>"$work/one_mode.toml" <<'TOML'
+[[robot.mode]]
+direction = "radial"
+frequency = 12.1
+damping = 0.02
+gain = 0.0041
+TOML
+{ echo 'kind = "move"'; echo 'sync = "none"'; echo '[start]'; echo 'r = 300.0'; echo '[target]'; echo 'r = 980.0'
+  echo '[axis.r]'; echo 'kind = "time-optimal"'
+  grep -v '^#' "$EXAMPLES/time_optimal_linear.toml" | grep -v '^kind\|^distance' | sed 's/^\[limits\]/[axis.r.limits]/'
+} >"$work/radial.toml"
+if one=$("$TAKT" simulate "$EXAMPLES/time_optimal_linear.toml" --robot "$work/robot.toml" 2>"$work/err") &&
+   arm=$("$TAKT" simulate "$work/radial.toml" --cell "$work/one_mode.toml" 2>>"$work/err"); then
+  python3 - "$one" "$arm" <<'PY' || fail "simulate --cell differs from simulate on a radial move"
+import json, sys
+one, arm = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+assert abs(one["travel_time"] - arm["travel_time"]) < 1e-12, (one["travel_time"], arm["travel_time"])
+assert abs(one["settling_time"] - arm["settling_time"]) < 1e-9, (one["settling_time"], arm["settling_time"])
+assert abs(one["residual_peak"] - arm["residual"]["radial"]) < 1e-9 * one["residual_peak"] + 1e-12
+assert abs(one["max_tracking_error"] - arm["max_tracking_error"]["r"]) < 1e-9
+PY
+else
+  fail "simulate on the robot or the cell: $(cat "$work/err")"
+fi
+
 # Bad options name the option, exit 2, and write nothing.
 for args in "transfer --from foup --to nowhere" "transfer --from foup --to foup" \
             "cycle --route foup" "cycle --route foup,attic" "transfer --from foup --to aligner --population 10"; do
