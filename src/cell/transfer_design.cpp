@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/design/move_design.hpp"
@@ -88,15 +90,15 @@ double stroke_duration(const Cell& cell, const TransferLeg& leg) {
 }
 
 // The travel verified on the exact model: settled, then the final stroke; the figures of the whole.
-TransferRun verify(const Cell& cell, const TransferLeg& leg, const PathSpec& travel,
+TransferRun verify(std::string_view which, const Cell& cell, const TransferLeg& leg, const PathSpec& travel,
                    const ArmDynamics& exact) {
   TransferRun out;
   out.arm = settle(travel, exact, true);
   if (!out.arm.settling_time)
     throw InputError("robot.settling.window: the arm does not settle within " +
-                     format_number(cell.arm.settling.window) + " s after the transfer " + leg.from.name +
-                     " → " + leg.to.name + " (residual " + format_number(out.arm.residual_magnitude) +
-                     " mm)");
+                     format_number(cell.arm.settling.window) + " s after the " + std::string(which) +
+                     " transfer " + leg.from.name + " → " + leg.to.name + " (residual " +
+                     format_number(out.arm.residual_magnitude) + " mm; a longer window lets it)");
   out.travel_time = travel_end(travel);
   out.settling_time = *out.arm.settling_time;
   out.path = with_stroke(travel, leg, out.travel_time + out.settling_time, stroke_limits(cell, leg));
@@ -219,7 +221,7 @@ ArmDynamics exact_arm(const Cell& cell, const TransferLeg& leg) {
 TransferRun sequential_run(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& o,
                            const ArmDynamics& exact, long long& evaluations, TransferShape& shape) {
   shape = sequential_shape(cell, leg, o, evaluations);
-  return verify(cell, leg, sequential_travel(leg, cell.wafer, shape), exact);
+  return verify("sequential", cell, leg, sequential_travel(leg, cell.wafer, shape), exact);
 }
 
 }  // namespace
@@ -243,7 +245,7 @@ TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const O
       population_search(problem.search(), optimizer,
                         {problem.variables_of(sequential, 1.0), problem.variables_of(sequential, 0.0)});
   out.evaluations += found.evaluations;
-  out.designed = verify(cell, leg, problem.travel(found.x), exact);
+  out.designed = verify("designed", cell, leg, problem.travel(found.x), exact);
   // The search's model is not the verified one: never hand back more than the sequential transfer.
   if (out.sequential.transfer_time < out.designed.transfer_time) out.designed = out.sequential;
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every file in tests/data/bad/ through the command that reads it: exit status 2, one line on stderr
 # beginning 'error:' that names the file (with the key or line and the reason), and no output at the
-# target path. Progress lines may come first (design, study); the error is the last line. Each case
+# target path. Progress lines may come first (design, study, transfer, cycle); the error is the last line. Each case
 # states the words its error must contain: a TOML file in its first line, `# expect: A | B` (each
 # piece must appear), any other file in a sibling NAME.expect, one piece per line.
 set -u
@@ -34,7 +34,7 @@ run() {
   [ "$status" -eq 2 ] || fail "$name: exit $status, expected 2 ($*)"
   [ "$(grep -c '^error:' "$work/err")" -eq 1 ] && tail -n 1 "$work/err" | grep -q "^error: .*$name" ||
     fail "$name: message '$(tail -n 1 "$work/err")'"
-  [ "$(wc -l <"$work/err")" -eq 1 ] || grep -q '^design:\|^study:' "$work/err" ||
+  [ "$(wc -l <"$work/err")" -eq 1 ] || grep -q '^design:\|^study:\|^transfer:\|^cycle:' "$work/err" ||
     fail "$name: stderr has $(wc -l <"$work/err") lines"
   local expected
   expected=$(expectations "$bad")
