@@ -1,5 +1,6 @@
 #include "transfer.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -15,7 +16,7 @@ namespace takt::cli {
 
 void CellSearchOptions::add_to(CLI::App& cmd) {
   optimizer = default_transfer_optimizer();
-  optimizer.threads = int(std::max(1U, std::thread::hardware_concurrency()));
+  optimizer.threads = std::clamp(int(std::thread::hardware_concurrency()), 1, OptimizerOptions::kMaxThreads);
   cmd.add_option("--seed", optimizer.seed,
                  "Seed of the search (the result depends on it, never on --threads)")
       ->capture_default_str();

@@ -2,6 +2,7 @@
 // the numbers of `takt transfer` and `takt cycle` and their trajectories as arrays.
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <thread>
@@ -32,7 +33,9 @@ OptimizerOptions search_of(unsigned seed, int threads, std::optional<int> popula
                            std::optional<int> generations) {
   OptimizerOptions o = default_transfer_optimizer();
   o.seed = seed;
-  o.threads = threads > 0 ? threads : int(std::max(1U, std::thread::hardware_concurrency()));
+  o.threads = threads > 0
+                  ? threads
+                  : std::clamp(int(std::thread::hardware_concurrency()), 1, OptimizerOptions::kMaxThreads);
   if (population) o.population = *population;
   if (generations) o.generations = *generations;
   return o;
