@@ -23,9 +23,7 @@ const Designed& designed() {
         takt::plan_leg(cell, cell.stations[0], cell.stations[2], true, std::nullopt, "to");
     const takt::TransferDesign design =
         takt::design_transfer(cell, leg, {.population = 12, .generations = 20, .seed = 1, .threads = 2});
-    takt::PathSpec travel = design.designed.path;
-    travel.axes[takt::Axis::kZ].pop_back();  // the travel alone: without the lowering
-    return Designed{cell, takt::Path(travel), design.designed.travel_time};
+    return Designed{cell, takt::Path(takt::travel_of(design.designed, leg)), design.designed.travel_time};
   }();
   return d;
 }

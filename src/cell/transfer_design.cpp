@@ -93,7 +93,7 @@ double stroke_duration(const Cell& cell, const TransferLeg& leg) {
 TransferRun verify(std::string_view which, const Cell& cell, const TransferLeg& leg, const PathSpec& travel,
                    const ArmDynamics& exact) {
   TransferRun out;
-  out.arm = settle(travel, exact, true);
+  out.arm = settle(travel, exact, false);
   if (!out.arm.settling_time)
     throw InputError("robot.settling.window: the arm does not settle within " +
                      format_number(cell.arm.settling.window) + " s after the " + std::string(which) +
@@ -225,6 +225,16 @@ TransferRun sequential_run(const Cell& cell, const TransferLeg& leg, const Optim
 }
 
 }  // namespace
+
+PathSpec travel_of(const TransferRun& run, const TransferLeg& leg) {
+  PathSpec travel = run.path;
+  if (leg.has_stroke()) travel.axes[Axis::kZ].pop_back();
+  return travel;
+}
+
+ArmRun with_arm_timeseries(const Cell& cell, const TransferLeg& leg, const TransferRun& run) {
+  return settle(travel_of(run, leg), exact_arm(cell, leg), true);
+}
 
 TransferRun sequential_transfer(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& optimizer) {
   long long evaluations = 0;

@@ -16,6 +16,17 @@ double least_radius(const PathSpec& path) {
   return r;
 }
 
+// What a run was: its evaluations, wall time and search settings.
+void add_run(nlohmann::ordered_json& out, long long evaluations, double wall_time,
+             const OptimizerOptions& o) {
+  out["evaluations"] = evaluations;
+  out["wall_time"] = wall_time;
+  out["seed"] = o.seed;
+  out["population"] = o.population;
+  out["generations"] = o.generations;
+  out["threads"] = o.threads;
+}
+
 }  // namespace
 
 nlohmann::ordered_json transfer_run_json(const TransferRun& run) {
@@ -87,12 +98,7 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
   out["bottleneck"] = c.bottleneck;
   out["cycle_time"] = c.cycle_time;
   out["wafers_per_hour"] = c.wafers_per_hour;
-  out["evaluations"] = c.evaluations;
-  out["wall_time"] = c.wall_time;
-  out["seed"] = o.seed;
-  out["population"] = o.population;
-  out["generations"] = o.generations;
-  out["threads"] = o.threads;
+  add_run(out, c.evaluations, c.wall_time, o);
   return out;
 }
 
@@ -113,12 +119,7 @@ nlohmann::ordered_json transfer_summary_json(const TransferDesign& d, const Opti
   out["stations_passed"] = nlohmann::ordered_json::array();
   for (const Station& s : d.leg.passed) out["stations_passed"].push_back(s.name);
   out["sequential"] = transfer_run_json(d.sequential);
-  out["evaluations"] = d.evaluations;
-  out["wall_time"] = d.wall_time;
-  out["seed"] = o.seed;
-  out["population"] = o.population;
-  out["generations"] = o.generations;
-  out["threads"] = o.threads;
+  add_run(out, d.evaluations, d.wall_time, o);
   return out;
 }
 

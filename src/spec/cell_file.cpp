@@ -118,13 +118,6 @@ Cell default_cell() {
 
 namespace {
 
-std::string limits_table(Axis a, const MotionLimits& l) {
-  return "[robot.axis." + std::string(to_string(a)) + ".limits]\nvelocity = " + format_number(l.velocity) +
-         "\nacceleration = " + format_number(l.acceleration) +
-         "\ndeceleration = " + format_number(l.deceleration) + "\njerk = " + format_number(l.jerk) +
-         "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
-}
-
 std::string mode_table(const ArmModeSpec& m) {
   std::string out = "[[robot.mode]]\ndirection = \"" + std::string(to_string(m.direction)) +
                     "\"\ndriven_by = \"" + std::string(to_string(m.driven_by)) + "\"\nfrequency = ";
@@ -169,7 +162,8 @@ std::string format_cell_spec(const Cell& cell, std::string_view comment) {
   std::string robot_tables = format_robot_spec(robot, "robot.");
   robot_tables.insert(robot_tables.find("[robot.servo]"), keys);
   out += robot_tables;
-  for (const Axis a : kAllAxes) out += limits_table(a, cell.limits[a]);
+  for (const Axis a : kAllAxes)
+    out += format_limits_table("robot.axis." + std::string(to_string(a)) + ".limits", cell.limits[a], true);
   for (const ArmModeSpec& m : cell.arm.modes) out += mode_table(m);
   out += "[wafer]\nfriction_coefficient = " + format_number(cell.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(cell.wafer.safety_factor) + "\n";

@@ -132,12 +132,7 @@ std::string axis_table(Axis a, const AxisSpec& axis, bool with_offset) {
   const std::string name = axis_field(a);
   std::string out = "[" + name + "]\nkind = \"" + std::string(to_string(axis.profile.kind())) + "\"\n";
   if (with_offset) out += "offset = " + format_number(axis.offset) + "\n";
-  out += "[" + name + ".limits]\nvelocity = " + format_number(l.velocity) +
-         "\nacceleration = " + format_number(l.acceleration) +
-         "\ndeceleration = " + format_number(l.deceleration) + "\n";
-  if (axis.profile.kind() == ProfileKind::kTimeOptimal)
-    out += "jerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
-  return out;
+  return out + format_limits_table(name + ".limits", l, axis.profile.kind() == ProfileKind::kTimeOptimal);
 }
 
 }  // namespace

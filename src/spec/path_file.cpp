@@ -72,12 +72,7 @@ std::string segment_table(Axis a, const PathSegmentSpec& s) {
   std::string out = "[[" + name + "]]\ntarget = " + format_number(s.target) +
                     "\nstart_time = " + format_number(s.start_time) + "\nkind = \"" +
                     std::string(to_string(s.profile.kind())) + "\"\n";
-  out += "[" + name + ".limits]\nvelocity = " + format_number(l.velocity) +
-         "\nacceleration = " + format_number(l.acceleration) +
-         "\ndeceleration = " + format_number(l.deceleration) + "\n";
-  if (s.profile.kind() == ProfileKind::kTimeOptimal)
-    out += "jerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
-  return out;
+  return out + format_limits_table(name + ".limits", l, s.profile.kind() == ProfileKind::kTimeOptimal);
 }
 
 }  // namespace

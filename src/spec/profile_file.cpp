@@ -177,12 +177,18 @@ std::string comment_line(std::string_view comment) {
 
 }  // namespace
 
+std::string format_limits_table(std::string_view table, const MotionLimits& l, bool with_jerk) {
+  std::string out = "[" + std::string(table) + "]\nvelocity = " + format_number(l.velocity) +
+                    "\nacceleration = " + format_number(l.acceleration) +
+                    "\ndeceleration = " + format_number(l.deceleration) + "\n";
+  if (with_jerk)
+    out += "jerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
+  return out;
+}
+
 std::string format_time_optimal_spec(double distance, const MotionLimits& l, std::string_view comment) {
-  return comment_line(comment) + "kind = \"time-optimal\"\ndistance = " + format_number(distance) +
-         "\n[limits]\nvelocity = " + format_number(l.velocity) +
-         "\nacceleration = " + format_number(l.acceleration) +
-         "\ndeceleration = " + format_number(l.deceleration) + "\njerk = " + format_number(l.jerk) +
-         "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
+  return comment_line(comment) + "kind = \"time-optimal\"\ndistance = " + format_number(distance) + "\n" +
+         format_limits_table("limits", l, true);
 }
 
 std::string format_profile_spec(const BezierProfile& profile, std::string_view comment) {

@@ -52,6 +52,10 @@ struct ResponseSurfaceStudy {
 struct CellStudy {
   const StudyCell* spec = nullptr;
   CycleResult cycle;
+  std::optional<std::size_t>
+      plotted;          ///< in cycle.legs: the route's first loaded leg, which the figures show
+  ArmRun designed_arm;  ///< its verified arm runs with their time series
+  ArmRun sequential_arm;
 };
 /// Step 8: the cell's route as a single-blade robot serves it (none without a [cell] table).
 [[nodiscard]] std::optional<CellStudy> study_cell(const StudySpec& spec, const StudyProgress& progress);

@@ -27,7 +27,7 @@ struct TransferRun {
   std::optional<double> min_slip_margin;  ///< none for an empty leg (no wafer carried while moving)
   double peak_wafer_acceleration = 0.0;   ///< [mm/s²], of the commanded motion
   KeepOutCheck keep_out;
-  ArmRun arm;  ///< the verified run of the travel and the settling window
+  ArmRun arm;  ///< the verified run's figures (no time series: with_arm_timeseries gives it)
 };
 
 /// The fastest transfer of a leg, and the sequential one it is measured against.
@@ -44,6 +44,12 @@ struct TransferDesign {
 /// when the cell leaves no slip-safe transfer or the arm does not settle within its window.
 [[nodiscard]] TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg,
                                              const OptimizerOptions& optimizer);
+
+/// The run's travel (its path without the final stroke): what the arm settles from.
+[[nodiscard]] PathSpec travel_of(const TransferRun& run, const TransferLeg& leg);
+
+/// The verified arm run of a transfer again, with its time series (for figures: a design keeps none).
+[[nodiscard]] ArmRun with_arm_timeseries(const Cell& cell, const TransferLeg& leg, const TransferRun& run);
 
 /// The fastest sequential transfer of a leg alone (what a cycle's figures compare with).
 [[nodiscard]] TransferRun sequential_transfer(const Cell& cell, const TransferLeg& leg,

@@ -38,6 +38,11 @@ struct SpecifiedProfile {
 /// `target` and `start_time` (read by the caller) in place of `distance`, which is given.
 [[nodiscard]] SpecifiedProfile read_segment_profile(TomlReader& table, double distance);
 
+/// A `[TABLE]` of limits as read_limits reads it: velocity, acceleration, deceleration and, with_jerk,
+/// jerk and decel_jerk (numbers round-trip exactly). `table` is its dotted name ("limits", "axis.r.limits").
+[[nodiscard]] std::string format_limits_table(std::string_view table, const MotionLimits& limits,
+                                              bool with_jerk);
+
 /// The `limits` table of a table read for `kind` (velocity, acceleration, optional deceleration, and
 /// with_jerk: jerk, optional decel_jerk); InputError naming the key when it is missing or wrong.
 [[nodiscard]] MotionLimits read_limits(TomlReader& owner, std::string_view kind, bool with_jerk);

@@ -168,11 +168,12 @@ ReportFigure acceleration_figure(const CycleLeg& leg, const SlipCondition& w) {
 constexpr double kResidualStep = 0.001;
 constexpr double kResidualTail = 0.5;
 
-FigureSeries residual_series(std::string name, Style style, const TransferRun& run, double rate) {
+FigureSeries residual_series(std::string name, Style style, const TransferRun& run, const ArmRun& arm,
+                             double rate) {
   FigureSeries s{.name = std::move(name), .style = style};
   const auto every = std::max<std::size_t>(1, std::size_t(std::lround(kResidualStep * rate)));
-  for (std::size_t k = 0; k < run.arm.timeseries.size(); k += every) {
-    const ArmSample& a = run.arm.timeseries[k];
+  for (std::size_t k = 0; k < arm.timeseries.size(); k += every) {
+    const ArmSample& a = arm.timeseries[k];
     const double after = a.t - run.travel_time;
     if (after >= 0.0 && after <= run.settling_time + kResidualTail)
       s.points.push_back({after, a.deflection_magnitude});
@@ -180,7 +181,9 @@ FigureSeries residual_series(std::string name, Style style, const TransferRun& r
   return s;
 }
 
-ReportFigure residual_figure(const CycleLeg& leg, const ArmModel& arm) {
+ReportFigure residual_figure(const CellStudy& c) {
+  const CycleLeg& leg = c.cycle.legs[*c.plotted];
+  const ArmModel& arm = c.spec->cell.arm;
   ReportFigure f{.id = "transfer-residual",
                  .title = "The tip's planar residual after the travel, " + leg_name(leg),
                  .caption =
@@ -193,8 +196,9 @@ ReportFigure residual_figure(const CycleLeg& leg, const ArmModel& arm) {
                .x_label = "time after the travel [s]",
                .y_label = "|deflection| [mm]",
                .reference_lines = {arm.settling.band}}};
-  f.series.push_back(residual_series("designed", Style::kLines, leg.designed, arm.rate));
-  f.series.push_back(residual_series("sequential", Style::kDashed, leg.sequential, arm.rate));
+  f.series.push_back(residual_series("designed", Style::kLines, leg.designed, c.designed_arm, arm.rate));
+  f.series.push_back(
+      residual_series("sequential", Style::kDashed, leg.sequential, c.sequential_arm, arm.rate));
   return f;
 }
 
@@ -213,11 +217,11 @@ ReportSection transfer_section(const CellStudy& c) {
                      "the arm, whose modes soften as it extends, must settle before the wafer is set down."));
   s.tables = {legs_table(c), cycle_table(c)};
   s.figures.push_back(plane_figure(c));
-  const std::vector<const CycleLeg*> loaded = loaded_legs(c);
-  if (!loaded.empty()) {
-    s.figures.push_back(axes_figure(*loaded.front()));
-    s.figures.push_back(acceleration_figure(*loaded.front(), c.spec->cell.wafer));
-    s.figures.push_back(residual_figure(*loaded.front(), c.spec->cell.arm));
+  if (c.plotted) {
+    const CycleLeg& leg = c.cycle.legs[*c.plotted];
+    s.figures.push_back(axes_figure(leg));
+    s.figures.push_back(acceleration_figure(leg, c.spec->cell.wafer));
+    s.figures.push_back(residual_figure(c));
   }
   return s;
 }
