@@ -107,6 +107,13 @@ add_library(takt
   src/io/atomic_file.cpp
   src/export/trajectory_csv.cpp
   src/export/move_csv.cpp
+  src/export/hermite_segment.cpp
+  src/export/knot_source.cpp
+  src/export/knot_placement.cpp
+  src/export/knot_file.cpp
+  src/export/knot_manifest.cpp
+  src/export/knot_check.cpp
+  src/export/controller_program.cpp
   src/io/csv_table.cpp
   src/spec/design_file.cpp
   src/spec/robot_file.cpp
@@ -142,6 +149,7 @@ add_library(takt
   src/study/study.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cell.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
 )
 add_library(takt::takt ALIAS takt)
 # The built-in study is examples/study.toml itself, compiled in: the file users copy is the default.
@@ -152,6 +160,8 @@ configure_file(cmake/default_study.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS examples/study.toml examples/cell.toml)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/cell.toml TAKT_DEFAULT_CELL)
 configure_file(cmake/default_cell.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cell.cpp @ONLY)
+# takt_version in sidecars and summaries, `takt --version`.
+configure_file(cmake/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
 target_include_directories(takt PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -164,7 +174,7 @@ target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nloh
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp)
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(takt_cli PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -6,9 +6,11 @@
 #include <utility>
 #include <vector>
 
+#include "check.hpp"
 #include "cycle.hpp"
 #include "design.hpp"
 #include "evaluate.hpp"
+#include "export.hpp"
 #include "ilc.hpp"
 #include "modal.hpp"
 #include "rsm.hpp"
@@ -17,6 +19,7 @@
 #include "spectrum.hpp"
 #include "study.hpp"
 #include "takt/error.hpp"
+#include "takt/version.hpp"
 #include "transfer.hpp"
 
 namespace {
@@ -31,11 +34,13 @@ int fail(const std::string& message, int status = kInputErrorStatus) {
 
 int run(int argc, char** argv) {
   CLI::App app{"takt: design, check and tune point-to-point motion profiles for wafer-transfer robots"};
+  app.set_version_flag("--version", "takt " + std::string(takt::version()), "Print takt's version and exit");
   app.require_subcommand(1);
   // Each subcommand: its options, where CLI11 fills them, and the call that runs it.
   takt::cli::EvaluateOptions evaluate;
   takt::cli::SampleOptions sample;
   takt::cli::CheckOptions check;
+  takt::cli::ExportOptions export_options;
   takt::cli::DesignOptions design;
   takt::cli::SimulateOptions simulate;
   takt::cli::SpectrumOptions spectrum;
@@ -50,6 +55,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
       {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
       {takt::cli::add_check(app, check), [&] { return takt::cli::run_check(check); }},
+      {takt::cli::add_export(app, export_options), [&] { return takt::cli::run_export(export_options); }},
       {takt::cli::add_design(app, design), [&] { return takt::cli::run_design(design); }},
       {takt::cli::add_simulate(app, simulate), [&] { return takt::cli::run_simulate(simulate); }},
       {takt::cli::add_spectrum(app, spectrum), [&] { return takt::cli::run_spectrum(spectrum); }},
@@ -66,6 +72,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::string what = e.what();

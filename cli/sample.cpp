@@ -17,6 +17,7 @@
 #include "takt/spec/move_file.hpp"
 #include "takt/spec/path_file.hpp"
 #include "takt/spec/profile_file.hpp"
+#include "takt/version.hpp"
 
 namespace takt::cli {
 
@@ -59,6 +60,7 @@ std::string move_manifest(const SampleOptions& options, const Motion& move, cons
   for (const char* key :
        {"sync", "peak_wafer_acceleration", "peak_wafer_acceleration_time", "min_slip_margin", "slip_ok"})
     m[key] = figures[key];
+  m["takt_version"] = version();
   return m.dump(2) + "\n";
 }
 
@@ -101,57 +103,6 @@ int run_sample(const SampleOptions& options) {
     if (std::isfinite(m.peak_jerk)) manifest.peak_jerk = m.peak_jerk;
     write_file_atomically(manifest_path(out), format_trajectory_manifest(manifest), "--out");
   }
-  return 0;
-}
-
-CLI::App* add_check(CLI::App& app, CheckOptions& options) {
-  CLI::App* cmd = app.add_subcommand(
-      "check",
-      "Verify an exported trajectory CSV before a controller loads it: rows of 5 finite numbers, time from 0 "
-      "and increasing, at rest at both ends, position never going back, within the given limits; with its "
-      "sidecar (FILE.csv.json, read when present) also the SHA-256, sample count, grid, final position and "
-      "the profile's exact peaks. Prints JSON; a failed check is one error line and exit 2");
-  cmd->add_option("csv", options.csv, "Trajectory CSV (takt sample)")->required();
-  cmd->add_option("--sidecar", options.sidecar, "Sidecar JSON (default: CSV.json when it exists)");
-  cmd->add_flag("--no-sidecar", options.no_sidecar, "Ignore the sidecar");
-  cmd->add_option("--velocity", options.velocity, "Velocity limit [unit/s]");
-  cmd->add_option("--acceleration", options.acceleration, "Acceleration limit [unit/s^2]");
-  cmd->add_option("--deceleration", options.deceleration, "Deceleration limit, a magnitude [unit/s^2]");
-  cmd->add_option("--jerk", options.jerk, "|jerk| limit [unit/s^3]");
-  return cmd;
-}
-
-int run_check(const CheckOptions& options) {
-  const std::filesystem::path csv(options.csv);
-  std::optional<TrajectoryManifest> manifest;
-  std::filesystem::path sidecar =
-      options.sidecar.empty() ? manifest_path(csv) : std::filesystem::path(options.sidecar);
-  if (!options.no_sidecar && (!options.sidecar.empty() || std::filesystem::exists(sidecar))) {
-    manifest = load_trajectory_manifest(sidecar);
-  }
-  TrajectoryLimits limits{options.velocity, options.acceleration, options.deceleration, options.jerk};
-  for (const auto& [name, value] : {std::pair{"--velocity", limits.velocity},
-                                    {"--acceleration", limits.acceleration},
-                                    {"--deceleration", limits.deceleration},
-                                    {"--jerk", limits.jerk}}) {
-    if (value && !(std::isfinite(*value) && *value > 0.0))
-      throw InputError(std::string(name) + " must be a finite number > 0 (got " + format_number(*value) +
-                       ")");
-  }
-  const TrajectoryCheck check = check_trajectory_csv(csv, manifest, limits);
-  nlohmann::ordered_json out;
-  out["file"] = options.csv;
-  out["ok"] = true;
-  out["sidecar"] = manifest ? nlohmann::ordered_json(sidecar.string()) : nlohmann::ordered_json(nullptr);
-  out["samples"] = check.samples;
-  out["travel_time"] = check.travel_time;
-  out["final_position"] = check.final_position;
-  out["peak_velocity"] = check.peak_velocity;
-  out["peak_acceleration"] = check.peak_acceleration;
-  out["peak_deceleration"] = check.peak_deceleration;
-  out["peak_jerk"] = check.peak_jerk;
-  out["checks"] = check.checks;
-  std::cout << out.dump(2) << '\n';
   return 0;
 }
 

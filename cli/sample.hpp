@@ -17,15 +17,4 @@ struct SampleOptions {
 CLI::App* add_sample(CLI::App& app, SampleOptions& options);
 int run_sample(const SampleOptions& options);
 
-struct CheckOptions {
-  std::string csv;
-  std::string sidecar;
-  bool no_sidecar = false;
-  std::optional<double> velocity, acceleration, deceleration, jerk;
-};
-
-/// `takt check FILE.csv [--sidecar FILE.csv.json] [--velocity V …]`: verifies an exported trajectory.
-CLI::App* add_check(CLI::App& app, CheckOptions& options);
-int run_check(const CheckOptions& options);
-
 }  // namespace takt::cli

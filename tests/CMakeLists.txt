@@ -47,6 +47,8 @@ add_executable(takt_tests
   coordinated/move_test.cpp
   coordinated/move_properties_test.cpp
   export/move_csv_test.cpp
+  export/knot_placement_test.cpp
+  export/knot_file_test.cpp
   spec/move_file_test.cpp
   spec/cell_file_test.cpp
   design/move_design_test.cpp
@@ -67,7 +69,7 @@ add_test(NAME cli.end_to_end
 
 # Every bad input file; exports a controller can trust (sidecar, takt check, SIGKILL mid-export);
 # same seed, same bytes.
-foreach(name bad_inputs exports determinism)
+foreach(name bad_inputs exports determinism knots)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
             DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh)

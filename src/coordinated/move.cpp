@@ -79,6 +79,7 @@ void synchronize_time(const MoveSpec& spec, Axes& axes) {
   for (const Axis a : kAllAxes) {
     if (axes[a]) slowest = std::max(slowest, axes[a]->profile.duration());
   }
+  if (spec.duration_multiple) slowest = rounded_up_duration(slowest, *spec.duration_multiple);
   for (const Axis a : kAllAxes) {
     if (axes[a]) axes[a]->profile = with_travel_time(axes[a]->profile, spec.axes[a]->limits, slowest);
   }
@@ -144,9 +145,11 @@ void synchronize_phase(const MoveSpec& spec, Axes& axes) {
   require_phase_compatible(spec, reference);
   const double d = std::abs(spec.target[reference] - spec.start[reference]);
   const Profile& ref = spec.axes[reference]->profile;
-  Profile s = limit_driven_profile(ref.kind(), d, path_limits(spec, reference));
+  const MotionLimits limits = path_limits(spec, reference);
+  Profile s = limit_driven_profile(ref.kind(), d, limits);
   if (const auto shaper = shaper_of(ref))
     s = Profile(ShapedProfile(std::make_shared<const Profile>(s), *shaper));
+  if (spec.duration_multiple) s = with_duration_multiple(s, limits, *spec.duration_multiple);
   for (const Axis a : kAllAxes) {
     if (!axes[a]) continue;
     axes[a]->profile = s;
@@ -171,6 +174,12 @@ Move::Move(const MoveSpec& spec)
   }
   if (sync_ == Sync::kTime) synchronize_time(spec, axes_);
   if (sync_ == Sync::kPhase) synchronize_phase(spec, axes_);
+  if (sync_ == Sync::kNone && spec.duration_multiple) {
+    for (const Axis a : kAllAxes) {
+      if (axes_[a])
+        axes_[a]->profile = with_duration_multiple(axes_[a]->profile, spec.axes[a]->limits, *spec.duration_multiple);
+    }
+  }
   for (const Axis a : kAllAxes) {
     if (const auto& m = axes_[a]) duration_ = std::max(duration_, m->start_time + m->profile.duration());
   }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "takt/error.hpp"
+#include "takt/version.hpp"
 #include "takt/io/toml_reader.hpp"
 
 namespace takt {
@@ -48,6 +49,7 @@ std::string format_trajectory_manifest(const TrajectoryManifest& m) {
   j["peak_acceleration"] = m.peak_acceleration;
   j["peak_deceleration"] = m.peak_deceleration;
   j["peak_jerk"] = m.peak_jerk ? Json(*m.peak_jerk) : Json(nullptr);
+  j["takt_version"] = version();
   return j.dump(2) + "\n";
 }
 

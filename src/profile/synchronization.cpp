@@ -1,6 +1,7 @@
 #include "takt/profile/synchronization.hpp"
 
 #include <boost/math/tools/roots.hpp>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -84,6 +85,19 @@ Profile with_travel_time(const Profile& profile, const std::optional<MotionLimit
     return with_velocity_for(profile, *limits, duration);
   }
   return time_scaled(profile, duration / profile.duration());
+}
+
+double rounded_up_duration(double duration, double multiple) {
+  if (!(std::isfinite(multiple) && multiple > 0.0))
+    throw InputError("duration_multiple must be a finite number > 0 (got " + format_number(multiple) + ")");
+  // ceil(T/S) may land one tick high when T/S rounds just above a whole number.
+  const double ticks = std::ceil(duration / multiple);
+  return (ticks - 1.0) * multiple >= duration ? (ticks - 1.0) * multiple : ticks * multiple;
+}
+
+Profile with_duration_multiple(const Profile& profile, const std::optional<MotionLimits>& limits,
+                               double multiple) {
+  return with_travel_time(profile, limits, rounded_up_duration(profile.duration(), multiple));
 }
 
 }  // namespace takt

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "takt/coordinated/wafer_extremes.hpp"
+#include "takt/version.hpp"
 
 namespace takt {
 namespace {
@@ -25,6 +26,7 @@ void add_run(nlohmann::ordered_json& out, long long evaluations, double wall_tim
   out["population"] = o.population;
   out["generations"] = o.generations;
   out["threads"] = o.threads;
+  out["takt_version"] = version();
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "takt/coordinated/move_metrics.hpp"
 #include "takt/metrics/profile_metrics.hpp"
+#include "takt/version.hpp"
 
 namespace takt {
 
@@ -79,6 +80,7 @@ nlohmann::ordered_json move_design_summary_json(const MoveDesign& d, const Optim
   out["population"] = o.population;
   out["generations"] = o.generations;
   out["threads"] = o.threads;
+  out["takt_version"] = version();
   return out;
 }
 
@@ -190,6 +192,7 @@ nlohmann::ordered_json design_summary_json(const DesignRun& run) {
   nlohmann::ordered_json summary;
   add_front(summary, run);
   add_settling(summary, run);
+  summary["takt_version"] = version();
   return summary;
 }
 

@@ -80,7 +80,8 @@ MoveSpec read_root(TomlReader& root) {
   spec.target = read_polar_point(root, "target");
   spec.wafer = read_slip_condition(root);
   spec.axes = read_axes(root, spec.start, spec.target);
-  root.reject_unknown("in a move file", {"kind", "sync", "start", "target", "wafer", "axis"});
+  spec.duration_multiple = read_duration_multiple(root);
+  root.reject_unknown("in a move file", {"kind", "sync", "duration_multiple", "start", "target", "wafer", "axis"});
   return spec;
 }
 
@@ -141,6 +142,7 @@ std::string format_move_spec(const MoveSpec& spec, std::string_view comment) {
   std::string out;
   if (!comment.empty()) out += "# " + std::string(comment) + "\n";
   out += "kind = \"move\"\nsync = \"" + std::string(name_of(kSyncs, spec.sync)) + "\"\n";
+  if (spec.duration_multiple) out += "duration_multiple = " + format_number(*spec.duration_multiple) + "\n";
   out += point_table("start", spec.start) + point_table("target", spec.target);
   out += "[wafer]\nfriction_coefficient = " + format_number(spec.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(spec.wafer.safety_factor) + "\n";

@@ -68,6 +68,7 @@ struct Placement {
     std::vector<std::string_view> out{"kind"};
     out.insert(out.end(), keys.begin(), keys.end());
     out.insert(out.end(), own.begin(), own.end());
+    out.push_back("duration_multiple");
     return out;
   }
 };
@@ -106,11 +107,25 @@ std::optional<InputShaper> read_shaper(TomlReader& root) {
 
 SpecifiedProfile build_base(TomlReader& root, const Placement& place);
 
+}  // namespace
+
+std::optional<double> read_duration_multiple(TomlReader& table) {
+  const std::optional<double> multiple = table.optional_number("duration_multiple");
+  if (multiple && !(*multiple > 0.0))
+    throw InputError(table.field("duration_multiple") + " must be > 0 [s] (got " + format_number(*multiple) +
+                     ")");
+  return multiple;
+}
+
+namespace {
+
 SpecifiedProfile build(TomlReader& root, const Placement& place) {
   const std::optional<InputShaper> shaper = read_shaper(root);
+  const std::optional<double> multiple = read_duration_multiple(root);
   SpecifiedProfile made = build_base(root, place);
   if (shaper)
     made.profile = Profile(ShapedProfile(std::make_shared<const Profile>(std::move(made.profile)), *shaper));
+  if (multiple) made.profile = with_duration_multiple(made.profile, made.limits, *multiple);
   return made;
 }
 
@@ -152,10 +167,12 @@ SpecifiedProfile build_base(TomlReader& root, const Placement& place) {
 
 }  // namespace
 
+SpecifiedProfile parse_specified_profile(std::string_view toml_text, std::string_view source) {
+  return read_toml(toml_text, source, [](TomlReader& root) { return build(root, {{"distance"}, std::nullopt}); });
+}
+
 Profile parse_profile_spec(std::string_view toml_text, std::string_view source) {
-  return read_toml(toml_text, source, [](TomlReader& root) {
-    return build(root, {{"distance"}, std::nullopt}).profile;
-  });
+  return parse_specified_profile(toml_text, source).profile;
 }
 
 SpecifiedProfile read_axis_profile(TomlReader& table, double distance) {

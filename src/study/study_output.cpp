@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "takt/report/table.hpp"
+#include "takt/version.hpp"
 
 namespace takt::study {
 namespace {
@@ -68,6 +69,7 @@ std::string summary_json(const StudySpec& spec, const std::vector<MoveStudy>& mo
   if (cell) summary["cell"] = cell_json(*cell);
   summary["seed"] = spec.optimizer.seed;
   summary["wall_time"] = wall_time;
+  summary["takt_version"] = version();
   return summary.dump(2) + "\n";
 }
 

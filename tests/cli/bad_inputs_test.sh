@@ -51,6 +51,8 @@ run() {
 for bad in "$DATA"/bad/*.toml; do
   run "$bad" "$work/sample.csv" "$TAKT" sample "$bad" --rate 1000 --out "$work/sample.csv"
   run "$bad" "$work/none" "$TAKT" evaluate "$bad"
+  # takt export reads profile and move files (a path file is refused before it is read).
+  [[ $(basename "$bad") == path_* ]] || run "$bad" "$work/knots.csv" "$TAKT" export "$bad" --format pvt --out "$work/knots.csv"
 done
 for bad in "$DATA"/bad/design/*.toml; do
   run "$bad" "$work/design" "$TAKT" design "$bad" --out "$work/design"

@@ -1,6 +1,6 @@
 """The include order of docs/architecture.md, checked on every #include of the code.
 
-A module may include itself, the shared top-level headers (takt/error.hpp, takt/choice.hpp) and the
+A module may include itself, the shared top-level headers (takt/error.hpp, takt/choice.hpp, takt/version.hpp) and the
 modules ranked above it; an include of a module ranked at or below it (other than itself), or of a
 module the order does not list, fails. python/ must include nothing from cli/.
 usage: python3 check_layers.py REPO_ROOT
@@ -9,7 +9,7 @@ import pathlib
 import re
 import sys
 
-SHARED = {"error.hpp", "choice.hpp"}
+SHARED = {"error.hpp", "choice.hpp", "version.hpp"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
 

@@ -63,6 +63,9 @@ struct MoveSpec {
   Sync sync = Sync::kTime;
   SlipCondition wafer;
   PerAxis<std::optional<AxisSpec>> axes;  ///< none for an axis that stands still
+  /// Round the synchronized travel time up to a whole multiple of this [s] (a controller's cycle);
+  /// with sync = "none" each axis' own travel time.
+  std::optional<double> duration_multiple;
 };
 
 /// Throws InputError naming start.*, target.* or wafer.* when a move's ends or wafer are invalid

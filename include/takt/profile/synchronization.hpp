@@ -23,6 +23,15 @@ namespace takt {
 [[nodiscard]] Profile with_travel_time(const Profile& profile, const std::optional<MotionLimits>& limits,
                                        double duration);
 
+/// The least whole multiple of `multiple` [s] that is not shorter than `duration` [s] (a duration that
+/// is a multiple to rounding stays as it is). Throws InputError unless `multiple` is finite and > 0.
+[[nodiscard]] double rounded_up_duration(double duration, double multiple);
+
+/// The profile slowed to the next whole multiple of `multiple` [s], as with_travel_time does, so that
+/// a controller with a fixed cycle ends exactly on a tick (the spec key `duration_multiple`).
+[[nodiscard]] Profile with_duration_multiple(const Profile& profile, const std::optional<MotionLimits>& limits,
+                                             double multiple);
+
 /// Is this a kind the time-optimal or trapezoid builder makes from limits alone?
 [[nodiscard]] inline bool limit_driven(ProfileKind kind) {
   return kind == ProfileKind::kTimeOptimal || kind == ProfileKind::kTrapezoid;

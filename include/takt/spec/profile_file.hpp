@@ -22,6 +22,9 @@ struct SpecifiedProfile {
 /// InputError whose message starts with `source` and names the key at fault.
 [[nodiscard]] Profile parse_profile_spec(std::string_view toml_text, std::string_view source);
 
+/// The same, with the limits a limit-driven kind was made under (what slowing it needs).
+[[nodiscard]] SpecifiedProfile parse_specified_profile(std::string_view toml_text, std::string_view source);
+
 /// The profile spec (TOML) of a Bezier profile: what `takt evaluate` and `takt sample` read back
 /// as the same profile (numbers written to round-trip exactly).
 [[nodiscard]] std::string format_profile_spec(const BezierProfile& profile, std::string_view comment = {});
@@ -46,6 +49,10 @@ struct SpecifiedProfile {
 /// The `limits` table of a table read for `kind` (velocity, acceleration, optional deceleration, and
 /// with_jerk: jerk, optional decel_jerk); InputError naming the key when it is missing or wrong.
 [[nodiscard]] MotionLimits read_limits(TomlReader& owner, std::string_view kind, bool with_jerk);
+
+/// The optional `duration_multiple` key [s] of a profile, axis or move table: the travel time rounded
+/// up to a whole multiple of it (docs/profile-spec.md). InputError naming the key unless it is > 0.
+[[nodiscard]] std::optional<double> read_duration_multiple(TomlReader& table);
 
 /// Reads and parses a profile spec file.
 [[nodiscard]] Profile load_profile_spec(const std::filesystem::path& path);
