@@ -1,10 +1,11 @@
 // Speed of the profile core: evaluation in and out of order, time-optimal construction, exact peak
-// jerk, whole-move sampling. Run: build/bench/takt_bench
+// jerk, whole-move sampling, a PVT export. Run: build/bench/takt_bench
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <vector>
 
+#include "takt/export/knot_table.hpp"
 #include "takt/metrics/ramp_extrema.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/profile/sampling.hpp"
@@ -92,4 +93,13 @@ void BM_SequentialAtWithoutHint(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SequentialAtWithoutHint);
+}  // namespace
+namespace {
+// A PVT table of the Table 9 profile at 1 µm: knot placement and its dense check (takt export's work).
+void BM_ExportPvtTable9(benchmark::State& state) {
+  const takt::KnotSource source = takt::knot_source(table9());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(takt::place_knots(source, {takt::KnotInterpolation::kCubicHermite, 1e-3}));
+}
+BENCHMARK(BM_ExportPvtTable9)->Unit(benchmark::kMicrosecond);
 }  // namespace

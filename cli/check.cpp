@@ -24,7 +24,8 @@ CLI::App* add_check(CLI::App& app, CheckOptions& options) {
       "as the controller does, at rest at both ends, the limits held between knots (jerk: within segments); "
       "with its sidecar also the SHA-256, knots, travel time, final positions, period grid and the peaks "
       "within the stated errors. Prints JSON; a failed check is one error line and exit 2");
-  cmd->add_option("csv", options.csv, "Trajectory CSV (takt sample) or knot file (takt export --format pvt|pvat)")
+  cmd->add_option("csv", options.csv,
+                  "Trajectory CSV (takt sample) or knot file (takt export --format pvt|pvat)")
       ->required();
   cmd->add_option("--sidecar", options.sidecar, "Sidecar JSON (default: CSV.json when it exists)");
   cmd->add_flag("--no-sidecar", options.no_sidecar, "Ignore the sidecar");

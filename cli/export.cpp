@@ -1,10 +1,10 @@
 #include "export.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <algorithm>
-#include <charconv>
 #include <map>
 
 #include "takt/choice.hpp"
@@ -55,8 +55,9 @@ bool is_multiple(double value, double base) {
 
 Controller controller_of(const ExportOptions& o) {
   const ExportFormat f = choose(kExportFormats, o.format, "--format");
-  Controller c{f, f == ExportFormat::kPvat ? KnotInterpolation::kQuinticHermite : KnotInterpolation::kCubicHermite,
-               o.period, std::nullopt, 1.0};
+  Controller c{
+      f, f == ExportFormat::kPvat ? KnotInterpolation::kQuinticHermite : KnotInterpolation::kCubicHermite,
+      o.period, std::nullopt, 1.0};
   if (o.period && !(std::isfinite(*o.period) && *o.period > 0.0))
     throw InputError("--period must be a finite number > 0 [s] (got " + format_number(*o.period) + ")");
   const auto controller_period = [&](double base, const char* what) {
@@ -80,8 +81,8 @@ Controller controller_of(const ExportOptions& o) {
 }
 
 // "N" for every lane, or "r=N,theta=M,…" per lane; InputError naming the option otherwise.
-std::map<std::string, std::string> lane_settings(const std::string& text, const std::vector<std::string>& lanes,
-                                                 const char* option) {
+std::map<std::string, std::string> lane_settings(const std::string& text,
+                                                 const std::vector<std::string>& lanes, const char* option) {
   std::map<std::string, std::string> out;
   if (text.find('=') == std::string::npos) {
     for (const std::string& lane : lanes) out[lane] = text;
@@ -92,7 +93,8 @@ std::map<std::string, std::string> lane_settings(const std::string& text, const 
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string item = text.substr(start, comma - start);
     const std::size_t eq = item.find('=');
-    if (eq == std::string::npos) throw InputError(std::string(option) + ": \"" + item + "\" is not AXIS=VALUE");
+    if (eq == std::string::npos)
+      throw InputError(std::string(option) + ": \"" + item + "\" is not AXIS=VALUE");
     const std::string lane = item.substr(0, eq);
     if (std::find(lanes.begin(), lanes.end(), lane) == lanes.end())
       throw InputError(std::string(option) + ": \"" + lane + "\" is not a moving axis of the spec");
@@ -117,14 +119,17 @@ std::vector<ControllerAxis> controller_axes(const ExportOptions& o, const Contro
       galil ? std::map<std::string, std::string>{{"position", "A"}, {"r", "A"}, {"theta", "B"}, {"z", "C"}}
             : std::map<std::string, std::string>{{"position", "X"}, {"r", "X"}, {"theta", "C"}, {"z", "Z"}};
   const std::string allowed = galil ? "ABCDEFGH" : "XYZABCUVW";
-  const auto letters = o.axes.empty() ? std::map<std::string, std::string>{} : lane_settings(o.axes, lanes, "--axes");
-  const auto counts = o.counts_per_unit.empty() ? std::map<std::string, std::string>{}
-                                                : lane_settings(o.counts_per_unit, lanes, "--counts-per-unit");
+  const auto letters =
+      o.axes.empty() ? std::map<std::string, std::string>{} : lane_settings(o.axes, lanes, "--axes");
+  const auto counts = o.counts_per_unit.empty()
+                          ? std::map<std::string, std::string>{}
+                          : lane_settings(o.counts_per_unit, lanes, "--counts-per-unit");
   std::vector<ControllerAxis> out;
   for (const std::string& lane : lanes) {
     ControllerAxis a{letters.contains(lane) ? letters.at(lane) : defaults.at(lane), 1.0};
     if (a.letter.size() != 1 || allowed.find(a.letter) == std::string::npos)
-      throw InputError("--axes: \"" + a.letter + "\" is not a " + o.format + " axis (one of " + allowed + ")");
+      throw InputError("--axes: \"" + a.letter + "\" is not a " + o.format + " axis (one of " + allowed +
+                       ")");
     if (!o.counts_per_unit.empty()) {
       if (!counts.contains(lane)) throw InputError("--counts-per-unit: no value for " + lane);
       a.counts_per_unit = counts_of(counts.at(lane));
@@ -146,7 +151,8 @@ Exported exported_motion(const std::string& path, const std::optional<double>& p
   if (is_move_text(text)) {
     MoveSpec spec = parse_move_spec(text, path);
     if (period && spec.duration_multiple && !is_multiple(*spec.duration_multiple, *period))
-      throw InputError("--period " + format_number(*period) + " s does not divide the move's duration_multiple " +
+      throw InputError("--period " + format_number(*period) +
+                       " s does not divide the move's duration_multiple " +
                        format_number(*spec.duration_multiple) + " s");
     if (period && !spec.duration_multiple) spec.duration_multiple = period;
     return {"move", knot_source(make_move(spec, path))};
@@ -156,14 +162,17 @@ Exported exported_motion(const std::string& path, const std::optional<double>& p
   return {std::string(to_string(made.profile.kind())), knot_source(made.profile)};
 }
 
-KnotManifest manifest_of(const ExportOptions& o, const Controller& c, const Exported& e, const PlacedKnots& placed,
-                         const std::vector<ControllerAxis>& axes, const std::string& text) {
+KnotManifest manifest_of(const ExportOptions& o, const Controller& c, const Exported& e,
+                         const PlacedKnots& placed, const std::vector<ControllerAxis>& axes,
+                         const std::string& text) {
   const bool counted = !o.counts_per_unit.empty();
   KnotManifest m{.file = std::filesystem::path(o.out).filename().string(),
                  .export_format = o.format,
                  .kind = e.kind,
                  .interpolation = c.interpolation,
-                 .unit = counted ? "counts" : e.kind == "move" ? "mm (r, z), rad (theta)" : o.unit,
+                 .unit = counted            ? "counts"
+                         : e.kind == "move" ? "mm (r, z), rad (theta)"
+                                            : o.unit,
                  .time_base = c.time_base,
                  .knots = (long long)placed.table.knots(),
                  .travel_time = placed.table.times.back(),
@@ -210,7 +219,8 @@ CLI::App* add_export(CLI::App& app, ExportOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "export",
       "Write a profile or a move as a controller's knot table or program (docs/export.md): pvt "
-      "(t,position,velocity; cubic between knots), pvat (with acceleration; quintic), galil (a DMC program of "
+      "(t,position,velocity; cubic between knots), pvat (with acceleration; quintic), galil (a DMC program "
+      "of "
       "PV segments) or pmac (a PVT motion program). Knots are placed so that the controller's interpolation "
       "stays within --tolerance of the exact profile in position and within its peaks in velocity and "
       "acceleration. Also writes FILE.json (format takt-knots-1) for `takt check`");
@@ -220,13 +230,15 @@ CLI::App* add_export(CLI::App& app, ExportOptions& options) {
   cmd->add_option("--tolerance", options.tolerance,
                   "Largest position error of the interpolation [unit; for a move: mm on the wafer centre]")
       ->default_val(kDefaultTolerance);
-  cmd->add_option("--period", options.period,
-                  "Make every knot interval a whole number of this [s] (the motion is first slowed to a whole "
-                  "number of them); galil: a multiple of 2/1024 s (default), pmac: of 1 ms (default)");
+  cmd->add_option(
+      "--period", options.period,
+      "Make every knot interval a whole number of this [s] (the motion is first slowed to a whole "
+      "number of them); galil: a multiple of 2/1024 s (default), pmac: of 1 ms (default)");
   cmd->add_option("--counts-per-unit", options.counts_per_unit,
                   "Encoder counts per unit, N or per axis r=N,theta=M,z=K (required for galil and pmac)");
-  cmd->add_option("--axes", options.axes,
-                  "Controller axes, e.g. r=A,theta=B,z=C (galil default; pmac: r=X,theta=C,z=Z; a profile: A or X)");
+  cmd->add_option(
+      "--axes", options.axes,
+      "Controller axes, e.g. r=A,theta=B,z=C (galil default; pmac: r=X,theta=C,z=Z; a profile: A or X)");
   cmd->add_option("--unit", options.unit, "The profile's unit, as the sidecar states it")->default_val("mm");
   return cmd;
 }
@@ -237,7 +249,8 @@ int run_export(const ExportOptions& options) {
   std::vector<std::string> lanes;
   for (const KnotLane& lane : exported.source.lanes) lanes.push_back(lane.name);
   ExportOptions o = options;
-  if (o.axes.find('=') == std::string::npos && !o.axes.empty() && lanes.size() == 1) o.axes = lanes[0] + "=" + o.axes;
+  if (o.axes.find('=') == std::string::npos && !o.axes.empty() && lanes.size() == 1)
+    o.axes = lanes[0] + "=" + o.axes;
   const std::vector<ControllerAxis> axes = controller_axes(o, controller, lanes);
   const PlacedKnots placed = place_knots(exported.source, {controller.interpolation, options.tolerance,
                                                            controller.period, controller.max_interval});

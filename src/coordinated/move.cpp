@@ -177,7 +177,8 @@ Move::Move(const MoveSpec& spec)
   if (sync_ == Sync::kNone && spec.duration_multiple) {
     for (const Axis a : kAllAxes) {
       if (axes_[a])
-        axes_[a]->profile = with_duration_multiple(axes_[a]->profile, spec.axes[a]->limits, *spec.duration_multiple);
+        axes_[a]->profile =
+            with_duration_multiple(axes_[a]->profile, spec.axes[a]->limits, *spec.duration_multiple);
     }
   }
   for (const Axis a : kAllAxes) {

@@ -16,7 +16,8 @@ constexpr double kWholeTolerance = 1e-6;
 long long whole(double value, const std::string& what) {
   const double r = std::round(value);
   if (std::abs(value - r) > kWholeTolerance)
-    throw InputError("--period: a segment of " + format_number(value) + " " + what + " is not a whole number");
+    throw InputError("--period: a segment of " + format_number(value) + " " + what +
+                     " is not a whole number");
   return (long long)r;
 }
 
@@ -39,7 +40,8 @@ std::string fixed(double value) {
 
 }  // namespace
 
-std::string galil_program(const KnotFile& file, std::span<const ControllerAxis> axes, std::string_view comment) {
+std::string galil_program(const KnotFile& file, std::span<const ControllerAxis> axes,
+                          std::string_view comment) {
   const KnotTable& t = file.table;
   const long long segments = (long long)t.knots() - 1;
   if (segments + 1 > kGalilBufferSegments)
@@ -59,8 +61,8 @@ std::string galil_program(const KnotFile& file, std::span<const ControllerAxis> 
                          " samples is outside the even 2 to 2048 takt writes");
       const long long counts = std::llround(t.lanes[l][i].position * axis.counts_per_unit);
       const long long speed = std::llround(t.lanes[l][i].velocity * axis.counts_per_unit);
-      out += "PV" + axis.letter + "=" + std::to_string(counts - previous) + "," + std::to_string(speed) + "," +
-             std::to_string(samples) + "\n";
+      out += "PV" + axis.letter + "=" + std::to_string(counts - previous) + "," + std::to_string(speed) +
+             "," + std::to_string(samples) + "\n";
       previous = counts;
     }
     out += "PV" + axis.letter + "=0,0,0\n";
@@ -68,7 +70,8 @@ std::string galil_program(const KnotFile& file, std::span<const ControllerAxis> 
   return out + "BT" + letters + "\nEN\n";
 }
 
-std::string pmac_program(const KnotFile& file, std::span<const ControllerAxis> axes, std::string_view comment) {
+std::string pmac_program(const KnotFile& file, std::span<const ControllerAxis> axes,
+                         std::string_view comment) {
   const KnotTable& t = file.table;
   std::string out = comment_lines(comment, ";") + "CLOSE\nOPEN PROG 1 CLEAR\nABS\n";
   long long segment_ms = -1;

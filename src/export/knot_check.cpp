@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "takt/error.hpp"
-#include "takt/io/toml_reader.hpp"
 #include "takt/io/sha256.hpp"
+#include "takt/io/toml_reader.hpp"
 
 namespace takt {
 namespace {
@@ -41,7 +41,8 @@ class Checker {
 
   void check_times() {
     const auto& times = file_.table.times;
-    if (times.size() < 2) fail("a knot file needs at least 2 knots (has " + std::to_string(times.size()) + ")");
+    if (times.size() < 2)
+      fail("a knot file needs at least 2 knots (has " + std::to_string(times.size()) + ")");
     if (times[0] != 0.0) fail("line 2: t must start at 0 (got " + format_number(times[0]) + ")");
     for (std::size_t i = 1; i < times.size(); ++i) {
       if (!(times[i] > times[i - 1]))
@@ -56,7 +57,8 @@ class Checker {
       KnotLaneCheck lane{.name = file_.lane_names[l], .final_position = t.lanes[l].back().position};
       for (std::size_t i = 0; i + 1 < t.knots(); ++i) {
         const SegmentExtremes e = segment_extremes(t.segment(l, i));
-        lane.peak_velocity = std::max({lane.peak_velocity, std::abs(e.min_velocity), std::abs(e.max_velocity)});
+        lane.peak_velocity =
+            std::max({lane.peak_velocity, std::abs(e.min_velocity), std::abs(e.max_velocity)});
         lane.peak_acceleration = std::max(lane.peak_acceleration, e.max_acceleration);
         lane.peak_deceleration = std::max(lane.peak_deceleration, -e.min_acceleration);
         lane.peak_jerk = std::max(lane.peak_jerk, e.max_abs_jerk);
@@ -85,8 +87,8 @@ class Checker {
     for (const KnotLaneCheck& lane : out_.lanes) {
       const auto over = [&](const char* option, const std::optional<double>& limit, double value) {
         if (limit && value > *limit * (1.0 + kRelativeSlack))
-          fail(lane.name + ": the interpolated " + std::string(option + 2) + " reaches " + format_number(value) +
-               ", over " + option + " " + format_number(*limit));
+          fail(lane.name + ": the interpolated " + std::string(option + 2) + " reaches " +
+               format_number(value) + ", over " + option + " " + format_number(*limit));
       };
       over("--velocity", limits.velocity, lane.peak_velocity);
       over("--acceleration", limits.acceleration, lane.peak_acceleration);
@@ -106,10 +108,11 @@ class Checker {
 
 void Checker::check_sidecar(const KnotManifest& m) {
   if (m.interpolation != out_.interpolation)
-    fail("the sidecar says " + std::string(name_of(kKnotInterpolations, m.interpolation)) + ", the columns are " +
-         std::string(name_of(kKnotInterpolations, out_.interpolation)));
+    fail("the sidecar says " + std::string(name_of(kKnotInterpolations, m.interpolation)) +
+         ", the columns are " + std::string(name_of(kKnotInterpolations, out_.interpolation)));
   if (m.knots != out_.knots)
-    fail("the sidecar says " + std::to_string(m.knots) + " knots, the file has " + std::to_string(out_.knots));
+    fail("the sidecar says " + std::to_string(m.knots) + " knots, the file has " +
+         std::to_string(out_.knots));
   if (std::abs(m.travel_time - out_.travel_time) > slack(m.travel_time))
     fail("the last t is " + format_number(out_.travel_time) + ", the sidecar's travel_time " +
          format_number(m.travel_time));
@@ -139,7 +142,8 @@ void Checker::check_sidecar(const KnotManifest& m) {
              format_number(*m.period) + " s");
     }
   }
-  out_.checks.emplace_back("sidecar: knots, travel time, final positions, period, peaks within the stated errors");
+  out_.checks.emplace_back(
+      "sidecar: knots, travel time, final positions, period, peaks within the stated errors");
 }
 
 }  // namespace
@@ -151,7 +155,8 @@ KnotCheck check_knot_file(const std::filesystem::path& file, const std::optional
     Sha256 hash;
     hash.update(text);
     if (hash.hex_digest() != manifest->sha256)
-      throw InputError(file.string() + ": the SHA-256 differs from the sidecar's (the file was changed or cut)");
+      throw InputError(file.string() +
+                       ": the SHA-256 differs from the sidecar's (the file was changed or cut)");
   }
   const KnotFile parsed = parse_knot_csv(text, file.string());
   KnotCheck check = Checker(file.string(), parsed).run(manifest, limits);

@@ -22,7 +22,8 @@ std::vector<std::string> split(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    out.emplace_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    out.emplace_back(
+        line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
     if (comma == std::string_view::npos) return out;
     start = comma + 1;
   }
@@ -31,7 +32,8 @@ std::vector<std::string> split(std::string_view line) {
 // The lanes a header names, and whether it carries accelerations; empty when it is no knot header.
 std::pair<std::vector<std::string>, KnotInterpolation> read_header(std::string_view header) {
   const std::vector<std::string> cells = split(header);
-  for (const KnotInterpolation interpolation : {KnotInterpolation::kCubicHermite, KnotInterpolation::kQuinticHermite}) {
+  for (const KnotInterpolation interpolation :
+       {KnotInterpolation::kCubicHermite, KnotInterpolation::kQuinticHermite}) {
     const std::size_t group = interpolation == KnotInterpolation::kCubicHermite ? 2 : 3;
     if (cells.size() < 1 + group || cells[0] != "t" || (cells.size() - 1) % group != 0) continue;
     std::vector<std::string> lanes;
@@ -45,13 +47,15 @@ double parse_cell(const std::string& cell, std::string_view name, long long line
   double v = 0.0;
   const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
   if (ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v))
-    throw InputError(std::string(name) + ":" + std::to_string(line) + ": \"" + cell + "\" is not a finite number");
+    throw InputError(std::string(name) + ":" + std::to_string(line) + ": \"" + cell +
+                     "\" is not a finite number");
   return v;
 }
 
 }  // namespace
 
-std::vector<std::string> knot_columns(std::span<const std::string> lane_names, KnotInterpolation interpolation) {
+std::vector<std::string> knot_columns(std::span<const std::string> lane_names,
+                                      KnotInterpolation interpolation) {
   std::vector<std::string> out{"t"};
   for (const std::string& lane : lane_names) {
     out.push_back(lane);
@@ -87,10 +91,12 @@ std::string format_knot_csv(const KnotFile& file, std::span<const double> scale)
 KnotFile parse_knot_csv(std::string_view text, std::string_view name) {
   std::istringstream in{std::string(text)};
   std::string line;
-  if (!std::getline(in, line)) throw InputError(std::string(name) + ":1: empty file (a knot header is required)");
+  if (!std::getline(in, line))
+    throw InputError(std::string(name) + ":1: empty file (a knot header is required)");
   auto [lanes, interpolation] = read_header(line);
   if (lanes.empty())
-    throw InputError(std::string(name) + ":1: not a knot file header (t,position,velocity[,acceleration] or " +
+    throw InputError(std::string(name) +
+                     ":1: not a knot file header (t,position,velocity[,acceleration] or " +
                      "t,r,r_velocity,…): \"" + line + "\"");
   KnotFile file{lanes, {interpolation, {}, std::vector<std::vector<State>>(lanes.size())}};
   const std::size_t width = knot_columns(lanes, interpolation).size();
@@ -98,8 +104,8 @@ KnotFile parse_knot_csv(std::string_view text, std::string_view name) {
   for (long long number = 2; std::getline(in, line); ++number) {
     const std::vector<std::string> cells = split(line);
     if (cells.size() != width)
-      throw InputError(std::string(name) + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) +
-                       " columns, the header has " + std::to_string(width));
+      throw InputError(std::string(name) + ":" + std::to_string(number) + ": " +
+                       std::to_string(cells.size()) + " columns, the header has " + std::to_string(width));
     file.table.times.push_back(parse_cell(cells[0], name, number));
     std::size_t c = 1;
     for (auto& lane : file.table.lanes) {

@@ -64,7 +64,9 @@ std::vector<std::string> lane_names(const Json& root, std::string_view source) {
 
 KnotLaneFigures read_lane(const Json& root, const std::string& name, bool single, std::string_view source) {
   KnotLaneFigures l{.name = name};
-  auto number = [&](const char* key) { return number_of(lane_value(root, key, name, single, source), key, source); };
+  auto number = [&](const char* key) {
+    return number_of(lane_value(root, key, name, single, source), key, source);
+  };
   auto optional = [&](const char* key) -> std::optional<double> {
     const Json& j = lane_value(root, key, name, single, source);
     if (j.is_null()) return std::nullopt;
@@ -91,7 +93,8 @@ std::string format_knot_manifest(const KnotManifest& m) {
   j["kind"] = m.kind;
   j["interpolation"] = std::string(name_of(kKnotInterpolations, m.interpolation));
   j["unit"] = m.unit;
-  j["counts_per_unit"] = per_lane(m, [](const KnotLaneFigures& l) { return optional_number(l.counts_per_unit); });
+  j["counts_per_unit"] =
+      per_lane(m, [](const KnotLaneFigures& l) { return optional_number(l.counts_per_unit); });
   j["time_base"] = m.time_base;
   j["period"] = optional_number(m.period);
   j["knots"] = m.knots;
@@ -100,9 +103,11 @@ std::string format_knot_manifest(const KnotManifest& m) {
   j["final_position"] = per_lane(m, [](const KnotLaneFigures& l) { return Json(l.final_position); });
   j["max_position_error"] = m.max_position_error;
   if (m.lanes.size() > 1 || m.lanes[0].name != "position")
-    j["axis_position_error"] = per_lane(m, [](const KnotLaneFigures& l) { return Json(l.max_position_error); });
+    j["axis_position_error"] =
+        per_lane(m, [](const KnotLaneFigures& l) { return Json(l.max_position_error); });
   j["max_velocity_error"] = per_lane(m, [](const KnotLaneFigures& l) { return Json(l.max_velocity_error); });
-  j["max_acceleration_error"] = per_lane(m, [](const KnotLaneFigures& l) { return Json(l.max_acceleration_error); });
+  j["max_acceleration_error"] =
+      per_lane(m, [](const KnotLaneFigures& l) { return Json(l.max_acceleration_error); });
   j["peak_velocity"] = per_lane(m, [](const KnotLaneFigures& l) { return Json(l.peak_velocity); });
   j["peak_acceleration"] = per_lane(m, [](const KnotLaneFigures& l) { return Json(l.peak_acceleration); });
   j["peak_deceleration"] = per_lane(m, [](const KnotLaneFigures& l) { return Json(l.peak_deceleration); });

@@ -41,7 +41,11 @@ bool within(double lo, double hi, double min, double max, double share) {
 class Placer {
  public:
   Placer(const KnotSource& source, const KnotRequest& request)
-      : source_(source), request_(request), lanes_(source.lanes.size()), exact_(lanes_), interpolated_(lanes_) {
+      : source_(source),
+        request_(request),
+        lanes_(source.lanes.size()),
+        exact_(lanes_),
+        interpolated_(lanes_) {
     if (request.period) ticks_ = std::llround(source.duration / *request.period);
   }
 
@@ -74,17 +78,20 @@ class Placer {
   bool passes(double t0, const std::vector<State>& a, double t1, const std::vector<State>& b) {
     const double h = t1 - t0;
     segments_.resize(lanes_);
-    for (std::size_t l = 0; l < lanes_; ++l) segments_[l] = hermite_segment(request_.interpolation, a[l], b[l], h);
+    for (std::size_t l = 0; l < lanes_; ++l)
+      segments_[l] = hermite_segment(request_.interpolation, a[l], b[l], h);
     for (int k = 1; k < kPlacementPoints; ++k) {
       const double tau = h * k / kPlacementPoints;
       source_.exact(t0 + tau, exact_);
       for (std::size_t l = 0; l < lanes_; ++l) interpolated_[l] = segments_[l].at(tau);
-      if (!(source_.position_error(exact_, interpolated_) <= kPlacementMargin * request_.tolerance)) return false;
+      if (!(source_.position_error(exact_, interpolated_) <= kPlacementMargin * request_.tolerance))
+        return false;
     }
     for (std::size_t l = 0; l < lanes_; ++l) {
       const SegmentExtremes e = segment_extremes(segments_[l]);
       const KnotLane& lane = source_.lanes[l];
-      if (!within(e.min_velocity, e.max_velocity, lane.min_velocity, lane.max_velocity, kVelocitySlack)) return false;
+      if (!within(e.min_velocity, e.max_velocity, lane.min_velocity, lane.max_velocity, kVelocitySlack))
+        return false;
       if (!within(e.min_acceleration, e.max_acceleration, lane.min_acceleration, lane.max_acceleration,
                   kAccelerationSlack))
         return false;
@@ -121,11 +128,12 @@ class Placer {
     }
     const bool grid = bool(request_.period);
     const bool cubic = request_.interpolation == KnotInterpolation::kCubicHermite;
-    throw InputError(std::string(grid ? "--period" : "--tolerance") + ": no knot interval after t = " +
-                     format_number(t) + " s keeps the interpolation within the tolerance and the profile's peaks" +
-                     (grid && cubic ? " (a cubic cannot follow a step in jerk between ticks: export as pvat, or "
-                                      "without --period)"
-                                    : ""));
+    throw InputError(
+        std::string(grid ? "--period" : "--tolerance") + ": no knot interval after t = " + format_number(t) +
+        " s keeps the interpolation within the tolerance and the profile's peaks" +
+        (grid && cubic ? " (a cubic cannot follow a step in jerk between ticks: export as pvat, or "
+                         "without --period)"
+                       : ""));
   }
 
   bool passes_to(double t0, const std::vector<State>& a, double t1, std::vector<State>& b) {
@@ -163,7 +171,8 @@ class Placer {
   std::optional<double> longest_in_ticks(const Knot& from, double limit_time, std::vector<State>& to) {
     const double t = from.time;
     const long long at = std::llround(t / *request_.period);
-    const long long limit = std::min(ticks_ - at, (long long)std::floor(limit_time / *request_.period + 1e-9));
+    const long long limit =
+        std::min(ticks_ - at, (long long)std::floor(limit_time / *request_.period + 1e-9));
     if (limit < 1) return std::nullopt;
     if (passes_to(t, from.states, tick_time(at + limit), to)) return tick_time(at + limit);
     long long hi = limit;
@@ -196,10 +205,12 @@ class Placer {
 
 void validate(const KnotSource& source, const KnotRequest& request) {
   if (request.interpolation == KnotInterpolation::kQuinticHermite && source.acceleration_steps)
-    throw InputError("--format: the acceleration steps (a trapezoid) and a PVAT table holds one acceleration "
-                     "per knot; export it as pvt");
+    throw InputError(
+        "--format: the acceleration steps (a trapezoid) and a PVAT table holds one acceleration "
+        "per knot; export it as pvt");
   if (!(std::isfinite(request.tolerance) && request.tolerance > 0.0))
-    throw InputError("--tolerance must be a finite number > 0 (got " + format_number(request.tolerance) + ")");
+    throw InputError("--tolerance must be a finite number > 0 (got " + format_number(request.tolerance) +
+                     ")");
   if (!request.period) return;
   const double p = *request.period;
   if (!(std::isfinite(p) && p > 0.0))
@@ -224,8 +235,10 @@ KnotErrors knot_errors(const KnotSource& source, const KnotTable& table) {
       source.exact(t0 + tau, exact);
       for (std::size_t l = 0; l < lanes; ++l) {
         interpolated[l] = table.segment(l, i).at(tau);
-        e.lane_position[l] = std::max(e.lane_position[l], std::abs(interpolated[l].position - exact[l].position));
-        e.lane_velocity[l] = std::max(e.lane_velocity[l], std::abs(interpolated[l].velocity - exact[l].velocity));
+        e.lane_position[l] =
+            std::max(e.lane_position[l], std::abs(interpolated[l].position - exact[l].position));
+        e.lane_velocity[l] =
+            std::max(e.lane_velocity[l], std::abs(interpolated[l].velocity - exact[l].velocity));
         e.lane_acceleration[l] =
             std::max(e.lane_acceleration[l], std::abs(interpolated[l].acceleration - exact[l].acceleration));
       }
@@ -238,8 +251,8 @@ KnotErrors knot_errors(const KnotSource& source, const KnotTable& table) {
     const KnotLane& lane = source.lanes[l];
     for (std::size_t i = 0; i + 1 < table.knots(); ++i) {
       const SegmentExtremes x = segment_extremes(table.segment(l, i));
-      e.lane_velocity[l] =
-          std::max({e.lane_velocity[l], x.max_velocity - lane.max_velocity, lane.min_velocity - x.min_velocity});
+      e.lane_velocity[l] = std::max(
+          {e.lane_velocity[l], x.max_velocity - lane.max_velocity, lane.min_velocity - x.min_velocity});
       e.lane_acceleration[l] = std::max({e.lane_acceleration[l], x.max_acceleration - lane.max_acceleration,
                                          lane.min_acceleration - x.min_acceleration});
     }
@@ -253,8 +266,9 @@ PlacedKnots place_knots(const KnotSource& source, const KnotRequest& request) {
   KnotTable table = placer.place();
   KnotErrors errors = knot_errors(source, table);
   if (errors.position > request.tolerance)
-    throw InputError("--tolerance: the dense check finds a position error of " + format_number(errors.position) +
-                     " above the tolerance " + format_number(request.tolerance));
+    throw InputError("--tolerance: the dense check finds a position error of " +
+                     format_number(errors.position) + " above the tolerance " +
+                     format_number(request.tolerance));
   return {std::move(table), std::move(errors)};
 }
 

@@ -47,7 +47,7 @@ KnotLane lane_of(std::string name, const Profile& p, double scale) {
   const ProfileMetrics m = compute_metrics(p);
   const double v = scale * m.peak_velocity;
   const double accel = scale * m.peak_acceleration, decel = -scale * m.peak_deceleration;
-  return {std::move(name), std::min(0.0, v),           std::max(0.0, v),
+  return {std::move(name),        std::min(0.0, v),       std::max(0.0, v),
           std::min(accel, decel), std::max(accel, decel), std::abs(scale) * m.peak_jerk};
 }
 

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "takt/error.hpp"
-#include "takt/version.hpp"
 #include "takt/io/toml_reader.hpp"
+#include "takt/version.hpp"
 
 namespace takt {
 namespace {

@@ -81,7 +81,8 @@ MoveSpec read_root(TomlReader& root) {
   spec.wafer = read_slip_condition(root);
   spec.axes = read_axes(root, spec.start, spec.target);
   spec.duration_multiple = read_duration_multiple(root);
-  root.reject_unknown("in a move file", {"kind", "sync", "duration_multiple", "start", "target", "wafer", "axis"});
+  root.reject_unknown("in a move file",
+                      {"kind", "sync", "duration_multiple", "start", "target", "wafer", "axis"});
   return spec;
 }
 

@@ -168,7 +168,9 @@ SpecifiedProfile build_base(TomlReader& root, const Placement& place) {
 }  // namespace
 
 SpecifiedProfile parse_specified_profile(std::string_view toml_text, std::string_view source) {
-  return read_toml(toml_text, source, [](TomlReader& root) { return build(root, {{"distance"}, std::nullopt}); });
+  return read_toml(toml_text, source, [](TomlReader& root) {
+    return build(root, {{"distance"}, std::nullopt});
+  });
 }
 
 Profile parse_profile_spec(std::string_view toml_text, std::string_view source) {

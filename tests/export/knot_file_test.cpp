@@ -2,6 +2,8 @@
 // parses with a small grammar, its segment counts add up to the distance in counts and its times are
 // even samples in range; a PMAC program parses and ends at the distance; the check refuses a
 // tampered knot, a cut file and a wrong checksum, and holds the limits between knots.
+#include "takt/export/knot_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +15,6 @@
 #include "support/input_error.hpp"
 #include "takt/export/controller_program.hpp"
 #include "takt/export/knot_check.hpp"
-#include "takt/export/knot_file.hpp"
 #include "takt/export/knot_manifest.hpp"
 #include "takt/io/sha256.hpp"
 #include "takt/profile/profile.hpp"
@@ -25,7 +26,8 @@ namespace {
 constexpr double kCountsPerMm = 1000.0;
 
 Profile table9() {
-  return Profile(BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
+  return Profile(
+      BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
 }
 
 KnotFile table9_knots(KnotInterpolation kind, std::optional<double> period = std::nullopt) {
@@ -38,8 +40,9 @@ TEST(KnotFile, ReadsBackExactly) {
     const KnotFile file = table9_knots(kind);
     const double one = 1.0;
     const std::string text = format_knot_csv(file, std::span(&one, 1));
-    EXPECT_TRUE(text.starts_with(kind == KnotInterpolation::kCubicHermite ? "t,position,velocity\n"
-                                                                          : "t,position,velocity,acceleration\n"));
+    EXPECT_TRUE(text.starts_with(kind == KnotInterpolation::kCubicHermite
+                                     ? "t,position,velocity\n"
+                                     : "t,position,velocity,acceleration\n"));
     const KnotFile back = parse_knot_csv(text, "x.csv");
     EXPECT_EQ(back.table.interpolation, kind);
     EXPECT_EQ(back.table.times, file.table.times);
@@ -97,7 +100,8 @@ TEST(GalilProgram, MoreSegmentsThanABufferIsAnError) {
     file.table.lanes[0].push_back({double(i), i == 0 || i == 300 ? 0.0 : 500.0, 0.0, 0.0});
   }
   const ControllerAxis axis{"A", kCountsPerMm};
-  test::expect_input_error([&] { (void)galil_program(file, std::span(&axis, 1), ""); }, {"--tolerance", "255"});
+  test::expect_input_error([&] { (void)galil_program(file, std::span(&axis, 1), ""); },
+                           {"--tolerance", "255"});
 }
 
 TEST(PmacProgram, ParsesAndEndsAtTheDistance) {
@@ -137,12 +141,21 @@ class KnotCheckFiles : public ::testing::Test {
     write(text_);
     Sha256 hash;
     hash.update(text_);
-    manifest_ = KnotManifest{.file = "k.csv", .export_format = "pvt", .kind = "bezier", .unit = "mm",
-                             .knots = (long long)knots.table.knots(), .travel_time = knots.table.times.back(),
-                             .tolerance = 1e-3, .sha256 = hash.hex_digest()};
-    manifest_.lanes.push_back({.name = "position", .final_position = 680.0, .max_velocity_error = 1.0,
-                               .max_acceleration_error = 100.0, .peak_velocity = 748.9721,
-                               .peak_acceleration = 1926.36, .peak_deceleration = 1574.77});
+    manifest_ = KnotManifest{.file = "k.csv",
+                             .export_format = "pvt",
+                             .kind = "bezier",
+                             .unit = "mm",
+                             .knots = (long long)knots.table.knots(),
+                             .travel_time = knots.table.times.back(),
+                             .tolerance = 1e-3,
+                             .sha256 = hash.hex_digest()};
+    manifest_.lanes.push_back({.name = "position",
+                               .final_position = 680.0,
+                               .max_velocity_error = 1.0,
+                               .max_acceleration_error = 100.0,
+                               .peak_velocity = 748.9721,
+                               .peak_acceleration = 1926.36,
+                               .peak_deceleration = 1574.77});
   }
   void write(const std::string& text) const { std::ofstream(file_, std::ios::binary) << text; }
   std::filesystem::path dir_, file_;
@@ -180,10 +193,12 @@ TEST_F(KnotCheckFiles, HoldsTheLimitsBetweenKnotsNotOnlyAtThem) {
   // A limit between the knots' largest velocity and the interpolation's peak fails.
   const double limit = 0.5 * (at_knots + check.lanes[0].peak_velocity);
   if (check.lanes[0].peak_velocity > at_knots * (1 + 1e-12))
-    test::expect_input_error([&] { (void)check_knot_file(file_, std::nullopt, {.velocity = limit}); }, {"--velocity"});
+    test::expect_input_error([&] { (void)check_knot_file(file_, std::nullopt, {.velocity = limit}); },
+                             {"--velocity"});
   test::expect_input_error([&] { (void)check_knot_file(file_, std::nullopt, {.acceleration = 1000.0}); },
                            {"--acceleration"});
-  EXPECT_NO_THROW((void)check_knot_file(file_, std::nullopt, {.acceleration = 2000.0, .deceleration = 1600.0}));
+  EXPECT_NO_THROW(
+      (void)check_knot_file(file_, std::nullopt, {.acceleration = 2000.0, .deceleration = 1600.0}));
 }
 
 }  // namespace

@@ -20,12 +20,17 @@ namespace {
 
 constexpr int kDensePoints = 100;  // per interval, in the independent re-interpolation
 
-Profile table5() { return Profile(BezierProfile(680.0, 647.8219, {3, 1.0469, {0.4032}})); }
+Profile table5() {
+  return Profile(BezierProfile(680.0, 647.8219, {3, 1.0469, {0.4032}}));
+}
 Profile table9() {
-  return Profile(BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
+  return Profile(
+      BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
 }
 const MotionLimits kLimits{800.0, 1709.0, 1689.0, 20000.0, 20000.0};
-Profile time_optimal() { return limit_driven_profile(ProfileKind::kTimeOptimal, 680.0, kLimits); }
+Profile time_optimal() {
+  return limit_driven_profile(ProfileKind::kTimeOptimal, 680.0, kLimits);
+}
 
 // The controller's interpolant at s ∈ [0, 1] of an interval of length h, by the Hermite basis
 // functions (cubic: h00, h10, h01, h11; quintic: the six of position, velocity, acceleration).
@@ -37,7 +42,8 @@ State hermite(KnotInterpolation kind, const State& a, const State& b, double h, 
     const double e00 = 12 * s - 6, e10 = 6 * s - 4, e01 = -e00, e11 = 6 * s - 2;
     return {h00 * a.position + h * h10 * a.velocity + h01 * b.position + h * h11 * b.velocity,
             (d00 * a.position + h * d10 * a.velocity + d01 * b.position + h * d11 * b.velocity) / h,
-            (e00 * a.position + h * e10 * a.velocity + e01 * b.position + h * e11 * b.velocity) / (h * h), 0.0};
+            (e00 * a.position + h * e10 * a.velocity + e01 * b.position + h * e11 * b.velocity) / (h * h),
+            0.0};
   }
   const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
   const double p0 = 1 - 10 * s3 + 15 * s4 - 6 * s5, v0 = s - 6 * s3 + 8 * s4 - 3 * s5;
@@ -87,7 +93,8 @@ Replay replay(const Profile& p, KnotInterpolation kind, const std::vector<double
 // Does a replay keep the tolerance and the exact peaks (velocity to 1e-4, acceleration to 1e-6)?
 bool keeps(const Replay& r, const ProfileMetrics& m, double tolerance) {
   return r.position_error <= tolerance && r.max_velocity <= m.peak_velocity * (1 + 1e-4) &&
-         r.min_velocity >= -1e-4 * m.peak_velocity && r.max_acceleration <= m.peak_acceleration * (1 + 1e-6) &&
+         r.min_velocity >= -1e-4 * m.peak_velocity &&
+         r.max_acceleration <= m.peak_acceleration * (1 + 1e-6) &&
          r.min_acceleration >= -m.peak_deceleration * (1 + 1e-6);
 }
 
@@ -133,8 +140,8 @@ TEST_P(KnotPlacement, KeepsTheToleranceAndThePeaksBetweenKnots) {
   // The dense check the sidecar states finds what the independent replay finds, to its sampling.
   EXPECT_NEAR(placed.errors.position, r.position_error, 0.2 * c.tolerance);
   const ProfileMetrics m = compute_metrics(p);
-  EXPECT_TRUE(keeps(r, m, c.tolerance)) << r.max_velocity << " " << r.min_velocity << " " << r.max_acceleration
-                                        << " " << r.min_acceleration;
+  EXPECT_TRUE(keeps(r, m, c.tolerance))
+      << r.max_velocity << " " << r.min_velocity << " " << r.max_acceleration << " " << r.min_acceleration;
   const int uniform = uniform_intervals(p, c.kind, c.tolerance);
   EXPECT_LT(int(t.knots()) - 1, uniform) << c.name;
   std::cout << c.name << ": " << t.knots() << " knots (uniform: " << uniform + 1 << "), position error "
@@ -156,8 +163,9 @@ TEST(KnotPlacement, TimeOptimalKnotsAreItsSegmentEndsAndExact) {
   const Profile p = time_optimal();
   const PlacedKnots placed = place_knots(knot_source(p), {KnotInterpolation::kCubicHermite, 1e-3});
   EXPECT_EQ(placed.table.knots(), p.piecewise()->pieces().size() + 1);
-  EXPECT_LT(replay(p, KnotInterpolation::kCubicHermite, placed.table.times, placed.table.lanes[0]).position_error,
-            1e-9);
+  EXPECT_LT(
+      replay(p, KnotInterpolation::kCubicHermite, placed.table.times, placed.table.lanes[0]).position_error,
+      1e-9);
 }
 
 TEST(KnotPlacement, APeriodMakesEveryIntervalAWholeNumberOfPeriods) {
@@ -172,27 +180,39 @@ TEST(KnotPlacement, APeriodMakesEveryIntervalAWholeNumberOfPeriods) {
   }
   EXPECT_LE(replay(p, KnotInterpolation::kCubicHermite, times, placed.table.lanes[0]).position_error, 1e-3);
   // A travel time that is no whole number of periods is refused.
-  test::expect_input_error([&] { (void)place_knots(knot_source(table9()), {KnotInterpolation::kCubicHermite, 1e-3, kPeriod}); },
-                           {"--period", "whole number"});
+  test::expect_input_error(
+      [&] {
+        (void)place_knots(knot_source(table9()), {KnotInterpolation::kCubicHermite, 1e-3, kPeriod});
+      },
+      {"--period", "whole number"});
 }
 
 TEST(KnotPlacement, RefusesABadToleranceAndAPvatOfAnAccelerationStep) {
-  test::expect_input_error([] { (void)place_knots(knot_source(table9()), {KnotInterpolation::kCubicHermite, 0.0}); },
-                           {"--tolerance"});
   test::expect_input_error(
-      [] { (void)place_knots(knot_source(table9()), {KnotInterpolation::kCubicHermite, std::nan("")}); },
+      [] {
+        (void)place_knots(knot_source(table9()), {KnotInterpolation::kCubicHermite, 0.0});
+      },
+      {"--tolerance"});
+  test::expect_input_error(
+      [] {
+        (void)place_knots(knot_source(table9()), {KnotInterpolation::kCubicHermite, std::nan("")});
+      },
       {"--tolerance"});
   const Profile trapezoid = limit_driven_profile(ProfileKind::kTrapezoid, 680.0, kLimits);
   test::expect_input_error(
-      [&] { (void)place_knots(knot_source(trapezoid), {KnotInterpolation::kQuinticHermite, 1e-3}); },
+      [&] {
+        (void)place_knots(knot_source(trapezoid), {KnotInterpolation::kQuinticHermite, 1e-3});
+      },
       {"--format", "pvt"});
 }
 
 TEST(DurationMultiple, EveryKindEndsOnATickWithinItsLimitsAtRest) {
   constexpr double kTick = 0.004;
   const MotionLimits limits = kLimits;
-  for (const Profile& p : {table9(), time_optimal(), limit_driven_profile(ProfileKind::kTrapezoid, 680.0, limits)}) {
-    const Profile q = with_duration_multiple(p, limit_driven(p.kind()) ? std::optional(limits) : std::nullopt, kTick);
+  for (const Profile& p :
+       {table9(), time_optimal(), limit_driven_profile(ProfileKind::kTrapezoid, 680.0, limits)}) {
+    const Profile q =
+        with_duration_multiple(p, limit_driven(p.kind()) ? std::optional(limits) : std::nullopt, kTick);
     const double ticks = q.duration() / kTick;
     EXPECT_NEAR(ticks, std::round(ticks), 1e-9);
     EXPECT_GE(q.duration(), p.duration());

@@ -14,7 +14,8 @@ enum class KnotInterpolation { kCubicHermite, kQuinticHermite };
 
 /// The interpolations' names in a knot sidecar's `interpolation` key.
 inline constexpr Choices<KnotInterpolation, 2> kKnotInterpolations{
-    {{"cubic-hermite", KnotInterpolation::kCubicHermite}, {"quintic-hermite", KnotInterpolation::kQuinticHermite}}};
+    {{"cubic-hermite", KnotInterpolation::kCubicHermite},
+     {"quintic-hermite", KnotInterpolation::kQuinticHermite}}};
 
 /// One segment between two knots: position c0 + c1·τ + … + c5·τ⁵ in the time τ ∈ [0, duration]
 /// since the first knot (c4 = c5 = 0 for a cubic).
@@ -33,8 +34,8 @@ struct HermiteSegment {
 
 /// The segment the controller runs from knot `from` to knot `to`, `duration` [s] > 0 apart: the cubic
 /// uses their positions and velocities, the quintic their accelerations as well.
-[[nodiscard]] HermiteSegment hermite_segment(KnotInterpolation interpolation, const State& from, const State& to,
-                                             double duration);
+[[nodiscard]] HermiteSegment hermite_segment(KnotInterpolation interpolation, const State& from,
+                                             const State& to, double duration);
 
 /// The least and greatest velocity and acceleration of a segment over its whole duration (found
 /// where their derivatives vanish, not sampled), and its greatest |jerk|.

@@ -21,7 +21,7 @@ struct KnotLaneFigures {
   double max_acceleration_error = 0.0;
   double peak_velocity = 0.0;
   double peak_acceleration = 0.0;
-  double peak_deceleration = 0.0;    ///< a magnitude
+  double peak_deceleration = 0.0;   ///< a magnitude
   std::optional<double> peak_jerk;  ///< none where the acceleration steps
 };
 

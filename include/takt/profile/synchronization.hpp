@@ -29,8 +29,8 @@ namespace takt {
 
 /// The profile slowed to the next whole multiple of `multiple` [s], as with_travel_time does, so that
 /// a controller with a fixed cycle ends exactly on a tick (the spec key `duration_multiple`).
-[[nodiscard]] Profile with_duration_multiple(const Profile& profile, const std::optional<MotionLimits>& limits,
-                                             double multiple);
+[[nodiscard]] Profile with_duration_multiple(const Profile& profile,
+                                             const std::optional<MotionLimits>& limits, double multiple);
 
 /// Is this a kind the time-optimal or trapezoid builder makes from limits alone?
 [[nodiscard]] inline bool limit_driven(ProfileKind kind) {
