@@ -139,6 +139,24 @@ std::vector<ControllerAxis> controller_axes(const ExportOptions& o, const Contro
   return out;
 }
 
+// A move whose axes are all constant-jerk profiles of their own (time or no sync) with each axis'
+// segments put on the ticks: then knots at the axes' segment ends keep every piece exact. The axes
+// are timed as before to within a few periods (each rounds its own segments up); none otherwise.
+std::optional<Move> axes_on_ticks(const Move& move, MoveSpec spec, double period) {
+  if (move.sync() == Sync::kPhase) return std::nullopt;
+  for (const Axis a : kAllAxes) {
+    const AxisMotion* m = move.axis(a);
+    if (m == nullptr) continue;
+    const std::optional<Profile> on_ticks = with_segments_on_ticks(m->profile, period);
+    if (!on_ticks || !is_multiple(m->start_time + period, period)) return std::nullopt;
+    spec.axes[a]->profile = *on_ticks;
+    spec.axes[a]->offset = m->start_time;
+  }
+  spec.sync = Sync::kNone;
+  spec.duration_multiple.reset();
+  return Move(spec);
+}
+
 // The motion to export, slowed to a whole number of periods, as knot lanes.
 struct Exported {
   std::string kind;
@@ -155,10 +173,19 @@ Exported exported_motion(const std::string& path, const std::optional<double>& p
                        " s does not divide the move's duration_multiple " +
                        format_number(*spec.duration_multiple) + " s");
     if (period && !spec.duration_multiple) spec.duration_multiple = period;
-    return {"move", knot_source(make_move(spec, path))};
+    const Move move = make_move(spec, path);
+    if (period) {
+      if (const std::optional<Move> on_ticks = axes_on_ticks(move, spec, *period))
+        return {"move", knot_source(*on_ticks)};
+    }
+    return {"move", knot_source(move)};
   }
   SpecifiedProfile made = parse_specified_profile(text, path);
-  if (period) made.profile = with_duration_multiple(made.profile, made.limits, *period);
+  // A constant-jerk profile gets every segment end on a tick, where knots keep its pieces exact.
+  if (period) {
+    const std::optional<Profile> on_ticks = with_segments_on_ticks(made.profile, *period);
+    made.profile = on_ticks ? *on_ticks : with_duration_multiple(made.profile, made.limits, *period);
+  }
   return {std::string(to_string(made.profile.kind())), knot_source(made.profile)};
 }
 

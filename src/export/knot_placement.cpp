@@ -26,6 +26,8 @@ constexpr double kVelocitySlack = 1e-4;
 // interval is taken as impossible.
 constexpr double kRefinement = 1e-3;
 constexpr double kShortestInterval = 1e-9;
+// A breakpoint this close (as a share of its tick count) to a tick is on it.
+constexpr double kOnTick = 1e-9;
 // How often placement may back off from one knot, and in all per knot placed, before it gives up.
 constexpr int kMaxBackoffs = 8;
 constexpr int kBackoffsPerKnot = 4;
@@ -52,7 +54,7 @@ class Placer {
   KnotTable place() {
     std::vector<Knot> knots{{0.0, std::vector<State>(lanes_)}};
     source_.exact(0.0, knots[0].states);
-    std::vector<double> stops = request_.period ? std::vector<double>{} : source_.breakpoints;
+    std::vector<double> stops = forced_knots();
     stops.push_back(source_.duration);
     std::vector<State> to(lanes_);
     for (const double stop : stops) {
@@ -72,6 +74,19 @@ class Placer {
       for (std::size_t l = 0; l < lanes_; ++l) table.lanes[l].push_back(k.states[l]);
     }
     return table;
+  }
+
+  /// The breakpoints knots must sit on: all of them, or on a period grid those that are ticks (a
+  /// constant-jerk profile put on the ticks, with_segments_on_ticks), at their tick's exact time.
+  [[nodiscard]] std::vector<double> forced_knots() const {
+    if (!request_.period) return source_.breakpoints;
+    std::vector<double> out;
+    for (const double b : source_.breakpoints) {
+      const double ticks = b / *request_.period;
+      if (std::abs(ticks - std::round(ticks)) <= kOnTick * ticks)
+        out.push_back(tick_time(std::llround(ticks)));
+    }
+    return out;
   }
 
   /// Does the interpolation from (t0, a) to (t1, b) keep the tolerance and the lanes' ranges?

@@ -87,6 +87,100 @@ Profile with_travel_time(const Profile& profile, const std::optional<MotionLimit
   return time_scaled(profile, duration / profile.duration());
 }
 
+namespace {
+
+// One segment as its shape: the jump in acceleration at its start (a trapezoid's steps; 0 where
+// the acceleration is continuous) and its jerk, which a phase's scale multiplies alike.
+struct ShapeSegment {
+  double duration = 0.0;
+  double step = 0.0;
+  double jerk = 0.0;
+};
+
+// A run of segments from rest: its velocity gain, distance, end acceleration, duration, peak |a|,
+// and the segments as a profile takes them (entry accelerations).
+struct PhaseRun {
+  double gain = 0.0;
+  double distance = 0.0;
+  double end_acceleration = 0.0;
+  double duration = 0.0;
+  double peak_acceleration = 0.0;
+  std::vector<JerkSegment> segments;
+};
+
+PhaseRun run_from_rest(const std::vector<ShapeSegment>& shape, double scale) {
+  PhaseRun r;
+  State s;
+  for (const ShapeSegment& g : shape) {
+    s.acceleration += scale * g.step;
+    s.jerk = scale * g.jerk;
+    r.segments.push_back({g.duration, s.acceleration, s.jerk});
+    r.peak_acceleration = std::max(r.peak_acceleration, std::abs(s.acceleration));
+    s = advance(s, g.duration);
+    r.peak_acceleration = std::max(r.peak_acceleration, std::abs(s.acceleration));
+    r.duration += g.duration;
+  }
+  r.gain = s.velocity;
+  r.distance = s.position;
+  r.end_acceleration = s.acceleration;
+  return r;
+}
+
+// A phase's acceleration this small against its peak has returned to zero.
+constexpr double kPhaseEndTolerance = 1e-9;
+// A rescaled profile may pass the original's peaks by this share (rounding).
+constexpr double kPeakRounding = 1e-12;
+
+}  // namespace
+
+std::optional<Profile> with_segments_on_ticks(const Profile& profile, double period) {
+  const PiecewiseJerkProfile* p = profile.piecewise();
+  if (p == nullptr) return std::nullopt;
+  const Phases& phases = p->phases();
+  const double merge = kPhaseEndTolerance * p->duration();
+  std::vector<ShapeSegment> accel, decel, accel_before, decel_before;
+  double cruise = 0.0, end_acceleration = 0.0;
+  for (const auto& piece : p->pieces()) {
+    // Each phase starts from zero acceleration: its first step is its entry acceleration.
+    const bool phase_start = std::abs(piece.start - phases.accel) <= merge ||
+                             std::abs(piece.start - phases.accel - phases.cruise) <= merge;
+    if (phase_start) end_acceleration = 0.0;
+    const ShapeSegment before{piece.duration, piece.entry.acceleration - end_acceleration, piece.entry.jerk};
+    const ShapeSegment g{rounded_up_duration(piece.duration, period), before.step, before.jerk};
+    end_acceleration = advance(piece.entry, piece.duration).acceleration;
+    if (piece.start < phases.accel - merge) {
+      accel.push_back(g);
+      accel_before.push_back(before);
+    } else if (piece.start < phases.accel + phases.cruise - merge) {
+      cruise += g.duration;
+    } else {
+      decel.push_back(g);
+      decel_before.push_back(before);
+    }
+  }
+  const PhaseRun up = run_from_rest(accel, 1.0), down = run_from_rest(decel, 1.0);
+  const PhaseRun up_before = run_from_rest(accel_before, 1.0), down_before = run_from_rest(decel_before, 1.0);
+  // Without steps each phase must end at zero acceleration (a trapezoid's steps it down at the end).
+  const auto ends_still = [&](const PhaseRun& r) {
+    return p->has_acceleration_steps() ||
+           std::abs(r.end_acceleration) <= kPhaseEndTolerance * r.peak_acceleration;
+  };
+  if (!(up.gain > 0.0 && down.gain < 0.0) || !ends_still(up) || !ends_still(down)) return std::nullopt;
+  // Scaled by a = v/gain each phase reaches (or leaves) the cruise velocity v; the distance fixes v.
+  const double v =
+      p->distance() / (up.distance / up.gain + cruise + down.duration + down.distance / -down.gain);
+  const double a = v / up.gain, d = v / -down.gain;
+  std::vector<JerkSegment> segments = run_from_rest(accel, a).segments;
+  if (cruise > 0.0) segments.push_back({cruise, 0.0, 0.0});
+  for (const JerkSegment& g : run_from_rest(decel, d).segments) segments.push_back(g);
+  const double tolerance = 1.0 + kPeakRounding;
+  if (v > up_before.gain * tolerance || a * up.peak_acceleration > up_before.peak_acceleration * tolerance ||
+      d * down.peak_acceleration > down_before.peak_acceleration * tolerance)
+    return std::nullopt;
+  return Profile(profile.kind(),
+                 PiecewiseJerkProfile(p->distance(), segments, {up.duration, cruise, down.duration}));
+}
+
 double rounded_up_duration(double duration, double multiple) {
   if (!(std::isfinite(multiple) && multiple > 0.0))
     throw InputError("duration_multiple must be a finite number > 0 (got " + format_number(multiple) + ")");

@@ -60,9 +60,12 @@ awk -F, 'NR > 2 { d = ($1 - t) * 1000; if (d < 0.999999 || (d - int(d + 0.5)) ^ 
 awk -F'[=,]' '/^PVA=/ { if ($4 == 0) { closed = 1; next } sum += $2; if ($4 % 2 || $4 < 2 || $4 > 2048) bad = 1 }
               END { exit !(sum == 680000 && closed && !bad) }' "$work/a.dmc" || fail "galil counts"
 grep -qx 'BTA' "$work/a.dmc" || fail "galil BT"
+# A time-optimal move on the sample grid: every axis' segments on the ticks, each axis' counts add up.
 "$TAKT" export "$EXAMPLES/move.toml" --format galil --counts-per-unit r=1000,theta=100000,z=1000 \
-  --axes r=A,theta=B,z=C --period 0.00390625 --out "$work/m.dmc" 2>/dev/null ||
-  echo "note: galil move export refused (a cubic on the sample grid of a time-optimal move)"
+  --axes r=A,theta=B,z=C --period 0.00390625 --out "$work/m.dmc" 2>/dev/null || fail "galil move"
+awk -F'[=,]' '/^PVA=/ { r += $2 } /^PVB=/ { t += $2 } /^PVC=/ { z += $2 }
+              END { exit !(r == -310000 && t == 157080 && z == 8000) }' "$work/m.dmc" || fail "galil move counts"
+grep -q '"max_position_error": [0-9.]*e-1[0-9]' "$work/m.dmc.json" || fail "galil move not exact on the ticks"
 # PMAC: the last X position is the distance in counts.
 "$TAKT" export "$spec" --format pmac --counts-per-unit 1000 --out "$work/a.pmc" 2>/dev/null || fail "pmac"
 tail -n 2 "$work/a.pmc" | head -n 1 | grep -q '^X680000.0000:0.0000$' || fail "pmac end '$(tail -n 2 "$work/a.pmc")'"

@@ -230,5 +230,34 @@ TEST(DurationMultiple, EveryKindEndsOnATickWithinItsLimitsAtRest) {
   test::expect_input_error([] { (void)rounded_up_duration(1.0, 0.0); }, {"duration_multiple", "> 0"});
 }
 
+TEST(SegmentsOnTicks, EverySegmentEndOnATickTheDistanceAtRestWithinThePeaksAndAnExactTable) {
+  constexpr double kTick = 0.001;
+  for (const ProfileKind kind : {ProfileKind::kTimeOptimal, ProfileKind::kTrapezoid}) {
+    const Profile p = limit_driven_profile(kind, 680.0, kLimits);
+    const std::optional<Profile> q = with_segments_on_ticks(p, kTick);
+    ASSERT_TRUE(q.has_value());
+    for (const auto& piece : q->piecewise()->pieces()) {
+      EXPECT_NEAR(piece.start / kTick, std::round(piece.start / kTick), 1e-9);
+      EXPECT_NEAR(piece.duration / kTick, std::round(piece.duration / kTick), 1e-9);
+    }
+    EXPECT_GE(q->duration(), p.duration());
+    EXPECT_LE(q->duration(), p.duration() + 7 * kTick);
+    const State end = q->at(q->duration() * (1 - 1e-15));
+    EXPECT_NEAR(end.position, 680.0, 1e-9);
+    EXPECT_NEAR(end.velocity, 0.0, 1e-9);
+    const ProfileMetrics m = compute_metrics(*q), m0 = compute_metrics(p);
+    EXPECT_LE(m.peak_velocity, m0.peak_velocity * (1 + 1e-12));
+    EXPECT_LE(m.peak_acceleration, m0.peak_acceleration * (1 + 1e-12));
+    EXPECT_LE(m.peak_deceleration, m0.peak_deceleration * (1 + 1e-12));
+    if (kind == ProfileKind::kTimeOptimal) EXPECT_LE(m.peak_jerk, m0.peak_jerk * (1 + 1e-12));
+    const PlacedKnots placed = place_knots(knot_source(*q), {KnotInterpolation::kCubicHermite, 1e-3, kTick});
+    EXPECT_EQ(placed.table.knots(), q->piecewise()->pieces().size() + 1);
+    EXPECT_LT(replay(*q, KnotInterpolation::kCubicHermite, placed.table.times, placed.table.lanes[0])
+                  .position_error,
+              1e-9);
+  }
+  EXPECT_FALSE(with_segments_on_ticks(table9(), kTick).has_value());
+}
+
 }  // namespace
 }  // namespace takt

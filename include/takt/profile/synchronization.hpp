@@ -32,6 +32,13 @@ namespace takt {
 [[nodiscard]] Profile with_duration_multiple(const Profile& profile,
                                              const std::optional<MotionLimits>& limits, double multiple);
 
+/// A constant-jerk profile with every segment's duration rounded up to a whole multiple of `period`
+/// [s], its jerks and accelerations rescaled (one factor for the accel phase, one for the decel
+/// phase) so that it still travels its distance rest to rest within its own peaks: every segment end
+/// on a controller's tick, where knots make a PVT table exact (docs/export.md). None for another
+/// kind, a shaped profile, or a phase whose acceleration would not return to zero.
+[[nodiscard]] std::optional<Profile> with_segments_on_ticks(const Profile& profile, double period);
+
 /// Is this a kind the time-optimal or trapezoid builder makes from limits alone?
 [[nodiscard]] inline bool limit_driven(ProfileKind kind) {
   return kind == ProfileKind::kTimeOptimal || kind == ProfileKind::kTrapezoid;
