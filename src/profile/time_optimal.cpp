@@ -95,10 +95,15 @@ double peak_velocity(double distance, const MotionLimits& l) {
 PiecewiseJerkProfile time_optimal_profile(double distance, const MotionLimits& limits) {
   require_in_range("distance", distance, kDistanceRange);
   validate(limits, true);
-  const double v =
-      ramps_distance(limits.velocity, limits) <= distance ? limits.velocity : peak_velocity(distance, limits);
-  const Ramp up = fastest_ramp(v, limits.acceleration, limits.jerk);
-  const Ramp down = fastest_ramp(v, limits.deceleration, limits.decel_jerk);
+  // The ramps to the velocity limit, kept when they fit (the move cruises).
+  Ramp up = fastest_ramp(limits.velocity, limits.acceleration, limits.jerk);
+  Ramp down = fastest_ramp(limits.velocity, limits.deceleration, limits.decel_jerk);
+  double v = limits.velocity;
+  if (0.5 * v * (up.time() + down.time()) > distance) {
+    v = peak_velocity(distance, limits);
+    up = fastest_ramp(v, limits.acceleration, limits.jerk);
+    down = fastest_ramp(v, limits.deceleration, limits.decel_jerk);
+  }
   const double cruise = std::max(0.0, (distance - 0.5 * v * (up.time() + down.time())) / v);
   const std::array<JerkSegment, 7> segments = {{{up.jerk_time, 0.0, limits.jerk},
                                                 {up.hold_time, up.peak, 0.0},

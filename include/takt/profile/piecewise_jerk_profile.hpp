@@ -57,9 +57,11 @@ class PiecewiseJerkProfile {
 
 /// The state reached after `dt` [s] of constant jerk from `entry`.
 [[nodiscard]] inline State advance(const State& entry, double dt) {
+  // Multiplied by the reciprocals, not divided: a division's latency dominated building a profile.
+  constexpr double kHalf = 0.5, kSixth = 1.0 / 6.0;
   const double j = entry.jerk;
-  return {entry.position + dt * (entry.velocity + dt * (entry.acceleration / 2 + dt * j / 6)),
-          entry.velocity + dt * (entry.acceleration + dt * j / 2), entry.acceleration + dt * j, j};
+  return {entry.position + dt * (entry.velocity + dt * (entry.acceleration * kHalf + dt * j * kSixth)),
+          entry.velocity + dt * (entry.acceleration + dt * j * kHalf), entry.acceleration + dt * j, j};
 }
 
 }  // namespace takt
