@@ -119,17 +119,26 @@ std::vector<ControllerAxis> controller_axes(const ExportOptions& o, const Contro
       galil ? std::map<std::string, std::string>{{"position", "A"}, {"r", "A"}, {"theta", "B"}, {"z", "C"}}
             : std::map<std::string, std::string>{{"position", "X"}, {"r", "X"}, {"theta", "C"}, {"z", "Z"}};
   const std::string allowed = galil ? "ABCDEFGH" : "XYZABCUVW";
+  // A profile's one axis may be named alone ("--axes A").
+  const std::string named = o.axes.find('=') == std::string::npos && !o.axes.empty() && lanes.size() == 1
+                                ? lanes[0] + "=" + o.axes
+                                : o.axes;
   const auto letters =
-      o.axes.empty() ? std::map<std::string, std::string>{} : lane_settings(o.axes, lanes, "--axes");
+      named.empty() ? std::map<std::string, std::string>{} : lane_settings(named, lanes, "--axes");
   const auto counts = o.counts_per_unit.empty()
                           ? std::map<std::string, std::string>{}
                           : lane_settings(o.counts_per_unit, lanes, "--counts-per-unit");
   std::vector<ControllerAxis> out;
+  std::string used;
   for (const std::string& lane : lanes) {
     ControllerAxis a{letters.contains(lane) ? letters.at(lane) : defaults.at(lane), 1.0};
     if (a.letter.size() != 1 || allowed.find(a.letter) == std::string::npos)
       throw InputError("--axes: \"" + a.letter + "\" is not a " + o.format + " axis (one of " + allowed +
                        ")");
+    if (used.find(a.letter) != std::string::npos)
+      throw InputError("--axes: two moving axes on controller axis " + a.letter +
+                       " (give AXIS=LETTER for each)");
+    used += a.letter;
     if (!o.counts_per_unit.empty()) {
       if (!counts.contains(lane)) throw InputError("--counts-per-unit: no value for " + lane);
       a.counts_per_unit = counts_of(counts.at(lane));
@@ -275,10 +284,7 @@ int run_export(const ExportOptions& options) {
   const Exported exported = exported_motion(options.spec, controller.period);
   std::vector<std::string> lanes;
   for (const KnotLane& lane : exported.source.lanes) lanes.push_back(lane.name);
-  ExportOptions o = options;
-  if (o.axes.find('=') == std::string::npos && !o.axes.empty() && lanes.size() == 1)
-    o.axes = lanes[0] + "=" + o.axes;
-  const std::vector<ControllerAxis> axes = controller_axes(o, controller, lanes);
+  const std::vector<ControllerAxis> axes = controller_axes(options, controller, lanes);
   const PlacedKnots placed = place_knots(exported.source, {controller.interpolation, options.tolerance,
                                                            controller.period, controller.max_interval});
   const KnotFile file{lanes, placed.table};

@@ -85,6 +85,8 @@ expect_error "galil period" "--period" "$TAKT" export "$spec" --format galil --c
 expect_error "too many galil segments" "--tolerance.*255" \
   "$TAKT" export "$DATA/slow_long_move.toml" --format galil --counts-per-unit 1000 --tolerance 1e-7 --out "$work/bad.dmc"
 expect_error "pvat of a trapezoid" "--format" "$TAKT" export "$EXAMPLES/trapezoid_linear.toml" --format pvat --out "$work/bad.csv"
+expect_error "one letter for every axis" "--axes" "$TAKT" export "$EXAMPLES/move.toml" --format galil --counts-per-unit 1000 --axes A --out "$work/bad.dmc"
+expect_error "not a galil axis" "--axes" "$TAKT" export "$spec" --format galil --counts-per-unit 1000 --axes X --out "$work/bad.dmc"
 expect_error "unknown format" "--format" "$TAKT" export "$spec" --format csv --out "$work/bad.csv"
 ls "$work" | grep -q 'bad\.' && fail "a refused export wrote a file"
 
