@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "takt/export/knot_table.hpp"
+#include "takt/export/knot_placement.hpp"
 #include "takt/metrics/ramp_extrema.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/profile/sampling.hpp"

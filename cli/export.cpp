@@ -13,7 +13,7 @@
 #include "takt/export/controller_program.hpp"
 #include "takt/export/knot_file.hpp"
 #include "takt/export/knot_manifest.hpp"
-#include "takt/export/knot_table.hpp"
+#include "takt/export/knot_placement.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/sha256.hpp"
 #include "takt/io/toml_reader.hpp"

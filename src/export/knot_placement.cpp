@@ -5,7 +5,7 @@
 #include <string>
 
 #include "takt/error.hpp"
-#include "takt/export/knot_table.hpp"
+#include "takt/export/knot_placement.hpp"
 
 namespace takt {
 namespace {

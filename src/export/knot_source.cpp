@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "takt/coordinated/move.hpp"
-#include "takt/export/knot_table.hpp"
+#include "takt/export/knot_source.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/profile.hpp"
 

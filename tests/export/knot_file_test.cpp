@@ -16,6 +16,7 @@
 #include "takt/export/controller_program.hpp"
 #include "takt/export/knot_check.hpp"
 #include "takt/export/knot_manifest.hpp"
+#include "takt/export/knot_placement.hpp"
 #include "takt/io/sha256.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/profile/synchronization.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "support/input_error.hpp"
-#include "takt/export/knot_table.hpp"
+#include "takt/export/knot_placement.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/profile/synchronization.hpp"
