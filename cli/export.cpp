@@ -37,8 +37,6 @@ constexpr double kDefaultTolerance = 0.001;
 // PMAC segments are whole milliseconds; Galil's even numbers of 1/1024 s samples.
 constexpr double kPmacPeriod = 0.001;
 constexpr double kGalilPeriod = double(kGalilShortestSegment) / kGalilSamplesPerSecond;
-// A period this close to a whole multiple of the controller's is one.
-constexpr double kMultipleTolerance = 1e-9;
 
 struct Controller {
   ExportFormat format;
@@ -48,9 +46,10 @@ struct Controller {
   double time_base;
 };
 
+// A whole number (≥ 1) of base.
 bool is_multiple(double value, double base) {
-  const double n = value / base;
-  return n >= 1.0 - kMultipleTolerance && std::abs(n - std::round(n)) <= kMultipleTolerance * n;
+  const std::optional<long long> n = whole_periods(value, base);
+  return n && *n >= 1;
 }
 
 Controller controller_of(const ExportOptions& o) {
@@ -157,7 +156,7 @@ std::optional<Move> axes_on_ticks(const Move& move, MoveSpec spec, double period
     const AxisMotion* m = move.axis(a);
     if (m == nullptr) continue;
     const std::optional<Profile> on_ticks = with_segments_on_ticks(m->profile, period);
-    if (!on_ticks || !is_multiple(m->start_time + period, period)) return std::nullopt;
+    if (!on_ticks || !whole_periods(m->start_time, period)) return std::nullopt;
     spec.axes[a]->profile = *on_ticks;
     spec.axes[a]->offset = m->start_time;
   }

@@ -10,15 +10,13 @@ namespace takt {
 namespace {
 
 constexpr double kMillisecondsPerSecond = 1000.0;
-// A segment time this close to a whole number of samples or milliseconds is that number.
-constexpr double kWholeTolerance = 1e-6;
-
-long long whole(double value, const std::string& what) {
-  const double r = std::round(value);
-  if (std::abs(value - r) > kWholeTolerance)
-    throw InputError("--period: a segment of " + format_number(value) + " " + what +
+// A segment's time in whole units of `unit` [s] (samples, milliseconds).
+long long whole(double duration, double unit, const std::string& what) {
+  const std::optional<long long> n = whole_periods(duration, unit);
+  if (!n)
+    throw InputError("--period: a segment of " + format_number(duration / unit) + " " + what +
                      " is not a whole number");
-  return (long long)r;
+  return *n;
 }
 
 std::string comment_lines(std::string_view comment, std::string_view mark) {
@@ -55,7 +53,7 @@ std::string galil_program(const KnotFile& file, std::span<const ControllerAxis> 
     letters += axis.letter;
     long long previous = std::llround(t.lanes[l][0].position * axis.counts_per_unit);
     for (std::size_t i = 1; i < t.knots(); ++i) {
-      const long long samples = whole((t.times[i] - t.times[i - 1]) * kGalilSamplesPerSecond, "samples");
+      const long long samples = whole(t.times[i] - t.times[i - 1], 1.0 / kGalilSamplesPerSecond, "samples");
       if (samples < kGalilShortestSegment || samples > kGalilLongestSegment || samples % 2 != 0)
         throw InputError("--period: a galil segment of " + std::to_string(samples) +
                          " samples is outside the even 2 to 2048 takt writes");
@@ -76,7 +74,7 @@ std::string pmac_program(const KnotFile& file, std::span<const ControllerAxis> a
   std::string out = comment_lines(comment, ";") + "CLOSE\nOPEN PROG 1 CLEAR\nABS\n";
   long long segment_ms = -1;
   for (std::size_t i = 1; i < t.knots(); ++i) {
-    const long long ms = whole((t.times[i] - t.times[i - 1]) * kMillisecondsPerSecond, "ms");
+    const long long ms = whole(t.times[i] - t.times[i - 1], 1.0 / kMillisecondsPerSecond, "ms");
     if (ms < 1 || ms > kPmacLongestSegmentMs)
       throw InputError("--period: a pmac segment of " + std::to_string(ms) + " ms is outside 1 to " +
                        std::to_string(kPmacLongestSegmentMs) + " ms");

@@ -136,8 +136,7 @@ void Checker::check_sidecar(const KnotManifest& m) {
   if (m.period) {
     const auto& times = file_.table.times;
     for (std::size_t i = 1; i < times.size(); ++i) {
-      const double ticks = (times[i] - times[i - 1]) / *m.period;
-      if (std::abs(ticks - std::round(ticks)) > 1e-6)
+      if (!whole_periods(times[i] - times[i - 1], *m.period))
         fail("line " + std::to_string(i + 2) + ": the interval is not a whole number of periods of " +
              format_number(*m.period) + " s");
     }

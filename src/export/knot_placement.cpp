@@ -1,3 +1,5 @@
+#include "takt/export/knot_placement.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -5,7 +7,6 @@
 #include <string>
 
 #include "takt/error.hpp"
-#include "takt/export/knot_placement.hpp"
 
 namespace takt {
 namespace {
@@ -26,8 +27,6 @@ constexpr double kVelocitySlack = 1e-4;
 // interval is taken as impossible.
 constexpr double kRefinement = 1e-3;
 constexpr double kShortestInterval = 1e-9;
-// A breakpoint this close (as a share of its tick count) to a tick is on it.
-constexpr double kOnTick = 1e-9;
 // How often placement may back off from one knot, and in all per knot placed, before it gives up.
 constexpr int kMaxBackoffs = 8;
 constexpr int kBackoffsPerKnot = 4;
@@ -82,9 +81,7 @@ class Placer {
     if (!request_.period) return source_.breakpoints;
     std::vector<double> out;
     for (const double b : source_.breakpoints) {
-      const double ticks = b / *request_.period;
-      if (std::abs(ticks - std::round(ticks)) <= kOnTick * ticks)
-        out.push_back(tick_time(std::llround(ticks)));
+      if (const auto ticks = whole_periods(b, *request_.period)) out.push_back(tick_time(*ticks));
     }
     return out;
   }
@@ -230,8 +227,8 @@ void validate(const KnotSource& source, const KnotRequest& request) {
   const double p = *request.period;
   if (!(std::isfinite(p) && p > 0.0))
     throw InputError("--period must be a finite number > 0 [s] (got " + format_number(p) + ")");
-  const double ticks = source.duration / p;
-  if (ticks < 1.0 - 1e-9 || std::abs(ticks - std::round(ticks)) > 1e-6)
+  const std::optional<long long> ticks = whole_periods(source.duration, p);
+  if (!ticks || *ticks < 1)
     throw InputError("--period: the travel time " + format_number(source.duration) +
                      " s is not a whole number of periods of " + format_number(p) + " s");
 }
@@ -242,14 +239,16 @@ KnotErrors knot_errors(const KnotSource& source, const KnotTable& table) {
   const std::size_t lanes = source.lanes.size();
   KnotErrors e{0.0, std::vector<double>(lanes), std::vector<double>(lanes), std::vector<double>(lanes)};
   std::vector<State> exact(lanes), interpolated(lanes);
+  std::vector<HermiteSegment> segments(lanes);
   for (std::size_t i = 0; i + 1 < table.knots(); ++i) {
     const double t0 = table.times[i];
     const double h = table.times[i + 1] - t0;
+    for (std::size_t l = 0; l < lanes; ++l) segments[l] = table.segment(l, i);
     for (int k = 0; k <= kDenseCheckPoints; ++k) {
       const double tau = h * k / kDenseCheckPoints;
       source.exact(t0 + tau, exact);
       for (std::size_t l = 0; l < lanes; ++l) {
-        interpolated[l] = table.segment(l, i).at(tau);
+        interpolated[l] = segments[l].at(tau);
         e.lane_position[l] =
             std::max(e.lane_position[l], std::abs(interpolated[l].position - exact[l].position));
         e.lane_velocity[l] =

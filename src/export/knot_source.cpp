@@ -1,8 +1,9 @@
+#include "takt/export/knot_source.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include "takt/coordinated/move.hpp"
-#include "takt/export/knot_source.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/profile.hpp"
 

@@ -3,19 +3,8 @@
 # out-of-limit files; a `takt sample` killed (SIGKILL) in the middle of a large export leaves the target
 # path holding nothing or the complete previous file, never a part.
 set -u
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect_error() {  # expect_error WHAT PATTERN COMMAND...: exit 2 and one error line matching PATTERN
-  local what=$1 pattern=$2
-  shift 2
-  "$@" >"$work/out" 2>"$work/err"
-  local status=$?
-  [ "$status" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q -e "$pattern" "$work/err" ||
-    fail "$what: exit $status, '$(cat "$work/err")'"
-  [ -s "$work/out" ] && fail "$what: printed output"
-}
+# shellcheck source=test_helpers.sh
+source "$(dirname "$0")/test_helpers.sh"
 
 spec="$EXAMPLES/quintic_cubic_linear.toml"
 "$TAKT" sample "$spec" --rate 10000 --out "$work/move.csv" --sidecar || fail "sample --sidecar"

@@ -3,19 +3,8 @@
 # refusals: a changed knot, a cut file, a wrong checksum), the Galil counts adding up, a period grid,
 # bad options refused with no file written, `takt --version` and duration_multiple in evaluate.
 set -u
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect_error() {  # expect_error WHAT PATTERN COMMAND...: exit 2, one error line matching PATTERN
-  local what=$1 pattern=$2
-  shift 2
-  "$@" >"$work/out" 2>"$work/err"
-  local status=$?
-  [ "$status" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q -e "$pattern" "$work/err" ||
-    fail "$what: exit $status, '$(cat "$work/err")'"
-  [ -s "$work/out" ] && fail "$what: printed output"
-}
+# shellcheck source=test_helpers.sh
+source "$(dirname "$0")/test_helpers.sh"
 number() { grep -o "\"$1\": [-0-9.e+]*" "$2" | head -n 1 | sed 's/.*: //'; }
 
 "$TAKT" --version | grep -qx 'takt [0-9]*\.[0-9]*\.[0-9]*' || fail "--version: '$("$TAKT" --version)'"

@@ -191,11 +191,12 @@ TEST_F(KnotCheckFiles, HoldsTheLimitsBetweenKnotsNotOnlyAtThem) {
   double at_knots = 0.0;
   for (const State& s : knots.table.lanes[0]) at_knots = std::max(at_knots, s.velocity);
   const KnotCheck check = check_knot_file(file_, std::nullopt);
-  // A limit between the knots' largest velocity and the interpolation's peak fails.
+  // A limit between the knots' largest velocity and the interpolation's peak fails: the cubics
+  // overshoot the cruise velocity between knots, which a check of the knots alone would miss.
+  ASSERT_GT(check.lanes[0].peak_velocity, at_knots * (1 + 1e-12));
   const double limit = 0.5 * (at_knots + check.lanes[0].peak_velocity);
-  if (check.lanes[0].peak_velocity > at_knots * (1 + 1e-12))
-    test::expect_input_error([&] { (void)check_knot_file(file_, std::nullopt, {.velocity = limit}); },
-                             {"--velocity"});
+  test::expect_input_error([&] { (void)check_knot_file(file_, std::nullopt, {.velocity = limit}); },
+                           {"--velocity"});
   test::expect_input_error([&] { (void)check_knot_file(file_, std::nullopt, {.acceleration = 1000.0}); },
                            {"--acceleration"});
   EXPECT_NO_THROW(

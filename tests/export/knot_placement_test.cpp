@@ -2,6 +2,8 @@
 // (written out independently of hermite_segment), densely, against the exact profile. The tolerance
 // holds between knots; velocity and acceleration stay within the exact peaks; greedy knots are
 // fewer than uniform ones at the same tolerance; a period grid holds; PVAT rejects an acceleration step.
+#include "takt/export/knot_placement.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "support/input_error.hpp"
-#include "takt/export/knot_placement.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/profile/synchronization.hpp"
