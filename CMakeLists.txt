@@ -49,8 +49,10 @@ include(GNUInstallDirs)
 add_library(takt
   src/math/polynomial.cpp
   src/math/interval_roots.cpp
+  src/math/bernstein.cpp
   src/profile/bezier_ramp.cpp
   src/profile/bezier_profile.cpp
+  src/profile/compiled_ramp.cpp
   src/profile/piecewise_jerk_profile.cpp
   src/profile/motion_limits.cpp
   src/profile/valid_ranges.cpp

@@ -7,6 +7,7 @@
 
 #include "takt/export/knot_placement.hpp"
 #include "takt/metrics/ramp_extrema.hpp"
+#include "takt/profile/compiled_ramp.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/profile/sampling.hpp"
 #include "takt/profile/time_optimal.hpp"
@@ -102,4 +103,48 @@ void BM_ExportPvtTable9(benchmark::State& state) {
     benchmark::DoNotOptimize(takt::place_knots(source, {takt::KnotInterpolation::kCubicHermite, 1e-3}));
 }
 BENCHMARK(BM_ExportPvtTable9)->Unit(benchmark::kMicrosecond);
+}  // namespace
+namespace {
+// Compiling the Table 9 profile's two ramps to the tight bound (what constructing the profile adds).
+void BM_CompileTable9(benchmark::State& state) {
+  const takt::BezierRamp accel({5, 0.4554, {0.16, 0.24, 0.44}}, 748.9721, "accel");
+  const takt::BezierRamp decel({3, 0.7890, {0.3972}}, 748.9721, "decel");
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(takt::CompiledRamp::compile(accel));
+    benchmark::DoNotOptimize(takt::CompiledRamp::compile(decel));
+  }
+}
+BENCHMARK(BM_CompileTable9)->Unit(benchmark::kMicrosecond);
+
+// The exact solver's at(t), the reference the compiled form replaces, at random times.
+void BM_RandomExactAt(benchmark::State& state) {
+  const takt::Profile p = table9();
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> time(0.0, p.duration());
+  std::vector<double> times(4096);
+  for (double& t : times) t = time(rng);
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.bezier()->exact_at(times[k]));
+    k = (k + 1) & (times.size() - 1);
+  }
+}
+BENCHMARK(BM_RandomExactAt);
+}  // namespace
+namespace {
+// One compiled ramp's at(τ) alone, at random times over the ramp.
+void BM_CompiledRampRandomAt(benchmark::State& state) {
+  const takt::BezierRamp accel({5, 0.4554, {0.16, 0.24, 0.44}}, 748.9721, "accel");
+  const takt::CompiledRamp ramp = *takt::CompiledRamp::compile(accel);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> time(0.0, accel.time());
+  std::vector<double> times(4096);
+  for (double& t : times) t = time(rng);
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ramp.at(times[k]));
+    k = (k + 1) & (times.size() - 1);
+  }
+}
+BENCHMARK(BM_CompiledRampRandomAt);
 }  // namespace

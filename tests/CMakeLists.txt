@@ -5,7 +5,9 @@ add_executable(takt_tests
   main.cpp
   math/polynomial_test.cpp
   math/interval_roots_test.cpp
+  math/bernstein_test.cpp
   profile/bezier_ramp_test.cpp
+  profile/compiled_ramp_test.cpp
   profile/bezier_profile_test.cpp
   profile/piecewise_profiles_test.cpp
   profile/profile_properties_test.cpp

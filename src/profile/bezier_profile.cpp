@@ -11,6 +11,11 @@ namespace {
 // Ramps that overrun the distance by less than this share are a rounding of a zero cruise.
 constexpr double kCruiseRoundoff = 1e-12;
 
+std::shared_ptr<const CompiledRamp> compiled(const BezierRamp& ramp) {
+  std::optional<CompiledRamp> c = CompiledRamp::compile(ramp);
+  return c ? std::make_shared<const CompiledRamp>(std::move(*c)) : nullptr;
+}
+
 double checked_distance(double distance) {
   require_in_range("distance", distance, kDistanceRange);
   return distance;
@@ -34,6 +39,8 @@ BezierProfile::BezierProfile(double distance, double velocity, const RampShape& 
   decel_start_ = accel_.time() + cruise_time_;
   duration_ = decel_start_ + decel_.time();
   require_in_range("travel time", duration_, kTravelTimeRange);
+  accel_compiled_ = compiled(accel_);
+  decel_compiled_ = symmetric_ ? accel_compiled_ : compiled(decel_);
 }
 
 }  // namespace takt

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "takt/profile/bezier_ramp.hpp"
+#include "takt/profile/compiled_ramp.hpp"
 #include "takt/profile/state.hpp"
 
 namespace takt {
@@ -12,6 +14,10 @@ namespace takt {
 /// The decel ramp is an accel-shaped ramp run backwards in time; it has its own degree, time and
 /// ratios (asymmetric) or mirrors the accel ramp (symmetric). The cruise time closes the distance:
 /// T = (x1_acc + x1_dec)/2 + S/x2.
+///
+/// Evaluation at a time uses each ramp's compiled form (docs/method.md §16), within the certified
+/// bounds of docs/valid-ranges.md of the exact ramp; exact_at() solves for the curve parameter and
+/// stays the reference. A ramp that does not compile is evaluated exactly.
 class BezierProfile {
  public:
   /// Where the last in-order evaluation landed on each ramp.
@@ -36,19 +42,35 @@ class BezierProfile {
   [[nodiscard]] State at(double t) const {
     if (!(t > 0.0)) return {};
     if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
+    if (t < accel_.time()) return accel_compiled_ ? accel_compiled_->at(t) : accel_.state_at_time(t);
+    if (t < decel_start_) return {accel_.distance() + velocity() * (t - accel_.time()), velocity(), 0.0, 0.0};
+    const double tau = duration_ - t;
+    const State s = decel_compiled_ ? decel_compiled_->at(tau) : decel_.state_at_time(tau);
+    return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
+  }
+  /// Same; the hint keeps each exact ramp's table cell between calls in order.
+  [[nodiscard]] State at(double t, Hint& hint) const {
+    if (!(t > 0.0)) return {};
+    if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
+    if (t < accel_.time())
+      return accel_compiled_ ? accel_compiled_->at(t) : accel_.state_at_time(t, hint.accel);
+    if (t < decel_start_) return {accel_.distance() + velocity() * (t - accel_.time()), velocity(), 0.0, 0.0};
+    const double tau = duration_ - t;
+    const State s = decel_compiled_ ? decel_compiled_->at(tau) : decel_.state_at_time(tau, hint.decel);
+    return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
+  }
+  /// The compiled form of each ramp, or nullptr where a ramp is evaluated exactly.
+  [[nodiscard]] const CompiledRamp* compiled_accel() const { return accel_compiled_.get(); }
+  [[nodiscard]] const CompiledRamp* compiled_decel() const { return decel_compiled_.get(); }
+
+  /// State at time t [s] from the exact ramps (the curve parameter solved at each call).
+  [[nodiscard]] State exact_at(double t) const {
+    if (!(t > 0.0)) return {};
+    if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
     if (t < accel_.time()) return accel_.state_at_time(t);
     if (t < decel_start_) return {accel_.distance() + velocity() * (t - accel_.time()), velocity(), 0.0, 0.0};
     // The decel ramp runs the ramp shape backwards from its end: σ = x1_dec − τ.
     const State s = decel_.state_at_time(duration_ - t);
-    return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
-  }
-  /// Same, for evaluation in order: the hint keeps each ramp's table cell between calls.
-  [[nodiscard]] State at(double t, Hint& hint) const {
-    if (!(t > 0.0)) return {};
-    if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
-    if (t < accel_.time()) return accel_.state_at_time(t, hint.accel);
-    if (t < decel_start_) return {accel_.distance() + velocity() * (t - accel_.time()), velocity(), 0.0, 0.0};
-    const State s = decel_.state_at_time(duration_ - t, hint.decel);
     return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
   }
 
@@ -60,6 +82,9 @@ class BezierProfile {
   double cruise_time_ = 0.0;
   double decel_start_ = 0.0;
   double duration_ = 0.0;
+  // Shared, immutable: copies of a profile stay cheap; the decel's is the accel's when symmetric.
+  std::shared_ptr<const CompiledRamp> accel_compiled_;
+  std::shared_ptr<const CompiledRamp> decel_compiled_;
 };
 
 }  // namespace takt

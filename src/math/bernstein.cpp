@@ -1,0 +1,187 @@
+#include "takt/math/bernstein.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace takt {
+namespace {
+
+using Row = std::array<double, BernsteinPolynomial::kMaxDegree + 1>;
+
+// C(n, 0) … C(n, n) for every n up to the capacity, by Pascal's rule: exact up to n = 56, within a
+// few ulps beyond (the weights stay positive, which is all the bounds need).
+const Row& binomial_row(int n) {
+  static const auto table = [] {
+    std::vector<Row> rows(BernsteinPolynomial::kMaxDegree + 1);
+    for (size_t m = 0; m < rows.size(); ++m) {
+      rows[m][0] = rows[m][m] = 1.0;
+      for (size_t k = 1; k < m; ++k) rows[m][k] = rows[m - 1][k - 1] + rows[m - 1][k];
+    }
+    return rows;
+  }();
+  return table[size_t(n)];
+}
+
+void check_degree(int degree) {
+  if (degree > BernsteinPolynomial::kMaxDegree)
+    throw std::length_error("Bernstein polynomial degree too high");
+}
+
+}  // namespace
+
+BernsteinPolynomial::BernsteinPolynomial(std::span<const double> coefficients)
+    : degree_(int(coefficients.size()) - 1) {
+  check_degree(degree_);
+  std::copy(coefficients.begin(), coefficients.end(), b_.begin());
+}
+
+BernsteinPolynomial BernsteinPolynomial::constant(double c) {
+  return BernsteinPolynomial(std::array{c});
+}
+
+double BernsteinPolynomial::operator()(double w) const {
+  Row work;
+  std::copy_n(b_.begin(), degree_ + 1, work.begin());
+  for (int level = degree_; level > 0; --level) {
+    for (int i = 0; i < level; ++i) work[size_t(i)] += w * (work[size_t(i) + 1] - work[size_t(i)]);
+  }
+  return work[0];
+}
+
+// Two de Casteljau splits: keep the part right of lo, then of that the part left of hi.
+BernsteinPolynomial BernsteinPolynomial::restricted(double lo, double hi) const {
+  BernsteinPolynomial out = *this;
+  const auto n = size_t(degree_);
+  if (lo > 0.0) {
+    // In place, level by level: index i last changes at level n − i, which is the right part's bᵢ.
+    for (size_t level = 1; level <= n; ++level) {
+      for (size_t i = 0; i + level <= n; ++i) out.b_[i] += lo * (out.b_[i + 1] - out.b_[i]);
+    }
+  }
+  const double split = lo < 1.0 ? (hi - lo) / (1.0 - lo) : 1.0;
+  if (split < 1.0) {
+    // The left part's bₖ is the first point of level k.
+    Row work;
+    std::copy_n(out.b_.begin(), n + 1, work.begin());
+    for (size_t level = 1; level <= n; ++level) {
+      for (size_t i = 0; i + level <= n; ++i) work[i] += split * (work[i + 1] - work[i]);
+      out.b_[level] = work[0];
+    }
+  }
+  return out;
+}
+
+BernsteinPolynomial BernsteinPolynomial::derivative() const {
+  BernsteinPolynomial out;
+  if (degree_ == 0) return out;
+  out.degree_ = degree_ - 1;
+  for (int i = 0; i < degree_; ++i) out.b_[size_t(i)] = degree_ * (b_[size_t(i) + 1] - b_[size_t(i)]);
+  return out;
+}
+
+BernsteinPolynomial BernsteinPolynomial::antiderivative() const {
+  check_degree(degree_ + 1);
+  BernsteinPolynomial out;
+  out.degree_ = degree_ + 1;
+  for (int i = 0; i <= degree_; ++i)
+    out.b_[size_t(i) + 1] = out.b_[size_t(i)] + b_[size_t(i)] / double(degree_ + 1);
+  return out;
+}
+
+double BernsteinPolynomial::integral() const {
+  double sum = 0.0;
+  for (const double b : coefficients()) sum += b;
+  return sum / double(degree_ + 1);
+}
+
+// A product with 1 = Σ C(r,j)·wʲ(1−w)ʳ⁻ʲ written in degree r.
+BernsteinPolynomial BernsteinPolynomial::elevated(int degree) const {
+  if (degree <= degree_) return *this;
+  Row ones{};
+  std::fill_n(ones.begin(), degree - degree_ + 1, 1.0);
+  BernsteinPolynomial one;
+  one.b_ = ones;
+  one.degree_ = degree - degree_;
+  return *this * one;
+}
+
+double BernsteinPolynomial::max_abs_coefficient() const {
+  double m = 0.0;
+  for (const double b : coefficients()) m = std::max(m, std::abs(b));
+  return m;
+}
+
+double BernsteinPolynomial::min_coefficient() const {
+  const auto c = coefficients();
+  return *std::min_element(c.begin(), c.end());
+}
+
+// In the scaled basis (coefficient × binomial) a product is a plain convolution.
+BernsteinPolynomial operator*(const BernsteinPolynomial& a, const BernsteinPolynomial& b) {
+  const int m = a.degree_, n = b.degree_;
+  check_degree(m + n);
+  const Row &ca = binomial_row(m), &cb = binomial_row(n), &cp = binomial_row(m + n);
+  Row sa{}, sb{};
+  for (int i = 0; i <= m; ++i) sa[size_t(i)] = a.b_[size_t(i)] * ca[size_t(i)];
+  for (int j = 0; j <= n; ++j) sb[size_t(j)] = b.b_[size_t(j)] * cb[size_t(j)];
+  BernsteinPolynomial out;
+  out.degree_ = m + n;
+  for (int i = 0; i <= m; ++i) {
+    for (int j = 0; j <= n; ++j) out.b_[size_t(i + j)] += sa[size_t(i)] * sb[size_t(j)];
+  }
+  for (int k = 0; k <= m + n; ++k) out.b_[size_t(k)] /= cp[size_t(k)];
+  return out;
+}
+
+BernsteinPolynomial composed(std::span<const double> power_coefficients, const BernsteinPolynomial& x) {
+  // Horner's rule in the scaled basis, where a product is a convolution and the constant c of degree
+  // m has coefficients c·C(m, i); unscaled once at the end.
+  const int n = x.degree_;
+  const int top = int(power_coefficients.size()) - 1;
+  check_degree(top * n);
+  const Row& cx = binomial_row(n);
+  Row sx{};
+  for (int j = 0; j <= n; ++j) sx[size_t(j)] = x.b_[size_t(j)] * cx[size_t(j)];
+  Row r{}, next{};
+  r[0] = power_coefficients[size_t(top)];
+  int degree = 0;
+  for (int k = top - 1; k >= 0; --k) {
+    std::fill_n(next.begin(), degree + n + 1, 0.0);
+    for (int i = 0; i <= degree; ++i) {
+      for (int j = 0; j <= n; ++j) next[size_t(i + j)] += r[size_t(i)] * sx[size_t(j)];
+    }
+    degree += n;
+    const Row& c = binomial_row(degree);
+    const double constant = power_coefficients[size_t(k)];
+    for (int i = 0; i <= degree; ++i) r[size_t(i)] = next[size_t(i)] + constant * c[size_t(i)];
+  }
+  BernsteinPolynomial out;
+  out.degree_ = degree;
+  const Row& c = binomial_row(degree);
+  for (int i = 0; i <= degree; ++i) out.b_[size_t(i)] = r[size_t(i)] / c[size_t(i)];
+  return out;
+}
+
+BernsteinPolynomial operator-(const BernsteinPolynomial& a, const BernsteinPolynomial& b) {
+  const int degree = std::max(a.degree_, b.degree_);
+  BernsteinPolynomial out = a.elevated(degree);
+  const BernsteinPolynomial e = b.elevated(degree);
+  for (int k = 0; k <= degree; ++k) out.b_[size_t(k)] -= e.b_[size_t(k)];
+  return out;
+}
+
+BernsteinPolynomial operator+(const BernsteinPolynomial& a, double c) {
+  BernsteinPolynomial out = a;
+  for (int k = 0; k <= a.degree_; ++k) out.b_[size_t(k)] += c;
+  return out;
+}
+
+BernsteinPolynomial operator*(double s, const BernsteinPolynomial& a) {
+  BernsteinPolynomial out = a;
+  for (int k = 0; k <= a.degree_; ++k) out.b_[size_t(k)] *= s;
+  return out;
+}
+
+}  // namespace takt

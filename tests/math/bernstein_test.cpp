@@ -1,0 +1,88 @@
+#include "takt/math/bernstein.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <random>
+
+#include "takt/math/polynomial.hpp"
+
+namespace takt {
+namespace {
+
+constexpr double kTight = 1e-13;
+
+// The same function in the power basis about w = ½ (an independent expansion), evaluated at w.
+struct PowerForm {
+  Polynomial p;
+  double operator()(double w) const { return p(w - 0.5); }
+  [[nodiscard]] PowerForm derivative() const { return {p.derivative()}; }
+};
+PowerForm power_form(const BernsteinPolynomial& b) {
+  const auto c = b.coefficients();
+  return {Polynomial::from_bernstein(std::vector<double>(c.begin(), c.end()), 0.5)};
+}
+
+BernsteinPolynomial random_polynomial(std::mt19937_64& rng, int degree) {
+  std::uniform_real_distribution<double> coefficient(-2.0, 2.0);
+  std::vector<double> c(size_t(degree) + 1);
+  for (double& x : c) x = coefficient(rng);
+  return BernsteinPolynomial(c);
+}
+
+TEST(BernsteinPolynomial, EvaluatesAsItsPowerForm) {
+  std::mt19937_64 rng(3);
+  const BernsteinPolynomial b = random_polynomial(rng, 9);
+  const PowerForm p = power_form(b);
+  for (double w = 0.0; w <= 1.0; w += 0.0625) EXPECT_NEAR(b(w), p(w), kTight);
+}
+
+TEST(BernsteinPolynomial, RestrictionIsTheSameFunctionOnTheSubinterval) {
+  std::mt19937_64 rng(4);
+  const BernsteinPolynomial b = random_polynomial(rng, 11);
+  for (const auto& [lo, hi] :
+       std::array<std::array<double, 2>, 4>{{{0.0, 0.5}, {0.3, 1.0}, {0.21, 0.37}, {0.0, 1.0}}}) {
+    const BernsteinPolynomial r = b.restricted(lo, hi);
+    for (double w = 0.0; w <= 1.0; w += 0.125)
+      EXPECT_NEAR(r(w), b(lo + (hi - lo) * w), kTight) << lo << " " << hi;
+  }
+}
+
+TEST(BernsteinPolynomial, ProductDerivativeAndElevationAgreeWithThePowerBasis) {
+  std::mt19937_64 rng(5);
+  const BernsteinPolynomial a = random_polynomial(rng, 7), b = random_polynomial(rng, 4);
+  const PowerForm pa = power_form(a), pb = power_form(b);
+  const BernsteinPolynomial product = a * b, difference = a - b, raised = b.elevated(13);
+  const PowerForm slope = pa.derivative();
+  EXPECT_EQ(product.degree(), 11);
+  EXPECT_EQ(raised.degree(), 13);
+  for (double w = 0.0; w <= 1.0; w += 0.0625) {
+    EXPECT_NEAR(product(w), pa(w) * pb(w), kTight);
+    EXPECT_NEAR(difference(w), pa(w) - pb(w), kTight);
+    EXPECT_NEAR(raised(w), pb(w), kTight);
+    EXPECT_NEAR(a.derivative()(w), slope(w), 1e-12);
+    EXPECT_NEAR((a + 0.25)(w), pa(w) + 0.25, kTight);
+    EXPECT_NEAR((3.0 * a)(w), 3.0 * pa(w), kTight);
+  }
+}
+
+TEST(BernsteinPolynomial, CoefficientsBoundTheFunction) {
+  std::mt19937_64 rng(6);
+  for (int trial = 0; trial < 20; ++trial) {
+    const BernsteinPolynomial b = random_polynomial(rng, 1 + trial % 12);
+    for (double w = 0.0; w <= 1.0; w += 1.0 / 256.0) {
+      EXPECT_LE(std::abs(b(w)), b.max_abs_coefficient() + kTight);
+      EXPECT_GE(b(w), b.min_coefficient() - kTight);
+    }
+  }
+  // And the bound is attained where the coefficients are all equal.
+  EXPECT_EQ(BernsteinPolynomial(std::vector<double>(6, -1.5)).max_abs_coefficient(), 1.5);
+}
+
+TEST(BernsteinPolynomial, RefusesDegreesBeyondItsCapacity) {
+  const BernsteinPolynomial a(std::vector<double>(101, 1.0));
+  EXPECT_THROW((void)(a * a), std::length_error);
+}
+
+}  // namespace
+}  // namespace takt
