@@ -99,11 +99,9 @@ double BernsteinPolynomial::integral() const {
 // A product with 1 = Σ C(r,j)·wʲ(1−w)ʳ⁻ʲ written in degree r.
 BernsteinPolynomial BernsteinPolynomial::elevated(int degree) const {
   if (degree <= degree_) return *this;
-  Row ones{};
-  std::fill_n(ones.begin(), degree - degree_ + 1, 1.0);
   BernsteinPolynomial one;
-  one.b_ = ones;
   one.degree_ = degree - degree_;
+  std::fill_n(one.b_.begin(), one.degree_ + 1, 1.0);
   return *this * one;
 }
 
@@ -123,13 +121,18 @@ BernsteinPolynomial operator*(const BernsteinPolynomial& a, const BernsteinPolyn
   const int m = a.degree_, n = b.degree_;
   check_degree(m + n);
   const Row &ca = binomial_row(m), &cb = binomial_row(n), &cp = binomial_row(m + n);
-  Row sa{}, sb{};
+  Row sa, sb;
   for (int i = 0; i <= m; ++i) sa[size_t(i)] = a.b_[size_t(i)] * ca[size_t(i)];
   for (int j = 0; j <= n; ++j) sb[size_t(j)] = b.b_[size_t(j)] * cb[size_t(j)];
   BernsteinPolynomial out;
   out.degree_ = m + n;
-  for (int i = 0; i <= m; ++i) {
-    for (int j = 0; j <= n; ++j) out.b_[size_t(i + j)] += sa[size_t(i)] * sb[size_t(j)];
+  std::fill_n(out.b_.begin(), m + n + 1, 0.0);
+  // The longer operand innermost: contiguous, so that the loop vectorizes.
+  const Row& outer = m < n ? sa : sb;
+  const Row& inner = m < n ? sb : sa;
+  const int outer_degree = std::min(m, n), inner_degree = std::max(m, n);
+  for (int i = 0; i <= outer_degree; ++i) {
+    for (int j = 0; j <= inner_degree; ++j) out.b_[size_t(i + j)] += outer[size_t(i)] * inner[size_t(j)];
   }
   for (int k = 0; k <= m + n; ++k) out.b_[size_t(k)] /= cp[size_t(k)];
   return out;
@@ -142,15 +145,16 @@ BernsteinPolynomial composed(std::span<const double> power_coefficients, const B
   const int top = int(power_coefficients.size()) - 1;
   check_degree(top * n);
   const Row& cx = binomial_row(n);
-  Row sx{};
+  Row sx;
   for (int j = 0; j <= n; ++j) sx[size_t(j)] = x.b_[size_t(j)] * cx[size_t(j)];
-  Row r{}, next{};
+  Row r, next;
   r[0] = power_coefficients[size_t(top)];
   int degree = 0;
   for (int k = top - 1; k >= 0; --k) {
     std::fill_n(next.begin(), degree + n + 1, 0.0);
-    for (int i = 0; i <= degree; ++i) {
-      for (int j = 0; j <= n; ++j) next[size_t(i + j)] += r[size_t(i)] * sx[size_t(j)];
+    // The long operand innermost: contiguous, so that the loop vectorizes.
+    for (int j = 0; j <= n; ++j) {
+      for (int i = 0; i <= degree; ++i) next[size_t(i + j)] += r[size_t(i)] * sx[size_t(j)];
     }
     degree += n;
     const Row& c = binomial_row(degree);

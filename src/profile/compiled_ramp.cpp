@@ -20,6 +20,10 @@ constexpr double kRoundingPerOperation = 8.0;
 // A piece whose error at this many sampled points already exceeds a tolerance is halved without
 // paying for its certificate.
 constexpr int kScreenPoints = 3;
+// The order in h at which a piece's jerk error shrinks (a degree-9 Hermite: h⁷), and how many
+// halvings one screen may skip at once.
+constexpr int kErrorOrder = 7;
+constexpr int kMaxSkippedLevels = 3;
 // Parameter values at which the ramp's peak acceleration and jerk are sampled for the tolerances.
 constexpr int kPeakSamples = 64;
 
@@ -170,7 +174,9 @@ class CompiledRamp::Builder {
   [[nodiscard]] End end_at(double u, double tau) const;
   [[nodiscard]] PieceFit fitted(const End& a, const PieceFrame& f) const;
   [[nodiscard]] static Piece packed(const PieceFit& fit);
-  [[nodiscard]] bool passes_screen(const PieceFit& piece, const End& a, const End& b) const;
+  /// The largest share of its tolerance that the piece's acceleration or jerk error takes at a few
+  /// points: above 1 the piece surely fails.
+  [[nodiscard]] double screen_excess(const PieceFit& piece, const End& a, const End& b) const;
   [[nodiscard]] std::optional<RampErrorBound> certified(const PieceFit& piece, const End& a, const End& b,
                                                         const PieceFrame& f) const;
   [[nodiscard]] bool within(const RampErrorBound& e) const;
@@ -211,7 +217,8 @@ CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) c
 bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
   const PieceFrame frame(time_slope_, velocity_slope_, a.u, b.u);
   const PieceFit piece = fitted(a, frame);
-  if (passes_screen(piece, a, b)) {
+  const double excess = screen_excess(piece, a, b);
+  if (excess <= 1.0) {
     if (const auto bound = certified(piece, a, b, frame)) {
       if (int(pieces_.size()) == kMaxPieces) return false;
       pieces_.push_back(packed(piece));
@@ -222,9 +229,19 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
     }
   }
   if (depth == kMaxDepth) return false;
-  const double tau = 0.5 * (a.tau + b.tau);
-  const End mid = end_at(ramp_.parameter_at(tau), tau);
-  return add(a, mid, depth + 1) && add(mid, b, depth + 1);
+  // The error shrinks at least like h⁷ (the jerk's order): a large excess skips the levels in
+  // between, each skipped level one piece frame not built.
+  const int levels = std::clamp(int(std::log2(std::max(excess, 1.0)) / kErrorOrder), 1,
+                                std::min(kMaxSkippedLevels, kMaxDepth - depth));
+  const int parts = 1 << levels;
+  End start = a;
+  for (int i = 1; i <= parts; ++i) {
+    const double tau = a.tau + (b.tau - a.tau) * double(i) / double(parts);
+    const End end = i == parts ? b : end_at(ramp_.parameter_at(tau), tau);
+    if (!add(start, end, depth + levels)) return false;
+    start = end;
+  }
+  return true;
 }
 
 // The degree-9 Hermite interpolant of the position over the piece. Its end residuals are each formed
@@ -275,17 +292,18 @@ bool CompiledRamp::Builder::within(const RampErrorBound& e) const {
 
 // The piece's acceleration and jerk against the ramp's at a few interior points: the quantities
 // that decide nearly every split (position and velocity follow from acceleration within a piece).
-bool CompiledRamp::Builder::passes_screen(const PieceFit& piece, const End& a, const End& b) const {
+double CompiledRamp::Builder::screen_excess(const PieceFit& piece, const End& a, const End& b) const {
+  const Piece packed_piece = packed(piece);
+  double excess = 0.0;
   for (int i = 1; i <= kScreenPoints; ++i) {
     const double u = a.u + (b.u - a.u) * double(i) / double(kScreenPoints + 1);
     const State exact = ramp_.state_at_parameter(u);
-    const State c = packed(piece).at(ramp_.time_at(u));
-    if (!(std::abs(c.acceleration - exact.acceleration) <= tolerance_.acceleration &&
-          std::abs(c.jerk - exact.jerk) <= tolerance_.jerk)) {
-      return false;
-    }
+    const State c = packed_piece.at(ramp_.time_at(u));
+    excess = std::max({excess, std::abs(c.acceleration - exact.acceleration) / tolerance_.acceleration,
+                       std::abs(c.jerk - exact.jerk) / tolerance_.jerk});
   }
-  return true;
+  // NaN (a piece too short for its numbers) counts as failing.
+  return excess == excess ? excess : std::numeric_limits<double>::infinity();
 }
 
 // With X = E/h the piece's local time: acceleration error = (A(X)·tw − vw)/tw and jerk error =

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <span>
 
@@ -14,7 +15,14 @@ class BernsteinPolynomial {
   /// Highest degree takt needs: the jerk condition of a compiled degree-15 ramp, 6·15 + 3·14 = 132.
   static constexpr int kMaxDegree = 135;
 
-  BernsteinPolynomial() = default;
+  /// The zero polynomial (degree 0).
+  BernsteinPolynomial() { b_[0] = 0.0; }
+  BernsteinPolynomial(const BernsteinPolynomial& other) : degree_(other.degree_) { copy_from(other); }
+  BernsteinPolynomial& operator=(const BernsteinPolynomial& other) {
+    degree_ = other.degree_;
+    copy_from(other);
+    return *this;
+  }
   /// From the coefficients b₀ … bₙ.
   explicit BernsteinPolynomial(std::span<const double> coefficients);
   /// The constant c (degree 0).
@@ -47,7 +55,11 @@ class BernsteinPolynomial {
   friend BernsteinPolynomial operator*(double s, const BernsteinPolynomial& a);
 
  private:
-  std::array<double, kMaxDegree + 1> b_{};
+  void copy_from(const BernsteinPolynomial& other) { std::copy_n(other.b_.begin(), degree_ + 1, b_.begin()); }
+
+  // Only b_[0 … degree_] is ever read: the rest stays uninitialized, so that the many temporaries
+  // of a certificate cost what their degree needs, not the capacity.
+  std::array<double, kMaxDegree + 1> b_;
   int degree_ = 0;
 };
 

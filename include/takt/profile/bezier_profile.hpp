@@ -50,6 +50,7 @@ class BezierProfile {
   }
   /// Same; the hint keeps each exact ramp's table cell between calls in order.
   [[nodiscard]] State at(double t, Hint& hint) const {
+    if (accel_compiled_ && decel_compiled_) return at(t);
     if (!(t > 0.0)) return {};
     if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
     if (t < accel_.time())
