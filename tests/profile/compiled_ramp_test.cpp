@@ -107,8 +107,8 @@ TEST(CompiledRamp, TolerancesAreTheStatedSharesOfTheRampsPeaks) {
   EXPECT_DOUBLE_EQ(t.velocity, 1e-11 * x2);
   EXPECT_LE(t.acceleration, 1e-10 * peak_acceleration * (1.0 + 1e-12));
   EXPECT_GE(t.acceleration, 0.99 * 1e-10 * peak_acceleration);
-  EXPECT_LE(t.jerk, 1e-8 * peak_jerk * (1.0 + 1e-12));
-  EXPECT_GE(t.jerk, 0.95 * 1e-8 * peak_jerk);
+  EXPECT_LE(t.jerk, 1e-9 * peak_jerk * (1.0 + 1e-12));
+  EXPECT_GE(t.jerk, 0.95 * 1e-9 * peak_jerk);
 }
 
 TEST(CompiledRamp, IsContinuousThroughJerkAcrossPiecesAndExactAtTheEnds) {

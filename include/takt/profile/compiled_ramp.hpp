@@ -25,7 +25,7 @@ struct RampErrorBound {
 inline constexpr double kCompiledPositionShare = 1e-13;      ///< of the ramp distance x1·x2/2
 inline constexpr double kCompiledVelocityShare = 1e-11;      ///< of the cruise velocity x2
 inline constexpr double kCompiledAccelerationShare = 1e-10;  ///< of the peak |acceleration|
-inline constexpr double kCompiledJerkShare = 1e-8;           ///< of the peak |jerk|
+inline constexpr double kCompiledJerkShare = 1e-9;           ///< of the peak |jerk|
 
 /// A Bezier ramp as piecewise polynomials in time (docs/method.md §16): the ramp time is cut into
 /// dyadic pieces, each a degree-9 Hermite interpolant of the exact position matching position,
