@@ -107,8 +107,6 @@ struct PieceFit {
   std::array<double, kD - 2> jerk{};          // degree 6
 };
 
-}  // namespace
-
 /// The ramp over one piece, as polynomials in w ∈ [0, 1] across the piece's parameter range. Every
 /// quantity the fit and the certificate need is formed as an integral of a derivative restricted to
 /// the piece, so it is accurate relative to its own size: a difference of two large values (two
@@ -157,6 +155,8 @@ struct PieceFrame {
   }
 };
 
+}  // namespace
+
 /// Builds a compiled ramp by halving the ramp time until every piece is certified.
 class CompiledRamp::Builder {
  public:
@@ -175,7 +175,7 @@ class CompiledRamp::Builder {
   [[nodiscard]] PieceFit fitted(const End& a, const PieceFrame& f) const;
   [[nodiscard]] static Piece packed(const PieceFit& fit);
   /// The largest share of its tolerance that the piece's acceleration or jerk error takes at a few
-  /// points: above 1 the piece surely fails.
+  /// points: above 1 the piece cannot be certified.
   [[nodiscard]] double screen_excess(const PieceFit& piece, const End& a, const End& b) const;
   [[nodiscard]] std::optional<RampErrorBound> certified(const PieceFit& piece, const End& a, const End& b,
                                                         const PieceFrame& f) const;
