@@ -21,6 +21,15 @@ takt::Profile table9() {
 
 constexpr double kServoRate = 10000.0;  // [Hz]
 
+// 4096 random times over [0, duration], the same for every run (the table the random benches cycle).
+std::vector<double> random_times(double duration) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> time(0.0, duration);
+  std::vector<double> times(4096);
+  for (double& t : times) t = time(rng);
+  return times;
+}
+
 // One at(t) per iteration, stepping through the move at 10 kHz with a warm start.
 void BM_SequentialAt(benchmark::State& state) {
   const takt::Profile p = table9();
@@ -40,10 +49,7 @@ BENCHMARK(BM_SequentialAt);
 // One at(t) per iteration at random times over the move.
 void BM_RandomAt(benchmark::State& state) {
   const takt::Profile p = table9();
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> time(0.0, p.duration());
-  std::vector<double> times(4096);
-  for (double& t : times) t = time(rng);
+  const std::vector<double> times = random_times(p.duration());
   size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(p.at(times[k]));
@@ -119,10 +125,7 @@ BENCHMARK(BM_CompileTable9)->Unit(benchmark::kMicrosecond);
 // The exact solver's at(t), the reference the compiled form replaces, at random times.
 void BM_RandomExactAt(benchmark::State& state) {
   const takt::Profile p = table9();
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> time(0.0, p.duration());
-  std::vector<double> times(4096);
-  for (double& t : times) t = time(rng);
+  const std::vector<double> times = random_times(p.duration());
   size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(p.bezier()->exact_at(times[k]));
@@ -136,10 +139,7 @@ namespace {
 void BM_CompiledRampRandomAt(benchmark::State& state) {
   const takt::BezierRamp accel({5, 0.4554, {0.16, 0.24, 0.44}}, 748.9721, "accel");
   const takt::CompiledRamp ramp = *takt::CompiledRamp::compile(accel);
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> time(0.0, accel.time());
-  std::vector<double> times(4096);
-  for (double& t : times) t = time(rng);
+  const std::vector<double> times = random_times(accel.time());
   size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(ramp.at(times[k]));
