@@ -63,6 +63,7 @@ add_library(takt
   src/profile/sampling.cpp
   src/profile/input_shaper.cpp
   src/profile/shaped_profile.cpp
+  src/profile/breakpoints.cpp
   src/profile/synchronization.cpp
   src/physics/slip.cpp
   src/coordinated/move.cpp
@@ -94,11 +95,14 @@ add_library(takt
   src/design/design_run.cpp
   src/design/settling_objective.cpp
   src/design/time_optimal_design.cpp
+  src/design/trapezoid_design.cpp
+  src/design/shaped_design.cpp
   src/design/move_scaling.cpp
   src/design/move_design_problem.cpp
   src/design/move_design.cpp
   src/design/population_search.cpp
   src/metrics/profile_metrics.cpp
+  src/metrics/shaped_peaks.cpp
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp
   src/spec/profile_file.cpp

@@ -26,11 +26,11 @@ namespace {
 // Every 25 generations, and the last: enough to see it move, not a log.
 constexpr int kProgressEvery = 25;
 
-// A designed profile as a spec file: a Bezier profile's ramps, or a time-optimal profile's limits.
+// A designed profile as a spec file: a Bezier profile's ramps or a limit-driven profile's limits,
+// and its [shaper] table when shaped.
 std::string spec_text(const Profile& profile, const std::optional<MotionLimits>& limits,
                       const std::string& comment) {
-  if (const BezierProfile* b = profile.bezier()) return format_profile_spec(*b, comment);
-  return format_time_optimal_spec(profile.distance(), *limits, comment);
+  return format_designed_spec(profile, limits, comment);
 }
 
 std::string front_csv(const FrontTable& front) {

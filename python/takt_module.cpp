@@ -111,9 +111,13 @@ takt::Profile shaped(takt::Profile base, const std::optional<py::dict>& shaper) 
   const std::string kind = r.string("kind", "zv");
   takt::InputShaper s;
   s.kind = takt::parse_shaper_kind(kind, "shaper.kind");
-  s.frequency = r.number("frequency");
-  s.damping = r.optional_number("damping").value_or(0.0);
-  s.tolerance = r.optional_number("tolerance").value_or(s.tolerance);
+  if (s.kind == takt::InputShaper::Kind::kImpulses) {
+    s = takt::impulse_shaper(r.numbers("times"), r.numbers("amplitudes"));
+  } else {
+    s.frequency = r.number("frequency");
+    s.damping = r.optional_number("damping").value_or(0.0);
+    s.tolerance = r.optional_number("tolerance").value_or(s.tolerance);
+  }
   r.reject_unknown();
   return takt::Profile(takt::ShapedProfile(std::make_shared<const takt::Profile>(std::move(base)), s));
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "takt/math/interval_roots.hpp"
+#include "takt/profile/breakpoints.hpp"
 #include "takt/math/polynomial.hpp"
 
 namespace takt {
@@ -48,23 +49,6 @@ bool cubic_stretch(const Motion& motion, double t) {
     }
   }
   return true;
-}
-
-// The times where some derivative of the profile's position may jump or its formula changes.
-void add_breakpoints(const Profile& p, double offset, std::vector<double>& out) {
-  if (const ShapedProfile* s = p.shaped()) {
-    for (int i = 0; i < s->impulses().count; ++i)
-      add_breakpoints(s->base(), offset + s->impulses().time[std::size_t(i)], out);
-    return;
-  }
-  out.push_back(offset);
-  out.push_back(offset + p.duration());
-  if (const PiecewiseJerkProfile* pw = p.piecewise()) {
-    for (const auto& piece : pw->pieces()) out.push_back(offset + piece.start);
-  } else if (const BezierProfile* b = p.bezier()) {
-    out.push_back(offset + b->accel().time());
-    out.push_back(offset + b->accel().time() + b->cruise_time());
-  }
 }
 
 // Every candidate extreme seen, so that the earliest of equal extremes can be told apart from rounding.

@@ -147,13 +147,14 @@ void OptimizerOptions::validate() const {
 }
 
 DesignResult design_nsga2(const DesignProblem& problem, const OptimizerOptions& options,
-                          const DesignProgress& progress) {
+                          const DesignProgress& progress, const std::vector<std::vector<double>>& seeds) {
   options.validate();
   const auto start = std::chrono::steady_clock::now();
   std::atomic<long long> evaluations{0};
   pagmo::problem prob{DesignUdp{&problem, &evaluations}};
   const pagmo::bfe bfe{ThreadedBfe{std::make_shared<WorkerPool>(options.threads)}};
   pagmo::population pop(prob, bfe, pagmo::population::size_type(options.population), options.seed);
+  for (std::size_t i = 0; i < std::min(seeds.size(), pop.size()); ++i) pop.set_x(i, seeds[i]);
   // One generation per evolve call, so that progress can be reported; NSGA-II keeps no state
   // between calls but its random engine, which is reseeded deterministically each time.
   // Deb's usual settings: crossover 0.9 with distribution index 20, mutation 1/n with index 20.

@@ -27,8 +27,16 @@ SettlingObjective::SettlingObjective(const RobotModel& robot, std::optional<Robu
         !(r.damping->first >= 0.0 && r.damping->first <= r.damping->second && r.damping->second < 1.0))
       throw InputError("robust.damping_range must be [lo, hi] with 0 <= lo <= hi < 1");
     if (r.points < 2 || r.points > 101) throw InputError("robust.points must be from 2 to 101");
+    if (r.damping_points < 2 || r.damping_points > 101)
+      throw InputError("robust.damping_points must be from 2 to 101");
+    // The full grid: every frequency with every damping of the range (one when the range is a point).
     std::vector<std::optional<double>> dampings = {std::nullopt};
-    if (r.damping) dampings = {r.damping->first, r.damping->second};
+    if (r.damping) {
+      dampings.clear();
+      const int n = r.damping->first == r.damping->second ? 1 : r.damping_points;
+      for (int j = 0; j < n; ++j)
+        dampings.emplace_back(r.damping->first + (r.damping->second - r.damping->first) * j / std::max(1, n - 1));
+    }
     for (int i = 0; i < r.points; ++i) {
       const double multiple = r.frequency_lo + (r.frequency_hi - r.frequency_lo) * i / (r.points - 1);
       for (const auto& d : dampings) {

@@ -23,7 +23,6 @@ constexpr double kRotaryRate = 2000.0;
 TimeOptimalDesignProblem::TimeOptimalDesignProblem(const DesignLimits& limits,
                                                    std::shared_ptr<const SettlingObjective> objective)
     : limits_(limits), objective_(std::move(objective)) {
-  if (!objective_) throw InputError("a time-optimal design needs optimizer.objective = \"move-and-settle\"");
   if (!(limits_.acceleration > 0.0 && limits_.deceleration > 0.0 && limits_.velocity > 0.0 &&
         limits_.motor_time_constant > 0.0)) {
     throw InputError("a time-optimal design needs positive velocity, acceleration, deceleration and tc");
@@ -36,6 +35,11 @@ std::pair<std::vector<double>, std::vector<double>> TimeOptimalDesignProblem::bo
   return {{kLowShare * limits_.velocity, kLowShare * a, kLowShare * d, a / (kMaxRampTimeMultiple * tc),
            d / (kMaxRampTimeMultiple * tc)},
           {limits_.velocity, a, d, a / (kShortestJerkPhase * tc), d / (kShortestJerkPhase * tc)}};
+}
+
+std::array<std::string, 2> TimeOptimalDesignProblem::objective_names() const {
+  if (objective_) return objective_->names();
+  return {"travel_time", "peak_jerk"};
 }
 
 MotionLimits TimeOptimalDesignProblem::motion_limits(const std::vector<double>& x) {
@@ -58,7 +62,7 @@ DesignEvaluation TimeOptimalDesignProblem::evaluate(const std::vector<double>& x
       e.violation += std::max(0.0, peak / std::min(limits_.acceleration, limits_.deceleration) - 1.0);
     }
     e.objectives = {e.travel_time, e.peak_jerk};
-    if (e.feasible()) {
+    if (e.feasible() && objective_) {
       const SettlingObjective::Score s = objective_->score(p);
       e.move_and_settle = s.nominal;
       e.objectives = objective_->objectives(s, e.peak_jerk);

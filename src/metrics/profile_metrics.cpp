@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "takt/metrics/ramp_extrema.hpp"
+#include "takt/metrics/shaped_peaks.hpp"
 
 namespace takt {
 namespace {
@@ -48,26 +49,15 @@ ProfileMetrics piecewise_metrics(const PiecewiseJerkProfile& p) {
   return m;
 }
 
-// A shaped profile's peaks: a sum of shifted copies has no closed form here, so they come from 10⁵
-// samples plus every copy's phase boundaries; the phases from the base's and the shaper's length.
+// A shaped profile's peaks, exact stretch by stretch; its phases from the base's and the shaper's length.
 ProfileMetrics shaped_metrics(const ShapedProfile& s) {
-  constexpr int kSamples = 100000;
   ProfileMetrics m;
   const ProfileMetrics base = compute_metrics(s.base());
-  auto consider = [&](double t) {
-    const State x = s.at(t);
-    m.peak_velocity = std::max(m.peak_velocity, x.velocity);
-    m.peak_acceleration = std::max(m.peak_acceleration, x.acceleration);
-    m.peak_deceleration = std::max(m.peak_deceleration, -x.acceleration);
-    m.peak_jerk = std::max(m.peak_jerk, std::abs(x.jerk));
-  };
-  for (int k = 0; k <= kSamples; ++k) consider(s.duration() * k / kSamples);
-  for (int i = 0; i < s.impulses().count; ++i) {
-    const double shift = s.impulses().time[size_t(i)];
-    for (const double b : {base.accel_time, base.accel_time + base.cruise_time}) {
-      for (const double e : {-1e-12, 1e-12}) consider(shift + b + e);
-    }
-  }
+  const ShapedPeaks peaks = shaped_peaks(s);
+  m.peak_velocity = peaks.velocity;
+  m.peak_acceleration = peaks.acceleration;
+  m.peak_deceleration = peaks.deceleration;
+  m.peak_jerk = peaks.jerk;
   if (std::isinf(base.peak_jerk)) m.peak_jerk = base.peak_jerk;
   const double added = s.impulses().duration();
   const double overlap = std::min(added, base.cruise_time);

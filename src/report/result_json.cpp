@@ -103,11 +103,24 @@ nlohmann::ordered_json metrics_json(const Profile& profile) {
   out["cruise_time"] = m.cruise_time;
   out["decel_time"] = m.decel_time;
   if (const ShapedProfile* s = profile.shaped()) {
-    out["shaper"] = {{"kind", std::string(to_string(s->shaper().kind))},
-                     {"frequency", s->shaper().frequency},
-                     {"damping", s->shaper().damping},
-                     {"added_time", s->impulses().duration()}};
+    out["shaper"] = shaper_json(s->shaper());
+    out["shaper"]["added_time"] = s->impulses().duration();
   }
+  return out;
+}
+
+nlohmann::ordered_json shaper_json(const InputShaper& shaper) {
+  nlohmann::ordered_json out;
+  out["kind"] = std::string(to_string(shaper.kind));
+  if (shaper.kind == InputShaper::Kind::kImpulses) {
+    const ShaperImpulses& i = shaper.impulses;
+    out["times"] = std::vector<double>(i.time.begin(), i.time.begin() + i.count);
+    out["amplitudes"] = std::vector<double>(i.amplitude.begin(), i.amplitude.begin() + i.count);
+    return out;
+  }
+  out["frequency"] = shaper.frequency;
+  out["damping"] = shaper.damping;
+  if (shaper.kind == InputShaper::Kind::kEi) out["tolerance"] = shaper.tolerance;
   return out;
 }
 
@@ -169,6 +182,12 @@ void add_front(nlohmann::ordered_json& summary, const DesignRun& run) {
 void add_settling(nlohmann::ordered_json& summary, const DesignRun& run) {
   const DesignSpec& spec = run.spec;
   summary["objective"] = run.objective;
+  summary["profile"] = std::string(name_of(kDesignProfileKinds, spec.profile));
+  if (spec.shaper != ShaperFamily::kNone) {
+    summary["shaper_family"] = std::string(name_of(kShaperFamilies, spec.shaper));
+    const ShapedProfile* shaped = run.best_profile.shaped();
+    summary["shaper"] = shaped ? shaper_json(shaped->shaper()) : nlohmann::ordered_json(nullptr);
+  }
   summary["knee"]["settling_time"] = run.knee_settling.settling_time
                                          ? json_number(*run.knee_settling.settling_time)
                                          : nlohmann::ordered_json(nullptr);

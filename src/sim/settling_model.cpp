@@ -8,6 +8,7 @@
 
 #include "takt/error.hpp"
 #include "takt/math/bisection.hpp"
+#include "takt/profile/breakpoints.hpp"
 
 namespace takt {
 namespace {
@@ -31,29 +32,6 @@ constexpr int kEnvelopeHalvings = 60;
 constexpr double kEnvelopeSettlingResolution = 1e-7;  // [s]
 constexpr int kCrossingHalvings = 50;
 constexpr double kSettlingTimeResolution = 1e-9;  // [s]
-
-std::vector<double> breakpoints(const Profile& p) {
-  std::vector<double> b = {0.0, p.duration()};
-  if (const BezierProfile* bz = p.bezier()) {
-    b.push_back(bz->accel().time());
-    b.push_back(bz->accel().time() + bz->cruise_time());
-  } else if (const PiecewiseJerkProfile* pw = p.piecewise()) {
-    for (const auto& piece : pw->pieces()) b.push_back(piece.start);
-  } else if (const ShapedProfile* sh = p.shaped()) {
-    const std::vector<double> base = breakpoints(sh->base());
-    for (int i = 0; i < sh->impulses().count; ++i) {
-      for (double t : base) b.push_back(t + sh->impulses().time[size_t(i)]);
-    }
-  }
-  std::sort(b.begin(), b.end());
-  std::vector<double> out;
-  for (double t : b) {
-    if (t < 0.0 || t > p.duration()) continue;
-    if (out.empty() || t - out.back() > 1e-12 * p.duration()) out.push_back(t);
-  }
-  out.back() = p.duration();
-  return out;
-}
 
 }  // namespace
 

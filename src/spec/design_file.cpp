@@ -117,8 +117,10 @@ void read_optimizer(TomlReader& opt, DesignSpec& spec) {
   if (opt.has("objective")) spec.objective = opt.choice("objective", kObjectives);
   if (opt.has("against")) spec.against = opt.choice("against", kAgainstChoices);
   if (opt.has("robot")) spec.robot_file = opt.string("robot");
-  opt.reject_unknown(
-      "", {"population", "generations", "seed", "threads", "jerk_model", "objective", "against", "robot"});
+  if (opt.has("shaper")) spec.shaper = opt.choice("shaper", kShaperFamilies);
+  spec.impulses = opt.integer_in("impulses", 2, ShaperImpulses::kMaxCount, spec.impulses);
+  opt.reject_unknown("", {"population", "generations", "seed", "threads", "jerk_model", "objective", "against",
+                          "robot", "shaper", "impulses"});
 }
 
 RobustRange read_robust(TomlReader& robust) {
@@ -138,7 +140,8 @@ RobustRange read_robust(TomlReader& robust) {
   }
   if (robust.has("mode")) r.mode = robust.choice("mode", kRobustModes);
   if (robust.has("points")) r.points = robust.integer_in("points", 2, kMaxRobustPoints, r.points);
-  robust.reject_unknown("", {"frequency_range", "damping_range", "mode", "points"});
+  r.damping_points = robust.integer_in("damping_points", 2, kMaxRobustPoints, r.damping_points);
+  robust.reject_unknown("", {"frequency_range", "damping_range", "mode", "points", "damping_points"});
   return r;
 }
 
@@ -156,13 +159,20 @@ void check_combinations(TomlReader& root, const DesignSpec& spec) {
     if (spec.against == SettlingObjective::Against::kRobustness && !spec.robust)
       throw InputError("optimizer.against = \"robustness\" needs a [robust] table");
   }
-  if (spec.profile == DesignSpec::ProfileKind::kTimeOptimal) {
+  if (spec.profile != DesignSpec::ProfileKind::kBezier) {
+    const std::string kind(name_of(kDesignProfileKinds, spec.profile));
     if (spec.objective != DesignSpec::Objective::kMoveAndSettle)
-      throw InputError("profile = \"time-optimal\" needs optimizer.objective = \"move-and-settle\"");
+      throw InputError("profile = \"" + kind + "\" needs optimizer.objective = \"move-and-settle\"");
     if (root.has("accel") || root.has("decel"))
-      throw InputError(
-          "profile = \"time-optimal\" takes no [accel] or [decel]: its limits are the variables");
+      throw InputError("profile = \"" + kind + "\" takes no [accel] or [decel]: its limits are the variables");
   }
+  if (spec.shaper != ShaperFamily::kNone && spec.objective != DesignSpec::Objective::kMoveAndSettle)
+    throw InputError("optimizer.shaper needs optimizer.objective = \"move-and-settle\"");
+  if (spec.profile == DesignSpec::ProfileKind::kTrapezoid && spec.against == SettlingObjective::Against::kJerk &&
+      root.has("optimizer") && root.table("optimizer")->has("against"))
+    throw InputError(
+        "optimizer.against = \"jerk\" needs a finite jerk: a trapezoid design is single-objective, or with "
+        "[robust] against robustness");
 }
 
 DesignSpec build(TomlReader& root) {
@@ -180,6 +190,9 @@ DesignSpec build(TomlReader& root) {
   }
   if (auto robust = root.table("robust")) spec.robust = read_robust(*robust);
   check_combinations(root, spec);
+  // A trapezoid has no finite jerk to trade against: with a range, its second objective is robustness.
+  if (spec.profile == DesignSpec::ProfileKind::kTrapezoid && spec.robust)
+    spec.against = SettlingObjective::Against::kRobustness;
   root.reject_unknown("in a design spec", {"distance", "limits", "slip", "accel", "decel", "optimizer",
                                            "robot", "robust", "profile"});
   spec.optimizer.validate();

@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <vector>
 
 #include "takt/error.hpp"
@@ -95,6 +96,11 @@ std::pair<Ramp, std::optional<Ramp>> read_ramps(TomlReader& root, std::string_vi
 std::optional<InputShaper> read_shaper(TomlReader& root) {
   auto t = root.table("shaper");
   if (!t) return std::nullopt;
+  if (t->choice("kind", kShaperKinds) == InputShaper::Kind::kImpulses) {
+    InputShaper general = impulse_shaper(t->numbers("times"), t->numbers("amplitudes"));
+    t->reject_unknown("", {"kind", "times", "amplitudes"});
+    return general;
+  }
   InputShaper shaper;
   shaper.kind = t->choice("kind", kShaperKinds);
   shaper.frequency = t->number("frequency");
@@ -197,8 +203,9 @@ std::string comment_line(std::string_view comment) {
 }  // namespace
 
 std::string format_limits_table(std::string_view table, const MotionLimits& l, bool with_jerk) {
-  std::string out = "[" + std::string(table) + "]\nvelocity = " + format_number(l.velocity) +
-                    "\nacceleration = " + format_number(l.acceleration) +
+  std::string out = "[";
+  out += table;
+  out += "]\nvelocity = " + format_number(l.velocity) + "\nacceleration = " + format_number(l.acceleration) +
                     "\ndeceleration = " + format_number(l.deceleration) + "\n";
   if (with_jerk)
     out += "jerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
@@ -229,6 +236,41 @@ std::string format_profile_spec(const BezierProfile& profile, std::string_view c
   ramp("accel", profile.accel());
   if (!profile.symmetric()) ramp("decel", profile.decel());
   return out;
+}
+
+std::string format_shaper_table(const InputShaper& shaper) {
+  std::string out = "[shaper]\nkind = \"" + std::string(to_string(shaper.kind)) + "\"\n";
+  if (shaper.kind == InputShaper::Kind::kImpulses) {
+    auto list = [&](const char* key, const auto& values) {
+      out += key;
+      out += " = [";
+      for (int i = 0; i < shaper.impulses.count; ++i) {
+        if (i > 0) out += ", ";
+        out += format_number(values[size_t(i)]);
+      }
+      out += "]\n";
+    };
+    list("times", shaper.impulses.time);
+    list("amplitudes", shaper.impulses.amplitude);
+    return out;
+  }
+  out += "frequency = " + format_number(shaper.frequency) + "\ndamping = " + format_number(shaper.damping) + "\n";
+  if (shaper.kind == InputShaper::Kind::kEi) out += "tolerance = " + format_number(shaper.tolerance) + "\n";
+  return out;
+}
+
+std::string format_designed_spec(const Profile& profile, const std::optional<MotionLimits>& limits,
+                                 std::string_view comment) {
+  if (const ShapedProfile* s = profile.shaped())
+    return format_designed_spec(s->base(), limits, comment) + format_shaper_table(s->shaper());
+  if (const BezierProfile* b = profile.bezier()) return format_profile_spec(*b, comment);
+  if (!limits) throw std::logic_error("format_designed_spec needs the limits of a limit-driven profile");
+  if (profile.kind() == ProfileKind::kTimeOptimal) return format_time_optimal_spec(profile.distance(), *limits, comment);
+  if (profile.kind() == ProfileKind::kTrapezoid) {
+    return comment_line(comment) + "kind = \"trapezoid\"\ndistance = " + format_number(profile.distance()) + "\n" +
+           format_limits_table("limits", *limits, false);
+  }
+  throw std::logic_error("format_designed_spec writes Bezier, time-optimal and trapezoid profiles only");
 }
 
 Profile load_profile_spec(const std::filesystem::path& path) {

@@ -154,7 +154,7 @@ void read_comparators(TomlReader& c, StudySpec& spec) {
     throw InputError("comparators.scurve_jerk_fraction must be in (0, 1] (got " +
                      format_number(spec.scurve_jerk_fraction) + ")");
   }
-  if (c.has("shaper")) spec.shaper = c.choice("shaper", kShaperKinds);
+  if (c.has("shaper")) spec.shaper = c.choice("shaper", kTunedShaperKinds);
   c.reject_unknown("", {"scurve_jerk_fraction", "shaper"});
 }
 

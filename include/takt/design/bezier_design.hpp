@@ -92,6 +92,9 @@ class BezierDesignProblem : public DesignProblem {
   [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const override;
   /// The profile x describes (throws InputError when a ramp is invalid).
   [[nodiscard]] BezierProfile profile(const std::vector<double>& x) const;
+  [[nodiscard]] Profile candidate_profile(const std::vector<double>& x) const override {
+    return Profile(profile(x));
+  }
 
  private:
   [[nodiscard]] RampShape accel_shape(const std::vector<double>& x) const;

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "takt/design/pareto.hpp"
+#include "takt/profile/motion_limits.hpp"
+#include "takt/profile/profile.hpp"
 
 namespace takt {
 
@@ -32,6 +34,13 @@ class DesignProblem {
   [[nodiscard]] virtual DesignEvaluation evaluate(const std::vector<double>& x) const = 0;
   /// Names of the two objectives (the first columns of pareto.csv).
   [[nodiscard]] virtual std::array<std::string, 2> objective_names() const = 0;
+  /// The profile a candidate describes (throws InputError when it is invalid).
+  [[nodiscard]] virtual Profile candidate_profile(const std::vector<double>& x) const = 0;
+  /// The limits a limit-driven candidate is made under (what its spec records), or none.
+  [[nodiscard]] virtual std::optional<MotionLimits> candidate_limits(const std::vector<double>& x) const {
+    (void)x;
+    return std::nullopt;
+  }
 
  protected:
   DesignProblem() = default;

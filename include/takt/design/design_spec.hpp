@@ -7,6 +7,7 @@
 #include "takt/design/bezier_design.hpp"
 #include "takt/design/nsga2_design.hpp"
 #include "takt/design/settling_objective.hpp"
+#include "takt/design/shaped_design.hpp"
 
 namespace takt {
 
@@ -27,9 +28,13 @@ struct DesignSpec {
   /// What f1 is (beyond the paper): travel time ("jerk": f2 the peak jerk, the paper's design), or
   /// move-and-settle on the robot ("move-and-settle", f2 per `against`).
   enum class Objective { kJerk, kMoveAndSettle } objective = Objective::kJerk;
-  /// The kind designed: Bezier ramps (the paper's), or a time-optimal S-curve whose limits are the
-  /// variables ("time-optimal", move-and-settle only).
-  enum class ProfileKind { kBezier, kTimeOptimal } profile = ProfileKind::kBezier;
+  /// The kind designed: Bezier ramps (the paper's), a time-optimal S-curve whose limits are the
+  /// variables ("time-optimal"), or a trapezoid whose limits are ("trapezoid"); move-and-settle only
+  /// for the last two.
+  enum class ProfileKind { kBezier, kTimeOptimal, kTrapezoid } profile = ProfileKind::kBezier;
+  /// The shapers the base may be composed with (move-and-settle only; "none": today's designs).
+  ShaperFamily shaper = ShaperFamily::kNone;
+  int impulses = 3;  ///< a general shaper's impulse count (`optimizer.impulses`, 2…4)
   SettlingObjective::Against against = SettlingObjective::Against::kJerk;
   std::optional<std::string> robot_file;  ///< move-and-settle: the robot (the built-in robot when absent)
   std::optional<RobustRange> robust;      ///< move-and-settle over a frequency / damping range
@@ -43,7 +48,9 @@ inline constexpr Choices<DesignSpec::JerkModel, 2> kJerkModels{
      {"response-surface", DesignSpec::JerkModel::kResponseSurface}}};
 inline constexpr Choices<DesignSpec::Objective, 2> kObjectives{
     {{"jerk", DesignSpec::Objective::kJerk}, {"move-and-settle", DesignSpec::Objective::kMoveAndSettle}}};
-inline constexpr Choices<DesignSpec::ProfileKind, 2> kDesignProfileKinds{
-    {{"bezier", DesignSpec::ProfileKind::kBezier}, {"time-optimal", DesignSpec::ProfileKind::kTimeOptimal}}};
+inline constexpr Choices<DesignSpec::ProfileKind, 3> kDesignProfileKinds{
+    {{"bezier", DesignSpec::ProfileKind::kBezier},
+     {"time-optimal", DesignSpec::ProfileKind::kTimeOptimal},
+     {"trapezoid", DesignSpec::ProfileKind::kTrapezoid}}};
 
 }  // namespace takt

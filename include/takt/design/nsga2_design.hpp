@@ -46,8 +46,10 @@ using DesignProgress = std::function<void(int, int, std::size_t)>;
 /// ranking: an infeasible candidate scores (P·(1 + v), P·(1 + v)) with v its violation and P far
 /// above any feasible objective, so every feasible design dominates every infeasible one and less
 /// violation dominates more. Only feasible designs reach the front. Same seed, same result, whatever
-/// the thread count. Throws InputError when no feasible design is found.
+/// the thread count. `seeds` (at most the population; each within the bounds) replace the first
+/// random members of the initial population. Throws InputError when no feasible design is found.
 [[nodiscard]] DesignResult design_nsga2(const DesignProblem& problem, const OptimizerOptions& options,
-                                        const DesignProgress& progress = {});
+                                        const DesignProgress& progress = {},
+                                        const std::vector<std::vector<double>>& seeds = {});
 
 }  // namespace takt

@@ -15,6 +15,7 @@ struct RobustRange {
   std::optional<std::pair<double, double>> damping;  ///< absolute ζ range; none: each mode's own
   enum class Mode { kWorst, kMean } mode = Mode::kWorst;
   int points = 7;  ///< frequencies sampled across the range (both ends included)
+  int damping_points = 3;  ///< dampings sampled across the damping range (both ends included)
 };
 
 /// The names of `[robust] mode`.

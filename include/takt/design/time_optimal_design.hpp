@@ -16,16 +16,21 @@ namespace takt {
 /// top); the jerks span ramps whose jerk phases last 0.1·tc … 2.5·tc at the slip limit.
 class TimeOptimalDesignProblem : public DesignProblem {
  public:
-  /// Throws InputError on invalid limits or a missing objective.
+  /// Throws InputError on invalid limits. Without an objective, candidates are scored by (travel
+  /// time, peak jerk) alone (the base of a shaped design, which scores the shaped profile).
   TimeOptimalDesignProblem(const DesignLimits& limits, std::shared_ptr<const SettlingObjective> objective);
 
   [[nodiscard]] std::size_t dimension() const override { return 5; }
   [[nodiscard]] std::pair<std::vector<double>, std::vector<double>> bounds() const override;
   [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const override;
-  [[nodiscard]] std::array<std::string, 2> objective_names() const override { return objective_->names(); }
+  [[nodiscard]] std::array<std::string, 2> objective_names() const override;
 
   [[nodiscard]] static MotionLimits motion_limits(const std::vector<double>& x);
   [[nodiscard]] Profile profile(const std::vector<double>& x) const;
+  [[nodiscard]] Profile candidate_profile(const std::vector<double>& x) const override { return profile(x); }
+  [[nodiscard]] std::optional<MotionLimits> candidate_limits(const std::vector<double>& x) const override {
+    return motion_limits(x);
+  }
 
  private:
   DesignLimits limits_;

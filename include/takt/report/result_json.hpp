@@ -14,6 +14,10 @@ namespace takt {
 /// A profile's exact figures with the keys of `takt evaluate` (an unbounded jerk is null).
 nlohmann::ordered_json metrics_json(const Profile& profile);
 
+/// A shaper as its `[shaper]` table's keys: kind, frequency, damping (and EI's tolerance), or a
+/// general shaper's times and amplitudes.
+nlohmann::ordered_json shaper_json(const InputShaper& shaper);
+
 /// A coordinated move's exact figures with the keys of `takt evaluate` on a move file
 /// (docs/move-spec.md): travel time, sync, every axis, the wafer's peak acceleration and slip margin.
 nlohmann::ordered_json move_metrics_json(const Move& move);

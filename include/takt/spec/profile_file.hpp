@@ -33,6 +33,15 @@ struct SpecifiedProfile {
 [[nodiscard]] std::string format_time_optimal_spec(double distance, const MotionLimits& limits,
                                                    std::string_view comment = {});
 
+/// The `[shaper]` table of a profile spec (numbers round-trip exactly).
+[[nodiscard]] std::string format_shaper_table(const InputShaper& shaper);
+
+/// The profile spec of a designed profile: a Bezier profile, or a time-optimal or trapezoid profile
+/// made under `limits` (required for those), and for a shaped one its base with the `[shaper]` table.
+/// Throws std::logic_error on a kind a design does not make.
+[[nodiscard]] std::string format_designed_spec(const Profile& profile, const std::optional<MotionLimits>& limits,
+                                               std::string_view comment = {});
+
 /// The profile of one axis of a move file (docs/move-spec.md): the keys of a profile spec, with
 /// `offset` (read by the caller) in place of `distance`, which is given.
 [[nodiscard]] SpecifiedProfile read_axis_profile(TomlReader& table, double distance);
