@@ -16,6 +16,7 @@ add_executable(takt_tests
   profile/valid_ranges_test.cpp
   metrics/profile_metrics_test.cpp
   metrics/rotary_acceleration_test.cpp
+  metrics/shaped_peaks_test.cpp
   physics/slip_test.cpp
   design/response_surface_test.cpp
   design/quintic_jerk_experiment_test.cpp
@@ -23,6 +24,7 @@ add_executable(takt_tests
   design/nsga2_design_test.cpp
   design/paper_asymmetric_test.cpp
   design/move_and_settle_test.cpp
+  design/shaped_design_test.cpp
   sim/simulation_test.cpp
   sim/arm_simulation_test.cpp
   sim/spectrum_test.cpp

@@ -34,6 +34,12 @@ class Peaks {
     peaks_.deceleration = std::max(peaks_.deceleration, -s.acceleration);
     peaks_.jerk = std::max(peaks_.jerk, std::abs(s.jerk));
   }
+  // Velocity and acceleration only: at a Bezier-based stretch's ends, where the jerk jumps.
+  void add_continuous(const State& s) {
+    peaks_.velocity = std::max(peaks_.velocity, s.velocity);
+    peaks_.acceleration = std::max(peaks_.acceleration, s.acceleration);
+    peaks_.deceleration = std::max(peaks_.deceleration, -s.acceleration);
+  }
   [[nodiscard]] const ShapedPeaks& result() const { return peaks_; }
 
  private:
@@ -73,8 +79,11 @@ double bracketed_root(F f, double a, double b, double fa, double fb) {
 }
 
 // A smooth stretch: velocity extremes where the acceleration crosses zero, acceleration extremes
-// where the jerk does, jerk extremes refined from the scan's local maxima of |j|.
+// where the jerk does or at the ends (a kink, where a copy's ramp starts), jerk extremes refined
+// from the scan's local maxima of |j|.
 void add_smooth_stretch(const ShapedProfile& s, double lo, double hi, Peaks& peaks) {
+  peaks.add_continuous(s.at(lo));
+  peaks.add_continuous(s.at(hi));
   const double inset = kInsetShare * (hi - lo);
   const double a = lo + inset, b = hi - inset;
   std::array<double, kScanPoints + 1> t{};

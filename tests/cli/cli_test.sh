@@ -160,6 +160,31 @@ check
 "$TAKT" ilc "$EXAMPLES/cubic_linear.toml" --gain -1 --out "$work/ilc_bad" 2>"$work/err"
 [ $? -eq 2 ] && grep -q '^error: --gain' "$work/err" || fail "ilc: negative gain: $(cat "$work/err")"
 
+# A shaped design: best.toml carries the [shaper] table, and every command reads it back with the
+# summary's figures.
+check
+sed -e 's/^generations = 150/generations = 20/' -e 's/^population = 100/population = 24/' \
+  -e "s|^robot = .*|robot = \"$EXAMPLES/robot_3s_window.toml\"|" "$EXAMPLES/design_shaped.toml" >"$work/shaped.toml"
+if "$TAKT" design "$work/shaped.toml" --out "$work/shaped" 2>"$work/err"; then
+  best="$work/shaped/best.toml"
+  grep -q '^\[shaper\]' "$best" || fail "shaped design: best.toml has no [shaper] table"
+  grep -q '"profile": "trapezoid"' "$work/shaped/summary.json" || fail "shaped design: summary names no profile"
+  kind=$(sed -n 's/^kind = "\(.*\)"/\1/p' "$best" | tail -n 1)
+  grep -q "\"kind\": \"$kind\"" "$work/shaped/summary.json" || fail "shaped design: summary's shaper is not best.toml's ($kind)"
+  travel=$(tail -n 1 "$work/shaped/pareto.csv" | awk -F, '{ print $NF }')
+  back=$("$TAKT" evaluate "$best" | sed -n 's/^  "travel_time": *\([0-9.e+-]*\).*/\1/p')
+  awk -v a="$travel" -v b="$back" 'BEGIN { exit !(a - b < 1e-12 && b - a < 1e-12) }' ||
+    fail "shaped design: best.toml evaluates to $back s, pareto.csv says $travel s"
+  "$TAKT" sample "$best" --rate 1000 --out "$work/shaped.csv" || fail "shaped design: best.toml does not sample"
+  "$TAKT" simulate "$best" --robot "$EXAMPLES/robot_3s_window.toml" >"$work/shaped_sim.json" ||
+    fail "shaped design: best.toml does not simulate"
+  grep -q '"settled": true' "$work/shaped_sim.json" || fail "shaped design: best.toml does not settle in 3 s"
+  "$TAKT" export "$best" --format pvt --out "$work/shaped_knots.csv" 2>/dev/null ||
+    fail "shaped design: best.toml does not export"
+else
+  fail "shaped design: $(cat "$work/err")"
+fi
+
 # A coordinated move: evaluate's keys, sample's header and last row, a design that beats the axes one by one.
 check
 if out=$("$TAKT" evaluate "$EXAMPLES/move.toml" 2>"$work/err"); then
