@@ -115,6 +115,14 @@ struct LearningRun {
   SimulationResult sim;
 };
 
+/// One of section 7's shaped profiles: a shaped move-and-settle design or a hand-built shaped
+/// comparator. They are compared there by move-and-settle alone, not among the candidates.
+struct ShapedEntry {
+  std::string name;
+  Origin origin = Origin::kDesign;
+  Profile profile;
+};
+
 /// Everything the study finds for one move.
 struct MoveStudy {
   const StudyMove* move = nullptr;
@@ -124,6 +132,7 @@ struct MoveStudy {
   std::vector<std::pair<int, DesignResult>> designs;  ///< symmetric fronts, by degree
   std::vector<std::pair<std::string, DesignResult>> asymmetric_fronts;
   std::vector<LearningRun> learning;
+  std::vector<ShapedEntry> shaped;  ///< section 7's shaped designs and comparators
   std::optional<std::size_t> recommended;
 };
 

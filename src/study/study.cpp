@@ -22,6 +22,7 @@ MoveStudy study_move(const StudySpec& spec, const StudyMove& move, const StudyPr
     add_asymmetric_designs(spec, m, progress);
     add_comparators(spec, m, progress);
     add_settle_designs(spec, m, progress);
+    add_shaped_settle_designs(spec, m, progress);
     simulate_candidates(m, progress);
     recommend(spec, m);
     learn(spec, m, progress);

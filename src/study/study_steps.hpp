@@ -32,6 +32,9 @@ void add_asymmetric_designs(const StudySpec& spec, MoveStudy& m, const StudyProg
 void add_comparators(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress);
 /// Step 7: the Bezier and time-optimal designs for move-and-settle, nominal and robust.
 void add_settle_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress);
+/// Section 7's shaped designs (a trapezoid through any shaper; a shaped time-optimal S-curve for the
+/// worst case over ±20 %) and the hand-built shaped comparators (after add_comparators).
+void add_shaped_settle_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress);
 /// Step 4: every candidate on the simulated robot, its residual spectra and band energies.
 void simulate_candidates(MoveStudy& m, const StudyProgress& progress);
 /// Step 4's verdicts: which candidates qualify and which one is recommended.

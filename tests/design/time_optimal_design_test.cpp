@@ -55,9 +55,17 @@ TEST(TimeOptimalDesignProblem, EvaluatesTheProfileItsLimitsMakeOnTheRobot) {
   EXPECT_EQ(TimeOptimalDesignProblem::motion_limits(x).decel_jerk, 15000.0);
 }
 
-TEST(TimeOptimalDesignProblem, NeedsASettlingObjectiveAndPositiveLimits) {
-  EXPECT_THAT(test::input_error_of([] { (void)TimeOptimalDesignProblem(kLinear, nullptr); }),
-              HasSubstr("move-and-settle"));
+// Without an objective (the base of a shaped design) a candidate scores its travel time and peak jerk.
+TEST(TimeOptimalDesignProblem, WithoutAnObjectiveScoresTravelTimeAndPeakJerkAndNeedsPositiveLimits) {
+  const TimeOptimalDesignProblem p(kLinear, nullptr);
+  const std::vector<double> x = p.bounds().second;
+  const DesignEvaluation e = p.evaluate(x);
+  const ProfileMetrics m = compute_metrics(p.profile(x));
+  ASSERT_TRUE(e.feasible());
+  EXPECT_EQ(e.objectives[0], m.travel_time);
+  EXPECT_EQ(e.objectives[1], m.peak_jerk);
+  EXPECT_FALSE(e.move_and_settle);
+  EXPECT_EQ(p.objective_names()[0], "travel_time");
   DesignLimits zero = kLinear;
   zero.acceleration = 0.0;
   EXPECT_THAT(test::input_error_of([&] { (void)TimeOptimalDesignProblem(zero, nominal()); }),

@@ -1,6 +1,10 @@
 // Step 7 (beyond the paper): designs for move-and-settle on the study's robot, nominal and robust.
 #include "../study_steps.hpp"
+#include <algorithm>
+#include <cmath>
+
 #include "takt/design/design_run.hpp"
+#include "takt/profile/trapezoid.hpp"
 
 namespace takt::study {
 namespace {
@@ -9,7 +13,65 @@ constexpr double kRobustSpread = 0.2;  // ±20 % of each mode's frequency
 constexpr int kRobustPoints = 5;
 constexpr const char* kSource = "study";  // what a design's errors are prefixed with
 
+// A tuned shaper's name as tables print it.
+std::string upper(std::string_view name) {
+  std::string out(name);
+  std::transform(out.begin(), out.end(), out.begin(), ::toupper);
+  return out;
+}
+
+// The trapezoid at the slip limits; for a rotation, at the largest α that keeps √(α² + ω⁴) within
+// them at the cruise velocity too (the centripetal part is largest there).
+MotionLimits trapezoid_at_slip_limits(const MoveStudy& m) {
+  const double v = m.move->velocity, a = m.limits.safe.acceleration, d = m.limits.safe.deceleration;
+  if (!m.move->rotary()) return {.velocity = v, .acceleration = a, .deceleration = d};
+  const double centripetal = v * v * v * v;
+  return {.velocity = v,
+          .acceleration = std::sqrt(std::max(0.0, a * a - centripetal)),
+          .deceleration = std::sqrt(std::max(0.0, d * d - centripetal))};
+}
+
+// The hand-built shaped comparators: the trapezoid at the slip limits and the study's time-optimal
+// comparator, each through every tuned shaper at the first mode's nominal frequency and damping (but
+// the study's own shaper on the time-optimal comparator, a candidate already).
+void add_shaped_comparators(const StudySpec& spec, MoveStudy& m) {
+  const StudyMove& move = *m.move;
+  const MotionLimits limits = trapezoid_at_slip_limits(m);
+  const std::vector<std::pair<std::string, Profile>> bases = {
+      {"trapezoid", Profile(ProfileKind::kTrapezoid, trapezoid_profile(move.distance, limits))},
+      {"time-optimal", find(m, {Role::kTimeOptimal})->profile}};
+  const ArmMode& mode = m.robot.modes.front();
+  for (const auto& [name, base] : bases) {
+    const auto shared = std::make_shared<const Profile>(base);
+    for (const auto& kind : kTunedShaperKinds) {
+      if (name == "time-optimal" && kind.value == spec.shaper) continue;
+      const InputShaper shaper{.kind = kind.value, .frequency = mode.frequency, .damping = mode.damping};
+      m.shaped.push_back({name + " + " + upper(kind.name), Origin::kComparator,
+                          Profile(ShapedProfile(shared, shaper))});
+    }
+  }
+}
+
 }  // namespace
+
+void add_shaped_settle_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress& progress) {
+  const StudyMove& move = *m.move;
+  add_shaped_comparators(spec, m);
+  DesignSpec d;
+  d.limits = design_limits(move, m.limits.safe);
+  d.accel = default_ramp_bounds(move.degrees.front());
+  d.optimizer = spec.optimizer;
+  d.objective = DesignSpec::Objective::kMoveAndSettle;
+  d.shaper = ShaperFamily::kAny;
+  d.profile = DesignSpec::ProfileKind::kTrapezoid;
+  progress("design " + move.name + ": a trapezoid through any shaper for move-and-settle");
+  m.shaped.push_back({"shaped trapezoid design", Origin::kDesign, run_design(d, m.robot, kSource).best_profile});
+  d.profile = DesignSpec::ProfileKind::kTimeOptimal;
+  d.robust = study_robust_range();
+  progress("design " + move.name + ": a shaped time-optimal S-curve for the worst move-and-settle over ±20 %");
+  m.shaped.push_back(
+      {"shaped robust time-optimal design", Origin::kDesign, run_design(d, m.robot, kSource).best_profile});
+}
 
 RobustRange study_robust_range() {
   return RobustRange{
