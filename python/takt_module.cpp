@@ -173,6 +173,7 @@ struct Design {
   std::size_t knee_index;
   double hypervolume;
   std::string method;
+  takt::Profile best;  // the smallest f1 (move-and-settle designs: best.toml's profile, shaper included)
 };
 
 py::array_t<double> front_array(const takt::FrontTable& t) {
@@ -191,8 +192,15 @@ Design design_of(const takt::DesignSpec& spec, const std::string& source, const 
     py::gil_scoped_release release;
     run.emplace(takt::run_design(spec, robot, source));
   }
-  Design d{name,      run->front.columns, front_array(run->front), std::nullopt,
-           run->knee, run->result.knee,   run->result.hypervolume, run->method};
+  Design d{name,
+           run->front.columns,
+           front_array(run->front),
+           std::nullopt,
+           run->knee,
+           run->result.knee,
+           run->result.hypervolume,
+           run->method,
+           run->best_profile};
   if (run->decel_front) d.decel_front = front_array(*run->decel_front);
   return d;
 }
@@ -318,7 +326,8 @@ void bind_design(py::module_& m) {
       .def_readonly("knee", &Design::knee, "the knee as a Profile")
       .def_readonly("knee_index", &Design::knee_index)
       .def_readonly("hypervolume", &Design::hypervolume)
-      .def_readonly("method", &Design::method);
+      .def_readonly("method", &Design::method)
+      .def_readonly("best", &Design::best, "the smallest f1 as a Profile (a shaped one keeps its shaper)");
   m.def(
       "design",
       [](const std::string& path) -> py::object {

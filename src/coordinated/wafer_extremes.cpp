@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "takt/math/interval_roots.hpp"
-#include "takt/profile/breakpoints.hpp"
 #include "takt/math/polynomial.hpp"
+#include "takt/profile/breakpoints.hpp"
 
 namespace takt {
 namespace {

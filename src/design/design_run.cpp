@@ -126,7 +126,8 @@ DesignResult single_objective(const ShapedDesignProblem& problem, const Optimize
   const SearchProblem search{.objective =
                                  [&problem](const std::vector<double>& x) {
                                    const DesignEvaluation e = problem.evaluate(x);
-                                   return e.feasible() ? e.objectives[0] : kSearchPenalty * (1.0 + e.violation);
+                                   return e.feasible() ? e.objectives[0]
+                                                       : kSearchPenalty * (1.0 + e.violation);
                                  },
                              .lower = lo,
                              .upper = hi};
@@ -135,7 +136,8 @@ DesignResult single_objective(const ShapedDesignProblem& problem, const Optimize
   if (!e.feasible()) throw InputError("no feasible design found within the limits and the shaper's box");
   DesignResult result;
   result.front = {DesignPoint{found.x, e.objectives}};
-  result.reference = {kHypervolumeReferenceScale * e.objectives[0], kHypervolumeReferenceScale * e.objectives[1]};
+  result.reference = {kHypervolumeReferenceScale * e.objectives[0],
+                      kHypervolumeReferenceScale * e.objectives[1]};
   result.evaluations = found.evaluations;
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -169,7 +171,8 @@ std::vector<std::string> base_variable_names(const DesignSpec& spec) {
       break;
   }
   std::vector<std::string> names = {"accel_time", "velocity"};
-  for (std::size_t i = 0; i < spec.accel.ratio_min.size(); ++i) names.push_back("accel_r" + std::to_string(i + 1));
+  for (std::size_t i = 0; i < spec.accel.ratio_min.size(); ++i)
+    names.push_back("accel_r" + std::to_string(i + 1));
   if (spec.decel) {
     names.emplace_back("decel_time");
     for (std::size_t i = 0; i < spec.decel->ratio_min.size(); ++i)
@@ -178,8 +181,8 @@ std::vector<std::string> base_variable_names(const DesignSpec& spec) {
   return names;
 }
 
-DesignResult shaped_result(const DesignSpec& spec, const ShapedDesignProblem& problem, const RobotModel& robot,
-                           const DesignProgress& progress) {
+DesignResult shaped_result(const DesignSpec& spec, const ShapedDesignProblem& problem,
+                           const RobotModel& robot, const DesignProgress& progress) {
   std::vector<std::vector<double>> seeds = comparator_seeds(spec, problem, robot);
   if (spec.robust) {
     // The nominal design first: seeded in, the robust design can never be worse than it.
@@ -201,7 +204,8 @@ DesignRun run_shaped(const DesignSpec& spec, const std::string& source, const De
   std::optional<ShapedDesignProblem> problem;
   DesignResult result;
   try {
-    const ShaperBox box = spec.shaper == ShaperFamily::kNone ? ShaperBox{} : shaper_box(robot, spec.robust, spec.impulses);
+    const ShaperBox box =
+        spec.shaper == ShaperFamily::kNone ? ShaperBox{} : shaper_box(robot, spec.robust, spec.impulses);
     problem.emplace(base_family(spec), spec.shaper, box, spec.limits, settling);
     result = shaped_result(spec, *problem, robot, progress);
   } catch (const InputError& e) {

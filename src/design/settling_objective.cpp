@@ -35,7 +35,8 @@ SettlingObjective::SettlingObjective(const RobotModel& robot, std::optional<Robu
       dampings.clear();
       const int n = r.damping->first == r.damping->second ? 1 : r.damping_points;
       for (int j = 0; j < n; ++j)
-        dampings.emplace_back(r.damping->first + (r.damping->second - r.damping->first) * j / std::max(1, n - 1));
+        dampings.emplace_back(r.damping->first +
+                              (r.damping->second - r.damping->first) * j / std::max(1, n - 1));
     }
     for (int i = 0; i < r.points; ++i) {
       const double multiple = r.frequency_lo + (r.frequency_hi - r.frequency_lo) * i / (r.points - 1);

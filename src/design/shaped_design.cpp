@@ -13,7 +13,7 @@ namespace {
 
 // What `any`'s selector picks, by its whole part.
 constexpr std::array<std::optional<InputShaper::Kind>, 6> kSelectable = {
-    std::nullopt,           InputShaper::Kind::kZv, InputShaper::Kind::kZvd, InputShaper::Kind::kMzv,
+    std::nullopt,           InputShaper::Kind::kZv,      InputShaper::Kind::kZvd, InputShaper::Kind::kMzv,
     InputShaper::Kind::kEi, InputShaper::Kind::kImpulses};
 // A rotation's √(α² + ω⁴) is checked on samples this many per second.
 constexpr double kRotaryRate = 2000.0;
@@ -143,7 +143,8 @@ std::optional<InputShaper> ShapedDesignProblem::shaper(const std::vector<double>
   if (family_ == ShaperFamily::kNone) return std::nullopt;
   if (family_ == ShaperFamily::kImpulses) kind = InputShaper::Kind::kImpulses;
   if (family_ == ShaperFamily::kAny) {
-    const auto pick = std::size_t(std::clamp(std::floor(x[base_->dimension()]), 0.0, double(kSelectable.size() - 1)));
+    const auto pick =
+        std::size_t(std::clamp(std::floor(x[base_->dimension()]), 0.0, double(kSelectable.size() - 1)));
     kind = kSelectable[pick];
     if (!kind) return std::nullopt;
   }

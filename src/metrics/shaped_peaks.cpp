@@ -59,7 +59,8 @@ void add_cubic_stretch(const ShapedProfile& s, double lo, double hi, Peaks& peak
   const double mid = 0.5 * (lo + hi);
   const State c = s.at(mid);
   auto at = [&c](double d) {
-    return State{0.0, c.velocity + d * (c.acceleration + 0.5 * d * c.jerk), c.acceleration + d * c.jerk, c.jerk};
+    return State{0.0, c.velocity + d * (c.acceleration + 0.5 * d * c.jerk), c.acceleration + d * c.jerk,
+                 c.jerk};
   };
   peaks.add(at(lo - mid));
   peaks.add(at(hi - mid));
@@ -73,8 +74,8 @@ void add_cubic_stretch(const ShapedProfile& s, double lo, double hi, Peaks& peak
 template <class F>
 double bracketed_root(F f, double a, double b, double fa, double fb) {
   std::uintmax_t iterations = kMaxIterations;
-  const auto r = boost::math::tools::toms748_solve(f, a, b, fa, fb,
-                                                   boost::math::tools::eps_tolerance<double>(kRootBits), iterations);
+  const auto r = boost::math::tools::toms748_solve(
+      f, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(kRootBits), iterations);
   return 0.5 * (r.first + r.second);
 }
 
@@ -105,7 +106,8 @@ void add_smooth_stretch(const ShapedProfile& s, double lo, double hi, Peaks& pea
     if (k < size_t(kScanPoints) && std::abs(q.jerk) >= std::abs(p.jerk) &&
         std::abs(q.jerk) >= std::abs(x[k + 1].jerk)) {
       std::uintmax_t iterations = kMaxIterations;
-      const auto m = boost::math::tools::brent_find_minima(minus_abs_jerk, t[k - 1], t[k + 1], kBrentBits, iterations);
+      const auto m =
+          boost::math::tools::brent_find_minima(minus_abs_jerk, t[k - 1], t[k + 1], kBrentBits, iterations);
       peaks.add(s.at(m.first));
     }
   }

@@ -42,8 +42,9 @@ ShaperImpulses checked_impulses(const ShaperImpulses& r) {
 
 InputShaper impulse_shaper(const std::vector<double>& times, const std::vector<double>& amplitudes) {
   if (times.size() != amplitudes.size()) {
-    throw InputError("shaper.amplitudes must hold one value per time (got " + std::to_string(amplitudes.size()) +
-                     " amplitudes for " + std::to_string(times.size()) + " times)");
+    throw InputError("shaper.amplitudes must hold one value per time (got " +
+                     std::to_string(amplitudes.size()) + " amplitudes for " + std::to_string(times.size()) +
+                     " times)");
   }
   if (times.size() < 2 || times.size() > size_t(ShaperImpulses::kMaxCount)) {
     throw InputError("shaper.times must hold 2 to 4 impulses (got " + std::to_string(times.size()) + ")");

@@ -119,8 +119,8 @@ void read_optimizer(TomlReader& opt, DesignSpec& spec) {
   if (opt.has("robot")) spec.robot_file = opt.string("robot");
   if (opt.has("shaper")) spec.shaper = opt.choice("shaper", kShaperFamilies);
   spec.impulses = opt.integer_in("impulses", 2, ShaperImpulses::kMaxCount, spec.impulses);
-  opt.reject_unknown("", {"population", "generations", "seed", "threads", "jerk_model", "objective", "against",
-                          "robot", "shaper", "impulses"});
+  opt.reject_unknown("", {"population", "generations", "seed", "threads", "jerk_model", "objective",
+                          "against", "robot", "shaper", "impulses"});
 }
 
 RobustRange read_robust(TomlReader& robust) {
@@ -164,12 +164,14 @@ void check_combinations(TomlReader& root, const DesignSpec& spec) {
     if (spec.objective != DesignSpec::Objective::kMoveAndSettle)
       throw InputError("profile = \"" + kind + "\" needs optimizer.objective = \"move-and-settle\"");
     if (root.has("accel") || root.has("decel"))
-      throw InputError("profile = \"" + kind + "\" takes no [accel] or [decel]: its limits are the variables");
+      throw InputError("profile = \"" + kind +
+                       "\" takes no [accel] or [decel]: its limits are the variables");
   }
   if (spec.shaper != ShaperFamily::kNone && spec.objective != DesignSpec::Objective::kMoveAndSettle)
     throw InputError("optimizer.shaper needs optimizer.objective = \"move-and-settle\"");
-  if (spec.profile == DesignSpec::ProfileKind::kTrapezoid && spec.against == SettlingObjective::Against::kJerk &&
-      root.has("optimizer") && root.table("optimizer")->has("against"))
+  if (spec.profile == DesignSpec::ProfileKind::kTrapezoid &&
+      spec.against == SettlingObjective::Against::kJerk && root.has("optimizer") &&
+      root.table("optimizer")->has("against"))
     throw InputError(
         "optimizer.against = \"jerk\" needs a finite jerk: a trapezoid design is single-objective, or with "
         "[robust] against robustness");

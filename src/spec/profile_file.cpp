@@ -206,7 +206,7 @@ std::string format_limits_table(std::string_view table, const MotionLimits& l, b
   std::string out = "[";
   out += table;
   out += "]\nvelocity = " + format_number(l.velocity) + "\nacceleration = " + format_number(l.acceleration) +
-                    "\ndeceleration = " + format_number(l.deceleration) + "\n";
+         "\ndeceleration = " + format_number(l.deceleration) + "\n";
   if (with_jerk)
     out += "jerk = " + format_number(l.jerk) + "\ndecel_jerk = " + format_number(l.decel_jerk) + "\n";
   return out;
@@ -254,7 +254,8 @@ std::string format_shaper_table(const InputShaper& shaper) {
     list("amplitudes", shaper.impulses.amplitude);
     return out;
   }
-  out += "frequency = " + format_number(shaper.frequency) + "\ndamping = " + format_number(shaper.damping) + "\n";
+  out += "frequency = " + format_number(shaper.frequency) + "\ndamping = " + format_number(shaper.damping) +
+         "\n";
   if (shaper.kind == InputShaper::Kind::kEi) out += "tolerance = " + format_number(shaper.tolerance) + "\n";
   return out;
 }
@@ -265,10 +266,11 @@ std::string format_designed_spec(const Profile& profile, const std::optional<Mot
     return format_designed_spec(s->base(), limits, comment) + format_shaper_table(s->shaper());
   if (const BezierProfile* b = profile.bezier()) return format_profile_spec(*b, comment);
   if (!limits) throw std::logic_error("format_designed_spec needs the limits of a limit-driven profile");
-  if (profile.kind() == ProfileKind::kTimeOptimal) return format_time_optimal_spec(profile.distance(), *limits, comment);
+  if (profile.kind() == ProfileKind::kTimeOptimal)
+    return format_time_optimal_spec(profile.distance(), *limits, comment);
   if (profile.kind() == ProfileKind::kTrapezoid) {
-    return comment_line(comment) + "kind = \"trapezoid\"\ndistance = " + format_number(profile.distance()) + "\n" +
-           format_limits_table("limits", *limits, false);
+    return comment_line(comment) + "kind = \"trapezoid\"\ndistance = " + format_number(profile.distance()) +
+           "\n" + format_limits_table("limits", *limits, false);
   }
   throw std::logic_error("format_designed_spec writes Bezier, time-optimal and trapezoid profiles only");
 }

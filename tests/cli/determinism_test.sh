@@ -36,6 +36,29 @@ done
 cmp -s <(grep -v '^#' "$work/move/1/best.toml") <(grep -v '^#' "$work/move/2/best.toml") || fail "move design: best.toml differs"
 [ "$(strip "$work/move/1/summary.json")" = "$(strip "$work/move/2/summary.json")" ] ||
   fail "move design: summary.json differs beyond threads and wall_time"
+# Shaped designs (the single-objective search and a robust NSGA-II run): the same bytes on 1 and 2
+# threads; and shaper = "none" is the unshaped design itself.
+for example in design_shaped design_shaped_robust; do
+  for threads in 1 2; do
+    sed -e "s/^threads = .*/threads = $threads/" -e 's/^generations = .*/generations = 15/' \
+      -e 's/^population = .*/population = 24/' -e 's/^points = 9/points = 3/' -e 's/^damping_points = 4/damping_points = 2/' \
+      -e "s|^robot = .*|robot = \"$EXAMPLES/robot_3s_window.toml\"|" "$EXAMPLES/$example.toml" >"$work/$example-$threads.toml"
+    "$TAKT" design "$work/$example-$threads.toml" --out "$work/$example/$threads" 2>/dev/null || fail "$example: $threads threads"
+  done
+  for f in pareto.csv sensitivity.csv; do
+    cmp -s "$work/$example/1/$f" "$work/$example/2/$f" || fail "$example: $f differs"
+  done
+  cmp -s <(grep -v '^#' "$work/$example/1/best.toml") <(grep -v '^#' "$work/$example/2/best.toml") ||
+    fail "$example: best.toml differs"
+done
+sed 's/^generations = .*/generations = 20/' "$EXAMPLES/design_move_and_settle.toml" >"$work/plain.toml"
+sed 's/^objective = "move-and-settle"/objective = "move-and-settle"\nshaper = "none"/' "$work/plain.toml" >"$work/none.toml"
+grep -q '^shaper = "none"' "$work/none.toml" || fail "shaper none: no key set"
+(cd "$EXAMPLES" && "$TAKT" design "$work/plain.toml" --out "$work/plain" 2>/dev/null && "$TAKT" design "$work/none.toml" --out "$work/none" 2>/dev/null) ||
+  fail "shaper none: design"
+for f in pareto.csv sensitivity.csv; do
+  cmp -s "$work/plain/$f" "$work/none/$f" || fail "shaper none: $f differs from the unshaped design's"
+done
 # A transfer: the same path file, rows and summary on 1 and 2 threads.
 for threads in 1 2; do
   "$TAKT" transfer "$EXAMPLES/cell.toml" --from foup --to chamber --population 12 --generations 20 \

@@ -46,7 +46,8 @@ InputShaper tuned(InputShaper::Kind kind, double frequency, double damping) {
 // The trapezoid at the slip limits through `shaper`, built by hand from takt's parts.
 Profile hand_built(const InputShaper& shaper) {
   const MotionLimits limits{.velocity = 800.0, .acceleration = 1709.14, .deceleration = 1709.14};
-  const auto base = std::make_shared<const Profile>(ProfileKind::kTrapezoid, trapezoid_profile(680.0, limits));
+  const auto base =
+      std::make_shared<const Profile>(ProfileKind::kTrapezoid, trapezoid_profile(680.0, limits));
   return Profile(ShapedProfile(base, shaper));
 }
 
@@ -74,7 +75,8 @@ TEST(ShapedDesignProblem, EncodesAndDecodesEveryShaperItsFamilyHolds) {
 TEST(ShapedDesignProblem, ANegativeImpulseThatOvershootsTheSlipLimitIsInfeasible) {
   const auto base = std::make_shared<const TrapezoidDesignProblem>(test::kPaperLinearLimits, nullptr);
   const ShaperBox box = shaper_box(robot(), std::nullopt, 2);
-  const ShapedDesignProblem p(base, ShaperFamily::kImpulses, box, test::kPaperLinearLimits, nominal_objective());
+  const ShapedDesignProblem p(base, ShaperFamily::kImpulses, box, test::kPaperLinearLimits,
+                              nominal_objective());
   // Two impulses 1.5, −0.5: the acceleration steps to 1.5 × the limit.
   std::vector<double> x = base->bounds().second;
   x.push_back(0.03);
@@ -82,6 +84,31 @@ TEST(ShapedDesignProblem, ANegativeImpulseThatOvershootsTheSlipLimitIsInfeasible
   const DesignEvaluation e = p.evaluate(x);
   EXPECT_FALSE(e.feasible());
   EXPECT_NEAR(e.violation, 0.5 + 0.5 + 0.5 * 1709.0 * 0.03 / 800.0, 1e-9);
+}
+
+// Family none is the base design itself: the same objectives for every candidate.
+TEST(ShapedDesignProblem, FamilyNoneScoresCandidatesAsTheUnshapedDesignDoes) {
+  BezierDesignProblem direct(test::kPaperLinearLimits, default_ramp_bounds(5), std::nullopt);
+  direct.use_settling_objective(nominal_objective());
+  const auto base = std::make_shared<const BezierDesignProblem>(test::kPaperLinearLimits,
+                                                                default_ramp_bounds(5), std::nullopt);
+  const ShapedDesignProblem none(base, ShaperFamily::kNone, ShaperBox{}, test::kPaperLinearLimits,
+                                 nominal_objective());
+  ASSERT_EQ(none.dimension(), direct.dimension());
+  const auto [lo, hi] = direct.bounds();
+  int feasible = 0;
+  for (int k = 0; k < 40; ++k) {
+    std::vector<double> x(lo.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] = lo[i] + (hi[i] - lo[i]) * std::fmod(0.37 * (k + 1) * (i + 1), 1.0);
+    const DesignEvaluation a = direct.evaluate(x), b = none.evaluate(x);
+    ASSERT_EQ(a.feasible(), b.feasible()) << k;
+    if (!a.feasible()) continue;
+    ++feasible;
+    EXPECT_NEAR(a.objectives[0], b.objectives[0], 1e-12 * a.objectives[0]);
+    EXPECT_NEAR(a.objectives[1], b.objectives[1], 1e-9 * a.objectives[1]);
+  }
+  EXPECT_GT(feasible, 5);
 }
 
 // The design can represent the hand-built shaped comparators, which are seeded: it is never worse.
@@ -108,8 +135,10 @@ TEST(ShapedDesign, TheDesignsExactPeaksAreADenseSamplingsMaximaWithinTheLimits) 
   auto peak = [&](auto f) {
     return test::dense_max([&](double t) { return f(run.best_profile.at(t)); }, 0.0, duration, 200000).value;
   };
-  EXPECT_NEAR(m.peak_acceleration, peak([](const State& s) { return s.acceleration; }), 1e-7 * m.peak_acceleration);
-  EXPECT_NEAR(m.peak_deceleration, peak([](const State& s) { return -s.acceleration; }), 1e-7 * m.peak_deceleration);
+  EXPECT_NEAR(m.peak_acceleration, peak([](const State& s) { return s.acceleration; }),
+              1e-7 * m.peak_acceleration);
+  EXPECT_NEAR(m.peak_deceleration, peak([](const State& s) { return -s.acceleration; }),
+              1e-7 * m.peak_deceleration);
   EXPECT_NEAR(m.peak_jerk, peak([](const State& s) { return std::abs(s.jerk); }), 1e-7 * m.peak_jerk);
   EXPECT_NEAR(m.peak_velocity, peak([](const State& s) { return s.velocity; }), 1e-7 * m.peak_velocity);
   EXPECT_LE(m.peak_acceleration, 1709.14);
@@ -119,7 +148,8 @@ TEST(ShapedDesign, TheDesignsExactPeaksAreADenseSamplingsMaximaWithinTheLimits) 
 
 TEST(ShapedDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesigns) {
   const std::string range =
-      "[robust]\nfrequency_range = [0.8, 1.2]\ndamping_range = [0.01, 0.04]\npoints = 3\ndamping_points = 2\n";
+      "[robust]\nfrequency_range = [0.8, 1.2]\ndamping_range = [0.01, 0.04]\npoints = 3\ndamping_points = "
+      "2\n";
   const DesignRun nominal =
       run_design(parse_design_spec(spec_text("time-optimal", "zv"), "spec"), robot(), "spec");
   const DesignRun robust =

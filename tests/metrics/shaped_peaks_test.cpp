@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <memory>
 #include <iomanip>
+#include <memory>
 #include <random>
 
 #include "support/dense_search.hpp"
@@ -15,16 +15,25 @@
 namespace takt {
 namespace {
 
-const MotionLimits kLimits{.velocity = 800.0, .acceleration = 1709.0, .deceleration = 1689.0,
-                           .jerk = 20000.0, .decel_jerk = 15000.0};
+const MotionLimits kLimits{.velocity = 800.0,
+                           .acceleration = 1709.0,
+                           .deceleration = 1689.0,
+                           .jerk = 20000.0,
+                           .decel_jerk = 15000.0};
 
-Profile trapezoid() { return Profile(ProfileKind::kTrapezoid, trapezoid_profile(680.0, kLimits)); }
-Profile time_optimal() { return Profile(ProfileKind::kTimeOptimal, time_optimal_profile(680.0, kLimits)); }
+Profile trapezoid() {
+  return Profile(ProfileKind::kTrapezoid, trapezoid_profile(680.0, kLimits));
+}
+Profile time_optimal() {
+  return Profile(ProfileKind::kTimeOptimal, time_optimal_profile(680.0, kLimits));
+}
 Profile table9() {
-  return Profile(BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
+  return Profile(
+      BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
 }
 
-ShapedProfile shaped(const Profile& base, const std::vector<double>& times, const std::vector<double>& amplitudes) {
+ShapedProfile shaped(const Profile& base, const std::vector<double>& times,
+                     const std::vector<double>& amplitudes) {
   return ShapedProfile(std::make_shared<const Profile>(base), impulse_shaper(times, amplitudes));
 }
 
@@ -81,7 +90,9 @@ TEST(ShapedPeaks, EqualADenseScansMaximaWithNegativeImpulses) {
       EXPECT_NEAR(p.velocity, v, rel * v);
       EXPECT_GE(p.velocity, v * (1 - 1e-12));
       EXPECT_NEAR(p.acceleration, a, rel * a);
-      EXPECT_GE(p.acceleration, a * (1 - 1e-12)) << std::setprecision(17) << p.acceleration << " " << a << " kind " << int(base.kind()) << " t " << t2 << " " << t3 << " A " << a2 << " " << a3;
+      EXPECT_GE(p.acceleration, a * (1 - 1e-12))
+          << std::setprecision(17) << p.acceleration << " " << a << " kind " << int(base.kind()) << " t "
+          << t2 << " " << t3 << " A " << a2 << " " << a3;
       EXPECT_NEAR(p.deceleration, d, rel * d);
       EXPECT_GE(p.deceleration, d * (1 - 1e-12));
       if (base.kind() != ProfileKind::kTrapezoid) {

@@ -97,6 +97,28 @@ def test_design_is_the_commands(tmp_path):
     assert design.knee.to_spec().startswith("kind = \"bezier\"")
 
 
+def test_a_shaped_design_and_a_general_shaper_are_the_commands(tmp_path):
+    text = (EXAMPLES / "design_shaped.toml").read_text()
+    text = text.replace("generations = 150", "generations = 10").replace("population = 100", "population = 24")
+    text = text.replace('robot = "robot_3s_window.toml"', f'robot = "{EXAMPLES / "robot_3s_window.toml"}"')
+    spec = tmp_path / "shaped.toml"
+    spec.write_text(text)
+    design = takt.design(str(spec))
+    subprocess.run([TAKT, "design", spec, "--out", tmp_path / "out"], check=True, capture_output=True)
+    best = takt.Profile.from_file(str(tmp_path / "out" / "best.toml"))
+    np.testing.assert_array_equal(design.best.sample(1000.0), best.sample(1000.0))
+    # A general shaper by keyword: the same profile as its spec file, peaks of the shaped profile.
+    period = 1.0 / 12.1
+    keyword = takt.trapezoid(distance=680.0, velocity=800.0, acceleration=1709.0,
+                             shaper={"kind": "impulses", "times": [0.0, period / 6, period / 3],
+                                     "amplitudes": [1.0, -1.0, 1.0]})
+    (tmp_path / "um.toml").write_text(
+        'kind = "trapezoid"\ndistance = 680.0\n[limits]\nvelocity = 800.0\nacceleration = 1709.0\n'
+        f'[shaper]\nkind = "impulses"\ntimes = [0.0, {period / 6!r}, {period / 3!r}]\namplitudes = [1.0, -1.0, 1.0]\n')
+    np.testing.assert_array_equal(keyword.sample(1000.0), takt.Profile.from_file(str(tmp_path / "um.toml")).sample(1000.0))
+    assert keyword.metrics()["shaper"]["amplitudes"] == [1.0, -1.0, 1.0]
+
+
 def test_simulate_and_ilc_are_the_commands(tmp_path):
     spec = EXAMPLES / "cubic_linear.toml"
     profile = takt.Profile.from_file(str(spec))

@@ -14,7 +14,7 @@ struct RobustRange {
   double frequency_hi = 1.0;
   std::optional<std::pair<double, double>> damping;  ///< absolute ζ range; none: each mode's own
   enum class Mode { kWorst, kMean } mode = Mode::kWorst;
-  int points = 7;  ///< frequencies sampled across the range (both ends included)
+  int points = 7;          ///< frequencies sampled across the range (both ends included)
   int damping_points = 3;  ///< dampings sampled across the damping range (both ends included)
 };
 

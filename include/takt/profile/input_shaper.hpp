@@ -61,7 +61,8 @@ inline constexpr double kImpulseSumTolerance = 1e-9;
 
 /// A general shaper (kind impulses) from its impulse times [s] and amplitudes: InputError unless
 /// both hold as many values and shaper_impulses accepts them.
-[[nodiscard]] InputShaper impulse_shaper(const std::vector<double>& times, const std::vector<double>& amplitudes);
+[[nodiscard]] InputShaper impulse_shaper(const std::vector<double>& times,
+                                         const std::vector<double>& amplitudes);
 
 /// "zv", "zvd", "ei", "mzv", "impulses".
 [[nodiscard]] std::string_view to_string(InputShaper::Kind kind);

@@ -39,7 +39,8 @@ struct SpecifiedProfile {
 /// The profile spec of a designed profile: a Bezier profile, or a time-optimal or trapezoid profile
 /// made under `limits` (required for those), and for a shaped one its base with the `[shaper]` table.
 /// Throws std::logic_error on a kind a design does not make.
-[[nodiscard]] std::string format_designed_spec(const Profile& profile, const std::optional<MotionLimits>& limits,
+[[nodiscard]] std::string format_designed_spec(const Profile& profile,
+                                               const std::optional<MotionLimits>& limits,
                                                std::string_view comment = {});
 
 /// The profile of one axis of a move file (docs/move-spec.md): the keys of a profile spec, with

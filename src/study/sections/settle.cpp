@@ -25,8 +25,8 @@ double fastest_rotation(double theta, double limit, double omega_max) {
   if (ramps_angle > theta) peak = std::sqrt(limit * std::sin(theta));
   const double ramp_angle = 0.5 * std::asin(std::min(1.0, peak * peak / limit));
   boost::math::quadrature::tanh_sinh<double> integrator;
-  const double ramp_time =
-      integrator.integrate([limit](double w) { return 1.0 / std::sqrt(limit * limit - w * w * w * w); }, 0.0, peak);
+  const double ramp_time = integrator.integrate(
+      [limit](double w) { return 1.0 / std::sqrt(limit * limit - w * w * w * w); }, 0.0, peak);
   return 2.0 * ramp_time + std::max(0.0, theta - 2.0 * ramp_angle) / peak;
 }
 
@@ -35,7 +35,8 @@ double fastest_rotation(double theta, double limit, double omega_max) {
 double lower_bound(const MoveStudy& m) {
   const double v = m.move->velocity, a = m.limits.safe.acceleration, d = m.limits.safe.deceleration;
   if (m.move->rotary()) return fastest_rotation(m.move->distance, std::min(a, d), v);
-  return trapezoid_profile(m.move->distance, {.velocity = v, .acceleration = a, .deceleration = d}).duration();
+  return trapezoid_profile(m.move->distance, {.velocity = v, .acceleration = a, .deceleration = d})
+      .duration();
 }
 
 // Every profile section 7 compares: the candidates, then the shaped designs and comparators.
@@ -64,7 +65,8 @@ ReportTable settle_table(const MoveStudy& m) {
   const SettlingModel nominal(m.robot);
   for (const auto& [name, profile] : compared(m)) {
     const SettlingPrediction p = nominal.predict(*profile);
-    t.add_row({name, p.travel_time, cell(p.settling_time), p.move_and_settle(), worst.score(*profile).robust});
+    t.add_row(
+        {name, p.travel_time, cell(p.settling_time), p.move_and_settle(), worst.score(*profile).robust});
   }
   const double bound = lower_bound(m);
   t.add_row({"lower bound: fastest move within the slip limits", bound, 0.0, bound, bound});
@@ -96,7 +98,8 @@ ReportFigure sensitivity_figure(const MoveStudy& m) {
   for (const auto& e : m.shaped) {
     if (e.origin != Origin::kDesign) continue;
     FigureSeries s{.name = e.name, .style = Style::kLines};
-    for (const SensitivityPoint& p : settling_sensitivity(e.profile, m.robot, kSweepLo, kSweepHi, kSweepPoints))
+    for (const SensitivityPoint& p :
+         settling_sensitivity(e.profile, m.robot, kSweepLo, kSweepHi, kSweepPoints))
       s.points.push_back({p.multiple, p.prediction.settling_time.value_or(p.prediction.envelope_settling)});
     f.series.push_back(std::move(s));
   }
@@ -129,11 +132,13 @@ std::string winner_paragraph(const MoveStudy& m) {
   }
   std::string text = m.move->name + ": the fastest move-and-settle is the " + best_name + "'s, " +
                      format_significant(best, 5) + " s (" + format_significant(best / bound, 4) +
-                     " × the lower bound): " + format_significant(best_split.travel_time, 5) + " s of travel and " +
-                     format_significant(1e3 * (best - best_split.travel_time), 4) + " ms of settling. ";
-  text += best_shaped ? "Its base runs at or near the slip limits, and its shaper cancels the mode's residual at the "
-                        "cost of the shaper's own length, shorter than any smooth profile's longer ramps. "
-                      : "Its own ramps keep the mode's excitation low enough without a shaper. ";
+                     " × the lower bound): " + format_significant(best_split.travel_time, 5) +
+                     " s of travel and " + format_significant(1e3 * (best - best_split.travel_time), 4) +
+                     " ms of settling. ";
+  text += best_shaped
+              ? "Its base runs at or near the slip limits, and its shaper cancels the mode's residual at the "
+                "cost of the shaper's own length, shorter than any smooth profile's longer ramps. "
+              : "Its own ramps keep the mode's excitation low enough without a shaper. ";
   text += "Over ±20 % of the mode's frequency the best worst case is the " + robust_name + "'s, " +
           format_significant(robust, 5) + " s (" + format_significant(robust / bound, 4) +
           " × the lower bound): a shaper tuned for one frequency loses its cancellation as the mode drifts, "

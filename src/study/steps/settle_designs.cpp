@@ -1,8 +1,8 @@
 // Step 7 (beyond the paper): designs for move-and-settle on the study's robot, nominal and robust.
-#include "../study_steps.hpp"
 #include <algorithm>
 #include <cmath>
 
+#include "../study_steps.hpp"
 #include "takt/design/design_run.hpp"
 #include "takt/profile/trapezoid.hpp"
 
@@ -46,8 +46,8 @@ void add_shaped_comparators(const StudySpec& spec, MoveStudy& m) {
     for (const auto& kind : kTunedShaperKinds) {
       if (name == "time-optimal" && kind.value == spec.shaper) continue;
       const InputShaper shaper{.kind = kind.value, .frequency = mode.frequency, .damping = mode.damping};
-      m.shaped.push_back({name + " + " + upper(kind.name), Origin::kComparator,
-                          Profile(ShapedProfile(shared, shaper))});
+      m.shaped.push_back(
+          {name + " + " + upper(kind.name), Origin::kComparator, Profile(ShapedProfile(shared, shaper))});
     }
   }
 }
@@ -65,10 +65,12 @@ void add_shaped_settle_designs(const StudySpec& spec, MoveStudy& m, const StudyP
   d.shaper = ShaperFamily::kAny;
   d.profile = DesignSpec::ProfileKind::kTrapezoid;
   progress("design " + move.name + ": a trapezoid through any shaper for move-and-settle");
-  m.shaped.push_back({"shaped trapezoid design", Origin::kDesign, run_design(d, m.robot, kSource).best_profile});
+  m.shaped.push_back(
+      {"shaped trapezoid design", Origin::kDesign, run_design(d, m.robot, kSource).best_profile});
   d.profile = DesignSpec::ProfileKind::kTimeOptimal;
   d.robust = study_robust_range();
-  progress("design " + move.name + ": a shaped time-optimal S-curve for the worst move-and-settle over ±20 %");
+  progress("design " + move.name +
+           ": a shaped time-optimal S-curve for the worst move-and-settle over ±20 %");
   m.shaped.push_back(
       {"shaped robust time-optimal design", Origin::kDesign, run_design(d, m.robot, kSource).best_profile});
 }
