@@ -75,8 +75,17 @@ std::size_t ShapedDesignProblem::tuned_offset() const {
   return base_->dimension() + (family_ == ShaperFamily::kAny ? 1 : 0);
 }
 
+bool ShapedDesignProblem::tunes_tolerance() const {
+  return family_ == ShaperFamily::kEi || family_ == ShaperFamily::kAny;
+}
+
+std::size_t ShapedDesignProblem::tuned_count() const {
+  if (!(family_ == ShaperFamily::kAny || tuned_kind(family_))) return 0;
+  return tunes_tolerance() ? 3 : 2;
+}
+
 std::size_t ShapedDesignProblem::general_offset() const {
-  return base_->dimension() + (family_ == ShaperFamily::kAny ? 3 : 0);
+  return base_->dimension() + (family_ == ShaperFamily::kAny ? 1 + tuned_count() : 0);
 }
 
 std::size_t ShapedDesignProblem::dimension() const {
@@ -87,9 +96,9 @@ std::size_t ShapedDesignProblem::dimension() const {
     case ShaperFamily::kImpulses:
       return base_->dimension() + general;
     case ShaperFamily::kAny:
-      return base_->dimension() + 3 + general;
+      return base_->dimension() + 1 + tuned_count() + general;
     default:
-      return base_->dimension() + 2;
+      return base_->dimension() + tuned_count();
   }
 }
 
@@ -103,6 +112,7 @@ std::pair<std::vector<double>, std::vector<double>> ShapedDesignProblem::bounds(
   if (family_ == ShaperFamily::kAny || tuned_kind(family_)) {
     add(box_.frequency_lo, box_.frequency_hi);
     add(box_.damping_lo, box_.damping_hi);
+    if (tunes_tolerance()) add(0.0, kEiToleranceHigh);
   }
   if (family_ == ShaperFamily::kAny || family_ == ShaperFamily::kImpulses) {
     for (int i = 1; i < box_.impulses; ++i)
@@ -121,6 +131,7 @@ InputShaper ShapedDesignProblem::tuned(InputShaper::Kind kind, const double* v) 
   s.kind = kind;
   s.frequency = v[0];
   s.damping = v[1];
+  if (tunes_tolerance()) s.tolerance = v[2];
   return s;
 }
 
@@ -208,6 +219,7 @@ std::optional<std::vector<double>> ShapedDesignProblem::encode(const std::vector
     if (any) x[base_x.size()] = double(selector_index(*kind)) + 0.5;
     x[tuned_offset()] = s->frequency;
     x[tuned_offset() + 1] = s->damping;
+    if (tunes_tolerance()) x[tuned_offset() + 2] = s->tolerance;
   } else if (family_ == ShaperFamily::kImpulses || any) {
     // Any sequence of at most n impulses: its spacings and later amplitudes, padded with the
     // shortest spacing and zero amplitudes.
@@ -233,6 +245,7 @@ std::vector<std::string> ShapedDesignProblem::shaper_variable_names() const {
   if (family_ == ShaperFamily::kAny || tuned_kind(family_)) {
     names.emplace_back("shaper_frequency");
     names.emplace_back("shaper_damping");
+    if (tunes_tolerance()) names.emplace_back("shaper_tolerance");
   }
   if (family_ == ShaperFamily::kAny || family_ == ShaperFamily::kImpulses) {
     for (int i = 1; i < box_.impulses; ++i) names.push_back("impulse_spacing_" + std::to_string(i + 1));

@@ -40,6 +40,8 @@ struct ShaperBox {
 inline constexpr double kShaperFrequencyLow = 0.5;
 inline constexpr double kShaperFrequencyHigh = 1.5;
 inline constexpr double kShaperDampingHigh = 0.2;
+/// EI's residual tolerance V, a variable of the `ei` and `any` families: 0 (ZVD) … 0.2.
+inline constexpr double kEiToleranceHigh = 0.2;
 inline constexpr double kImpulseSpacingLow = 0.02;
 inline constexpr double kImpulseSpacingHigh = 1.0;
 inline constexpr double kImpulseAmplitudeLow = -1.0;
@@ -51,12 +53,11 @@ inline constexpr double kImpulseAmplitudeHigh = 1.0;
                                    int impulses);
 
 /// A base family composed with a shaper (docs/design-spec.md, "Shaped designs"): x = the base's
-/// variables, then the shaper's — (frequency, damping) for a tuned kind; (spacings, amplitudes after
-/// the first) for a general shaper; for `any` a kind selector in [0, 6) (none, zv, zvd, mzv, ei,
-/// impulses) followed by both. The base keeps its own constraints; a shaper with a negative
-/// impulse can push the shaped profile past the base's peaks, so the slip limits are then checked
-/// on the shaped profile's exact peaks (a rotation's √(α² + ω⁴) always). The objectives score the
-/// shaped profile.
+/// variables, then the shaper's — (frequency, damping) for a tuned kind, and EI's tolerance V; (spacings,
+/// amplitudes after the first) for a general shaper; for `any` a kind selector in [0, 6) (none, zv, zvd, mzv,
+/// ei, impulses) followed by both. The base keeps its own constraints; a shaper with a negative impulse can
+/// push the shaped profile past the base's peaks, so the slip limits are then checked on the shaped profile's
+/// exact peaks (a rotation's √(α² + ω⁴) always). The objectives score the shaped profile.
 class ShapedDesignProblem : public DesignProblem {
  public:
   /// `base` is scored without a settling objective (its figures and constraints only).
@@ -91,6 +92,8 @@ class ShapedDesignProblem : public DesignProblem {
   [[nodiscard]] InputShaper general(const double* v) const;
   [[nodiscard]] std::size_t tuned_offset() const;    // where (frequency, damping) start in x
   [[nodiscard]] std::size_t general_offset() const;  // where the spacings start
+  [[nodiscard]] bool tunes_tolerance() const;        // EI's V is a variable (families ei, any)
+  [[nodiscard]] std::size_t tuned_count() const;     // (frequency, damping[, tolerance]) or none
 
   std::shared_ptr<const DesignProblem> base_;
   ShaperFamily family_;
