@@ -116,6 +116,8 @@ std::vector<std::vector<double>> comparator_seeds(const DesignSpec& spec, const 
 
 // Penalised like NSGA-II's ranking: every feasible design beats every infeasible one.
 constexpr double kSearchPenalty = 1e30;
+// The found design is polished by a local compass search of at most this many evaluations.
+constexpr unsigned kPolishEvaluations = 2000;
 
 // One objective (a trapezoid base without [robust]): the best point of a seeded population search,
 // as a front of one.
@@ -131,7 +133,8 @@ DesignResult single_objective(const ShapedDesignProblem& problem, const Optimize
                                  },
                              .lower = lo,
                              .upper = hi};
-  const SearchResult found = population_search(search, options, seeds);
+  const SearchResult found =
+      polished(search, population_search(search, options, seeds), kPolishEvaluations);
   const DesignEvaluation e = problem.evaluate(found.x);
   if (!e.feasible()) throw InputError("no feasible design found within the limits and the shaper's box");
   DesignResult result;
@@ -191,7 +194,7 @@ DesignResult shaped_result(const DesignSpec& spec, const ShapedDesignProblem& pr
     nominal.against = SettlingObjective::Against::kJerk;
     const ShapedDesignProblem nominal_problem(
         problem.base_shared(), spec.shaper, problem.box(), spec.limits,
-        std::make_shared<const SettlingObjective>(robot, std::nullopt, nominal.against));
+        std::make_shared<const SettlingObjective>(noise_guarded(robot), std::nullopt, nominal.against));
     seeds.push_back(shaped_result(nominal, nominal_problem, robot, {}).front.front().x);
   }
   if (spec.profile == DesignSpec::ProfileKind::kTrapezoid && !spec.robust)
@@ -233,15 +236,16 @@ DesignRun run_shaped(const DesignSpec& spec, const std::string& source, const De
 DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std::string& source,
                      const DesignProgress& progress) {
   std::shared_ptr<const SettlingObjective> settling;
+  const bool shaped = spec.shaper != ShaperFamily::kNone || spec.profile == DesignSpec::ProfileKind::kTrapezoid;
   if (spec.objective == DesignSpec::Objective::kMoveAndSettle) {
     try {
-      settling = std::make_shared<const SettlingObjective>(robot, spec.robust, spec.against);
+      settling =
+          std::make_shared<const SettlingObjective>(shaped ? noise_guarded(robot) : robot, spec.robust, spec.against);
     } catch (const InputError& e) {
       throw InputError(source + ": " + e.what());
     }
   }
-  if (spec.shaper != ShaperFamily::kNone || spec.profile == DesignSpec::ProfileKind::kTrapezoid)
-    return run_shaped(spec, source, progress, robot, settling);
+  if (shaped) return run_shaped(spec, source, progress, robot, settling);
   if (spec.profile == DesignSpec::ProfileKind::kTimeOptimal)
     return run_time_optimal(spec, source, progress, robot, settling);
   BezierDesignProblem problem(spec.limits, spec.accel, spec.decel);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <pagmo/algorithms/compass_search.hpp>
 #include <pagmo/algorithms/sade.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
@@ -42,7 +43,27 @@ SearchResult evolve_one(const SearchProblem& problem, const OptimizerOptions& o,
   return {pop.champion_x(), pop.champion_f()[0], (long long)pop.get_problem().get_fevals()};
 }
 
+// Compass search: first steps this share of each variable's range, halved down to the last.
+constexpr double kPolishFirstStep = 0.05;
+constexpr double kPolishLastStep = 1e-7;
+constexpr double kPolishReduction = 0.5;
+
 }  // namespace
+
+SearchResult polished(const SearchProblem& problem, const SearchResult& start, unsigned evaluations) {
+  pagmo::problem prob{Udp{&problem}};
+  pagmo::population pop(prob, 0u, 0u);
+  pop.push_back(start.x, {start.value});
+  const pagmo::compass_search algo(evaluations, kPolishFirstStep, kPolishLastStep, kPolishReduction);
+  pop = algo.evolve(pop);
+  SearchResult out = start;
+  if (pop.champion_f()[0] < start.value) {
+    out.x = pop.champion_x();
+    out.value = pop.champion_f()[0];
+  }
+  out.evaluations = start.evaluations + (long long)pop.get_problem().get_fevals();
+  return out;
+}
 
 SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& o,
                                const std::vector<std::vector<double>>& seeds) {

@@ -15,6 +15,14 @@ RobotModel robot_variant(const RobotModel& robot, double multiple, std::optional
   return r;
 }
 
+RobotModel noise_guarded(const RobotModel& robot) {
+  RobotModel r = robot;
+  r.settling.band = robot.settling.band - kNoiseGuardSigmas * robot.sensor_noise;
+  if (!(r.settling.band > 0.0))
+    throw InputError("the laser noise (3 sigma) fills the settling band: a shaped design cannot tell settled");
+  return r;
+}
+
 SettlingObjective::SettlingObjective(const RobotModel& robot, std::optional<RobustRange> robust,
                                      Against against)
     : robust_(std::move(robust)), against_(against) {

@@ -115,7 +115,8 @@ TEST(ShapedDesignProblem, FamilyNoneScoresCandidatesAsTheUnshapedDesignDoes) {
 TEST(ShapedDesign, NeverWorseThanEachHandBuiltShapedComparatorInTheSameModel) {
   const DesignRun run = run_design(parse_design_spec(spec_text("trapezoid", "any"), "spec"), robot(), "spec");
   ASSERT_EQ(run.front.rows.size(), 1u);  // a trapezoid without [robust]: one objective
-  const SettlingObjective model(robot(), std::nullopt, SettlingObjective::Against::kJerk);
+  // Shaped designs score settling inside the band by 3 σ of the laser noise (noise_guarded).
+  const SettlingObjective model(noise_guarded(robot()), std::nullopt, SettlingObjective::Against::kJerk);
   const double designed = model.score(run.best_profile).nominal;
   EXPECT_NEAR(designed, run.front.rows.front()[0], 1e-12);
   for (const auto& choice : kTunedShaperKinds) {
@@ -141,9 +142,11 @@ TEST(ShapedDesign, TheDesignsExactPeaksAreADenseSamplingsMaximaWithinTheLimits) 
               1e-7 * m.peak_deceleration);
   EXPECT_NEAR(m.peak_jerk, peak([](const State& s) { return std::abs(s.jerk); }), 1e-7 * m.peak_jerk);
   EXPECT_NEAR(m.peak_velocity, peak([](const State& s) { return s.velocity; }), 1e-7 * m.peak_velocity);
-  EXPECT_LE(m.peak_acceleration, 1709.14);
-  EXPECT_LE(m.peak_deceleration, 1709.14);
-  EXPECT_LE(m.peak_velocity, 800.0);
+  // Within the limits to rounding: a weighted mean of the base's values at the limits.
+  constexpr double kRounding = 1e-12;
+  EXPECT_LE(m.peak_acceleration, 1709.14 * (1 + kRounding));
+  EXPECT_LE(m.peak_deceleration, 1709.14 * (1 + kRounding));
+  EXPECT_LE(m.peak_velocity, 800.0 * (1 + kRounding));
 }
 
 TEST(ShapedDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesigns) {
@@ -155,7 +158,7 @@ TEST(ShapedDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesigns) {
   const DesignRun robust =
       run_design(parse_design_spec(spec_text("time-optimal", "zv", range), "spec"), robot(), "spec");
   ASSERT_EQ(robust.front.columns[0], "worst_move_and_settle");
-  const SettlingObjective worst(robot(),
+  const SettlingObjective worst(noise_guarded(robot()),
                                 RobustRange{.frequency_lo = 0.8,
                                             .frequency_hi = 1.2,
                                             .damping = std::pair{0.01, 0.04},
@@ -163,6 +166,7 @@ TEST(ShapedDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesigns) {
                                             .damping_points = 2},
                                 SettlingObjective::Against::kJerk);
   EXPECT_LE(worst.score(robust.best_profile).robust, worst.score(nominal.best_profile).robust);
+  EXPECT_NEAR(worst.score(robust.best_profile).robust, robust.front.rows.front()[0], 1e-12);
   // The shaper's frequency stayed within the range.
   const InputShaper& s = robust.best_profile.shaped()->shaper();
   EXPECT_GE(s.frequency, 0.8 * 12.1 * (1 - 1e-12));

@@ -30,4 +30,9 @@ struct SearchResult {
 [[nodiscard]] SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& options,
                                              const std::vector<std::vector<double>>& seeds);
 
+/// A local polish of a found point: pagmo's compass search from `start`, steps from 5 % of each
+/// variable's range down to 1e-7 of it, at most `evaluations` objective calls; the better of the two
+/// (start on a tie). Deterministic.
+[[nodiscard]] SearchResult polished(const SearchProblem& problem, const SearchResult& start, unsigned evaluations);
+
 }  // namespace takt
