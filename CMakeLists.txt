@@ -97,6 +97,7 @@ add_library(takt
   src/design/time_optimal_design.cpp
   src/design/trapezoid_design.cpp
   src/design/shaped_design.cpp
+  src/design/shaped_design_run.cpp
   src/design/move_scaling.cpp
   src/design/move_design_problem.cpp
   src/design/move_design.cpp

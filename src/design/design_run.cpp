@@ -1,12 +1,9 @@
 #include "takt/design/design_run.hpp"
 
-#include <chrono>
-
-#include "takt/design/population_search.hpp"
+#include "shaped_design_run.hpp"
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/design/shaped_design.hpp"
 #include "takt/design/time_optimal_design.hpp"
-#include "takt/design/trapezoid_design.hpp"
 #include "takt/error.hpp"
 #include "takt/profile/time_optimal.hpp"
 
@@ -36,8 +33,6 @@ FrontTable front_table(const BezierDesignProblem& problem, const DesignResult& r
 }
 
 }  // namespace
-
-void finish(DesignRun& run, const std::shared_ptr<const SettlingObjective>& settling);
 
 namespace {
 
@@ -79,168 +74,17 @@ DesignRun run_time_optimal(const DesignSpec& spec, const std::string& source, co
   return run;
 }
 
-// The base family of a shaped or trapezoid design, scored without the settling objective.
-std::shared_ptr<const DesignProblem> base_family(const DesignSpec& spec) {
-  switch (spec.profile) {
-    case DesignSpec::ProfileKind::kTimeOptimal:
-      return std::make_shared<const TimeOptimalDesignProblem>(spec.limits, nullptr);
-    case DesignSpec::ProfileKind::kTrapezoid:
-      return std::make_shared<const TrapezoidDesignProblem>(spec.limits, nullptr);
-    case DesignSpec::ProfileKind::kBezier:
-      break;
-  }
-  return std::make_shared<const BezierDesignProblem>(spec.limits, spec.accel, spec.decel);
-}
-
-// The hand-built shaped comparators the family can represent: a limit-driven base at the slip
-// limits (the upper ends of its box: the fastest jerk for a time-optimal one), unshaped and through
-// every tuned shaper at the first mode's nominal frequency and damping.
-std::vector<std::vector<double>> comparator_seeds(const DesignSpec& spec, const ShapedDesignProblem& problem,
-                                                  const RobotModel& robot) {
-  std::vector<std::vector<double>> seeds;
-  if (spec.profile == DesignSpec::ProfileKind::kBezier || robot.modes.empty()) return seeds;
-  const std::vector<double> at_limits = problem.base().bounds().second;
-  std::vector<std::optional<InputShaper>> shapers = {std::nullopt};
-  for (const auto& choice : kTunedShaperKinds) {
-    InputShaper s;
-    s.kind = choice.value;
-    s.frequency = robot.modes.front().frequency;
-    s.damping = robot.modes.front().damping;
-    shapers.emplace_back(s);
-  }
-  for (const auto& s : shapers) {
-    if (auto x = problem.encode(at_limits, s)) seeds.push_back(std::move(*x));
-  }
-  return seeds;
-}
-
-// Penalised like NSGA-II's ranking: every feasible design beats every infeasible one.
-constexpr double kSearchPenalty = 1e30;
-// The found design is polished by a local compass search of at most this many evaluations.
-constexpr unsigned kPolishEvaluations = 2000;
-
-// One objective (a trapezoid base without [robust]): the best point of a seeded population search,
-// as a front of one.
-DesignResult single_objective(const ShapedDesignProblem& problem, const OptimizerOptions& options,
-                              const std::vector<std::vector<double>>& seeds) {
-  const auto start = std::chrono::steady_clock::now();
-  const auto [lo, hi] = problem.bounds();
-  const SearchProblem search{.objective =
-                                 [&problem](const std::vector<double>& x) {
-                                   const DesignEvaluation e = problem.evaluate(x);
-                                   return e.feasible() ? e.objectives[0]
-                                                       : kSearchPenalty * (1.0 + e.violation);
-                                 },
-                             .lower = lo,
-                             .upper = hi};
-  const SearchResult found =
-      polished(search, population_search(search, options, seeds), kPolishEvaluations);
-  const DesignEvaluation e = problem.evaluate(found.x);
-  if (!e.feasible()) throw InputError("no feasible design found within the limits and the shaper's box");
-  DesignResult result;
-  result.front = {DesignPoint{found.x, e.objectives}};
-  result.reference = {kHypervolumeReferenceScale * e.objectives[0],
-                      kHypervolumeReferenceScale * e.objectives[1]};
-  result.evaluations = found.evaluations;
-  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
-}
-
-FrontTable shaped_front(const ShapedDesignProblem& problem, const std::vector<std::string>& base_names,
-                        const DesignResult& result) {
-  FrontTable front;
-  const auto names = problem.objective_names();
-  front.columns = {names[0], names[1]};
-  front.columns.insert(front.columns.end(), base_names.begin(), base_names.end());
-  for (const std::string& n : problem.shaper_variable_names()) front.columns.push_back(n);
-  front.columns.emplace_back("travel_time");
-  for (const DesignPoint& p : result.front) {
-    std::vector<double> row = {p.objectives[0], p.objectives[1]};
-    row.insert(row.end(), p.x.begin(), p.x.end());
-    row.push_back(problem.candidate_profile(p.x).duration());
-    front.rows.push_back(std::move(row));
-  }
-  return front;
-}
-
-// The base's variables by name, in x's order.
-std::vector<std::string> base_variable_names(const DesignSpec& spec) {
-  switch (spec.profile) {
-    case DesignSpec::ProfileKind::kTimeOptimal:
-      return {"velocity", "acceleration", "deceleration", "jerk", "decel_jerk"};
-    case DesignSpec::ProfileKind::kTrapezoid:
-      return {"velocity", "acceleration", "deceleration"};
-    case DesignSpec::ProfileKind::kBezier:
-      break;
-  }
-  std::vector<std::string> names = {"accel_time", "velocity"};
-  for (std::size_t i = 0; i < spec.accel.ratio_min.size(); ++i)
-    names.push_back("accel_r" + std::to_string(i + 1));
-  if (spec.decel) {
-    names.emplace_back("decel_time");
-    for (std::size_t i = 0; i < spec.decel->ratio_min.size(); ++i)
-      names.push_back("decel_r" + std::to_string(i + 1));
-  }
-  return names;
-}
-
-DesignResult shaped_result(const DesignSpec& spec, const ShapedDesignProblem& problem,
-                           const RobotModel& robot, const DesignProgress& progress) {
-  std::vector<std::vector<double>> seeds = comparator_seeds(spec, problem, robot);
-  if (spec.robust) {
-    // The nominal design first: seeded in, the robust design can never be worse than it.
-    DesignSpec nominal = spec;
-    nominal.robust.reset();
-    nominal.against = SettlingObjective::Against::kJerk;
-    const ShapedDesignProblem nominal_problem(
-        problem.base_shared(), spec.shaper, problem.box(), spec.limits,
-        std::make_shared<const SettlingObjective>(noise_guarded(robot), std::nullopt, nominal.against));
-    seeds.push_back(shaped_result(nominal, nominal_problem, robot, {}).front.front().x);
-  }
-  if (spec.profile == DesignSpec::ProfileKind::kTrapezoid && !spec.robust)
-    return single_objective(problem, spec.optimizer, seeds);
-  return design_nsga2(problem, spec.optimizer, progress, seeds);
-}
-
-DesignRun run_shaped(const DesignSpec& spec, const std::string& source, const DesignProgress& progress,
-                     const RobotModel& robot, const std::shared_ptr<const SettlingObjective>& settling) {
-  std::optional<ShapedDesignProblem> problem;
-  DesignResult result;
-  try {
-    const ShaperBox box =
-        spec.shaper == ShaperFamily::kNone ? ShaperBox{} : shaper_box(robot, spec.robust, spec.impulses);
-    problem.emplace(base_family(spec), spec.shaper, box, spec.limits, settling);
-    result = shaped_result(spec, *problem, robot, progress);
-  } catch (const InputError& e) {
-    throw InputError(source + ": " + e.what());
-  }
-  const std::vector<double> knee_x = result.front[result.knee].x;
-  const std::vector<double> best_x = result.front.front().x;  // the front is sorted by f1
-  DesignRun run{.spec = spec,
-                .front = shaped_front(*problem, base_variable_names(spec), result),
-                .knee = problem->candidate_profile(knee_x),
-                .knee_limits = problem->candidate_limits(knee_x),
-                .jerk_model = std::string(name_of(kJerkModels, DesignSpec::JerkModel::kExact)),
-                .method = std::string(name_of(kDesignProfileKinds, spec.profile)),
-                .objective = std::string(name_of(kObjectives, DesignSpec::Objective::kMoveAndSettle)),
-                .best_profile = problem->candidate_profile(best_x),
-                .best_limits = problem->candidate_limits(best_x),
-                .robot = robot};
-  run.result = std::move(result);
-  finish(run, settling);
-  return run;
-}
-
 }  // namespace
 
 DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std::string& source,
                      const DesignProgress& progress) {
   std::shared_ptr<const SettlingObjective> settling;
-  const bool shaped = spec.shaper != ShaperFamily::kNone || spec.profile == DesignSpec::ProfileKind::kTrapezoid;
+  const bool shaped =
+      spec.shaper != ShaperFamily::kNone || spec.profile == DesignSpec::ProfileKind::kTrapezoid;
   if (spec.objective == DesignSpec::Objective::kMoveAndSettle) {
     try {
-      settling =
-          std::make_shared<const SettlingObjective>(shaped ? noise_guarded(robot) : robot, spec.robust, spec.against);
+      settling = std::make_shared<const SettlingObjective>(shaped ? noise_guarded(robot) : robot, spec.robust,
+                                                           spec.against);
     } catch (const InputError& e) {
       throw InputError(source + ": " + e.what());
     }
