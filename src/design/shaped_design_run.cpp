@@ -1,5 +1,6 @@
 #include "shaped_design_run.hpp"
 
+#include <array>
 #include <chrono>
 
 #include "takt/design/population_search.hpp"
@@ -24,14 +25,30 @@ std::shared_ptr<const DesignProblem> base_family(const DesignSpec& spec) {
   return std::make_shared<const BezierDesignProblem>(spec.limits, spec.accel, spec.decel);
 }
 
+// A time-optimal comparator's jerk phases at the slip limits, in motor time constants: the box's
+// fastest and three an engineer would also try by hand.
+constexpr std::array<double, 4> kComparatorJerkPhases = {kShortestJerkPhase, 0.25, 0.5, 1.0};
+
 // The hand-built shaped comparators the family can represent: a limit-driven base at the slip
-// limits (the upper ends of its box: the fastest jerk for a time-optimal one), unshaped and through
-// every tuned shaper at the first mode's nominal frequency and damping.
+// limits (a time-optimal one at each of the jerk phases above), unshaped and through every tuned
+// shaper at the first mode's nominal frequency and damping.
 std::vector<std::vector<double>> comparator_seeds(const DesignSpec& spec, const ShapedDesignProblem& problem,
                                                   const RobotModel& robot) {
   std::vector<std::vector<double>> seeds;
   if (spec.profile == DesignSpec::ProfileKind::kBezier || robot.modes.empty()) return seeds;
   const std::vector<double> at_limits = problem.base().bounds().second;
+  std::vector<std::vector<double>> bases = {at_limits};
+  if (spec.profile == DesignSpec::ProfileKind::kTimeOptimal) {
+    // x = (velocity, acceleration, deceleration, jerk, decel_jerk); the box's top jerks are the
+    // shortest phases.
+    for (std::size_t i = 1; i < kComparatorJerkPhases.size(); ++i) {
+      std::vector<double> x = at_limits;
+      const double slower = kComparatorJerkPhases.front() / kComparatorJerkPhases[i];
+      x[3] *= slower;
+      x[4] *= slower;
+      bases.push_back(std::move(x));
+    }
+  }
   std::vector<std::optional<InputShaper>> shapers = {std::nullopt};
   for (const auto& choice : kTunedShaperKinds) {
     InputShaper s;
@@ -40,8 +57,10 @@ std::vector<std::vector<double>> comparator_seeds(const DesignSpec& spec, const 
     s.damping = robot.modes.front().damping;
     shapers.emplace_back(s);
   }
-  for (const auto& s : shapers) {
-    if (auto x = problem.encode(at_limits, s)) seeds.push_back(std::move(*x));
+  for (const auto& base : bases) {
+    for (const auto& s : shapers) {
+      if (auto x = problem.encode(base, s)) seeds.push_back(std::move(*x));
+    }
   }
   return seeds;
 }

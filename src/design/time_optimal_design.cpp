@@ -13,8 +13,6 @@ namespace {
 
 // Lower ends of the box, as shares of the limits: slower than this is never a move-and-settle optimum.
 constexpr double kLowShare = 0.05;
-// The jerk box: ramps whose jerk phases last from this many tc up to the longest ramp (2.5·tc).
-constexpr double kShortestJerkPhase = 0.1;
 // A rotation's √(α² + ω⁴) is checked on samples this many per second (the S-curve's pieces are smooth).
 constexpr double kRotaryRate = 2000.0;
 

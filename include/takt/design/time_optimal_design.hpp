@@ -10,6 +10,10 @@
 
 namespace takt {
 
+/// The jerk box of a time-optimal design: ramps whose jerk phases last from this many tc up to the
+/// longest ramp (2.5·tc).
+inline constexpr double kShortestJerkPhase = 0.1;
+
 /// Move-and-settle design of a time-optimal jerk-limited S-curve (beyond the paper): x = (velocity,
 /// acceleration, deceleration, jerk, decel_jerk), the limits it is made time-optimal under. The slip
 /// limits and v_max bound x, so every candidate respects them (a rotation's √(α² + ω⁴) is checked on
