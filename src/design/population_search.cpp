@@ -12,9 +12,6 @@
 namespace takt {
 namespace {
 
-// Independent populations, each its own seed: spread over the threads, they give the same result
-// whatever the thread count, and restarts guard against a population stuck in a local optimum.
-constexpr int kPopulations = 4;
 // SaDE's variant (rand/1/exp) and its self-adaptation (jDE); it stops early once the population's
 // objectives and variables agree to these.
 constexpr unsigned kDeVariant = 2;
@@ -67,11 +64,11 @@ SearchResult polished(const SearchProblem& problem, const SearchResult& start, u
 
 SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& o,
                                const std::vector<std::vector<double>>& seeds) {
-  std::vector<SearchResult> found(kPopulations);
+  std::vector<SearchResult> found(kSearchPopulations);
   std::atomic<int> next{0};
-  std::vector<std::exception_ptr> errors(kPopulations);
+  std::vector<std::exception_ptr> errors(kSearchPopulations);
   const auto work = [&] {
-    for (int i = next++; i < kPopulations; i = next++) {
+    for (int i = next++; i < kSearchPopulations; i = next++) {
       try {
         found[std::size_t(i)] = evolve_one(problem, o, o.seed + unsigned(i), seeds);
       } catch (...) {
@@ -80,7 +77,7 @@ SearchResult population_search(const SearchProblem& problem, const OptimizerOpti
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(o.threads, kPopulations); ++t) pool.emplace_back(work);
+  for (int t = 1; t < std::min(o.threads, kSearchPopulations); ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
   for (const auto& e : errors) {

@@ -8,6 +8,10 @@
 
 namespace takt {
 
+/// Independent populations, each its own seed: spread over the threads, they give the same result
+/// whatever the thread count, and restarts guard against a population stuck in a local optimum.
+inline constexpr int kSearchPopulations = 4;
+
 /// A single-objective search over a box: the objective of a variable vector, and the box.
 struct SearchProblem {
   std::function<double(const std::vector<double>&)> objective;
@@ -33,6 +37,7 @@ struct SearchResult {
 /// A local polish of a found point: pagmo's compass search from `start`, steps from 5 % of each
 /// variable's range down to 1e-7 of it, at most `evaluations` objective calls; the better of the two
 /// (start on a tie). Deterministic.
-[[nodiscard]] SearchResult polished(const SearchProblem& problem, const SearchResult& start, unsigned evaluations);
+[[nodiscard]] SearchResult polished(const SearchProblem& problem, const SearchResult& start,
+                                    unsigned evaluations);
 
 }  // namespace takt

@@ -4,6 +4,7 @@
 
 #include "../study_steps.hpp"
 #include "takt/design/design_run.hpp"
+#include "takt/design/population_search.hpp"
 #include "takt/profile/trapezoid.hpp"
 
 namespace takt::study {
@@ -64,10 +65,14 @@ void add_shaped_settle_designs(const StudySpec& spec, MoveStudy& m, const StudyP
   d.objective = DesignSpec::Objective::kMoveAndSettle;
   d.shaper = ShaperFamily::kAny;
   d.profile = DesignSpec::ProfileKind::kTrapezoid;
+  // A trapezoid design searches one objective in four populations: a quarter of the generations
+  // spends what one of the study's NSGA-II designs does.
+  d.optimizer.generations = std::max(1, spec.optimizer.generations / kSearchPopulations);
   progress("design " + move.name + ": a trapezoid through any shaper for move-and-settle");
   m.shaped.push_back(
       {"shaped trapezoid design", Origin::kDesign, run_design(d, m.robot, kSource).best_profile});
   d.profile = DesignSpec::ProfileKind::kTimeOptimal;
+  d.optimizer.generations = spec.optimizer.generations;
   d.robust = study_robust_range();
   progress("design " + move.name +
            ": a shaped time-optimal S-curve for the worst move-and-settle over ±20 %");
