@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "random_times.hpp"
 #include "takt/coordinated/move.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/profile/time_optimal.hpp"
@@ -29,14 +30,7 @@ takt::Move three_axis_move() {
   return takt::Move(spec);
 }
 
-// 4096 random times over [0, duration] (a power of two: the loops wrap with a mask).
-std::vector<double> random_times(double duration) {
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> time(0.0, duration);
-  std::vector<double> times(4096);
-  for (double& t : times) t = time(rng);
-  return times;
-}
+using takt::bench::random_times;
 
 // One Move::at(t) per iteration at random times over the move.
 void BM_MoveAt(benchmark::State& state) {

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "random_times.hpp"
 #include "takt/export/knot_placement.hpp"
 #include "takt/metrics/ramp_extrema.hpp"
 #include "takt/profile/compiled_ramp.hpp"
@@ -21,14 +22,7 @@ takt::Profile table9() {
 
 constexpr double kServoRate = 10000.0;  // [Hz]
 
-// 4096 random times over [0, duration], the same for every run (the table the random benches cycle).
-std::vector<double> random_times(double duration) {
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> time(0.0, duration);
-  std::vector<double> times(4096);
-  for (double& t : times) t = time(rng);
-  return times;
-}
+using takt::bench::random_times;
 
 // One at(t) per iteration, stepping through the move at 10 kHz with a warm start.
 void BM_SequentialAt(benchmark::State& state) {

@@ -136,6 +136,12 @@ void BezierDesignProblem::use_jerk_surface(JerkSurfaceModel model) {
   jerk_surface_ = std::move(model);
 }
 
+double rotary_violation(const Profile& profile, const DesignLimits& limits) {
+  if (!limits.rotary) return 0.0;
+  const double peak = profile_peak_rotary_acceleration(profile, kRotaryCheckRate);
+  return std::max(0.0, peak / std::min(limits.acceleration, limits.deceleration) - 1.0);
+}
+
 DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) const {
   DesignEvaluation e;
   const RampShape up_shape = accel_shape(x);
@@ -181,11 +187,7 @@ DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) con
     e.violation = kInvalidShape;
   }
   e.objectives = {e.travel_time, e.peak_jerk};
-  if (settling_ && e.feasible()) {
-    const SettlingObjective::Score s = settling_->score(Profile(profile(x)));
-    e.move_and_settle = s.nominal;
-    e.objectives = settling_->objectives(s, e.peak_jerk);
-  }
+  if (settling_ && e.feasible()) settling_->score_into(Profile(profile(x)), e);
   return e;
 }
 

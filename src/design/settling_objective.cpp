@@ -19,7 +19,8 @@ RobotModel noise_guarded(const RobotModel& robot) {
   RobotModel r = robot;
   r.settling.band = robot.settling.band - kNoiseGuardSigmas * robot.sensor_noise;
   if (!(r.settling.band > 0.0))
-    throw InputError("the laser noise (3 sigma) fills the settling band: a shaped design cannot tell settled");
+    throw InputError(
+        "the laser noise (3 sigma) fills the settling band: a shaped design cannot tell settled");
   return r;
 }
 
@@ -78,6 +79,13 @@ SettlingObjective::Score SettlingObjective::score(const Profile& profile) const 
   }
   s.robust = robust_->mode == RobustRange::Mode::kWorst ? worst : sum / double(variants_.size() - 1);
   return s;
+}
+
+void SettlingObjective::score_into(const Profile& profile, DesignEvaluation& e) const {
+  if (!e.feasible()) return;
+  const Score s = score(profile);
+  e.move_and_settle = s.nominal;
+  e.objectives = objectives(s, e.peak_jerk);
 }
 
 std::array<double, 2> SettlingObjective::objectives(const Score& s, double peak_jerk) const {

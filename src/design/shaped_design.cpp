@@ -6,7 +6,6 @@
 
 #include "takt/error.hpp"
 #include "takt/metrics/profile_metrics.hpp"
-#include "takt/metrics/rotary_acceleration.hpp"
 
 namespace takt {
 namespace {
@@ -15,8 +14,6 @@ namespace {
 constexpr std::array<std::optional<InputShaper::Kind>, 6> kSelectable = {
     std::nullopt,           InputShaper::Kind::kZv,      InputShaper::Kind::kZvd, InputShaper::Kind::kMzv,
     InputShaper::Kind::kEi, InputShaper::Kind::kImpulses};
-// A rotation's √(α² + ω⁴) is checked on samples this many per second.
-constexpr double kRotaryRate = 2000.0;
 
 std::optional<InputShaper::Kind> tuned_kind(ShaperFamily f) {
   switch (f) {
@@ -188,16 +185,9 @@ DesignEvaluation ShapedDesignProblem::evaluate(const std::vector<double>& x) con
       e.violation += std::max(0.0, m.peak_acceleration / limits_.acceleration - 1.0);
       e.violation += std::max(0.0, m.peak_deceleration / limits_.deceleration - 1.0);
     }
-    if (limits_.rotary && p.shaped()) {
-      const double peak = profile_peak_rotary_acceleration(p, kRotaryRate);
-      e.violation += std::max(0.0, peak / std::min(limits_.acceleration, limits_.deceleration) - 1.0);
-    }
+    if (p.shaped()) e.violation += rotary_violation(p, limits_);
     e.objectives = {e.travel_time, e.peak_jerk};
-    if (e.feasible()) {
-      const SettlingObjective::Score s = objective_->score(p);
-      e.move_and_settle = s.nominal;
-      e.objectives = objective_->objectives(s, e.peak_jerk);
-    }
+    objective_->score_into(p, e);
   } catch (const InputError&) {
     e.violation = BezierDesignProblem::kInvalidShape;
   }

@@ -5,7 +5,6 @@
 
 #include "takt/error.hpp"
 #include "takt/metrics/profile_metrics.hpp"
-#include "takt/metrics/rotary_acceleration.hpp"
 #include "takt/profile/time_optimal.hpp"
 
 namespace takt {
@@ -13,8 +12,6 @@ namespace {
 
 // Lower ends of the box, as shares of the limits: slower than this is never a move-and-settle optimum.
 constexpr double kLowShare = 0.05;
-// A rotation's √(α² + ω⁴) is checked on samples this many per second (the S-curve's pieces are smooth).
-constexpr double kRotaryRate = 2000.0;
 
 }  // namespace
 
@@ -55,16 +52,9 @@ DesignEvaluation TimeOptimalDesignProblem::evaluate(const std::vector<double>& x
     const ProfileMetrics m = compute_metrics(p);
     e.travel_time = m.travel_time;
     e.peak_jerk = m.peak_jerk;
-    if (limits_.rotary) {
-      const double peak = profile_peak_rotary_acceleration(p, kRotaryRate);
-      e.violation += std::max(0.0, peak / std::min(limits_.acceleration, limits_.deceleration) - 1.0);
-    }
+    e.violation += rotary_violation(p, limits_);
     e.objectives = {e.travel_time, e.peak_jerk};
-    if (e.feasible() && objective_) {
-      const SettlingObjective::Score s = objective_->score(p);
-      e.move_and_settle = s.nominal;
-      e.objectives = objective_->objectives(s, e.peak_jerk);
-    }
+    if (objective_) objective_->score_into(p, e);
   } catch (const InputError&) {
     e.violation = BezierDesignProblem::kInvalidShape;
   }

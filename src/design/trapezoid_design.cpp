@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "takt/error.hpp"
-#include "takt/metrics/rotary_acceleration.hpp"
 #include "takt/profile/trapezoid.hpp"
 
 namespace takt {
@@ -12,8 +11,6 @@ namespace {
 
 // Lower ends of the box, as shares of the limits: slower than this is never a move-and-settle optimum.
 constexpr double kLowShare = 0.05;
-// A rotation's √(α² + ω⁴) is checked on samples this many per second.
-constexpr double kRotaryRate = 2000.0;
 
 }  // namespace
 
@@ -48,16 +45,9 @@ DesignEvaluation TrapezoidDesignProblem::evaluate(const std::vector<double>& x) 
     const Profile p = candidate_profile(x);
     e.travel_time = p.duration();
     e.peak_jerk = std::numeric_limits<double>::infinity();
-    if (limits_.rotary) {
-      const double peak = profile_peak_rotary_acceleration(p, kRotaryRate);
-      e.violation += std::max(0.0, peak / std::min(limits_.acceleration, limits_.deceleration) - 1.0);
-    }
+    e.violation += rotary_violation(p, limits_);
     e.objectives = {e.travel_time, e.peak_jerk};
-    if (e.feasible() && objective_) {
-      const SettlingObjective::Score s = objective_->score(p);
-      e.move_and_settle = s.nominal;
-      e.objectives = objective_->objectives(s, e.peak_jerk);
-    }
+    if (objective_) objective_->score_into(p, e);
   } catch (const InputError&) {
     e.violation = BezierDesignProblem::kInvalidShape;
   }

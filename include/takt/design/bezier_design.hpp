@@ -14,6 +14,7 @@
 #include "takt/design/response_surface.hpp"
 #include "takt/design/settling_objective.hpp"
 #include "takt/profile/bezier_profile.hpp"
+#include "takt/profile/profile.hpp"
 
 namespace takt {
 
@@ -43,6 +44,12 @@ struct DesignLimits {
   /// radius with its centripetal part, along the whole move (the paper checks α alone).
   bool rotary = false;
 };
+
+/// A rotation's limit check on a whole profile (time-optimal, trapezoid and shaped candidates): its
+/// peak √(α² + ω⁴), sampled this many times per second (their pieces are smooth), over the lower of
+/// the two limits; the relative violation, 0 within them or for a linear move.
+inline constexpr double kRotaryCheckRate = 2000.0;
+[[nodiscard]] double rotary_violation(const Profile& profile, const DesignLimits& limits);
 
 /// A response-surface stand-in for the exact peak jerk of a symmetric design (the paper's quintic
 /// design, §2.2): f2 = (x2/x1²)/reference · surface(z), z the ratios in coded units. Peak jerk scales

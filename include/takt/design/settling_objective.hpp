@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "takt/choice.hpp"
+#include "takt/design/design_problem.hpp"
 #include "takt/sim/settling_model.hpp"
 
 namespace takt {
@@ -36,6 +37,10 @@ class SettlingObjective {
     double robust = 0.0;   ///< worst or mean over the variants (= nominal without a range) [s]
   };
   [[nodiscard]] Score score(const Profile& profile) const;
+
+  /// A candidate's settling figures: when `e` is feasible, its move_and_settle and objectives from
+  /// the profile's score and e.peak_jerk; nothing otherwise.
+  void score_into(const Profile& profile, DesignEvaluation& e) const;
 
   /// The objectives (f1, f2) given the score and the peak jerk: (robust, jerk) or (nominal, robust).
   [[nodiscard]] std::array<double, 2> objectives(const Score& s, double peak_jerk) const;
