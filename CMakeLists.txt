@@ -42,6 +42,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Pagmo REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+find_package(Ceres 2 REQUIRED)  # the calibration's least squares
 
 include(GNUInstallDirs)
 
@@ -85,6 +86,11 @@ add_library(takt
   src/cell/transfer_schedule.cpp
   src/cell/transfer_design.cpp
   src/cell/cycle.cpp
+  src/calibration/robot_parameter.cpp
+  src/calibration/residuals.cpp
+  src/calibration/fit_statistics.cpp
+  src/calibration/run_fit.cpp
+  src/calibration/calibration.cpp
   src/design/central_composite.cpp
   src/design/response_surface.cpp
   src/design/quintic_jerk_experiment.cpp
@@ -177,7 +183,7 @@ target_compile_features(takt PUBLIC cxx_std_20)
 set(TAKT_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 target_compile_options(takt PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-  PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo OpenSSL::Crypto)
+  PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo OpenSSL::Crypto Ceres::ceres)
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.

@@ -124,6 +124,22 @@ SettlingModel::SettlingModel(const RobotModel& robot) : robot_(robot) {
     shortest_period_ = std::min(shortest_period_, 2.0 * std::numbers::pi / std::abs(l));
 }
 
+double SettlingPrediction::envelope(double sigma) const {
+  double e = 0.0;
+  for (const auto& [amplitude, rate] : envelope_terms) e += amplitude * std::exp(rate * sigma);
+  return e;
+}
+
+double SettlingPrediction::envelope_decay_rate(double sigma) const {
+  double e = 0.0, slope = 0.0;
+  for (const auto& [amplitude, rate] : envelope_terms) {
+    const double term = amplitude * std::exp(rate * sigma);
+    e += term;
+    slope += rate * term;
+  }
+  return e > 0.0 ? -slope / e : 0.0;
+}
+
 SettlingPrediction SettlingModel::predict(const Profile& profile) const {
   return predict(command_samples(profile, shortest_period_));
 }
@@ -163,14 +179,11 @@ SettlingPrediction SettlingModel::predict(const CommandSamples& s) const {
     for (std::size_t k = 0; k < n; ++k) z += c[k] * std::exp(lambda_[k] * t);
     return z.real();
   };
-  const auto envelope = [&](double t) {
-    double e = 0.0;
-    for (std::size_t k = 0; k < n; ++k) e += std::abs(c[k]) * std::exp(lambda_[k].real() * t);
-    return e;
-  };
-  const double band = robot_.settling.band;
   SettlingPrediction out;
   out.travel_time = T;
+  for (std::size_t k = 0; k < n; ++k) out.envelope_terms.emplace_back(std::abs(c[k]), lambda_[k].real());
+  const auto envelope = [&](double t) { return out.envelope(t); };
+  const double band = robot_.settling.band;
   out.residual_amplitude = envelope(0.0);
   if (out.residual_amplitude > band) {
     double slowest = 0.0;

@@ -139,6 +139,42 @@ struct Tick {
   double next_tip = 0.0;
 };
 
+// The robot's linear part, servo and arm modes, ticked by the command. Ideal servo: the modes are
+// driven by the command's acceleration; P servo: one system of the axis and the modes, the velocity
+// command v_c held over a step.
+class ServoAxis {
+ public:
+  explicit ServoAxis(const RobotModel& robot)
+      : robot_(robot),
+        ideal_(robot.servo.kind == ServoModel::Kind::kIdeal),
+        mode_states_(2 * int(robot.modes.size())),
+        modes_(robot.modes, 1.0 / robot.rate) {
+    if (!ideal_) servo_ = servo_system(robot, mode_states_, 1.0 / robot.rate);
+  }
+
+  Tick tick(const State& command) {
+    if (ideal_)
+      return Tick{command.position, command.acceleration, modes_.step(command.acceleration, command.jerk)};
+    const auto before = servo_.state();
+    const double encoder = before[0];
+    const double v_c = robot_.servo.position_gain * (command.position - encoder) +
+                       robot_.servo.velocity_feedforward * command.velocity;
+    const double accel = (v_c - before[1]) / robot_.servo.motor_time_constant;
+    const auto after = servo_.step(std::span(&v_c, 1));
+    double z = 0.0;
+    for (int r = 2; r < 2 + mode_states_; r += 2) z += after[size_t(r)];
+    return Tick{encoder, accel, z};
+  }
+  [[nodiscard]] bool ideal() const { return ideal_; }
+
+ private:
+  const RobotModel& robot_;
+  bool ideal_;
+  int mode_states_;
+  ModeChain modes_;
+  DiscreteLti servo_;
+};
+
 // Settling over noisy repeats of the laser reading. The noise of sample k in repeat r is a pure
 // function of (seed, r, k), so the window is scanned from its end back to the last sample outside
 // the band and no earlier sample is drawn.
@@ -177,27 +213,8 @@ SimulationResult run(Command&& command_at, double duration, const RobotModel& ro
   const long long steps = simulation_steps(duration, robot);
   const auto end_of_move = static_cast<long long>(std::ceil(duration * robot.rate));
   Slip slip = wafer_slip(robot);
-  // Ideal servo: the modes are driven by the command's acceleration; P servo: one system of the
-  // axis and the modes, the velocity command v_c held over a step.
-  const bool ideal = robot.servo.kind == ServoModel::Kind::kIdeal;
-  const int n_modes = 2 * int(robot.modes.size());
-  ModeChain modes(robot.modes, dt);
-  DiscreteLti servo;
-  if (!ideal) servo = servo_system(robot, n_modes, dt);
-  const auto tick = [&](const State& command) {
-    if (ideal)
-      return Tick{command.position, command.acceleration, modes.step(command.acceleration, command.jerk)};
-    const auto before = servo.state();
-    const double encoder = before[0];
-    const double v_c = robot.servo.position_gain * (command.position - encoder) +
-                       robot.servo.velocity_feedforward * command.velocity;
-    const double accel = (v_c - before[1]) / robot.servo.motor_time_constant;
-    const auto after = servo.step(std::span(&v_c, 1));
-    double z = 0.0;
-    for (int r = 2; r < 2 + n_modes; r += 2) z += after[size_t(r)];
-    return Tick{encoder, accel, z};
-  };
-
+  ServoAxis axis(robot);
+  const bool ideal = axis.ideal();
   SimulationResult result;
   result.travel_time = duration;
   result.repeats = robot.settling.repeats;
@@ -206,7 +223,8 @@ SimulationResult run(Command&& command_at, double duration, const RobotModel& ro
     const double t = double(k) * dt;
     const State command = command_at(k);
     // The last tick's system step is not taken: nothing reads the tip after the window.
-    const Tick now = k < steps || !ideal ? tick(command) : Tick{command.position, command.acceleration, 0.0};
+    const Tick now =
+        k < steps || !ideal ? axis.tick(command) : Tick{command.position, command.acceleration, 0.0};
     if (k < steps) tip[size_t(k) + 1] = now.next_tip;
     const double encoder = now.encoder;
     const double wafer_accel = slip.step(now.acceleration, dt);
@@ -225,6 +243,31 @@ SimulationResult run(Command&& command_at, double duration, const RobotModel& ro
 
 }  // namespace
 
+// Velocity, acceleration and jerk of a sampled command by differences, the ends held (the P servo
+// uses only the position and, with feed-forward, the velocity).
+State differenced_state(std::span<const double> command, long long k, double rate) {
+  const auto last = static_cast<long long>(command.size()) - 1;
+  auto at = [&](long long i) { return command[size_t(std::clamp<long long>(i, 0, last))]; };
+  const double v = (at(k + 1) - at(k - 1)) * 0.5 * rate;
+  const double a = (at(k + 1) - 2 * at(k) + at(k - 1)) * rate * rate;
+  const double j = (at(k + 2) - 3 * at(k + 1) + 3 * at(k) - at(k - 1)) * rate * rate * rate;
+  return State{at(k), v, a, j};
+}
+
+ResponseTrace trace_response(std::span<const State> command, const RobotModel& robot) {
+  robot.validate();
+  ServoAxis axis(robot);
+  ResponseTrace trace;
+  trace.encoder.resize(command.size());
+  trace.tip.assign(command.size(), 0.0);
+  for (std::size_t k = 0; k < command.size(); ++k) {
+    const Tick now = axis.tick(command[k]);
+    trace.encoder[k] = now.encoder;
+    if (k + 1 < command.size()) trace.tip[k + 1] = now.next_tip;
+  }
+  return trace;
+}
+
 SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool keep_timeseries) {
   Profile::Hint hint;
   const double dt = 1.0 / robot.rate;
@@ -241,18 +284,8 @@ SimulationResult simulate_command(std::span<const double> command, double durati
                      " samples; the move and its window need " + std::to_string(steps + 1) + " at " +
                      format_number(robot.rate) + " Hz");
   }
-  // Velocity, acceleration and jerk of a sampled command by differences (the P servo uses only
-  // the position and, with feed-forward, the velocity).
-  const double rate = robot.rate;
-  auto at = [&](long long k) { return command[size_t(std::clamp<long long>(k, 0, steps))]; };
-  return run(
-      [&](long long k) {
-        const double v = (at(k + 1) - at(k - 1)) * 0.5 * rate;
-        const double a = (at(k + 1) - 2 * at(k) + at(k - 1)) * rate * rate;
-        const double j = (at(k + 2) - 3 * at(k + 1) + 3 * at(k) - at(k - 1)) * rate * rate * rate;
-        return State{at(k), v, a, j};
-      },
-      duration, robot, keep_timeseries);
+  return run([&](long long k) { return differenced_state(command, k, robot.rate); }, duration, robot,
+             keep_timeseries);
 }
 
 }  // namespace takt

@@ -2,6 +2,7 @@
 
 #include <complex>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "takt/profile/profile.hpp"
@@ -19,6 +20,13 @@ struct SettlingPrediction {
   /// settling time). A smooth stand-in beyond the window, for optimizers.
   double envelope_settling = 0.0;
   double residual_amplitude = 0.0;  ///< the residual's envelope at the end of the move [mm]
+  /// The free response's envelope after the move, Σ |c_k|·e^{Re λ_k·σ}: its terms (|c_k| [mm], Re λ_k [1/s]).
+  std::vector<std::pair<double, double>> envelope_terms;
+
+  /// The residual's envelope σ [s] after the end of the move [mm].
+  [[nodiscard]] double envelope(double sigma) const;
+  /// Its decay rate there, −d ln(envelope)/dσ [1/s] (0 when the envelope is 0).
+  [[nodiscard]] double envelope_decay_rate(double sigma) const;
 
   /// travel time + settling time, or + the envelope's when not settled within the window.
   [[nodiscard]] double move_and_settle() const {

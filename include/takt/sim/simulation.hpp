@@ -55,6 +55,19 @@ struct SimulationResult {
 [[nodiscard]] SimulationResult simulate_command(std::span<const double> command, double duration,
                                                 const RobotModel& robot, bool keep_timeseries = false);
 
+/// The noise-free encoder reading [unit] and tip displacement [mm] at t = k/rate for a command sampled
+/// at the same ticks (k = 0 … command.size() − 1): simulate()'s servo and modes, without the laser,
+/// the wafer and settling (what fitting the model to a machine's logs compares, docs/calibration.md).
+struct ResponseTrace {
+  std::vector<double> encoder;
+  std::vector<double> tip;
+};
+[[nodiscard]] ResponseTrace trace_response(std::span<const State> command, const RobotModel& robot);
+
+/// The state of a command sampled at `rate` at tick k: its position, and velocity, acceleration and
+/// jerk by central differences with the ends held (how simulate_command() reads a sampled command).
+[[nodiscard]] State differenced_state(std::span<const double> command, long long k, double rate);
+
 /// The standard normal number the simulated laser adds (times RobotModel::sensor_noise) to servo
 /// sample k of noisy repeat r: a pure function of its arguments, the same on every platform.
 [[nodiscard]] double laser_noise(unsigned seed, int repeat, long long k);
