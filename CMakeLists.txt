@@ -130,6 +130,7 @@ add_library(takt
   src/io/csv_table.cpp
   src/spec/design_file.cpp
   src/spec/robot_file.cpp
+  src/spec/calibration_file.cpp
   src/io/sha256.cpp
   src/io/trajectory_manifest.cpp
   src/io/trajectory_check.cpp
@@ -138,6 +139,7 @@ add_library(takt
   src/report/html_report.cpp
   src/report/result_json.cpp
   src/report/cell_json.cpp
+  src/report/calibration_json.cpp
   src/spec/study_file.cpp
   src/study/move_study.cpp
   src/study/steps/designs.cpp
@@ -187,7 +189,7 @@ target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nloh
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp)
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/calibrate.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(takt_cli PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)

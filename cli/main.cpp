@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "calibrate.hpp"
 #include "check.hpp"
 #include "cycle.hpp"
 #include "design.hpp"
@@ -51,6 +52,7 @@ int run(int argc, char** argv) {
   takt::cli::StudyOptions study;
   takt::cli::TransferOptions transfer;
   takt::cli::CycleOptions cycle;
+  takt::cli::CalibrateOptions calibrate;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
       {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
@@ -66,6 +68,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_study(app, study), [&] { return takt::cli::run_study_command(study); }},
       {takt::cli::add_transfer(app, transfer), [&] { return takt::cli::run_transfer(transfer); }},
       {takt::cli::add_cycle(app, cycle), [&] { return takt::cli::run_cycle(cycle); }},
+      {takt::cli::add_calibrate(app, calibrate), [&] { return takt::cli::run_calibrate(calibrate); }},
   };
   try {
     app.parse(argc, argv);

@@ -74,7 +74,7 @@ add_test(NAME cli.end_to_end
 
 # Every bad input file; exports a controller can trust (sidecar, takt check, SIGKILL mid-export);
 # same seed, same bytes.
-foreach(name bad_inputs exports determinism knots)
+foreach(name bad_inputs exports determinism knots calibrate)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
             DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh)

@@ -31,7 +31,7 @@ const std::string kAllowed =
     "mode.damping, mode.gain, mode[N].KEY";
 
 [[noreturn]] void unknown(std::string_view name, std::string_view why) {
-  throw InputError("free: '" + std::string(name) + "' " + std::string(why) + " (allowed: " + kAllowed + ")");
+  throw InputError("'" + std::string(name) + "' " + std::string(why) + " (allowed: " + kAllowed + ")");
 }
 
 template <std::size_t N>

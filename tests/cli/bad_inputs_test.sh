@@ -67,6 +67,9 @@ done
 for bad in "$DATA"/bad/study/*.toml; do
   run "$bad" "$work/study" "$TAKT" study "$bad" --out "$work/study" --no-plots
 done
+for bad in "$DATA"/bad/calibration/*.toml; do
+  run "$bad" "$work/calibration" "$TAKT" calibrate "$bad" --out "$work/calibration"
+done
 for bad in "$DATA"/bad/csv/*.csv; do
   run "$bad" "$work/none" "$TAKT" rsm fit "$bad"
 done
