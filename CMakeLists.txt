@@ -160,6 +160,8 @@ add_library(takt
   src/study/sections/settle.cpp
   src/study/sections/transfers.cpp
   src/study/steps/transfers.cpp
+  src/study/steps/calibration.cpp
+  src/study/sections/calibration.cpp
   src/study/study_output.cpp
   src/study/study.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp

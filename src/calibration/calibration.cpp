@@ -47,16 +47,23 @@ struct Setup {
   std::vector<RobotParameter> free;
   const CalibrationData* data = nullptr;
   std::vector<calibration::FreeDecay> decays;
+  std::vector<std::optional<calibration::SettlingSamples>> samples;  ///< per run: settling-time runs'
 };
+
+// A settling-time run's command is sampled once, for robots down to this share of the starting
+// robot's shortest period (a fit resamples where it goes below).
+constexpr double kSamplePeriodShare = 0.5;
 
 // One run's residual block: the weighted residuals of the run at the parameters.
 class RunCost {
  public:
-  RunCost(const Setup& s, const CalibrationRun& run, const ChannelWeights& w) : s_(s), run_(run), w_(w) {}
+  RunCost(const Setup& s, std::size_t run, const ChannelWeights& w) : s_(s), run_(s.data->runs[run]), w_(w) {
+    if (s.samples[run]) cached_ = &*s.samples[run];
+  }
   bool operator()(double const* const* x, double* residuals) const {
     try {
       const RobotModel robot = calibration::robot_at(s_.robot, s_.free, {x[0], s_.free.size()});
-      calibration::weigh(calibration::run_residuals(run_, robot), run_, w_, residuals);
+      calibration::weigh(calibration::run_residuals(run_, robot, cached_), run_, w_, residuals);
       return true;
     } catch (const InputError&) {
       return false;  // e.g. a settling model with a repeated eigenvalue: the step is refused
@@ -67,6 +74,7 @@ class RunCost {
   const Setup& s_;
   const CalibrationRun& run_;
   const ChannelWeights& w_;
+  const calibration::SettlingSamples* cached_ = nullptr;
 };
 
 class ImpactCost {
@@ -96,8 +104,8 @@ void add_block(ceres::Problem& problem, std::vector<double>& x, int residuals, A
 
 // The least-squares problem over x (which it refers to) with the weights w.
 void build(ceres::Problem& problem, const Setup& s, std::vector<double>& x, const ChannelWeights& w) {
-  for (const CalibrationRun& run : s.data->runs)
-    add_block<RunCost>(problem, x, calibration::residual_count(run), s, run, w);
+  for (std::size_t i = 0; i < s.data->runs.size(); ++i)
+    add_block<RunCost>(problem, x, calibration::residual_count(s.data->runs[i]), s, i, w);
   for (const auto& d : s.decays) add_block<ImpactCost>(problem, x, int(d.z.size()), s, d, w);
   for (std::size_t i = 0; i < s.free.size(); ++i) {
     problem.SetParameterLowerBound(x.data(), int(i), s.free[i].lower(s.robot));
@@ -334,6 +342,11 @@ CalibrationResult calibrate(const RobotModel& robot, const std::vector<RobotPara
   check_inputs(free, data, options);
   Setup s{robot, free, &data, {}};
   for (const ImpactTest& i : data.impacts) s.decays.push_back(calibration::free_decay(i.record));
+  for (const CalibrationRun& run : data.runs) {
+    s.samples.emplace_back();
+    if (!run.has_log())
+      s.samples.back() = calibration::settling_samples(*run.profile, robot, kSamplePeriodShare);
+  }
 
   const std::vector<std::vector<double>> x0 = starts(s, options);
   const ChannelWeights first_weights = weights_at(s, x0.front());

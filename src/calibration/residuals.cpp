@@ -5,7 +5,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "takt/sim/settling_model.hpp"
 #include "takt/sim/simulation.hpp"
 
 namespace takt::calibration {
@@ -49,8 +48,11 @@ std::vector<double> difference(const std::vector<double>& model, const std::vect
   return r;
 }
 
-double settling_residual(const CalibrationRun& run, const RobotModel& robot) {
-  const SettlingPrediction p = SettlingModel(robot).predict(*run.profile);
+double settling_residual(const CalibrationRun& run, const RobotModel& robot, const SettlingSamples* cached) {
+  const SettlingModel model(robot);
+  const SettlingPrediction p = cached && cached->period <= model.shortest_period()
+                                   ? model.predict(cached->samples)
+                                   : model.predict(*run.profile);
   const double band = robot.settling.band;
   const double t = *run.settling_time;
   const double envelope = std::max(p.envelope(t), kEnvelopeFloorShare * band);
@@ -68,10 +70,16 @@ RobotModel robot_at(const RobotModel& base, const std::vector<RobotParameter>& f
   return robot;
 }
 
-RunResiduals run_residuals(const CalibrationRun& run, const RobotModel& robot) {
+SettlingSamples settling_samples(const Profile& profile, const RobotModel& robot, double share) {
+  const double period = share * SettlingModel(robot).shortest_period();
+  return {period, command_samples(profile, period)};
+}
+
+RunResiduals run_residuals(const CalibrationRun& run, const RobotModel& robot,
+                           const SettlingSamples* cached) {
   RunResiduals r;
   if (!run.has_log()) {
-    r.settling.push_back(settling_residual(run, robot));
+    r.settling.push_back(settling_residual(run, robot, cached));
     return r;
   }
   const ResponseTrace trace = trace_response(run.command, robot);

@@ -6,6 +6,7 @@
 
 #include "takt/calibration/calibration_data.hpp"
 #include "takt/calibration/robot_parameter.hpp"
+#include "takt/sim/settling_model.hpp"
 #include "takt/sim/robot_model.hpp"
 
 namespace takt::calibration {
@@ -30,7 +31,18 @@ struct RunResiduals {
   std::vector<double> encoder, laser, accelerometer;
   std::vector<double> settling;
 };
-[[nodiscard]] RunResiduals run_residuals(const CalibrationRun& run, const RobotModel& robot);
+
+/// A settling-time run's command sampled once for the settling model, good for every robot whose
+/// shortest period is at least `period` (so that a fit does not resample it at each evaluation).
+struct SettlingSamples {
+  double period = 0.0;  ///< [s]
+  CommandSamples samples;
+};
+/// Samples for robots down to `share` of `robot`'s shortest period.
+[[nodiscard]] SettlingSamples settling_samples(const Profile& profile, const RobotModel& robot, double share);
+
+[[nodiscard]] RunResiduals run_residuals(const CalibrationRun& run, const RobotModel& robot,
+                                         const SettlingSamples* cached = nullptr);
 
 /// An impact's free decay, from its largest deflection on: (time since then [s], deflection).
 struct FreeDecay {

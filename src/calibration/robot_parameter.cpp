@@ -1,5 +1,6 @@
 #include "takt/calibration/robot_parameter.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -25,6 +26,10 @@ constexpr std::array<std::pair<std::string_view, Field>, 3> kModeKeys{
 constexpr double kSmallestPositive = 1e-9;
 constexpr double kHighestDamping = 0.999;
 constexpr double kHighestFrequencyShare = 0.499;  ///< of the rate
+// The servo's own range: a motor lag of at least one servo tick and at most kLongestLag, a position
+// gain of at most the rate (a P loop stiffer than its own sampling is not a servo). They keep the
+// servo's poles within the rate, which the settling model's sampling relies on.
+constexpr double kLongestLag = 1.0;  // [s]
 
 const std::string kAllowed =
     "servo.position_gain, servo.motor_time_constant, servo.velocity_feedforward, mode.frequency, "
@@ -126,8 +131,25 @@ void RobotParameter::set(RobotModel& robot, double value) const {
   }
 }
 
-double RobotParameter::lower(const RobotModel&) const {
+RobotParameter RobotParameter::within(double lo, double hi) const {
+  RobotParameter p = *this;
+  p.box_lo_ = lo;
+  p.box_hi_ = hi;
+  return p;
+}
+
+double RobotParameter::lower(const RobotModel& robot) const {
+  return std::max(box_lo_, valid_lower(robot));
+}
+
+double RobotParameter::upper(const RobotModel& robot) const {
+  return std::min(box_hi_, valid_upper(robot));
+}
+
+double RobotParameter::valid_lower(const RobotModel& robot) const {
   switch (field_) {
+    case Field::kMotorTimeConstant:
+      return 1.0 / robot.rate;
     case Field::kVelocityFeedforward:
     case Field::kModeDamping:
       return 0.0;
@@ -138,7 +160,7 @@ double RobotParameter::lower(const RobotModel&) const {
   }
 }
 
-double RobotParameter::upper(const RobotModel& robot) const {
+double RobotParameter::valid_upper(const RobotModel& robot) const {
   switch (field_) {
     case Field::kVelocityFeedforward:
       return 1.0;

@@ -43,6 +43,7 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
   for (const StudyMove& move : spec.moves) moves.push_back(study_move(spec, move, progress));
   const ResponseSurfaceStudy rsm = run_response_surface(progress);
   const std::optional<CellStudy> cell = study_cell(spec, progress);
+  const std::optional<CalibrationStudy> calibration = study_calibration(spec, moves, progress);
 
   StudyResult result;
   Report& report = result.report;
@@ -53,6 +54,7 @@ StudyResult run_study(const StudySpec& spec, const StudyProgress& progress_callb
                      learning_section(spec, moves), response_surface_section(rsm),
                      settle_section(moves)};
   if (cell) report.sections.push_back(transfer_section(*cell));
+  if (calibration) report.sections.push_back(calibration_section(*calibration));
   const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.summary_json = summary_json(spec, moves, cell, wall_time);
   result.summary_text = summary_text(moves, cell);

@@ -43,5 +43,6 @@ struct FigureGroup {
 [[nodiscard]] ReportSection response_surface_section(const ResponseSurfaceStudy& rsm);
 [[nodiscard]] ReportSection settle_section(const std::vector<MoveStudy>& moves);
 [[nodiscard]] ReportSection transfer_section(const CellStudy& cell);
+[[nodiscard]] ReportSection calibration_section(const CalibrationStudy& calibration);
 
 }  // namespace takt::study

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "move_study.hpp"
+#include "takt/calibration/calibration.hpp"
 #include "takt/cell/cycle.hpp"
 #include "takt/design/bezier_design.hpp"
 #include "takt/design/quintic_jerk_experiment.hpp"
@@ -62,6 +63,51 @@ struct CellStudy {
 };
 /// Step 8: the cell's route as a single-blade robot serves it (none without a [cell] table).
 [[nodiscard]] std::optional<CellStudy> study_cell(const StudySpec& spec, const StudyProgress& progress);
+
+/// A parameter of a model family and the box the ordering search covers (log: searched in log₁₀).
+struct FamilyBox {
+  std::string parameter;  ///< a robot-file key (docs/calibration.md)
+  double lo = 0.0;
+  double hi = 0.0;
+  bool log = true;
+};
+
+/// Step 9's findings for one model family: its best fit to Table 6's settling times, and the least
+/// settling(quintic) − settling(cubic) a global search over its box finds, the cubic held at its
+/// measured time (the paper: −116 ms).
+struct FamilyCalibration {
+  std::string name;
+  std::vector<FamilyBox> box;
+  CalibrationResult fit;
+  /// The least quintic − cubic settling time the search found with the cubic settling within
+  /// cubic_tolerance of the paper's [s] (inf: not both settled there).
+  double best_gap = 0.0;
+  double cubic_tolerance = 0.0;                      ///< [s]
+  bool reproduces = false;                           ///< the quintic faster, the cubic as measured
+  RobotModel best_robot;                             ///< where the search found it
+  std::vector<std::optional<double>> best_settling;  ///< the Table 6 profiles on that robot [s]
+  long long evaluations = 0;
+};
+
+/// Step 9: the Table 6 profiles (those with a measured settling time) and each family's findings.
+struct CalibrationStudy {
+  std::vector<const Candidate*> profiles;
+  std::size_t cubic = 0, quintic = 0;  ///< the paper's cubic and quintic Bezier among them
+  std::vector<FamilyCalibration> families;
+};
+
+/// Table 6's settling times are means of 10 runs; their standard uncertainty as the fit takes it [s].
+inline constexpr double kTable6SettlingStd = 0.010;
+
+/// Step 9 on the first move with the paper's measured settling times (none: no such move).
+[[nodiscard]] std::optional<CalibrationStudy> study_calibration(const StudySpec& spec,
+                                                                const std::vector<MoveStudy>& moves,
+                                                                const StudyProgress& progress);
+/// One family of step 9.
+[[nodiscard]] FamilyCalibration calibrate_family(const StudySpec& spec, const std::string& name,
+                                                 const std::vector<FamilyBox>& box,
+                                                 const std::vector<const Candidate*>& profiles,
+                                                 std::size_t cubic, std::size_t quintic);
 
 /// The robust range the study's move-and-settle designs and tables use: ±20 % of the frequency.
 [[nodiscard]] RobustRange study_robust_range();

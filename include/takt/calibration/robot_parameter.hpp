@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -34,14 +35,22 @@ class RobotParameter {
 
   [[nodiscard]] double get(const RobotModel& robot) const;
   void set(RobotModel& robot, double value) const;
-  /// The range a fit keeps the value in (the robot file's valid range, open ends pulled in a little).
+  /// The range a fit keeps the value in: the robot file's valid range with open ends pulled in a
+  /// little, a motor lag from one servo tick to 1 s, a position gain up to the rate.
   [[nodiscard]] double lower(const RobotModel& robot) const;
   [[nodiscard]] double upper(const RobotModel& robot) const;
+  /// The same parameter fitted only within [lo, hi] (and its valid range): a model family's box.
+  [[nodiscard]] RobotParameter within(double lo, double hi) const;
 
  private:
+  [[nodiscard]] double valid_lower(const RobotModel& robot) const;
+  [[nodiscard]] double valid_upper(const RobotModel& robot) const;
+
   std::string name_;
   Field field_ = Field::kPositionGain;
   std::size_t mode_ = 0;
+  double box_lo_ = -std::numeric_limits<double>::infinity();
+  double box_hi_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace takt
