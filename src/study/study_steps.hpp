@@ -70,6 +70,7 @@ struct FamilyBox {
   double lo = 0.0;
   double hi = 0.0;
   bool log = true;
+  double neutral = 0.0;  ///< where a richer family's extra number leaves the simpler family's model
 };
 
 /// Step 9's findings for one model family: its best fit to Table 6's settling times, and the least
@@ -82,9 +83,10 @@ struct FamilyCalibration {
   /// The least quintic − cubic settling time the search found with the cubic settling within
   /// cubic_tolerance of the paper's [s] (inf: not both settled there).
   double best_gap = 0.0;
-  double cubic_tolerance = 0.0;                      ///< [s]
-  bool reproduces = false;                           ///< the quintic faster, the cubic as measured
-  RobotModel best_robot;                             ///< where the search found it
+  double cubic_tolerance = 0.0;              ///< [s]
+  bool reproduces = false;                   ///< the quintic faster, the cubic as measured
+  RobotModel best_robot;                     ///< where the search found it
+  std::vector<double> fit_point, gap_point;  ///< the searches' best points (log₁₀ where the box says)
   std::vector<std::optional<double>> best_settling;  ///< the Table 6 profiles on that robot [s]
   long long evaluations = 0;
 };
@@ -103,11 +105,13 @@ inline constexpr double kTable6SettlingStd = 0.010;
 [[nodiscard]] std::optional<CalibrationStudy> study_calibration(const StudySpec& spec,
                                                                 const std::vector<MoveStudy>& moves,
                                                                 const StudyProgress& progress);
-/// One family of step 9.
+/// One family of step 9; `simpler`: a family this one holds, whose findings seed its searches (its
+/// box a prefix of this one's).
 [[nodiscard]] FamilyCalibration calibrate_family(const StudySpec& spec, const std::string& name,
                                                  const std::vector<FamilyBox>& box,
                                                  const std::vector<const Candidate*>& profiles,
-                                                 std::size_t cubic, std::size_t quintic);
+                                                 std::size_t cubic, std::size_t quintic,
+                                                 const FamilyCalibration* simpler = nullptr);
 
 /// The robust range the study's move-and-settle designs and tables use: ±20 % of the frequency.
 [[nodiscard]] RobustRange study_robust_range();

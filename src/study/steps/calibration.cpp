@@ -27,7 +27,7 @@ constexpr double kUnevaluated = 1e6;
 // the question is the paper's (a quintic faster than a cubic that settles in 478 ms) and not met by
 // a residual too small to leave the band: beyond the tolerance, each second costs this many.
 constexpr double kCubicTolerance = 0.05;  // [s]
-constexpr double kAnchorPenalty = 10.0;
+constexpr double kAnchorPenalty = 2.0;
 // The searches sample each profile once, for robots down to this shortest period [s] (the boxes'
 // fastest servo pole, Kp 300 /s with a 0.5 ms lag, has 3.85 ms); a faster robot is sampled anew.
 constexpr double kSearchPeriod = 3.5e-3;
@@ -48,9 +48,9 @@ std::vector<std::pair<std::string, std::vector<FamilyBox>>> families() {
   auto feed_forward = base_box();
   feed_forward.push_back({"servo.velocity_feedforward", 0.0, 1.0, false});
   auto second_mode = base_box();
-  second_mode.push_back({"mode[2].frequency", 15.0, 60.0, false});
-  second_mode.push_back({"mode[2].damping", 0.002, 0.2, true});
-  second_mode.push_back({"mode[2].gain", -1e-2, 1e-2, false});
+  second_mode.push_back({"mode[2].frequency", 15.0, 60.0, false, kSecondModeStart.frequency});
+  second_mode.push_back({"mode[2].damping", 0.002, 0.2, true, kSecondModeStart.damping});
+  second_mode.push_back({"mode[2].gain", -1e-2, 1e-2, false, 0.0});
   return {{"one mode (the built-in family)", base_box()},
           {"one mode + velocity feed-forward", feed_forward},
           {"two modes", second_mode}};
@@ -143,15 +143,26 @@ CalibrationData table6_data(const std::vector<const Candidate*>& profiles) {
 FamilyCalibration calibrate_family(const StudySpec& spec, const std::string& name,
                                    const std::vector<FamilyBox>& box,
                                    const std::vector<const Candidate*>& profiles, std::size_t cubic,
-                                   std::size_t quintic) {
+                                   std::size_t quintic, const FamilyCalibration* simpler) {
   const FamilyModel family(spec, box, profiles);
+  // A richer family holds the simpler one (its extra numbers at their neutral values): the simpler
+  // family's findings seed its searches, so that it never finds worse.
+  const auto seeded = [&](const std::vector<double>& point) {
+    std::vector<std::vector<double>> seeds;
+    if (!simpler) return seeds;
+    std::vector<double> x = point;
+    for (std::size_t i = point.size(); i < box.size(); ++i)
+      x.push_back(box[i].log ? std::log10(box[i].neutral) : box[i].neutral);
+    seeds.push_back(x);
+    return seeds;
+  };
   const int generations =
       std::max(kFewestGenerations, int(std::lround(kSearchGenerationShare * spec.optimizer.generations)));
   const OptimizerOptions o{.population = kSearchPopulation,
                            .generations = generations,
                            .seed = spec.optimizer.seed,
                            .threads = spec.optimizer.threads};
-  FamilyCalibration out{name, box, {}, {}, {}, {}, 0};
+  FamilyCalibration out{.name = name, .box = box};
   // The best fit: a global search of Table 6's misfit over the box, then the calibration from there
   // (its local fit, intervals and identifiability).
   const SearchResult fit = population_search(family.problem([&](const std::vector<double>& x) {
@@ -163,7 +174,8 @@ FamilyCalibration calibrate_family(const StudySpec& spec, const std::string& nam
       return misfit;
     });
   }),
-                                             o, {});
+                                             o, seeded(simpler ? simpler->fit_point : std::vector<double>{}));
+  out.fit_point = fit.x;
   out.fit = calibrate(family.robot_at(fit.x), family.free(), table6_data(profiles),
                       {.starts = kFitStarts, .seed = spec.optimizer.seed, .threads = spec.optimizer.threads});
   // The ordering: the quintic's settling less the cubic's, the cubic held at the paper's.
@@ -175,7 +187,8 @@ FamilyCalibration calibrate_family(const StudySpec& spec, const std::string& nam
       return t[quintic] - t[cubic] + kAnchorPenalty * off;
     });
   }),
-                                             o, {});
+                                             o, seeded(simpler ? simpler->gap_point : std::vector<double>{}));
+  out.gap_point = gap.x;
   out.evaluations = fit.evaluations + gap.evaluations;
   out.best_robot = family.robot_at(gap.x);
   const SettlingModel best(out.best_robot);
@@ -205,7 +218,9 @@ std::optional<CalibrationStudy> study_calibration(const StudySpec& spec, const s
     s.quintic = quintic;
     for (const auto& [name, box] : families()) {
       progress("calibration: " + name + " to Table 6");
-      s.families.push_back(calibrate_family(spec, name, box, s.profiles, cubic, quintic));
+      // Each family holds the first (the built-in family), whose findings seed its searches.
+      const FamilyCalibration* simpler = s.families.empty() ? nullptr : &s.families.front();
+      s.families.push_back(calibrate_family(spec, name, box, s.profiles, cubic, quintic, simpler));
     }
     return s;
   }
