@@ -207,12 +207,17 @@ ChannelWeights weights_at(const Setup& s, const std::vector<double>& x, ChannelN
 
 namespace {
 
-// The laser's spectral peak after the moves [Hz]: where the fit's frequency starts (none without a laser).
-std::optional<double> laser_peak(const CalibrationData& data, double rate) {
+// The tip's spectral peak after the moves [Hz], from the laser, or the accelerometer where no run
+// logged a laser: where the fit's frequency starts (none without either).
+std::optional<double> vibration_peak(const CalibrationData& data, double rate) {
   std::vector<std::vector<double>> records;
-  for (const CalibrationRun& run : data.runs) {
-    const auto first = std::size_t(std::ceil(run.end_of_move * rate));
-    if (run.laser.size() > first + 1) records.emplace_back(run.laser.begin() + long(first), run.laser.end());
+  for (const auto channel : {&CalibrationRun::laser, &CalibrationRun::accelerometer}) {
+    for (const CalibrationRun& run : data.runs) {
+      const std::vector<double>& v = run.*channel;
+      const auto first = std::size_t(std::ceil(run.end_of_move * rate));
+      if (v.size() > first + 1) records.emplace_back(v.begin() + long(first), v.end());
+    }
+    if (!records.empty()) break;
   }
   if (records.empty()) return std::nullopt;
   const Spectrum s = energy_spectrum(records, rate, {.hann = true, .resolution = kSpectrumResolution});
@@ -226,7 +231,7 @@ std::optional<double> laser_peak(const CalibrationData& data, double rate) {
 }
 
 // The first start: the robot file's values, the first mode's frequency and damping from the impact
-// tests when there are any, else its frequency from the laser's spectral peak.
+// tests when there are any, else its frequency from the tip's spectral peak (laser or accelerometer).
 std::vector<double> first_start(const Setup& s) {
   std::vector<double> x;
   for (const RobotParameter& p : s.free) x.push_back(p.get(s.robot));
@@ -236,7 +241,7 @@ std::vector<double> first_start(const Setup& s) {
     for (const ImpactTest& i : s.data->impacts) records.push_back(i.record);
     impact = identify_mode(records);
   }
-  const std::optional<double> peak = impact ? std::nullopt : laser_peak(*s.data, s.robot.rate);
+  const std::optional<double> peak = impact ? std::nullopt : vibration_peak(*s.data, s.robot.rate);
   for (std::size_t i = 0; i < s.free.size(); ++i) {
     const RobotParameter& p = s.free[i];
     if (!p.is_mode_field() || p.mode() != 0) continue;
@@ -365,7 +370,7 @@ CalibrationResult calibrate(const RobotModel& robot, const std::vector<RobotPara
   for (int pass = 0; pass < kReweightPasses; ++pass) {
     best = solve(s, best.x, w);
     out.iterations += best.iterations;
-    const ChannelWeights next = weights_at(s, best.x);
+    const ChannelWeights next = weights_at(s, best.x, &out.noise);
     double change = 0.0;
     for (std::size_t c = 0; c < kChannelCount; ++c) change = std::max(change, std::abs(next[c] / w[c] - 1.0));
     w = next;
@@ -373,7 +378,6 @@ CalibrationResult calibrate(const RobotModel& robot, const std::vector<RobotPara
   }
   out.cost = best.cost;
   out.converged = best.converged;
-  weights_at(s, best.x, &out.noise);
   out.robot = calibration::robot_at(robot, free, best.x);
   if (out.noise.laser) out.robot.sensor_noise = *out.noise.laser;
 

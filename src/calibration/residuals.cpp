@@ -30,18 +30,6 @@ double valid(const RobotParameter& p, double v) {
   }
 }
 
-// The tip's vertical acceleration by central second differences at the robot's rate, ends held.
-std::vector<double> acceleration_of(const std::vector<double>& tip, double rate) {
-  std::vector<double> a(tip.size(), 0.0);
-  for (std::size_t k = 1; k + 1 < tip.size(); ++k)
-    a[k] = (tip[k + 1] - 2.0 * tip[k] + tip[k - 1]) * rate * rate;
-  if (a.size() >= 3) {
-    a.front() = a[1];
-    a.back() = a[a.size() - 2];
-  }
-  return a;
-}
-
 std::vector<double> difference(const std::vector<double>& model, const std::vector<double>& measured) {
   std::vector<double> r(measured.size());
   for (std::size_t k = 0; k < r.size(); ++k) r[k] = model[k] - measured[k];
@@ -86,7 +74,7 @@ RunResiduals run_residuals(const CalibrationRun& run, const RobotModel& robot,
   if (!run.encoder.empty()) r.encoder = difference(trace.encoder, run.encoder);
   if (!run.laser.empty()) r.laser = difference(trace.tip, run.laser);
   if (!run.accelerometer.empty()) {
-    r.accelerometer = difference(acceleration_of(trace.tip, robot.rate), run.accelerometer);
+    r.accelerometer = difference(tip_acceleration(trace.tip, robot.rate), run.accelerometer);
   }
   return r;
 }

@@ -6,8 +6,8 @@
 
 #include "takt/calibration/calibration_data.hpp"
 #include "takt/calibration/robot_parameter.hpp"
-#include "takt/sim/settling_model.hpp"
 #include "takt/sim/robot_model.hpp"
+#include "takt/sim/settling_model.hpp"
 
 namespace takt::calibration {
 

@@ -83,17 +83,15 @@ ReportFigure run_figure(const CalibrationRun& run, const ResponseTrace& fitted, 
   f.caption = "The log of " + run.name + " and the fitted robot's noise-free response to the same command.";
   f.columns = {"t", "tracking_error", "tip", "tip_acceleration"};
   const std::size_t stride = std::max<std::size_t>(1, run.command.size() / kFigurePoints);
+  const std::vector<double> acceleration = tip_acceleration(fitted.tip, rate);
   FigureSeries measured{"measured", FigureSeries::Style::kLines, {}};
   FigureSeries model{"fitted", FigureSeries::Style::kDashed, {}};
   const auto value = [](const std::vector<double>& v, std::size_t k) { return v.empty() ? 0.0 : v[k]; };
   for (std::size_t k = 0; k < run.command.size(); k += stride) {
     const double t = double(k) / rate, c = run.command[k].position;
-    const double a = k > 0 && k + 1 < fitted.tip.size()
-                         ? (fitted.tip[k + 1] - 2.0 * fitted.tip[k] + fitted.tip[k - 1]) * rate * rate
-                         : 0.0;
     measured.points.push_back(
         {t, c - value(run.encoder, k), value(run.laser, k), value(run.accelerometer, k)});
-    model.points.push_back({t, c - fitted.encoder[k], fitted.tip[k], a});
+    model.points.push_back({t, c - fitted.encoder[k], fitted.tip[k], acceleration[k]});
   }
   f.series = {measured, model};
   if (!run.encoder.empty()) f.panels.push_back({0, 1, "time [s]", "command − encoder [unit]"});

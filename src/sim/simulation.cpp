@@ -268,6 +268,17 @@ ResponseTrace trace_response(std::span<const State> command, const RobotModel& r
   return trace;
 }
 
+std::vector<double> tip_acceleration(std::span<const double> tip, double rate) {
+  std::vector<double> a(tip.size(), 0.0);
+  for (std::size_t k = 1; k + 1 < tip.size(); ++k)
+    a[k] = (tip[k + 1] - 2.0 * tip[k] + tip[k - 1]) * rate * rate;
+  if (a.size() >= 3) {
+    a.front() = a[1];
+    a.back() = a[a.size() - 2];
+  }
+  return a;
+}
+
 SimulationResult simulate(const Profile& profile, const RobotModel& robot, bool keep_timeseries) {
   Profile::Hint hint;
   const double dt = 1.0 / robot.rate;

@@ -158,6 +158,41 @@ TEST(Calibration, ModeWithoutALaserIsUnidentifiable) {
   }
 }
 
+TEST(Calibration, AnAccelerometerAloneFitsTheMode) {
+  // The tip's acceleration by its own second differences of simulate()'s tip, 50 mm/s² rms noise;
+  // the encoder and laser left out, the servo known.
+  RobotModel start = starting_robot();
+  start.servo = true_robot().servo;
+  CalibrationData data;
+  std::mt19937_64 engine(5);
+  std::normal_distribution<double> normal;
+  for (std::size_t i = 0; i < 2; ++i) {
+    CalibrationRun run = logged_run(moves()[i], true_robot(), 40 + unsigned(i));
+    const SimulationResult sim = simulate(moves()[i], true_robot(), true);
+    const double rate = true_robot().rate;
+    run.accelerometer.assign(sim.timeseries.size(), 0.0);
+    for (std::size_t k = 1; k + 1 < sim.timeseries.size(); ++k) {
+      const double z2 = sim.timeseries[k + 1].tip - 2.0 * sim.timeseries[k].tip + sim.timeseries[k - 1].tip;
+      run.accelerometer[k] = z2 * rate * rate + 50.0 * normal(engine);
+    }
+    run.accelerometer.front() = run.accelerometer[1];
+    run.accelerometer.back() = run.accelerometer[run.accelerometer.size() - 2];
+    run.encoder.clear();
+    run.laser.clear();
+    data.runs.push_back(run);
+  }
+  const CalibrationResult fit = calibrate(
+      start, parameters({"mode.frequency", "mode.damping", "mode.gain"}, start), data, {.starts = 2});
+  EXPECT_TRUE(fit.identifiable);
+  for (const FittedParameter& p : fit.parameters) {
+    SCOPED_TRACE(p.name);
+    EXPECT_NEAR(p.value, truth(p.name), 5.0 * *p.std_error);
+  }
+  ASSERT_TRUE(fit.noise.accelerometer);
+  EXPECT_NEAR(*fit.noise.accelerometer, 50.0, 5.0);
+  EXPECT_FALSE(fit.noise.laser);
+}
+
 TEST(Calibration, GainAndDampingFromOneSettlingTimeAreUnidentifiable) {
   const RobotModel start = starting_robot();
   CalibrationRun run;

@@ -64,6 +64,10 @@ struct ResponseTrace {
 };
 [[nodiscard]] ResponseTrace trace_response(std::span<const State> command, const RobotModel& robot);
 
+/// The tip's vertical acceleration [mm/s²] from its samples at `rate`: central second differences,
+/// the first and last taken from their neighbours (what an accelerometer on the end effector reads).
+[[nodiscard]] std::vector<double> tip_acceleration(std::span<const double> tip, double rate);
+
 /// The state of a command sampled at `rate` at tick k: its position, and velocity, acceleration and
 /// jerk by central differences with the ends held (how simulate_command() reads a sampled command).
 [[nodiscard]] State differenced_state(std::span<const double> command, long long k, double rate);
