@@ -76,6 +76,7 @@ add_library(takt
   src/sim/arm_model.cpp
   src/sim/arm_simulation.cpp
   src/sim/discrete_lti.cpp
+  src/sim/servo_plant.cpp
   src/sim/simulation.cpp
   src/sim/spectrum.cpp
   src/sim/modal.cpp

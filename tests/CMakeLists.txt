@@ -30,8 +30,10 @@ add_executable(takt_tests
   sim/spectrum_test.cpp
   sim/modal_test.cpp
   sim/settling_model_test.cpp
+  sim/torque_driven_mode_test.cpp
   ilc/learning_control_test.cpp
   spec/profile_file_test.cpp
+  spec/robot_file_test.cpp
   io/csv_table_test.cpp
   spec/design_file_test.cpp
   io/trajectory_manifest_test.cpp
@@ -87,14 +89,23 @@ add_test(NAME cli.cell
           HERE=${CMAKE_CURRENT_SOURCE_DIR}/cli bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cell_test.sh)
 
 # The study end to end (the built-in default, a reduced rerun, bad study files) and in a browser.
+# Under the sanitizers the reduced study alone runs: it reaches the same code as the default budget,
+# which would take over 20 minutes there, and the browser check concerns the report's HTML only.
+if(TAKT_SANITIZE)
+  set(study_budgets "reduced")
+else()
+  set(study_budgets "default reduced")
+endif()
 add_test(NAME study.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
           DATA=${CMAKE_CURRENT_SOURCE_DIR}/data HERE=${CMAKE_CURRENT_SOURCE_DIR}/study
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/study/study_test.sh)
-add_test(NAME study.renders_in_chromium
-  COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/study/render_test.sh)
-set_tests_properties(study.renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77)
+          "STUDY_BUDGETS=${study_budgets}" bash ${CMAKE_CURRENT_SOURCE_DIR}/study/study_test.sh)
+if(NOT TAKT_SANITIZE)
+  add_test(NAME study.renders_in_chromium
+    COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/study/render_test.sh)
+  set_tests_properties(study.renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # The install rules and package config: a separate project finds and links takt::takt.
 # A sanitized takt needs the sanitizer runtime in the consumer too.

@@ -37,6 +37,9 @@ constexpr double kNoiseFloor = 1e-15;
 constexpr double kStartSpread = 2.0;
 constexpr double kDampingSpread = 3.0;
 constexpr double kFrequencySpread = 0.1;
+// Inertia ratios from a stiff transmission's 0 start around an arm as heavy as its motor, ×/÷ 10.
+constexpr double kTypicalInertiaRatio = 1.0;
+constexpr double kInertiaRatioSpread = 10.0;
 // The laser spectrum's peak is searched above this frequency (below it: the move itself) [Hz].
 constexpr double kLowestModeFrequency = 1.0;
 constexpr double kSpectrumResolution = 0.01;  // [Hz]
@@ -278,6 +281,9 @@ std::vector<std::vector<double>> starts(const Setup& s, const CalibrationOptions
           break;
         case Field::kModeDamping:
           x[i] = std::max(x[i], 1e-3) * std::pow(kDampingSpread, u);
+          break;
+        case Field::kModeInertiaRatio:
+          x[i] = std::max(x[i], kTypicalInertiaRatio) * std::pow(kInertiaRatioSpread, u);
           break;
         default:
           x[i] *= std::pow(kStartSpread, u);

@@ -25,6 +25,8 @@ double valid(const RobotParameter& p, double v) {
       return std::clamp(v, 0.0, 1.0);
     case Field::kModeDamping:
       return std::clamp(v, 0.0, kDampingCeiling);
+    case Field::kModeInertiaRatio:
+      return std::clamp(v, 0.0, kMaxInertiaRatio);
     default:
       return v;
   }

@@ -18,8 +18,11 @@ constexpr std::array<std::pair<std::string_view, Field>, 3> kServoKeys{
     {{"position_gain", Field::kPositionGain},
      {"motor_time_constant", Field::kMotorTimeConstant},
      {"velocity_feedforward", Field::kVelocityFeedforward}}};
-constexpr std::array<std::pair<std::string_view, Field>, 3> kModeKeys{
-    {{"frequency", Field::kModeFrequency}, {"damping", Field::kModeDamping}, {"gain", Field::kModeGain}}};
+constexpr std::array<std::pair<std::string_view, Field>, 4> kModeKeys{
+    {{"frequency", Field::kModeFrequency},
+     {"damping", Field::kModeDamping},
+     {"gain", Field::kModeGain},
+     {"inertia_ratio", Field::kModeInertiaRatio}}};
 
 // How far inside an open end of a range a fit stays: a gain or time constant of 0, a mode at half
 // the rate, or a damping of 1 is not a robot.
@@ -33,7 +36,7 @@ constexpr double kLongestLag = 1.0;  // [s]
 
 const std::string kAllowed =
     "servo.position_gain, servo.motor_time_constant, servo.velocity_feedforward, mode.frequency, "
-    "mode.damping, mode.gain, mode[N].KEY";
+    "mode.damping, mode.gain, mode.inertia_ratio, mode[N].KEY";
 
 [[noreturn]] void unknown(std::string_view name, std::string_view why) {
   throw InputError("'" + std::string(name) + "' " + std::string(why) + " (allowed: " + kAllowed + ")");
@@ -104,6 +107,8 @@ double RobotParameter::get(const RobotModel& robot) const {
       return robot.modes[mode_].damping;
     case Field::kModeGain:
       return robot.modes[mode_].gain;
+    case Field::kModeInertiaRatio:
+      return robot.modes[mode_].inertia_ratio;
   }
   return 0.0;
 }
@@ -127,6 +132,9 @@ void RobotParameter::set(RobotModel& robot, double value) const {
       break;
     case Field::kModeGain:
       robot.modes[mode_].gain = value;
+      break;
+    case Field::kModeInertiaRatio:
+      robot.modes[mode_].inertia_ratio = value;
       break;
   }
 }
@@ -152,6 +160,7 @@ double RobotParameter::valid_lower(const RobotModel& robot) const {
       return 1.0 / robot.rate;
     case Field::kVelocityFeedforward:
     case Field::kModeDamping:
+    case Field::kModeInertiaRatio:
       return 0.0;
     case Field::kModeGain:
       return -std::numeric_limits<double>::max();
@@ -168,6 +177,8 @@ double RobotParameter::valid_upper(const RobotModel& robot) const {
       return kHighestDamping;
     case Field::kModeFrequency:
       return kHighestFrequencyShare * robot.rate;
+    case Field::kModeInertiaRatio:
+      return kMaxInertiaRatio;
     default:
       return std::numeric_limits<double>::max();
   }

@@ -1,5 +1,6 @@
 #include "shaped_design_run.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 
@@ -70,20 +71,92 @@ constexpr double kSearchPenalty = 1e30;
 // The found design is polished by a local compass search of at most this many evaluations.
 constexpr unsigned kPolishEvaluations = 2000;
 
+// The first objective alone, as a single-objective search over the problem's box.
+SearchProblem first_objective(const ShapedDesignProblem& problem) {
+  const auto [lo, hi] = problem.bounds();
+  return {.objective =
+              [&problem](const std::vector<double>& x) {
+                const DesignEvaluation e = problem.evaluate(x);
+                return e.feasible() ? e.objectives[0] : kSearchPenalty * (1.0 + e.violation);
+              },
+          .lower = lo,
+          .upper = hi};
+}
+
+// Seeds for a design robust to a drifting mode (docs/design-spec.md, "Shaped designs"). A ramp of
+// acceleration lasting t_j averages it over t_j and so cancels a mode at 1/t_j: a time-optimal base
+// whose ramps cancel the drift range's low end leaves its upper part to a shaper tuned there. The
+// ramps' zeros are put at these shares of the range's lowest frequency, the shapers at these shares
+// of the way from the nominal frequency to the highest, at the damping range's middle, EI with these
+// tolerances. The best of them, polished, joins the seeds; the others do at most kDriftSeeds.
+constexpr std::array<double, 3> kDriftRampZeros = {0.97, 1.0, 1.03};
+constexpr std::array<double, 3> kDriftShaperShares = {0.0, 0.25, 0.5};
+constexpr std::array<double, 2> kDriftTolerances = {0.01, 0.03};
+constexpr std::size_t kDriftSeeds = 8;
+
+std::vector<std::vector<double>> drift_candidates(const DesignSpec& spec, const ShapedDesignProblem& problem,
+                                                  const RobotModel& robot) {
+  const std::vector<double> at_limits = problem.base().bounds().second;
+  std::vector<std::vector<double>> bases = {at_limits};
+  const ShaperBox& box = problem.box();
+  if (spec.profile == DesignSpec::ProfileKind::kTimeOptimal) {
+    // x = (velocity, acceleration, deceleration, jerk, decel_jerk): a ramp lasts a / jerk.
+    for (double share : kDriftRampZeros) {
+      std::vector<double> x = at_limits;
+      x[3] = x[1] * share * box.frequency_lo;
+      x[4] = x[2] * share * box.frequency_lo;
+      bases.push_back(std::move(x));
+    }
+  }
+  std::vector<InputShaper> shapers;
+  const double nominal = robot.modes.front().frequency;
+  for (double share : kDriftShaperShares) {
+    for (const auto& choice : kTunedShaperKinds) {
+      InputShaper shaper{.kind = choice.value,
+                         .frequency = nominal + share * (box.frequency_hi - nominal),
+                         .damping = 0.5 * (box.damping_lo + box.damping_hi)};
+      if (shaper.kind != InputShaper::Kind::kEi) {
+        shapers.push_back(shaper);
+        continue;
+      }
+      for (double v : kDriftTolerances) {
+        shaper.tolerance = v;
+        shapers.push_back(shaper);
+      }
+    }
+  }
+  std::vector<std::vector<double>> out;
+  for (const auto& base : bases) {
+    for (const auto& shaper : shapers) {
+      if (auto x = problem.encode(base, shaper)) out.push_back(std::move(*x));
+    }
+  }
+  return out;
+}
+
+// The drift candidates ranked by the first objective (the robust move-and-settle); the best one
+// polished first.
+std::vector<std::vector<double>> drift_seeds(const DesignSpec& spec, const ShapedDesignProblem& problem,
+                                             const RobotModel& robot) {
+  const SearchProblem search = first_objective(problem);
+  std::vector<std::pair<double, std::vector<double>>> ranked;
+  for (auto& x : drift_candidates(spec, problem, robot))
+    ranked.emplace_back(search.objective(x), std::move(x));
+  if (ranked.empty()) return {};
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<double>> seeds = {
+      polished(search, SearchResult{ranked.front().second, ranked.front().first, 0}, kPolishEvaluations).x};
+  for (std::size_t i = 0; i < std::min(kDriftSeeds, ranked.size()); ++i) seeds.push_back(ranked[i].second);
+  return seeds;
+}
+
 // One objective (a trapezoid base without [robust]): the best point of a seeded population search,
 // as a front of one.
 DesignResult single_objective(const ShapedDesignProblem& problem, const OptimizerOptions& options,
                               const std::vector<std::vector<double>>& seeds) {
   const auto start = std::chrono::steady_clock::now();
-  const auto [lo, hi] = problem.bounds();
-  const SearchProblem search{.objective =
-                                 [&problem](const std::vector<double>& x) {
-                                   const DesignEvaluation e = problem.evaluate(x);
-                                   return e.feasible() ? e.objectives[0]
-                                                       : kSearchPenalty * (1.0 + e.violation);
-                                 },
-                             .lower = lo,
-                             .upper = hi};
+  const SearchProblem search = first_objective(problem);
   const SearchResult found = polished(search, population_search(search, options, seeds), kPolishEvaluations);
   const DesignEvaluation e = problem.evaluate(found.x);
   if (!e.feasible()) throw InputError("no feasible design found within the limits and the shaper's box");
@@ -146,6 +219,7 @@ DesignResult shaped_result(const DesignSpec& spec, const ShapedDesignProblem& pr
         problem.base_shared(), spec.shaper, problem.box(), spec.limits,
         std::make_shared<const SettlingObjective>(noise_guarded(robot), std::nullopt, nominal.against));
     seeds.push_back(shaped_result(nominal, nominal_problem, robot, {}).front.front().x);
+    for (auto& x : drift_seeds(spec, problem, robot)) seeds.push_back(std::move(x));
   }
   if (spec.profile == DesignSpec::ProfileKind::kTrapezoid && !spec.robust)
     return single_objective(problem, spec.optimizer, seeds);

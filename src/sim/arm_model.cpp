@@ -68,8 +68,14 @@ ArmModel arm_of(const RobotModel& robot, Direction direction) {
                .modes = {},
                .sensor_noise = robot.sensor_noise,
                .settling = robot.settling};
-  for (const ArmMode& m : robot.modes)
+  for (std::size_t i = 0; i < robot.modes.size(); ++i) {
+    const ArmMode& m = robot.modes[i];
+    // The arm's modes follow its extension, driven by the axes' acceleration; none loads its axis.
+    if (m.inertia_ratio != 0.0)
+      throw InputError("mode[" + std::to_string(i) +
+                       "].inertia_ratio: the arm model has stiff transmissions only");
     arm.modes.push_back({direction, direction, FrequencyCurve{{{0.0, m.frequency}}}, m.damping, m.gain});
+  }
   return arm;
 }
 

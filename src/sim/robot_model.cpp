@@ -37,6 +37,10 @@ void RobotModel::validate() const {
     require(std::isfinite(modes[i].damping) && modes[i].damping >= 0.0 && modes[i].damping < 1.0,
             at + ".damping", "within [0, 1)", modes[i].damping);
     require(std::isfinite(modes[i].gain), at + ".gain", "a finite number", modes[i].gain);
+    require(std::isfinite(modes[i].inertia_ratio) && modes[i].inertia_ratio >= 0.0 &&
+                modes[i].inertia_ratio <= kMaxInertiaRatio,
+            at + ".inertia_ratio", ("within [0, " + format_number(kMaxInertiaRatio) + "]").c_str(),
+            modes[i].inertia_ratio);
   }
   require(std::isfinite(sensor_noise) && sensor_noise >= 0.0, "sensor.noise", "a finite number >= 0 mm",
           sensor_noise);

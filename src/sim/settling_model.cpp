@@ -9,6 +9,7 @@
 #include "takt/error.hpp"
 #include "takt/math/bisection.hpp"
 #include "takt/profile/breakpoints.hpp"
+#include "takt/sim/servo_plant.hpp"
 
 namespace takt {
 namespace {
@@ -62,41 +63,52 @@ CommandSamples command_samples(const Profile& profile, double shortest_period) {
   return s;
 }
 
+namespace {
+
+// The ideal servo: states (z, z′) per mode, driven by the command's acceleration, the one input.
+void ideal_modes(const RobotModel& robot, Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::RowVectorXd& c) {
+  const int n = 2 * int(robot.modes.size());
+  a = Eigen::MatrixXd::Zero(n, n);
+  b = Eigen::MatrixXd::Zero(n, 1);
+  c = Eigen::RowVectorXd::Zero(n);
+  for (std::size_t i = 0; i < robot.modes.size(); ++i) {
+    const ArmMode& m = robot.modes[i];
+    const double w = 2.0 * std::numbers::pi * m.frequency;
+    const int r = 2 * int(i);
+    a(r, r + 1) = 1.0;
+    a(r + 1, r) = -w * w;
+    a(r + 1, r + 1) = -2.0 * m.damping * w;
+    b(r + 1, 0) = -w * w * m.gain;
+    c(r) = 1.0;
+  }
+}
+
+// The P servo's plant with its loop closed, v_c = Kp·(x_c − x) + kff·v: inputs (x_c, v).
+void servo_loop(const RobotModel& robot, Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::RowVectorXd& c) {
+  const ServoPlant plant = servo_plant(robot);
+  const double kp = robot.servo.position_gain;
+  a = plant.a;
+  a.col(0) -= kp * plant.b;
+  b = Eigen::MatrixXd(plant.a.rows(), 2);
+  b.col(0) = kp * plant.b;
+  b.col(1) = robot.servo.velocity_feedforward * plant.b;
+  c = plant.tip;
+}
+
+}  // namespace
+
 SettlingModel::SettlingModel(const RobotModel& robot) : robot_(robot) {
   robot_.validate();
   ideal_ = robot_.servo.kind == ServoModel::Kind::kIdeal;
-  const int modes = 2 * int(robot_.modes.size());
-  const int offset = ideal_ ? 0 : 2;
-  const int n = offset + modes;
   inputs_ = ideal_ ? 1 : 2;
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n), b = Eigen::MatrixXd::Zero(n, inputs_);
-  Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(n);
-  // The axis acceleration as a row over (states, inputs): a = v′ for the P servo, the input otherwise.
-  Eigen::RowVectorXd accel_state = Eigen::RowVectorXd::Zero(n),
-                     accel_input = Eigen::RowVectorXd::Zero(inputs_);
+  Eigen::MatrixXd a, b;
+  Eigen::RowVectorXd c;
   if (ideal_) {
-    accel_input(0) = 1.0;
+    ideal_modes(robot_, a, b, c);
   } else {
-    const double tau = robot_.servo.motor_time_constant, kp = robot_.servo.position_gain;
-    a(0, 1) = 1.0;
-    accel_state(0) = -kp / tau;
-    accel_state(1) = -1.0 / tau;
-    accel_input(0) = kp / tau;
-    accel_input(1) = robot_.servo.velocity_feedforward / tau;
-    a.row(1) = accel_state;
-    b.row(1) = accel_input;
+    servo_loop(robot_, a, b, c);
   }
-  for (std::size_t i = 0; i < robot_.modes.size(); ++i) {
-    const ArmMode& m = robot_.modes[i];
-    const double w = 2.0 * std::numbers::pi * m.frequency;
-    const int r = offset + 2 * int(i);
-    a(r, r + 1) = 1.0;
-    a(r + 1, r) = -w * w;
-    a(r + 1, r + 1) += -2.0 * m.damping * w;
-    a.row(r + 1) += -w * w * m.gain * accel_state;
-    b.row(r + 1) += -w * w * m.gain * accel_input;
-    c(r) = 1.0;
-  }
+  const auto n = int(a.rows());
   const Eigen::EigenSolver<Eigen::MatrixXd> eigen(a);
   if (eigen.info() != Eigen::Success) throw InputError("settling model: no eigendecomposition of the robot");
   const Eigen::MatrixXcd v = eigen.eigenvectors();

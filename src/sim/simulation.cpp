@@ -8,24 +8,21 @@
 
 #include "takt/error.hpp"
 #include "takt/physics/slip.hpp"
+#include "takt/sim/servo_plant.hpp"
 
 namespace takt {
 namespace {
 
 // The continuous-time mode block of M (row-major, `size` wide): states (z, z′) per mode from row
-// `first`, driven by the axis acceleration in column `input` with weight `weight` (and by column
-// `velocity` with −weight, when ≥ 0: the P servo's a = (v_c − v)/τm).
-void add_modes(std::vector<double>& m, int size, int first, int input, double weight, int velocity,
-               const std::vector<ArmMode>& modes) {
+// `first`, driven by the axis acceleration in column `input`.
+void add_modes(std::vector<double>& m, int size, int first, int input, const std::vector<ArmMode>& modes) {
   for (size_t i = 0; i < modes.size(); ++i) {
     const double w = 2.0 * std::numbers::pi * modes[i].frequency;
     const int r = first + 2 * int(i);
     m[size_t(r * size + r + 1)] = 1.0;
     m[size_t((r + 1) * size + r)] = -w * w;
     m[size_t((r + 1) * size + r + 1)] = -2.0 * modes[i].damping * w;
-    const double coupling = -w * w * modes[i].gain;
-    m[size_t((r + 1) * size + input)] = coupling * weight;
-    if (velocity >= 0) m[size_t((r + 1) * size + velocity)] = -coupling * weight;
+    m[size_t((r + 1) * size + input)] = -w * w * modes[i].gain;
   }
 }
 
@@ -84,7 +81,7 @@ ModeChain::ModeChain(const std::vector<ArmMode>& modes, double dt) {
   const int n = 2 * int(modes.size());
   const int size = n + 2;
   std::vector<double> m(size_t(size * size), 0.0);
-  add_modes(m, size, 0, n, 1.0, -1, modes);
+  add_modes(m, size, 0, n, modes);
   m[size_t(n * size + n + 1)] = 1.0;
   system_ = DiscreteLti(m, n, 2, dt);
 }
@@ -119,16 +116,15 @@ Slip wafer_slip(const RobotModel& robot) {
   return slip;
 }
 
-// The P servo's linear system: states (x, v, modes), input the velocity command v_c held over a step.
-DiscreteLti servo_system(const RobotModel& robot, int n_modes, double dt) {
-  const int n = 2 + n_modes;
+// The P servo's linear system (servo_plant), the velocity command v_c held over a step.
+DiscreteLti servo_system(const ServoPlant& plant, double dt) {
+  const auto n = int(plant.a.rows());
   const int size = n + 1;
-  const double tau = robot.servo.motor_time_constant;
   std::vector<double> m(size_t(size * size), 0.0);
-  m[size_t(0 * size + 1)] = 1.0;
-  m[size_t(1 * size + 1)] = -1.0 / tau;
-  m[size_t(1 * size + n)] = 1.0 / tau;
-  add_modes(m, size, 2, n, 1.0 / tau, 1, robot.modes);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) m[size_t(r * size + c)] = plant.a(r, c);
+    m[size_t(r * size + n)] = plant.b(r);
+  }
   return DiscreteLti(m, n, 1, dt);
 }
 
@@ -147,9 +143,10 @@ class ServoAxis {
   explicit ServoAxis(const RobotModel& robot)
       : robot_(robot),
         ideal_(robot.servo.kind == ServoModel::Kind::kIdeal),
-        mode_states_(2 * int(robot.modes.size())),
         modes_(robot.modes, 1.0 / robot.rate) {
-    if (!ideal_) servo_ = servo_system(robot, mode_states_, 1.0 / robot.rate);
+    if (ideal_) return;
+    plant_ = servo_plant(robot);
+    servo_ = servo_system(plant_, 1.0 / robot.rate);
   }
 
   Tick tick(const State& command) {
@@ -159,19 +156,23 @@ class ServoAxis {
     const double encoder = before[0];
     const double v_c = robot_.servo.position_gain * (command.position - encoder) +
                        robot_.servo.velocity_feedforward * command.velocity;
-    const double accel = (v_c - before[1]) / robot_.servo.motor_time_constant;
+    const double accel = dot(plant_.acceleration, before) + plant_.acceleration_input * v_c;
     const auto after = servo_.step(std::span(&v_c, 1));
-    double z = 0.0;
-    for (int r = 2; r < 2 + mode_states_; r += 2) z += after[size_t(r)];
-    return Tick{encoder, accel, z};
+    return Tick{encoder, accel, dot(plant_.tip, after)};
   }
   [[nodiscard]] bool ideal() const { return ideal_; }
 
  private:
+  static double dot(const Eigen::RowVectorXd& row, std::span<const double> state) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < state.size(); ++i) sum += row(Eigen::Index(i)) * state[i];
+    return sum;
+  }
+
   const RobotModel& robot_;
   bool ideal_;
-  int mode_states_;
   ModeChain modes_;
+  ServoPlant plant_;
   DiscreteLti servo_;
 };
 

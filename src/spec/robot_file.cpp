@@ -59,7 +59,8 @@ RobotModel read_robot(TomlReader& root) {
       m.frequency = mode.number("frequency");
       m.damping = mode.number("damping");
       m.gain = mode.number("gain");
-      mode.reject_unknown("", {"frequency", "damping", "gain"});
+      m.inertia_ratio = mode.optional_number("inertia_ratio").value_or(m.inertia_ratio);
+      mode.reject_unknown("", {"frequency", "damping", "gain", "inertia_ratio"});
       robot.modes.push_back(m);
     }
   }
@@ -103,6 +104,8 @@ std::string format_robot_spec(const RobotModel& robot, std::string_view prefix) 
   for (const ArmMode& m : robot.modes) {
     out += "[[" + p + "mode]]\nfrequency = " + format_number(m.frequency) +
            "\ndamping = " + format_number(m.damping) + "\ngain = " + format_number(m.gain) + "\n";
+    // Written only where it is set: a stiff transmission's file reads as before.
+    if (m.inertia_ratio != 0.0) out += "inertia_ratio = " + format_number(m.inertia_ratio) + "\n";
   }
   out += "[" + p + "sensor]\nnoise = " + format_number(robot.sensor_noise) + "\n";
   out += "[" + p + "settling]\nband = " + format_number(robot.settling.band) +

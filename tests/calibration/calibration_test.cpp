@@ -193,6 +193,55 @@ TEST(Calibration, AnAccelerometerAloneFitsTheMode) {
   EXPECT_FALSE(fit.noise.laser);
 }
 
+// The true robot with its mode behind a compliant transmission (docs/robot-model.md).
+RobotModel torque_driven_robot() {
+  RobotModel r = true_robot();
+  r.modes[0].inertia_ratio = 1.5;
+  return r;
+}
+
+CalibrationData torque_driven_logs(bool laser) {
+  CalibrationData data;
+  for (std::size_t i = 0; i < 2; ++i)
+    data.runs.push_back(logged_run(moves()[i], torque_driven_robot(), 60 + unsigned(i), laser));
+  return data;
+}
+
+TEST(Calibration, RecoversAModeDrivenByMotorTorque) {
+  const RobotModel start = starting_robot();  // a stiff transmission, μ = 0
+  std::vector<std::string> names = kFiveParameters;
+  names.push_back("mode.inertia_ratio");
+  const CalibrationResult fit = calibrate(start, parameters(names, start), torque_driven_logs(true));
+  EXPECT_TRUE(fit.identifiable);
+  for (const FittedParameter& p : fit.parameters) {
+    SCOPED_TRACE(p.name);
+    const double t = RobotParameter(p.name, torque_driven_robot()).get(torque_driven_robot());
+    ASSERT_TRUE(p.std_error);
+    EXPECT_NEAR(p.value, t, 0.03 * t);
+    EXPECT_NEAR(p.value, t, 5.0 * *p.std_error);
+  }
+}
+
+TEST(Calibration, TheEncoderAloneSeesAModeThatLoadsTheMotor) {
+  // Without a laser, a mode behind a stiff transmission is invisible (above); one that loads the
+  // motor shows its frequency, damping and inertia ratio on the encoder. Its tip gain stays unseen.
+  RobotModel start = starting_robot();
+  start.servo = true_robot().servo;
+  start.modes[0].inertia_ratio = 1.0;
+  const CalibrationResult fit =
+      calibrate(start, parameters({"mode.frequency", "mode.damping", "mode.inertia_ratio"}, start),
+                torque_driven_logs(false), {.starts = 2});
+  EXPECT_TRUE(fit.identifiable);
+  for (const FittedParameter& p : fit.parameters) {
+    SCOPED_TRACE(p.name);
+    const double t = RobotParameter(p.name, torque_driven_robot()).get(torque_driven_robot());
+    EXPECT_NEAR(p.value, t, 5.0 * *p.std_error);
+  }
+  const CalibrationResult gain =
+      calibrate(start, parameters({"mode.gain"}, start), torque_driven_logs(false));
+  EXPECT_FALSE(gain.identifiable);
+}
+
 TEST(Calibration, GainAndDampingFromOneSettlingTimeAreUnidentifiable) {
   const RobotModel start = starting_robot();
   CalibrationRun run;

@@ -8,13 +8,19 @@ trap 'rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
+budgets=${STUDY_BUDGETS:-default reduced}
+
 # The built-in default, as `scripts/demo` runs it.
-if "$TAKT" study --out "$work/default" 2>"$work/log"; then
-  python3 "$HERE/check_report.py" "$work/default" || fail "default study report"
+if [[ " $budgets " == *" default "* ]]; then
+  if "$TAKT" study --out "$work/default" 2>"$work/log"; then
+    python3 "$HERE/check_report.py" "$work/default" || fail "default study report"
+  else
+    fail "default study: $(tail -n 1 "$work/log")"
+  fi
+  grep -q "^study: design linear" "$work/log" || fail "no progress on stderr"
 else
-  fail "default study: $(tail -n 1 "$work/log")"
+  echo "study: the default budget is not run in this build (STUDY_BUDGETS=$budgets)"
 fi
-grep -q "^study: design linear" "$work/log" || fail "no progress on stderr"
 
 # A reduced budget, rerun from the study.toml the report wrote: the same numbers.
 sed -e 's/^population = .*/population = 24/' -e 's/^generations = .*/generations = 30/' \

@@ -20,6 +20,7 @@ class RobotParameter {
     kVelocityFeedforward,
     kModeFrequency,
     kModeDamping,
+    kModeInertiaRatio,
     kModeGain
   };
 

@@ -20,11 +20,19 @@ struct ServoModel {
 inline constexpr Choices<ServoModel::Kind, 2> kServoKinds{
     {{"ideal", ServoModel::Kind::kIdeal}, {"p", ServoModel::Kind::kProportional}}};
 
-/// One vertical mode of the end effector's tip: z″ + 2ζω z′ + ω² z = −ω²·g·a(t).
+/// The largest inertia ratio of a mode's branch: a load 1000 times the motor's is past any servo's
+/// tuning range.
+inline constexpr double kMaxInertiaRatio = 1000.0;
+
+/// One vertical mode of the end effector's tip: z″ + 2ζω z′ + ω² z = −ω²·g·a(t), a the axis (motor)
+/// acceleration. With an inertia ratio μ > 0 the mode sits behind a compliant transmission: it is
+/// driven by the motor torque and its reaction loads the motor, which the encoder then sees
+/// (docs/robot-model.md, "A mode driven by motor torque"); f and ζ stay the mode's with the axis held.
 struct ArmMode {
-  double frequency = 12.1;  ///< f = ω/2π [Hz]
-  double damping = 0.02;    ///< ζ
-  double gain = 0.0041;     ///< static tip deflection per unit axis acceleration [mm per unit/s²]
+  double frequency = 12.1;     ///< f = ω/2π with the axis held [Hz]
+  double damping = 0.02;       ///< ζ
+  double gain = 0.0041;        ///< static tip deflection per unit axis acceleration [mm per unit/s²]
+  double inertia_ratio = 0.0;  ///< μ = J_arm / J_motor of the mode's branch; 0: a stiff transmission
 };
 
 /// When the residual vibration counts as settled, and how it is observed.

@@ -178,12 +178,11 @@ ReportSection calibration_section(const CalibrationStudy& s) {
       "the last band crossing), so a fit to them alone carries up to half a period (41 ms) of bias."));
   sec.paragraphs.push_back(html_paragraph(verdict(s)));
   sec.paragraphs.push_back(html_paragraph(
-      "A mode driven by motor torque rather than axis acceleration is not a separate family in this model: "
-      "its "
-      "motor follows τm·v̇ = v_c − v, so the torque is proportional to the axis acceleration and drives the "
-      "mode "
-      "alike. Separating them takes a compliant transmission between motor and arm, which the model does not "
-      "have."));
+      "The last family puts the mode behind a compliant transmission: the arm, of up to 10 motor inertias, "
+      "on "
+      "a spring and damper, so the motor torque drives the mode and the mode pushes back on the motor "
+      "(docs/robot-model.md). With an inertia ratio of 0 it is the first family; the mode's frequency stays "
+      "the one the impact test measures with the axis held."));
   sec.tables = {fit_table(s), residual_table(s), ordering_table(s)};
   sec.figures = {settling_bars(s)};
   return sec;

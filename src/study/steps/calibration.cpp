@@ -32,6 +32,8 @@ constexpr double kAnchorPenalty = 2.0;
 // fastest servo pole, Kp 300 /s with a 0.5 ms lag, has 3.85 ms); a faster robot is sampled anew.
 constexpr double kSearchPeriod = 3.5e-3;
 
+// The torque-driven family's box: arms up to this many times the motor's inertia.
+constexpr double kLargestStudiedInertiaRatio = 10.0;
 // The second mode a richer family adds, where its fit starts.
 constexpr ArmMode kSecondModeStart{.frequency = 30.0, .damping = 0.02, .gain = 0.0005};
 
@@ -43,17 +45,21 @@ std::vector<FamilyBox> base_box() {
 }
 
 // The families: the built-in robot's (one acceleration-driven mode, no feed-forward), with the
-// velocity feed-forward free, and with a second mode.
+// velocity feed-forward free, with a second mode, and with the mode behind a compliant transmission
+// (driven by the motor torque, its reaction on the motor; docs/robot-model.md).
 std::vector<std::pair<std::string, std::vector<FamilyBox>>> families() {
   auto feed_forward = base_box();
   feed_forward.push_back({"servo.velocity_feedforward", 0.0, 1.0, false});
+  auto torque_driven = base_box();
+  torque_driven.push_back({"mode.inertia_ratio", 0.0, kLargestStudiedInertiaRatio, false});
   auto second_mode = base_box();
   second_mode.push_back({"mode[2].frequency", 15.0, 60.0, false, kSecondModeStart.frequency});
   second_mode.push_back({"mode[2].damping", 0.002, 0.2, true, kSecondModeStart.damping});
   second_mode.push_back({"mode[2].gain", -1e-2, 1e-2, false, 0.0});
   return {{"one mode (the built-in family)", base_box()},
           {"one mode + velocity feed-forward", feed_forward},
-          {"two modes", second_mode}};
+          {"two modes", second_mode},
+          {"one mode driven by motor torque", torque_driven}};
 }
 
 RobotModel family_robot(const StudySpec& spec, const std::vector<FamilyBox>& box) {
