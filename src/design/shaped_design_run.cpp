@@ -87,8 +87,9 @@ SearchProblem first_objective(const ShapedDesignProblem& problem) {
 // acceleration lasting t_j averages it over t_j and so cancels a mode at 1/t_j: a time-optimal base
 // whose ramps cancel the drift range's low end leaves its upper part to a shaper tuned there. The
 // ramps' zeros are put at these shares of the range's lowest frequency, the shapers at these shares
-// of the way from the nominal frequency to the highest, at the damping range's middle, EI with these
-// tolerances. The best of them, polished, joins the seeds; the others do at most kDriftSeeds.
+// of the way from the nominal frequency to the highest, at the damping range's middle (the mode's
+// damping without one), EI with these tolerances. The best of them, polished, joins the seeds; the others do
+// at most kDriftSeeds.
 constexpr std::array<double, 3> kDriftRampZeros = {0.97, 1.0, 1.03};
 constexpr std::array<double, 3> kDriftShaperShares = {0.0, 0.25, 0.5};
 constexpr std::array<double, 2> kDriftTolerances = {0.01, 0.03};
@@ -110,11 +111,15 @@ std::vector<std::vector<double>> drift_candidates(const DesignSpec& spec, const 
   }
   std::vector<InputShaper> shapers;
   const double nominal = robot.modes.front().frequency;
+  // The damping range's middle, or the mode's own damping where the range leaves it nominal.
+  const double damping = spec.robust && spec.robust->damping
+                             ? 0.5 * (spec.robust->damping->first + spec.robust->damping->second)
+                             : robot.modes.front().damping;
   for (double share : kDriftShaperShares) {
     for (const auto& choice : kTunedShaperKinds) {
       InputShaper shaper{.kind = choice.value,
                          .frequency = nominal + share * (box.frequency_hi - nominal),
-                         .damping = 0.5 * (box.damping_lo + box.damping_hi)};
+                         .damping = damping};
       if (shaper.kind != InputShaper::Kind::kEi) {
         shapers.push_back(shaper);
         continue;
