@@ -12,6 +12,7 @@
 #include "takt/design/trapezoid_design.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/trapezoid.hpp"
+#include "takt/sim/simulation.hpp"
 #include "takt/spec/design_file.hpp"
 
 namespace takt {
@@ -173,6 +174,30 @@ TEST(ShapedDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesigns) {
   EXPECT_LE(s.frequency, 1.2 * 12.1 * (1 + 1e-12));
   EXPECT_GE(s.damping, 0.01);
   EXPECT_LE(s.damping, 0.04);
+}
+
+TEST(ShapedDesign, ASmallRobustBudgetReachesTheNarrowValleyTheDriftSeedsPointTo) {
+  // examples/design_shaped_robust.toml at a population of 24 for 30 generations: the worst
+  // move-and-settle over the 9 × 4 grid, in takt's simulation with the laser noise, within 1.15 × the
+  // lower bound (the trapezoid at the slip limits, no settling).
+  const std::string range =
+      "[robust]\nfrequency_range = [0.8, 1.2]\ndamping_range = [0.01, 0.04]\npoints = 9\ndamping_points = "
+      "4\n";
+  const DesignRun robust =
+      run_design(parse_design_spec(spec_text("time-optimal", "any", range), "spec"), robot(), "spec");
+  const double lower_bound = 680.0 / 800.0 + 800.0 / 1709.14;
+  double worst = 0.0;
+  for (int i = 0; i < 9; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      RobotModel drifted = robot();
+      drifted.modes[0].frequency = 12.1 * (0.8 + 0.05 * i);
+      drifted.modes[0].damping = 0.01 + 0.01 * j;
+      const SimulationResult sim = simulate(robust.best_profile, drifted);
+      ASSERT_TRUE(sim.settling_time) << i << ", " << j;
+      worst = std::max(worst, sim.travel_time + *sim.settling_time);
+    }
+  }
+  EXPECT_LE(worst, 1.15 * lower_bound);
 }
 
 }  // namespace
