@@ -89,22 +89,27 @@ add_test(NAME cli.cell
           HERE=${CMAKE_CURRENT_SOURCE_DIR}/cli bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cell_test.sh)
 
 # The study end to end (the built-in default, a reduced rerun, bad study files) and in a browser.
-# Under the sanitizers the reduced study alone runs: it reaches the same code as the default budget,
-# which would take over 20 minutes there, and the browser check concerns the report's HTML only.
+# Under the sanitizers the reduced study runs once: it reaches the same code as the default budget
+# and the rerun (about 15 minutes each there; determinism has cli.determinism), and the browser
+# check concerns the report's HTML only.
 if(TAKT_SANITIZE)
   set(study_budgets "reduced")
 else()
-  set(study_budgets "default reduced")
+  set(study_budgets "default reduced rerun")
 endif()
 add_test(NAME study.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
           DATA=${CMAKE_CURRENT_SOURCE_DIR}/data HERE=${CMAKE_CURRENT_SOURCE_DIR}/study
           "STUDY_BUDGETS=${study_budgets}" bash ${CMAKE_CURRENT_SOURCE_DIR}/study/study_test.sh)
+# The longest tests start first (ctest runs higher costs first): on a clean clone it has no timings
+# of its own yet, and a long test started last would run alone.
+set_tests_properties(study.end_to_end PROPERTIES COST 1000)
+set_tests_properties(cli.bad_inputs cli.determinism PROPERTIES COST 500)
 if(NOT TAKT_SANITIZE)
   add_test(NAME study.renders_in_chromium
     COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
             bash ${CMAKE_CURRENT_SOURCE_DIR}/study/render_test.sh)
-  set_tests_properties(study.renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(study.renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 COST 500)
 endif()
 
 # The install rules and package config: a separate project finds and links takt::takt.

@@ -8,7 +8,7 @@ trap 'rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-budgets=${STUDY_BUDGETS:-default reduced}
+budgets=${STUDY_BUDGETS:-default reduced rerun}
 
 # The built-in default, as `scripts/demo` runs it.
 if [[ " $budgets " == *" default "* ]]; then
@@ -22,18 +22,20 @@ else
   echo "study: the default budget is not run in this build (STUDY_BUDGETS=$budgets)"
 fi
 
-# A reduced budget, rerun from the study.toml the report wrote: the same numbers.
+# A reduced budget (always), rerun from the study.toml the report wrote: the same numbers.
 sed -e 's/^population = .*/population = 24/' -e 's/^generations = .*/generations = 30/' \
   "$EXAMPLES/study.toml" >"$work/reduced.toml"
 "$TAKT" study "$work/reduced.toml" --out "$work/reduced" --no-plots 2>"$work/log" || fail "reduced: $(tail -n 1 "$work/log")"
-"$TAKT" study "$work/reduced/study.toml" --out "$work/rerun" --no-plots 2>"$work/log" || fail "rerun: $(tail -n 1 "$work/log")"
-strip() { grep -v '"wall_time"' "$1"; }
-[ "$(strip "$work/reduced/summary.json")" = "$(strip "$work/rerun/summary.json")" ] ||
-  fail "the effective study.toml does not reproduce the study"
-cmp -s "$work/reduced/study.toml" "$work/rerun/study.toml" || fail "study.toml does not round-trip"
-for t in "$work"/reduced/tables/*.csv; do
-  cmp -s "$t" "$work/rerun/tables/$(basename "$t")" || fail "rerun differs: tables/$(basename "$t")"
-done
+if [[ " $budgets " == *" rerun "* ]]; then
+  "$TAKT" study "$work/reduced/study.toml" --out "$work/rerun" --no-plots 2>"$work/log" || fail "rerun: $(tail -n 1 "$work/log")"
+  strip() { grep -v '"wall_time"' "$1"; }
+  [ "$(strip "$work/reduced/summary.json")" = "$(strip "$work/rerun/summary.json")" ] ||
+    fail "the effective study.toml does not reproduce the study"
+  cmp -s "$work/reduced/study.toml" "$work/rerun/study.toml" || fail "study.toml does not round-trip"
+  for t in "$work"/reduced/tables/*.csv; do
+    cmp -s "$t" "$work/rerun/tables/$(basename "$t")" || fail "rerun differs: tables/$(basename "$t")"
+  done
+fi
 [ -e "$work/reduced/figures/pareto-linear.csv" ] && [ ! -e "$work/reduced/figures/pareto-linear.svg" ] ||
   fail "--no-plots: figure data missing or figures rendered"
 
