@@ -159,6 +159,21 @@ std::string verdict(const CalibrationStudy& s) {
   return text;
 }
 
+// What the torque-driven family is, with its box's largest inertia ratio; empty without that family.
+std::string torque_family_text(const CalibrationStudy& s) {
+  for (const FamilyCalibration& f : s.families) {
+    for (const FamilyBox& b : f.box) {
+      if (b.parameter != "mode.inertia_ratio") continue;
+      return "The family " + f.name + " puts the mode behind a compliant transmission: the arm, of up to " +
+             format_number(b.hi) +
+             " motor inertias, on a spring and damper, so that the motor torque drives the mode and the mode "
+             "pushes back on the motor (docs/robot-model.md). With an inertia ratio of 0 it is the first "
+             "family; the mode's frequency stays the one the impact test measures with the axis held.";
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 ReportSection calibration_section(const CalibrationStudy& s) {
@@ -177,12 +192,8 @@ ReportSection calibration_section(const CalibrationStudy& s) {
       "for "
       "the last band crossing), so a fit to them alone carries up to half a period (41 ms) of bias."));
   sec.paragraphs.push_back(html_paragraph(verdict(s)));
-  sec.paragraphs.push_back(html_paragraph(
-      "The last family puts the mode behind a compliant transmission: the arm, of up to 10 motor inertias, "
-      "on "
-      "a spring and damper, so the motor torque drives the mode and the mode pushes back on the motor "
-      "(docs/robot-model.md). With an inertia ratio of 0 it is the first family; the mode's frequency stays "
-      "the one the impact test measures with the axis held."));
+  if (const std::string torque = torque_family_text(s); !torque.empty())
+    sec.paragraphs.push_back(html_paragraph(torque));
   sec.tables = {fit_table(s), residual_table(s), ordering_table(s)};
   sec.figures = {settling_bars(s)};
   return sec;
