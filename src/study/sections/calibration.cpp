@@ -164,7 +164,7 @@ std::string torque_family_text(const CalibrationStudy& s) {
   for (const FamilyCalibration& f : s.families) {
     for (const FamilyBox& b : f.box) {
       if (b.parameter != "mode.inertia_ratio") continue;
-      return "The family " + f.name + " puts the mode behind a compliant transmission: the arm, of up to " +
+      return "The family “" + f.name + "” puts the mode behind a compliant transmission: the arm, of up to " +
              format_number(b.hi) +
              " motor inertias, on a spring and damper, so that the motor torque drives the mode and the mode "
              "pushes back on the motor (docs/robot-model.md). With an inertia ratio of 0 it is the first "
