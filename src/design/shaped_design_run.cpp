@@ -30,13 +30,25 @@ std::shared_ptr<const DesignProblem> base_family(const DesignSpec& spec) {
 // fastest and three an engineer would also try by hand.
 constexpr std::array<double, 4> kComparatorJerkPhases = {kShortestJerkPhase, 0.25, 0.5, 1.0};
 
+// Every base through every shaper (none: unshaped) that the family can represent, as variables.
+std::vector<std::vector<double>> encoded(const ShapedDesignProblem& problem,
+                                         const std::vector<std::vector<double>>& bases,
+                                         const std::vector<std::optional<InputShaper>>& shapers) {
+  std::vector<std::vector<double>> out;
+  for (const auto& base : bases) {
+    for (const auto& shaper : shapers) {
+      if (auto x = problem.encode(base, shaper)) out.push_back(std::move(*x));
+    }
+  }
+  return out;
+}
+
 // The hand-built shaped comparators the family can represent: a limit-driven base at the slip
 // limits (a time-optimal one at each of the jerk phases above), unshaped and through every tuned
 // shaper at the first mode's nominal frequency and damping.
 std::vector<std::vector<double>> comparator_seeds(const DesignSpec& spec, const ShapedDesignProblem& problem,
                                                   const RobotModel& robot) {
-  std::vector<std::vector<double>> seeds;
-  if (spec.profile == DesignSpec::ProfileKind::kBezier || robot.modes.empty()) return seeds;
+  if (spec.profile == DesignSpec::ProfileKind::kBezier || robot.modes.empty()) return {};
   const std::vector<double> at_limits = problem.base().bounds().second;
   std::vector<std::vector<double>> bases = {at_limits};
   if (spec.profile == DesignSpec::ProfileKind::kTimeOptimal) {
@@ -58,12 +70,7 @@ std::vector<std::vector<double>> comparator_seeds(const DesignSpec& spec, const 
     s.damping = robot.modes.front().damping;
     shapers.emplace_back(s);
   }
-  for (const auto& base : bases) {
-    for (const auto& s : shapers) {
-      if (auto x = problem.encode(base, s)) seeds.push_back(std::move(*x));
-    }
-  }
-  return seeds;
+  return encoded(problem, bases, shapers);
 }
 
 // Penalised like NSGA-II's ranking: every feasible design beats every infeasible one.
@@ -97,6 +104,8 @@ constexpr std::size_t kDriftSeeds = 8;
 
 std::vector<std::vector<double>> drift_candidates(const DesignSpec& spec, const ShapedDesignProblem& problem,
                                                   const RobotModel& robot) {
+  // A Bezier base has no limits to sit at (as for the comparators).
+  if (spec.profile == DesignSpec::ProfileKind::kBezier || robot.modes.empty()) return {};
   const std::vector<double> at_limits = problem.base().bounds().second;
   std::vector<std::vector<double>> bases = {at_limits};
   const ShaperBox& box = problem.box();
@@ -109,7 +118,7 @@ std::vector<std::vector<double>> drift_candidates(const DesignSpec& spec, const 
       bases.push_back(std::move(x));
     }
   }
-  std::vector<InputShaper> shapers;
+  std::vector<std::optional<InputShaper>> shapers;
   const double nominal = robot.modes.front().frequency;
   // The damping range's middle, or the mode's own damping where the range leaves it nominal.
   const double damping = spec.robust && spec.robust->damping
@@ -130,13 +139,7 @@ std::vector<std::vector<double>> drift_candidates(const DesignSpec& spec, const 
       }
     }
   }
-  std::vector<std::vector<double>> out;
-  for (const auto& base : bases) {
-    for (const auto& shaper : shapers) {
-      if (auto x = problem.encode(base, shaper)) out.push_back(std::move(*x));
-    }
-  }
-  return out;
+  return encoded(problem, bases, shapers);
 }
 
 // The drift candidates ranked by the first objective (the robust move-and-settle); the best one
