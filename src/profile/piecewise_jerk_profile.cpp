@@ -33,9 +33,29 @@ PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Jerk
     state = advance(state, s.duration);
     t += s.duration;
   }
-  max_jump = std::max(max_jump, std::abs(state.acceleration));
+  finish(std::max(max_jump, std::abs(state.acceleration)), max_accel, t);
+}
+
+PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Piece> pieces, Phases phases)
+    : distance_(distance), phases_(phases) {
+  assert(pieces.size() <= size_t(kMaxSegments));
+  double end_acceleration = 0.0, end_time = 0.0;
+  double max_accel = 0.0, max_jump = 0.0;
+  for (const Piece& p : pieces) {
+    assert(p.duration >= 0.0);
+    if (p.duration == 0.0) continue;
+    max_jump = std::max(max_jump, std::abs(p.entry.acceleration - end_acceleration));
+    max_accel = std::max(max_accel, std::abs(p.entry.acceleration));
+    pieces_[size_t(count_++)] = p;
+    end_acceleration = p.entry.acceleration + p.duration * p.entry.jerk;
+    end_time = p.start + p.duration;
+  }
+  finish(std::max(max_jump, std::abs(end_acceleration)), max_accel, end_time);
+}
+
+void PiecewiseJerkProfile::finish(double max_jump, double max_accel, double end_time) {
   has_steps_ = max_jump > kStepTolerance * max_accel;
-  duration_ = t;
+  duration_ = end_time;
   require_in_range("travel time", duration_, kTravelTimeRange);
 }
 

@@ -35,11 +35,36 @@ double ramps_distance(double v, const MotionLimits& l) {
           fastest_ramp(v, l.deceleration, l.decel_jerk).time());
 }
 
-// The peak velocity v at which the ramps alone cover the distance. With w = √v and each ramp either
-// reaching its acceleration limit (trapezoidal) or not (triangular), the ramps cover
+// The two ramps of a move too short to cruise.
+struct PeakRamps {
+  double velocity = 0.0;  // the peak velocity v
+  Ramp up, down;
+};
+
+PeakRamps ramps_to(double v, const MotionLimits& l) {
+  return {v, fastest_ramp(v, l.acceleration, l.jerk), fastest_ramp(v, l.deceleration, l.decel_jerk)};
+}
+
+// A triangular ramp to v = w², from w and 1/√jerk: its jerk time is w/√jerk, no root taken.
+Ramp triangular_ramp(double w, double inverse_root_jerk, double jerk) {
+  const double jerk_time = w * inverse_root_jerk;
+  return {jerk_time, 0.0, jerk * jerk_time};
+}
+
+// The ramps at the peak velocity v at which they alone cover the distance. With w = √v and each
+// ramp either reaching its acceleration limit (trapezoidal) or not (triangular), the ramps cover
 // d(w) = α₄w⁴ + α₃w³ + α₂w², all α ≥ 0: convex and increasing, so Newton from above converges
 // monotonically.
-double peak_velocity(double distance, const MotionLimits& l) {
+PeakRamps peak_ramps(double distance, const MotionLimits& l) {
+  const double inverse_root_jerk_a = 1.0 / std::sqrt(l.jerk);
+  const double inverse_root_jerk_d = 1.0 / std::sqrt(l.decel_jerk);
+  // Below both knees (the usual short move) both ramps are triangular: d = α₃w³ with
+  // α₃ = 1/√j_a + 1/√j_d. Checked against √knee = a/√j, so that no further root is taken.
+  const double w_triangular = std::cbrt(distance / (inverse_root_jerk_a + inverse_root_jerk_d));
+  if (w_triangular <= std::min(l.acceleration * inverse_root_jerk_a, l.deceleration * inverse_root_jerk_d)) {
+    return {w_triangular * w_triangular, triangular_ramp(w_triangular, inverse_root_jerk_a, l.jerk),
+            triangular_ramp(w_triangular, inverse_root_jerk_d, l.decel_jerk)};
+  }
   const double knee_a = l.acceleration * l.acceleration / l.jerk;
   const double knee_d = l.deceleration * l.deceleration / l.decel_jerk;
   std::array<double, 3> candidates = {std::min(knee_a, knee_d), std::max(knee_a, knee_d), l.velocity};
@@ -62,22 +87,23 @@ double peak_velocity(double distance, const MotionLimits& l) {
     a4 += 0.5 / l.acceleration;
     a2 += 0.5 * l.acceleration / l.jerk;
   } else {
-    a3 += 1.0 / std::sqrt(l.jerk);
+    a3 += inverse_root_jerk_a;
   }
   if (trapezoidal_d) {
     a4 += 0.5 / l.deceleration;
     a2 += 0.5 * l.deceleration / l.decel_jerk;
   } else {
-    a3 += 1.0 / std::sqrt(l.decel_jerk);
+    a3 += inverse_root_jerk_d;
   }
-  // Both ramps triangular: d = α₃w³; both trapezoidal: a quadratic in v = w². Closed forms.
+  // Both ramps triangular (here only at a knee, to rounding): d = α₃w³; both trapezoidal: a quadratic
+  // in v = w². Closed forms.
   if (a4 == 0.0) {
     const double w = std::cbrt(distance / a3);
-    return std::clamp(w * w, lower, upper);
+    return ramps_to(std::clamp(w * w, lower, upper), l);
   }
   if (a3 == 0.0) {
     const double v = 2.0 * distance / (a2 + std::sqrt(a2 * a2 + 4.0 * a4 * distance));
-    return std::clamp(v, lower, upper);
+    return ramps_to(std::clamp(v, lower, upper), l);
   }
   double w = std::sqrt(upper);
   for (int i = 0; i < kMaxNewtonIterations; ++i) {
@@ -87,7 +113,39 @@ double peak_velocity(double distance, const MotionLimits& l) {
     w -= step;
     if (std::abs(step) <= kRelativeStep * w) break;
   }
-  return std::clamp(w * w, lower, upper);
+  return ramps_to(std::clamp(w * w, lower, upper), l);
+}
+
+using Piece = PiecewiseJerkProfile::Piece;
+
+// The state a ramp from rest reaches when its first jerk phase and its hold end: each in closed
+// form from the ramp's own numbers.
+std::array<State, 2> ramp_corners(const Ramp& r) {
+  constexpr double kHalf = 0.5, kSixth = 1.0 / 6.0;
+  const double t = r.jerk_time, h = r.hold_time, a = r.peak;
+  const double v1 = kHalf * a * t;
+  const double p1 = kSixth * a * t * t;
+  return {State{p1, v1, a, 0.0}, State{p1 + h * (v1 + kHalf * a * h), v1 + a * h, a, 0.0}};
+}
+
+// The seven pieces with their entry states in closed form: the accel ramp's from the start, the
+// decel ramp's mirrored from the end (each ramp is point-symmetric and covers v·T/2). No state is
+// integrated from the one before, so building a profile is a few short chains of arithmetic.
+std::array<Piece, 7> time_optimal_pieces(double distance, double v, double cruise, const Ramp& up,
+                                         const Ramp& down, const MotionLimits& l) {
+  const std::array<State, 2> rise = ramp_corners(up), fall = ramp_corners(down);
+  const double t1 = up.jerk_time, t2 = t1 + up.hold_time, t3 = up.time(), t4 = t3 + cruise;
+  const double t5 = t4 + down.jerk_time, t6 = t5 + down.hold_time;
+  const auto mirrored = [distance](const State& s, double jerk) {
+    return State{distance - s.position, s.velocity, -s.acceleration, jerk};
+  };
+  return {{{0.0, up.jerk_time, {0.0, 0.0, 0.0, l.jerk}},
+           {t1, up.hold_time, rise[0]},
+           {t2, up.jerk_time, {rise[1].position, rise[1].velocity, up.peak, -l.jerk}},
+           {t3, cruise, {0.5 * v * up.time(), v, 0.0, 0.0}},
+           {t4, down.jerk_time, {distance - 0.5 * v * down.time(), v, 0.0, -l.decel_jerk}},
+           {t5, down.hold_time, mirrored(fall[1], 0.0)},
+           {t6, down.jerk_time, mirrored(fall[0], l.decel_jerk)}}};
 }
 
 }  // namespace
@@ -100,19 +158,14 @@ PiecewiseJerkProfile time_optimal_profile(double distance, const MotionLimits& l
   Ramp down = fastest_ramp(limits.velocity, limits.deceleration, limits.decel_jerk);
   double v = limits.velocity;
   if (0.5 * v * (up.time() + down.time()) > distance) {
-    v = peak_velocity(distance, limits);
-    up = fastest_ramp(v, limits.acceleration, limits.jerk);
-    down = fastest_ramp(v, limits.deceleration, limits.decel_jerk);
+    const PeakRamps peak = peak_ramps(distance, limits);
+    v = peak.velocity;
+    up = peak.up;
+    down = peak.down;
   }
   const double cruise = std::max(0.0, (distance - 0.5 * v * (up.time() + down.time())) / v);
-  const std::array<JerkSegment, 7> segments = {{{up.jerk_time, 0.0, limits.jerk},
-                                                {up.hold_time, up.peak, 0.0},
-                                                {up.jerk_time, up.peak, -limits.jerk},
-                                                {cruise, 0.0, 0.0},
-                                                {down.jerk_time, 0.0, -limits.decel_jerk},
-                                                {down.hold_time, -down.peak, 0.0},
-                                                {down.jerk_time, -down.peak, limits.decel_jerk}}};
-  return {distance, segments, {up.time(), cruise, down.time()}};
+  return {
+      distance, time_optimal_pieces(distance, v, cruise, up, down, limits), {up.time(), cruise, down.time()}};
 }
 
 }  // namespace takt

@@ -35,6 +35,9 @@ class PiecewiseJerkProfile {
   };
 
   PiecewiseJerkProfile(double distance, std::span<const JerkSegment> segments, Phases phases);
+  /// From pieces whose entry states are already known (a time-optimal profile's, in closed form), so
+  /// that no state is integrated from the one before it; pieces of zero duration are dropped.
+  PiecewiseJerkProfile(double distance, std::span<const Piece> pieces, Phases phases);
 
   [[nodiscard]] double duration() const { return duration_; }  ///< [s]
   [[nodiscard]] double distance() const { return distance_; }  ///< [unit]
@@ -47,6 +50,9 @@ class PiecewiseJerkProfile {
   [[nodiscard]] State at(double t) const;
 
  private:
+  /// Records whether the acceleration jumps and the travel time, once the pieces are in place.
+  void finish(double max_jump, double max_accel, double end_time);
+
   double distance_ = 0.0;
   double duration_ = 0.0;
   Phases phases_;
