@@ -24,15 +24,23 @@ constexpr double kServoRate = 10000.0;  // [Hz]
 
 using takt::bench::random_times;
 
-// One at(t) per iteration, stepping through the move at 10 kHz with a warm start.
+// The servo ticks of the whole move at 10 kHz, k/10 kHz for k = 0 … ⌊T·10 kHz⌋: formed once, so that
+// the in-order bench times at(t) alone, as the random one does with its table.
+std::vector<double> tick_times(double duration) {
+  std::vector<double> times;
+  for (long long k = 0; double(k) <= duration * kServoRate; ++k) times.push_back(double(k) / kServoRate);
+  return times;
+}
+
+// One at(t) per iteration, stepping through the move's ticks at 10 kHz with a warm start.
 void BM_SequentialAt(benchmark::State& state) {
   const takt::Profile p = table9();
-  const long long n = static_cast<long long>(p.duration() * kServoRate);
+  const std::vector<double> times = tick_times(p.duration());
   takt::Profile::Hint hint;
-  long long k = 0;
+  size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(p.at(double(k) / kServoRate, hint));
-    if (++k > n) {
+    benchmark::DoNotOptimize(p.at(times[k], hint));
+    if (++k == times.size()) {
       k = 0;
       hint = {};
     }
@@ -83,17 +91,34 @@ BENCHMARK(BM_SampleWholeMove)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 namespace {
-// The same in-order walk without the hint: each call starts from the tabulated inverse.
+// The same in-order walk without the hint: each call looks its piece up.
 void BM_SequentialAtWithoutHint(benchmark::State& state) {
   const takt::Profile p = table9();
-  const long long n = static_cast<long long>(p.duration() * kServoRate);
-  long long k = 0;
+  const std::vector<double> times = tick_times(p.duration());
+  size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(p.at(double(k) / kServoRate));
-    if (++k > n) k = 0;
+    benchmark::DoNotOptimize(p.at(times[k]));
+    if (++k == times.size()) k = 0;
   }
 }
 BENCHMARK(BM_SequentialAtWithoutHint);
+
+// The in-order walk with each tick's time divided out in the loop, as a control loop without a
+// table would form it: the division's cost on top of at(t).
+void BM_SequentialAtDividedTicks(benchmark::State& state) {
+  const takt::Profile p = table9();
+  const long long n = static_cast<long long>(p.duration() * kServoRate);
+  takt::Profile::Hint hint;
+  long long k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.at(double(k) / kServoRate, hint));
+    if (++k > n) {
+      k = 0;
+      hint = {};
+    }
+  }
+}
+BENCHMARK(BM_SequentialAtDividedTicks);
 }  // namespace
 namespace {
 // A PVT table of the Table 9 profile at 1 µm: knot placement and its dense check (takt export's work).

@@ -189,6 +189,7 @@ class CompiledRamp::Builder {
   BernsteinPolynomial time_, velocity_, position_;   // t, v, ∫ v·dt/du du
   RampErrorBound tolerance_;
   std::vector<Piece> pieces_;
+  std::vector<double> starts_, lengths_;
   std::vector<int> depths_;
   RampErrorBound bound_;
 };
@@ -222,6 +223,8 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
     if (const auto bound = certified(piece, a, b, frame)) {
       if (int(pieces_.size()) == kMaxPieces) return false;
       pieces_.push_back(packed(piece));
+      starts_.push_back(piece.start);
+      lengths_.push_back(piece.h);
       depths_.push_back(depth);
       bound_ = {std::max(bound_.position, bound->position), std::max(bound_.velocity, bound->velocity),
                 std::max(bound_.acceleration, bound->acceleration), std::max(bound_.jerk, bound->jerk)};
@@ -298,7 +301,7 @@ double CompiledRamp::Builder::screen_excess(const PieceFit& piece, const End& a,
   for (int i = 1; i <= kScreenPoints; ++i) {
     const double u = a.u + (b.u - a.u) * double(i) / double(kScreenPoints + 1);
     const State exact = ramp_.state_at_parameter(u);
-    const State c = packed_piece.at(ramp_.time_at(u));
+    const State c = packed_piece.at((ramp_.time_at(u) - piece.start) * (1.0 / piece.h));
     excess = std::max({excess, std::abs(c.acceleration - exact.acceleration) / tolerance_.acceleration,
                        std::abs(c.jerk - exact.jerk) / tolerance_.jerk});
   }
@@ -353,8 +356,6 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(const PieceFit& p
 
 CompiledRamp::Piece CompiledRamp::Builder::packed(const PieceFit& fit) {
   Piece p;
-  p.start = fit.start;
-  p.inv_h = 1.0 / fit.h;
   p.p0 = fit.p0;
   for (size_t k = 0; k < size_t(kD); ++k) p.position_velocity[k] = Pair{fit.dp[k], fit.velocity[k]};
   for (size_t k = 0; k + 1 < size_t(kD); ++k) {
@@ -367,11 +368,14 @@ CompiledRamp CompiledRamp::Builder::assembled() const {
   CompiledRamp out;
   const int depth = *std::max_element(depths_.begin(), depths_.end());
   const int cells = 1 << depth;
-  out.cell_piece_.reserve(size_t(cells) + 1);
+  out.cells_.reserve(size_t(cells) + 1);
   for (size_t i = 0; i < pieces_.size(); ++i) {
-    out.cell_piece_.insert(out.cell_piece_.end(), size_t(1) << (depth - depths_[i]), std::uint16_t(i));
+    const Cell cell{starts_[i], 1.0 / lengths_[i], std::uint32_t(i)};
+    out.cells_.insert(out.cells_.end(), size_t(1) << (depth - depths_[i]), cell);
   }
-  out.cell_piece_.push_back(out.cell_piece_.back());
+  out.cells_.push_back(out.cells_.back());
+  out.starts_ = starts_;
+  out.starts_.push_back(ramp_.time());
   out.pieces_ = pieces_;
   out.cells_per_second_ = double(cells) / ramp_.time();
   out.time_ = ramp_.time();
@@ -387,9 +391,12 @@ std::optional<CompiledRamp> CompiledRamp::compile(const BezierRamp& ramp) {
 }
 
 std::vector<double> CompiledRamp::piece_starts() const {
-  std::vector<double> out;
-  for (const Piece& p : pieces_) out.push_back(p.start);
-  return out;
+  return {starts_.begin(), starts_.end() - 1};
+}
+
+CompiledRamp::Cursor CompiledRamp::cursor_at(double tau) const {
+  const Cell& c = cells_[size_t(tau * cells_per_second_)];
+  return {c.start, starts_[c.piece + 1], c.inverse_length, c.piece};
 }
 
 }  // namespace takt

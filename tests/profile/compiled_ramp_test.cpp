@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -85,6 +86,48 @@ TEST(CompiledRamp, CertifiedBoundHoldsOnAMillionPointsPerDegree) {
     }
     // Most random ramps compile; the rest (nearly singular t′) keep the exact solver.
     EXPECT_GE(compiled_ramps, kRampsPerDegree / 2) << "degree " << degree;
+  }
+}
+
+// In-order evaluation keeps a cursor on the current piece; it must land on a piece that covers the
+// time, whichever way the times run and right at the pieces' starts, where a stale cursor would
+// extrapolate a neighbour.
+TEST(CompiledRamp, ACursorWalkInEitherDirectionMeetsTheBound) {
+  std::mt19937_64 rng(11);
+  for (const int degree : {3, 5, 9, 15}) {
+    std::optional<BezierRamp> ramp;
+    std::optional<CompiledRamp> compiled;
+    while (!compiled) {
+      ramp = random_ramp(degree, rng);
+      if (ramp) compiled = CompiledRamp::compile(*ramp);
+    }
+    const auto ratios = ramp->ratios();
+    const test::PreciseRamp precise(test::reference_ramp(ramp->time(), ramp->velocity(),
+                                                         std::vector<double>(ratios.begin(), ratios.end())));
+    std::vector<double> times;
+    constexpr int kSteps = 20000;
+    for (int k = 1; k <= kSteps; ++k) times.push_back(ramp->time() * k / kSteps);
+    for (const double start : compiled->piece_starts()) {
+      if (start == 0.0) continue;
+      times.insert(times.end(), {std::nextafter(start, 0.0), start, std::nextafter(start, 1e9)});
+    }
+    std::sort(times.begin(), times.end());
+    const RampErrorBound& b = compiled->bound();
+    SCOPED_TRACE("degree " + std::to_string(degree) + ", " + std::to_string(compiled->piece_count()) +
+                 " pieces");
+    for (const bool backwards : {false, true}) {
+      if (backwards) std::reverse(times.begin(), times.end());
+      CompiledRamp::Cursor cursor;
+      for (const double tau : times) {
+        const State c = compiled->at_inside(tau, cursor);
+        const test::PreciseRamp::State exact = precise.at_time(tau, ramp->parameter_at(tau));
+        ASSERT_LE(std::abs((long double)c.position - exact.position), b.position) << "tau = " << tau;
+        ASSERT_LE(std::abs((long double)c.velocity - exact.velocity), b.velocity) << "tau = " << tau;
+        ASSERT_LE(std::abs((long double)c.acceleration - exact.acceleration), b.acceleration)
+            << "tau = " << tau;
+        ASSERT_LE(std::abs((long double)c.jerk - exact.jerk), b.jerk) << "tau = " << tau;
+      }
+    }
   }
 }
 

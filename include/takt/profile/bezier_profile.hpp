@@ -20,8 +20,10 @@ namespace takt {
 /// stays the reference. A ramp that does not compile is evaluated exactly.
 class BezierProfile {
  public:
-  /// Where the last in-order evaluation landed on each ramp.
+  /// Where the last in-order evaluation landed on each ramp, compiled or exact.
   struct Hint {
+    CompiledRamp::Cursor accel_piece;
+    CompiledRamp::Cursor decel_piece;
     detail::RampCursor accel;
     detail::RampCursor decel;
   };
@@ -42,22 +44,26 @@ class BezierProfile {
   [[nodiscard]] State at(double t) const {
     if (!(t > 0.0)) return {};
     if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
-    if (t < accel_.time()) return accel_compiled_ ? accel_compiled_->at(t) : accel_.state_at_time(t);
+    // Inside the move, 0 < t < T: each ramp's time is in (0, its length].
+    if (t < accel_.time()) return accel_compiled_ ? accel_compiled_->at_inside(t) : accel_.state_at_time(t);
     if (t < decel_start_) return {accel_.distance() + velocity() * (t - accel_.time()), velocity(), 0.0, 0.0};
     const double tau = duration_ - t;
-    const State s = decel_compiled_ ? decel_compiled_->at(tau) : decel_.state_at_time(tau);
+    const State s = decel_compiled_ ? decel_compiled_->at_inside(tau) : decel_.state_at_time(tau);
     return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
   }
-  /// Same; the hint keeps each exact ramp's table cell between calls in order.
+  /// Same; the hint keeps each ramp's piece (or, evaluated exactly, its table cell) between calls in
+  /// order.
   [[nodiscard]] State at(double t, Hint& hint) const {
-    if (accel_compiled_ && decel_compiled_) return at(t);
     if (!(t > 0.0)) return {};
     if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
-    if (t < accel_.time())
-      return accel_compiled_ ? accel_compiled_->at(t) : accel_.state_at_time(t, hint.accel);
+    if (t < accel_.time()) {
+      return accel_compiled_ ? accel_compiled_->at_inside(t, hint.accel_piece)
+                             : accel_.state_at_time(t, hint.accel);
+    }
     if (t < decel_start_) return {accel_.distance() + velocity() * (t - accel_.time()), velocity(), 0.0, 0.0};
     const double tau = duration_ - t;
-    const State s = decel_compiled_ ? decel_compiled_->at(tau) : decel_.state_at_time(tau, hint.decel);
+    const State s = decel_compiled_ ? decel_compiled_->at_inside(tau, hint.decel_piece)
+                                    : decel_.state_at_time(tau, hint.decel);
     return {distance_ - s.position, s.velocity, -s.acceleration, s.jerk};
   }
   /// The compiled form of each ramp, or nullptr where a ramp is evaluated exactly.

@@ -46,12 +46,33 @@ class CompiledRamp {
   /// kMaxPieces pieces.
   [[nodiscard]] static std::optional<CompiledRamp> compile(const BezierRamp& ramp);
 
+  /// Where the last in-order evaluation landed: its piece and the piece's time span, so that the
+  /// next time in the same piece needs no lookup.
+  struct Cursor {
+    double start = 0.0;
+    double end = -1.0;  // empty until the first evaluation
+    double inverse_length = 0.0;
+    std::uint32_t piece = 0;
+  };
+
   /// State at time tau into the ramp; at rest before it, cruising after it.
   [[nodiscard]] State at(double tau) const {
     if (!(tau > 0.0)) return {};
     if (!(tau < time_)) return {distance_, velocity_, 0.0, 0.0};
+    return at_inside(tau);
+  }
+  /// State at tau ∈ (0, time], which the caller has checked. The cell carries its piece's start and
+  /// 1/length, so the local time is formed while the piece's coefficients load.
+  [[nodiscard]] State at_inside(double tau) const {
     // The table has one cell past the last, so that τ·cells rounded up to the end needs no clamp.
-    return pieces_[cell_piece_[size_t(tau * cells_per_second_)]].at(tau);
+    const Cell& c = cells_[size_t(tau * cells_per_second_)];
+    return pieces_[c.piece].at((tau - c.start) * c.inverse_length);
+  }
+  /// Same, for times in order (either direction): the cursor keeps the piece between calls.
+  [[nodiscard]] State at_inside(double tau, Cursor& cursor) const {
+    if (!(tau >= cursor.start && tau < cursor.end)) [[unlikely]]
+      cursor = cursor_at(tau);
+    return pieces_[cursor.piece].at((tau - cursor.start) * cursor.inverse_length);
   }
 
   [[nodiscard]] int piece_count() const { return int(pieces_.size()); }
@@ -73,18 +94,26 @@ class CompiledRamp {
   /// evaluated in one pass: (Δposition/x, velocity), both degree 8, and (acceleration, jerk), degree 7
   /// and 6 (its top coefficient 0).
   struct Piece {
-    double start = 0.0;
-    double inv_h = 0.0;
     double p0 = 0.0;  ///< position at the start
     std::array<Pair, kD> position_velocity{};
     std::array<Pair, kD - 1> acceleration_jerk{};
 
-    [[nodiscard]] State at(double tau) const;
+    /// State at the local time x.
+    [[nodiscard]] State at(double x) const;
+  };
+  /// A finest-level cell of the ramp time: the piece it lies in, that piece's start and 1/length.
+  struct Cell {
+    double start = 0.0;
+    double inverse_length = 0.0;
+    std::uint32_t piece = 0;
   };
   class Builder;
 
+  [[nodiscard]] Cursor cursor_at(double tau) const;
+
   std::vector<Piece> pieces_;
-  std::vector<std::uint16_t> cell_piece_;  // the piece of each finest-level cell, and the last again
+  std::vector<double> starts_;  // each piece's start, then the ramp time
+  std::vector<Cell> cells_;     // every finest-level cell, and the last again
   double cells_per_second_ = 0.0;
   double time_ = 0.0;
   double distance_ = 0.0;
@@ -112,8 +141,7 @@ inline T estrin(const T* c, const T* pw) {
 
 }  // namespace detail
 
-inline State CompiledRamp::Piece::at(double tau) const {
-  const double x = (tau - start) * inv_h;
+inline State CompiledRamp::Piece::at(double x) const {
   const double x2 = x * x;
   const double x4 = x2 * x2;
   const std::array<Pair, 4> pw{Pair{x, x}, Pair{x2, x2}, Pair{x4, x4}, Pair{x4 * x4, x4 * x4}};
