@@ -12,29 +12,29 @@ namespace {
 // An acceleration jump smaller than this share of the largest acceleration is rounding.
 constexpr double kStepTolerance = 1e-9;
 
+// The segments as pieces, each entry state integrated from the one before; the rest of the array
+// has zero durations, which the pieces' constructor drops.
+std::array<PiecewiseJerkProfile::Piece, PiecewiseJerkProfile::kMaxSegments> integrated(
+    std::span<const JerkSegment> segments) {
+  assert(segments.size() <= size_t(PiecewiseJerkProfile::kMaxSegments));
+  std::array<PiecewiseJerkProfile::Piece, PiecewiseJerkProfile::kMaxSegments> pieces{};
+  State state;
+  double t = 0.0;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    state.acceleration = segments[i].acceleration;
+    state.jerk = segments[i].jerk;
+    pieces[i] = {t, segments[i].duration, state};
+    state = advance(state, segments[i].duration);
+    t += segments[i].duration;
+  }
+  return pieces;
+}
+
 }  // namespace
 
 PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const JerkSegment> segments,
                                            Phases phases)
-    : distance_(distance), phases_(phases) {
-  assert(segments.size() <= size_t(kMaxSegments));
-  State state;
-  double t = 0.0;
-  double max_accel = 0.0;
-  double max_jump = 0.0;
-  for (const JerkSegment& s : segments) {
-    assert(s.duration >= 0.0);
-    if (s.duration == 0.0) continue;
-    max_jump = std::max(max_jump, std::abs(s.acceleration - state.acceleration));
-    max_accel = std::max(max_accel, std::abs(s.acceleration));
-    state.acceleration = s.acceleration;
-    state.jerk = s.jerk;
-    pieces_[size_t(count_++)] = {t, s.duration, state};
-    state = advance(state, s.duration);
-    t += s.duration;
-  }
-  finish(std::max(max_jump, std::abs(state.acceleration)), max_accel, t);
-}
+    : PiecewiseJerkProfile(distance, integrated(segments), phases) {}
 
 PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Piece> pieces, Phases phases)
     : distance_(distance), phases_(phases) {
@@ -50,10 +50,7 @@ PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Piec
     end_acceleration = p.entry.acceleration + p.duration * p.entry.jerk;
     end_time = p.start + p.duration;
   }
-  finish(std::max(max_jump, std::abs(end_acceleration)), max_accel, end_time);
-}
-
-void PiecewiseJerkProfile::finish(double max_jump, double max_accel, double end_time) {
+  max_jump = std::max(max_jump, std::abs(end_acceleration));
   has_steps_ = max_jump > kStepTolerance * max_accel;
   duration_ = end_time;
   require_in_range("travel time", duration_, kTravelTimeRange);

@@ -118,22 +118,21 @@ PeakRamps peak_ramps(double distance, const MotionLimits& l) {
 
 using Piece = PiecewiseJerkProfile::Piece;
 
-// The state a ramp from rest reaches when its first jerk phase and its hold end: each in closed
-// form from the ramp's own numbers.
-std::array<State, 2> ramp_corners(const Ramp& r) {
-  constexpr double kHalf = 0.5, kSixth = 1.0 / 6.0;
-  const double t = r.jerk_time, h = r.hold_time, a = r.peak;
-  const double v1 = kHalf * a * t;
-  const double p1 = kSixth * a * t * t;
-  return {State{p1, v1, a, 0.0}, State{p1 + h * (v1 + kHalf * a * h), v1 + a * h, a, 0.0}};
+// The states a ramp from rest reaches when its first jerk phase and its hold end, each advanced
+// from the one before (two short steps per ramp, independent of the other ramp).
+std::array<State, 2> ramp_corners(const Ramp& r, double jerk) {
+  State rise = advance({0.0, 0.0, 0.0, jerk}, r.jerk_time);
+  rise.acceleration = r.peak;
+  rise.jerk = 0.0;
+  return {rise, advance(rise, r.hold_time)};
 }
 
-// The seven pieces with their entry states in closed form: the accel ramp's from the start, the
-// decel ramp's mirrored from the end (each ramp is point-symmetric and covers v·T/2). No state is
-// integrated from the one before, so building a profile is a few short chains of arithmetic.
+// The seven pieces with their entry states: the accel ramp's from the start, the decel ramp's
+// mirrored from the end (each ramp is point-symmetric and covers v·T/2), the cruise's in closed
+// form. No state waits on the whole chain before it, so building a profile is a few short chains.
 std::array<Piece, 7> time_optimal_pieces(double distance, double v, double cruise, const Ramp& up,
                                          const Ramp& down, const MotionLimits& l) {
-  const std::array<State, 2> rise = ramp_corners(up), fall = ramp_corners(down);
+  const std::array<State, 2> rise = ramp_corners(up, l.jerk), fall = ramp_corners(down, l.decel_jerk);
   const double t1 = up.jerk_time, t2 = t1 + up.hold_time, t3 = up.time(), t4 = t3 + cruise;
   const double t5 = t4 + down.jerk_time, t6 = t5 + down.hold_time;
   const auto mirrored = [distance](const State& s, double jerk) {

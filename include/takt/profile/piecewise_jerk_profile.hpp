@@ -50,9 +50,6 @@ class PiecewiseJerkProfile {
   [[nodiscard]] State at(double t) const;
 
  private:
-  /// Records whether the acceleration jumps and the travel time, once the pieces are in place.
-  void finish(double max_jump, double max_accel, double end_time);
-
   double distance_ = 0.0;
   double duration_ = 0.0;
   Phases phases_;
