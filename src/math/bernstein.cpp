@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "takt/math/integer_power.hpp"
+
 namespace takt {
 namespace {
 
@@ -37,6 +39,11 @@ BernsteinPolynomial::BernsteinPolynomial(std::span<const double> coefficients)
   std::copy(coefficients.begin(), coefficients.end(), b_.begin());
 }
 
+std::span<const double> BernsteinPolynomial::binomials(int n) {
+  check_degree(n);
+  return {binomial_row(n).data(), size_t(n) + 1};
+}
+
 BernsteinPolynomial BernsteinPolynomial::constant(double c) {
   return BernsteinPolynomial(std::array{c});
 }
@@ -48,6 +55,20 @@ double BernsteinPolynomial::operator()(double w) const {
     for (int i = 0; i < level; ++i) work[size_t(i)] += w * (work[size_t(i) + 1] - work[size_t(i)]);
   }
   return work[0];
+}
+
+double BernsteinPolynomial::value_by_horner(double w) const {
+  const Row& c = binomial_row(degree_);
+  const auto n = size_t(degree_);
+  double sum = 0.0;
+  if (w <= 0.5) {
+    const double q = w / (1.0 - w);
+    for (size_t i = n + 1; i-- > 0;) sum = sum * q + b_[i] * c[i];
+    return sum * integer_power(1.0 - w, int(n));
+  }
+  const double q = (1.0 - w) / w;
+  for (size_t i = 0; i <= n; ++i) sum = sum * q + b_[i] * c[i];
+  return sum * integer_power(w, int(n));
 }
 
 // Two de Casteljau splits: keep the part right of lo, then of that the part left of hi.
@@ -138,36 +159,6 @@ BernsteinPolynomial operator*(const BernsteinPolynomial& a, const BernsteinPolyn
   return out;
 }
 
-BernsteinPolynomial composed(std::span<const double> power_coefficients, const BernsteinPolynomial& x) {
-  // Horner's rule in the scaled basis, where a product is a convolution and the constant c of degree
-  // m has coefficients c·C(m, i); unscaled once at the end.
-  const int n = x.degree_;
-  const int top = int(power_coefficients.size()) - 1;
-  check_degree(top * n);
-  const Row& cx = binomial_row(n);
-  Row sx;
-  for (int j = 0; j <= n; ++j) sx[size_t(j)] = x.b_[size_t(j)] * cx[size_t(j)];
-  Row r, next;
-  r[0] = power_coefficients[size_t(top)];
-  int degree = 0;
-  for (int k = top - 1; k >= 0; --k) {
-    std::fill_n(next.begin(), degree + n + 1, 0.0);
-    // The long operand innermost: contiguous, so that the loop vectorizes.
-    for (int j = 0; j <= n; ++j) {
-      for (int i = 0; i <= degree; ++i) next[size_t(i + j)] += r[size_t(i)] * sx[size_t(j)];
-    }
-    degree += n;
-    const Row& c = binomial_row(degree);
-    const double constant = power_coefficients[size_t(k)];
-    for (int i = 0; i <= degree; ++i) r[size_t(i)] = next[size_t(i)] + constant * c[size_t(i)];
-  }
-  BernsteinPolynomial out;
-  out.degree_ = degree;
-  const Row& c = binomial_row(degree);
-  for (int i = 0; i <= degree; ++i) out.b_[size_t(i)] = r[size_t(i)] / c[size_t(i)];
-  return out;
-}
-
 BernsteinPolynomial operator-(const BernsteinPolynomial& a, const BernsteinPolynomial& b) {
   const int degree = std::max(a.degree_, b.degree_);
   BernsteinPolynomial out = a.elevated(degree);
@@ -185,6 +176,63 @@ BernsteinPolynomial operator+(const BernsteinPolynomial& a, double c) {
 BernsteinPolynomial operator*(double s, const BernsteinPolynomial& a) {
   BernsteinPolynomial out = a;
   for (int k = 0; k <= a.degree_; ++k) out.b_[size_t(k)] *= s;
+  return out;
+}
+
+namespace {
+
+using Pair = double __attribute__((vector_size(16)));
+
+// Σ cᵢqⁱ (i = 0 … n, the array zero beyond n up to a multiple of 4) as four interleaved sums in q⁴,
+// held in two pairs: chains a quarter as long as Horner's.
+double four_way_sum(const double* c, int n, double q) {
+  const double q2 = q * q, q4 = q2 * q2;
+  const Pair step{q4, q4};
+  Pair low{0.0, 0.0}, high{0.0, 0.0};
+  for (int k = n / 4 * 4; k >= 0; k -= 4) {
+    low = low * step + Pair{c[k], c[k + 1]};
+    high = high * step + Pair{c[k + 2], c[k + 3]};
+  }
+  return (low[0] + q * low[1]) + q2 * (high[0] + q * high[1]);
+}
+
+}  // namespace
+
+BernsteinJet::BernsteinJet(const BernsteinPolynomial& p, int orders)
+    : degree_(p.degree()), orders_(std::clamp(orders, 1, kMaxOrders)), stride_(size_t(p.degree()) + 4) {
+  const int n = degree_;
+  ascending_.assign(size_t(orders_) * stride_, 0.0);
+  descending_.assign(size_t(orders_) * stride_, 0.0);
+  // Forward differences of the coefficients, order by order: Δᵏbᵢ scaled by its binomial.
+  std::vector<double> difference(p.coefficients().begin(), p.coefficients().end());
+  for (int order = 0; order < orders_ && order <= n; ++order) {
+    const int d = n - order;
+    const Row& c = binomial_row(d);
+    double* up = ascending_.data() + size_t(order) * stride_;
+    double* down = descending_.data() + size_t(order) * stride_;
+    for (int i = 0; i <= d; ++i) {
+      up[i] = difference[size_t(i)] * c[size_t(i)];
+      down[d - i] = difference[size_t(i)] * c[size_t(i)];
+    }
+    for (int i = 0; i < d; ++i) difference[size_t(i)] = difference[size_t(i) + 1] - difference[size_t(i)];
+  }
+}
+
+BernsteinJet::Values BernsteinJet::at(double w) const {
+  const int n = degree_;
+  const bool low = w <= 0.5;
+  const double base = low ? 1.0 - w : w;
+  const double q = low ? w / base : (1.0 - w) / base;
+  const double* c = low ? ascending_.data() : descending_.data();
+  // Order k is a sum of degree n − k, times base^(n−k) and n!/(n − k)!; orders beyond n vanish.
+  Values out{};
+  const int top = std::min(orders_ - 1, n);
+  double power = integer_power(base, n - top);
+  for (int k = top; k >= 0; --k, power *= base) {
+    double falling = 1.0;
+    for (int f = 0; f < k; ++f) falling *= double(n - f);
+    out[size_t(k)] = falling * four_way_sum(c + size_t(k) * stride_, n - k, q) * power;
+  }
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <random>
 
+#include "takt/math/integer_power.hpp"
 #include "takt/math/polynomial.hpp"
 
 namespace takt {
@@ -85,4 +86,40 @@ TEST(BernsteinPolynomial, RefusesDegreesBeyondItsCapacity) {
 }
 
 }  // namespace
+// The fast evaluations against de Casteljau's algorithm on the polynomial and its derivatives (an
+// independent, quadratic-cost evaluation), at degrees up to those of the compiled ramps' N₁₁, on both
+// sides of ½.
+TEST(BernsteinPolynomial, HornerAndJetEvaluationsAgreeWithDeCasteljau) {
+  std::mt19937_64 rng(7);
+  for (const int degree : {2, 3, 5, 12, 28, 44, 144}) {
+    const BernsteinPolynomial b = random_polynomial(rng, degree);
+    const BernsteinPolynomial slope_polynomial = b.derivative(),
+                              curvature_polynomial = slope_polynomial.derivative();
+    auto p = [&](double w) { return b(w); };
+    auto slope = [&](double w) { return slope_polynomial(w); };
+    auto curvature = [&](double w) { return curvature_polynomial(w); };
+    const BernsteinJet jet(b, 3);
+    const double scale = b.max_abs_coefficient();
+    for (double w = 0.0; w <= 1.0; w += 1.0 / 64.0) {
+      const BernsteinJet::Values v = jet.at(w);
+      SCOPED_TRACE("degree " + std::to_string(degree) + ", w " + std::to_string(w));
+      EXPECT_NEAR(b.value_by_horner(w), p(w), 1e-12 * scale);
+      EXPECT_NEAR(v[0], p(w), 1e-12 * scale);
+      EXPECT_NEAR(v[1], slope(w), 1e-11 * scale * degree);
+      EXPECT_NEAR(v[2], curvature(w), 1e-10 * scale * degree * degree);
+      EXPECT_EQ(v[3], 0.0);  // not prepared
+    }
+  }
+}
+
+TEST(IntegerPower, IsTheRepeatedProduct) {
+  for (const double x : {0.0, 0.37, 1.0, 1.9, -2.5}) {
+    double product = 1.0;
+    for (int n = 0; n <= 40; ++n) {
+      EXPECT_NEAR(integer_power(x, n), product, 1e-14 * std::abs(product)) << x << "^" << n;
+      product *= x;
+    }
+  }
+}
+
 }  // namespace takt

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <span>
+#include <vector>
 
 namespace takt {
 
@@ -12,8 +13,8 @@ namespace takt {
 /// coefficients with positive weights, so rounding stays relative to the coefficients' size.
 class BernsteinPolynomial {
  public:
-  /// Highest degree takt needs: the jerk condition of a compiled degree-15 ramp, 6·15 + 3·14 = 132.
-  static constexpr int kMaxDegree = 135;
+  /// Highest degree takt needs: N₁₁ of a compiled degree-15 ramp (docs/method.md §16), 11·15 − 21 = 144.
+  static constexpr int kMaxDegree = 144;
 
   /// The zero polynomial (degree 0).
   BernsteinPolynomial() { b_[0] = 0.0; }
@@ -28,11 +29,18 @@ class BernsteinPolynomial {
   /// The constant c (degree 0).
   static BernsteinPolynomial constant(double c);
 
+  /// C(n, 0) … C(n, n) for n ≤ kMaxDegree: exact up to n = 56, within a few ulps beyond.
+  static std::span<const double> binomials(int n);
+
   [[nodiscard]] int degree() const { return degree_; }
   [[nodiscard]] std::span<const double> coefficients() const { return {b_.data(), size_t(degree_) + 1}; }
 
   /// Value at w by de Casteljau's algorithm.
   [[nodiscard]] double operator()(double w) const;
+  /// Value at w ∈ [0, 1] in O(degree): Horner's rule in w/(1−w) below ½ (in (1−w)/w above), scaled
+  /// by (1−w)ⁿ (by wⁿ). Its terms are the Bernstein terms, so its rounding stays within
+  /// (2n + 2) unit roundoffs of max |bᵢ|, as de Casteljau's does, at a tenth of the cost at degree 28.
+  [[nodiscard]] double value_by_horner(double w) const;
   /// The same polynomial on [lo, hi] ⊂ [0, 1], as a polynomial in w ∈ [0, 1] (u = lo + (hi − lo)·w).
   [[nodiscard]] BernsteinPolynomial restricted(double lo, double hi) const;
   [[nodiscard]] BernsteinPolynomial derivative() const;
@@ -46,9 +54,6 @@ class BernsteinPolynomial {
   [[nodiscard]] double max_abs_coefficient() const;  ///< ≥ max |f| on [0, 1]
   [[nodiscard]] double min_coefficient() const;      ///< ≤ min f on [0, 1]
 
-  /// P(x(w)) for P given by its power-basis coefficients p₀, p₁, …: degree (size − 1)·x.degree().
-  friend BernsteinPolynomial composed(std::span<const double> power_coefficients,
-                                      const BernsteinPolynomial& x);
   friend BernsteinPolynomial operator*(const BernsteinPolynomial& a, const BernsteinPolynomial& b);
   friend BernsteinPolynomial operator-(const BernsteinPolynomial& a, const BernsteinPolynomial& b);
   friend BernsteinPolynomial operator+(const BernsteinPolynomial& a, double c);
@@ -61,6 +66,32 @@ class BernsteinPolynomial {
   // of a certificate cost what their degree needs, not the capacity.
   std::array<double, kMaxDegree + 1> b_;
   int degree_ = 0;
+};
+
+/// A Bernstein polynomial prepared for evaluating its value and first few derivatives at many points
+/// (docs/method.md §16). Each is a sum of binomial-scaled coefficients times powers of w/(1−w) below ½
+/// (of (1−w)/w above), scaled by (1−w)ⁿ (by wⁿ), summed as four interleaved sums in the fourth power:
+/// chains a quarter as long as Horner's. The terms are the Bernstein terms, so the rounding of each
+/// stays within (n + 4) unit roundoffs of its polynomial's largest coefficient.
+class BernsteinJet {
+ public:
+  static constexpr int kMaxOrders = 8;
+  /// The value, then the derivatives in order.
+  using Values = std::array<double, kMaxOrders>;
+
+  BernsteinJet() = default;
+  /// Prepares the value and the first `orders` − 1 derivatives (1 ≤ orders ≤ kMaxOrders); the
+  /// others, and those beyond the degree of `p`, evaluate to 0.
+  BernsteinJet(const BernsteinPolynomial& p, int orders);
+  [[nodiscard]] Values at(double w) const;
+
+ private:
+  int degree_ = 0;
+  int orders_ = 0;
+  size_t stride_ = 0;  // degree + 4: room for the sums' four-wide steps past the degree, kept zero
+  // Per order k, the binomial-scaled k-th forward differences of the coefficients (the derivative
+  // divided by n!/(n − k)!), in ascending order (for w ≤ ½) and descending.
+  std::vector<double> ascending_, descending_;
 };
 
 }  // namespace takt

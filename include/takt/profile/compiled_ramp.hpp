@@ -30,10 +30,10 @@ inline constexpr double kCompiledJerkShare = 1e-9;           ///< of the peak |j
 /// A Bezier ramp as piecewise polynomials in time (docs/method.md §16): the ramp time is cut into
 /// dyadic pieces, each a degree-9 Hermite interpolant of the exact position matching position,
 /// velocity, acceleration, jerk and snap at both of its ends (so the compiled motion is as smooth
-/// across pieces as the ramp itself). Each piece's error is certified, not sampled: its acceleration
-/// and jerk errors are Bernstein-bounded as polynomials in the curve parameter, its position and
-/// velocity errors follow from the acceleration bound by integration. Evaluation is a table lookup
-/// and four short polynomial evaluations: no solve for the curve parameter.
+/// across pieces as the ramp itself). Each piece's error is certified, not sampled: that of
+/// interpolating the exact data, by the interpolation's Peano kernel and the ramp's tenth to twelfth
+/// time derivatives, plus that of the fit's own rounding, by its end-data gaps. Evaluation is a
+/// table lookup and four short polynomial evaluations: no solve for the curve parameter.
 class CompiledRamp {
  public:
   static constexpr int kPieceDegree = 9;
