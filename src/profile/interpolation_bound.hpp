@@ -1,0 +1,315 @@
+#pragma once
+
+// The interpolation error of a compiled ramp's piece, bounded from the ramp's tenth to twelfth time
+// derivatives by the interpolation's Peano kernel (docs/method.md §16). Internal to the profile
+// module.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+
+#include "hermite_piece.hpp"
+#include "takt/math/bernstein.hpp"
+#include "takt/math/integer_power.hpp"
+
+namespace takt::detail {
+
+// The interpolation error of the exact data (docs/method.md §16). In local time x ∈ [0, 1] the error
+// of the degree-9 Hermite interpolant is e(x) = ∫ K(x, s)·f⁽¹⁰⁾(s) ds for its Peano kernel K. With
+// f⁽¹⁰⁾(s) = F₀ + F₁·(s − x₀) + R(s), the first two terms give exactly w(x)·(α + β·x), where
+// w = x⁵(x − 1)⁵/10! (the error of x¹⁰/10!; x¹¹'s is x⁵(x − 1)⁵(x + 5)), α = F₀ + F₁·(5/11 − x₀) and
+// β = F₁/11. The rest is at most sup|f⁽¹²⁾|/2 · ∫|K_j|·(s − x₀)² ≤ sup|f⁽¹²⁾|·(kSpread[j] + (x₀ −
+// ½)²·kPeano[j]). kPeano[j] = sup over x of ∫|K_j(x, s)| ds and kSpread[j] = sup over x of ∫|K_j(x, s)|·(s −
+// ½)² ds, both by quadrature and rounded up by 2 % (K_j: the kernel of the j-th derivative).
+inline constexpr std::array<double, kBoundedOrders> kPeano{2.75e-10, 1.143e-9, 1.098e-8, 9.59e-8};
+inline constexpr std::array<double, kBoundedOrders> kSpread{5.2e-12, 2.14e-11, 2.0e-10, 1.72e-9};
+// The error shapes on a grid: kShape[0][j][k] is w⁽ʲ⁾ and kShape[1][j][k] is (x·w)⁽ʲ⁾ at x = k/kGrid.
+// Between grid points |g| exceeds the larger end value by at most (1/kGrid)²/8 · sup|g″| (linear
+// interpolation's error), and kShapeCurvature[s][j] ≥ sup|w⁽ʲ⁺²⁾| (s = 0), sup|(x·w)⁽ʲ⁺²⁾| (s = 1),
+// from Bernstein coefficients in degree kElevated.
+inline constexpr int kShapeDegree = 11;
+inline constexpr int kGrid = 16;
+inline constexpr int kElevated = 40;
+using ShapeGrid = std::array<std::array<std::array<double, kGrid + 1>, kBoundedOrders>, 2>;
+using ShapeCurvature = std::array<std::array<double, kBoundedOrders>, 2>;
+using PowerCoefficients = std::array<double, kShapeDegree + 1>;
+
+// w = x⁵(x − 1)⁵/10! = Σ C(5, i)·(−1)^(5−i)·x^(5+i)/10!, and x·w.
+constexpr std::array<PowerCoefficients, 2> shape_polynomials() {
+  std::array<PowerCoefficients, 2> power{};
+  for (int i = 0; i <= 5; ++i) {
+    const double c = binomial(5, i) * ((5 - i) % 2 == 0 ? 1.0 : -1.0) / factorial(10);
+    power[0][size_t(5 + i)] = c;
+    power[1][size_t(6 + i)] = c;
+  }
+  return power;
+}
+
+constexpr PowerCoefficients derivative_of(const PowerCoefficients& c, int order) {
+  PowerCoefficients d{};
+  for (int i = 0; i + order <= kShapeDegree; ++i)
+    d[size_t(i)] = c[size_t(i + order)] * factorial(i + order) / factorial(i);
+  return d;
+}
+
+constexpr ShapeGrid shape_grid() {
+  ShapeGrid out{};
+  const auto power = shape_polynomials();
+  for (size_t s = 0; s < 2; ++s) {
+    for (int j = 0; j < kBoundedOrders; ++j) {
+      const PowerCoefficients d = derivative_of(power[s], j);
+      for (int k = 0; k <= kGrid; ++k) {
+        const double x = double(k) / kGrid;
+        double y = 0.0;
+        for (int i = kShapeDegree; i >= 0; --i) y = y * x + d[size_t(i)];
+        out[s][size_t(j)][size_t(k)] = y;
+      }
+    }
+  }
+  return out;
+}
+
+constexpr ShapeCurvature shape_curvature() {
+  ShapeCurvature out{};
+  const auto power = shape_polynomials();
+  for (size_t s = 0; s < 2; ++s) {
+    for (int j = 0; j < kBoundedOrders; ++j) {
+      const PowerCoefficients d = derivative_of(power[s], j + 2);
+      double bound = 0.0;
+      for (int i = 0; i <= kElevated; ++i) {
+        double b = 0.0;
+        for (int m = 0; m <= std::min(i, kShapeDegree); ++m)
+          b += binomial(i, m) / binomial(kElevated, m) * d[size_t(m)];
+        bound = std::max(bound, magnitude_of(b));
+      }
+      out[s][size_t(j)] = bound;
+    }
+  }
+  return out;
+}
+
+inline constexpr ShapeGrid kShape = shape_grid();
+inline constexpr std::array<double, BernsteinJet::kMaxOrders> kInverseFactorials = [] {
+  std::array<double, BernsteinJet::kMaxOrders> out{};
+  for (int k = 0; k < BernsteinJet::kMaxOrders; ++k) out[size_t(k)] = 1.0 / factorial(k);
+  return out;
+}();
+inline constexpr ShapeCurvature kShapeCurvature = shape_curvature();
+
+// p⁽ᵏ⁾ = dᵏ⁻¹v/dtᵏ⁻¹ = N_{k−1}/t′^(2k−3): the recursion runs to N₁₁, for p⁽¹²⁾.
+inline constexpr int kLastNumerator = 11;
+/// A polynomial Σ sᵢ·wⁱ(1 − w)ⁿ⁻ⁱ on [0, 1]: the Bernstein form with its binomials folded into the
+/// coefficients (sᵢ = bᵢ·C(n, i)), where a product is a convolution and the derivative is
+/// Σ ((i + 1)·sᵢ₊₁ − (n − i)·sᵢ)·wⁱ(1 − w)ⁿ⁻¹⁻ⁱ: the once-per-ramp recursion to N₁₁, in `Real`.
+template <class Real>
+class ScaledPolynomial {
+ public:
+  explicit ScaledPolynomial(const BernsteinPolynomial& p) : degree_(p.degree()) {
+    const auto c = BernsteinPolynomial::binomials(degree_);
+    for (size_t i = 0; i <= size_t(degree_); ++i) s_[i] = Real(p.coefficients()[i]) * Real(c[i]);
+  }
+  [[nodiscard]] int degree() const { return degree_; }
+  [[nodiscard]] ScaledPolynomial derivative() const {
+    ScaledPolynomial d(degree_ - 1);
+    const auto n = size_t(degree_);
+    for (size_t i = 0; i < n; ++i) d.s_[i] = Real(i + 1) * s_[i + 1] - Real(n - i) * s_[i];
+    return d;
+  }
+  friend ScaledPolynomial operator*(const ScaledPolynomial& a, const ScaledPolynomial& b) {
+    ScaledPolynomial p(a.degree_ + b.degree_);
+    for (size_t i = 0; i <= size_t(a.degree_); ++i) {
+      for (size_t j = 0; j <= size_t(b.degree_); ++j) p.s_[i + j] += a.s_[i] * b.s_[j];
+    }
+    return p;
+  }
+  /// a − f·b, of the same degree.
+  [[nodiscard]] ScaledPolynomial minus(double f, const ScaledPolynomial& b) const {
+    ScaledPolynomial out = *this;
+    for (size_t i = 0; i <= size_t(degree_); ++i) out.s_[i] -= Real(f) * b.s_[i];
+    return out;
+  }
+  /// Largest |bᵢ|.
+  [[nodiscard]] double max_abs() const {
+    const auto c = BernsteinPolynomial::binomials(degree_);
+    double m = 0.0;
+    for (size_t i = 0; i <= size_t(degree_); ++i) m = std::max(m, double(std::abs(s_[i])) / c[i]);
+    return m;
+  }
+  /// As an ordinary Bernstein polynomial in double.
+  [[nodiscard]] BernsteinPolynomial unscaled() const {
+    const auto c = BernsteinPolynomial::binomials(degree_);
+    std::array<double, BernsteinPolynomial::kMaxDegree + 1> b;
+    for (size_t i = 0; i <= size_t(degree_); ++i) b[i] = double(s_[i] / Real(c[i]));
+    return BernsteinPolynomial({b.data(), size_t(degree_) + 1});
+  }
+
+ private:
+  explicit ScaledPolynomial(int degree) : degree_(degree) { std::fill_n(s_.begin(), degree + 1, Real(0)); }
+  std::array<Real, BernsteinPolynomial::kMaxDegree + 1> s_;
+  int degree_ = 0;
+};
+
+// The recursion's rounding, amplified by every derivative, decides high-degree ramps' short pieces:
+// from this ramp degree on it runs in long double.
+inline constexpr int kExtendedPrecisionDegree = 9;
+
+/// N₉ and N₁₁ of a ramp, with bounds on their coefficients' rounding.
+struct HighNumerators {
+  BernsteinPolynomial tenth, twelfth;
+  double tenth_error = 0.0, twelfth_error = 0.0;
+};
+
+template <class Real>
+HighNumerators high_numerators(const BernsteinPolynomial& time_slope,
+                               const BernsteinPolynomial& velocity_slope) {
+  const BernsteinPolynomial curvature = time_slope.derivative();
+  const double t1 = time_slope.max_abs_coefficient(), t2 = curvature.max_abs_coefficient();
+  const double unit = double(std::numeric_limits<Real>::epsilon());
+  const ScaledPolynomial<Real> t_slope(time_slope), t_curvature(curvature);
+  ScaledPolynomial<Real> n(velocity_slope);
+  HighNumerators out;
+  double error = 0.0;  // ≥ |computed − exact| for every (unscaled) coefficient of N_k
+  for (int k = 1; k < kLastNumerator; ++k) {
+    if (k == kLastNumerator - 2) {
+      out.tenth = n.unscaled();
+      out.tenth_error = error + 4.0 * kEpsilon * out.tenth.max_abs_coefficient();  // and its conversion
+    }
+    const ScaledPolynomial<Real> slope = n.derivative();
+    const double weight = 2.0 * k - 1.0;
+    const ScaledPolynomial<Real> next = (slope * t_slope).minus(weight, n * t_curvature);
+    const double size = slope.max_abs() * t1 + weight * n.max_abs() * t2;
+    error = (2.0 * n.degree() * t1 + weight * t2) * error +
+            kRoundingPerOperation * unit * double(next.degree() + 2) * size;
+    n = next;
+  }
+  out.twelfth = n.unscaled();
+  out.twelfth_error = error + 4.0 * kEpsilon * out.twelfth.max_abs_coefficient();
+  return out;
+}
+/// The interpolation error of a piece from the ramp's high derivatives (docs/method.md §16). With
+/// D = (1/t′)·d/du, dᵏv/dtᵏ = N_k/t′^(2k−1), where N₁ = v′ and N_{k+1} = N_k′·t′ − (2k−1)·N_k·t″, so
+/// p⁽¹⁰⁾ = N₉/t′¹⁷, p⁽¹¹⁾ = N₁₀/t′¹⁹ and p⁽¹²⁾ = N₁₁/t′²¹. N₉ … N₁₁ are built once per ramp; at a piece's
+/// middle N₉, N₉′, N₉″ and t′, t″, t‴ come from fast evaluations, N₁₀ and N₁₁ from them. Over the
+/// piece, |N₁₁| is bounded by its value at the middle and its largest slope over the ramp, and t′ from
+/// below by its Taylor expansion.
+class InterpolationBound {
+  // N₉ and t′ are needed with their first derivatives only. N₁₁ is bounded by its Taylor expansion
+  // about a piece's middle, whose last term is bounded over the whole ramp: N₁₁ grows fast with each
+  // derivative, so the expansion takes seven of them before that term.
+  static constexpr int kValueAndSlope = 2;
+  static constexpr int kTwelfthOrders = BernsteinJet::kMaxOrders;
+
+ public:
+  InterpolationBound() = default;
+  InterpolationBound(const BernsteinPolynomial& time_slope, const BernsteinPolynomial& velocity_slope,
+                     double min_time_slope)
+      : slope_(time_slope, kValueAndSlope), min_slope_(min_time_slope) {
+    const BernsteinPolynomial curvature = time_slope.derivative();
+    const double t1 = time_slope.max_abs_coefficient(), t2 = curvature.max_abs_coefficient();
+    const HighNumerators high = time_slope.degree() + 1 >= kExtendedPrecisionDegree
+                                    ? high_numerators<long double>(time_slope, velocity_slope)
+                                    : high_numerators<double>(time_slope, velocity_slope);
+    tenth_ = BernsteinJet(high.tenth, kValueAndSlope);
+    tenth_error_ = jet_errors(high.tenth, high.tenth_error, kValueAndSlope).first;
+    twelfth_ = BernsteinJet(high.twelfth, kTwelfthOrders);
+    const auto [errors, top] = jet_errors(high.twelfth, high.twelfth_error, kTwelfthOrders);
+    twelfth_error_ = errors;
+    twelfth_top_ = top / factorial(kTwelfthOrders);
+    const double slope_evaluation = rounding(double(time_slope.degree() + 4));
+    slope_quadratic_ = (1.0 + slope_evaluation) * curvature.derivative().max_abs_coefficient() / 2.0;
+    slope_rounding_ = slope_evaluation * (t1 + t2);
+  }
+
+  /// ≤ min t′ within r of the parameter where t′ and its derivatives are `t`, and at least the ramp's min t′.
+  [[nodiscard]] double slope_floor(double r, const BernsteinJet::Values& t) const {
+    return std::max(min_slope_, t[0] - r * (std::abs(t[1]) + r * slope_quadratic_) - slope_rounding_);
+  }
+
+  /// Bounds on the interpolation error of the piece over parameters [lo, hi], of duration h, whose
+  /// middle parameter lies at local time x0 ∈ [0, 1].
+  struct PieceBound {
+    RampErrorBound bound;
+    /// The exact-data terms alone (w·(α + β·x)), which shrink like h^(10−j) as the piece does: what
+    /// decides how many halvings a failing piece needs.
+    std::array<double, kBoundedOrders> leading{};
+  };
+  [[nodiscard]] PieceBound on_piece(double lo, double hi, double h, double x0) const {
+    const double r = 0.5 * (hi - lo), m = 0.5 * (lo + hi);
+    const BernsteinJet::Values n = tenth_.at(m), t = slope_.at(m);
+    const double floor = slope_floor(r, t);
+    // N₁₀ and N₁₁ at the middle, and what the rounding of N₉'s coefficients and values leaves in them.
+    const double t_1 = t[0], t_2 = t[1];
+    const double n10 = n[1] * t_1 - 17.0 * n[0] * t_2;
+    const double e0 = tenth_error_[0], e1 = tenth_error_[1];
+    const double e10 = e1 * std::abs(t_1) + 17.0 * e0 * std::abs(t_2) +
+                       rounding(4.0) * (std::abs(n[1] * t_1) + 17.0 * std::abs(n[0] * t_2));
+    // |N₁₁| over the piece: its Taylor expansion about the middle, the cubic term over the ramp.
+    const BernsteinJet::Values n11 = twelfth_.at(m);
+    double n11_bound = twelfth_top_;
+    for (size_t k = size_t(kTwelfthOrders); k-- > 0;)
+      n11_bound = (std::abs(n11[k]) + twelfth_error_[k]) * kInverseFactorials[k] + r * n11_bound;
+    // In local-time units: F₀ = h¹⁰·p⁽¹⁰⁾, F₁ = h¹¹·p⁽¹¹⁾ at the middle, F₂ ≥ h¹²·|p⁽¹²⁾| over the piece.
+    const double h2 = h * h, h4 = h2 * h2, h10 = h4 * h4 * h2;
+    const double per_t17 = 1.0 / integer_power(t_1, 17), per_t19 = per_t17 / (t_1 * t_1);
+    const double f0 = h10 * n[0] * per_t17, f1 = h10 * h * n10 * per_t19;
+    constexpr double kPowerRounding = 48.0;  // the powers' and quotients' roundings, generously
+    const double f0_error = h10 * (e0 + rounding(kPowerRounding) * std::abs(n[0])) * per_t17;
+    const double f1_error = h10 * h * (e10 + rounding(kPowerRounding) * std::abs(n10)) * per_t19;
+    const double f2 = (1.0 + rounding(kPowerRounding)) * h10 * h2 * n11_bound / integer_power(floor, 21);
+    const double alpha = f0 + f1 * (5.0 / 11.0 - x0), beta = f1 / 11.0;
+    const double alpha_error = f0_error + f1_error * std::abs(5.0 / 11.0 - x0), beta_error = f1_error / 11.0;
+    const double off_middle = (x0 - 0.5) * (x0 - 0.5);
+    PieceBound out;
+    std::array<double, kBoundedOrders> e{};
+    double per_h = 1.0;
+    const double inverse_h = 1.0 / h;
+    for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
+      double shape = 0.0;
+      for (size_t k = 0; k <= size_t(kGrid); ++k)
+        shape = std::max(shape, std::abs(alpha * kShape[0][j][k] + beta * kShape[1][j][k]));
+      constexpr double kBetweenGridPoints = 1.0 / (8.0 * kGrid * kGrid);
+      shape += kBetweenGridPoints *
+               (std::abs(alpha) * kShapeCurvature[0][j] + std::abs(beta) * kShapeCurvature[1][j]);
+      // The shapes' sups: kPeano[j] for w⁽ʲ⁾, and at most kPeano[j] + j·kPeano[j − 1] for (x·w)⁽ʲ⁾.
+      const double b_size = kPeano[j] + (j > 0 ? double(j) * kPeano[j - 1] : 0.0);
+      const double rest = f2 * (kSpread[j] + off_middle * kPeano[j]);
+      out.leading[j] = shape * per_h;
+      e[j] =
+          ((1.0 + rounding(double(kGrid))) * shape + alpha_error * kPeano[j] + beta_error * b_size + rest) *
+          per_h;
+      per_h *= inverse_h;
+    }
+    out.bound = {e[0], e[1], e[2], e[3]};
+    return out;
+  }
+
+ private:
+  // For a polynomial whose coefficients are within `error` of the exact ones: bounds on the rounding
+  // of a jet's first `orders` values wherever they are evaluated, and a bound on the exact
+  // polynomial's next derivative over the whole ramp. A derivative's coefficient error is at most
+  // 2n times its polynomial's.
+  static std::pair<BernsteinJet::Values, double> jet_errors(const BernsteinPolynomial& n, double error,
+                                                            int orders) {
+    const double evaluation = rounding(double(n.degree() + 4));
+    const double spread = 2.0 * n.degree();
+    BernsteinJet::Values errors{};
+    BernsteinPolynomial derivative = n;
+    for (size_t k = 0; k < size_t(orders); ++k, error *= spread) {
+      errors[k] = error + evaluation * derivative.max_abs_coefficient();
+      derivative = derivative.derivative();
+    }
+    return {errors, derivative.max_abs_coefficient() + error};
+  }
+
+  BernsteinJet tenth_, twelfth_, slope_;
+  BernsteinJet::Values tenth_error_{}, twelfth_error_{};
+  double twelfth_top_ = 0.0;  // ≥ max |N₁₁⁽ᵏ⁾|/k! over the ramp, k = kTwelfthOrders
+  double min_slope_ = 0.0;
+  double slope_quadratic_ = 0.0;  // max |t‴|/2 over the ramp
+  double slope_rounding_ = 0.0;
+};
+
+}  // namespace takt::detail
