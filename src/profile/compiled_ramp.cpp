@@ -163,8 +163,6 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
     }
   }
   if (depth == kMaxDepth) return false;
-  // The bound shrinks at least like h⁷ (the jerk's order): a large excess skips the levels in
-  // between, each skipped level one attempt saved.
   const int levels =
       std::clamp(halvings_needed(piece_bound), 1, std::min(kMaxSkippedLevels, kMaxDepth - depth));
   const int parts = 1 << levels;

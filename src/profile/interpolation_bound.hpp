@@ -101,6 +101,7 @@ inline constexpr ShapeCurvature kShapeCurvature = shape_curvature();
 
 // p⁽ᵏ⁾ = dᵏ⁻¹v/dtᵏ⁻¹ = N_{k−1}/t′^(2k−3): the recursion runs to N₁₁, for p⁽¹²⁾.
 inline constexpr int kLastNumerator = 11;
+
 /// A polynomial Σ sᵢ·wⁱ(1 − w)ⁿ⁻ⁱ on [0, 1]: the Bernstein form with its binomials folded into the
 /// coefficients (sᵢ = bᵢ·C(n, i)), where a product is a convolution and the derivative is
 /// Σ ((i + 1)·sᵢ₊₁ − (n − i)·sᵢ)·wⁱ(1 − w)ⁿ⁻¹⁻ⁱ: the once-per-ramp recursion to N₁₁, in `Real`.
@@ -189,12 +190,13 @@ HighNumerators high_numerators(const BernsteinPolynomial& time_slope,
   out.twelfth_error = error + 4.0 * kEpsilon * out.twelfth.max_abs_coefficient();
   return out;
 }
+
 /// The interpolation error of a piece from the ramp's high derivatives (docs/method.md §16). With
 /// D = (1/t′)·d/du, dᵏv/dtᵏ = N_k/t′^(2k−1), where N₁ = v′ and N_{k+1} = N_k′·t′ − (2k−1)·N_k·t″, so
-/// p⁽¹⁰⁾ = N₉/t′¹⁷, p⁽¹¹⁾ = N₁₀/t′¹⁹ and p⁽¹²⁾ = N₁₁/t′²¹. N₉ … N₁₁ are built once per ramp; at a piece's
-/// middle N₉, N₉′, N₉″ and t′, t″, t‴ come from fast evaluations, N₁₀ and N₁₁ from them. Over the
-/// piece, |N₁₁| is bounded by its value at the middle and its largest slope over the ramp, and t′ from
-/// below by its Taylor expansion.
+/// p⁽¹⁰⁾ = N₉/t′¹⁷, p⁽¹¹⁾ = N₁₀/t′¹⁹ and p⁽¹²⁾ = N₁₁/t′²¹. N₉ and N₁₁ are built once per ramp. At a
+/// piece's middle N₉, N₉′, t′ and t″ come from fast evaluations, and N₁₀ = N₉′t′ − 17·N₉t″ from them.
+/// Over the piece, |N₁₁| is bounded by its Taylor expansion about the middle and t′ from below by its
+/// own, each last term bounded over the whole ramp.
 class InterpolationBound {
   // N₉ and t′ are needed with their first derivatives only. N₁₁ is bounded by its Taylor expansion
   // about a piece's middle, whose last term is bounded over the whole ramp: N₁₁ grows fast with each
@@ -246,7 +248,7 @@ class InterpolationBound {
     const double e0 = tenth_error_[0], e1 = tenth_error_[1];
     const double e10 = e1 * std::abs(t_1) + 17.0 * e0 * std::abs(t_2) +
                        rounding(4.0) * (std::abs(n[1] * t_1) + 17.0 * std::abs(n[0] * t_2));
-    // |N₁₁| over the piece: its Taylor expansion about the middle, the cubic term over the ramp.
+    // |N₁₁| over the piece: its Taylor expansion about the middle, the last term over the ramp.
     const BernsteinJet::Values n11 = twelfth_.at(m);
     double n11_bound = twelfth_top_;
     for (size_t k = size_t(kTwelfthOrders); k-- > 0;)

@@ -39,7 +39,7 @@ class BernsteinPolynomial {
   [[nodiscard]] double operator()(double w) const;
   /// Value at w ∈ [0, 1] in O(degree): Horner's rule in w/(1−w) below ½ (in (1−w)/w above), scaled
   /// by (1−w)ⁿ (by wⁿ). Its terms are the Bernstein terms, so its rounding stays within
-  /// (2n + 2) unit roundoffs of max |bᵢ|, as de Casteljau's does, at a tenth of the cost at degree 28.
+  /// (2n + 2) unit roundoffs of max |bᵢ|, as de Casteljau's does, in O(n) where de Casteljau's is O(n²).
   [[nodiscard]] double value_by_horner(double w) const;
   /// The same polynomial on [lo, hi] ⊂ [0, 1], as a polynomial in w ∈ [0, 1] (u = lo + (hi − lo)·w).
   [[nodiscard]] BernsteinPolynomial restricted(double lo, double hi) const;
