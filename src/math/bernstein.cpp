@@ -60,15 +60,20 @@ double BernsteinPolynomial::operator()(double w) const {
 double BernsteinPolynomial::value_by_horner(double w) const {
   const Row& c = binomial_row(degree_);
   const auto n = size_t(degree_);
-  double sum = 0.0;
-  if (w <= 0.5) {
-    const double q = w / (1.0 - w);
-    for (size_t i = n + 1; i-- > 0;) sum = sum * q + b_[i] * c[i];
-    return sum * integer_power(1.0 - w, int(n));
-  }
-  const double q = (1.0 - w) / w;
-  for (size_t i = 0; i <= n; ++i) sum = sum * q + b_[i] * c[i];
-  return sum * integer_power(w, int(n));
+  const bool low = w <= 0.5;
+  const double base = low ? 1.0 - w : w;
+  const double q = low ? w / base : (1.0 - w) / base;
+  // Σ sₖqᵏ with sₖ the binomial-scaled coefficient of qᵏ, as its even and odd halves in q²: two
+  // chains half as long as one.
+  auto scaled = [&](size_t k) {
+    const size_t i = low ? k : n - k;
+    return b_[i] * c[i];
+  };
+  const double q2 = q * q;
+  double even = 0.0, odd = 0.0;
+  for (size_t k = n - n % 2 + 2; k >= 2; k -= 2) even = even * q2 + scaled(k - 2);
+  for (size_t k = n + 1 - (n + 1) % 2 + 1; k >= 3; k -= 2) odd = odd * q2 + scaled(k - 2);
+  return (even + q * odd) * integer_power(base, int(n));
 }
 
 // Two de Casteljau splits: keep the part right of lo, then of that the part left of hi.

@@ -89,8 +89,9 @@ class CompiledRamp::Builder {
   /// its terms shrinking with h at their orders: the piece skips the levels in between, each one
   /// attempt saved.
   [[nodiscard]] int halvings_needed(const InterpolationBound::PieceBound& piece) const;
-  /// The largest share of its tolerance that a bound takes: above 1 the piece fails.
-  [[nodiscard]] double excess(const RampErrorBound& e) const;
+  /// Whether every part of a bound is within its tolerance (NaN, a piece too short for its numbers,
+  /// is not).
+  [[nodiscard]] bool within(const RampErrorBound& e) const;
   /// Adds the pieces of [a, b] at `depth`; false when the ramp needs too many.
   bool add(const End& a, const End& b, int depth);
   /// The compiled ramp, from the pieces (which it takes).
@@ -138,14 +139,15 @@ CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) c
 }
 
 // A piece is fitted only once the interpolation error of the exact data, which needs no fit, is
-// within the tolerances; the fit's own rounding is added after.
+// within the tolerances; the fit's own rounding is added after. The bound on |N₁₁| is made only for
+// a piece that the rest of the bound passes.
 bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
   const double h = b.time - a.time;
   const double x0 = (time_.value_by_horner(0.5 * (a.u + b.u)) - a.time) / h;
   const InterpolationBound::PieceBound piece_bound = interpolation_.on_piece(a.u, b.u, h, x0);
-  const RampErrorBound& interpolation = piece_bound.bound;
-  const double over = excess(interpolation);
-  if (over <= 1.0) {
+  RampErrorBound interpolation = piece_bound.with_twelfth(0.0);
+  if (within(interpolation)) interpolation = piece_bound.with_twelfth(interpolation_.twelfth_bound(a.u, b.u));
+  if (within(interpolation)) {
     std::array<double, SlopePair::kCapacity> tw, vw;
     const auto n = size_t(slopes_.degree()) + 1;
     slopes_.restricted(a.u, b.u, {tw.data(), n}, {vw.data(), n});
@@ -224,11 +226,9 @@ int CompiledRamp::Builder::halvings_needed(const InterpolationBound::PieceBound&
   return std::min(int(halvings), kMaxSkippedLevels);
 }
 
-double CompiledRamp::Builder::excess(const RampErrorBound& e) const {
-  const double over = std::max({e.position / tolerance_.position, e.velocity / tolerance_.velocity,
-                                e.acceleration / tolerance_.acceleration, e.jerk / tolerance_.jerk});
-  // NaN (a piece too short for its numbers) counts as failing.
-  return over == over ? over : std::numeric_limits<double>::infinity();
+bool CompiledRamp::Builder::within(const RampErrorBound& e) const {
+  return e.position <= tolerance_.position && e.velocity <= tolerance_.velocity &&
+         e.acceleration <= tolerance_.acceleration && e.jerk <= tolerance_.jerk;
 }
 
 // The piece's error is that of the exact data's interpolant (the Peano bounds) plus that of the
@@ -276,7 +276,7 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(const PieceFit& p
       interpolation.velocity + gaps[1] + evaluation * sum_abs(piece.velocity),
       interpolation.acceleration + gaps[2] + evaluation * sum_abs(piece.acceleration),
       interpolation.jerk + gaps[3] + evaluation * sum_abs(piece.jerk)};
-  if (!(excess(e) <= 1.0)) return std::nullopt;
+  if (!within(e)) return std::nullopt;
   return e;
 }
 

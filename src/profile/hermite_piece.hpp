@@ -20,6 +20,9 @@ inline constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 // Rounding allowances are this many unit roundoffs per operation in the longest chain involved:
 // generous against the worst case of the standard bounds, negligible against the tolerances.
 inline constexpr double kRoundingPerOperation = 8.0;
+// Two doubles side by side (SSE2 on x86-64, NEON on AArch64).
+using Lanes = double __attribute__((vector_size(16)));
+
 inline double rounding(double operations) {
   return kRoundingPerOperation * kEpsilon * operations;
 }

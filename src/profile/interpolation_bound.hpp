@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 #include "hermite_piece.hpp"
@@ -104,11 +105,12 @@ inline constexpr int kLastNumerator = 11;
 
 /// A polynomial Σ sᵢ·wⁱ(1 − w)ⁿ⁻ⁱ on [0, 1]: the Bernstein form with its binomials folded into the
 /// coefficients (sᵢ = bᵢ·C(n, i)), where a product is a convolution and the derivative is
-/// Σ ((i + 1)·sᵢ₊₁ − (n − i)·sᵢ)·wⁱ(1 − w)ⁿ⁻¹⁻ⁱ: the once-per-ramp recursion to N₁₁, in `Real`.
-template <class Real>
+/// Σ ((i + 1)·sᵢ₊₁ − (n − i)·sᵢ)·wⁱ(1 − w)ⁿ⁻¹⁻ⁱ: the once-per-ramp recursion to N₁₁, in `Real`, up to
+/// degree `Capacity` (which sets what each copy costs).
+template <class Real, int Capacity>
 class ScaledPolynomial {
  public:
-  explicit ScaledPolynomial(const BernsteinPolynomial& p) : degree_(p.degree()) {
+  explicit ScaledPolynomial(const BernsteinPolynomial& p) : degree_(fitting(p.degree())) {
     const auto c = BernsteinPolynomial::binomials(degree_);
     for (size_t i = 0; i <= size_t(degree_); ++i) s_[i] = Real(p.coefficients()[i]) * Real(c[i]);
   }
@@ -121,8 +123,12 @@ class ScaledPolynomial {
   }
   friend ScaledPolynomial operator*(const ScaledPolynomial& a, const ScaledPolynomial& b) {
     ScaledPolynomial p(a.degree_ + b.degree_);
-    for (size_t i = 0; i <= size_t(a.degree_); ++i) {
-      for (size_t j = 0; j <= size_t(b.degree_); ++j) p.s_[i + j] += a.s_[i] * b.s_[j];
+    // The longer operand innermost: contiguous, so that the loop vectorizes.
+    const ScaledPolynomial& outer = a.degree_ < b.degree_ ? a : b;
+    const ScaledPolynomial& inner = a.degree_ < b.degree_ ? b : a;
+    for (size_t i = 0; i <= size_t(outer.degree_); ++i) {
+      const Real factor = outer.s_[i];
+      for (size_t j = 0; j <= size_t(inner.degree_); ++j) p.s_[i + j] += factor * inner.s_[j];
     }
     return p;
   }
@@ -148,14 +154,21 @@ class ScaledPolynomial {
   }
 
  private:
-  explicit ScaledPolynomial(int degree) : degree_(degree) { std::fill_n(s_.begin(), degree + 1, Real(0)); }
-  std::array<Real, BernsteinPolynomial::kMaxDegree + 1> s_;
+  static int fitting(int degree) {
+    if (degree > Capacity) throw std::length_error("scaled polynomial degree too high");
+    return degree;
+  }
+  explicit ScaledPolynomial(int degree) : degree_(fitting(degree)) {
+    std::fill_n(s_.begin(), degree + 1, Real(0));
+  }
+  std::array<Real, Capacity + 1> s_;
   int degree_ = 0;
 };
 
 // The recursion's rounding, amplified by every derivative, decides high-degree ramps' short pieces:
-// from this ramp degree on it runs in long double.
+// from this ramp degree on it runs in long double. Below it N₁₁ has degree at most 11·7 − 21 = 56.
 inline constexpr int kExtendedPrecisionDegree = 9;
+inline constexpr int kLowDegreeCapacity = 11 * (kExtendedPrecisionDegree - 2) - 21;
 
 /// N₉ and N₁₁ of a ramp, with bounds on their coefficients' rounding.
 struct HighNumerators {
@@ -163,14 +176,15 @@ struct HighNumerators {
   double tenth_error = 0.0, twelfth_error = 0.0;
 };
 
-template <class Real>
+template <class Real, int Capacity>
 HighNumerators high_numerators(const BernsteinPolynomial& time_slope,
                                const BernsteinPolynomial& velocity_slope) {
   const BernsteinPolynomial curvature = time_slope.derivative();
   const double t1 = time_slope.max_abs_coefficient(), t2 = curvature.max_abs_coefficient();
   const double unit = double(std::numeric_limits<Real>::epsilon());
-  const ScaledPolynomial<Real> t_slope(time_slope), t_curvature(curvature);
-  ScaledPolynomial<Real> n(velocity_slope);
+  using Scaled = ScaledPolynomial<Real, Capacity>;
+  const Scaled t_slope(time_slope), t_curvature(curvature);
+  Scaled n(velocity_slope);
   HighNumerators out;
   double error = 0.0;  // ≥ |computed − exact| for every (unscaled) coefficient of N_k
   for (int k = 1; k < kLastNumerator; ++k) {
@@ -178,9 +192,9 @@ HighNumerators high_numerators(const BernsteinPolynomial& time_slope,
       out.tenth = n.unscaled();
       out.tenth_error = error + 4.0 * kEpsilon * out.tenth.max_abs_coefficient();  // and its conversion
     }
-    const ScaledPolynomial<Real> slope = n.derivative();
+    const Scaled slope = n.derivative();
     const double weight = 2.0 * k - 1.0;
-    const ScaledPolynomial<Real> next = (slope * t_slope).minus(weight, n * t_curvature);
+    const Scaled next = (slope * t_slope).minus(weight, n * t_curvature);
     const double size = slope.max_abs() * t1 + weight * n.max_abs() * t2;
     error = (2.0 * n.degree() * t1 + weight * t2) * error +
             kRoundingPerOperation * unit * double(next.degree() + 2) * size;
@@ -211,9 +225,10 @@ class InterpolationBound {
       : slope_(time_slope, kValueAndSlope), min_slope_(min_time_slope) {
     const BernsteinPolynomial curvature = time_slope.derivative();
     const double t1 = time_slope.max_abs_coefficient(), t2 = curvature.max_abs_coefficient();
-    const HighNumerators high = time_slope.degree() + 1 >= kExtendedPrecisionDegree
-                                    ? high_numerators<long double>(time_slope, velocity_slope)
-                                    : high_numerators<double>(time_slope, velocity_slope);
+    const HighNumerators high =
+        time_slope.degree() + 1 >= kExtendedPrecisionDegree
+            ? high_numerators<long double, BernsteinPolynomial::kMaxDegree>(time_slope, velocity_slope)
+            : high_numerators<double, kLowDegreeCapacity>(time_slope, velocity_slope);
     tenth_ = BernsteinJet(high.tenth, kValueAndSlope);
     tenth_error_ = jet_errors(high.tenth, high.tenth_error, kValueAndSlope).first;
     twelfth_ = BernsteinJet(high.twelfth, kTwelfthOrders);
@@ -231,41 +246,43 @@ class InterpolationBound {
   }
 
   /// Bounds on the interpolation error of the piece over parameters [lo, hi], of duration h, whose
-  /// middle parameter lies at local time x0 ∈ [0, 1].
+  /// middle parameter lies at local time x0 ∈ [0, 1]: fixed terms plus terms proportional to a bound
+  /// on |N₁₁| over the piece, which twelfth_bound() gives and which costs the most, so that a piece
+  /// the fixed terms already fail needs none.
   struct PieceBound {
-    RampErrorBound bound;
+    std::array<double, kBoundedOrders> fixed{}, per_twelfth{};
     /// The exact-data terms alone (w·(α + β·x)), which shrink like h^(10−j) as the piece does: what
     /// decides how many halvings a failing piece needs.
     std::array<double, kBoundedOrders> leading{};
+
+    [[nodiscard]] RampErrorBound with_twelfth(double twelfth) const {
+      return {fixed[0] + per_twelfth[0] * twelfth, fixed[1] + per_twelfth[1] * twelfth,
+              fixed[2] + per_twelfth[2] * twelfth, fixed[3] + per_twelfth[3] * twelfth};
+    }
   };
   [[nodiscard]] PieceBound on_piece(double lo, double hi, double h, double x0) const {
     const double r = 0.5 * (hi - lo), m = 0.5 * (lo + hi);
     const BernsteinJet::Values n = tenth_.at(m), t = slope_.at(m);
     const double floor = slope_floor(r, t);
-    // N₁₀ and N₁₁ at the middle, and what the rounding of N₉'s coefficients and values leaves in them.
+    // N₁₀ at the middle, and what the rounding of N₉'s coefficients and values leaves in it.
     const double t_1 = t[0], t_2 = t[1];
     const double n10 = n[1] * t_1 - 17.0 * n[0] * t_2;
     const double e0 = tenth_error_[0], e1 = tenth_error_[1];
     const double e10 = e1 * std::abs(t_1) + 17.0 * e0 * std::abs(t_2) +
                        rounding(4.0) * (std::abs(n[1] * t_1) + 17.0 * std::abs(n[0] * t_2));
-    // |N₁₁| over the piece: its Taylor expansion about the middle, the last term over the ramp.
-    const BernsteinJet::Values n11 = twelfth_.at(m);
-    double n11_bound = twelfth_top_;
-    for (size_t k = size_t(kTwelfthOrders); k-- > 0;)
-      n11_bound = (std::abs(n11[k]) + twelfth_error_[k]) * kInverseFactorials[k] + r * n11_bound;
-    // In local-time units: F₀ = h¹⁰·p⁽¹⁰⁾, F₁ = h¹¹·p⁽¹¹⁾ at the middle, F₂ ≥ h¹²·|p⁽¹²⁾| over the piece.
+    // In local-time units: F₀ = h¹⁰·p⁽¹⁰⁾, F₁ = h¹¹·p⁽¹¹⁾ at the middle, and F₂ ≥ h¹²·|p⁽¹²⁾| over the
+    // piece per unit of the bound on |N₁₁|.
     const double h2 = h * h, h4 = h2 * h2, h10 = h4 * h4 * h2;
     const double per_t17 = 1.0 / integer_power(t_1, 17), per_t19 = per_t17 / (t_1 * t_1);
     const double f0 = h10 * n[0] * per_t17, f1 = h10 * h * n10 * per_t19;
     constexpr double kPowerRounding = 48.0;  // the powers' and quotients' roundings, generously
     const double f0_error = h10 * (e0 + rounding(kPowerRounding) * std::abs(n[0])) * per_t17;
     const double f1_error = h10 * h * (e10 + rounding(kPowerRounding) * std::abs(n10)) * per_t19;
-    const double f2 = (1.0 + rounding(kPowerRounding)) * h10 * h2 * n11_bound / integer_power(floor, 21);
+    const double f2 = (1.0 + rounding(kPowerRounding)) * h10 * h2 / integer_power(floor, 21);
     const double alpha = f0 + f1 * (5.0 / 11.0 - x0), beta = f1 / 11.0;
     const double alpha_error = f0_error + f1_error * std::abs(5.0 / 11.0 - x0), beta_error = f1_error / 11.0;
     const double off_middle = (x0 - 0.5) * (x0 - 0.5);
     PieceBound out;
-    std::array<double, kBoundedOrders> e{};
     double per_h = 1.0;
     const double inverse_h = 1.0 / h;
     for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
@@ -277,15 +294,23 @@ class InterpolationBound {
                (std::abs(alpha) * kShapeCurvature[0][j] + std::abs(beta) * kShapeCurvature[1][j]);
       // The shapes' sups: kPeano[j] for w⁽ʲ⁾, and at most kPeano[j] + j·kPeano[j − 1] for (x·w)⁽ʲ⁾.
       const double b_size = kPeano[j] + (j > 0 ? double(j) * kPeano[j - 1] : 0.0);
-      const double rest = f2 * (kSpread[j] + off_middle * kPeano[j]);
       out.leading[j] = shape * per_h;
-      e[j] =
-          ((1.0 + rounding(double(kGrid))) * shape + alpha_error * kPeano[j] + beta_error * b_size + rest) *
-          per_h;
+      out.fixed[j] =
+          ((1.0 + rounding(double(kGrid))) * shape + alpha_error * kPeano[j] + beta_error * b_size) * per_h;
+      out.per_twelfth[j] = f2 * (kSpread[j] + off_middle * kPeano[j]) * per_h;
       per_h *= inverse_h;
     }
-    out.bound = {e[0], e[1], e[2], e[3]};
     return out;
+  }
+
+  /// ≥ sup |N₁₁| over [lo, hi]: its Taylor expansion about the middle, the last term over the ramp.
+  [[nodiscard]] double twelfth_bound(double lo, double hi) const {
+    const double r = 0.5 * (hi - lo);
+    const BernsteinJet::Values n11 = twelfth_.at(0.5 * (lo + hi));
+    double bound = twelfth_top_;
+    for (size_t k = size_t(kTwelfthOrders); k-- > 0;)
+      bound = (std::abs(n11[k]) + twelfth_error_[k]) * kInverseFactorials[k] + r * bound;
+    return bound;
   }
 
  private:

@@ -15,9 +15,6 @@
 
 namespace takt::detail {
 
-// Two doubles side by side (SSE2 on x86-64, NEON on AArch64).
-using Lanes = double __attribute__((vector_size(16)));
-
 /// Acceleration, jerk and snap at one end of a piece, with bounds on the rounding of the latter two.
 struct EndDerivatives {
   double acceleration = 0.0, jerk = 0.0, snap = 0.0;
