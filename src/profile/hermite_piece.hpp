@@ -77,12 +77,23 @@ constexpr double magnitude_of(double x) {
   return x < 0.0 ? -x : x;
 }
 
-// Largest Bernstein coefficient magnitude of Σ dᵢxⁱ (degree n): a bound on it over [0, 1].
-constexpr double power_form_bound(const std::array<double, kD + 1>& d, int n) {
+// The power-basis coefficients of the `order`-th derivative of Σ cᵢxⁱ.
+template <size_t N>
+constexpr std::array<double, N> power_derivative(const std::array<double, N>& c, int order) {
+  std::array<double, N> d{};
+  for (int i = 0; i + order < int(N); ++i)
+    d[size_t(i)] = c[size_t(i + order)] * factorial(i + order) / factorial(i);
+  return d;
+}
+
+// Largest Bernstein coefficient magnitude of Σ dᵢxⁱ written in degree n (≥ its degree): a bound on
+// it over [0, 1], the tighter the higher n.
+template <size_t N>
+constexpr double power_form_bound(const std::array<double, N>& d, int n) {
   double bound = 0.0;
   for (int i = 0; i <= n; ++i) {
     double b = 0.0;
-    for (int m = 0; m <= i; ++m) b += binomial(i, m) / binomial(n, m) * d[size_t(m)];
+    for (int m = 0; m <= std::min(i, int(N) - 1); ++m) b += binomial(i, m) / binomial(n, m) * d[size_t(m)];
     bound = std::max(bound, magnitude_of(b));
   }
   return bound;
@@ -103,11 +114,8 @@ constexpr BasisBounds hermite_basis_bounds() {
       for (size_t i = 0; i < size_t(kEnds); ++i) {
         for (size_t m = 0; m < size_t(kEnds); ++m) c[size_t(kEnds) + i] += kHermiteInverse[i][m] * r[m];
       }
-      for (int j = 0; j < kBoundedOrders; ++j) {
-        std::array<double, kD + 1> d{};
-        for (int i = 0; i + j <= kD; ++i) d[size_t(i)] = c[size_t(i + j)] * factorial(i + j) / factorial(i);
-        out[end][size_t(k)][size_t(j)] = power_form_bound(d, kD - j);
-      }
+      for (int j = 0; j < kBoundedOrders; ++j)
+        out[end][size_t(k)][size_t(j)] = power_form_bound(power_derivative(c, j), kD - j);
     }
   }
   return out;

@@ -27,9 +27,9 @@ namespace takt::detail {
 // ½)² ds, both by quadrature and rounded up by 2 % (K_j: the kernel of the j-th derivative).
 inline constexpr std::array<double, kBoundedOrders> kPeano{2.75e-10, 1.143e-9, 1.098e-8, 9.59e-8};
 inline constexpr std::array<double, kBoundedOrders> kSpread{5.2e-12, 2.14e-11, 2.0e-10, 1.72e-9};
-// The error shapes on a grid: kShape[0][j][k] is w⁽ʲ⁾ and kShape[1][j][k] is (x·w)⁽ʲ⁾ at x = k/kGrid.
-// Between grid points |g| exceeds the larger end value by at most (1/kGrid)²/8 · sup|g″| (linear
-// interpolation's error), and kShapeCurvature[s][j] ≥ sup|w⁽ʲ⁺²⁾| (s = 0), sup|(x·w)⁽ʲ⁺²⁾| (s = 1),
+// The error shapes on a grid: kShapes.grid[0][j][k] is w⁽ʲ⁾ and kShapes.grid[1][j][k] is (x·w)⁽ʲ⁾ at x =
+// k/kGrid. Between grid points |g| exceeds the larger end value by at most (1/kGrid)²/8 · sup|g″| (linear
+// interpolation's error), and kShapes.curvature[s][j] ≥ sup|w⁽ʲ⁺²⁾| (s = 0), sup|(x·w)⁽ʲ⁺²⁾| (s = 1),
 // from Bernstein coefficients in degree kElevated.
 inline constexpr int kShapeDegree = 11;
 inline constexpr int kGrid = 16;
@@ -49,56 +49,36 @@ constexpr std::array<PowerCoefficients, 2> shape_polynomials() {
   return power;
 }
 
-constexpr PowerCoefficients derivative_of(const PowerCoefficients& c, int order) {
-  PowerCoefficients d{};
-  for (int i = 0; i + order <= kShapeDegree; ++i)
-    d[size_t(i)] = c[size_t(i + order)] * factorial(i + order) / factorial(i);
-  return d;
-}
+struct Shapes {
+  ShapeGrid grid{};
+  ShapeCurvature curvature{};
+};
 
-constexpr ShapeGrid shape_grid() {
-  ShapeGrid out{};
+constexpr Shapes error_shapes() {
+  Shapes out;
   const auto power = shape_polynomials();
   for (size_t s = 0; s < 2; ++s) {
     for (int j = 0; j < kBoundedOrders; ++j) {
-      const PowerCoefficients d = derivative_of(power[s], j);
+      const PowerCoefficients d = power_derivative(power[s], j);
       for (int k = 0; k <= kGrid; ++k) {
         const double x = double(k) / kGrid;
         double y = 0.0;
         for (int i = kShapeDegree; i >= 0; --i) y = y * x + d[size_t(i)];
-        out[s][size_t(j)][size_t(k)] = y;
+        out.grid[s][size_t(j)][size_t(k)] = y;
       }
+      out.curvature[s][size_t(j)] = power_form_bound(power_derivative(d, 2), kElevated);
     }
   }
   return out;
 }
 
-constexpr ShapeCurvature shape_curvature() {
-  ShapeCurvature out{};
-  const auto power = shape_polynomials();
-  for (size_t s = 0; s < 2; ++s) {
-    for (int j = 0; j < kBoundedOrders; ++j) {
-      const PowerCoefficients d = derivative_of(power[s], j + 2);
-      double bound = 0.0;
-      for (int i = 0; i <= kElevated; ++i) {
-        double b = 0.0;
-        for (int m = 0; m <= std::min(i, kShapeDegree); ++m)
-          b += binomial(i, m) / binomial(kElevated, m) * d[size_t(m)];
-        bound = std::max(bound, magnitude_of(b));
-      }
-      out[s][size_t(j)] = bound;
-    }
-  }
-  return out;
-}
+inline constexpr Shapes kShapes = error_shapes();
 
-inline constexpr ShapeGrid kShape = shape_grid();
 inline constexpr std::array<double, BernsteinJet::kMaxOrders> kInverseFactorials = [] {
   std::array<double, BernsteinJet::kMaxOrders> out{};
   for (int k = 0; k < BernsteinJet::kMaxOrders; ++k) out[size_t(k)] = 1.0 / factorial(k);
   return out;
 }();
-inline constexpr ShapeCurvature kShapeCurvature = shape_curvature();
 
 // p⁽ᵏ⁾ = dᵏ⁻¹v/dtᵏ⁻¹ = N_{k−1}/t′^(2k−3): the recursion runs to N₁₁, for p⁽¹²⁾.
 inline constexpr int kLastNumerator = 11;
@@ -288,10 +268,10 @@ class InterpolationBound {
     for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
       double shape = 0.0;
       for (size_t k = 0; k <= size_t(kGrid); ++k)
-        shape = std::max(shape, std::abs(alpha * kShape[0][j][k] + beta * kShape[1][j][k]));
+        shape = std::max(shape, std::abs(alpha * kShapes.grid[0][j][k] + beta * kShapes.grid[1][j][k]));
       constexpr double kBetweenGridPoints = 1.0 / (8.0 * kGrid * kGrid);
       shape += kBetweenGridPoints *
-               (std::abs(alpha) * kShapeCurvature[0][j] + std::abs(beta) * kShapeCurvature[1][j]);
+               (std::abs(alpha) * kShapes.curvature[0][j] + std::abs(beta) * kShapes.curvature[1][j]);
       // The shapes' sups: kPeano[j] for w⁽ʲ⁾, and at most kPeano[j] + j·kPeano[j − 1] for (x·w)⁽ʲ⁾.
       const double b_size = kPeano[j] + (j > 0 ? double(j) * kPeano[j - 1] : 0.0);
       out.leading[j] = shape * per_h;
