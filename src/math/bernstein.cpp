@@ -210,8 +210,11 @@ BernsteinJet::BernsteinJet(const BernsteinPolynomial& p, int orders)
   descending_.assign(size_t(orders_) * stride_, 0.0);
   // Forward differences of the coefficients, order by order: Δᵏbᵢ scaled by its binomial.
   std::vector<double> difference(p.coefficients().begin(), p.coefficients().end());
+  double falling = 1.0;
   for (int order = 0; order < orders_ && order <= n; ++order) {
     const int d = n - order;
+    falling_[size_t(order)] = falling;
+    falling *= double(d);
     const Row& c = binomial_row(d);
     double* up = ascending_.data() + size_t(order) * stride_;
     double* down = descending_.data() + size_t(order) * stride_;
@@ -221,6 +224,14 @@ BernsteinJet::BernsteinJet(const BernsteinPolynomial& p, int orders)
     }
     for (int i = 0; i < d; ++i) difference[size_t(i)] = difference[size_t(i) + 1] - difference[size_t(i)];
   }
+}
+
+double BernsteinJet::value(double w) const {
+  const bool low = w <= 0.5;
+  const double base = low ? 1.0 - w : w;
+  const double q = low ? w / base : (1.0 - w) / base;
+  return four_way_sum(low ? ascending_.data() : descending_.data(), degree_, q) *
+         integer_power(base, degree_);
 }
 
 BernsteinJet::Values BernsteinJet::at(double w) const {
@@ -233,11 +244,8 @@ BernsteinJet::Values BernsteinJet::at(double w) const {
   Values out{};
   const int top = std::min(orders_ - 1, n);
   double power = integer_power(base, n - top);
-  for (int k = top; k >= 0; --k, power *= base) {
-    double falling = 1.0;
-    for (int f = 0; f < k; ++f) falling *= double(n - f);
-    out[size_t(k)] = falling * four_way_sum(c + size_t(k) * stride_, n - k, q) * power;
-  }
+  for (int k = top; k >= 0; --k, power *= base)
+    out[size_t(k)] = falling_[size_t(k)] * four_way_sum(c + size_t(k) * stride_, n - k, q) * power;
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "interpolation_bound.hpp"
 #include "piece_frame.hpp"
 #include "takt/math/bernstein.hpp"
+#include "takt/profile/ramp_kernel.hpp"
 
 namespace takt {
 
@@ -17,11 +18,13 @@ using namespace detail;
 namespace {
 
 // The interpolant's order: its j-th derivative's error shrinks like h^(10−j). One failing attempt
-// skips at most kMaxSkippedLevels halvings, all of them once its error is kMaxSkipExcess times the
-// tolerance.
+// skips at most kMaxSkippedLevels halvings.
 constexpr int kInterpolationOrder = kD + 1;
 constexpr int kMaxSkippedLevels = 3;
-constexpr double kMaxSkipExcess = 0x1p30;
+// A level is skipped once the leading terms predict the piece needs this fraction of it or more:
+// they leave out the rest of the bound, so a piece predicted to need just over a level more fails
+// at it.
+constexpr double kLevelRoundUp = 0.3;
 // Room reserved for the pieces up front: what a ramp of the paper's tables needs.
 constexpr size_t kExpectedPieces = 64;
 // Parameter values at which the ramp's peak acceleration and jerk are sampled for the tolerances.
@@ -81,13 +84,15 @@ class CompiledRamp::Builder {
     double velocity = 0.0;
   };
   [[nodiscard]] End end_at(double u, double tau) const;
+  /// The frame of the piece over parameters [lo, hi].
+  [[nodiscard]] PieceFrame frame_of(double lo, double hi) const;
   [[nodiscard]] PieceFit fitted(const End& a, const PieceFrame& f) const;
   [[nodiscard]] static Piece packed(const PieceFit& fit);
   [[nodiscard]] std::optional<RampErrorBound> certified(const PieceFit& piece, const PieceFrame& f,
                                                         const RampErrorBound& interpolation) const;
   /// How many halvings (1 … kMaxSkippedLevels) bring a failing piece's bound within the tolerances,
-  /// its terms shrinking with h at their orders: the piece skips the levels in between, each one
-  /// attempt saved.
+  /// its leading terms shrinking like h^(10−j): the piece skips the levels in between, each one
+  /// attempt saved. A predicted fraction of a level of kLevelRoundUp or more counts as a whole one.
   [[nodiscard]] int halvings_needed(const InterpolationBound::PieceBound& piece) const;
   /// Whether every part of a bound is within its tolerance (NaN, a piece too short for its numbers,
   /// is not).
@@ -99,11 +104,14 @@ class CompiledRamp::Builder {
 
   const BezierRamp& ramp_;
   BernsteinPolynomial time_slope_, velocity_slope_;  // dt/du, dv/du
-  BernsteinPolynomial time_, velocity_, position_;   // t, v, ∫ v·dt/du du
+  BernsteinJet time_, velocity_, position_;          // values of t, v and ∫ v·dt/du du
   SlopePair slopes_;                                 // dt/du and dv/du side by side
   InterpolationBound interpolation_;
   AreaWeights area_weights_;
   RampErrorBound tolerance_;
+  // skip_at_[L − 2][j]: the leading term j from which a failing piece skips to L levels down, the
+  // tolerance times 2^((10 − j)·(L − 1 + kLevelRoundUp)).
+  std::array<std::array<double, kBoundedOrders>, kMaxSkippedLevels - 1> skip_at_{};
   std::vector<Piece> pieces_;
   std::vector<double> starts_, lengths_;
   std::vector<int> depths_;
@@ -112,11 +120,12 @@ class CompiledRamp::Builder {
 
 CompiledRamp::Builder::Builder(const BezierRamp& ramp) : ramp_(ramp) {
   const BezierRamp::ControlPolygon polygon = ramp.control_points();
-  time_ = BernsteinPolynomial(polygon.times);
-  velocity_ = BernsteinPolynomial(polygon.velocities);
-  time_slope_ = time_.derivative();
-  velocity_slope_ = velocity_.derivative();
-  position_ = (velocity_ * time_slope_).antiderivative();
+  const BernsteinPolynomial time(polygon.times), velocity(polygon.velocities);
+  time_slope_ = time.derivative();
+  velocity_slope_ = velocity.derivative();
+  time_ = BernsteinJet(time, 1);
+  velocity_ = BernsteinJet(velocity, 1);
+  position_ = BernsteinJet((velocity * time_slope_).antiderivative(), 1);
   slopes_ = SlopePair(time_slope_, velocity_slope_);
   interpolation_ = InterpolationBound(time_slope_, velocity_slope_, ramp.min_time_derivative());
   area_weights_ = area_weights(time_slope_.degree());
@@ -127,6 +136,14 @@ CompiledRamp::Builder::Builder(const BezierRamp& ramp) : ramp_(ramp) {
   const Peaks peaks = sampled_peaks(ramp);
   tolerance_ = {kCompiledPositionShare * ramp.distance(), kCompiledVelocityShare * ramp.velocity(),
                 kCompiledAccelerationShare * peaks.acceleration, kCompiledJerkShare * peaks.jerk};
+  const std::array<double, kBoundedOrders> tolerance{tolerance_.position, tolerance_.velocity,
+                                                     tolerance_.acceleration, tolerance_.jerk};
+  for (int levels = 2; levels <= kMaxSkippedLevels; ++levels) {
+    for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
+      const double order = double(kInterpolationOrder - int(j));
+      skip_at_[size_t(levels - 2)][j] = tolerance[j] * std::exp2(order * (levels - 1 + kLevelRoundUp));
+    }
+  }
 }
 
 std::optional<CompiledRamp> CompiledRamp::Builder::build() {
@@ -135,7 +152,7 @@ std::optional<CompiledRamp> CompiledRamp::Builder::build() {
 }
 
 CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) const {
-  return {u, tau, time_.value_by_horner(u), position_.value_by_horner(u), velocity_.value_by_horner(u)};
+  return {u, tau, time_.value(u), position_.value(u), velocity_.value(u)};
 }
 
 // A piece is fitted only once the interpolation error of the exact data, which needs no fit, is
@@ -143,15 +160,14 @@ CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) c
 // a piece that the rest of the bound passes.
 bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
   const double h = b.time - a.time;
-  const double x0 = (time_.value_by_horner(0.5 * (a.u + b.u)) - a.time) / h;
+  const double x0 = (time_.value(0.5 * (a.u + b.u)) - a.time) / h;
   const InterpolationBound::PieceBound piece_bound = interpolation_.on_piece(a.u, b.u, h, x0);
   RampErrorBound interpolation = piece_bound.with_twelfth(0.0);
-  if (within(interpolation)) interpolation = piece_bound.with_twelfth(interpolation_.twelfth_bound(a.u, b.u));
+  if (within(interpolation)) interpolation = piece_bound.with_twelfth(interpolation_.twelfth_sup());
+  if (!within(interpolation) && within(piece_bound.with_twelfth(0.0)))
+    interpolation = piece_bound.with_twelfth(interpolation_.twelfth_bound(a.u, b.u));
   if (within(interpolation)) {
-    std::array<double, SlopePair::kCapacity> tw, vw;
-    const auto n = size_t(slopes_.degree()) + 1;
-    slopes_.restricted(a.u, b.u, {tw.data(), n}, {vw.data(), n});
-    const PieceFrame frame({tw.data(), n}, {vw.data(), n}, area_weights_);
+    const PieceFrame frame = frame_of(a.u, b.u);
     const PieceFit piece = fitted(a, frame);
     if (const auto bound = certified(piece, frame, interpolation)) {
       if (int(pieces_.size()) == kMaxPieces) return false;
@@ -168,14 +184,25 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
   const int levels =
       std::clamp(halvings_needed(piece_bound), 1, std::min(kMaxSkippedLevels, kMaxDepth - depth));
   const int parts = 1 << levels;
+  const double per_part = 1.0 / double(parts);  // exact: a power of two
   End start = a;
   for (int i = 1; i <= parts; ++i) {
-    const double tau = a.tau + (b.tau - a.tau) * double(i) / double(parts);
+    const double tau = a.tau + (b.tau - a.tau) * double(i) * per_part;
     const End end = i == parts ? b : end_at(ramp_.parameter_at(tau), tau);
     if (!add(start, end, depth + levels)) return false;
     start = end;
   }
   return true;
+}
+
+// At the ramp's own degree, so that the restriction and the frame's sums unroll.
+PieceFrame CompiledRamp::Builder::frame_of(double lo, double hi) const {
+  return with_degree(slopes_.degree() + 1, [&](auto ramp_degree) {
+    constexpr size_t n = size_t(decltype(ramp_degree)::value) - 1;
+    std::array<double, n + 1> tw, vw;
+    slopes_.restricted<int(n)>(lo, hi, tw, vw);
+    return PieceFrame::of<n>(tw, vw, area_weights_);
+  });
 }
 
 // The degree-9 Hermite interpolant of the position over the piece. Its end residuals are each formed
@@ -213,17 +240,14 @@ PieceFit CompiledRamp::Builder::fitted(const End& a, const PieceFrame& f) const 
 }
 
 int CompiledRamp::Builder::halvings_needed(const InterpolationBound::PieceBound& piece) const {
-  const std::array<double, kBoundedOrders> tolerance{tolerance_.position, tolerance_.velocity,
-                                                     tolerance_.acceleration, tolerance_.jerk};
-  // The halvings after which the leading terms, shrinking like h^(10−j), are still above the
-  // tolerances: the rest of the bound shrinks faster, but predicted from a long piece it overshoots.
-  double halvings = 1.0;
-  for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
-    const double share = piece.leading[j] / tolerance[j];
-    if (!(share < kMaxSkipExcess)) return kMaxSkippedLevels;  // NaN too
-    if (share > 1.0) halvings = std::max(halvings, std::log2(share) / double(kInterpolationOrder - int(j)));
+  const std::array<double, kBoundedOrders> leading = piece.leading;
+  for (int levels = kMaxSkippedLevels; levels > 1; --levels) {
+    const auto& at = skip_at_[size_t(levels - 2)];
+    for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
+      if (!(leading[j] < at[j])) return levels;  // NaN too
+    }
   }
-  return std::min(int(halvings), kMaxSkippedLevels);
+  return 1;
 }
 
 bool CompiledRamp::Builder::within(const RampErrorBound& e) const {
@@ -238,6 +262,8 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(const PieceFit& p
                                                                const RampErrorBound& interpolation) const {
   const double h = f.h;
   const std::array<double, kEnds> scale{1.0, h, h * h, h * h * h, h * h * h * h};
+  const double per_h = 1.0 / h;
+  const std::array<double, kBoundedOrders> inverse_scale{1.0, per_h, per_h * per_h, per_h * per_h * per_h};
   // R's end data in x-units: derivatives 0 … 4 at x = 1, from c₃ … c₉, with their rounding.
   std::array<double, kEnds> far{}, far_size{};
   for (int k = 0; k < kEnds; ++k) {
@@ -266,7 +292,7 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(const PieceFit& p
   for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
     for (size_t k = 0; k < size_t(kEnds); ++k)
       gaps[j] += start_gap[k] * kBasisBounds[0][k][j] + end_gap[k] * kBasisBounds[1][k][j];
-    gaps[j] /= scale[j];
+    gaps[j] *= inverse_scale[j];
   }
   // Evaluating the piece: a chain of kD multiply–adds over its coefficients.
   const double evaluation = rounding(double(kD));

@@ -27,24 +27,29 @@ namespace takt::detail {
 // ½)² ds, both by quadrature and rounded up by 2 % (K_j: the kernel of the j-th derivative).
 inline constexpr std::array<double, kBoundedOrders> kPeano{2.75e-10, 1.143e-9, 1.098e-8, 9.59e-8};
 inline constexpr std::array<double, kBoundedOrders> kSpread{5.2e-12, 2.14e-11, 2.0e-10, 1.72e-9};
-// The error shapes on a grid: kShapes.grid[0][j][k] is w⁽ʲ⁾ and kShapes.grid[1][j][k] is (x·w)⁽ʲ⁾ at x =
-// k/kGrid. Between grid points |g| exceeds the larger end value by at most (1/kGrid)²/8 · sup|g″| (linear
-// interpolation's error), and kShapes.curvature[s][j] ≥ sup|w⁽ʲ⁺²⁾| (s = 0), sup|(x·w)⁽ʲ⁺²⁾| (s = 1),
-// from Bernstein coefficients in degree kElevated.
+// The error shapes on a grid. w is symmetric about ½ and v = (x − ½)·w antisymmetric, so that
+// α·w + β·x·w = (α + β/2)·w + β·v, and on the grid x = k/kGrid, mirrored about ½, the largest
+// |A·w⁽ʲ⁾ + B·v⁽ʲ⁾| is the largest |A|·|w⁽ʲ⁾| + |B|·|v⁽ʲ⁾| over its left half. kShapes.grid[0][j][k] is
+// |w⁽ʲ⁾| and kShapes.grid[1][j][k] is |v⁽ʲ⁾| at x = k/kGrid, k ≤ kGrid/2. Between grid points |g|
+// exceeds the larger end value by at most (1/kGrid)²/8 · sup|g″| (linear interpolation's error), and
+// kShapes.curvature[s][j] ≥ sup|w⁽ʲ⁺²⁾| (s = 0), sup|v⁽ʲ⁺²⁾| (s = 1), from Bernstein coefficients in
+// degree kElevated.
 inline constexpr int kShapeDegree = 11;
 inline constexpr int kGrid = 16;
+inline constexpr int kHalfGrid = kGrid / 2;
 inline constexpr int kElevated = 40;
-using ShapeGrid = std::array<std::array<std::array<double, kGrid + 1>, kBoundedOrders>, 2>;
+using ShapeGrid = std::array<std::array<std::array<double, kHalfGrid + 1>, kBoundedOrders>, 2>;
 using ShapeCurvature = std::array<std::array<double, kBoundedOrders>, 2>;
 using PowerCoefficients = std::array<double, kShapeDegree + 1>;
 
-// w = x⁵(x − 1)⁵/10! = Σ C(5, i)·(−1)^(5−i)·x^(5+i)/10!, and x·w.
+// w = x⁵(x − 1)⁵/10! = Σ C(5, i)·(−1)^(5−i)·x^(5+i)/10!, and (x − ½)·w.
 constexpr std::array<PowerCoefficients, 2> shape_polynomials() {
   std::array<PowerCoefficients, 2> power{};
   for (int i = 0; i <= 5; ++i) {
     const double c = binomial(5, i) * ((5 - i) % 2 == 0 ? 1.0 : -1.0) / factorial(10);
     power[0][size_t(5 + i)] = c;
-    power[1][size_t(6 + i)] = c;
+    power[1][size_t(6 + i)] += c;
+    power[1][size_t(5 + i)] -= c / 2.0;
   }
   return power;
 }
@@ -60,11 +65,11 @@ constexpr Shapes error_shapes() {
   for (size_t s = 0; s < 2; ++s) {
     for (int j = 0; j < kBoundedOrders; ++j) {
       const PowerCoefficients d = power_derivative(power[s], j);
-      for (int k = 0; k <= kGrid; ++k) {
+      for (int k = 0; k <= kHalfGrid; ++k) {
         const double x = double(k) / kGrid;
         double y = 0.0;
         for (int i = kShapeDegree; i >= 0; --i) y = y * x + d[size_t(i)];
-        out.grid[s][size_t(j)][size_t(k)] = y;
+        out.grid[s][size_t(j)][size_t(k)] = y < 0.0 ? -y : y;
       }
       out.curvature[s][size_t(j)] = power_form_bound(power_derivative(d, 2), kElevated);
     }
@@ -101,22 +106,20 @@ class ScaledPolynomial {
     for (size_t i = 0; i < n; ++i) d.s_[i] = Real(i + 1) * s_[i + 1] - Real(n - i) * s_[i];
     return d;
   }
-  friend ScaledPolynomial operator*(const ScaledPolynomial& a, const ScaledPolynomial& b) {
+  /// a·b − f·c·d, where a·b and c·d have the same degree: both products accumulated in one pass
+  /// each, the longer operands (a, c) innermost, contiguous, so that the loops vectorize.
+  static ScaledPolynomial product_difference(const ScaledPolynomial& a, const ScaledPolynomial& b, double f,
+                                             const ScaledPolynomial& c, const ScaledPolynomial& d) {
     ScaledPolynomial p(a.degree_ + b.degree_);
-    // The longer operand innermost: contiguous, so that the loop vectorizes.
-    const ScaledPolynomial& outer = a.degree_ < b.degree_ ? a : b;
-    const ScaledPolynomial& inner = a.degree_ < b.degree_ ? b : a;
-    for (size_t i = 0; i <= size_t(outer.degree_); ++i) {
-      const Real factor = outer.s_[i];
-      for (size_t j = 0; j <= size_t(inner.degree_); ++j) p.s_[i + j] += factor * inner.s_[j];
-    }
+    auto accumulate = [&p](const ScaledPolynomial& inner, const ScaledPolynomial& outer, Real scale) {
+      for (size_t i = 0; i <= size_t(outer.degree_); ++i) {
+        const Real factor = scale * outer.s_[i];
+        for (size_t j = 0; j <= size_t(inner.degree_); ++j) p.s_[i + j] += factor * inner.s_[j];
+      }
+    };
+    accumulate(a, b, Real(1));
+    accumulate(c, d, -Real(f));
     return p;
-  }
-  /// a − f·b, of the same degree.
-  [[nodiscard]] ScaledPolynomial minus(double f, const ScaledPolynomial& b) const {
-    ScaledPolynomial out = *this;
-    for (size_t i = 0; i <= size_t(degree_); ++i) out.s_[i] -= Real(f) * b.s_[i];
-    return out;
   }
   /// Largest |bᵢ|.
   [[nodiscard]] double max_abs() const {
@@ -174,7 +177,7 @@ HighNumerators high_numerators(const BernsteinPolynomial& time_slope,
     }
     const Scaled slope = n.derivative();
     const double weight = 2.0 * k - 1.0;
-    const Scaled next = (slope * t_slope).minus(weight, n * t_curvature);
+    const Scaled next = Scaled::product_difference(slope, t_slope, weight, n, t_curvature);
     const double size = slope.max_abs() * t1 + weight * n.max_abs() * t2;
     error = (2.0 * n.degree() * t1 + weight * t2) * error +
             kRoundingPerOperation * unit * double(next.degree() + 2) * size;
@@ -215,6 +218,7 @@ class InterpolationBound {
     const auto [errors, top] = jet_errors(high.twelfth, high.twelfth_error, kTwelfthOrders);
     twelfth_error_ = errors;
     twelfth_top_ = top / factorial(kTwelfthOrders);
+    twelfth_sup_ = high.twelfth.max_abs_coefficient() + high.twelfth_error;
     const double slope_evaluation = rounding(double(time_slope.degree() + 4));
     slope_quadratic_ = (1.0 + slope_evaluation) * curvature.derivative().max_abs_coefficient() / 2.0;
     slope_rounding_ = slope_evaluation * (t1 + t2);
@@ -265,13 +269,14 @@ class InterpolationBound {
     PieceBound out;
     double per_h = 1.0;
     const double inverse_h = 1.0 / h;
+    const double symmetric = std::abs(alpha + 0.5 * beta), antisymmetric = std::abs(beta);
     for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
       double shape = 0.0;
-      for (size_t k = 0; k <= size_t(kGrid); ++k)
-        shape = std::max(shape, std::abs(alpha * kShapes.grid[0][j][k] + beta * kShapes.grid[1][j][k]));
+      for (size_t k = 0; k <= size_t(kHalfGrid); ++k)
+        shape = std::max(shape, symmetric * kShapes.grid[0][j][k] + antisymmetric * kShapes.grid[1][j][k]);
       constexpr double kBetweenGridPoints = 1.0 / (8.0 * kGrid * kGrid);
       shape += kBetweenGridPoints *
-               (std::abs(alpha) * kShapes.curvature[0][j] + std::abs(beta) * kShapes.curvature[1][j]);
+               (symmetric * kShapes.curvature[0][j] + antisymmetric * kShapes.curvature[1][j]);
       // The shapes' sups: kPeano[j] for w⁽ʲ⁾, and at most kPeano[j] + j·kPeano[j − 1] for (x·w)⁽ʲ⁾.
       const double b_size = kPeano[j] + (j > 0 ? double(j) * kPeano[j - 1] : 0.0);
       out.leading[j] = shape * per_h;
@@ -283,6 +288,8 @@ class InterpolationBound {
     return out;
   }
 
+  /// ≥ sup |N₁₁| over the whole ramp (its largest Bernstein coefficient): enough for most pieces.
+  [[nodiscard]] double twelfth_sup() const { return twelfth_sup_; }
   /// ≥ sup |N₁₁| over [lo, hi]: its Taylor expansion about the middle, the last term over the ramp.
   [[nodiscard]] double twelfth_bound(double lo, double hi) const {
     const double r = 0.5 * (hi - lo);
@@ -314,6 +321,7 @@ class InterpolationBound {
   BernsteinJet tenth_, twelfth_, slope_;
   BernsteinJet::Values tenth_error_{}, twelfth_error_{};
   double twelfth_top_ = 0.0;  // ≥ max |N₁₁⁽ᵏ⁾|/k! over the ramp, k = kTwelfthOrders
+  double twelfth_sup_ = 0.0;  // ≥ max |N₁₁| over the ramp
   double min_slope_ = 0.0;
   double slope_quadratic_ = 0.0;  // max |t‴|/2 over the ramp
   double slope_rounding_ = 0.0;

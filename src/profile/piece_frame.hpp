@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <span>
 
 #include "hermite_piece.hpp"
 #include "takt/math/bernstein.hpp"
@@ -51,13 +50,14 @@ class SlopePair {
 
   /// du·dt/du and du·dv/du on [lo, hi] (du = hi − lo), as Bernstein coefficients in w ∈ [0, 1]: dt/dw
   /// and dv/dw over a piece. Two de Casteljau splits, as BernsteinPolynomial::restricted makes them.
-  void restricted(double lo, double hi, std::span<double> tw, std::span<double> vw) const {
-    const auto n = size_t(degree_);
-    std::array<Lanes, kCapacity> work;
-    std::copy_n(b_.begin(), n + 1, work.begin());
+  /// N is the degree (degree()), fixed so that the splits unroll.
+  template <int N>
+  void restricted(double lo, double hi, std::array<double, N + 1>& tw, std::array<double, N + 1>& vw) const {
+    std::array<Lanes, N + 1> work;
+    std::copy_n(b_.begin(), N + 1, work.begin());
     const Lanes left{lo, lo};
-    for (size_t level = 1; level <= n; ++level) {
-      for (size_t i = 0; i + level <= n; ++i) work[i] += left * (work[i + 1] - work[i]);
+    for (int level = 1; level <= N; ++level) {
+      for (int i = 0; i + level <= N; ++i) work[size_t(i)] += left * (work[size_t(i) + 1] - work[size_t(i)]);
     }
     const double split = lo < 1.0 ? (hi - lo) / (1.0 - lo) : 1.0;
     const Lanes right{split, split};
@@ -67,9 +67,9 @@ class SlopePair {
       vw[k] = du * work[0][1];
     };
     put(0);
-    for (size_t level = 1; level <= n; ++level) {
-      for (size_t i = 0; i + level <= n; ++i) work[i] += right * (work[i + 1] - work[i]);
-      put(level);
+    for (int level = 1; level <= N; ++level) {
+      for (int i = 0; i + level <= N; ++i) work[size_t(i)] += right * (work[size_t(i) + 1] - work[size_t(i)]);
+      put(size_t(level));
     }
   }
 
@@ -94,48 +94,56 @@ struct PieceFrame {
   // Bounds on the rounding of G(1), H(1) and the rise, from the sizes of the terms they are made of.
   double slope_rounding = 0.0, area_rounding = 0.0, rise_rounding = 0.0;
 
-  PieceFrame(std::span<const double> tw, std::span<const double> vw, const AreaWeights& weights) {
-    const size_t n = tw.size() - 1;
-    start = end_derivatives(tw, vw, false);
-    end = end_derivatives(tw, vw, true);
-    const double a0 = start.acceleration;
-    tw0 = tw[0];
-    const double vw0 = vw[0];
+  /// The frame of a piece whose dt/dw and dv/dw, of degree N (fixed, so that the loops unroll), are
+  /// tw and vw.
+  template <size_t N>
+  static PieceFrame of(const std::array<double, N + 1>& tw, const std::array<double, N + 1>& vw,
+                       const AreaWeights& weights) {
+    PieceFrame f;
+    f.start = end_derivatives<N>(tw, vw, false);
+    f.end = end_derivatives<N>(tw, vw, true);
+    const double a0 = f.start.acceleration;
+    f.tw0 = tw[0];
+    const double tw0 = tw[0], vw0 = vw[0];
     // G′ = (v_w − v_w(0)) − a₀·(t_w − t_w(0)) + (v_w(0) − a₀·t_w(0)), the last a rounding residual
     // taken exactly; G its antiderivative, coefficient by coefficient.
-    start_residual = std::fma(-a0, tw0, vw0);
-    std::array<double, BezierRamp::kMaxDegree + 1> g{};
+    f.start_residual = std::fma(-a0, tw0, vw0);
+    std::array<double, N + 2> g{};
     double g_slope_size = 0.0, g_size = 0.0, sum_tw = 0.0, tw_size = 0.0;
-    for (size_t i = 0; i <= n; ++i) {
+    constexpr double kPerCoefficient = 1.0 / double(N + 1);
+    for (size_t i = 0; i <= N; ++i) {
       const double dv = vw[i] - vw0, dt = tw[i] - tw0;
-      const double slope = (dv - a0 * dt) + start_residual;
-      g[i + 1] = g[i] + slope / double(n + 1);
+      const double slope = (dv - a0 * dt) + f.start_residual;
+      g[i + 1] = g[i] + slope * kPerCoefficient;
       g_slope_size = std::max(g_slope_size, std::abs(dv) + std::abs(a0 * dt));
       g_size = std::max(g_size, std::abs(g[i + 1]));
       sum_tw += tw[i];
       tw_size = std::max(tw_size, std::abs(tw[i]));
     }
-    h = sum_tw / double(n + 1);
-    beyond_slope = g[n + 1];
-    for (size_t i = 1; i <= n + 1; ++i) {
-      for (size_t j = 0; j <= n; ++j) beyond_area += g[i] * tw[j] * weights[i][j];
+    f.h = sum_tw * kPerCoefficient;
+    f.beyond_slope = g[N + 1];
+    for (size_t i = 1; i <= N + 1; ++i) {
+      for (size_t j = 0; j <= N; ++j) f.beyond_area += g[i] * tw[j] * weights[i][j];
     }
     // Δa = v_w(1)/t_w(1) − v_w(0)/t_w(0) = (Δv_w·t_w(0) − v_w(0)·Δt_w)/(t_w(0)·t_w(1)).
-    const double tw1 = tw[n], rise_vw = vw[n] - vw0, rise_tw = tw1 - tw0;
-    rise_acceleration = (rise_vw * tw0 - vw0 * rise_tw) / (tw0 * tw1);
+    const double tw1 = tw[N], rise_vw = vw[N] - vw0, rise_tw = tw1 - tw0;
+    const double per_ends = 1.0 / (tw0 * tw1);
+    f.rise_acceleration = (rise_vw * tw0 - vw0 * rise_tw) * per_ends;
 
-    const double chain = rounding(double(3 * n + kD));
-    slope_rounding = chain * (g_slope_size + std::abs(start_residual));
-    area_rounding = tw_size * (slope_rounding + chain * g_size);
-    rise_rounding = chain * (std::abs(rise_vw * tw0) + std::abs(vw0 * rise_tw)) / (tw0 * tw1);
+    const double chain = rounding(double(3 * N + kD));
+    f.slope_rounding = chain * (g_slope_size + std::abs(f.start_residual));
+    f.area_rounding = tw_size * (f.slope_rounding + chain * g_size);
+    f.rise_rounding = chain * (std::abs(rise_vw * tw0) + std::abs(vw0 * rise_tw)) * per_ends;
+    return f;
   }
 
   // a = v_w/t_w, j = num/t_w³ with num = v_ww·t_w − v_w·t_ww, and snap = num_w/t_w⁴ − 3·num·t_ww/t_w⁵
   // with num_w = v_www·t_w − v_w·t_www, at w = 0 or 1, from the first or last three coefficients.
-  [[nodiscard]] static EndDerivatives end_derivatives(std::span<const double> tw, std::span<const double> vw,
-                                                      bool at_end) {
-    const size_t n = tw.size() - 1;
-    auto derivatives = [&](std::span<const double> b) {
+  template <size_t N>
+  [[nodiscard]] static EndDerivatives end_derivatives(const std::array<double, N + 1>& tw,
+                                                      const std::array<double, N + 1>& vw, bool at_end) {
+    constexpr size_t n = N;
+    auto derivatives = [&](const std::array<double, N + 1>& b) {
       // b(end), b′(end), b″(end) of a Bernstein polynomial of degree n ≥ 2.
       const double d = double(n);
       if (at_end)
@@ -147,13 +155,15 @@ struct PieceFrame {
     const auto [v1, v2, v3] = derivatives(vw);
     const double num = v2 * t1 - v1 * t2;
     const double num_w = v3 * t1 - v1 * t3;
-    const double cube = t1 * t1 * t1;
-    constexpr double kOperations = 8.0;  // the longest chain: snap's
+    // One division: the powers of 1/t_w are products, each a rounding more.
+    const double per_t1 = 1.0 / t1, per_cube = per_t1 * per_t1 * per_t1, per_fourth = per_cube * per_t1;
+    constexpr double kOperations = 12.0;  // the longest chain: snap's
     const double num_size = std::abs(v2 * t1) + std::abs(v1 * t2);
-    return {v1 / t1, num / cube, (num_w - 3.0 * num * t2 / t1) / (cube * t1),
-            rounding(kOperations) * num_size / cube,
+    const double t2_per_t1 = t2 * per_t1;
+    return {v1 * per_t1, num * per_cube, (num_w - 3.0 * num * t2_per_t1) * per_fourth,
+            rounding(kOperations) * num_size * per_cube,
             rounding(kOperations) *
-                (std::abs(v3 * t1) + std::abs(v1 * t3) + 3.0 * num_size * std::abs(t2 / t1)) / (cube * t1)};
+                (std::abs(v3 * t1) + std::abs(v1 * t3) + 3.0 * num_size * std::abs(t2_per_t1)) * per_fourth};
   }
 };
 

@@ -84,11 +84,14 @@ class BernsteinJet {
   /// others, and those beyond the degree of `p`, evaluate to 0.
   BernsteinJet(const BernsteinPolynomial& p, int orders);
   [[nodiscard]] Values at(double w) const;
+  /// The value alone: at(w)[0].
+  [[nodiscard]] double value(double w) const;
 
  private:
   int degree_ = 0;
   int orders_ = 0;
   size_t stride_ = 0;  // degree + 4: room for the sums' four-wide steps past the degree, kept zero
+  Values falling_{};   // n!/(n − k)!, the k-th derivative's factor
   // Per order k, the binomial-scaled k-th forward differences of the coefficients (the derivative
   // divided by n!/(n − k)!), in ascending order (for w ≤ ½) and descending.
   std::vector<double> ascending_, descending_;
