@@ -206,18 +206,18 @@ double four_way_sum(const double* c, int n, double q) {
 BernsteinJet::BernsteinJet(const BernsteinPolynomial& p, int orders)
     : degree_(p.degree()), orders_(std::clamp(orders, 1, kMaxOrders)), stride_(size_t(p.degree()) + 4) {
   const int n = degree_;
-  ascending_.assign(size_t(orders_) * stride_, 0.0);
-  descending_.assign(size_t(orders_) * stride_, 0.0);
+  sums_.assign(2 * size_t(orders_) * stride_, 0.0);
   // Forward differences of the coefficients, order by order: Δᵏbᵢ scaled by its binomial.
-  std::vector<double> difference(p.coefficients().begin(), p.coefficients().end());
+  Row difference;
+  std::copy(p.coefficients().begin(), p.coefficients().end(), difference.begin());
   double falling = 1.0;
   for (int order = 0; order < orders_ && order <= n; ++order) {
     const int d = n - order;
     falling_[size_t(order)] = falling;
     falling *= double(d);
     const Row& c = binomial_row(d);
-    double* up = ascending_.data() + size_t(order) * stride_;
-    double* down = descending_.data() + size_t(order) * stride_;
+    double* up = sums_.data() + size_t(order) * stride_;
+    double* down = up + size_t(orders_) * stride_;
     for (int i = 0; i <= d; ++i) {
       up[i] = difference[size_t(i)] * c[size_t(i)];
       down[d - i] = difference[size_t(i)] * c[size_t(i)];
@@ -230,7 +230,7 @@ double BernsteinJet::value(double w) const {
   const bool low = w <= 0.5;
   const double base = low ? 1.0 - w : w;
   const double q = low ? w / base : (1.0 - w) / base;
-  return four_way_sum(low ? ascending_.data() : descending_.data(), degree_, q) *
+  return four_way_sum(sums_.data() + (low ? 0 : size_t(orders_) * stride_), degree_, q) *
          integer_power(base, degree_);
 }
 
@@ -239,7 +239,7 @@ BernsteinJet::Values BernsteinJet::at(double w) const {
   const bool low = w <= 0.5;
   const double base = low ? 1.0 - w : w;
   const double q = low ? w / base : (1.0 - w) / base;
-  const double* c = low ? ascending_.data() : descending_.data();
+  const double* c = sums_.data() + (low ? 0 : size_t(orders_) * stride_);
   // Order k is a sum of degree n − k, times base^(n−k) and n!/(n − k)!; orders beyond n vanish.
   Values out{};
   const int top = std::min(orders_ - 1, n);

@@ -30,10 +30,11 @@ constexpr size_t kExpectedPieces = 64;
 // Parameter values at which the ramp's peak acceleration and jerk are sampled for the tolerances.
 constexpr int kPeakSamples = 64;
 
+// Σ|cₖ| of each of two polynomials side by side.
 template <size_t N>
-double sum_abs(const std::array<double, N>& c) {
-  double s = 0.0;
-  for (const double x : c) s += std::abs(x);
+Lanes sum_abs(const std::array<Lanes, N>& c) {
+  Lanes s{0.0, 0.0};
+  for (const Lanes& x : c) s += Lanes{std::abs(x[0]), std::abs(x[1])};
   return s;
 }
 
@@ -54,16 +55,6 @@ Peaks sampled_peaks(const BezierRamp& ramp) {
   return peaks;
 }
 
-// A piece as the builder fits and certifies it: each polynomial on its own, in x ∈ [0, 1].
-struct PieceFit {
-  double start = 0.0;
-  double h = 0.0;
-  double p0 = 0.0;
-  std::array<double, kD> dp{};                // Δposition = x·(dp₀ + dp₁x + …)
-  std::array<double, kD> velocity{};          // degree 8
-  std::array<double, kD - 1> acceleration{};  // degree 7
-  std::array<double, kD - 2> jerk{};          // degree 6
-};
 }  // namespace
 
 /// Builds a compiled ramp by halving the ramp time until every piece is certified.
@@ -86,9 +77,8 @@ class CompiledRamp::Builder {
   [[nodiscard]] End end_at(double u, double tau) const;
   /// The frame of the piece over parameters [lo, hi].
   [[nodiscard]] PieceFrame frame_of(double lo, double hi) const;
-  [[nodiscard]] PieceFit fitted(const End& a, const PieceFrame& f) const;
-  [[nodiscard]] static Piece packed(const PieceFit& fit);
-  [[nodiscard]] std::optional<RampErrorBound> certified(const PieceFit& piece, const PieceFrame& f,
+  [[nodiscard]] static Piece fitted(const End& a, const PieceFrame& f);
+  [[nodiscard]] std::optional<RampErrorBound> certified(const Piece& piece, const PieceFrame& f,
                                                         const RampErrorBound& interpolation) const;
   /// How many halvings (1 … kMaxSkippedLevels) bring a failing piece's bound within the tolerances,
   /// its leading terms shrinking like h^(10−j): the piece skips the levels in between, each one
@@ -127,7 +117,7 @@ CompiledRamp::Builder::Builder(const BezierRamp& ramp) : ramp_(ramp) {
   velocity_ = BernsteinJet(velocity, 1);
   position_ = BernsteinJet((velocity * time_slope_).antiderivative(), 1);
   slopes_ = SlopePair(time_slope_, velocity_slope_);
-  interpolation_ = InterpolationBound(time_slope_, velocity_slope_, ramp.min_time_derivative());
+  interpolation_ = InterpolationBound(time, velocity_slope_, ramp.min_time_derivative());
   area_weights_ = area_weights(time_slope_.degree());
   pieces_.reserve(kExpectedPieces);
   starts_.reserve(kExpectedPieces + 1);
@@ -160,20 +150,19 @@ CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) c
 // a piece that the rest of the bound passes.
 bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
   const double h = b.time - a.time;
-  const double x0 = (time_.value(0.5 * (a.u + b.u)) - a.time) / h;
-  const InterpolationBound::PieceBound piece_bound = interpolation_.on_piece(a.u, b.u, h, x0);
+  const InterpolationBound::PieceBound piece_bound = interpolation_.on_piece(a.u, b.u, a.time, h);
   RampErrorBound interpolation = piece_bound.with_twelfth(0.0);
   if (within(interpolation)) interpolation = piece_bound.with_twelfth(interpolation_.twelfth_sup());
   if (!within(interpolation) && within(piece_bound.with_twelfth(0.0)))
     interpolation = piece_bound.with_twelfth(interpolation_.twelfth_bound(a.u, b.u));
   if (within(interpolation)) {
     const PieceFrame frame = frame_of(a.u, b.u);
-    const PieceFit piece = fitted(a, frame);
+    const Piece piece = fitted(a, frame);
     if (const auto bound = certified(piece, frame, interpolation)) {
       if (int(pieces_.size()) == kMaxPieces) return false;
-      pieces_.push_back(packed(piece));
-      starts_.push_back(piece.start);
-      lengths_.push_back(piece.h);
+      pieces_.push_back(piece);
+      starts_.push_back(a.time);
+      lengths_.push_back(frame.h);
       depths_.push_back(depth);
       bound_ = {std::max(bound_.position, bound->position), std::max(bound_.velocity, bound->velocity),
                 std::max(bound_.acceleration, bound->acceleration), std::max(bound_.jerk, bound->jerk)};
@@ -207,7 +196,7 @@ PieceFrame CompiledRamp::Builder::frame_of(double lo, double hi) const {
 
 // The degree-9 Hermite interpolant of the position over the piece. Its end residuals are each formed
 // from a quantity as small as the residual itself (docs/method.md §16).
-PieceFit CompiledRamp::Builder::fitted(const End& a, const PieceFrame& f) const {
+CompiledRamp::Piece CompiledRamp::Builder::fitted(const End& a, const PieceFrame& f) {
   const double h = f.h;
   const double v0 = a.velocity, a0 = f.start.acceleration, j0 = f.start.jerk, s0 = f.start.snap;
   const double j1 = f.end.jerk, s1 = f.end.snap;
@@ -222,20 +211,20 @@ PieceFit CompiledRamp::Builder::fitted(const End& a, const PieceFrame& f) const 
   for (size_t i = 0; i < size_t(kEnds); ++i) {
     for (size_t k = 0; k < size_t(kEnds); ++k) c[size_t(kEnds) + i] += kHermiteInverse[i][k] * r[k];
   }
-  PieceFit p;
-  p.start = a.time;
+  // Position increments and velocity side by side, then acceleration and jerk, in x-units scaled
+  // to time units by powers of 1/h.
   const double per_h = 1.0 / h, per_h2 = per_h * per_h, per_h3 = per_h2 * per_h;
-  p.h = h;
+  Piece p;
   p.p0 = a.position;
-  for (size_t k = 0; k < size_t(kD); ++k) {
-    p.dp[k] = c[k + 1];
-    p.velocity[k] = double(k + 1) * c[k + 1] * per_h;
-    if (k + 2 <= size_t(kD)) p.acceleration[k] = double((k + 2) * (k + 1)) * c[k + 2] * per_h2;
-    if (k + 3 <= size_t(kD)) p.jerk[k] = double((k + 3) * (k + 2) * (k + 1)) * c[k + 3] * per_h3;
+  for (size_t k = 0; k < size_t(kD); ++k)
+    p.position_velocity[k] = Pair{c[k + 1], double(k + 1) * c[k + 1] * per_h};
+  for (size_t k = 0; k + 1 < size_t(kD); ++k) {
+    const double jerk = k + 3 <= size_t(kD) ? double((k + 3) * (k + 2) * (k + 1)) * c[k + 3] * per_h3 : 0.0;
+    p.acceleration_jerk[k] = Pair{double((k + 2) * (k + 1)) * c[k + 2] * per_h2, jerk};
   }
-  p.velocity[0] = v0;
-  p.acceleration[0] = a0;
-  p.jerk[0] = j0;
+  // The start's own data, exactly as the frame has them.
+  p.position_velocity[0][1] = v0;
+  p.acceleration_jerk[0] = Pair{a0, j0};
   return p;
 }
 
@@ -258,7 +247,7 @@ bool CompiledRamp::Builder::within(const RampErrorBound& e) const {
 // The piece's error is that of the exact data's interpolant (the Peano bounds) plus that of the
 // polynomial with the fit's end-data gaps: the fit is p₀ + c₁x + c₂x² + R(x), and R is compared with
 // H(x) = f − p₀ − v₀hx − a₀h²x²/2, whose end data the frame holds (docs/method.md §16).
-std::optional<RampErrorBound> CompiledRamp::Builder::certified(const PieceFit& piece, const PieceFrame& f,
+std::optional<RampErrorBound> CompiledRamp::Builder::certified(const Piece& piece, const PieceFrame& f,
                                                                const RampErrorBound& interpolation) const {
   const double h = f.h;
   const std::array<double, kEnds> scale{1.0, h, h * h, h * h * h, h * h * h * h};
@@ -268,12 +257,12 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(const PieceFit& p
   std::array<double, kEnds> far{}, far_size{};
   for (int k = 0; k < kEnds; ++k) {
     for (int i = 3; i <= kD; ++i) {
-      const double term = piece.dp[size_t(i - 1)] * kFalling[size_t(k)][size_t(i)];
+      const double term = piece.position_velocity[size_t(i - 1)][0] * kFalling[size_t(k)][size_t(i)];
       far[size_t(k)] += term;
       far_size[size_t(k)] += std::abs(term);
     }
   }
-  const double c3 = piece.dp[2], c4 = piece.dp[3];
+  const double c3 = piece.position_velocity[2][0], c4 = piece.position_velocity[3][0];
   const double sum_rounding = rounding(double(kD));
   const std::array<double, kEnds> start_gap{
       0.0, 0.0, scale[2] * std::abs(f.start_residual / f.tw0),
@@ -296,24 +285,15 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(const PieceFit& p
   }
   // Evaluating the piece: a chain of kD multiply–adds over its coefficients.
   const double evaluation = rounding(double(kD));
+  const Pair pv = sum_abs(piece.position_velocity), aj = sum_abs(piece.acceleration_jerk);
   const RampErrorBound e{
       interpolation.position + gaps[0] +
-          evaluation * (std::abs(piece.p0) + sum_abs(piece.dp) + std::abs(piece.velocity[0]) * h),
-      interpolation.velocity + gaps[1] + evaluation * sum_abs(piece.velocity),
-      interpolation.acceleration + gaps[2] + evaluation * sum_abs(piece.acceleration),
-      interpolation.jerk + gaps[3] + evaluation * sum_abs(piece.jerk)};
+          evaluation * (std::abs(piece.p0) + pv[0] + std::abs(piece.position_velocity[0][1]) * h),
+      interpolation.velocity + gaps[1] + evaluation * pv[1],
+      interpolation.acceleration + gaps[2] + evaluation * aj[0],
+      interpolation.jerk + gaps[3] + evaluation * aj[1]};
   if (!within(e)) return std::nullopt;
   return e;
-}
-
-CompiledRamp::Piece CompiledRamp::Builder::packed(const PieceFit& fit) {
-  Piece p;
-  p.p0 = fit.p0;
-  for (size_t k = 0; k < size_t(kD); ++k) p.position_velocity[k] = Pair{fit.dp[k], fit.velocity[k]};
-  for (size_t k = 0; k + 1 < size_t(kD); ++k) {
-    p.acceleration_jerk[k] = Pair{fit.acceleration[k], k < fit.jerk.size() ? fit.jerk[k] : 0.0};
-  }
-  return p;
 }
 
 CompiledRamp CompiledRamp::Builder::assembled() {

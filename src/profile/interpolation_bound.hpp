@@ -195,18 +195,20 @@ HighNumerators high_numerators(const BernsteinPolynomial& time_slope,
 /// Over the piece, |N₁₁| is bounded by its Taylor expansion about the middle and t′ from below by its
 /// own, each last term bounded over the whole ramp.
 class InterpolationBound {
-  // N₉ and t′ are needed with their first derivatives only. N₁₁ is bounded by its Taylor expansion
+  // N₉ is needed with its first derivative only, t with two. N₁₁ is bounded by its Taylor expansion
   // about a piece's middle, whose last term is bounded over the whole ramp: N₁₁ grows fast with each
   // derivative, so the expansion takes seven of them before that term.
   static constexpr int kValueAndSlope = 2;
+  static constexpr int kValueSlopeCurvature = 3;
   static constexpr int kTwelfthOrders = BernsteinJet::kMaxOrders;
 
  public:
   InterpolationBound() = default;
-  InterpolationBound(const BernsteinPolynomial& time_slope, const BernsteinPolynomial& velocity_slope,
+  /// For the ramp whose time is `time` (t(u)) and whose dv/du is `velocity_slope`.
+  InterpolationBound(const BernsteinPolynomial& time, const BernsteinPolynomial& velocity_slope,
                      double min_time_slope)
-      : slope_(time_slope, kValueAndSlope), min_slope_(min_time_slope) {
-    const BernsteinPolynomial curvature = time_slope.derivative();
+      : time_(time, kValueSlopeCurvature), min_slope_(min_time_slope) {
+    const BernsteinPolynomial time_slope = time.derivative(), curvature = time_slope.derivative();
     const double t1 = time_slope.max_abs_coefficient(), t2 = curvature.max_abs_coefficient();
     const HighNumerators high =
         time_slope.degree() + 1 >= kExtendedPrecisionDegree
@@ -224,13 +226,14 @@ class InterpolationBound {
     slope_rounding_ = slope_evaluation * (t1 + t2);
   }
 
-  /// ≤ min t′ within r of the parameter where t′ and its derivatives are `t`, and at least the ramp's min t′.
-  [[nodiscard]] double slope_floor(double r, const BernsteinJet::Values& t) const {
-    return std::max(min_slope_, t[0] - r * (std::abs(t[1]) + r * slope_quadratic_) - slope_rounding_);
+  /// ≤ min t′ within r of the parameter where t′ and t″ are `slope` and `curvature`, and at least the
+  /// ramp's min t′.
+  [[nodiscard]] double slope_floor(double r, double slope, double curvature) const {
+    return std::max(min_slope_, slope - r * (std::abs(curvature) + r * slope_quadratic_) - slope_rounding_);
   }
 
-  /// Bounds on the interpolation error of the piece over parameters [lo, hi], of duration h, whose
-  /// middle parameter lies at local time x0 ∈ [0, 1]: fixed terms plus terms proportional to a bound
+  /// Bounds on the interpolation error of the piece over parameters [lo, hi], which starts at time
+  /// `start` and lasts h: fixed terms plus terms proportional to a bound
   /// on |N₁₁| over the piece, which twelfth_bound() gives and which costs the most, so that a piece
   /// the fixed terms already fail needs none.
   struct PieceBound {
@@ -244,12 +247,13 @@ class InterpolationBound {
               fixed[2] + per_twelfth[2] * twelfth, fixed[3] + per_twelfth[3] * twelfth};
     }
   };
-  [[nodiscard]] PieceBound on_piece(double lo, double hi, double h, double x0) const {
+  [[nodiscard]] PieceBound on_piece(double lo, double hi, double start, double h) const {
     const double r = 0.5 * (hi - lo), m = 0.5 * (lo + hi);
-    const BernsteinJet::Values n = tenth_.at(m), t = slope_.at(m);
-    const double floor = slope_floor(r, t);
+    const BernsteinJet::Values n = tenth_.at(m), t = time_.at(m);
+    // The middle parameter's local time, and t′ and t″ there.
+    const double x0 = (t[0] - start) / h, t_1 = t[1], t_2 = t[2];
+    const double floor = slope_floor(r, t_1, t_2);
     // N₁₀ at the middle, and what the rounding of N₉'s coefficients and values leaves in it.
-    const double t_1 = t[0], t_2 = t[1];
     const double n10 = n[1] * t_1 - 17.0 * n[0] * t_2;
     const double e0 = tenth_error_[0], e1 = tenth_error_[1];
     const double e10 = e1 * std::abs(t_1) + 17.0 * e0 * std::abs(t_2) +
@@ -318,7 +322,7 @@ class InterpolationBound {
     return {errors, derivative.max_abs_coefficient() + error};
   }
 
-  BernsteinJet tenth_, twelfth_, slope_;
+  BernsteinJet tenth_, twelfth_, time_;
   BernsteinJet::Values tenth_error_{}, twelfth_error_{};
   double twelfth_top_ = 0.0;  // ≥ max |N₁₁⁽ᵏ⁾|/k! over the ramp, k = kTwelfthOrders
   double twelfth_sup_ = 0.0;  // ≥ max |N₁₁| over the ramp

@@ -93,8 +93,9 @@ class BernsteinJet {
   size_t stride_ = 0;  // degree + 4: room for the sums' four-wide steps past the degree, kept zero
   Values falling_{};   // n!/(n − k)!, the k-th derivative's factor
   // Per order k, the binomial-scaled k-th forward differences of the coefficients (the derivative
-  // divided by n!/(n − k)!), in ascending order (for w ≤ ½) and descending.
-  std::vector<double> ascending_, descending_;
+  // divided by n!/(n − k)!), in ascending order (for w ≤ ½), then all orders again in descending
+  // order: one allocation.
+  std::vector<double> sums_;
 };
 
 }  // namespace takt
