@@ -226,20 +226,15 @@ BernsteinJet::BernsteinJet(const BernsteinPolynomial& p, int orders)
   }
 }
 
-double BernsteinJet::value(double w) const {
-  const bool low = w <= 0.5;
-  const double base = low ? 1.0 - w : w;
-  const double q = low ? w / base : (1.0 - w) / base;
-  return four_way_sum(sums_.data() + (low ? 0 : size_t(orders_) * stride_), degree_, q) *
-         integer_power(base, degree_);
+double BernsteinJet::value(const Point& w) const {
+  return four_way_sum(sums_.data() + (w.low ? 0 : size_t(orders_) * stride_), degree_, w.ratio) *
+         integer_power(w.base, degree_);
 }
 
-BernsteinJet::Values BernsteinJet::at(double w) const {
+BernsteinJet::Values BernsteinJet::at(const Point& w) const {
   const int n = degree_;
-  const bool low = w <= 0.5;
-  const double base = low ? 1.0 - w : w;
-  const double q = low ? w / base : (1.0 - w) / base;
-  const double* c = sums_.data() + (low ? 0 : size_t(orders_) * stride_);
+  const double base = w.base, q = w.ratio;
+  const double* c = sums_.data() + (w.low ? 0 : size_t(orders_) * stride_);
   // Order k is a sum of degree n − k, times base^(n−k) and n!/(n − k)!; orders beyond n vanish.
   Values out{};
   const int top = std::min(orders_ - 1, n);

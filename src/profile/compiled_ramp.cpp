@@ -1,5 +1,7 @@
 #include "takt/profile/compiled_ramp.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -20,11 +22,12 @@ namespace {
 // The interpolant's order: its j-th derivative's error shrinks like h^(10−j). One failing attempt
 // skips at most kMaxSkippedLevels halvings.
 constexpr int kInterpolationOrder = kD + 1;
-constexpr int kMaxSkippedLevels = 3;
-// A level is skipped once the leading terms predict the piece needs this fraction of it or more:
-// they leave out the rest of the bound, so a piece predicted to need just over a level more fails
-// at it.
-constexpr double kLevelRoundUp = 0.3;
+constexpr int kMaxSkippedLevels = 4;
+// A piece skips to L levels down once the leading terms predict it needs at least L − 1 levels and
+// this fraction of the next (by L − 2): they leave out the rest of the bound, so a piece predicted
+// to need just over a level more fails at it; the deepest skip, predicted from the longest pieces,
+// asks for a surer prediction.
+constexpr std::array<double, kMaxSkippedLevels - 1> kLevelRoundUp{0.3, 0.3, 0.6};
 // Room reserved for the pieces up front: what a ramp of the paper's tables needs.
 constexpr size_t kExpectedPieces = 64;
 // Parameter values at which the ramp's peak acceleration and jerk are sampled for the tolerances.
@@ -100,7 +103,7 @@ class CompiledRamp::Builder {
   AreaWeights area_weights_;
   RampErrorBound tolerance_;
   // skip_at_[L − 2][j]: the leading term j from which a failing piece skips to L levels down, the
-  // tolerance times 2^((10 − j)·(L − 1 + kLevelRoundUp)).
+  // tolerance times 2^((10 − j)·(L − 1 + kLevelRoundUp[L − 2])).
   std::array<std::array<double, kBoundedOrders>, kMaxSkippedLevels - 1> skip_at_{};
   std::vector<Piece> pieces_;
   std::vector<double> starts_, lengths_;
@@ -131,7 +134,8 @@ CompiledRamp::Builder::Builder(const BezierRamp& ramp) : ramp_(ramp) {
   for (int levels = 2; levels <= kMaxSkippedLevels; ++levels) {
     for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
       const double order = double(kInterpolationOrder - int(j));
-      skip_at_[size_t(levels - 2)][j] = tolerance[j] * std::exp2(order * (levels - 1 + kLevelRoundUp));
+      skip_at_[size_t(levels - 2)][j] =
+          tolerance[j] * std::exp2(order * (levels - 1 + kLevelRoundUp[size_t(levels - 2)]));
     }
   }
 }
@@ -142,7 +146,8 @@ std::optional<CompiledRamp> CompiledRamp::Builder::build() {
 }
 
 CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) const {
-  return {u, tau, time_.value(u), position_.value(u), velocity_.value(u)};
+  const BernsteinJet::Point w = BernsteinJet::point(u);
+  return {u, tau, time_.value(w), position_.value(w), velocity_.value(w)};
 }
 
 // A piece is fitted only once the interpolation error of the exact data, which needs no fit, is
@@ -203,9 +208,11 @@ CompiledRamp::Piece CompiledRamp::Builder::fitted(const End& a, const PieceFrame
   std::array<double, kD + 1> c{};
   c[1] = v0 * h;
   c[2] = a0 * h * h / 2.0;
-  c[3] = j0 * h * h * h / 6.0;
-  c[4] = s0 * h * h * h * h / 24.0;
-  const Residuals r{f.beyond_area - (c[3] + c[4]), h * (f.beyond_slope - h * h * (j0 / 2.0 + h * s0 / 6.0)),
+  constexpr double kSixth = 1.0 / 6.0, kTwentyFourth = 1.0 / 24.0;
+  c[3] = j0 * h * h * h * kSixth;
+  c[4] = s0 * h * h * h * h * kTwentyFourth;
+  const Residuals r{f.beyond_area - (c[3] + c[4]),
+                    h * (f.beyond_slope - h * h * (j0 / 2.0 + h * s0 * kSixth)),
                     h * h * (f.rise_acceleration - h * (j0 + h * s0 / 2.0)), h * h * h * (j1 - j0 - h * s0),
                     h * h * h * h * (s1 - s0)};
   for (size_t i = 0; i < size_t(kEnds); ++i) {
@@ -300,12 +307,12 @@ CompiledRamp CompiledRamp::Builder::assembled() {
   CompiledRamp out;
   const int depth = *std::max_element(depths_.begin(), depths_.end());
   const int cells = 1 << depth;
-  out.cells_.reserve(size_t(cells) + 1);
-  for (size_t i = 0; i < pieces_.size(); ++i) {
-    const Cell cell{starts_[i], 1.0 / lengths_[i], std::uint32_t(i)};
-    out.cells_.insert(out.cells_.end(), size_t(1) << (depth - depths_[i]), cell);
-  }
-  out.cells_.push_back(out.cells_.back());
+  out.cells_.resize(size_t(cells) + 1);
+  auto cell = out.cells_.begin();
+  for (size_t i = 0; i < pieces_.size(); ++i)
+    cell = std::fill_n(cell, size_t(1) << (depth - depths_[i]),
+                       Cell{starts_[i], 1.0 / lengths_[i], std::uint32_t(i)});
+  *cell = *(cell - 1);
   out.starts_ = std::move(starts_);
   out.starts_.push_back(ramp_.time());
   out.pieces_ = std::move(pieces_);

@@ -249,9 +249,11 @@ class InterpolationBound {
   };
   [[nodiscard]] PieceBound on_piece(double lo, double hi, double start, double h) const {
     const double r = 0.5 * (hi - lo), m = 0.5 * (lo + hi);
-    const BernsteinJet::Values n = tenth_.at(m), t = time_.at(m);
+    const BernsteinJet::Point middle = BernsteinJet::point(m);
+    const BernsteinJet::Values n = tenth_.at(middle), t = time_.at(middle);
     // The middle parameter's local time, and t′ and t″ there.
-    const double x0 = (t[0] - start) / h, t_1 = t[1], t_2 = t[2];
+    const double inverse_h = 1.0 / h;
+    const double x0 = (t[0] - start) * inverse_h, t_1 = t[1], t_2 = t[2];
     const double floor = slope_floor(r, t_1, t_2);
     // N₁₀ at the middle, and what the rounding of N₉'s coefficients and values leaves in it.
     const double n10 = n[1] * t_1 - 17.0 * n[0] * t_2;
@@ -261,18 +263,21 @@ class InterpolationBound {
     // In local-time units: F₀ = h¹⁰·p⁽¹⁰⁾, F₁ = h¹¹·p⁽¹¹⁾ at the middle, and F₂ ≥ h¹²·|p⁽¹²⁾| over the
     // piece per unit of the bound on |N₁₁|.
     const double h2 = h * h, h4 = h2 * h2, h10 = h4 * h4 * h2;
-    const double per_t17 = 1.0 / integer_power(t_1, 17), per_t19 = per_t17 / (t_1 * t_1);
+    // Powers of reciprocals: one division each.
+    const double per_t1 = 1.0 / t_1;
+    const double per_t17 = integer_power(per_t1, 17), per_t19 = per_t17 * (per_t1 * per_t1);
     const double f0 = h10 * n[0] * per_t17, f1 = h10 * h * n10 * per_t19;
     constexpr double kPowerRounding = 48.0;  // the powers' and quotients' roundings, generously
     const double f0_error = h10 * (e0 + rounding(kPowerRounding) * std::abs(n[0])) * per_t17;
     const double f1_error = h10 * h * (e10 + rounding(kPowerRounding) * std::abs(n10)) * per_t19;
-    const double f2 = (1.0 + rounding(kPowerRounding)) * h10 * h2 / integer_power(floor, 21);
-    const double alpha = f0 + f1 * (5.0 / 11.0 - x0), beta = f1 / 11.0;
-    const double alpha_error = f0_error + f1_error * std::abs(5.0 / 11.0 - x0), beta_error = f1_error / 11.0;
+    const double f2 = (1.0 + rounding(kPowerRounding)) * h10 * h2 * integer_power(1.0 / floor, 21);
+    constexpr double kEleventh = 1.0 / 11.0;
+    const double alpha = f0 + f1 * (5.0 * kEleventh - x0), beta = f1 * kEleventh;
+    const double alpha_error = f0_error + f1_error * std::abs(5.0 * kEleventh - x0),
+                 beta_error = f1_error * kEleventh;
     const double off_middle = (x0 - 0.5) * (x0 - 0.5);
     PieceBound out;
     double per_h = 1.0;
-    const double inverse_h = 1.0 / h;
     const double symmetric = std::abs(alpha + 0.5 * beta), antisymmetric = std::abs(beta);
     for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
       double shape = 0.0;

@@ -105,6 +105,7 @@ TEST(BernsteinPolynomial, HornerAndJetEvaluationsAgreeWithDeCasteljau) {
       SCOPED_TRACE("degree " + std::to_string(degree) + ", w " + std::to_string(w));
       EXPECT_NEAR(b.value_by_horner(w), p(w), 1e-12 * scale);
       EXPECT_NEAR(v[0], p(w), 1e-12 * scale);
+      EXPECT_NEAR(jet.value(w), p(w), 1e-12 * scale);
       EXPECT_NEAR(v[1], slope(w), 1e-11 * scale * degree);
       EXPECT_NEAR(v[2], curvature(w), 1e-10 * scale * degree * degree);
       EXPECT_EQ(v[3], 0.0);  // not prepared

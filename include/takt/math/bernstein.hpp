@@ -79,13 +79,28 @@ class BernsteinJet {
   /// The value, then the derivatives in order.
   using Values = std::array<double, kMaxOrders>;
 
+  /// What evaluating any jet at w needs of w alone, so that jets evaluated at one point share it
+  /// (and its division).
+  struct Point {
+    bool low = true;     // w ≤ ½
+    double base = 1.0;   // 1 − w below ½, w above
+    double ratio = 0.0;  // w/(1 − w) below ½, (1 − w)/w above
+  };
+  [[nodiscard]] static Point point(double w) {
+    const bool low = w <= 0.5;
+    const double base = low ? 1.0 - w : w;
+    return {low, base, (low ? w : 1.0 - w) / base};
+  }
+
   BernsteinJet() = default;
   /// Prepares the value and the first `orders` − 1 derivatives (1 ≤ orders ≤ kMaxOrders); the
   /// others, and those beyond the degree of `p`, evaluate to 0.
   BernsteinJet(const BernsteinPolynomial& p, int orders);
-  [[nodiscard]] Values at(double w) const;
+  [[nodiscard]] Values at(const Point& w) const;
+  [[nodiscard]] Values at(double w) const { return at(point(w)); }
   /// The value alone: at(w)[0].
-  [[nodiscard]] double value(double w) const;
+  [[nodiscard]] double value(const Point& w) const;
+  [[nodiscard]] double value(double w) const { return value(point(w)); }
 
  private:
   int degree_ = 0;
