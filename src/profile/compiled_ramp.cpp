@@ -78,6 +78,10 @@ class CompiledRamp::Builder {
     double velocity = 0.0;
   };
   [[nodiscard]] End end_at(double u, double tau) const;
+  /// The piece's interpolation bound when it is within the tolerances. |N₁₁| is bounded over the
+  /// whole ramp first, which most pieces pass with, and over the piece only for the rest.
+  [[nodiscard]] std::optional<RampErrorBound> interpolation_within(
+      const InterpolationBound::PieceBound& piece, double lo, double hi) const;
   /// The frame of the piece over parameters [lo, hi].
   [[nodiscard]] PieceFrame frame_of(double lo, double hi) const;
   [[nodiscard]] static Piece fitted(const End& a, const PieceFrame& f);
@@ -97,7 +101,7 @@ class CompiledRamp::Builder {
 
   const BezierRamp& ramp_;
   BernsteinPolynomial time_slope_, velocity_slope_;  // dt/du, dv/du
-  BernsteinJet time_, velocity_, position_;          // values of t, v and ∫ v·dt/du du
+  BernsteinJet velocity_, position_;                 // values of v and ∫ v·dt/du du (t's: interpolation_)
   SlopePair slopes_;                                 // dt/du and dv/du side by side
   InterpolationBound interpolation_;
   AreaWeights area_weights_;
@@ -116,7 +120,6 @@ CompiledRamp::Builder::Builder(const BezierRamp& ramp) : ramp_(ramp) {
   const BernsteinPolynomial time(polygon.times), velocity(polygon.velocities);
   time_slope_ = time.derivative();
   velocity_slope_ = velocity.derivative();
-  time_ = BernsteinJet(time, 1);
   velocity_ = BernsteinJet(velocity, 1);
   position_ = BernsteinJet((velocity * time_slope_).antiderivative(), 1);
   slopes_ = SlopePair(time_slope_, velocity_slope_);
@@ -147,7 +150,7 @@ std::optional<CompiledRamp> CompiledRamp::Builder::build() {
 
 CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) const {
   const BernsteinJet::Point w = BernsteinJet::point(u);
-  return {u, tau, time_.value(w), position_.value(w), velocity_.value(w)};
+  return {u, tau, interpolation_.time().value(w), position_.value(w), velocity_.value(w)};
 }
 
 // A piece is fitted only once the interpolation error of the exact data, which needs no fit, is
@@ -156,14 +159,10 @@ CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) c
 bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
   const double h = b.time - a.time;
   const InterpolationBound::PieceBound piece_bound = interpolation_.on_piece(a.u, b.u, a.time, h);
-  RampErrorBound interpolation = piece_bound.with_twelfth(0.0);
-  if (within(interpolation)) interpolation = piece_bound.with_twelfth(interpolation_.twelfth_sup());
-  if (!within(interpolation) && within(piece_bound.with_twelfth(0.0)))
-    interpolation = piece_bound.with_twelfth(interpolation_.twelfth_bound(a.u, b.u));
-  if (within(interpolation)) {
+  if (const auto interpolation = interpolation_within(piece_bound, a.u, b.u)) {
     const PieceFrame frame = frame_of(a.u, b.u);
     const Piece piece = fitted(a, frame);
-    if (const auto bound = certified(piece, frame, interpolation)) {
+    if (const auto bound = certified(piece, frame, *interpolation)) {
       if (int(pieces_.size()) == kMaxPieces) return false;
       pieces_.push_back(piece);
       starts_.push_back(a.time);
@@ -187,6 +186,14 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
     start = end;
   }
   return true;
+}
+
+std::optional<RampErrorBound> CompiledRamp::Builder::interpolation_within(
+    const InterpolationBound::PieceBound& piece, double lo, double hi) const {
+  if (!within(piece.with_twelfth(0.0))) return std::nullopt;
+  if (const RampErrorBound e = piece.with_twelfth(interpolation_.twelfth_sup()); within(e)) return e;
+  if (const RampErrorBound e = piece.with_twelfth(interpolation_.twelfth_bound(lo, hi)); within(e)) return e;
+  return std::nullopt;
 }
 
 // At the ramp's own degree, so that the restriction and the frame's sums unroll.
@@ -236,7 +243,7 @@ CompiledRamp::Piece CompiledRamp::Builder::fitted(const End& a, const PieceFrame
 }
 
 int CompiledRamp::Builder::halvings_needed(const InterpolationBound::PieceBound& piece) const {
-  const std::array<double, kBoundedOrders> leading = piece.leading;
+  const std::array<double, kBoundedOrders>& leading = piece.leading;
   for (int levels = kMaxSkippedLevels; levels > 1; --levels) {
     const auto& at = skip_at_[size_t(levels - 2)];
     for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {

@@ -297,6 +297,8 @@ class InterpolationBound {
     return out;
   }
 
+  /// The ramp's time t(u), with t′ and t″.
+  [[nodiscard]] const BernsteinJet& time() const { return time_; }
   /// ≥ sup |N₁₁| over the whole ramp (its largest Bernstein coefficient): enough for most pieces.
   [[nodiscard]] double twelfth_sup() const { return twelfth_sup_; }
   /// ≥ sup |N₁₁| over [lo, hi]: its Taylor expansion about the middle, the last term over the ramp.
