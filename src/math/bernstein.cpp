@@ -211,8 +211,12 @@ BernsteinJet::BernsteinJet(const BernsteinPolynomial& p, int orders)
   Row difference;
   std::copy(p.coefficients().begin(), p.coefficients().end(), difference.begin());
   double falling = 1.0;
-  for (int order = 0; order < orders_ && order <= n; ++order) {
+  for (int order = 0; order <= orders_ && order <= n; ++order) {
     const int d = n - order;
+    double largest = 0.0;
+    for (int i = 0; i <= d; ++i) largest = std::max(largest, std::abs(difference[size_t(i)]));
+    derivative_bounds_[size_t(order)] = falling * largest;
+    if (order == orders_) break;
     falling_[size_t(order)] = falling;
     falling *= double(d);
     const Row& c = binomial_row(d);

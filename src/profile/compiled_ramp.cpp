@@ -78,10 +78,17 @@ class CompiledRamp::Builder {
     double velocity = 0.0;
   };
   [[nodiscard]] End end_at(double u, double tau) const;
+  /// A bound on |N₁₁| over the parameter range of a piece that failed, made once one of its parts
+  /// needs it: looser than a part's own, but shared by all of them.
+  struct EnclosingTwelfth {
+    double lo = 0.0, hi = 1.0;
+    std::optional<double> bound;
+  };
   /// The piece's interpolation bound when it is within the tolerances. |N₁₁| is bounded over the
-  /// whole ramp first, which most pieces pass with, and over the piece only for the rest.
+  /// whole ramp first, which most pieces pass with, then over the enclosing failed piece, and over the
+  /// piece itself only for the rest.
   [[nodiscard]] std::optional<RampErrorBound> interpolation_within(
-      const InterpolationBound::PieceBound& piece, double lo, double hi) const;
+      const InterpolationBound::PieceBound& piece, double lo, double hi, EnclosingTwelfth& enclosing) const;
   /// The frame of the piece over parameters [lo, hi].
   [[nodiscard]] PieceFrame frame_of(double lo, double hi) const;
   [[nodiscard]] static Piece fitted(const End& a, const PieceFrame& f);
@@ -94,8 +101,8 @@ class CompiledRamp::Builder {
   /// Whether every part of a bound is within its tolerance (NaN, a piece too short for its numbers,
   /// is not).
   [[nodiscard]] bool within(const RampErrorBound& e) const;
-  /// Adds the pieces of [a, b] at `depth`; false when the ramp needs too many.
-  bool add(const End& a, const End& b, int depth);
+  /// Adds the pieces of [a, b] at `depth`, a part of `enclosing`; false when the ramp needs too many.
+  bool add(const End& a, const End& b, int depth, EnclosingTwelfth& enclosing);
   /// The compiled ramp, from the pieces (which it takes).
   [[nodiscard]] CompiledRamp assembled();
 
@@ -144,7 +151,8 @@ CompiledRamp::Builder::Builder(const BezierRamp& ramp) : ramp_(ramp) {
 }
 
 std::optional<CompiledRamp> CompiledRamp::Builder::build() {
-  if (!add(end_at(0.0, 0.0), end_at(1.0, ramp_.time()), 0)) return std::nullopt;
+  EnclosingTwelfth whole_ramp{0.0, 1.0, interpolation_.twelfth_sup()};
+  if (!add(end_at(0.0, 0.0), end_at(1.0, ramp_.time()), 0, whole_ramp)) return std::nullopt;
   return assembled();
 }
 
@@ -156,10 +164,10 @@ CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) c
 // A piece is fitted only once the interpolation error of the exact data, which needs no fit, is
 // within the tolerances; the fit's own rounding is added after. The bound on |N₁₁| is made only for
 // a piece that the rest of the bound passes.
-bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
+bool CompiledRamp::Builder::add(const End& a, const End& b, int depth, EnclosingTwelfth& enclosing) {
   const double h = b.time - a.time;
   const InterpolationBound::PieceBound piece_bound = interpolation_.on_piece(a.u, b.u, a.time, h);
-  if (const auto interpolation = interpolation_within(piece_bound, a.u, b.u)) {
+  if (const auto interpolation = interpolation_within(piece_bound, a.u, b.u, enclosing)) {
     const PieceFrame frame = frame_of(a.u, b.u);
     const Piece piece = fitted(a, frame);
     if (const auto bound = certified(piece, frame, *interpolation)) {
@@ -178,20 +186,23 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth) {
       std::clamp(halvings_needed(piece_bound), 1, std::min(kMaxSkippedLevels, kMaxDepth - depth));
   const int parts = 1 << levels;
   const double per_part = 1.0 / double(parts);  // exact: a power of two
+  EnclosingTwelfth here{a.u, b.u, std::nullopt};
   End start = a;
   for (int i = 1; i <= parts; ++i) {
     const double tau = a.tau + (b.tau - a.tau) * double(i) * per_part;
     const End end = i == parts ? b : end_at(ramp_.parameter_at(tau), tau);
-    if (!add(start, end, depth + levels)) return false;
+    if (!add(start, end, depth + levels, here)) return false;
     start = end;
   }
   return true;
 }
 
 std::optional<RampErrorBound> CompiledRamp::Builder::interpolation_within(
-    const InterpolationBound::PieceBound& piece, double lo, double hi) const {
+    const InterpolationBound::PieceBound& piece, double lo, double hi, EnclosingTwelfth& enclosing) const {
   if (!within(piece.with_twelfth(0.0))) return std::nullopt;
   if (const RampErrorBound e = piece.with_twelfth(interpolation_.twelfth_sup()); within(e)) return e;
+  if (!enclosing.bound) enclosing.bound = interpolation_.twelfth_bound(enclosing.lo, enclosing.hi);
+  if (const RampErrorBound e = piece.with_twelfth(*enclosing.bound); within(e)) return e;
   if (const RampErrorBound e = piece.with_twelfth(interpolation_.twelfth_bound(lo, hi)); within(e)) return e;
   return std::nullopt;
 }

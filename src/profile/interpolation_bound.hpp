@@ -27,19 +27,25 @@ namespace takt::detail {
 // ½)² ds, both by quadrature and rounded up by 2 % (K_j: the kernel of the j-th derivative).
 inline constexpr std::array<double, kBoundedOrders> kPeano{2.75e-10, 1.143e-9, 1.098e-8, 9.59e-8};
 inline constexpr std::array<double, kBoundedOrders> kSpread{5.2e-12, 2.14e-11, 2.0e-10, 1.72e-9};
-// The error shapes on a grid. w is symmetric about ½ and v = (x − ½)·w antisymmetric, so that
-// α·w + β·x·w = (α + β/2)·w + β·v, and on the grid x = k/kGrid, mirrored about ½, the largest
-// |A·w⁽ʲ⁾ + B·v⁽ʲ⁾| is the largest |A|·|w⁽ʲ⁾| + |B|·|v⁽ʲ⁾| over its left half. kShapes.grid[0][j][k] is
-// |w⁽ʲ⁾| and kShapes.grid[1][j][k] is |v⁽ʲ⁾| at x = k/kGrid, k ≤ kGrid/2. Between grid points |g|
-// exceeds the larger end value by at most (1/kGrid)²/8 · sup|g″| (linear interpolation's error), and
-// kShapes.curvature[s][j] ≥ sup|w⁽ʲ⁺²⁾| (s = 0), sup|v⁽ʲ⁺²⁾| (s = 1), from Bernstein coefficients in
-// degree kElevated.
+// The error shapes, bounded at a few corners. w is symmetric about ½ and v = (x − ½)·w antisymmetric,
+// so that α·w + β·x·w = (α + β/2)·w + β·v, and on the grid x = k/kGrid, mirrored about ½, the largest
+// |A·w⁽ʲ⁾ + B·v⁽ʲ⁾| is the largest |A|·|w⁽ʲ⁾| + |B|·|v⁽ʲ⁾| over its left half. That is a linear function
+// of the points (|w⁽ʲ⁾|, |v⁽ʲ⁾|) with non-negative weights, so its largest value is at a corner of their
+// convex hull facing the positive quadrant: a handful of the grid's points. Between grid points |g|
+// exceeds the larger end value by at most (1/kGrid)²/8 · sup|g″| (linear interpolation's error), with
+// sup|w⁽ʲ⁺²⁾| and sup|v⁽ʲ⁺²⁾| from Bernstein coefficients in degree kElevated; the grid values' own
+// rounding is added to that allowance.
 inline constexpr int kShapeDegree = 11;
-inline constexpr int kGrid = 16;
+inline constexpr int kGrid = 32;
 inline constexpr int kHalfGrid = kGrid / 2;
 inline constexpr int kElevated = 40;
-using ShapeGrid = std::array<std::array<std::array<double, kHalfGrid + 1>, kBoundedOrders>, 2>;
-using ShapeCurvature = std::array<std::array<double, kBoundedOrders>, 2>;
+inline constexpr int kMaxCorners = 8;
+// A point the corner search left out lies below their hull by at most its comparisons' rounding: the
+// largest value over the corners, raised by this share, is at least that over all the points
+// (checked at compile time below).
+inline constexpr double kCornerMargin = 1e-12;
+// A piece's shape term: the products and sums at a corner and in the allowance, each rounded once.
+inline constexpr double kCornerOperations = 8.0;
 using PowerCoefficients = std::array<double, kShapeDegree + 1>;
 
 // w = x⁵(x − 1)⁵/10! = Σ C(5, i)·(−1)^(5−i)·x^(5+i)/10!, and (x − ½)·w.
@@ -54,25 +60,97 @@ constexpr std::array<PowerCoefficients, 2> shape_polynomials() {
   return power;
 }
 
-struct Shapes {
-  ShapeGrid grid{};
-  ShapeCurvature curvature{};
+/// The j-th derivatives of the two shapes: the corners (|w⁽ʲ⁾|, |v⁽ʲ⁾|) and, per unit weight, what
+/// lies between grid points.
+struct ShapeCorners {
+  std::array<double, kMaxCorners> symmetric{}, antisymmetric{};
+  int count = 0;
+  double symmetric_allowance = 0.0, antisymmetric_allowance = 0.0;
+
+  [[nodiscard]] constexpr double largest(double a, double b) const {
+    double m = 0.0;
+    for (size_t k = 0; k < size_t(count); ++k) m = std::max(m, a * symmetric[k] + b * antisymmetric[k]);
+    return m;
+  }
 };
+using Shapes = std::array<ShapeCorners, kBoundedOrders>;
+using ShapePoints = std::array<std::array<double, kHalfGrid + 1>, 2>;
+
+// Corners from the largest |w⁽ʲ⁾| to the largest |v⁽ʲ⁾|: from each, the next is the point that first
+// overtakes it as the weight turns from w towards v.
+constexpr ShapeCorners corners_of(const ShapePoints& p) {
+  auto best = [&](size_t s) {
+    size_t at = 0;
+    for (size_t k = 1; k <= size_t(kHalfGrid); ++k) {
+      if (p[s][k] > p[s][at] || (p[s][k] == p[s][at] && p[1 - s][k] > p[1 - s][at])) at = k;
+    }
+    return at;
+  };
+  ShapeCorners out;
+  size_t at = best(0);
+  const size_t last = best(1);
+  for (;;) {
+    if (out.count == kMaxCorners) throw std::length_error("too many shape corners");
+    out.symmetric[size_t(out.count)] = p[0][at];
+    out.antisymmetric[size_t(out.count)] = p[1][at];
+    ++out.count;
+    if (at == last) return out;
+    size_t next = at;
+    double turn = 0.0;
+    for (size_t k = 0; k <= size_t(kHalfGrid); ++k) {
+      if (!(p[1][k] > p[1][at])) continue;
+      const double t = (p[0][at] - p[0][k]) / (p[1][k] - p[1][at]);
+      if (next == at || t < turn || (t == turn && p[1][k] > p[1][next])) {
+        next = k;
+        turn = t;
+      }
+    }
+    at = next;
+  }
+}
+
+// Whether every grid point's value stays within the margin of the corners' largest, in the directions
+// where a point can come closest: along each axis and across each edge between corners.
+constexpr bool corners_cover(const ShapePoints& p, const ShapeCorners& c) {
+  std::array<std::array<double, 2>, kMaxCorners + 1> directions{};
+  directions[0] = {1.0, 0.0};
+  for (size_t k = 0; k + 1 < size_t(c.count); ++k)
+    directions[k + 1] = {c.antisymmetric[k + 1] - c.antisymmetric[k], c.symmetric[k] - c.symmetric[k + 1]};
+  directions[size_t(c.count)] = {0.0, 1.0};
+  for (size_t d = 0; d <= size_t(c.count); ++d) {
+    const double top = c.largest(directions[d][0], directions[d][1]) * (1.0 + kCornerMargin);
+    for (size_t k = 0; k <= size_t(kHalfGrid); ++k) {
+      if (directions[d][0] * p[0][k] + directions[d][1] * p[1][k] > top) return false;
+    }
+  }
+  return true;
+}
 
 constexpr Shapes error_shapes() {
   Shapes out;
   const auto power = shape_polynomials();
-  for (size_t s = 0; s < 2; ++s) {
-    for (int j = 0; j < kBoundedOrders; ++j) {
+  constexpr double kBetweenGridPoints = 1.0 / (8.0 * kGrid * kGrid);
+  for (int j = 0; j < kBoundedOrders; ++j) {
+    ShapePoints points{};
+    std::array<double, 2> allowance{};
+    for (size_t s = 0; s < 2; ++s) {
       const PowerCoefficients d = power_derivative(power[s], j);
+      double size = 0.0;  // Σ|dᵢ|: Horner's rounding on [0, 1] is within that many unit roundoffs
+      for (const double c : d) size += magnitude_of(c);
       for (int k = 0; k <= kHalfGrid; ++k) {
         const double x = double(k) / kGrid;
         double y = 0.0;
         for (int i = kShapeDegree; i >= 0; --i) y = y * x + d[size_t(i)];
-        out.grid[s][size_t(j)][size_t(k)] = y < 0.0 ? -y : y;
+        points[s][size_t(k)] = magnitude_of(y);
       }
-      out.curvature[s][size_t(j)] = power_form_bound(power_derivative(d, 2), kElevated);
+      allowance[s] = kBetweenGridPoints * power_form_bound(power_derivative(d, 2), kElevated) +
+                     kRoundingPerOperation * kEpsilon * double(2 * kShapeDegree) * size;
     }
+    ShapeCorners& c = out[size_t(j)];
+    c = corners_of(points);
+    if (!corners_cover(points, c)) throw std::logic_error("shape corners miss a grid point");
+    c.symmetric_allowance = allowance[0];
+    c.antisymmetric_allowance = allowance[1];
   }
   return out;
 }
@@ -215,12 +293,12 @@ class InterpolationBound {
             ? high_numerators<long double, BernsteinPolynomial::kMaxDegree>(time_slope, velocity_slope)
             : high_numerators<double, kLowDegreeCapacity>(time_slope, velocity_slope);
     tenth_ = BernsteinJet(high.tenth, kValueAndSlope);
-    tenth_error_ = jet_errors(high.tenth, high.tenth_error, kValueAndSlope).first;
+    tenth_error_ = jet_errors(tenth_, high.tenth_error, kValueAndSlope).first;
     twelfth_ = BernsteinJet(high.twelfth, kTwelfthOrders);
-    const auto [errors, top] = jet_errors(high.twelfth, high.twelfth_error, kTwelfthOrders);
+    const auto [errors, top] = jet_errors(twelfth_, high.twelfth_error, kTwelfthOrders);
     twelfth_error_ = errors;
     twelfth_top_ = top / factorial(kTwelfthOrders);
-    twelfth_sup_ = high.twelfth.max_abs_coefficient() + high.twelfth_error;
+    twelfth_sup_ = twelfth_.derivative_bound(0) + high.twelfth_error;
     const double slope_evaluation = rounding(double(time_slope.degree() + 4));
     slope_quadratic_ = (1.0 + slope_evaluation) * curvature.derivative().max_abs_coefficient() / 2.0;
     slope_rounding_ = slope_evaluation * (t1 + t2);
@@ -280,17 +358,16 @@ class InterpolationBound {
     double per_h = 1.0;
     const double symmetric = std::abs(alpha + 0.5 * beta), antisymmetric = std::abs(beta);
     for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
-      double shape = 0.0;
-      for (size_t k = 0; k <= size_t(kHalfGrid); ++k)
-        shape = std::max(shape, symmetric * kShapes.grid[0][j][k] + antisymmetric * kShapes.grid[1][j][k]);
-      constexpr double kBetweenGridPoints = 1.0 / (8.0 * kGrid * kGrid);
-      shape += kBetweenGridPoints *
-               (symmetric * kShapes.curvature[0][j] + antisymmetric * kShapes.curvature[1][j]);
+      const ShapeCorners& corners = kShapes[j];
+      const double shape = corners.largest(symmetric, antisymmetric) +
+                           symmetric * corners.symmetric_allowance +
+                           antisymmetric * corners.antisymmetric_allowance;
       // The shapes' sups: kPeano[j] for w⁽ʲ⁾, and at most kPeano[j] + j·kPeano[j − 1] for (x·w)⁽ʲ⁾.
       const double b_size = kPeano[j] + (j > 0 ? double(j) * kPeano[j - 1] : 0.0);
       out.leading[j] = shape * per_h;
-      out.fixed[j] =
-          ((1.0 + rounding(double(kGrid))) * shape + alpha_error * kPeano[j] + beta_error * b_size) * per_h;
+      out.fixed[j] = ((1.0 + kCornerMargin + rounding(kCornerOperations)) * shape + alpha_error * kPeano[j] +
+                      beta_error * b_size) *
+                     per_h;
       out.per_twelfth[j] = f2 * (kSpread[j] + off_middle * kPeano[j]) * per_h;
       per_h *= inverse_h;
     }
@@ -312,21 +389,18 @@ class InterpolationBound {
   }
 
  private:
-  // For a polynomial whose coefficients are within `error` of the exact ones: bounds on the rounding
-  // of a jet's first `orders` values wherever they are evaluated, and a bound on the exact
-  // polynomial's next derivative over the whole ramp. A derivative's coefficient error is at most
-  // 2n times its polynomial's.
-  static std::pair<BernsteinJet::Values, double> jet_errors(const BernsteinPolynomial& n, double error,
+  // For a polynomial whose coefficients are within `error` of the exact ones, prepared as `jet`:
+  // bounds on the rounding of the jet's values wherever they are evaluated, and a bound on the exact
+  // polynomial's next derivative over the whole ramp. A derivative's coefficient error is at most 2n
+  // times its polynomial's.
+  static std::pair<BernsteinJet::Values, double> jet_errors(const BernsteinJet& jet, double error,
                                                             int orders) {
-    const double evaluation = rounding(double(n.degree() + 4));
-    const double spread = 2.0 * n.degree();
+    const double evaluation = rounding(double(jet.degree() + 4));
+    const double spread = 2.0 * jet.degree();
     BernsteinJet::Values errors{};
-    BernsteinPolynomial derivative = n;
-    for (size_t k = 0; k < size_t(orders); ++k, error *= spread) {
-      errors[k] = error + evaluation * derivative.max_abs_coefficient();
-      derivative = derivative.derivative();
-    }
-    return {errors, derivative.max_abs_coefficient() + error};
+    for (int k = 0; k < orders; ++k, error *= spread)
+      errors[size_t(k)] = error + evaluation * jet.derivative_bound(k);
+    return {errors, jet.derivative_bound(orders) + error};
   }
 
   BernsteinJet tenth_, twelfth_, time_;

@@ -96,17 +96,22 @@ class BernsteinJet {
   /// Prepares the value and the first `orders` − 1 derivatives (1 ≤ orders ≤ kMaxOrders); the
   /// others, and those beyond the degree of `p`, evaluate to 0.
   BernsteinJet(const BernsteinPolynomial& p, int orders);
+  [[nodiscard]] int degree() const { return degree_; }
   [[nodiscard]] Values at(const Point& w) const;
   [[nodiscard]] Values at(double w) const { return at(point(w)); }
   /// The value alone: at(w)[0].
   [[nodiscard]] double value(const Point& w) const;
   [[nodiscard]] double value(double w) const { return value(point(w)); }
+  /// The largest |Bernstein coefficient| of the k-th derivative (0 ≤ k ≤ orders, one past the
+  /// prepared ones): a bound on |p⁽ᵏ⁾| over [0, 1], up to the coefficients' own rounding.
+  [[nodiscard]] double derivative_bound(int k) const { return derivative_bounds_[size_t(k)]; }
 
  private:
   int degree_ = 0;
   int orders_ = 0;
   size_t stride_ = 0;  // degree + 4: room for the sums' four-wide steps past the degree, kept zero
   Values falling_{};   // n!/(n − k)!, the k-th derivative's factor
+  std::array<double, kMaxOrders + 1> derivative_bounds_{};
   // Per order k, the binomial-scaled k-th forward differences of the coefficients (the derivative
   // divided by n!/(n − k)!), in ascending order (for w ≤ ½), then all orders again in descending
   // order: one allocation.
