@@ -91,7 +91,8 @@ class CompiledRamp::Builder {
       const InterpolationBound::PieceBound& piece, double lo, double hi, EnclosingTwelfth& enclosing) const;
   /// The frame of the piece over parameters [lo, hi].
   [[nodiscard]] PieceFrame frame_of(double lo, double hi) const;
-  [[nodiscard]] static Piece fitted(const End& a, const PieceFrame& f);
+  /// Fits the piece into `p`, every coefficient written.
+  static void fit(const End& a, const PieceFrame& f, Piece& p);
   [[nodiscard]] std::optional<RampErrorBound> certified(const Piece& piece, const PieceFrame& f,
                                                         const RampErrorBound& interpolation) const;
   /// How many halvings (1 … kMaxSkippedLevels) bring a failing piece's bound within the tolerances,
@@ -117,8 +118,12 @@ class CompiledRamp::Builder {
   // tolerance times 2^((10 − j)·(L − 1 + kLevelRoundUp[L − 2])).
   std::array<std::array<double, kBoundedOrders>, kMaxSkippedLevels - 1> skip_at_{};
   std::vector<Piece> pieces_;
-  std::vector<double> starts_, lengths_;
-  std::vector<int> depths_;
+  /// Where a piece lies: its start time, length and depth.
+  struct Span {
+    double start = 0.0, length = 0.0;
+    int depth = 0;
+  };
+  std::vector<Span> spans_;
   RampErrorBound bound_;
 };
 
@@ -133,9 +138,7 @@ CompiledRamp::Builder::Builder(const BezierRamp& ramp) : ramp_(ramp) {
   interpolation_ = InterpolationBound(time, velocity_slope_, ramp.min_time_derivative());
   area_weights_ = area_weights(time_slope_.degree());
   pieces_.reserve(kExpectedPieces);
-  starts_.reserve(kExpectedPieces + 1);
-  lengths_.reserve(kExpectedPieces);
-  depths_.reserve(kExpectedPieces);
+  spans_.reserve(kExpectedPieces);
   const Peaks peaks = sampled_peaks(ramp);
   tolerance_ = {kCompiledPositionShare * ramp.distance(), kCompiledVelocityShare * ramp.velocity(),
                 kCompiledAccelerationShare * peaks.acceleration, kCompiledJerkShare * peaks.jerk};
@@ -168,18 +171,16 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth, Enclosing
   const double h = b.time - a.time;
   const InterpolationBound::PieceBound piece_bound = interpolation_.on_piece(a.u, b.u, a.time, h);
   if (const auto interpolation = interpolation_within(piece_bound, a.u, b.u, enclosing)) {
+    if (int(pieces_.size()) == kMaxPieces) return false;
     const PieceFrame frame = frame_of(a.u, b.u);
-    const Piece piece = fitted(a, frame);
-    if (const auto bound = certified(piece, frame, *interpolation)) {
-      if (int(pieces_.size()) == kMaxPieces) return false;
-      pieces_.push_back(piece);
-      starts_.push_back(a.time);
-      lengths_.push_back(frame.h);
-      depths_.push_back(depth);
+    fit(a, frame, pieces_.emplace_back());  // taken back below if its certificate fails
+    if (const auto bound = certified(pieces_.back(), frame, *interpolation)) {
+      spans_.push_back({a.time, frame.h, depth});
       bound_ = {std::max(bound_.position, bound->position), std::max(bound_.velocity, bound->velocity),
                 std::max(bound_.acceleration, bound->acceleration), std::max(bound_.jerk, bound->jerk)};
       return true;
     }
+    pieces_.pop_back();
   }
   if (depth == kMaxDepth) return false;
   const int levels =
@@ -219,7 +220,7 @@ PieceFrame CompiledRamp::Builder::frame_of(double lo, double hi) const {
 
 // The degree-9 Hermite interpolant of the position over the piece. Its end residuals are each formed
 // from a quantity as small as the residual itself (docs/method.md §16).
-CompiledRamp::Piece CompiledRamp::Builder::fitted(const End& a, const PieceFrame& f) {
+void CompiledRamp::Builder::fit(const End& a, const PieceFrame& f, Piece& p) {
   const double h = f.h;
   const double v0 = a.velocity, a0 = f.start.acceleration, j0 = f.start.jerk, s0 = f.start.snap;
   const double j1 = f.end.jerk, s1 = f.end.snap;
@@ -239,7 +240,6 @@ CompiledRamp::Piece CompiledRamp::Builder::fitted(const End& a, const PieceFrame
   // Position increments and velocity side by side, then acceleration and jerk, in x-units scaled
   // to time units by powers of 1/h.
   const double per_h = 1.0 / h, per_h2 = per_h * per_h, per_h3 = per_h2 * per_h;
-  Piece p;
   p.p0 = a.position;
   for (size_t k = 0; k < size_t(kD); ++k)
     p.position_velocity[k] = Pair{c[k + 1], double(k + 1) * c[k + 1] * per_h};
@@ -250,7 +250,6 @@ CompiledRamp::Piece CompiledRamp::Builder::fitted(const End& a, const PieceFrame
   // The start's own data, exactly as the frame has them.
   p.position_velocity[0][1] = v0;
   p.acceleration_jerk[0] = Pair{a0, j0};
-  return p;
 }
 
 int CompiledRamp::Builder::halvings_needed(const InterpolationBound::PieceBound& piece) const {
@@ -323,15 +322,19 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(const Piece& piec
 
 CompiledRamp CompiledRamp::Builder::assembled() {
   CompiledRamp out;
-  const int depth = *std::max_element(depths_.begin(), depths_.end());
+  const int depth = std::max_element(spans_.begin(), spans_.end(), [](const Span& x, const Span& y) {
+                      return x.depth < y.depth;
+                    })->depth;
   const int cells = 1 << depth;
   out.cells_.resize(size_t(cells) + 1);
+  out.starts_.reserve(spans_.size() + 1);
   auto cell = out.cells_.begin();
-  for (size_t i = 0; i < pieces_.size(); ++i)
-    cell = std::fill_n(cell, size_t(1) << (depth - depths_[i]),
-                       Cell{starts_[i], 1.0 / lengths_[i], std::uint32_t(i)});
+  for (size_t i = 0; i < spans_.size(); ++i) {
+    const Span& s = spans_[i];
+    cell = std::fill_n(cell, size_t(1) << (depth - s.depth), Cell{s.start, 1.0 / s.length, std::uint32_t(i)});
+    out.starts_.push_back(s.start);
+  }
   *cell = *(cell - 1);
-  out.starts_ = std::move(starts_);
   out.starts_.push_back(ramp_.time());
   out.pieces_ = std::move(pieces_);
   out.cells_per_second_ = double(cells) / ramp_.time();

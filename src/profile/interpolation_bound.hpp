@@ -39,7 +39,7 @@ inline constexpr int kShapeDegree = 11;
 inline constexpr int kGrid = 32;
 inline constexpr int kHalfGrid = kGrid / 2;
 inline constexpr int kElevated = 40;
-inline constexpr int kMaxCorners = 8;
+inline constexpr int kCorners = 6;  // the most any order has; the others repeat their last
 // A point the corner search left out lies below their hull by at most its comparisons' rounding: the
 // largest value over the corners, raised by this share, is at least that over all the points
 // (checked at compile time below).
@@ -63,13 +63,12 @@ constexpr std::array<PowerCoefficients, 2> shape_polynomials() {
 /// The j-th derivatives of the two shapes: the corners (|w⁽ʲ⁾|, |v⁽ʲ⁾|) and, per unit weight, what
 /// lies between grid points.
 struct ShapeCorners {
-  std::array<double, kMaxCorners> symmetric{}, antisymmetric{};
-  int count = 0;
+  std::array<double, kCorners> symmetric{}, antisymmetric{};
   double symmetric_allowance = 0.0, antisymmetric_allowance = 0.0;
 
   [[nodiscard]] constexpr double largest(double a, double b) const {
     double m = 0.0;
-    for (size_t k = 0; k < size_t(count); ++k) m = std::max(m, a * symmetric[k] + b * antisymmetric[k]);
+    for (size_t k = 0; k < size_t(kCorners); ++k) m = std::max(m, a * symmetric[k] + b * antisymmetric[k]);
     return m;
   }
 };
@@ -89,12 +88,17 @@ constexpr ShapeCorners corners_of(const ShapePoints& p) {
   ShapeCorners out;
   size_t at = best(0);
   const size_t last = best(1);
-  for (;;) {
-    if (out.count == kMaxCorners) throw std::length_error("too many shape corners");
-    out.symmetric[size_t(out.count)] = p[0][at];
-    out.antisymmetric[size_t(out.count)] = p[1][at];
-    ++out.count;
-    if (at == last) return out;
+  for (size_t count = 0;; ++count) {
+    if (count == size_t(kCorners)) throw std::length_error("too many shape corners");
+    out.symmetric[count] = p[0][at];
+    out.antisymmetric[count] = p[1][at];
+    if (at == last) {
+      for (size_t k = count + 1; k < size_t(kCorners); ++k) {
+        out.symmetric[k] = out.symmetric[count];
+        out.antisymmetric[k] = out.antisymmetric[count];
+      }
+      return out;
+    }
     size_t next = at;
     double turn = 0.0;
     for (size_t k = 0; k <= size_t(kHalfGrid); ++k) {
@@ -112,15 +116,15 @@ constexpr ShapeCorners corners_of(const ShapePoints& p) {
 // Whether every grid point's value stays within the margin of the corners' largest, in the directions
 // where a point can come closest: along each axis and across each edge between corners.
 constexpr bool corners_cover(const ShapePoints& p, const ShapeCorners& c) {
-  std::array<std::array<double, 2>, kMaxCorners + 1> directions{};
+  std::array<std::array<double, 2>, kCorners + 1> directions{};
   directions[0] = {1.0, 0.0};
-  for (size_t k = 0; k + 1 < size_t(c.count); ++k)
+  for (size_t k = 0; k + 1 < size_t(kCorners); ++k)
     directions[k + 1] = {c.antisymmetric[k + 1] - c.antisymmetric[k], c.symmetric[k] - c.symmetric[k + 1]};
-  directions[size_t(c.count)] = {0.0, 1.0};
-  for (size_t d = 0; d <= size_t(c.count); ++d) {
-    const double top = c.largest(directions[d][0], directions[d][1]) * (1.0 + kCornerMargin);
+  directions[size_t(kCorners)] = {0.0, 1.0};
+  for (const auto& d : directions) {
+    const double top = c.largest(d[0], d[1]) * (1.0 + kCornerMargin);
     for (size_t k = 0; k <= size_t(kHalfGrid); ++k) {
-      if (directions[d][0] * p[0][k] + directions[d][1] * p[1][k] > top) return false;
+      if (d[0] * p[0][k] + d[1] * p[1][k] > top) return false;
     }
   }
   return true;
