@@ -84,17 +84,19 @@ class CompiledRamp::Builder {
     double lo = 0.0, hi = 1.0;
     std::optional<double> bound;
   };
-  /// The piece's interpolation bound when it is within the tolerances. |N₁₁| is bounded over the
-  /// whole ramp first, which most pieces pass with, then over the enclosing failed piece, and over the
-  /// piece itself only for the rest.
-  [[nodiscard]] std::optional<RampErrorBound> interpolation_within(
-      const InterpolationBound::PieceBound& piece, double lo, double hi, EnclosingTwelfth& enclosing) const;
   /// The frame of the piece over parameters [lo, hi].
   [[nodiscard]] PieceFrame frame_of(double lo, double hi) const;
   /// Fits the piece into `p`, every coefficient written.
   static void fit(const End& a, const PieceFrame& f, Piece& p);
-  [[nodiscard]] std::optional<RampErrorBound> certified(const Piece& piece, const PieceFrame& f,
-                                                        const RampErrorBound& interpolation) const;
+  /// The error the fit adds to that of interpolating the exact data: its end-data gaps and its
+  /// evaluation's rounding.
+  [[nodiscard]] static RampErrorBound fit_error(const Piece& piece, const PieceFrame& f);
+  /// The piece's whole bound when it is within the tolerances: the interpolation's and the fit's. |N₁₁|
+  /// is bounded over the whole ramp first, which most pieces pass with, then over the enclosing
+  /// failed piece, and over the piece itself, [lo, hi], only for the rest.
+  [[nodiscard]] std::optional<RampErrorBound> certified(const InterpolationBound::PieceBound& interpolation,
+                                                        const RampErrorBound& fit, double lo, double hi,
+                                                        EnclosingTwelfth& enclosing) const;
   /// How many halvings (1 … kMaxSkippedLevels) bring a failing piece's bound within the tolerances,
   /// its leading terms shrinking like h^(10−j): the piece skips the levels in between, each one
   /// attempt saved. A predicted fraction of a level of kLevelRoundUp or more counts as a whole one.
@@ -164,17 +166,17 @@ CompiledRamp::Builder::End CompiledRamp::Builder::end_at(double u, double tau) c
   return {u, tau, interpolation_.time().value(w), position_.value(w), velocity_.value(w)};
 }
 
-// A piece is fitted only once the interpolation error of the exact data, which needs no fit, is
-// within the tolerances; the fit's own rounding is added after. The bound on |N₁₁| is made only for
-// a piece that the rest of the bound passes.
+// A piece is fitted only once the interpolation error of the exact data, but for its |N₁₁| part, is
+// within the tolerances; that part is bounded, from the cheapest bound on, only for a fitted piece.
 bool CompiledRamp::Builder::add(const End& a, const End& b, int depth, EnclosingTwelfth& enclosing) {
   const double h = b.time - a.time;
   const InterpolationBound::PieceBound piece_bound = interpolation_.on_piece(a.u, b.u, a.time, h);
-  if (const auto interpolation = interpolation_within(piece_bound, a.u, b.u, enclosing)) {
-    if (int(pieces_.size()) == kMaxPieces) return false;
+  if (within(piece_bound.with_twelfth(0.0))) {
     const PieceFrame frame = frame_of(a.u, b.u);
-    fit(a, frame, pieces_.emplace_back());  // taken back below if its certificate fails
-    if (const auto bound = certified(pieces_.back(), frame, *interpolation)) {
+    Piece& piece = pieces_.emplace_back();  // taken back below if its certificate fails
+    fit(a, frame, piece);
+    if (const auto bound = certified(piece_bound, fit_error(piece, frame), a.u, b.u, enclosing)) {
+      if (int(pieces_.size()) > kMaxPieces) return false;
       spans_.push_back({a.time, frame.h, depth});
       bound_ = {std::max(bound_.position, bound->position), std::max(bound_.velocity, bound->velocity),
                 std::max(bound_.acceleration, bound->acceleration), std::max(bound_.jerk, bound->jerk)};
@@ -198,13 +200,18 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth, Enclosing
   return true;
 }
 
-std::optional<RampErrorBound> CompiledRamp::Builder::interpolation_within(
-    const InterpolationBound::PieceBound& piece, double lo, double hi, EnclosingTwelfth& enclosing) const {
-  if (!within(piece.with_twelfth(0.0))) return std::nullopt;
-  if (const RampErrorBound e = piece.with_twelfth(interpolation_.twelfth_sup()); within(e)) return e;
+std::optional<RampErrorBound> CompiledRamp::Builder::certified(
+    const InterpolationBound::PieceBound& interpolation, const RampErrorBound& fit, double lo, double hi,
+    EnclosingTwelfth& enclosing) const {
+  auto total = [&](double twelfth) {
+    const RampErrorBound e = interpolation.with_twelfth(twelfth);
+    return RampErrorBound{e.position + fit.position, e.velocity + fit.velocity,
+                          e.acceleration + fit.acceleration, e.jerk + fit.jerk};
+  };
+  if (const RampErrorBound e = total(interpolation_.twelfth_sup()); within(e)) return e;
   if (!enclosing.bound) enclosing.bound = interpolation_.twelfth_bound(enclosing.lo, enclosing.hi);
-  if (const RampErrorBound e = piece.with_twelfth(*enclosing.bound); within(e)) return e;
-  if (const RampErrorBound e = piece.with_twelfth(interpolation_.twelfth_bound(lo, hi)); within(e)) return e;
+  if (const RampErrorBound e = total(*enclosing.bound); within(e)) return e;
+  if (const RampErrorBound e = total(interpolation_.twelfth_bound(lo, hi)); within(e)) return e;
   return std::nullopt;
 }
 
@@ -271,20 +278,18 @@ bool CompiledRamp::Builder::within(const RampErrorBound& e) const {
 // The piece's error is that of the exact data's interpolant (the Peano bounds) plus that of the
 // polynomial with the fit's end-data gaps: the fit is p₀ + c₁x + c₂x² + R(x), and R is compared with
 // H(x) = f − p₀ − v₀hx − a₀h²x²/2, whose end data the frame holds (docs/method.md §16).
-std::optional<RampErrorBound> CompiledRamp::Builder::certified(const Piece& piece, const PieceFrame& f,
-                                                               const RampErrorBound& interpolation) const {
+RampErrorBound CompiledRamp::Builder::fit_error(const Piece& piece, const PieceFrame& f) {
   const double h = f.h;
   const std::array<double, kEnds> scale{1.0, h, h * h, h * h * h, h * h * h * h};
   const double per_h = 1.0 / h;
   const std::array<double, kBoundedOrders> inverse_scale{1.0, per_h, per_h * per_h, per_h * per_h * per_h};
-  // R's end data in x-units: derivatives 0 … 4 at x = 1, from c₃ … c₉, with their rounding.
-  std::array<double, kEnds> far{}, far_size{};
-  for (int k = 0; k < kEnds; ++k) {
-    for (int i = 3; i <= kD; ++i) {
-      const double term = piece.position_velocity[size_t(i - 1)][0] * kFalling[size_t(k)][size_t(i)];
-      far[size_t(k)] += term;
-      far_size[size_t(k)] += std::abs(term);
-    }
+  // R's end data in x-units: derivatives 0 … 4 at x = 1, from c₃ … c₉, each beside the sum of its
+  // terms' magnitudes (kFalling ≥ 0), for their rounding.
+  std::array<Lanes, kEnds> far{};
+  for (size_t i = 3; i <= size_t(kD); ++i) {
+    const double c = piece.position_velocity[i - 1][0];
+    const Lanes term{c, std::abs(c)};
+    for (size_t k = 0; k < size_t(kEnds); ++k) far[k] += term * kFalling[k][i];
   }
   const double c3 = piece.position_velocity[2][0], c4 = piece.position_velocity[3][0];
   const double sum_rounding = rounding(double(kD));
@@ -299,7 +304,7 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(const Piece& piec
                                                   scale[4] * f.end.snap_rounding};
   std::array<double, kEnds> end_gap{};
   for (size_t k = 0; k < size_t(kEnds); ++k)
-    end_gap[k] = std::abs(far[k] - target[k]) + sum_rounding * far_size[k] + target_rounding[k];
+    end_gap[k] = std::abs(far[k][0] - target[k]) + sum_rounding * far[k][1] + target_rounding[k];
 
   std::array<double, kBoundedOrders> gaps{};
   for (size_t j = 0; j < size_t(kBoundedOrders); ++j) {
@@ -310,14 +315,8 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(const Piece& piec
   // Evaluating the piece: a chain of kD multiply–adds over its coefficients.
   const double evaluation = rounding(double(kD));
   const Pair pv = sum_abs(piece.position_velocity), aj = sum_abs(piece.acceleration_jerk);
-  const RampErrorBound e{
-      interpolation.position + gaps[0] +
-          evaluation * (std::abs(piece.p0) + pv[0] + std::abs(piece.position_velocity[0][1]) * h),
-      interpolation.velocity + gaps[1] + evaluation * pv[1],
-      interpolation.acceleration + gaps[2] + evaluation * aj[0],
-      interpolation.jerk + gaps[3] + evaluation * aj[1]};
-  if (!within(e)) return std::nullopt;
-  return e;
+  return {gaps[0] + evaluation * (std::abs(piece.p0) + pv[0] + std::abs(piece.position_velocity[0][1]) * h),
+          gaps[1] + evaluation * pv[1], gaps[2] + evaluation * aj[0], gaps[3] + evaluation * aj[1]};
 }
 
 CompiledRamp CompiledRamp::Builder::assembled() {
