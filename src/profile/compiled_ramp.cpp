@@ -120,9 +120,9 @@ class CompiledRamp::Builder {
   // tolerance times 2^((10 − j)·(L − 1 + kLevelRoundUp[L − 2])).
   std::array<std::array<double, kBoundedOrders>, kMaxSkippedLevels - 1> skip_at_{};
   std::vector<Piece> pieces_;
-  /// Where a piece lies: its start time, length and depth.
+  /// Where a piece lies: its start time, 1/length and depth.
   struct Span {
-    double start = 0.0, length = 0.0;
+    double start = 0.0, inverse_length = 0.0;
     int depth = 0;
   };
   std::vector<Span> spans_;
@@ -177,7 +177,7 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth, Enclosing
     fit(a, frame, piece);
     if (const auto bound = certified(piece_bound, fit_error(piece, frame), a.u, b.u, enclosing)) {
       if (int(pieces_.size()) > kMaxPieces) return false;
-      spans_.push_back({a.time, frame.h, depth});
+      spans_.push_back({a.time, frame.per_h, depth});
       bound_ = {std::max(bound_.position, bound->position), std::max(bound_.velocity, bound->velocity),
                 std::max(bound_.acceleration, bound->acceleration), std::max(bound_.jerk, bound->jerk)};
       return true;
@@ -246,7 +246,7 @@ void CompiledRamp::Builder::fit(const End& a, const PieceFrame& f, Piece& p) {
   }
   // Position increments and velocity side by side, then acceleration and jerk, in x-units scaled
   // to time units by powers of 1/h.
-  const double per_h = 1.0 / h, per_h2 = per_h * per_h, per_h3 = per_h2 * per_h;
+  const double per_h = f.per_h, per_h2 = per_h * per_h, per_h3 = per_h2 * per_h;
   p.p0 = a.position;
   for (size_t k = 0; k < size_t(kD); ++k)
     p.position_velocity[k] = Pair{c[k + 1], double(k + 1) * c[k + 1] * per_h};
@@ -281,7 +281,7 @@ bool CompiledRamp::Builder::within(const RampErrorBound& e) const {
 RampErrorBound CompiledRamp::Builder::fit_error(const Piece& piece, const PieceFrame& f) {
   const double h = f.h;
   const std::array<double, kEnds> scale{1.0, h, h * h, h * h * h, h * h * h * h};
-  const double per_h = 1.0 / h;
+  const double per_h = f.per_h;
   const std::array<double, kBoundedOrders> inverse_scale{1.0, per_h, per_h * per_h, per_h * per_h * per_h};
   // R's end data in x-units: derivatives 0 … 4 at x = 1, from c₃ … c₉, each beside the sum of its
   // terms' magnitudes (kFalling ≥ 0), for their rounding.
@@ -294,7 +294,7 @@ RampErrorBound CompiledRamp::Builder::fit_error(const Piece& piece, const PieceF
   const double c3 = piece.position_velocity[2][0], c4 = piece.position_velocity[3][0];
   const double sum_rounding = rounding(double(kD));
   const std::array<double, kEnds> start_gap{
-      0.0, 0.0, scale[2] * std::abs(f.start_residual / f.tw0),
+      0.0, 0.0, scale[2] * std::abs(f.start_residual * f.start.per_slope),
       sum_rounding * std::abs(6.0 * c3) + scale[3] * f.start.jerk_rounding,
       sum_rounding * std::abs(24.0 * c4) + scale[4] * f.start.snap_rounding};
   const std::array<double, kEnds> target{f.beyond_area, h * f.beyond_slope, scale[2] * f.rise_acceleration,
@@ -330,7 +330,8 @@ CompiledRamp CompiledRamp::Builder::assembled() {
   auto cell = out.cells_.begin();
   for (size_t i = 0; i < spans_.size(); ++i) {
     const Span& s = spans_[i];
-    cell = std::fill_n(cell, size_t(1) << (depth - s.depth), Cell{s.start, 1.0 / s.length, std::uint32_t(i)});
+    cell =
+        std::fill_n(cell, size_t(1) << (depth - s.depth), Cell{s.start, s.inverse_length, std::uint32_t(i)});
     out.starts_.push_back(s.start);
   }
   *cell = *(cell - 1);

@@ -18,6 +18,7 @@ namespace takt::detail {
 struct EndDerivatives {
   double acceleration = 0.0, jerk = 0.0, snap = 0.0;
   double jerk_rounding = 0.0, snap_rounding = 0.0;
+  double per_slope = 0.0;  // 1/t_w there
 };
 
 // Weights of ∫₀¹ G·t_w dw over Bernstein coefficients: ∫ B_i^(n+1)·B_j^n =
@@ -85,7 +86,7 @@ class SlopePair {
 /// amplified as pieces get short.
 struct PieceFrame {
   double h = 0.0;                  // the piece's duration, ∫t_w
-  double tw0 = 0.0;                // t_w(0)
+  double per_h = 0.0;              // 1/h, the one division every later use of it shares
   double beyond_slope = 0.0;       // G(1), G = v − v₀ − a₀·E with E = t − t₀
   double beyond_area = 0.0;        // H(1) = ∫ G dt, so that Δp = v₀h + a₀h²/2 + H(1)
   double start_residual = 0.0;     // v_w(0) − a₀·t_w(0): the rounding of a₀
@@ -103,7 +104,6 @@ struct PieceFrame {
     f.start = end_derivatives<N>(tw, vw, false);
     f.end = end_derivatives<N>(tw, vw, true);
     const double a0 = f.start.acceleration;
-    f.tw0 = tw[0];
     const double tw0 = tw[0], vw0 = vw[0];
     // G′ = (v_w − v_w(0)) − a₀·(t_w − t_w(0)) + (v_w(0) − a₀·t_w(0)), the last a rounding residual
     // taken exactly; G its antiderivative, coefficient by coefficient.
@@ -121,13 +121,14 @@ struct PieceFrame {
       tw_size = std::max(tw_size, std::abs(tw[i]));
     }
     f.h = sum_tw * kPerCoefficient;
+    f.per_h = 1.0 / f.h;
     f.beyond_slope = g[N + 1];
     for (size_t i = 1; i <= N + 1; ++i) {
       for (size_t j = 0; j <= N; ++j) f.beyond_area += g[i] * tw[j] * weights[i][j];
     }
     // Δa = v_w(1)/t_w(1) − v_w(0)/t_w(0) = (Δv_w·t_w(0) − v_w(0)·Δt_w)/(t_w(0)·t_w(1)).
     const double tw1 = tw[N], rise_vw = vw[N] - vw0, rise_tw = tw1 - tw0;
-    const double per_ends = 1.0 / (tw0 * tw1);
+    const double per_ends = f.start.per_slope * f.end.per_slope;
     f.rise_acceleration = (rise_vw * tw0 - vw0 * rise_tw) * per_ends;
 
     const double chain = rounding(double(3 * N + kD));
@@ -160,10 +161,13 @@ struct PieceFrame {
     constexpr double kOperations = 12.0;  // the longest chain: snap's
     const double num_size = std::abs(v2 * t1) + std::abs(v1 * t2);
     const double t2_per_t1 = t2 * per_t1;
-    return {v1 * per_t1, num * per_cube, (num_w - 3.0 * num * t2_per_t1) * per_fourth,
+    return {v1 * per_t1,
+            num * per_cube,
+            (num_w - 3.0 * num * t2_per_t1) * per_fourth,
             rounding(kOperations) * num_size * per_cube,
             rounding(kOperations) *
-                (std::abs(v3 * t1) + std::abs(v1 * t3) + 3.0 * num_size * std::abs(t2_per_t1)) * per_fourth};
+                (std::abs(v3 * t1) + std::abs(v1 * t3) + 3.0 * num_size * std::abs(t2_per_t1)) * per_fourth,
+            per_t1};
   }
 };
 
