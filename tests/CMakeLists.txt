@@ -8,6 +8,7 @@ add_executable(takt_tests
   math/bernstein_test.cpp
   profile/bezier_ramp_test.cpp
   profile/compiled_ramp_test.cpp
+  profile/error_shapes_test.cpp
   profile/bezier_profile_test.cpp
   profile/piecewise_profiles_test.cpp
   profile/profile_properties_test.cpp
