@@ -71,6 +71,20 @@ void BM_TimeOptimalConstruction(benchmark::State& state) {
 }
 BENCHMARK(BM_TimeOptimalConstruction)->Arg(680)->Arg(5);
 
+// The 680 mm time-optimal profile's at(t), stepping through its ticks at 10 kHz.
+void BM_TimeOptimalSequentialAt(benchmark::State& state) {
+  const takt::Profile p(takt::ProfileKind::kTimeOptimal,
+                        takt::time_optimal_profile(680.0, {800.0, 1709.0, 1689.0, 20000.0, 15000.0}));
+  const std::vector<double> times = tick_times(p.duration());
+  takt::Profile::Hint hint;
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.at(times[k], hint));
+    if (++k == times.size()) k = 0;
+  }
+}
+BENCHMARK(BM_TimeOptimalSequentialAt);
+
 void BM_QuinticPeakJerk(benchmark::State& state) {
   const takt::BezierRamp ramp({5, 0.4554, {0.16, 0.24, 0.44}}, 748.9721, "accel");
   for (auto _ : state) benchmark::DoNotOptimize(takt::ramp_peak_jerk(ramp));
