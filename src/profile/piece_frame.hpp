@@ -123,8 +123,12 @@ struct PieceFrame {
     f.h = sum_tw * kPerCoefficient;
     f.per_h = 1.0 / f.h;
     f.beyond_slope = g[N + 1];
+    // Σᵢ gᵢ·(Σⱼ wᵢⱼ·t_wⱼ): the inner sums independent of each other, so that no one chain runs
+    // through all the terms.
     for (size_t i = 1; i <= N + 1; ++i) {
-      for (size_t j = 0; j <= N; ++j) f.beyond_area += g[i] * tw[j] * weights[i][j];
+      double weighted_tw = 0.0;
+      for (size_t j = 0; j <= N; ++j) weighted_tw += weights[i][j] * tw[j];
+      f.beyond_area += g[i] * weighted_tw;
     }
     // Δa = v_w(1)/t_w(1) − v_w(0)/t_w(0) = (Δv_w·t_w(0) − v_w(0)·Δt_w)/(t_w(0)·t_w(1)).
     const double tw1 = tw[N], rise_vw = vw[N] - vw0, rise_tw = tw1 - tw0;
