@@ -189,7 +189,8 @@ bool CompiledRamp::Builder::add(const End& a, const End& b, int depth, Enclosing
       std::clamp(halvings_needed(piece_bound), 1, std::min(kMaxSkippedLevels, kMaxDepth - depth));
   const int parts = 1 << levels;
   const double per_part = 1.0 / double(parts);  // exact: a power of two
-  EnclosingTwelfth here{a.u, b.u, std::nullopt};
+  // The root's parts share the ramp-wide bound: an expansion over the whole ramp is far looser.
+  EnclosingTwelfth here = depth == 0 ? enclosing : EnclosingTwelfth{a.u, b.u, std::nullopt};
   End start = a;
   for (int i = 1; i <= parts; ++i) {
     const double tau = a.tau + (b.tau - a.tau) * double(i) * per_part;
