@@ -231,14 +231,13 @@ BernsteinJet::BernsteinJet(const BernsteinPolynomial& p, int orders)
 }
 
 double BernsteinJet::value(const Point& w) const {
-  return four_way_sum(sums_.data() + (w.low ? 0 : size_t(orders_) * stride_), degree_, w.ratio) *
-         integer_power(w.base, degree_);
+  return four_way_sum(sums_for(w), degree_, w.ratio) * integer_power(w.base, degree_);
 }
 
 BernsteinJet::Values BernsteinJet::at(const Point& w) const {
   const int n = degree_;
   const double base = w.base, q = w.ratio;
-  const double* c = sums_.data() + (w.low ? 0 : size_t(orders_) * stride_);
+  const double* c = sums_for(w);
   // Order k is a sum of degree n − k, times base^(n−k) and n!/(n − k)!; orders beyond n vanish.
   Values out{};
   const int top = std::min(orders_ - 1, n);

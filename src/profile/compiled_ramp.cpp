@@ -209,11 +209,19 @@ std::optional<RampErrorBound> CompiledRamp::Builder::certified(
     return RampErrorBound{e.position + fit.position, e.velocity + fit.velocity,
                           e.acceleration + fit.acceleration, e.jerk + fit.jerk};
   };
-  if (const RampErrorBound e = total(interpolation_.twelfth_sup()); within(e)) return e;
+  // The total grows with the bound on |N₁₁|, so a bound is tried only when it is tighter than the
+  // one that failed before it.
+  double failed = std::numeric_limits<double>::infinity();
+  auto attempt = [&](double twelfth) -> std::optional<RampErrorBound> {
+    if (!(twelfth < failed)) return std::nullopt;
+    failed = twelfth;
+    if (const RampErrorBound e = total(twelfth); within(e)) return e;
+    return std::nullopt;
+  };
+  if (const auto e = attempt(interpolation_.twelfth_sup())) return e;
   if (!enclosing.bound) enclosing.bound = interpolation_.twelfth_bound(enclosing.lo, enclosing.hi);
-  if (const RampErrorBound e = total(*enclosing.bound); within(e)) return e;
-  if (const RampErrorBound e = total(interpolation_.twelfth_bound(lo, hi)); within(e)) return e;
-  return std::nullopt;
+  if (const auto e = attempt(*enclosing.bound)) return e;
+  return attempt(interpolation_.twelfth_bound(lo, hi));
 }
 
 // At the ramp's own degree, so that the restriction and the frame's sums unroll.

@@ -113,6 +113,25 @@ TEST(BernsteinPolynomial, HornerAndJetEvaluationsAgreeWithDeCasteljau) {
   }
 }
 
+// A jet's derivative bounds against the largest coefficient of the polynomial differentiated order
+// by order (one past the prepared orders too), and against the derivative's value at sampled points.
+TEST(BernsteinJet, DerivativeBoundsAreTheDerivativesLargestCoefficients) {
+  std::mt19937_64 rng(11);
+  for (const int degree : {3, 12, 34}) {
+    const BernsteinPolynomial b = random_polynomial(rng, degree);
+    constexpr int kOrders = 4;
+    const BernsteinJet jet(b, kOrders);
+    BernsteinPolynomial derivative = b;
+    for (int k = 0; k <= kOrders; ++k, derivative = derivative.derivative()) {
+      const double largest = derivative.max_abs_coefficient();
+      SCOPED_TRACE("degree " + std::to_string(degree) + ", order " + std::to_string(k));
+      EXPECT_NEAR(jet.derivative_bound(k), largest, 1e-12 * largest);
+      for (double w = 0.0; w <= 1.0; w += 1.0 / 64.0)
+        EXPECT_LE(std::abs(derivative(w)), jet.derivative_bound(k) * (1.0 + 1e-12));
+    }
+  }
+}
+
 TEST(IntegerPower, IsTheRepeatedProduct) {
   for (const double x : {0.0, 0.37, 1.0, 1.9, -2.5}) {
     double product = 1.0;

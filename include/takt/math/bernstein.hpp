@@ -116,6 +116,11 @@ class BernsteinJet {
   // divided by n!/(n − k)!), in ascending order (for w ≤ ½), then all orders again in descending
   // order: one allocation.
   std::vector<double> sums_;
+
+  /// The sums for w's side of ½: ascending below, descending above.
+  [[nodiscard]] const double* sums_for(const Point& w) const {
+    return sums_.data() + (w.low ? 0 : size_t(orders_) * stride_);
+  }
 };
 
 }  // namespace takt
