@@ -35,6 +35,14 @@ if(TAKT_NATIVE)
   add_compile_options(-march=native -ffp-contract=fast)
 endif()
 
+# Unity builds: each target's sources compiled in batches, so that the heavy headers (Eigen, CLI11,
+# nlohmann-json, GoogleTest) are parsed and their common code generated once per batch, not once per
+# file (docs/building.md). Off gives one object per source, as clang-tidy and clangd read them.
+option(TAKT_UNITY_BUILD "Compile each target's sources in batches of TAKT_UNITY_BATCH" ON)
+set(TAKT_UNITY_BATCH 8 CACHE STRING "Sources per unity batch")
+set(CMAKE_UNITY_BUILD ${TAKT_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE ${TAKT_UNITY_BATCH})
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
@@ -190,12 +198,22 @@ target_compile_options(takt PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
   PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo OpenSSL::Crypto Ceres::ceres)
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The headers most of the library's sources read, parsed once per build (docs/building.md).
+set(TAKT_COMMON_HEADERS <algorithm> <array> <cmath> <limits> <memory> <optional> <string> <vector>)
+target_precompile_headers(takt PRIVATE ${TAKT_COMMON_HEADERS} <Eigen/Dense> <nlohmann/json.hpp>
+  <toml++/toml.h>)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/calibrate.cpp)
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/calibrate.cpp
+  cli/help_formatter.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_compile_options(takt_cli PRIVATE ${TAKT_WARNINGS})
+# The command's own code parses options and writes JSON; the numeric work is the library's, built at
+# the build type's level. -O1 halves the command's compile time and costs it nothing measurable.
+set(TAKT_WIRING_OPTIMIZATION $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+target_compile_options(takt_cli PRIVATE ${TAKT_WARNINGS} ${TAKT_WIRING_OPTIMIZATION})
 target_link_libraries(takt_cli PRIVATE takt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_precompile_headers(takt_cli PRIVATE ${TAKT_COMMON_HEADERS} <CLI/CLI.hpp> <nlohmann/json.hpp>
+  <toml++/toml.h>)
 
 # Install rules and a package config, so that `find_package(takt)` gives takt::takt.
 include(CMakePackageConfigHelpers)

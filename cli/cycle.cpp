@@ -14,8 +14,8 @@ namespace takt::cli {
 CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "cycle",
-      "The steady state of a single-blade robot serving a route with a wafer at every station, in the pull "
-      "schedule (docs/cell-spec.md): each leg designed as `takt transfer` does. Writes DIR/cycle.json (legs, "
+      "Wafers per hour of a single-blade robot serving a route: the steady state with a wafer at every "
+      "station, in the pull schedule (docs/cell-spec.md), each leg designed as `takt transfer` does. Writes DIR/cycle.json (legs, "
       "robot_cycle_time, exchange, bottleneck, cycle_time, wafers_per_hour) and DIR/cycle.csv (one robot "
       "cycle, the move CSV's columns at the cell's rate)");
   cmd->add_option("cell", options.cell, "Cell file (TOML), see docs/cell-spec.md")->required();

@@ -253,7 +253,7 @@ std::string exported_text(const ExportOptions& o, const Controller& c, const Kno
 CLI::App* add_export(CLI::App& app, ExportOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "export",
-      "Write a profile or a move as a controller's knot table or program (docs/export.md): pvt "
+      "Export a profile or move as a controller's knot table or program (docs/export.md): pvt "
       "(t,position,velocity; cubic between knots), pvat (with acceleration; quintic), galil (a DMC program "
       "of "
       "PV segments) or pmac (a PVT motion program). Knots are placed so that the controller's interpolation "

@@ -3,6 +3,7 @@
 #include <exception>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "design.hpp"
 #include "evaluate.hpp"
 #include "export.hpp"
+#include "help_formatter.hpp"
 #include "ilc.hpp"
 #include "modal.hpp"
 #include "rsm.hpp"
@@ -37,6 +39,7 @@ int run(int argc, char** argv) {
   CLI::App app{"takt: design, check and tune point-to-point motion profiles for wafer-transfer robots"};
   app.set_version_flag("--version", "takt " + std::string(takt::version()), "Print takt's version and exit");
   app.require_subcommand(1);
+  app.formatter(std::make_shared<takt::cli::HelpFormatter>());
   // Each subcommand: its options, where CLI11 fills them, and the call that runs it.
   takt::cli::EvaluateOptions evaluate;
   takt::cli::SampleOptions sample;

@@ -40,7 +40,7 @@ void CellSearchOptions::add_to(CLI::App& cmd) {
 CLI::App* add_transfer(CLI::App& app, TransferOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "transfer",
-      "Design the fastest transfer of a wafer between two stations of a cell (docs/cell-spec.md): retract, "
+      "Design the fastest wafer transfer between two stations of a cell (docs/cell-spec.md): retract, "
       "turn, change height and extend overlapped within the keep-out rules, the wafer slip-safe, placed once "
       "the arm has settled. Writes DIR/summary.json, DIR/trajectory.csv (the move CSV's columns at the "
       "cell's rate) and DIR/transfer.toml (a path file)");

@@ -21,11 +21,11 @@ namespace py = pybind11;
 namespace takt::python {
 namespace {
 
-constexpr std::string_view kDictSource = "cell";
+constexpr std::string_view kCellDictSource = "cell";
 
 Cell cell_of(const py::object& spec) {
   if (py::isinstance<py::dict>(spec))
-    return read_cell_spec(to_toml(py::reinterpret_borrow<py::dict>(spec), ""), kDictSource);
+    return read_cell_spec(to_toml(py::reinterpret_borrow<py::dict>(spec), ""), kCellDictSource);
   return load_cell(spec.cast<std::string>());
 }
 

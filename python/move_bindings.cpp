@@ -20,7 +20,7 @@ namespace py = pybind11;
 namespace takt::python {
 namespace {
 
-constexpr std::string_view kDictSource = "move";
+constexpr std::string_view kMoveDictSource = "move";
 
 toml::array to_toml_array(const py::handle& items, const std::string& field);
 
@@ -76,7 +76,7 @@ toml::array to_toml_array(const py::handle& items, const std::string& field) {
 Move move_of(const py::object& spec) {
   if (py::isinstance<py::dict>(spec)) {
     const toml::table table = to_toml(py::reinterpret_borrow<py::dict>(spec), "");
-    return make_move(read_move_spec(table, kDictSource), kDictSource);
+    return make_move(read_move_spec(table, kMoveDictSource), kMoveDictSource);
   }
   return load_move(spec.cast<std::string>());
 }

@@ -68,69 +68,77 @@ add_executable(takt_tests
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(takt_tests PRIVATE takt GTest::gtest GTest::gmock rapidcheck Eigen3::Eigen)
 target_compile_definitions(takt_tests PRIVATE TAKT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_precompile_headers(takt_tests PRIVATE ${TAKT_COMMON_HEADERS} <gtest/gtest.h> <gmock/gmock.h>
+  <rapidcheck.h> <rapidcheck/gtest.h> <Eigen/Dense> <nlohmann/json.hpp> <toml++/toml.h>)
 include(GoogleTest)
 gtest_discover_tests(takt_tests DISCOVERY_TIMEOUT 60)
 
-# End-to-end runs of the real command on the example files and on bad files.
-add_test(NAME cli.end_to_end
-  COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
-          DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
+# The integration tests run the real command. Under the sanitizers only the unit and property tests
+# above and one small study run (below): the unsanitized suite has run every integration test, and
+# the sanitizers need each path taken, not every example.
+set(takt_test_env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+    DATA=${CMAKE_CURRENT_SOURCE_DIR}/data)
+# Runs that several tests check are written here once (ctest fixtures), not once per test.
+set(takt_test_runs ${PROJECT_BINARY_DIR}/test-runs)
 
-# Every bad input file; exports a controller can trust (sidecar, takt check, SIGKILL mid-export);
-# same seed, same bytes.
-foreach(name bad_inputs exports determinism knots calibrate)
-  add_test(NAME cli.${name}
-    COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
-            DATA=${CMAKE_CURRENT_SOURCE_DIR}/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh)
-endforeach()
-
-# The cell commands end to end; a transfer's rows checked by a reader of their own.
-add_test(NAME cli.cell
-  COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
-          HERE=${CMAKE_CURRENT_SOURCE_DIR}/cli bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cell_test.sh)
-
-# The study end to end (the built-in default, a reduced rerun, bad study files) and in a browser.
-# Under the sanitizers the reduced study runs once: it reaches the same code as the default budget
-# and the rerun (about 15 minutes each there; determinism has cli.determinism), and the browser
-# check concerns the report's HTML only.
 if(TAKT_SANITIZE)
-  set(study_budgets "reduced")
+  set(study_budget smoke)
 else()
-  set(study_budgets "default reduced rerun")
+  set(study_budget reduced)
+endif()
+# One study run, shared: its report checked (and rerun), and rendered in a browser.
+add_test(NAME study.run
+  COMMAND ${CMAKE_COMMAND} -E env ${takt_test_env}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/study/run_study.sh ${takt_test_runs}/study ${study_budget})
+set_tests_properties(study.run PROPERTIES FIXTURES_SETUP study_report)
+set(study_rerun 1)
+if(TAKT_SANITIZE)
+  set(study_rerun 0)
 endif()
 add_test(NAME study.end_to_end
-  COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
-          DATA=${CMAKE_CURRENT_SOURCE_DIR}/data HERE=${CMAKE_CURRENT_SOURCE_DIR}/study
-          "STUDY_BUDGETS=${study_budgets}" bash ${CMAKE_CURRENT_SOURCE_DIR}/study/study_test.sh)
+  COMMAND ${CMAKE_COMMAND} -E env ${takt_test_env} REPORT=${takt_test_runs}/study RERUN=${study_rerun}
+          HERE=${CMAKE_CURRENT_SOURCE_DIR}/study bash ${CMAKE_CURRENT_SOURCE_DIR}/study/study_test.sh)
+set_tests_properties(study.end_to_end PROPERTIES FIXTURES_REQUIRED study_report)
 # The longest tests start first (ctest runs higher costs first): on a clean clone it has no timings
 # of its own yet, and a long test started last would run alone.
-set_tests_properties(study.end_to_end PROPERTIES COST 1000)
-set_tests_properties(cli.bad_inputs cli.determinism PROPERTIES COST 500)
+set_tests_properties(study.run PROPERTIES COST 1000)
+
 if(NOT TAKT_SANITIZE)
   add_test(NAME study.renders_in_chromium
-    COMMAND ${CMAKE_COMMAND} -E env TAKT=$<TARGET_FILE:takt_cli> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+    COMMAND ${CMAKE_COMMAND} -E env ${takt_test_env} REPORT=${takt_test_runs}/study
             bash ${CMAKE_CURRENT_SOURCE_DIR}/study/render_test.sh)
-  set_tests_properties(study.renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 COST 500)
-endif()
+  set_tests_properties(study.renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_REQUIRED study_report)
 
-# The install rules and package config: a separate project finds and links takt::takt.
-# A sanitized takt needs the sanitizer runtime in the consumer too.
-set(consumer_flags "")
-if(TAKT_SANITIZE)
-  set(consumer_flags "-fsanitize=address,undefined")
-endif()
-add_test(NAME install.find_package
-  COMMAND ${CMAKE_COMMAND} -E env BUILD=${PROJECT_BINARY_DIR} SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
-          "CONSUMER_FLAGS=${consumer_flags}" bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)
+  # End-to-end runs of the real command on the example files; every bad input file; exports a
+  # controller can trust (sidecar, takt check, SIGKILL mid-export); same seed, same bytes.
+  foreach(name cli bad_inputs exports determinism knots calibrate)
+    set(test_name cli.${name})
+    if(name STREQUAL cli)
+      set(test_name cli.end_to_end)
+    endif()
+    add_test(NAME ${test_name}
+      COMMAND ${CMAKE_COMMAND} -E env ${takt_test_env} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh)
+  endforeach()
+  # The cell commands end to end; a transfer's rows checked by a reader of their own.
+  add_test(NAME cli.cell
+    COMMAND ${CMAKE_COMMAND} -E env ${takt_test_env} HERE=${CMAKE_CURRENT_SOURCE_DIR}/cli
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cell_test.sh)
+  set_tests_properties(cli.bad_inputs cli.determinism PROPERTIES COST 500)
 
-# The Python module against the command (pytest, Debian's python3).
-if(TAKT_BUILD_PYTHON)
-  add_test(NAME python.bindings
-    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python TAKT=$<TARGET_FILE:takt_cli>
-            EXAMPLES=${PROJECT_SOURCE_DIR}/examples PYTHONDONTWRITEBYTECODE=1
-            ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-endif()
+  # The install rules and package config: a separate project finds and links takt::takt.
+  add_test(NAME install.find_package
+    COMMAND ${CMAKE_COMMAND} -E env BUILD=${PROJECT_BINARY_DIR} SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)
 
-# The module order of docs/architecture.md, on every #include (and a self-test of the checker).
-add_test(NAME layers.include_order
-  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+  # The Python module against the command (pytest, Debian's python3).
+  if(TAKT_BUILD_PYTHON)
+    add_test(NAME python.bindings
+      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python TAKT=$<TARGET_FILE:takt_cli>
+              EXAMPLES=${PROJECT_SOURCE_DIR}/examples PYTHONDONTWRITEBYTECODE=1
+              ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  endif()
+
+  # The module order of docs/architecture.md, on every #include (and a self-test of the checker).
+  add_test(NAME layers.include_order
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+endif()

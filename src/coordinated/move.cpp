@@ -5,19 +5,15 @@
 #include <limits>
 #include <memory>
 
+#include "axis_checks.hpp"
 #include "takt/error.hpp"
 #include "takt/profile/synchronization.hpp"
 
 namespace takt {
 namespace {
 
-// An axis profile's distance may differ from |target − start| by rounding only.
-constexpr double kDistanceAgreement = 1e-12;
-
-void require_finite(const std::string& field, double value) {
-  if (!std::isfinite(value))
-    throw InputError(field + " must be a finite number (got " + format_number(value) + ")");
-}
+using axis_checks::kDistanceAgreement;
+using axis_checks::require_finite;
 
 void validate_points(const MoveSpec& spec) {
   for (const Axis a : kAllAxes) {

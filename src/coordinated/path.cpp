@@ -3,20 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "axis_checks.hpp"
 #include "takt/error.hpp"
 
 namespace takt {
 namespace {
 
-// A segment's profile distance may differ from |target − previous| by rounding only; a segment may
-// start this much before the previous one ends (a time written back from a sum of durations).
-constexpr double kDistanceAgreement = 1e-12;
+using axis_checks::kDistanceAgreement;
+using axis_checks::require_finite;
+// A segment may start this much before the previous one ends (a time written back from a sum of
+// durations).
 constexpr double kTimeAgreement = 1e-12;
-
-void require_finite(const std::string& field, double value) {
-  if (!std::isfinite(value))
-    throw InputError(field + " must be a finite number (got " + format_number(value) + ")");
-}
 
 void check_segment(Axis a, std::size_t i, const PathSegmentSpec& s, double from, double previous_end) {
   const std::string field = segment_field(a, i);

@@ -10,7 +10,7 @@ namespace takt {
 namespace {
 
 // The lower end of every share: a limit below 2 % of the drive's is never part of a fastest move.
-constexpr double kLowShare = 0.02;
+constexpr double kLowestAxisShare = 0.02;
 constexpr std::size_t kShares = 5;
 
 MotionLimits shared(const MotionLimits& drive, const double* share) {
@@ -43,7 +43,7 @@ std::size_t MoveDesignProblem::dimension() const {
 }
 
 std::pair<std::vector<double>, std::vector<double>> MoveDesignProblem::bounds() const {
-  std::vector<double> lo(dimension(), kLowShare);
+  std::vector<double> lo(dimension(), kLowestAxisShare);
   std::vector<double> hi(dimension(), 1.0);
   for (std::size_t i = moving_.size() * kShares; i < dimension(); ++i) lo[i] = 0.0;
   return {lo, hi};
@@ -99,7 +99,7 @@ std::vector<double> MoveDesignProblem::variables_of(const MoveSpec& move) const 
     const double shares[kShares] = {l.velocity / d.velocity, l.acceleration / d.acceleration,
                                     l.deceleration / d.deceleration, l.jerk / d.jerk,
                                     l.decel_jerk / d.decel_jerk};
-    for (std::size_t k = 0; k < kShares; ++k) x[i * kShares + k] = std::clamp(shares[k], kLowShare, 1.0);
+    for (std::size_t k = 0; k < kShares; ++k) x[i * kShares + k] = std::clamp(shares[k], kLowestAxisShare, 1.0);
     summed += move.axes[a]->profile.duration();
   }
   if (moving_.size() > 1) {

@@ -8,13 +8,6 @@
 #include "takt/profile/time_optimal.hpp"
 
 namespace takt {
-namespace {
-
-// Lower ends of the box, as shares of the limits: slower than this is never a move-and-settle optimum.
-constexpr double kLowShare = 0.05;
-
-}  // namespace
-
 TimeOptimalDesignProblem::TimeOptimalDesignProblem(const DesignLimits& limits,
                                                    std::shared_ptr<const SettlingObjective> objective)
     : limits_(limits), objective_(std::move(objective)) {
@@ -27,7 +20,7 @@ TimeOptimalDesignProblem::TimeOptimalDesignProblem(const DesignLimits& limits,
 std::pair<std::vector<double>, std::vector<double>> TimeOptimalDesignProblem::bounds() const {
   const double tc = limits_.motor_time_constant;
   const double a = limits_.acceleration, d = limits_.deceleration;
-  return {{kLowShare * limits_.velocity, kLowShare * a, kLowShare * d, a / (kMaxRampTimeMultiple * tc),
+  return {{kLowestLimitShare * limits_.velocity, kLowestLimitShare * a, kLowestLimitShare * d, a / (kMaxRampTimeMultiple * tc),
            d / (kMaxRampTimeMultiple * tc)},
           {limits_.velocity, a, d, a / (kShortestJerkPhase * tc), d / (kShortestJerkPhase * tc)}};
 }

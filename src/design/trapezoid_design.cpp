@@ -7,13 +7,6 @@
 #include "takt/profile/trapezoid.hpp"
 
 namespace takt {
-namespace {
-
-// Lower ends of the box, as shares of the limits: slower than this is never a move-and-settle optimum.
-constexpr double kLowShare = 0.05;
-
-}  // namespace
-
 TrapezoidDesignProblem::TrapezoidDesignProblem(const DesignLimits& limits,
                                                std::shared_ptr<const SettlingObjective> objective)
     : limits_(limits), objective_(std::move(objective)) {
@@ -22,7 +15,7 @@ TrapezoidDesignProblem::TrapezoidDesignProblem(const DesignLimits& limits,
 }
 
 std::pair<std::vector<double>, std::vector<double>> TrapezoidDesignProblem::bounds() const {
-  return {{kLowShare * limits_.velocity, kLowShare * limits_.acceleration, kLowShare * limits_.deceleration},
+  return {{kLowestLimitShare * limits_.velocity, kLowestLimitShare * limits_.acceleration, kLowestLimitShare * limits_.deceleration},
           {limits_.velocity, limits_.acceleration, limits_.deceleration}};
 }
 

@@ -76,7 +76,7 @@ Station read_station(TomlReader& t) {
   return s;
 }
 
-Cell read_root(TomlReader& root) {
+Cell read_cell_root(TomlReader& root) {
   if (root.string("kind") != "cell") throw InputError("kind must be \"cell\"");
   Cell cell;
   auto robot = root.table("robot");
@@ -94,7 +94,7 @@ Cell read_root(TomlReader& root) {
 Cell read_cell_spec(const toml::table& table, std::string_view source) {
   try {
     TomlReader root(table, "");
-    return read_root(root);
+    return read_cell_root(root);
   } catch (const InputError& e) {
     throw InputError(std::string(source) + ": " + e.what());
   }

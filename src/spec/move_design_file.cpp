@@ -28,7 +28,7 @@ MotionLimits read_drive(TomlReader axis) {
   return limits;
 }
 
-MoveDesignSpec read_root(TomlReader& root) {
+MoveDesignSpec read_move_design_root(TomlReader& root) {
   if (root.string("kind") != "move") throw InputError("kind must be \"move\"");
   MoveDesignSpec spec;
   spec.start = read_polar_point(root, "start");
@@ -53,7 +53,7 @@ MoveDesignSpec read_root(TomlReader& root) {
 }  // namespace
 
 MoveDesignSpec parse_move_design_spec(std::string_view toml_text, std::string_view source) {
-  return read_toml(toml_text, source, [](TomlReader& root) { return read_root(root); });
+  return read_toml(toml_text, source, [](TomlReader& root) { return read_move_design_root(root); });
 }
 
 MoveDesignSpec load_move_design_spec(const std::filesystem::path& path) {

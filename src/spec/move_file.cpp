@@ -72,7 +72,7 @@ PerAxis<std::optional<AxisSpec>> read_axes(TomlReader& root, const PolarPoint& s
   return axes;
 }
 
-MoveSpec read_root(TomlReader& root) {
+MoveSpec read_move_root(TomlReader& root) {
   if (root.string("kind") != kMoveKind) throw InputError("kind must be \"move\"");
   MoveSpec spec;
   if (root.has("sync")) spec.sync = root.choice("sync", kSyncs);
@@ -95,7 +95,7 @@ bool is_move_text(std::string_view toml_text) {
 MoveSpec read_move_spec(const toml::table& table, std::string_view source) {
   try {
     TomlReader root(table, "");
-    return read_root(root);
+    return read_move_root(root);
   } catch (const InputError& e) {
     throw InputError(std::string(source) + ": " + e.what());
   }

@@ -49,7 +49,7 @@ std::vector<PathSegmentSpec> read_segments(TomlReader& axis, double from) {
   return out;
 }
 
-PathSpec read_root(TomlReader& root) {
+PathSpec read_path_root(TomlReader& root) {
   if (root.string("kind") != kPathKind) throw InputError("kind must be \"path\"");
   PathSpec spec;
   spec.start = read_polar_point(root, "start");
@@ -84,7 +84,7 @@ bool is_path_text(std::string_view toml_text) {
 PathSpec read_path_spec(const toml::table& table, std::string_view source) {
   try {
     TomlReader root(table, "");
-    return read_root(root);
+    return read_path_root(root);
   } catch (const InputError& e) {
     throw InputError(std::string(source) + ": " + e.what());
   }

@@ -235,6 +235,20 @@ check
 [ $? -eq 2 ] && grep -q '^error:' "$work/err" || fail "unknown command: $(cat "$work/err")"
 check
 "$TAKT" --help >/dev/null && "$TAKT" sample --help | grep -q -- '--rate' || fail "help"
+# `takt --help` fits an 80-column terminal: each subcommand on one line, its summary; the details
+# in `takt COMMAND --help`, wrapped.
+check
+"$TAKT" --help >"$work/help"
+long=$(awk 'length($0) > 80' "$work/help")
+[ -z "$long" ] || fail "takt --help has lines over 80 columns: $(head -c 200 <<<"$long")"
+for command in evaluate sample check export design simulate spectrum modal ilc ilc-step rsm study transfer cycle calibrate; do
+  [ "$(grep -c "^  $command  " "$work/help")" -eq 1 ] || fail "takt --help does not list $command on one line"
+  "$TAKT" "$command" --help >"$work/command-help" || fail "takt $command --help"
+  [ -z "$(awk 'length($0) > 80 && !/^  /' "$work/command-help")" ] || fail "takt $command --help: description not wrapped"
+done
+grep -q "^  check  *Verify an exported trajectory before a controller loads it$" "$work/help" ||
+  fail "takt --help: check's summary: $(grep '^  check' "$work/help")"
+"$TAKT" check --help | grep -q "SHA-256" || fail "takt check --help lacks its details"
 
 echo "$((checks - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

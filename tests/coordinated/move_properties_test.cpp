@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 
+#include "support/tolerances.hpp"
 #include "support/polar_wafer.hpp"
 #include "takt/coordinated/move.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
@@ -24,7 +25,7 @@ namespace {
 constexpr int kResolution = 1 << 30;
 constexpr int kSamplesPerCase = 32;
 constexpr double kSlack = 1e-9;      // sampled figures past the exact ones: rounding only
-constexpr double kRounding = 1e-12;  // two evaluations of one value
+using test::kRoundoff;  // two evaluations of one value
 
 double uniform(double lo, double hi) {
   return lo + (hi - lo) * double(*rc::gen::inRange(0, kResolution + 1)) / kResolution;
@@ -118,7 +119,7 @@ void check_sync(const Move& move, const MoveSpec& s, const MoveState& state) {
   for (const Axis a : kAllAxes) {
     const AxisMotion* m = move.axis(a);
     if (m == nullptr) continue;
-    if (s.sync == Sync::kTime) RC_ASSERT(std::abs(m->profile.duration() - T) <= kRounding * T);
+    if (s.sync == Sync::kTime) RC_ASSERT(std::abs(m->profile.duration() - T) <= kRoundoff * T);
     if (s.sync == Sync::kNone) RC_ASSERT(m->start_time == s.axes[a]->offset);
   }
   if (s.sync != Sync::kPhase) return;
@@ -159,8 +160,8 @@ TEST(MoveProperties, EveryMoveKeepsItsEndsSyncLimitsAndExtremes) {
       const MoveState s = move.at(t);
       check_sync(move, m.spec, s);
       const double a = test::wafer_from_axes(s);
-      RC_ASSERT(std::abs(s.wafer.magnitude() - a) <= kRounding * (1.0 + a));
-      RC_ASSERT(a <= e.peak_acceleration * (1 + kSlack) + kRounding);
+      RC_ASSERT(std::abs(s.wafer.magnitude() - a) <= kRoundoff * (1.0 + a));
+      RC_ASSERT(a <= e.peak_acceleration * (1 + kSlack) + kRoundoff);
       RC_ASSERT(e.min_margin <= test::margin_from_axes(s, mu, kStandardGravityMm) * (1 + kSlack));
     }
   });

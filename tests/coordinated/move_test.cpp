@@ -9,6 +9,8 @@
 #include <cmath>
 #include <memory>
 
+#include "support/tolerances.hpp"
+#include "support/paper_moves.hpp"
 #include "support/dense_search.hpp"
 #include "support/input_error.hpp"
 #include "support/polar_wafer.hpp"
@@ -24,9 +26,9 @@ namespace takt {
 namespace {
 
 constexpr double kExactAgreement = 1e-9;  // the "found to 1e-9 relative"
-constexpr double kRounding = 1e-12;
+using test::kRoundoff;
 constexpr int kDensePoints = 200000;
-constexpr double kMu = 0.21;
+using test::kPaperFriction;
 constexpr double kG = kStandardGravityMm;
 
 AxisSpec time_optimal(double distance, const MotionLimits& l, double offset = 0.0) {
@@ -61,7 +63,7 @@ MoveSpec polar(double r0, double r1, double th0, double th1, double z0, double z
 using test::wafer_from_axes;
 
 double margin_from_axes(const MoveState& s) {
-  return test::margin_from_axes(s, kMu, kG);
+  return test::margin_from_axes(s, kPaperFriction, kG);
 }
 
 TEST(Move, PureRotationIsRadiusTimesTheRotaryPeak) {
@@ -92,8 +94,8 @@ TEST(Move, PureRadialMoveIsItsPeakAcceleration) {
   const MoveMetrics m = compute_move_metrics(Move(spec));
   const ProfileMetrics r = compute_metrics(spec.axes[Axis::kR]->profile);
   const double peak = std::max(r.peak_acceleration, r.peak_deceleration);
-  EXPECT_NEAR(m.peak_wafer_acceleration, peak, kRounding * peak);
-  EXPECT_NEAR(*m.min_slip_margin, kMu * kG / peak, kExactAgreement);
+  EXPECT_NEAR(m.peak_wafer_acceleration, peak, kRoundoff * peak);
+  EXPECT_NEAR(*m.min_slip_margin, kPaperFriction * kG / peak, kExactAgreement);
   EXPECT_EQ(m.axes[Axis::kR].distance, 360.0);
   EXPECT_EQ(m.axes[Axis::kTheta].travel_time, 0.0);
 }
@@ -110,14 +112,14 @@ TEST(Move, VerticalMotionChangesOnlyTheMargin) {
     const double t = a.duration() * k / 400.0;
     const MoveState sa = a.at(t);
     const MoveState sb = b.at(t);
-    EXPECT_NEAR(sa.wafer.magnitude(), sb.wafer.magnitude(), kRounding * (1 + sa.wafer.magnitude()));
+    EXPECT_NEAR(sa.wafer.magnitude(), sb.wafer.magnitude(), kRoundoff * (1 + sa.wafer.magnitude()));
     if (sa.wafer.magnitude() == 0.0) continue;  // cruising: both margins infinite
     EXPECT_NEAR(margin_from_axes(sb) / margin_from_axes(sa), (kG + sb.axes[Axis::kZ].acceleration) / kG,
-                kRounding);
+                kRoundoff);
   }
   const MoveMetrics ma = compute_move_metrics(a);
   const MoveMetrics mb = compute_move_metrics(b);
-  EXPECT_NEAR(ma.peak_wafer_acceleration, mb.peak_wafer_acceleration, kRounding * ma.peak_wafer_acceleration);
+  EXPECT_NEAR(ma.peak_wafer_acceleration, mb.peak_wafer_acceleration, kRoundoff * ma.peak_wafer_acceleration);
   EXPECT_LT(*mb.min_slip_margin, *ma.min_slip_margin);
 
   MoveSpec z_only = polar(400.0, 400.0, 0.0, 0.0, 0.0, -10.0);
@@ -144,13 +146,13 @@ TEST(Move, TimeSyncEndsEveryAxisTogetherWithinItsLimits) {
   const Move move(spec);
   const double T = move.duration();
   for (const Axis a : kAllAxes)
-    EXPECT_NEAR(move.axis(a)->profile.duration(), T, kRounding * T) << to_string(a);
+    EXPECT_NEAR(move.axis(a)->profile.duration(), T, kRoundoff * T) << to_string(a);
   const ProfileMetrics r = compute_metrics(move.axis(Axis::kR)->profile);
   EXPECT_LE(r.peak_velocity, kRadial.velocity);
-  EXPECT_LE(r.peak_acceleration, kRadial.acceleration * (1 + kRounding));
-  EXPECT_LE(r.peak_jerk, kRadial.jerk * (1 + kRounding));
+  EXPECT_LE(r.peak_acceleration, kRadial.acceleration * (1 + kRoundoff));
+  EXPECT_LE(r.peak_jerk, kRadial.jerk * (1 + kRoundoff));
   const ProfileMetrics z = compute_metrics(move.axis(Axis::kZ)->profile);
-  EXPECT_LE(z.peak_acceleration, kVertical.acceleration * (1 + kRounding));
+  EXPECT_LE(z.peak_acceleration, kVertical.acceleration * (1 + kRoundoff));
   // The Bezier axis is its own profile run slower: velocity · T0/T.
   const double t0 = spec.axes[Axis::kTheta]->profile.duration();
   EXPECT_NEAR(compute_metrics(move.axis(Axis::kTheta)->profile).peak_velocity, 2.0 * t0 / T, 1e-12);
@@ -159,7 +161,7 @@ TEST(Move, TimeSyncEndsEveryAxisTogetherWithinItsLimits) {
   const Move shaped_move(spec);
   const ShapedProfile* s = shaped_move.axis(Axis::kZ)->profile.shaped();
   ASSERT_NE(s, nullptr);
-  EXPECT_NEAR(s->duration(), shaped_move.duration(), kRounding * T);
+  EXPECT_NEAR(s->duration(), shaped_move.duration(), kRoundoff * T);
   EXPECT_EQ(s->impulses().duration(), shaper_impulses(s->shaper()).duration());
 }
 
@@ -174,17 +176,17 @@ TEST(Move, PhaseSyncMovesOnAStraightLine) {
     const auto share = [&](Axis a) {
       return (s.axes[a].position - spec.start[a]) / (spec.target[a] - spec.start[a]);
     };
-    EXPECT_NEAR(share(Axis::kR), share(Axis::kTheta), kRounding);
-    EXPECT_NEAR(share(Axis::kR), share(Axis::kZ), kRounding);
+    EXPECT_NEAR(share(Axis::kR), share(Axis::kTheta), kRoundoff);
+    EXPECT_NEAR(share(Axis::kR), share(Axis::kZ), kRoundoff);
   }
   // Each axis within its own limits, and one of them at a limit (the path is time-optimal).
   bool at_limit = false;
   for (const Axis a : kAllAxes) {
     const MotionLimits& l = *spec.axes[a]->limits;
     const MoveMetrics m = compute_move_metrics(move);
-    EXPECT_LE(m.axes[a].peak_velocity, l.velocity * (1 + kRounding));
-    EXPECT_LE(m.axes[a].peak_acceleration, l.acceleration * (1 + kRounding));
-    EXPECT_LE(m.axes[a].peak_jerk, l.jerk * (1 + kRounding));
+    EXPECT_LE(m.axes[a].peak_velocity, l.velocity * (1 + kRoundoff));
+    EXPECT_LE(m.axes[a].peak_acceleration, l.acceleration * (1 + kRoundoff));
+    EXPECT_LE(m.axes[a].peak_jerk, l.jerk * (1 + kRoundoff));
     at_limit = at_limit || std::abs(m.axes[a].peak_acceleration - l.acceleration) < 1e-9 * l.acceleration;
   }
   EXPECT_TRUE(at_limit);
@@ -219,10 +221,10 @@ TEST(Move, EvaluationAgreesWithTheAxisProfiles) {
       const double sign = spec.target[a] > spec.start[a] ? 1.0 : -1.0;
       const State p = axis.profile.at(t - axis.offset);
       const double scale = std::abs(spec.target[a] - spec.start[a]) + std::abs(spec.start[a]);
-      EXPECT_NEAR(s.axes[a].position, spec.start[a] + sign * p.position, kRounding * scale);
-      EXPECT_NEAR(s.axes[a].velocity, sign * p.velocity, kRounding * scale * 100);
+      EXPECT_NEAR(s.axes[a].position, spec.start[a] + sign * p.position, kRoundoff * scale);
+      EXPECT_NEAR(s.axes[a].velocity, sign * p.velocity, kRoundoff * scale * 100);
     }
-    EXPECT_NEAR(s.wafer.magnitude(), wafer_from_axes(s), kRounding * (1 + s.wafer.magnitude()));
+    EXPECT_NEAR(s.wafer.magnitude(), wafer_from_axes(s), kRoundoff * (1 + s.wafer.magnitude()));
   }
 }
 
@@ -233,11 +235,11 @@ void expect_exact_extremes(const Move& move) {
   const auto low = [&](double t) { return -margin_from_axes(move.at(t)); };
   const test::DenseMax dense = test::dense_max(acc, 0.0, move.duration(), kDensePoints);
   EXPECT_NEAR(e.peak_acceleration, dense.value, kExactAgreement * dense.value);
-  EXPECT_GE(e.peak_acceleration, dense.value * (1 - kRounding));
+  EXPECT_GE(e.peak_acceleration, dense.value * (1 - kRoundoff));
   EXPECT_NEAR(acc(e.peak_time), e.peak_acceleration, kExactAgreement * e.peak_acceleration);
   const test::DenseMax least = test::dense_max(low, 0.0, move.duration(), kDensePoints);
   EXPECT_NEAR(e.min_margin, -least.value, kExactAgreement * e.min_margin);
-  EXPECT_LE(e.min_margin, -least.value * (1 + kRounding));
+  EXPECT_LE(e.min_margin, -least.value * (1 + kRoundoff));
 }
 
 TEST(Move, ExactExtremesAgreeWithADenseSearch) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "support/tolerances.hpp"
 #include "support/input_error.hpp"
 #include "support/polar_wafer.hpp"
 #include "takt/coordinated/move_metrics.hpp"
@@ -19,7 +20,7 @@ namespace takt {
 namespace {
 
 constexpr double kRate = 10000.0;  // Hz: the independent check samples at a servo rate
-constexpr double kRounding = 1e-12;
+using test::kRoundoff;
 
 MoveDesignSpec retract_and_turn() {
   MoveDesignSpec spec;
@@ -48,10 +49,10 @@ void expect_within_drive(const MoveSpec& move, const MoveDesignSpec& spec) {
     if (!move.axes[a]) continue;
     const ProfileMetrics m = compute_metrics(move.axes[a]->profile);
     const MotionLimits& d = *spec.drive[a];
-    EXPECT_LE(m.peak_velocity, d.velocity * (1 + kRounding)) << to_string(a);
-    EXPECT_LE(m.peak_acceleration, d.acceleration * (1 + kRounding)) << to_string(a);
-    EXPECT_LE(m.peak_deceleration, d.deceleration * (1 + kRounding)) << to_string(a);
-    EXPECT_LE(m.peak_jerk, std::max(d.jerk, d.decel_jerk) * (1 + kRounding)) << to_string(a);
+    EXPECT_LE(m.peak_velocity, d.velocity * (1 + kRoundoff)) << to_string(a);
+    EXPECT_LE(m.peak_acceleration, d.acceleration * (1 + kRoundoff)) << to_string(a);
+    EXPECT_LE(m.peak_deceleration, d.deceleration * (1 + kRoundoff)) << to_string(a);
+    EXPECT_LE(m.peak_jerk, std::max(d.jerk, d.decel_jerk) * (1 + kRoundoff)) << to_string(a);
   }
 }
 
@@ -82,7 +83,7 @@ TEST(MoveDesign, BaselinesAreWhatTheySay) {
   const AxisMotion* second = theta_first ? r : th;
   EXPECT_EQ(second->start_time, first->profile.duration());
   EXPECT_NEAR(d.sequential_time, r->profile.duration() + th->profile.duration(),
-              kRounding * d.sequential_time);
+              kRoundoff * d.sequential_time);
   // r alone: the time-optimal move at the slip limit is the fastest, and the design's r is it.
   const double slip = spec.wafer.slip_limit();
   const MotionLimits r_alone{800.0, slip, slip, 30000.0, 30000.0};

@@ -11,6 +11,7 @@
 #include <regex>
 #include <sstream>
 
+#include "support/paper_moves.hpp"
 #include "support/files.hpp"
 #include "support/input_error.hpp"
 #include "takt/export/controller_program.hpp"
@@ -26,10 +27,7 @@ namespace {
 
 constexpr double kCountsPerMm = 1000.0;
 
-Profile table9() {
-  return Profile(
-      BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
-}
+using test::table9;
 
 KnotFile table9_knots(KnotInterpolation kind, std::optional<double> period = std::nullopt) {
   const Profile p = period ? with_duration_multiple(table9(), std::nullopt, *period) : table9();

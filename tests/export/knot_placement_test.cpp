@@ -10,6 +10,7 @@
 #include <iostream>
 #include <vector>
 
+#include "support/paper_moves.hpp"
 #include "support/input_error.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/profile.hpp"
@@ -19,15 +20,12 @@
 namespace takt {
 namespace {
 
-constexpr int kDensePoints = 100;  // per interval, in the independent re-interpolation
+constexpr int kReinterpolationPoints = 100;  // per interval, in the independent re-interpolation
 
 Profile table5() {
   return Profile(BezierProfile(680.0, 647.8219, {3, 1.0469, {0.4032}}));
 }
-Profile table9() {
-  return Profile(
-      BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
-}
+using test::table9;
 const MotionLimits kLimits{800.0, 1709.0, 1689.0, 20000.0, 20000.0};
 Profile time_optimal() {
   return limit_driven_profile(ProfileKind::kTimeOptimal, 680.0, kLimits);
@@ -78,8 +76,8 @@ Replay replay(const Profile& p, KnotInterpolation kind, const std::vector<double
   Replay r;
   for (std::size_t i = 0; i + 1 < times.size(); ++i) {
     const double h = times[i + 1] - times[i];
-    for (int k = 0; k <= kDensePoints; ++k) {
-      const double s = double(k) / kDensePoints;
+    for (int k = 0; k <= kReinterpolationPoints; ++k) {
+      const double s = double(k) / kReinterpolationPoints;
       const State x = hermite(kind, knots[i], knots[i + 1], h, s);
       r.position_error = std::max(r.position_error, std::abs(x.position - p.at(times[i] + s * h).position));
       r.max_velocity = std::max(r.max_velocity, x.velocity);

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "support/paper_moves.hpp"
 #include "support/files.hpp"
 #include "support/input_error.hpp"
 #include "support/polar_wafer.hpp"
@@ -20,7 +21,7 @@ namespace takt {
 namespace {
 
 constexpr double kRate = 2000.0;  // Hz: fine enough for the trapezoid rule to close to 1e-3 mm
-constexpr double kMu = 0.21;
+using test::kPaperFriction;
 
 // The rows after the header, read with strtod (which takes the "inf" of a still wafer's margin).
 struct Rows {
@@ -79,7 +80,7 @@ TEST_F(MoveCsv, RowsCloseOnTheTargetAndRecomputeFromTheirOwnColumns) {
     EXPECT_NEAR(row[12], a, 1e-9 * (1.0 + a));
     EXPECT_NEAR(row[10], r * std::cos(th), 1e-9 * r);
     EXPECT_NEAR(row[11], r * std::sin(th), 1e-9 * r);
-    if (a > 0.0) EXPECT_NEAR(row[13], kMu * (kStandardGravityMm + ddz) / a, 1e-9 * row[13]);
+    if (a > 0.0) EXPECT_NEAR(row[13], kPaperFriction * (kStandardGravityMm + ddz) / a, 1e-9 * row[13]);
     if (a == 0.0) EXPECT_TRUE(std::isinf(row[13]));
     if (k == 0) continue;
     const auto& prev = table.rows[k - 1];

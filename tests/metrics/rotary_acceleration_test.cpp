@@ -5,13 +5,14 @@
 #include <cmath>
 #include <random>
 
+#include "support/tolerances.hpp"
 #include "support/bezier_reference.hpp"
 #include "takt/error.hpp"
 
 namespace takt {
 namespace {
 
-constexpr double kDenseSampling = 1e-6;
+using test::kDenseSampling;
 
 // Against 10⁵ points evaluated independently (de Casteljau), on random rotation ramps whose
 // centripetal and tangential parts are of the same size.

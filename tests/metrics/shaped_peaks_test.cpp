@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 
+#include "support/paper_moves.hpp"
 #include "support/dense_search.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/profile.hpp"
@@ -27,10 +28,7 @@ Profile trapezoid() {
 Profile time_optimal() {
   return Profile(ProfileKind::kTimeOptimal, time_optimal_profile(680.0, kLimits));
 }
-Profile table9() {
-  return Profile(
-      BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
-}
+using test::table9;
 
 ShapedProfile shaped(const Profile& base, const std::vector<double>& times,
                      const std::vector<double>& amplitudes) {

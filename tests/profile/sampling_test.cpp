@@ -1,3 +1,4 @@
+#include "support/paper_moves.hpp"
 #include "takt/profile/sampling.hpp"
 
 #include <gtest/gtest.h>
@@ -8,10 +9,7 @@
 namespace takt {
 namespace {
 
-Profile table9() {
-  return Profile(
-      BezierProfile(680.0, 748.9721, {5, 0.4554, {0.16, 0.24, 0.44}}, RampShape{3, 0.7890, {0.3972}}));
-}
+using test::table9;
 
 TEST(Sampling, RowsAtKOverRateThenTheExactEnd) {
   const Profile p = table9();

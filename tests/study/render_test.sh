@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The report renders in a browser: headless Chromium (Debian `chromium`) opens index.html from disk
-# and writes a PNG of the whole page, with no file it fails to load and no script error.
+# and writes a PNG of the whole page, with no file it fails to load and no script error. The report
+# is the reduced study that the study.reduced test wrote.
 set -u
 command -v chromium >/dev/null || { echo "chromium is not installed (scripts/setup installs it): skipped"; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-sed -e 's/^population = .*/population = 24/' -e 's/^generations = .*/generations = 30/' \
-  "$EXAMPLES/study.toml" >"$work/reduced.toml"
-"$TAKT" study "$work/reduced.toml" --out "$work/report" 2>"$work/log" || { tail -n 1 "$work/log"; exit 1; }
+# The report run_study.sh wrote (REPORT), copied: this check removes a figure from it.
+[ -f "$REPORT/index.html" ] || { echo "FAIL: no study in $REPORT (the study.reduced test writes it)"; exit 1; }
+cp -r "$REPORT" "$work/report"
 # The flags keep Chromium off the network (this machine has none) and away from the user's profile.
 render() {
   timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \

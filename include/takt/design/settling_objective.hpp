@@ -9,6 +9,10 @@
 
 namespace takt {
 
+/// The lower end of a move-and-settle design's box, as a share of each limit: slower than this is
+/// never a move-and-settle optimum.
+inline constexpr double kLowestLimitShare = 0.05;
+
 /// How a design's move-and-settle is scored over an uncertain arm (beyond the paper).
 struct RobustRange {
   double frequency_lo = 1.0;  ///< multiples of each mode's nominal frequency

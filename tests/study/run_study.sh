@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Runs `takt study` once on a copy of examples/study.toml with a smaller budget, into OUT (replaced),
+# for the checks that share it (study_test.sh, render_test.sh). Its stderr is kept in OUT.log.
+#   run_study.sh OUT reduced|smoke
+#   reduced: NSGA-II of 24 × 30 and each transfer leg's search 24 × 30 (every step, smaller searches);
+#   smoke:   8 × 4 searches, 2 ILC iterations, 2 settling repeats: every code path under the sanitizers.
+set -u
+out=$1 budget=$2
+rm -rf "$out" "$out.toml" "$out.log"
+mkdir -p "$(dirname "$out")"
+case $budget in
+  reduced) edits=(-e 's/^population = .*/population = 24/' -e 's/^generations = .*/generations = 30/') ;;
+  smoke) edits=(-e 's/^population = .*/population = 8/' -e 's/^generations = .*/generations = 4/'
+    -e 's/^iterations = .*/iterations = 2/' -e 's/^repeats = .*/repeats = 2/') ;;
+  *) echo "run_study.sh: unknown budget $budget" >&2; exit 2 ;;
+esac
+sed "${edits[@]}" "$EXAMPLES/study.toml" >"$out.toml"
+"$TAKT" study "$out.toml" --out "$out" 2>"$out.log" || { echo "FAIL: study ($budget): $(tail -n 1 "$out.log")"; exit 1; }
+echo "study ($budget) written to $out"
