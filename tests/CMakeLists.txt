@@ -86,22 +86,22 @@ if(TAKT_SANITIZE)
 else()
   set(study_budget reduced)
 endif()
-# One study run, shared: its report checked (and rerun), and rendered in a browser.
+# One study run, shared: its report checked and rendered in a browser.
 add_test(NAME study.run
   COMMAND ${CMAKE_COMMAND} -E env ${takt_test_env}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/study/run_study.sh ${takt_test_runs}/study ${study_budget})
 set_tests_properties(study.run PROPERTIES FIXTURES_SETUP study_report)
-set(study_rerun 1)
-if(TAKT_SANITIZE)
-  set(study_rerun 0)
-endif()
+# The rerun from the effective study.toml is scripts/check-figures' (CI): a second study here would
+# double the suite's longest path.
 add_test(NAME study.end_to_end
-  COMMAND ${CMAKE_COMMAND} -E env ${takt_test_env} REPORT=${takt_test_runs}/study RERUN=${study_rerun}
+  COMMAND ${CMAKE_COMMAND} -E env ${takt_test_env} REPORT=${takt_test_runs}/study RERUN=0
           HERE=${CMAKE_CURRENT_SOURCE_DIR}/study bash ${CMAKE_CURRENT_SOURCE_DIR}/study/study_test.sh)
 set_tests_properties(study.end_to_end PROPERTIES FIXTURES_REQUIRED study_report)
 # The longest tests start first (ctest runs higher costs first): on a clean clone it has no timings
 # of its own yet, and a long test started last would run alone.
-set_tests_properties(study.run PROPERTIES COST 1000)
+# Under the sanitizers the study's calibration fits alone take about 20 minutes: past ctest's default
+# 1500 s limit on a slow day.
+set_tests_properties(study.run PROPERTIES COST 1000 TIMEOUT 3600)
 
 if(NOT TAKT_SANITIZE)
   add_test(NAME study.renders_in_chromium
@@ -137,6 +137,9 @@ if(NOT TAKT_SANITIZE)
               EXAMPLES=${PROJECT_SOURCE_DIR}/examples PYTHONDONTWRITEBYTECODE=1
               ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   endif()
+
+  # The headline-figures checker (scripts/check-figures) on cases of its own.
+  add_test(NAME figures.checker COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figures_test.py)
 
   # The module order of docs/architecture.md, on every #include (and a self-test of the checker).
   add_test(NAME layers.include_order
