@@ -15,9 +15,9 @@ CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "cycle",
       "Wafers per hour of a single-blade robot serving a route: the steady state with a wafer at every "
-      "station, in the pull schedule (docs/cell-spec.md), each leg designed as `takt transfer` does. Writes DIR/cycle.json (legs, "
-      "robot_cycle_time, exchange, bottleneck, cycle_time, wafers_per_hour) and DIR/cycle.csv (one robot "
-      "cycle, the move CSV's columns at the cell's rate)");
+      "station, in the pull schedule (docs/cell-spec.md), each leg designed as `takt transfer` does. Writes "
+      "DIR/cycle.json (legs, robot_cycle_time, exchange, bottleneck, cycle_time, wafers_per_hour) and "
+      "DIR/cycle.csv (one robot cycle, the move CSV's columns at the cell's rate)");
   cmd->add_option("cell", options.cell, "Cell file (TOML), see docs/cell-spec.md")->required();
   cmd->add_option("--route", options.route,
                   "Stations in the order a wafer visits them, e.g. foup,aligner,foup")

@@ -99,7 +99,8 @@ std::vector<double> MoveDesignProblem::variables_of(const MoveSpec& move) const 
     const double shares[kShares] = {l.velocity / d.velocity, l.acceleration / d.acceleration,
                                     l.deceleration / d.deceleration, l.jerk / d.jerk,
                                     l.decel_jerk / d.decel_jerk};
-    for (std::size_t k = 0; k < kShares; ++k) x[i * kShares + k] = std::clamp(shares[k], kLowestAxisShare, 1.0);
+    for (std::size_t k = 0; k < kShares; ++k)
+      x[i * kShares + k] = std::clamp(shares[k], kLowestAxisShare, 1.0);
     summed += move.axes[a]->profile.duration();
   }
   if (moving_.size() > 1) {

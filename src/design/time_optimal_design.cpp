@@ -20,8 +20,8 @@ TimeOptimalDesignProblem::TimeOptimalDesignProblem(const DesignLimits& limits,
 std::pair<std::vector<double>, std::vector<double>> TimeOptimalDesignProblem::bounds() const {
   const double tc = limits_.motor_time_constant;
   const double a = limits_.acceleration, d = limits_.deceleration;
-  return {{kLowestLimitShare * limits_.velocity, kLowestLimitShare * a, kLowestLimitShare * d, a / (kMaxRampTimeMultiple * tc),
-           d / (kMaxRampTimeMultiple * tc)},
+  return {{kLowestLimitShare * limits_.velocity, kLowestLimitShare * a, kLowestLimitShare * d,
+           a / (kMaxRampTimeMultiple * tc), d / (kMaxRampTimeMultiple * tc)},
           {limits_.velocity, a, d, a / (kShortestJerkPhase * tc), d / (kShortestJerkPhase * tc)}};
 }
 

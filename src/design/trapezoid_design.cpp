@@ -15,7 +15,8 @@ TrapezoidDesignProblem::TrapezoidDesignProblem(const DesignLimits& limits,
 }
 
 std::pair<std::vector<double>, std::vector<double>> TrapezoidDesignProblem::bounds() const {
-  return {{kLowestLimitShare * limits_.velocity, kLowestLimitShare * limits_.acceleration, kLowestLimitShare * limits_.deceleration},
+  return {{kLowestLimitShare * limits_.velocity, kLowestLimitShare * limits_.acceleration,
+           kLowestLimitShare * limits_.deceleration},
           {limits_.velocity, limits_.acceleration, limits_.deceleration}};
 }
 

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <memory>
 
-#include "support/tolerances.hpp"
 #include "support/polar_wafer.hpp"
+#include "support/tolerances.hpp"
 #include "takt/coordinated/move.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/error.hpp"
@@ -24,8 +24,8 @@ namespace {
 
 constexpr int kResolution = 1 << 30;
 constexpr int kSamplesPerCase = 32;
-constexpr double kSlack = 1e-9;      // sampled figures past the exact ones: rounding only
-using test::kRoundoff;  // two evaluations of one value
+constexpr double kSlack = 1e-9;  // sampled figures past the exact ones: rounding only
+using test::kRoundoff;           // two evaluations of one value
 
 double uniform(double lo, double hi) {
   return lo + (hi - lo) * double(*rc::gen::inRange(0, kResolution + 1)) / kResolution;

@@ -9,11 +9,11 @@
 #include <cmath>
 #include <memory>
 
-#include "support/tolerances.hpp"
-#include "support/paper_moves.hpp"
 #include "support/dense_search.hpp"
 #include "support/input_error.hpp"
+#include "support/paper_moves.hpp"
 #include "support/polar_wafer.hpp"
+#include "support/tolerances.hpp"
 #include "takt/coordinated/move_metrics.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/metrics/profile_metrics.hpp"

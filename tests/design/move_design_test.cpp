@@ -7,9 +7,9 @@
 
 #include <cmath>
 
-#include "support/tolerances.hpp"
 #include "support/input_error.hpp"
 #include "support/polar_wafer.hpp"
+#include "support/tolerances.hpp"
 #include "takt/coordinated/move_metrics.hpp"
 #include "takt/design/move_scaling.hpp"
 #include "takt/metrics/profile_metrics.hpp"

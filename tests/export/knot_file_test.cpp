@@ -11,9 +11,9 @@
 #include <regex>
 #include <sstream>
 
-#include "support/paper_moves.hpp"
 #include "support/files.hpp"
 #include "support/input_error.hpp"
+#include "support/paper_moves.hpp"
 #include "takt/export/controller_program.hpp"
 #include "takt/export/knot_check.hpp"
 #include "takt/export/knot_manifest.hpp"

@@ -10,8 +10,8 @@
 #include <iostream>
 #include <vector>
 
-#include "support/paper_moves.hpp"
 #include "support/input_error.hpp"
+#include "support/paper_moves.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/profile/synchronization.hpp"

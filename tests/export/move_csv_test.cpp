@@ -10,9 +10,9 @@
 #include <sstream>
 #include <vector>
 
-#include "support/paper_moves.hpp"
 #include "support/files.hpp"
 #include "support/input_error.hpp"
+#include "support/paper_moves.hpp"
 #include "support/polar_wafer.hpp"
 #include "takt/io/sha256.hpp"
 #include "takt/spec/move_file.hpp"

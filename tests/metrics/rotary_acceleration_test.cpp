@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "support/tolerances.hpp"
 #include "support/bezier_reference.hpp"
+#include "support/tolerances.hpp"
 #include "takt/error.hpp"
 
 namespace takt {

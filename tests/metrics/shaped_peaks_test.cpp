@@ -6,8 +6,8 @@
 #include <memory>
 #include <random>
 
-#include "support/paper_moves.hpp"
 #include "support/dense_search.hpp"
+#include "support/paper_moves.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/profile/profile.hpp"
 #include "takt/profile/time_optimal.hpp"

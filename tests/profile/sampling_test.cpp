@@ -1,8 +1,8 @@
-#include "support/paper_moves.hpp"
 #include "takt/profile/sampling.hpp"
 
 #include <gtest/gtest.h>
 
+#include "support/paper_moves.hpp"
 #include "takt/error.hpp"
 #include "takt/profile/trapezoid.hpp"
 
