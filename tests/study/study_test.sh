@@ -14,7 +14,7 @@ python3 "$HERE/check_report.py" "$REPORT" || fail "study report"
 grep -q "^study: design linear" "$REPORT.log" || fail "no progress on stderr"
 
 if [ "${RERUN:-0}" = 1 ]; then
-  "$TAKT" study "$REPORT/study.toml" --out "$work/rerun" --no-plots 2>"$work/log" || fail "rerun: $(tail -n 1 "$work/log")"
+  "$TAKT" study "$REPORT/study.toml" --out "$work/rerun" --no-plots >/dev/null 2>"$work/log" || fail "rerun: $(tail -n 1 "$work/log")"
   strip() { grep -v '"wall_time"' "$1"; }
   [ "$(strip "$REPORT/summary.json")" = "$(strip "$work/rerun/summary.json")" ] ||
     fail "the effective study.toml does not reproduce the study"
