@@ -3,14 +3,15 @@
 # for the checks that share it (study_test.sh, render_test.sh). Its stderr is kept in OUT.log.
 #   run_study.sh OUT reduced|smoke
 #   reduced: NSGA-II of 24 × 30 and each transfer leg's search 24 × 30 (every step, smaller searches);
-#   smoke:   8 × 4 searches, 2 ILC iterations, 2 settling repeats: every code path under the sanitizers.
+#   smoke:   16 × 10 searches, 2 ILC iterations, 2 settling repeats: every code path under the sanitizers
+#            (8 × 4 finds no feasible rotation design).
 set -u
 out=$1 budget=$2
 rm -rf "$out" "$out.toml" "$out.log"
 mkdir -p "$(dirname "$out")"
 case $budget in
   reduced) edits=(-e 's/^population = .*/population = 24/' -e 's/^generations = .*/generations = 30/') ;;
-  smoke) edits=(-e 's/^population = .*/population = 8/' -e 's/^generations = .*/generations = 4/'
+  smoke) edits=(-e 's/^population = .*/population = 16/' -e 's/^generations = .*/generations = 10/'
     -e 's/^iterations = .*/iterations = 2/' -e 's/^repeats = .*/repeats = 2/') ;;
   *) echo "run_study.sh: unknown budget $budget" >&2; exit 2 ;;
 esac
