@@ -46,8 +46,10 @@ int run_cycle(const CycleOptions& options) {
   (void)write_move_csv(Path(cycle.trajectory), cell.arm.rate, dir / "cycle.csv");  // the large file first
   write_file_atomically(dir / "cycle.json", summary.dump(2) + "\n", "--out");
   std::cerr << "cycle: robot " << summary["robot_cycle_time"] << " s a cycle (sequential "
-            << summary["sequential_robot_cycle_time"] << " s), bottleneck " << summary["bottleneck"] << ", "
-            << summary["wafers_per_hour"] << " wafers per hour; wrote " << dir.string() << "/\n";
+            << (cycle.sequential_robot_cycle_time ? summary["sequential_robot_cycle_time"].dump() + " s"
+                                                  : "not settled within the window")
+            << "), bottleneck " << summary["bottleneck"] << ", " << summary["wafers_per_hour"]
+            << " wafers per hour; wrote " << dir.string() << "/\n";
   return 0;
 }
 

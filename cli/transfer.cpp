@@ -77,9 +77,11 @@ int run_transfer(const TransferOptions& options) {
   (void)write_move_csv(path, cell.arm.rate, dir / "trajectory.csv");
   write_file_atomically(dir / "transfer.toml", path_file, "--out");
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
-  std::cerr << "transfer: " << summary["transfer_time"] << " s, sequential " << summary["sequential_time"]
-            << " s (saving " << summary["saving_percent"] << " %), min slip margin "
-            << summary["min_slip_margin"] << ", keep-out "
+  const bool reference = design.sequential.settled_time().has_value();
+  std::cerr << "transfer: " << summary["transfer_time"] << " s, sequential "
+            << (reference ? summary["sequential_time"].dump() + " s" : "not settled within the window")
+            << " (saving " << summary["saving_percent"] << " %" << (reference ? "" : " of its travel")
+            << "), min slip margin " << summary["min_slip_margin"] << ", keep-out "
             << (design.designed.keep_out.ok ? "kept" : "BROKEN") << "; wrote " << dir.string() << "/\n";
   return 0;
 }

@@ -135,9 +135,13 @@ CycleResult design_cycle(const Cell& cell, const std::vector<std::string>& route
   CycleResult out;
   out.route = route;
   out.legs = cycle_legs(cell, stations, o, progress, out.evaluations);
+  out.sequential_robot_cycle_time = 0.0;
   for (const CycleLeg& leg : out.legs) {
     out.robot_cycle_time += leg.designed.transfer_time;
-    out.sequential_robot_cycle_time += leg.sequential.transfer_time;
+    const std::optional<double> sequential = leg.sequential.settled_time();
+    out.sequential_robot_cycle_time = sequential && out.sequential_robot_cycle_time
+                                          ? *out.sequential_robot_cycle_time + *sequential
+                                          : std::optional<double>();
   }
   exchanges(stations, out.legs, out);
   out.trajectory = trajectory_of(cell, out.legs);

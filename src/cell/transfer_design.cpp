@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -89,27 +90,46 @@ double stroke_duration(const Cell& cell, const TransferLeg& leg) {
       .duration();
 }
 
-// The travel verified on the exact model: settled, then the final stroke; the figures of the whole.
+// Why a run does not settle: the window, the run and what is left of the deflection.
+std::string not_settled_reason(std::string_view which, const Cell& cell, const TransferLeg& leg,
+                               const ArmRun& arm) {
+  return "the arm does not settle within " + format_number(cell.arm.settling.window) + " s after the " +
+         std::string(which) + " transfer " + leg.from.name + " → " + leg.to.name + " (residual " +
+         format_number(arm.residual_magnitude) + " mm)";
+}
+
+// The travel verified on the exact model: settled (or the whole window waited out, and the run
+// marked), then the final stroke; the figures of the whole.
 TransferRun verify(std::string_view which, const Cell& cell, const TransferLeg& leg, const PathSpec& travel,
                    const ArmDynamics& exact) {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
   TransferRun out;
   out.arm = settle(travel, exact, false);
-  if (!out.arm.settling_time)
-    throw InputError("robot.settling.window: the arm does not settle within " +
-                     format_number(cell.arm.settling.window) + " s after the " + std::string(which) +
-                     " transfer " + leg.from.name + " → " + leg.to.name + " (residual " +
-                     format_number(out.arm.residual_magnitude) + " mm; a longer window lets it)");
   out.travel_time = travel_end(travel);
-  out.settling_time = *out.arm.settling_time;
-  out.path = with_stroke(travel, leg, out.travel_time + out.settling_time, stroke_limits(cell, leg));
+  if (!out.arm.settling_time) out.not_settled = not_settled_reason(which, cell, leg, out.arm);
+  out.settling_time = out.arm.settling_time.value_or(kNone);
+  const double lowered_at = out.travel_time + out.arm.settling_time.value_or(cell.arm.settling.window);
+  out.path = with_stroke(travel, leg, lowered_at, stroke_limits(cell, leg));
   const Path whole(out.path);
   out.stroke_time = stroke_duration(cell, leg);
-  out.transfer_time = whole.duration();
+  out.transfer_time = out.not_settled ? kNone : whole.duration();
   const WaferExtremes e = wafer_extremes(whole);
   out.peak_wafer_acceleration = e.peak_acceleration;
   if (leg.loaded && std::isfinite(e.min_margin)) out.min_slip_margin = e.min_margin;
   out.keep_out = check_keep_out(whole, leg, cell);
   return out;
+}
+
+// What a design hands back: the verified design, or the sequential transfer when that is faster (the
+// search's model is not the verified one) or when the design does not settle; never an unsettled run.
+TransferRun chosen(TransferRun designed, const TransferRun& sequential) {
+  if (designed.not_settled && sequential.not_settled)
+    throw InputError("robot.settling.window: " + *designed.not_settled +
+                     ", nor after the sequential one (residual " +
+                     format_number(sequential.arm.residual_magnitude) + " mm; a longer window lets it)");
+  if (designed.not_settled || (!sequential.not_settled && sequential.transfer_time < designed.transfer_time))
+    return sequential;
+  return designed;
 }
 
 // The search simulates this long after the travel, until the servo has caught up with its command
@@ -255,9 +275,7 @@ TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const O
       population_search(problem.search(), optimizer,
                         {problem.variables_of(sequential, 1.0), problem.variables_of(sequential, 0.0)});
   out.evaluations += found.evaluations;
-  out.designed = verify("designed", cell, leg, problem.travel(found.x), exact);
-  // The search's model is not the verified one: never hand back more than the sequential transfer.
-  if (out.sequential.transfer_time < out.designed.transfer_time) out.designed = out.sequential;
+  out.designed = chosen(verify("designed", cell, leg, problem.travel(found.x), exact), out.sequential);
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
 }

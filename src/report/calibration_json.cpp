@@ -12,10 +12,6 @@ namespace {
 // A figure keeps at most about this many points per series (every k-th sample of a long log).
 constexpr std::size_t kFigurePoints = 4000;
 
-nlohmann::ordered_json optional_json(const std::optional<double>& v) {
-  return v ? json_number(*v) : nlohmann::ordered_json(nullptr);
-}
-
 nlohmann::ordered_json parameter_json(const FittedParameter& p) {
   nlohmann::ordered_json j;
   j["value"] = json_number(p.value);

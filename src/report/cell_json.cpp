@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "takt/coordinated/wafer_extremes.hpp"
+#include "takt/report/result_json.hpp"
 #include "takt/version.hpp"
 
 namespace takt {
@@ -33,9 +34,9 @@ void add_run(nlohmann::ordered_json& out, long long evaluations, double wall_tim
 
 nlohmann::ordered_json transfer_run_json(const TransferRun& run) {
   nlohmann::ordered_json out;
-  out["transfer_time"] = run.transfer_time;
+  out["transfer_time"] = optional_json(run.settled_time());
   out["travel_time"] = run.travel_time;
-  out["settling_time"] = run.settling_time;
+  out["settling_time"] = json_number(run.settling_time);
   out["stroke_time"] = run.stroke_time;
   out["min_slip_margin"] = run.min_slip_margin ? nlohmann::ordered_json(*run.min_slip_margin) : nullptr;
   out["peak_wafer_acceleration"] = run.peak_wafer_acceleration;
@@ -43,6 +44,7 @@ nlohmann::ordered_json transfer_run_json(const TransferRun& run) {
   if (!run.keep_out.ok) out["keep_out_violation"] = run.keep_out.violation;
   out["retract_radius"] = least_radius(run.path);
   out["residual_peak"] = run.arm.residual_magnitude;
+  if (run.not_settled) out["not_settled"] = *run.not_settled;
   return out;
 }
 
@@ -80,7 +82,7 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
     l["loaded"] = leg.leg.loaded;
     l["transfer_time"] = leg.designed.transfer_time;
     l["start_time"] = leg.start_time;
-    l["sequential_time"] = leg.sequential.transfer_time;
+    l["sequential_time"] = optional_json(leg.sequential.settled_time());
     l["travel_time"] = leg.designed.travel_time;
     l["settling_time"] = leg.designed.settling_time;
     l["min_slip_margin"] =
@@ -89,7 +91,7 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
     out["legs"].push_back(l);
   }
   out["robot_cycle_time"] = c.robot_cycle_time;
-  out["sequential_robot_cycle_time"] = c.sequential_robot_cycle_time;
+  out["sequential_robot_cycle_time"] = optional_json(c.sequential_robot_cycle_time);
   nlohmann::ordered_json exchange, process;
   for (const StationExchange& e : c.exchange) {
     exchange[e.station] = e.exchange;
@@ -110,8 +112,12 @@ nlohmann::ordered_json transfer_summary_json(const TransferDesign& d, const Opti
   out["to"] = d.leg.to.name;
   out["loaded"] = d.leg.loaded;
   out["transfer_time"] = d.designed.transfer_time;
-  out["sequential_time"] = d.sequential.transfer_time;
-  out["saving_percent"] = (1.0 - d.designed.transfer_time / d.sequential.transfer_time) * kPercent;
+  const std::optional<double> sequential = d.sequential.settled_time();
+  out["sequential_time"] = optional_json(sequential);
+  // An unsettled reference: the saving against its travel alone, which bounds the true saving below.
+  const double basis = sequential.value_or(d.sequential.travel_time);
+  out["saving_percent"] = (1.0 - d.designed.transfer_time / basis) * kPercent;
+  out["saving_basis"] = sequential ? "sequential_time" : "sequential_travel_time";
   const nlohmann::ordered_json designed = transfer_run_json(d.designed);
   for (const auto& [key, value] : designed.items()) {
     if (key != "transfer_time") out[key] = value;

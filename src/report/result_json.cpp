@@ -89,6 +89,10 @@ nlohmann::ordered_json json_number(double value) {
   return nullptr;
 }
 
+nlohmann::ordered_json optional_json(const std::optional<double>& value) {
+  return value ? json_number(*value) : nlohmann::ordered_json(nullptr);
+}
+
 nlohmann::ordered_json metrics_json(const Profile& profile) {
   const ProfileMetrics m = compute_metrics(profile);
   nlohmann::ordered_json out;

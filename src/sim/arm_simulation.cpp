@@ -275,6 +275,23 @@ constexpr int kEnvelopeHalvings = 80;
 
 }  // namespace
 
+// Whether the arm leaves the band after the window although its last tick there is inside: the last
+// tick may fall where a ringing mode crosses zero. Only when the free decay's envelope is still above
+// the band there is the run extended (until the envelope is inside, at most one window more) and its
+// ticks past the window looked at.
+bool leaves_the_band_later(const Path& path, const ArmDynamics& arm, double settle_from, long long steps,
+                           const Ticks& ticks) {
+  const double band = arm.arm().settling.band;
+  const auto above = [&](double t) { return envelope(arm, ticks.modes, ticks.radius, t) > band; };
+  if (!above(0.0)) return false;
+  const double window = arm.arm().settling.window;
+  const double decay =
+      above(window) ? window : bisect(Bracket{0.0, window}, above, kEnvelopeHalvings, kEnvelopeWidth).hi;
+  const auto longer = steps + static_cast<long long>(std::ceil(decay * arm.rate()));
+  const Ticks extended = run_ticks(path, arm, settle_from, longer, false);
+  return std::any_of(extended.size.begin() + steps, extended.size.end(), [&](double d) { return d > band; });
+}
+
 ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from, bool keep_timeseries) {
   const auto steps =
       static_cast<long long>(std::ceil((settle_from + arm.arm().settling.window) * arm.rate()));
@@ -282,6 +299,8 @@ ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from
   Ticks ticks = run_ticks(path, arm, settle_from, steps, keep_timeseries);
   ticks.run.settling_time =
       settling_of(ticks.size, first, settle_from, arm.arm().settling.band, 1.0 / arm.rate());
+  if (ticks.run.settling_time && leaves_the_band_later(path, arm, settle_from, steps, ticks))
+    ticks.run.settling_time.reset();
   return std::move(ticks.run);
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "takt/report/result_json.hpp"
 #include "takt/report/table.hpp"
 #include "takt/version.hpp"
 
@@ -12,12 +13,11 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json candidate_json(const Candidate& c) {
-  const auto number = [](std::optional<double> v) { return v ? Json(*v) : Json(nullptr); };
   return {{"profile", c.name},
           {"origin", to_string(c.origin)},
           {"travel_time", c.metrics.travel_time},
-          {"settling_time", number(c.sim.settling_time)},
-          {"move_and_settle", number(c.sim.move_and_settle())},
+          {"settling_time", optional_json(c.sim.settling_time)},
+          {"move_and_settle", optional_json(c.sim.move_and_settle())},
           {"slip_margin", c.slip_factor},
           {"peak_acceleration", c.metrics.peak_acceleration},
           {"peak_deceleration", c.metrics.peak_deceleration},
@@ -43,7 +43,7 @@ Json cell_json(const CellStudy& c) {
   const CycleResult& r = c.cycle;
   Json out{{"route", r.route},
            {"robot_cycle_time", r.robot_cycle_time},
-           {"sequential_robot_cycle_time", r.sequential_robot_cycle_time},
+           {"sequential_robot_cycle_time", optional_json(r.sequential_robot_cycle_time)},
            {"cycle_time", r.cycle_time},
            {"bottleneck", r.bottleneck},
            {"wafers_per_hour", r.wafers_per_hour}};
@@ -53,7 +53,7 @@ Json cell_json(const CellStudy& c) {
                            {"to", leg.leg.to.name},
                            {"loaded", leg.leg.loaded},
                            {"transfer_time", leg.designed.transfer_time},
-                           {"sequential_time", leg.sequential.transfer_time}});
+                           {"sequential_time", optional_json(leg.sequential.settled_time())}});
   }
   return out;
 }
@@ -93,7 +93,9 @@ std::string summary_text(const std::vector<MoveStudy>& moves, const std::optiona
     for (const std::string& s : r.route) route += (route.empty() ? "" : ",") + s;
     text += "cell: route " + route + ", " + format_significant(r.wafers_per_hour, 4) +
             " wafers per hour (robot cycle " + format_significant(r.robot_cycle_time, 4) + " s, sequential " +
-            format_significant(r.sequential_robot_cycle_time, 4) + " s; bottleneck " + r.bottleneck + ")\n";
+            (r.sequential_robot_cycle_time ? format_significant(*r.sequential_robot_cycle_time, 4) + " s"
+                                           : std::string("not settled")) +
+            "; bottleneck " + r.bottleneck + ")\n";
   }
   return text;
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "support/input_error.hpp"
 #include "support/test_cell.hpp"
 
@@ -14,8 +16,10 @@ TEST(Cycle, LegsSumToTheRobotCycleAndWafersPerHourFollow) {
   ASSERT_EQ(r.legs.size(), 6u);
   // The pull schedule: c → a, then the empty leg to b; b → c, empty to a; a → b, empty to c.
   const char* order[][2] = {{"c", "a"}, {"a", "b"}, {"b", "c"}, {"c", "a"}, {"a", "b"}, {"b", "c"}};
-  double sum = 0.0;
+  double sum = 0.0, sequential = 0.0;
   for (std::size_t i = 0; i < r.legs.size(); ++i) {
+    ASSERT_TRUE(r.legs[i].sequential.settled_time()) << i;
+    sequential += *r.legs[i].sequential.settled_time();
     EXPECT_EQ(r.legs[i].leg.from.name, order[i][0]) << i;
     EXPECT_EQ(r.legs[i].leg.to.name, order[i][1]) << i;
     EXPECT_EQ(r.legs[i].leg.loaded, i % 2 == 0) << i;
@@ -23,6 +27,8 @@ TEST(Cycle, LegsSumToTheRobotCycleAndWafersPerHourFollow) {
     sum += r.legs[i].designed.transfer_time;
   }
   EXPECT_NEAR(r.robot_cycle_time, sum, 1e-9);
+  ASSERT_TRUE(r.sequential_robot_cycle_time);
+  EXPECT_NEAR(*r.sequential_robot_cycle_time, sequential, 1e-9);
   EXPECT_NEAR(r.wafers_per_hour, 3600.0 / r.cycle_time, 1e-9);
   // Station b: its wafer leaves on b → c (leg 2), the empty leg after it, and a → b (leg 4) refills it.
   ASSERT_EQ(r.exchange.size(), 3u);
@@ -41,6 +47,24 @@ TEST(Cycle, LegsSumToTheRobotCycleAndWafersPerHourFollow) {
   EXPECT_NEAR(path.target()[Axis::kZ], path.start()[Axis::kZ], 1e-12);
   EXPECT_NEAR(std::remainder(path.target()[Axis::kTheta] - path.start()[Axis::kTheta], 2 * std::numbers::pi),
               0.0, 1e-12);
+}
+
+TEST(Cycle, ALegWhoseSequentialTransferDoesNotSettleLeavesNoSequentialCycle) {
+  Cell c = test::test_cell();
+  const CycleResult settled = design_cycle(c, {"a", "c"}, test::quick_search());
+  ASSERT_EQ(settled.legs.size(), 2u);
+  const TransferRun& loaded = settled.legs[0].sequential;
+  // A window the loaded leg's sequential transfer rings past, longer than every designed settling.
+  double longest_designed = 0.0;
+  for (const CycleLeg& leg : settled.legs)
+    longest_designed = std::max(longest_designed, leg.designed.settling_time);
+  ASSERT_LT(longest_designed, loaded.settling_time);
+  c.arm.settling.window = 0.5 * (longest_designed + loaded.settling_time);
+  const CycleResult r = design_cycle(c, {"a", "c"}, test::quick_search());
+  EXPECT_TRUE(r.legs[0].sequential.not_settled);
+  EXPECT_FALSE(r.sequential_robot_cycle_time);
+  EXPECT_GT(r.robot_cycle_time, 0.0);
+  EXPECT_NEAR(r.robot_cycle_time, r.legs[0].designed.transfer_time + r.legs[1].designed.transfer_time, 1e-9);
 }
 
 TEST(Cycle, RouteErrorsNameTheRoute) {

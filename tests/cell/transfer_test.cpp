@@ -10,6 +10,7 @@
 #include "support/test_cell.hpp"
 #include "takt/cell/transfer_design.hpp"
 #include "takt/export/move_csv.hpp"
+#include "takt/report/cell_json.hpp"
 
 namespace takt {
 namespace {
@@ -154,6 +155,59 @@ TEST(TransferDesign, NothingToOverlapMakesTheSequentialTransfer) {
   // what the design may still win is the settling (its segments' jerks), never travel.
   EXPECT_GT(d.designed.travel_time, 0.99 * d.sequential.travel_time);
   EXPECT_LE(d.designed.transfer_time, d.sequential.transfer_time);
+}
+
+// A window between the designed transfer's settling and the sequential one's: the sequential
+// transfer then rings past it, the design does not.
+double window_between(const Cell& c, const TransferLeg& l) {
+  const TransferDesign d = design_transfer(c, l, quick_search());
+  EXPECT_LT(d.designed.settling_time, 0.5 * d.sequential.settling_time);
+  return 0.5 * (d.designed.settling_time + d.sequential.settling_time);
+}
+
+TEST(TransferDesign, AReferenceThatDoesNotSettleNeverBlocksTheDesign) {
+  Cell c = test_cell();
+  const TransferLeg l = leg(c, "a", "c");
+  c.arm.settling.window = window_between(c, l);
+  const TransferDesign d = design_transfer(c, l, quick_search());
+  ASSERT_TRUE(d.sequential.not_settled);
+  EXPECT_NE(d.sequential.not_settled->find("sequential transfer a → c"), std::string::npos)
+      << *d.sequential.not_settled;
+  EXPECT_FALSE(d.sequential.settled_time());
+  EXPECT_GT(d.sequential.arm.residual_magnitude, c.arm.settling.band);
+  // The design settles inside the window and keeps every rule.
+  EXPECT_FALSE(d.designed.not_settled);
+  EXPECT_LE(d.designed.settling_time, c.arm.settling.window);
+  expect_rules_kept(c, l, d.designed.path);
+  EXPECT_TRUE(d.designed.keep_out.ok) << d.designed.keep_out.violation;
+
+  const nlohmann::ordered_json j = transfer_summary_json(d, quick_search());
+  EXPECT_TRUE(j["sequential_time"].is_null());
+  EXPECT_TRUE(j["sequential"]["transfer_time"].is_null());
+  EXPECT_TRUE(j["sequential"]["settling_time"].is_null());
+  EXPECT_EQ(j["sequential"]["not_settled"], *d.sequential.not_settled);
+  EXPECT_DOUBLE_EQ(j["sequential"]["residual_peak"].get<double>(), d.sequential.arm.residual_magnitude);
+  EXPECT_EQ(j["saving_basis"], "sequential_travel_time");
+  EXPECT_NEAR(j["saving_percent"].get<double>(),
+              100.0 * (1.0 - d.designed.transfer_time / d.sequential.travel_time), 1e-9);
+  EXPECT_DOUBLE_EQ(j["transfer_time"].get<double>(), d.designed.transfer_time);
+}
+
+TEST(TransferDesign, ASettledReferenceIsTheSavingsBasis) {
+  const Cell c = test_cell();
+  const TransferDesign d = design_transfer(c, leg(c, "a", "b"), quick_search());
+  const nlohmann::ordered_json j = transfer_summary_json(d, quick_search());
+  EXPECT_EQ(j["saving_basis"], "sequential_time");
+  EXPECT_FALSE(j["sequential"].contains("not_settled"));
+  EXPECT_NEAR(j["saving_percent"].get<double>(),
+              100.0 * (1.0 - d.designed.transfer_time / d.sequential.transfer_time), 1e-9);
+}
+
+TEST(TransferDesign, AnArmThatSettlesAfterNeitherTransferIsAnInputError) {
+  Cell c = test_cell();
+  c.arm.settling.window = 1e-3;
+  test::expect_input_error([&] { (void)design_transfer(c, leg(c, "a", "c"), quick_search()); },
+                           {"robot.settling.window", "designed transfer a → c", "nor after the sequential"});
 }
 
 TEST(KeepOut, FindsATurnBeforeTheBladeIsClear) {

@@ -44,6 +44,30 @@ else
   fail "transfer: $(cat "$work/err")"
 fi
 
+# A window of 1 s: the sequential transfer loadlock → chamber rings past it, the design does not. The
+# reference is reported as missing, never blocks the design.
+check
+sed 's/^window = [0-9.]*/window = 1.0/' "$cell" >"$work/short.toml"
+grep -q '^window = 1.0' "$work/short.toml" || fail "short window: examples/cell.toml has no window line"
+if "$TAKT" transfer "$work/short.toml" --from loadlock --to chamber --out "$work/s" "${quick[@]}" 2>"$work/err"; then
+  [ "$(json "$work/s/summary.json" "(d['sequential_time'], d['sequential']['transfer_time'], d['sequential']['settling_time'], d['saving_basis'])")" = \
+    "(None, None, None, 'sequential_travel_time')" ] || fail "short window: $(cat "$work/s/summary.json")"
+  [ "$(json "$work/s/summary.json" "'1 s after the sequential transfer loadlock' in d['sequential']['not_settled'] and d['sequential']['residual_peak'] > 0")" = True ] ||
+    fail "short window: not_settled $(json "$work/s/summary.json" "d['sequential']")"
+  [ "$(json "$work/s/summary.json" "abs(d['saving_percent'] - 100 * (1 - d['transfer_time'] / d['sequential']['travel_time'])) < 1e-9 and d['settling_time'] <= 1.0 and d['keep_out_ok']")" = True ] ||
+    fail "short window: saving or settling $(json "$work/s/summary.json" "(d['saving_percent'], d['settling_time'])")"
+  python3 "$HERE/check_transfer.py" "$work/short.toml" "$work/s/trajectory.csv" loadlock chamber >"$work/check" ||
+    fail "short window rows: $(cat "$work/check")"
+else
+  fail "short window: transfer refused: $(cat "$work/err")"
+fi
+if "$TAKT" cycle "$work/short.toml" --route loadlock,chamber,loadlock --out "$work/sc" "${quick[@]}" 2>"$work/err"; then
+  [ "$(json "$work/sc/cycle.json" "d['sequential_robot_cycle_time'] is None and d['legs'][0]['sequential_time'] is None and d['robot_cycle_time'] > 0")" = True ] ||
+    fail "short window: cycle $(json "$work/sc/cycle.json" "(d['sequential_robot_cycle_time'], d['legs'][0])")"
+else
+  fail "short window: cycle refused: $(cat "$work/err")"
+fi
+
 check
 if "$TAKT" cycle "$cell" --route foup,aligner,foup --out "$work/c" "${quick[@]}" 2>"$work/err"; then
   [ -s "$work/c/cycle.csv" ] || fail "cycle: no cycle.csv"

@@ -77,6 +77,35 @@ TEST(ArmSimulation, SteadyTurnDeflectsTheRadialModeByItsCentripetalAcceleration)
   EXPECT_NEAR(run.timeseries[k].deflection[0], -0.004 * (-r * speed * speed), 1e-6);
 }
 
+// A window whose last tick falls where the ringing mode crosses zero: inside the band there, yet the
+// arm has not settled; the run says so (the tick after leaves the band).
+TEST(ArmSimulation, AWindowEndingAtAZeroCrossingOfTheRingingIsNotSettled) {
+  const Profile p =
+      limit_driven_profile(ProfileKind::kTimeOptimal, 300.0, {800.0, 3000.0, 3000.0, 30000.0, 30000.0});
+  ArmModel arm;
+  arm.rate = 2000.0;
+  arm.servo.kind = ServoModel::Kind::kIdeal;
+  arm.modes = {{Direction::kRadial, Direction::kRadial, FrequencyCurve{{{0.0, 12.0}}}, 0.005, 0.004}};
+  arm.settling.window = 3.0;
+  const Path path = radial_path(p, 300.0);
+  const auto dynamics = [&] { return ArmDynamics(arm, arm.rate, FrequencyModel::kPerStep, 300.0, 600.0); };
+  const ArmRun ringing = simulate_arm(path, dynamics(), p.duration(), true);
+  // The residual halves in ln 2 / ζω ≈ 1.8 s: a band of half of it is reached well inside 3 s.
+  arm.settling.band = 0.5 * ringing.residual_magnitude;
+  const ArmRun settled = simulate_arm(path, dynamics(), p.duration(), true);
+  ASSERT_TRUE(settled.settling_time);
+  EXPECT_GT(*settled.settling_time, 1.0);
+  // A tick half a second after the travel where |deflection| is well inside the band, between two
+  // swings outside it.
+  std::size_t k = std::size_t(std::ceil((p.duration() + 0.5) * arm.rate));
+  while (settled.timeseries[k].deflection_magnitude > 0.25 * arm.settling.band) ++k;
+  arm.settling.window = (double(k) - 0.1) / arm.rate - p.duration();
+  const ArmRun cut = simulate_arm(path, dynamics(), p.duration(), true);
+  ASSERT_EQ(cut.timeseries.size(), k + 1);
+  EXPECT_LT(cut.timeseries.back().deflection_magnitude, arm.settling.band);
+  EXPECT_FALSE(cut.settling_time);
+}
+
 // The per-step and the tabulated models agree closely on a mode whose frequency varies with r.
 TEST(ArmSimulation, TabulatedFrequenciesFollowThePerStepModel) {
   const Profile p =

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct CycleResult {
   std::vector<std::string> route;
   std::vector<CycleLeg> legs;  ///< in the order the robot runs them
   double robot_cycle_time = 0.0;
-  double sequential_robot_cycle_time = 0.0;  ///< the same legs run sequentially
+  /// The same legs run sequentially; none when a leg's sequential transfer does not settle.
+  std::optional<double> sequential_robot_cycle_time;
   std::vector<StationExchange> exchange;
   std::string bottleneck;  ///< a station, or "robot"
   double cycle_time = 0.0;

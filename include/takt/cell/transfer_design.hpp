@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "takt/cell/transfer_leg.hpp"
 #include "takt/coordinated/path.hpp"
@@ -28,20 +29,32 @@ struct TransferRun {
   double peak_wafer_acceleration = 0.0;   ///< [mm/s²], of the commanded motion
   KeepOutCheck keep_out;
   ArmRun arm;  ///< the verified run's figures (no time series: with_arm_timeseries gives it)
+  /// Why the arm does not settle within the window after this run's travel; none when it does. Only
+  /// a sequential reference may be unsettled (a design never is): its settling_time and transfer_time
+  /// are then NaN, and its path lowers the blade after the whole window.
+  std::optional<std::string> not_settled;
+
+  /// transfer_time, or none when the run does not settle.
+  [[nodiscard]] std::optional<double> settled_time() const {
+    return not_settled ? std::nullopt : std::optional<double>(transfer_time);
+  }
 };
 
 /// The fastest transfer of a leg, and the sequential one it is measured against.
 struct TransferDesign {
   TransferLeg leg;
   TransferRun designed;
-  TransferRun sequential;  ///< retract to the deepest clearance, turn, change height, extend, settle, stroke
+  /// Retract to the deepest clearance, turn, change height, extend, settle, stroke: the reference,
+  /// which may not settle within the window (the design goes on without it).
+  TransferRun sequential;
   long long evaluations = 0;
   double wall_time = 0.0;  ///< [s]
 };
 
 /// Designs the leg's transfer (docs/method.md §14): the retract depth, each segment's limits and how
 /// far the segments overlap, for the least time to placement on the arm model. Throws InputError
-/// when the cell leaves no slip-safe transfer or the arm does not settle within its window.
+/// when the cell leaves no slip-safe transfer, or when neither the design nor the sequential
+/// transfer settles within the arm's window.
 [[nodiscard]] TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg,
                                              const OptimizerOptions& optimizer);
 
@@ -51,7 +64,8 @@ struct TransferDesign {
 /// The verified arm run of a transfer again, with its time series (for figures: a design keeps none).
 [[nodiscard]] ArmRun with_arm_timeseries(const Cell& cell, const TransferLeg& leg, const TransferRun& run);
 
-/// The fastest sequential transfer of a leg alone (what a cycle's figures compare with).
+/// The fastest sequential transfer of a leg alone (what a cycle's figures compare with); it may not
+/// settle (TransferRun::not_settled).
 [[nodiscard]] TransferRun sequential_transfer(const Cell& cell, const TransferLeg& leg,
                                               const OptimizerOptions& optimizer);
 

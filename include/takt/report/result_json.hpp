@@ -1,6 +1,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "takt/coordinated/move.hpp"
 #include "takt/coordinated/path.hpp"
@@ -38,5 +39,8 @@ nlohmann::ordered_json design_summary_json(const DesignRun& run);
 
 /// A number, or null where JSON has none (NaN, ±inf).
 nlohmann::ordered_json json_number(double value);
+
+/// The number, or null when there is none.
+nlohmann::ordered_json optional_json(const std::optional<double>& value);
 
 }  // namespace takt

@@ -69,7 +69,10 @@ class ArmDynamics {
   std::array<double, 6> servo_{};
 };
 
-/// Runs the path on the arm from t = 0 until the settling window after `settle_from` has passed.
+/// Runs the path on the arm from t = 0 until the settling window after `settle_from` has passed. The
+/// run has settled when the deflection stays inside the band from some tick within the window on: a
+/// last tick inside the band while the modes' free-decay envelope is still above it is followed past
+/// the window, and any tick outside the band there leaves the run unsettled.
 /// Each axis follows its command through the servo; each mode is driven by the wafer acceleration of
 /// the axes' actual motion, exact for the servo's own acceleration within a step and first-order
 /// hold for the rest (the centripetal and Coriolis terms).

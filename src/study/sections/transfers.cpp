@@ -49,9 +49,11 @@ ReportTable legs_table(const CellStudy& c) {
                 "keep-out kept"};
   for (const CycleLeg& leg : c.cycle.legs) {
     const TransferRun& d = leg.designed;
-    t.add_row({leg_name(leg), leg.leg.loaded ? "yes" : "no", leg.sequential.transfer_time, d.transfer_time,
-               (1.0 - d.transfer_time / leg.sequential.transfer_time) * kPercent, d.travel_time,
-               d.settling_time, cell(d.min_slip_margin), d.keep_out.min_radius,
+    const std::optional<double> sequential = leg.sequential.settled_time();
+    const std::optional<double> saving =
+        sequential ? std::optional<double>((1.0 - d.transfer_time / *sequential) * kPercent) : std::nullopt;
+    t.add_row({leg_name(leg), leg.leg.loaded ? "yes" : "no", cell(sequential), d.transfer_time, cell(saving),
+               d.travel_time, d.settling_time, cell(d.min_slip_margin), d.keep_out.min_radius,
                d.keep_out.ok ? "yes" : "no"});
   }
   return t;
@@ -66,14 +68,16 @@ ReportTable cycle_table(const CellStudy& c) {
           "Cycle time = max(robot cycle, max over stations of process time + exchange); wafers per "
           "hour = 3600 / cycle time. Sequential: the same schedule with every leg sequential."};
   t.columns = {"figure", "designed", "sequential"};
-  t.add_row({"robot cycle time [s]", r.robot_cycle_time, r.sequential_robot_cycle_time});
+  t.add_row({"robot cycle time [s]", r.robot_cycle_time, cell(r.sequential_robot_cycle_time)});
   for (const StationExchange& e : r.exchange)
     t.add_row({"exchange at " + e.station + " (process " + format_significant(e.process_time, 3) + " s) [s]",
                e.exchange, std::monostate{}});
   t.add_row({"bottleneck: " + r.bottleneck, std::monostate{}, std::monostate{}});
   t.add_row({"cycle time [s]", r.cycle_time, std::monostate{}});
-  t.add_row({"wafers per hour (sequential: robot-bound)", r.wafers_per_hour,
-             kSecondsPerHour / r.sequential_robot_cycle_time});
+  const std::optional<double> sequential_rate =
+      r.sequential_robot_cycle_time ? std::optional<double>(kSecondsPerHour / *r.sequential_robot_cycle_time)
+                                    : std::nullopt;
+  t.add_row({"wafers per hour (sequential: robot-bound)", r.wafers_per_hour, cell(sequential_rate)});
   return t;
 }
 
@@ -164,19 +168,21 @@ ReportFigure acceleration_figure(const CycleLeg& leg, const SlipCondition& w) {
   return f;
 }
 
-// The residual every millisecond, from the end of the travel to half a second past the settling.
+// The residual every millisecond, from the end of the travel to half a second past the settling (past
+// the window when the run does not settle).
 constexpr double kResidualStep = 0.001;
 constexpr double kResidualTail = 0.5;
 
 FigureSeries residual_series(std::string name, Style style, const TransferRun& run, const ArmRun& arm,
-                             double rate) {
+                             const ArmModel& model) {
   FigureSeries s{.name = std::move(name), .style = style};
+  const double rate = model.rate;
+  const double shown = (run.not_settled ? model.settling.window : run.settling_time) + kResidualTail;
   const auto every = std::max<std::size_t>(1, std::size_t(std::lround(kResidualStep * rate)));
   for (std::size_t k = 0; k < arm.timeseries.size(); k += every) {
     const ArmSample& a = arm.timeseries[k];
     const double after = a.t - run.travel_time;
-    if (after >= 0.0 && after <= run.settling_time + kResidualTail)
-      s.points.push_back({after, a.deflection_magnitude});
+    if (after >= 0.0 && after <= shown) s.points.push_back({after, a.deflection_magnitude});
   }
   return s;
 }
@@ -196,9 +202,8 @@ ReportFigure residual_figure(const CellStudy& c) {
                .x_label = "time after the travel [s]",
                .y_label = "|deflection| [mm]",
                .reference_lines = {arm.settling.band}}};
-  f.series.push_back(residual_series("designed", Style::kLines, leg.designed, c.designed_arm, arm.rate));
-  f.series.push_back(
-      residual_series("sequential", Style::kDashed, leg.sequential, c.sequential_arm, arm.rate));
+  f.series.push_back(residual_series("designed", Style::kLines, leg.designed, c.designed_arm, arm));
+  f.series.push_back(residual_series("sequential", Style::kDashed, leg.sequential, c.sequential_arm, arm));
   return f;
 }
 
