@@ -321,9 +321,9 @@ std::vector<Fit> fit_starts(const Setup& s, const std::vector<std::vector<double
   return fits;
 }
 
-// Each parameter's magnitude, for the relative scaling of JᵀJ: its value, or where that is 0 (a
+// Each parameter's magnitude, what a relative change of it is: its value, or where that is 0 (a
 // feed-forward share, a damping) the width of its range up to 1.
-Eigen::VectorXd parameter_scale(const Setup& s, const std::vector<double>& x) {
+Eigen::VectorXd parameter_magnitude(const Setup& s, const std::vector<double>& x) {
   Eigen::VectorXd scale(Eigen::Index(x.size()));
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double range = s.free[i].upper(s.robot) - s.free[i].lower(s.robot);
@@ -389,7 +389,7 @@ CalibrationResult calibrate(const RobotModel& robot, const std::vector<RobotPara
 
   const auto [jacobian, ssr] = jacobian_at(s, best.x, w);
   const calibration::FitStatistics stats =
-      calibration::fit_statistics(jacobian, ssr, parameter_scale(s, best.x));
+      calibration::fit_statistics(jacobian, ssr, parameter_magnitude(s, best.x));
   out.residuals = int(jacobian.rows());
   out.reciprocal_condition = stats.reciprocal_condition;
   for (std::size_t i = 0; i < free.size(); ++i) {

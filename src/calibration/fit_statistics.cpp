@@ -10,6 +10,10 @@ namespace {
 constexpr double kConfidence = 0.95;
 // A parameter takes part in a direction when its share of the unit eigenvector's length² exceeds this.
 constexpr double kDirectionShare = 0.01;
+// A column of J whose effect, per relative change of its parameter, is below this share of the
+// strongest column's is one the residuals do not depend on: above the rounding of a finite
+// difference, far below any two channels' weights apart.
+constexpr double kNegligibleColumn = 1e-8;
 
 double two_sided_quantile(long long dof) {
   const double p = 0.5 + 0.5 * kConfidence;
@@ -17,15 +21,28 @@ double two_sided_quantile(long long dof) {
   return boost::math::quantile(boost::math::students_t(double(dof)), p);
 }
 
+// Each column to unit length; 0 for a column the residuals barely depend on (relative to the
+// parameter's magnitude, against the strongest), which leaves that parameter a null direction.
+Eigen::VectorXd column_scale(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& magnitude) {
+  const Eigen::VectorXd length = jacobian.colwise().norm().transpose();
+  const double strongest = length.cwiseProduct(magnitude).maxCoeff();
+  Eigen::VectorXd scale = Eigen::VectorXd::Zero(length.size());
+  for (Eigen::Index i = 0; i < length.size(); ++i) {
+    if (length(i) * magnitude(i) > kNegligibleColumn * strongest) scale(i) = 1.0 / length(i);
+  }
+  return scale;
+}
+
 }  // namespace
 
-FitStatistics fit_statistics(const Eigen::MatrixXd& jacobian, double ssr, const Eigen::VectorXd& scale) {
+FitStatistics fit_statistics(const Eigen::MatrixXd& jacobian, double ssr, const Eigen::VectorXd& magnitude) {
   const Eigen::Index n = jacobian.rows();
   const Eigen::Index p = jacobian.cols();
   FitStatistics out;
   out.std_error.assign(std::size_t(p), std::nullopt);
   out.identifiable.assign(std::size_t(p), true);
   out.t_quantile = two_sided_quantile(n - p);
+  const Eigen::VectorXd scale = column_scale(jacobian, magnitude);
   const Eigen::MatrixXd scaled = jacobian * scale.asDiagonal();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scaled.transpose() * scaled);
   const Eigen::VectorXd lambda = eigen.eigenvalues();  // increasing

@@ -57,7 +57,13 @@ const std::vector<Profile>& moves() {
 }
 
 // A logged run of `profile` on `robot`: simulate()'s encoder and tip with noise of the given seed.
-CalibrationRun logged_run(const Profile& profile, const RobotModel& robot, unsigned seed, bool laser = true) {
+struct LogNoise {
+  double encoder = kEncoderNoise;  // [mm]
+  double laser = kLaserNoise;      // [mm]
+};
+
+CalibrationRun logged_run(const Profile& profile, const RobotModel& robot, unsigned seed, bool laser = true,
+                          LogNoise noise = {}) {
   const SimulationResult sim = simulate(profile, robot, true);
   std::mt19937_64 engine(seed);
   std::normal_distribution<double> normal;
@@ -67,8 +73,8 @@ CalibrationRun logged_run(const Profile& profile, const RobotModel& robot, unsig
   run.end_of_move = profile.duration();
   for (const SimulationSample& s : sim.timeseries) {
     run.command.push_back(profile.at(s.t));
-    run.encoder.push_back(s.encoder + kEncoderNoise * normal(engine));
-    if (laser) run.laser.push_back(s.tip + kLaserNoise * normal(engine));
+    run.encoder.push_back(s.encoder + noise.encoder * normal(engine));
+    if (laser) run.laser.push_back(s.tip + noise.laser * normal(engine));
   }
   return run;
 }
@@ -140,6 +146,28 @@ TEST(Calibration, IntervalsShrinkAsRunsAreAdded) {
   for (std::size_t i = 0; i < free.size(); ++i) {
     SCOPED_TRACE(free[i].name());
     EXPECT_LT(*four.parameters[i].std_error, 0.8 * *one.parameters[i].std_error);
+  }
+}
+
+TEST(Calibration, ANearlyNoiseFreeEncoderBesideANoisyLaserLeavesEveryParameterIdentifiable) {
+  // The encoder's weight outweighs the laser's by orders of magnitude: JᵀJ's eigenvalues spread
+  // with the weights, not with how well the data pin each parameter down.
+  constexpr LogNoise kQuietEncoderNoisyLaser{.encoder = 0.0, .laser = 0.01};
+  CalibrationData data;
+  for (std::size_t i = 0; i < 3; ++i)
+    data.runs.push_back(
+        logged_run(moves()[i], true_robot(), 11 + unsigned(i), true, kQuietEncoderNoisyLaser));
+  const RobotModel start = starting_robot();
+  const CalibrationResult fit = calibrate(start, parameters(kFiveParameters, start), data, {.starts = 2});
+  EXPECT_TRUE(fit.identifiable);
+  EXPECT_TRUE(fit.unidentifiable_parameters.empty());
+  for (const FittedParameter& p : fit.parameters) {
+    SCOPED_TRACE(p.name);
+    EXPECT_TRUE(p.identifiable);
+    ASSERT_TRUE(p.std_error && p.ci95);
+    EXPECT_NEAR(p.value, truth(p.name), 0.02 * truth(p.name));
+    EXPECT_NEAR(p.value, truth(p.name), 5.0 * *p.std_error);
+    EXPECT_LT(*p.std_error, 0.05 * std::abs(p.value));
   }
 }
 
