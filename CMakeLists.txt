@@ -105,6 +105,7 @@ add_library(takt
   src/design/quintic_jerk_experiment.cpp
   src/design/bezier_design.cpp
   src/design/pareto.cpp
+  src/design/front_polish.cpp
   src/design/nsga2_design.cpp
   src/design/paper_asymmetric.cpp
   src/design/design_run.cpp

@@ -1,6 +1,9 @@
 #include "takt/design/design_run.hpp"
 
+#include <algorithm>
+
 #include "shaped_design_run.hpp"
+#include "takt/design/front_polish.hpp"
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/design/shaped_design.hpp"
 #include "takt/design/time_optimal_design.hpp"
@@ -36,6 +39,31 @@ FrontTable front_table(const BezierDesignProblem& problem, const DesignResult& r
 
 namespace {
 
+// The ramps of a time-optimal move that leave a mode at rest: an acceleration ramp of duration
+// k/f averages the mode out. Seeds at the limits with the deceleration's ramps k = 1 … kCancelledPeriods
+// periods of the first mode long, the acceleration's at its shortest or one or two periods.
+constexpr int kCancelledPeriods = 4;
+
+std::vector<std::vector<double>> mode_cancelling_seeds(const TimeOptimalDesignProblem& problem,
+                                                       const RobotModel& robot) {
+  if (robot.modes.empty()) return {};
+  const auto [lo, hi] = problem.bounds();
+  const double period = 1.0 / robot.modes.front().frequency;
+  const auto jerk_for = [&](double limit, double phase, std::size_t i) {
+    return std::clamp(limit / phase, lo[i], hi[i]);
+  };
+  std::vector<std::vector<double>> seeds;
+  for (const double accel_periods : {0.0, 1.0, 2.0}) {
+    for (int k = 1; k <= kCancelledPeriods; ++k) {
+      std::vector<double> x = hi;
+      if (accel_periods > 0.0) x[3] = jerk_for(x[1], accel_periods * period, 3);
+      x[4] = jerk_for(x[2], double(k) * period, 4);
+      seeds.push_back(std::move(x));
+    }
+  }
+  return seeds;
+}
+
 DesignRun run_time_optimal(const DesignSpec& spec, const std::string& source, const DesignProgress& progress,
                            const RobotModel& robot,
                            const std::shared_ptr<const SettlingObjective>& settling) {
@@ -44,6 +72,9 @@ DesignRun run_time_optimal(const DesignSpec& spec, const std::string& source, co
   try {
     problem.emplace(spec.limits, settling);
     result = design_nsga2(*problem, spec.optimizer, progress);
+    if (settling)
+      result = with_polished_best(*problem, spec.optimizer, std::move(result),
+                                  mode_cancelling_seeds(*problem, robot));
   } catch (const InputError& e) {
     throw InputError(source + ": " + e.what());
   }
@@ -83,8 +114,7 @@ DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std:
       spec.shaper != ShaperFamily::kNone || spec.profile == DesignSpec::ProfileKind::kTrapezoid;
   if (spec.objective == DesignSpec::Objective::kMoveAndSettle) {
     try {
-      settling = std::make_shared<const SettlingObjective>(shaped ? noise_guarded(robot) : robot, spec.robust,
-                                                           spec.against);
+      settling = std::make_shared<const SettlingObjective>(noise_guarded(robot), spec.robust, spec.against);
     } catch (const InputError& e) {
       throw InputError(source + ": " + e.what());
     }
@@ -116,6 +146,7 @@ DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std:
       knee_x = combined->x;
     } else {
       result = design_nsga2(problem, spec.optimizer, progress);
+      if (settling) result = with_polished_best(problem, spec.optimizer, std::move(result));
       knee_x = result.front[result.knee].x;
     }
   } catch (const InputError& e) {

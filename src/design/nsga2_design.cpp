@@ -146,6 +146,34 @@ void OptimizerOptions::validate() const {
   }
 }
 
+DesignResult front_result(const DesignProblem& problem, std::vector<DesignPoint> points) {
+  DesignResult result;
+  std::vector<DesignPoint> feasible;
+  for (DesignPoint& p : points) {
+    // Re-evaluated from its own variables: what the front reports is what the design is.
+    const DesignEvaluation e = problem.evaluate(p.x);
+    if (!e.feasible()) continue;
+    p.objectives = e.objectives;
+    feasible.push_back(std::move(p));
+  }
+  if (feasible.empty()) {
+    throw InputError(
+        "no feasible design found: the slip limits cannot be met within the ramp-time, velocity and "
+        "ratio bounds (try looser limits or more generations)");
+  }
+  std::vector<Objectives> objectives;
+  for (const auto& p : feasible) objectives.push_back(p.objectives);
+  for (const std::size_t k : strict_pareto_front(objectives)) result.front.push_back(std::move(feasible[k]));
+  objectives.clear();
+  for (const auto& p : result.front) objectives.push_back(p.objectives);
+  result.knee = knee_index(objectives);
+  Objectives worst{0.0, 0.0};
+  for (const auto& o : objectives) worst = {std::max(worst[0], o[0]), std::max(worst[1], o[1])};
+  result.reference = {kHypervolumeReferenceScale * worst[0], kHypervolumeReferenceScale * worst[1]};
+  result.hypervolume = hypervolume(objectives, result.reference);
+  return result;
+}
+
 DesignResult design_nsga2(const DesignProblem& problem, const OptimizerOptions& options,
                           const DesignProgress& progress, const std::vector<std::vector<double>>& seeds) {
   options.validate();
@@ -183,26 +211,7 @@ DesignResult design_nsga2(const DesignProblem& problem, const OptimizerOptions& 
     if (progress) progress(g + 1, options.generations, archive.size());
   }
 
-  DesignResult result;
-  for (DesignPoint& p : archive) {
-    // Re-evaluated from its own variables: what the front reports is what the design is.
-    const DesignEvaluation e = problem.evaluate(p.x);
-    if (!e.feasible()) continue;
-    p.objectives = e.objectives;
-    result.front.push_back(std::move(p));
-  }
-  if (result.front.empty()) {
-    throw InputError(
-        "no feasible design found: the slip limits cannot be met within the ramp-time, velocity and "
-        "ratio bounds (try looser limits or more generations)");
-  }
-  std::vector<Objectives> objectives;
-  for (const auto& p : result.front) objectives.push_back(p.objectives);
-  result.knee = knee_index(objectives);
-  Objectives worst{0.0, 0.0};
-  for (const auto& o : objectives) worst = {std::max(worst[0], o[0]), std::max(worst[1], o[1])};
-  result.reference = {kHypervolumeReferenceScale * worst[0], kHypervolumeReferenceScale * worst[1]};
-  result.hypervolume = hypervolume(objectives, result.reference);
+  DesignResult result = front_result(problem, std::move(archive));
   result.evaluations = evaluations.load();
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

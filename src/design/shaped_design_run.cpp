@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 
+#include "takt/design/front_polish.hpp"
 #include "takt/design/population_search.hpp"
 #include "takt/design/shaped_design.hpp"
 #include "takt/design/time_optimal_design.hpp"
@@ -71,23 +72,6 @@ std::vector<std::vector<double>> comparator_seeds(const DesignSpec& spec, const 
     shapers.emplace_back(s);
   }
   return encoded(problem, bases, shapers);
-}
-
-// Penalised like NSGA-II's ranking: every feasible design beats every infeasible one.
-constexpr double kSearchPenalty = 1e30;
-// The found design is polished by a local compass search of at most this many evaluations.
-constexpr unsigned kPolishEvaluations = 2000;
-
-// The first objective alone, as a single-objective search over the problem's box.
-SearchProblem first_objective(const ShapedDesignProblem& problem) {
-  const auto [lo, hi] = problem.bounds();
-  return {.objective =
-              [&problem](const std::vector<double>& x) {
-                const DesignEvaluation e = problem.evaluate(x);
-                return e.feasible() ? e.objectives[0] : kSearchPenalty * (1.0 + e.violation);
-              },
-          .lower = lo,
-          .upper = hi};
 }
 
 // Seeds for a design robust to a drifting mode (docs/design-spec.md, "Shaped designs"). A ramp of
@@ -231,7 +215,7 @@ DesignResult shaped_result(const DesignSpec& spec, const ShapedDesignProblem& pr
   }
   if (spec.profile == DesignSpec::ProfileKind::kTrapezoid && !spec.robust)
     return single_objective(problem, spec.optimizer, seeds);
-  return design_nsga2(problem, spec.optimizer, progress, seeds);
+  return with_polished_best(problem, spec.optimizer, design_nsga2(problem, spec.optimizer, progress, seeds));
 }
 
 }  // namespace

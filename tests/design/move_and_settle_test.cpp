@@ -35,7 +35,8 @@ double best_f1(const DesignRun& run) {
 TEST(MoveAndSettleDesign, NeverWorseThanThePapersProfilesInTheSameModel) {
   const DesignRun run = run_design(parse_design_spec(kMove, "spec"), default_robot(), "spec");
   ASSERT_EQ(run.front.columns[0], "move_and_settle");
-  const SettlingModel model(default_robot());
+  // The design scores settling inside the band narrowed by the laser noise (docs/design-spec.md).
+  const SettlingModel model(noise_guarded(default_robot()));
   double best_paper = INFINITY;
   for (const char* name : {"cubic_linear", "quintic_linear", "quintic_cubic_linear"}) {
     const Profile p = load_profile_spec(std::string(TAKT_EXAMPLES_DIR) + "/" + name + ".toml");
@@ -54,7 +55,7 @@ TEST(MoveAndSettleDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesign
       std::string(kMove) + "[robust]\nfrequency_range = [0.8, 1.2]\nmode = \"worst\"\npoints = 5\n";
   const DesignRun robust = run_design(parse_design_spec(robust_text, "spec"), default_robot(), "spec");
   ASSERT_EQ(robust.front.columns[0], "worst_move_and_settle");
-  const SettlingObjective worst(default_robot(),
+  const SettlingObjective worst(noise_guarded(default_robot()),
                                 RobustRange{.frequency_lo = 0.8, .frequency_hi = 1.2, .points = 5},
                                 SettlingObjective::Against::kJerk);
   const double nominal_worst = worst.score(Profile(nominal.best_profile)).robust;
@@ -98,7 +99,7 @@ threads = 2
   EXPECT_LE(l.velocity, 800.0);
   EXPECT_LE(l.acceleration, 1709.14);
   EXPECT_LE(l.deceleration, 1689.0);
-  const SettlingModel model(default_robot());
+  const SettlingModel model(noise_guarded(default_robot()));
   // Never worse than the time-optimal S-curve at the slip limits with a fixed jerk (examples/).
   const Profile comparator = load_profile_spec(std::string(TAKT_EXAMPLES_DIR) + "/time_optimal_linear.toml");
   EXPECT_LE(best_f1(run), model.predict(comparator).move_and_settle());

@@ -3,10 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "support/input_error.hpp"
 #include "support/paper_moves.hpp"
+#include "takt/design/design_run.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/sim/settling_model.hpp"
+#include "takt/sim/simulation.hpp"
+#include "takt/spec/design_file.hpp"
 
 namespace takt {
 namespace {
@@ -70,6 +75,32 @@ TEST(TimeOptimalDesignProblem, WithoutAnObjectiveScoresTravelTimeAndPeakJerkAndN
   zero.acceleration = 0.0;
   EXPECT_THAT(test::input_error_of([&] { (void)TimeOptimalDesignProblem(zero, nominal()); }),
               HasSubstr("positive velocity, acceleration"));
+}
+
+// tests/data/unshaped_move_and_settle.toml: the unshaped time-optimal design for move-and-settle on
+// the built-in robot watched for 3 s. Its recommendation converged (the same to 0.5 % whatever the
+// seed), and what it scores is what `takt simulate`, noise included, measures. Before the seeds,
+// the search beyond NSGA-II and the noise margin, seeds 1, 2, 3 gave 1.589, 1.592, 1.536 s in the
+// model and 1.647, 1.691, 1.591 s simulated.
+TEST(TimeOptimalMoveAndSettleDesign, ConvergesWhateverTheSeedAndSettlesInTheSimulationAsScored) {
+  const std::string path = std::string(TAKT_EXAMPLES_DIR) + "/../tests/data/unshaped_move_and_settle.toml";
+  std::vector<double> scored;
+  for (const unsigned seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE(seed);
+    DesignSpec spec = load_design_spec(path);
+    spec.optimizer.seed = seed;
+    const RobotModel robot = design_robot(spec, path);
+    const DesignRun run = run_design(spec, robot, path);
+    scored.push_back(run.front.rows[run.best][0]);
+    const SimulationResult sim = simulate(run.best_profile, robot);
+    ASSERT_TRUE(sim.settling_time);
+    EXPECT_LE(sim.travel_time + *sim.settling_time, 1.01 * scored.back());
+    // The design cannot beat the move that ignores settling: the trapezoid at its limits.
+    EXPECT_GT(scored.back(), 680.0 / 800.0 + 800.0 / 1709.14);
+  }
+  const auto [least, most] = std::minmax_element(scored.begin(), scored.end());
+  EXPECT_LE(*most, 1.005 * *least);
+  EXPECT_LE(*least, 1.43);  // 1.573 s at its best before
 }
 
 }  // namespace

@@ -42,6 +42,11 @@ struct DesignResult {
 /// Called after every generation with (generation, generations, front size).
 using DesignProgress = std::function<void(int, int, std::size_t)>;
 
+/// The result of a set of designs: each re-evaluated from its variables, the feasible ones' strict
+/// Pareto front sorted by the first objective, its knee, hypervolume reference and hypervolume (the
+/// evaluations and wall time are the caller's). Throws InputError when none is feasible.
+[[nodiscard]] DesignResult front_result(const DesignProblem& problem, std::vector<DesignPoint> points);
+
 /// Minimises (travel time, peak jerk) with pagmo's NSGA-II. Constraints become a feasibility-first
 /// ranking: an infeasible candidate scores (P·(1 + v), P·(1 + v)) with v its violation and P far
 /// above any feasible objective, so every feasible design dominates every infeasible one and less

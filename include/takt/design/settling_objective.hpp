@@ -66,13 +66,13 @@ class SettlingObjective {
 inline constexpr Choices<SettlingObjective::Against, 2> kAgainstChoices{
     {{"jerk", SettlingObjective::Against::kJerk}, {"robustness", SettlingObjective::Against::kRobustness}}};
 
-/// How far inside the band a shaped design's residual must settle, in laser-noise σ: a shaper can
-/// place the noise-free residual exactly at the band's edge, where the noisy reading that
-/// `takt simulate` (and a machine) judges settling by still crosses it.
+/// How far inside the band a move-and-settle design's residual must settle, in laser-noise σ: a
+/// design (a shaper most of all) can place the noise-free residual exactly at the band's edge, where the
+/// noisy reading that `takt simulate` (and a machine) judges settling by still crosses it.
 inline constexpr double kNoiseGuardSigmas = 3.0;
 
-/// The robot as a shaped design scores it: its settling band narrowed by kNoiseGuardSigmas × its
-/// sensor noise (docs/design-spec.md, "Shaped designs").
+/// The robot as a move-and-settle design scores it: its settling band narrowed by kNoiseGuardSigmas ×
+/// its sensor noise (docs/design-spec.md, "Move-and-settle designs").
 [[nodiscard]] RobotModel noise_guarded(const RobotModel& robot);
 
 /// The robot with every mode's frequency multiplied by `multiple` (and damping set, when given).
