@@ -64,6 +64,31 @@ std::vector<std::vector<double>> mode_cancelling_seeds(const TimeOptimalDesignPr
   return seeds;
 }
 
+// A Bezier design's settling valleys lie about half a mode period apart along each ramp's time: the
+// search for the best also starts from NSGA-II's best with each ramp kShiftedHalfPeriods half
+// periods of the first mode shorter and longer.
+constexpr int kShiftedHalfPeriods = 3;
+
+std::vector<std::vector<double>> period_shifted_seeds(const BezierDesignProblem& problem,
+                                                      const std::vector<double>& best,
+                                                      const RobotModel& robot) {
+  if (robot.modes.empty()) return {};
+  const auto [lo, hi] = problem.bounds();
+  const double half_period = 0.5 / robot.modes.front().frequency;
+  std::vector<std::size_t> ramp_times = {0};  // x = (accel_time, velocity, ratios…, decel_time, …)
+  if (problem.asymmetric()) ramp_times.push_back(2 + problem.accel_bounds().ratio_min.size());
+  std::vector<std::vector<double>> seeds;
+  for (const std::size_t i : ramp_times) {
+    for (int k = -kShiftedHalfPeriods; k <= kShiftedHalfPeriods; ++k) {
+      if (k == 0) continue;
+      std::vector<double> x = best;
+      x[i] = std::clamp(best[i] + k * half_period, lo[i], hi[i]);
+      seeds.push_back(std::move(x));
+    }
+  }
+  return seeds;
+}
+
 DesignRun run_time_optimal(const DesignSpec& spec, const std::string& source, const DesignProgress& progress,
                            const RobotModel& robot,
                            const std::shared_ptr<const SettlingObjective>& settling) {
@@ -146,7 +171,10 @@ DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std:
       knee_x = combined->x;
     } else {
       result = design_nsga2(problem, spec.optimizer, progress);
-      if (settling) result = with_polished_best(problem, spec.optimizer, std::move(result));
+      if (settling) {
+        auto seeds = period_shifted_seeds(problem, result.front.front().x, robot);
+        result = with_polished_best(problem, spec.optimizer, std::move(result), std::move(seeds));
+      }
       knee_x = result.front[result.knee].x;
     }
   } catch (const InputError& e) {

@@ -7,7 +7,8 @@ namespace takt {
 namespace {
 
 // The search for the least f1: SaDE populations of this size, as many generations as NSGA-II's.
-constexpr int kBestSearchPopulation = 16;
+constexpr int kBestSearchPopulation = 32;
+constexpr int kBestSearchLength = 2;
 // Penalised like NSGA-II's ranking: every feasible design beats every infeasible one.
 constexpr double kSearchPenalty = 1e30;
 
@@ -30,7 +31,7 @@ DesignResult with_polished_best(const DesignProblem& problem, const OptimizerOpt
   const DesignPoint& best = result.front.front();  // the front is sorted by f1
   const SearchProblem search = first_objective(problem);
   const OptimizerOptions single{.population = kBestSearchPopulation,
-                                .generations = options.generations,
+                                .generations = kBestSearchLength * options.generations,
                                 .seed = options.seed,
                                 .threads = options.threads};
   seeds.insert(seeds.begin(), best.x);

@@ -100,7 +100,7 @@ TEST(TimeOptimalMoveAndSettleDesign, ConvergesWhateverTheSeedAndSettlesInTheSimu
   }
   const auto [least, most] = std::minmax_element(scored.begin(), scored.end());
   EXPECT_LE(*most, 1.005 * *least);
-  EXPECT_LE(*least, 1.43);  // 1.573 s at its best before
+  EXPECT_LE(*least, 1.425);  // 1.536 s at its best before
 }
 
 }  // namespace
