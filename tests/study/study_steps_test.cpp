@@ -5,7 +5,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+
 #include "study/study_sections.hpp"
+#include "takt/design/settling_objective.hpp"
 #include "takt/profile/bezier_profile.hpp"
 #include "takt/profile/shaped_profile.hpp"
 #include "takt/profile/trapezoid.hpp"
@@ -152,6 +156,64 @@ TEST(StudySteps, RecommendPicksTheShortestMoveAndSettleThatQualifies) {
   EXPECT_THAT(text, HasSubstr("slip margin under the safety factor: thin margin"));
   EXPECT_THAT(text, HasSubstr("the wafer slips: slips"));
   EXPECT_THAT(text, HasSubstr("not settled in the window: restless"));
+}
+
+TEST(StudySteps, RecommendBreaksATieWithinHalfAPercentByTheSmootherProfile) {
+  const StudySpec spec = small_study();
+  MoveStudy m{.move = &spec.moves.front()};
+  const auto with_jerk = [](Candidate c, double peak_jerk) {
+    c.metrics.peak_jerk = peak_jerk;
+    return c;
+  };
+  // 1.050 s, 1.054 s (0.38 % slower: tied) and 1.060 s (0.95 % slower: not).
+  m.candidates = {with_jerk(judged("fast", 1.3, 0.050), 9000.0),
+                  with_jerk(judged("smooth", 1.3, 0.054), 5000.0),
+                  with_jerk(judged("smoothest", 1.3, 0.060), 1000.0)};
+  recommend(spec, m);
+  EXPECT_EQ(m.recommended, std::optional<std::size_t>(1));
+  // Equally smooth: the faster.
+  m.candidates = {with_jerk(judged("a", 1.3, 0.054), 5000.0), with_jerk(judged("b", 1.3, 0.050), 5000.0)};
+  m.recommended.reset();
+  recommend(spec, m);
+  EXPECT_EQ(m.recommended, std::optional<std::size_t>(1));
+}
+
+// The study's settle designs at the reduced study's budget (24 × 30), seeds 1, 2 and 3: each design's
+// figure in its own model within 0.5 % of the best of the three (docs/design-spec.md, "Move-and-settle
+// objective"). Not yet reached, so not checked: the linear move's cubic and time-optimal designs
+// (1.93/1.90/1.93 s and 1.443/1.458/1.438 s here; 1.7 % and 1.6 % apart over five seeds at the full
+// budget, simulated) — their searches still end in neighbouring valleys of the settling landscape.
+TEST(StudySteps, SettleDesignsGiveTheSameFigureWhateverTheSeed) {
+  StudySpec spec = default_study_spec();
+  spec.optimizer.population = 24;
+  spec.optimizer.generations = 30;
+  for (const StudyMove& move : spec.moves) {
+    SCOPED_TRACE(move.name);
+    std::map<std::string, std::vector<double>> figures;
+    for (const unsigned seed : {1u, 2u, 3u}) {
+      spec.optimizer.seed = seed;
+      MoveStudy m = start_move(spec, move);
+      add_settle_designs(spec, m, kQuiet);
+      const SettlingObjective nominal(noise_guarded(m.robot), std::nullopt,
+                                      SettlingObjective::Against::kJerk);
+      const SettlingObjective robust(noise_guarded(m.robot), study_robust_range(),
+                                     SettlingObjective::Against::kJerk);
+      for (const Role role :
+           {Role::kSettleDesign, Role::kRobustSettleDesign, Role::kTimeOptimalSettleDesign}) {
+        if (!move.rotary() && role != Role::kRobustSettleDesign) continue;  // not yet (above)
+        const Candidate* c = nullptr;
+        for (const Candidate& k : m.candidates)
+          if (k.key.role == role) c = &k;
+        ASSERT_NE(c, nullptr);
+        const SettlingObjective& scored = role == Role::kRobustSettleDesign ? robust : nominal;
+        figures[c->name].push_back(scored.score(c->profile).robust);
+      }
+    }
+    for (const auto& [name, values] : figures) {
+      const auto [least, most] = std::minmax_element(values.begin(), values.end());
+      EXPECT_LE(*most, 1.005 * *least) << name << ": " << values[0] << ", " << values[1] << ", " << values[2];
+    }
+  }
 }
 
 TEST(StudySteps, SimulationAndLearningFillEveryCandidateAndThePapersBezierProfiles) {

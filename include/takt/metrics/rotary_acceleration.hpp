@@ -14,8 +14,9 @@ namespace takt {
 [[nodiscard]] double ramp_peak_rotary_acceleration(const BezierRamp& ramp);
 
 class Profile;
-/// The largest √(α² + ω⁴) over a whole move: exact per ramp for a Bezier profile, otherwise the
-/// largest over samples at `rate` [Hz] (the constant-jerk pieces are smooth between them).
+/// The largest √(α² + ω⁴) over a whole move: exact for a Bezier profile (per ramp) and for a
+/// constant-jerk one (time-optimal, S-curve, trapezoid, or one of them shaped: per piece, where
+/// α = 0 or ω³ = −j/2); for a shaped Bezier profile the largest over samples at `rate` [Hz].
 [[nodiscard]] double profile_peak_rotary_acceleration(const Profile& profile, double rate);
 
 }  // namespace takt

@@ -1,5 +1,7 @@
 // Step 4: every candidate on the simulated robot, and the verdicts that pick the recommendation.
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "../study_steps.hpp"
 #include "takt/profile/sampling.hpp"
@@ -9,6 +11,8 @@ namespace {
 
 constexpr double kSlipTolerance = 1e-6;       // relative: a design on its limit meets it
 constexpr double kWaferSlipTolerance = 1e-3;  // [mm]: less than this on the end effector is no slip
+// Candidates whose move-and-settle is within this share of the fastest are tied (docs/study.md).
+constexpr double kTieShare = 0.005;
 
 // What the laser reads after the move in each noisy repeat: the records the paper windows and
 // concatenates (§3.3).
@@ -57,14 +61,24 @@ void simulate_candidates(MoveStudy& m, const StudyProgress& progress) {
 }
 
 void recommend(const StudySpec& spec, MoveStudy& m) {
-  for (std::size_t i = 0; i < m.candidates.size(); ++i) {
-    Candidate& c = m.candidates[i];
+  std::optional<double> fastest;
+  for (Candidate& c : m.candidates) {
     c.verdict = judge(c, spec.safety_factor);
-    if (c.verdict.eligible() &&
-        (!m.recommended || *c.sim.move_and_settle() < *m.candidates[*m.recommended].sim.move_and_settle()))
-      m.recommended = i;
+    if (c.verdict.eligible()) fastest = std::min(fastest.value_or(INFINITY), *c.sim.move_and_settle());
   }
-  if (m.recommended) m.candidates[*m.recommended].verdict.kind = Verdict::Kind::kRecommended;
+  if (!fastest) return;
+  // The tie rule: of the candidates within kTieShare of the fastest, the smoothest (least peak jerk),
+  // then the faster; so that a last-bit difference between two machines' searches never flips it.
+  const auto before = [](const Candidate& a, const Candidate& b) {
+    if (a.metrics.peak_jerk != b.metrics.peak_jerk) return a.metrics.peak_jerk < b.metrics.peak_jerk;
+    return *a.sim.move_and_settle() < *b.sim.move_and_settle();
+  };
+  for (std::size_t i = 0; i < m.candidates.size(); ++i) {
+    const Candidate& c = m.candidates[i];
+    if (!c.verdict.eligible() || *c.sim.move_and_settle() > (1.0 + kTieShare) * *fastest) continue;
+    if (!m.recommended || before(c, m.candidates[*m.recommended])) m.recommended = i;
+  }
+  m.candidates[*m.recommended].verdict.kind = Verdict::Kind::kRecommended;
 }
 
 }  // namespace takt::study
