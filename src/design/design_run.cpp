@@ -47,7 +47,8 @@ constexpr int kCancelledPeriods = 4;
 std::vector<std::vector<double>> mode_cancelling_seeds(const TimeOptimalDesignProblem& problem,
                                                        const RobotModel& robot) {
   if (robot.modes.empty()) return {};
-  const auto [lo, hi] = problem.bounds();
+  const auto box = problem.bounds();
+  const std::vector<double>&lo = box.first, &hi = box.second;
   const double period = 1.0 / robot.modes.front().frequency;
   const auto jerk_for = [&](double limit, double phase, std::size_t i) {
     return std::clamp(limit / phase, lo[i], hi[i]);
