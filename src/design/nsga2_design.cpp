@@ -161,11 +161,12 @@ DesignResult front_result(const DesignProblem& problem, std::vector<DesignPoint>
         "no feasible design found: the slip limits cannot be met within the ramp-time, velocity and "
         "ratio bounds (try looser limits or more generations)");
   }
-  std::vector<Objectives> objectives;
-  for (const auto& p : feasible) objectives.push_back(p.objectives);
-  for (const std::size_t k : strict_pareto_front(objectives)) result.front.push_back(std::move(feasible[k]));
-  objectives.clear();
-  for (const auto& p : result.front) objectives.push_back(p.objectives);
+  std::vector<Objectives> met, objectives;  // every feasible design's, the front's
+  for (const auto& p : feasible) met.push_back(p.objectives);
+  for (const std::size_t k : strict_pareto_front(met)) {
+    objectives.push_back(met[k]);
+    result.front.push_back(std::move(feasible[k]));
+  }
   result.knee = knee_index(objectives);
   Objectives worst{0.0, 0.0};
   for (const auto& o : objectives) worst = {std::max(worst[0], o[0]), std::max(worst[1], o[1])};
