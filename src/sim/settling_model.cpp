@@ -42,9 +42,17 @@ CommandSamples command_samples(const Profile& profile, double shortest_period) {
   s.distance = profile.distance();
   const std::vector<double> b = breakpoints(profile);
   const double longest = shortest_period / kPiecesPerPeriod;
+  const auto sub_intervals = [&](std::size_t p) {
+    return std::max<std::size_t>(1, std::size_t(std::ceil((b[p + 1] - b[p]) / longest)));
+  };
+  std::size_t nodes = 0;
+  for (std::size_t p = 0; p + 1 < b.size(); ++p) nodes += kNodes.size() * sub_intervals(p);
+  s.time.reserve(nodes);
+  s.weight.reserve(nodes);
+  s.state.reserve(nodes);
   for (std::size_t p = 0; p + 1 < b.size(); ++p) {
     const double length = b[p + 1] - b[p];
-    const auto count = std::max<std::size_t>(1, std::size_t(std::ceil(length / longest)));
+    const std::size_t count = sub_intervals(p);
     const double h = length / double(count);
     s.piece_first.push_back(s.time.size());
     s.piece_start.push_back(b[p]);
@@ -159,12 +167,14 @@ SettlingPrediction SettlingModel::predict(const Profile& profile) const {
 SettlingPrediction SettlingModel::predict(const CommandSamples& s) const {
   const std::size_t n = lambda_.size();
   const double T = s.travel_time;
-  // Modal state at T: q_k = Σ w·e^{λ(T−τ)}·(V⁻¹B u(τ))_k, with e^{λ(T−τ)} stepped across each piece's
-  // equal sub-intervals (one exponential per piece and node offset, not per node).
+  // Modal state at T: q_k = Σ w·e^{λ(T−τ)}·(V⁻¹B u(τ))_k. Per sub-interval, e^{λ(T−τ)} is its
+  // centre's exponential (stepped from one sub-interval to the next) times a node offset shared by the
+  // piece, so each sub-interval sums its weighted inputs against the offsets in real-times-complex
+  // products and meets its centre once; the input weights V⁻¹B multiply the whole sum at the end.
   std::vector<Complex> q(n, Complex(0.0));
   for (std::size_t k = 0; k < n; ++k) {
     const Complex l = lambda_[k];
-    Complex sum(0.0);
+    Complex first_input(0.0), second_input(0.0);  // Σ against position and velocity, or acceleration
     for (std::size_t p = 0; p + 1 < s.piece_first.size(); ++p) {
       const double h = s.piece_h[p];
       std::array<Complex, 8> offset;
@@ -172,16 +182,25 @@ SettlingPrediction SettlingModel::predict(const CommandSamples& s) const {
       const Complex step = std::exp(-l * h);
       Complex centre = std::exp(l * (T - (s.piece_start[p] + 0.5 * h)));
       for (std::size_t first = s.piece_first[p]; first < s.piece_first[p + 1]; first += 8) {
+        Complex first_sum(0.0), second_sum(0.0);
         for (std::size_t i = 0; i < 8; ++i) {
           const State& u = s.state[first + i];
-          const Complex drive = ideal_ ? input_[k] * u.acceleration
-                                       : input_[k * 2] * u.position + input_[k * 2 + 1] * u.velocity;
-          sum += s.weight[first + i] * centre * offset[i] * drive;
+          const double w = s.weight[first + i];
+          if (ideal_) {
+            first_sum += offset[i] * (w * u.acceleration);
+          } else {
+            first_sum += offset[i] * (w * u.position);
+            second_sum += offset[i] * (w * u.velocity);
+          }
         }
+        first_input += centre * first_sum;
+        second_input += centre * second_sum;
         centre *= step;
       }
     }
-    q[k] = sum - steady_[k] * s.distance;  // relative to the rest state at the distance
+    const Complex drive =
+        ideal_ ? input_[k] * first_input : input_[k * 2] * first_input + input_[k * 2 + 1] * second_input;
+    q[k] = drive - steady_[k] * s.distance;  // relative to the rest state at the distance
   }
   // The free response after T: z(σ) = Re Σ c_k e^{λ_k σ}, c_k = (CV)_k q_k; its envelope Σ |c_k| e^{Re λ σ}.
   std::vector<Complex> c(n);

@@ -5,19 +5,24 @@
 # states the words its error must contain: a TOML file in its first line, `# expect: A | B` (each
 # piece must appear), any other file in a sibling NAME.expect, one piece per line.
 set -u
+shopt -s nullglob
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 files=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-# The pieces of text BAD's error must contain, one per line.
+# The pieces of text BAD's error must contain, one per line (bash builtins only: the runs below are
+# many, and a fork per check would cost more than the command under test).
 expectations() {
-  local bad=$1
+  local bad=$1 first
   if [[ $bad == *.toml ]]; then
-    head -n 1 "$bad" | grep '^# expect: ' | sed 's/^# expect: //' | sed 's/ | /\n/g'
+    IFS= read -r first <"$bad"
+    [[ $first == '# expect: '* ]] || return 0
+    first=${first#'# expect: '}
+    printf '%s\n' "${first// | /$'\n'}"
   elif [ -f "$bad.expect" ]; then
-    cat "$bad.expect"
+    printf '%s\n' "$(<"$bad.expect")"
   fi
 }
 
@@ -29,23 +34,31 @@ run() {
   rm -rf "$target"
   "$@" >"$work/out" 2>"$work/err"
   local status=$?
-  local name
-  name=$(basename "$bad")
+  local name=${bad##*/} lines errors=0 line last=""
+  mapfile -t lines <"$work/err"
+  for line in "${lines[@]}"; do
+    [[ $line == error:* ]] && errors=$((errors + 1))
+  done
+  ((${#lines[@]} > 0)) && last=${lines[-1]}
   [ "$status" -eq 2 ] || fail "$name: exit $status, expected 2 ($*)"
-  [ "$(grep -c '^error:' "$work/err")" -eq 1 ] && tail -n 1 "$work/err" | grep -q "^error: .*$name" ||
-    fail "$name: message '$(tail -n 1 "$work/err")'"
-  [ "$(wc -l <"$work/err")" -eq 1 ] || grep -q '^design:\|^study:\|^transfer:\|^cycle:' "$work/err" ||
-    fail "$name: stderr has $(wc -l <"$work/err") lines"
-  local expected
+  [[ $errors -eq 1 && $last == "error: "*"$name"* ]] || fail "$name: message '$last'"
+  if ((${#lines[@]} != 1)); then
+    local progress=0
+    for line in "${lines[@]}"; do
+      [[ $line == design:* || $line == study:* || $line == transfer:* || $line == cycle:* ]] && progress=1
+    done
+    ((progress)) || fail "$name: stderr has ${#lines[@]} lines"
+  fi
+  local expected piece
   expected=$(expectations "$bad")
   [ -n "$expected" ] || fail "$name: states no expected message (# expect: … or $name.expect)"
   while IFS= read -r piece; do
-    [ -z "$piece" ] || tail -n 1 "$work/err" | grep -qF -- "$piece" ||
-      fail "$name: the message '$(tail -n 1 "$work/err")' lacks '$piece'"
+    [[ -z $piece || $last == *"$piece"* ]] || fail "$name: the message '$last' lacks '$piece'"
   done <<<"$expected"
   [ -e "$target" ] && fail "$name: wrote $target"
   [ -s "$work/out" ] && fail "$name: printed output"
-  ls -a "$work" | grep -q 'tmp-' && fail "$name: a temporary file was left behind"
+  local leftovers=("$work"/*tmp-* "$work"/.*tmp-*)
+  [ ${#leftovers[@]} -eq 0 ] || fail "$name: a temporary file was left behind"
 }
 
 for bad in "$DATA"/bad/*.toml; do
