@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "takt/coordinated/wafer_extremes.hpp"
+#include "takt/design/front_polish.hpp"
 #include "takt/design/move_design.hpp"
 #include "takt/design/move_scaling.hpp"
 #include "takt/design/population_search.hpp"
@@ -271,9 +272,14 @@ TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const O
   TransferShape sequential;
   out.sequential = sequential_run(cell, leg, optimizer, exact, out.evaluations, sequential);
   const TransferProblem problem(cell, leg);
-  const SearchResult found =
-      population_search(problem.search(), optimizer,
-                        {problem.variables_of(sequential, 1.0), problem.variables_of(sequential, 0.0)});
+  // Each population's best, polished: SaDE ends near a valley's floor, not on it, and which valleys
+  // its populations end in moves with the seed (docs/design-spec.md, "Convergence"). A polish spends
+  // no more than its population did: a small search stays small.
+  const auto polish = unsigned(
+      std::min<long long>(kPolishEvaluations, (long long)optimizer.population * optimizer.generations));
+  const SearchResult found = population_search(
+      problem.search(), optimizer,
+      {problem.variables_of(sequential, 1.0), problem.variables_of(sequential, 0.0)}, polish);
   out.evaluations += found.evaluations;
   out.designed = chosen(verify("designed", cell, leg, problem.travel(found.x), exact), out.sequential);
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

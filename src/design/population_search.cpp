@@ -63,7 +63,7 @@ SearchResult polished(const SearchProblem& problem, const SearchResult& start, u
 }
 
 SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& o,
-                               const std::vector<std::vector<double>>& seeds) {
+                               const std::vector<std::vector<double>>& seeds, unsigned polish_evaluations) {
   std::vector<SearchResult> found(kSearchPopulations);
   std::atomic<int> next{0};
   std::vector<std::exception_ptr> errors(kSearchPopulations);
@@ -71,6 +71,8 @@ SearchResult population_search(const SearchProblem& problem, const OptimizerOpti
     for (int i = next++; i < kSearchPopulations; i = next++) {
       try {
         found[std::size_t(i)] = evolve_one(problem, o, o.seed + unsigned(i), seeds);
+        if (polish_evaluations > 0)
+          found[std::size_t(i)] = polished(problem, found[std::size_t(i)], polish_evaluations);
       } catch (...) {
         errors[std::size_t(i)] = std::current_exception();
       }

@@ -71,8 +71,9 @@ for bad in "$DATA"/bad/design/*.toml; do
   run "$bad" "$work/design" "$TAKT" design "$bad" --out "$work/design"
 done
 for bad in "$DATA"/bad/cell/*.toml; do
-  run "$bad" "$work/transfer" "$TAKT" transfer "$bad" --from foup --to aligner --out "$work/transfer"
-  run "$bad" "$work/cycle" "$TAKT" cycle "$bad" --route foup,aligner,foup --out "$work/cycle"
+  # A small search: the refusals come before it, or (a window too short) after any search.
+  run "$bad" "$work/transfer" "$TAKT" transfer "$bad" --from foup --to aligner --population 12 --generations 10 --out "$work/transfer"
+  run "$bad" "$work/cycle" "$TAKT" cycle "$bad" --route foup,aligner,foup --population 12 --generations 10 --out "$work/cycle"
 done
 for bad in "$DATA"/bad/robot/*.toml; do
   run "$bad" "$work/sim" "$TAKT" simulate "$EXAMPLES/cubic_linear.toml" --robot "$bad" --out "$work/sim"

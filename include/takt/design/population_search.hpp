@@ -29,10 +29,13 @@ struct SearchResult {
 /// Self-adaptive differential evolution (pagmo's SaDE with jDE adaptation) over independent
 /// populations, each with its own seed (options.seed, seed + 1, …) and each seeded with `seeds`;
 /// the populations are spread over options.threads, so the result never depends on the thread
-/// count. Returns the best point (the first of equals, in population order). The objective must be
-/// safe to call from several threads at once.
+/// count. With `polish_evaluations`, each population's best is polished (as polished() does) before
+/// the best is picked: populations that end in different valleys each reach their valley's floor.
+/// Returns the best point (the first of equals, in population order). The objective must be safe to
+/// call from several threads at once.
 [[nodiscard]] SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& options,
-                                             const std::vector<std::vector<double>>& seeds);
+                                             const std::vector<std::vector<double>>& seeds,
+                                             unsigned polish_evaluations = 0);
 
 /// A local polish of a found point: pagmo's compass search from `start`, steps from 5 % of each
 /// variable's range down to 1e-7 of it, at most `evaluations` objective calls; the better of the two

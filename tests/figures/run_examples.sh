@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Runs every example whose figures tests/data/figures.toml records, at the example's own budget, into
+# OUT (replaced), and prints one NAME=RESULT.json per run for tests/figures/check_figures.py:
+# each example design (`takt design`), the example cell's cycle and one transfer, and knot exports.
+#   run_examples.sh OUT        (TAKT: the command; EXAMPLES: the examples folder)
+set -euo pipefail
+out=$(realpath -m "$1")
+rm -rf "$out"
+mkdir -p "$out"
+cd "$EXAMPLES"  # the examples name their robot files relative to themselves
+fail() { echo "FAIL: $1: $(tail -n 1 "$2")" >&2; exit 1; }
+
+for spec in design_*.toml move_design.toml; do
+  name=${spec%.toml}
+  "$TAKT" design "$spec" --out "$out/$name" >/dev/null 2>"$out/$name.log" || fail "$name" "$out/$name.log"
+  result=$out/$name/summary.json
+  [ -f "$result" ] || result=$out/$name/batch.json  # a batch of moves
+  echo "$name=$result"
+  [ ! -f "$out/$name/pareto.csv" ] || echo "$name.front=$out/$name/pareto.csv"  # sorted by travel time
+done
+"$TAKT" cycle cell.toml --route foup,aligner,chamber,foup --out "$out/cycle" >/dev/null 2>"$out/cycle.log" ||
+  fail cycle "$out/cycle.log"
+echo "cycle=$out/cycle/cycle.json"
+"$TAKT" transfer cell.toml --from foup --to chamber --out "$out/transfer" >/dev/null 2>"$out/transfer.log" ||
+  fail transfer "$out/transfer.log"
+echo "transfer=$out/transfer/summary.json"
+# The knots: the paper's quintic-cubic profile in each format (the programs in counts), and a move.
+knots() {
+  local name=$1
+  shift
+  "$TAKT" export "$@" --out "$out/$name.txt" >/dev/null 2>"$out/$name.log" || fail "$name" "$out/$name.log"
+  echo "$name=$out/$name.txt.json"
+}
+for format in pvt pvat; do knots "knots_$format" quintic_cubic_linear.toml --format "$format"; done
+for format in galil pmac; do knots "knots_$format" quintic_cubic_linear.toml --format "$format" --counts-per-unit 1000; done
+knots knots_move move.toml --format pvt
