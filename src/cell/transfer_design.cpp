@@ -1,6 +1,7 @@
 #include "takt/cell/transfer_design.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -28,6 +29,9 @@ constexpr double kLeastShare = 0.05;
 constexpr std::size_t kLimitShares = 5;
 // Variables: the retract depth, five shares per travel segment, the turn's and height's delays.
 constexpr std::size_t kDimension = 1 + kLimitShares * kTravelSegments + 2;
+// The search starts from the sequential transfer's shape with its turn and height change this far
+// into their windows (0: as early as the clearances allow, 1: once retracted).
+constexpr std::array<double, 5> kSeedDelays = {1.0, 0.0, 0.5, 0.25, 0.75};
 // A candidate that does not settle within the window costs the window and more, the more it rings.
 constexpr double kUnsettledWeight = 1.0;
 
@@ -277,9 +281,9 @@ TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const O
   // no more than its population did: a small search stays small.
   const auto polish = unsigned(
       std::min<long long>(kPolishEvaluations, (long long)optimizer.population * optimizer.generations));
-  const SearchResult found = population_search(
-      problem.search(), optimizer,
-      {problem.variables_of(sequential, 1.0), problem.variables_of(sequential, 0.0)}, polish);
+  std::vector<std::vector<double>> seeds;
+  for (const double delay : kSeedDelays) seeds.push_back(problem.variables_of(sequential, delay));
+  const SearchResult found = population_search(problem.search(), optimizer, seeds, polish);
   out.evaluations += found.evaluations;
   out.designed = chosen(verify("designed", cell, leg, problem.travel(found.x), exact), out.sequential);
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

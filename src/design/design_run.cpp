@@ -175,6 +175,8 @@ DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std:
       if (settling) {
         auto seeds = period_shifted_seeds(problem, result.front.front().x, robot);
         result = with_polished_best(problem, spec.optimizer, std::move(result), std::move(seeds));
+      } else {
+        result = with_polished_knee(problem, spec.optimizer, std::move(result));
       }
       knee_x = result.front[result.knee].x;
     }

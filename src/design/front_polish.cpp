@@ -12,6 +12,31 @@ constexpr int kBestSearchLength = 2;
 // Penalised like NSGA-II's ranking: every feasible design beats every infeasible one.
 constexpr double kSearchPenalty = 1e30;
 
+// f1 where f2 is at most `ceiling`; beyond it, infeasible by how far.
+SearchProblem first_objective_below(const DesignProblem& problem, double ceiling) {
+  const auto [lo, hi] = problem.bounds();
+  return {.objective =
+              [&problem, ceiling](const std::vector<double>& x) {
+                const DesignEvaluation e = problem.evaluate(x);
+                const double over = std::max(0.0, e.objectives[1] - ceiling) / std::abs(ceiling);
+                return e.feasible() && over == 0.0 ? e.objectives[0]
+                                                   : kSearchPenalty * (1.0 + e.violation + over);
+              },
+          .lower = lo,
+          .upper = hi};
+}
+
+OptimizerOptions single_objective(const OptimizerOptions& options) {
+  return {.population = kBestSearchPopulation,
+          .generations = kBestSearchLength * options.generations,
+          .seed = options.seed,
+          .threads = options.threads};
+}
+
+double seconds_since(std::chrono::steady_clock::time_point started) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
 }  // namespace
 
 SearchProblem first_objective(const DesignProblem& problem) {
@@ -30,20 +55,39 @@ DesignResult with_polished_best(const DesignProblem& problem, const OptimizerOpt
   const auto started = std::chrono::steady_clock::now();
   const DesignPoint& best = result.front.front();  // the front is sorted by f1
   const SearchProblem search = first_objective(problem);
-  const OptimizerOptions single{.population = kBestSearchPopulation,
-                                .generations = kBestSearchLength * options.generations,
-                                .seed = options.seed,
-                                .threads = options.threads};
   seeds.insert(seeds.begin(), best.x);
   seeds.resize(std::min<std::size_t>(seeds.size(), kBestSearchPopulation));
-  const SearchResult found = polished(search, population_search(search, single, seeds), kPolishEvaluations);
+  const SearchResult found = population_search(search, single_objective(options), seeds, kPolishEvaluations);
   if (found.x == best.x) return result;
   std::vector<DesignPoint> points = std::move(result.front);
   points.push_back({found.x, {}});
   DesignResult out = front_result(problem, std::move(points));
   out.evaluations = result.evaluations + found.evaluations;
-  out.wall_time =
-      result.wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out.wall_time = result.wall_time + seconds_since(started);
+  return out;
+}
+
+DesignResult with_polished_knee(const DesignProblem& problem, const OptimizerOptions& options,
+                                DesignResult nsga2) {
+  // The knee rule's line runs from the front's fast end, which NSGA-II leaves short of the front.
+  DesignResult result = with_polished_best(problem, options, std::move(nsga2));
+  const auto started = std::chrono::steady_clock::now();
+  const DesignPoint knee = result.front[result.knee];
+  const SearchProblem search = first_objective_below(problem, knee.objectives[1]);
+  // The knee, then the front's designs beyond it (f1 rising, f2 falling: all within the ceiling).
+  std::vector<std::vector<double>> seeds;
+  for (std::size_t i = result.knee; i < result.front.size() && seeds.size() < kBestSearchPopulation; ++i)
+    seeds.push_back(result.front[i].x);
+  const SearchResult found = population_search(search, single_objective(options), seeds, kPolishEvaluations);
+  if (found.value >= knee.objectives[0]) return result;
+  std::vector<DesignPoint> points = std::move(result.front);
+  points.push_back({found.x, {}});
+  DesignResult out = front_result(problem, std::move(points));
+  const auto at =
+      std::find_if(out.front.begin(), out.front.end(), [&](const DesignPoint& p) { return p.x == found.x; });
+  if (at != out.front.end()) out.knee = std::size_t(at - out.front.begin());
+  out.evaluations = result.evaluations + found.evaluations;
+  out.wall_time = result.wall_time + seconds_since(started);
   return out;
 }
 

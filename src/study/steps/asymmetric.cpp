@@ -1,5 +1,6 @@
 // Step 3: the asymmetric design under the tilt thresholds, by the paper's method and jointly.
 #include "../study_steps.hpp"
+#include "takt/design/front_polish.hpp"
 #include "takt/design/paper_asymmetric.hpp"
 
 namespace takt::study {
@@ -17,7 +18,7 @@ void add_asymmetric_designs(const StudySpec& spec, MoveStudy& m, const StudyProg
                 {Role::kAsymmetricPaperMethod, accel_degree, decel_degree}, Origin::kDesign,
                 Profile(problem.profile(paper_way.x)));
   progress("design " + move.name + ": " + pair + " Bezier, joint optimization");
-  DesignResult joint = design_nsga2(problem, spec.optimizer);
+  DesignResult joint = with_polished_knee(problem, spec.optimizer, design_nsga2(problem, spec.optimizer));
   add_candidate(m, pair + " design (joint)", {Role::kAsymmetricJoint, accel_degree, decel_degree},
                 Origin::kDesign, Profile(problem.profile(joint.front[joint.knee].x)));
   m.asymmetric_fronts.emplace_back(pair + " joint", std::move(joint));

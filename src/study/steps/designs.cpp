@@ -3,6 +3,7 @@
 
 #include "../study_steps.hpp"
 #include "takt/design/bezier_design.hpp"
+#include "takt/design/front_polish.hpp"
 #include "takt/metrics/rotary_acceleration.hpp"
 #include "takt/profile/bezier_profile.hpp"
 
@@ -97,7 +98,7 @@ void add_designs(const StudySpec& spec, MoveStudy& m, const StudyProgress& progr
     progress("design " + move.name + ": " + degree_name(degree) + " Bezier (NSGA-II)");
     const BezierDesignProblem problem(design_limits(move, m.limits.design), default_ramp_bounds(degree),
                                       std::nullopt);
-    DesignResult result = design_nsga2(problem, spec.optimizer);
+    DesignResult result = with_polished_knee(problem, spec.optimizer, design_nsga2(problem, spec.optimizer));
     add_candidate(m, degree_name(degree) + " design", {Role::kSymmetricDesign, degree}, Origin::kDesign,
                   Profile(problem.profile(result.front[result.knee].x)));
     m.designs.emplace_back(degree, std::move(result));
