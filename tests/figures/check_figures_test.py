@@ -25,16 +25,29 @@ better = "higher"
 """
 
 
-def run(time, rate, cell=True):
+def entry(name, run, path, value, better):
+    """One [[figure]] of a figures file, held to 1 %."""
+    return (f'[[figure]]\nname = "{name}"\nrun = "{run}"\npath = "{path}"\nvalue = {value}\n'
+            f'tolerance = 0.01\nbetter = "{better}"\n')
+
+
+def check(figures_toml, files):
+    """check_figures.py on FIGURES_TOML with each run NAME=FILE written from files {FILE: text}."""
     with tempfile.TemporaryDirectory() as work:
-        Path(work, "f.toml").write_text(figures)
-        summary = {"moves": [{"name": "a", "recommended": {"move_and_settle": time}}]}
-        if cell:
-            summary["cell"] = {"wafers_per_hour": rate}
-        Path(work, "s.json").write_text(json.dumps(summary))
-        done = subprocess.run([sys.executable, checker, Path(work, "f.toml"), f"r={Path(work, 's.json')}"],
-                              capture_output=True, text=True)
+        Path(work, "f.toml").write_text(figures_toml)
+        pairs = []
+        for name, text in files.items():
+            Path(work, name).write_text(text)
+            pairs.append(f"{Path(name).stem}={Path(work, name)}")
+        done = subprocess.run([sys.executable, checker, Path(work, "f.toml"), *pairs], capture_output=True, text=True)
         return done.returncode, done.stdout
+
+
+def run(time, rate, cell=True):
+    summary = {"moves": [{"name": "a", "recommended": {"move_and_settle": time}}]}
+    if cell:
+        summary["cell"] = {"wafers_per_hour": rate}
+    return check(figures, {"r.json": json.dumps(summary)})
 
 
 failures = []
@@ -52,50 +65,16 @@ failures += [] if code == 1 and "MISSING" in out else [f"a missing figure passed
 
 def run_paths(batch):
     """A run whose JSON is a list (picked by a field at the root) and a figure picked by its index."""
-    listed = """
-[[figure]]
-name = "hypervolume"
-run = "b"
-path = "[name=b].hypervolume"
-value = 10.0
-tolerance = 0.01
-better = "higher"
-[[figure]]
-name = "second leg"
-run = "c"
-path = "legs[1].transfer_time"
-value = 3.0
-tolerance = 0.01
-better = "lower"
-"""
-    with tempfile.TemporaryDirectory() as work:
-        Path(work, "f.toml").write_text(listed)
-        Path(work, "b.json").write_text(json.dumps(batch))
-        Path(work, "c.json").write_text(json.dumps({"legs": [{"transfer_time": 9.0}, {"transfer_time": 3.0}]}))
-        done = subprocess.run([sys.executable, checker, Path(work, "f.toml"), f"b={Path(work, 'b.json')}",
-                               f"c={Path(work, 'c.json')}"], capture_output=True, text=True)
-        return done.returncode, done.stdout
-
-
+    listed = entry("hypervolume", "b", "[name=b].hypervolume", 10.0, "higher") + entry(
+        "second leg", "c", "legs[1].transfer_time", 3.0, "lower")
+    legs = {"legs": [{"transfer_time": 9.0}, {"transfer_time": 3.0}]}
+    return check(listed, {"b.json": json.dumps(batch), "c.json": json.dumps(legs)})
 
 
 def run_csv(rows):
     """A CSV run: its rows, the last picked from the end."""
-    listed = """
-[[figure]]
-name = "least jerk"
-run = "f"
-path = "[-1].peak_jerk"
-value = 100.0
-tolerance = 0.01
-better = "lower"
-"""
-    with tempfile.TemporaryDirectory() as work:
-        Path(work, "f.toml").write_text(listed)
-        Path(work, "f.csv").write_text("travel_time,peak_jerk\n" + "".join(f"{t},{j}\n" for t, j in rows))
-        done = subprocess.run([sys.executable, checker, Path(work, "f.toml"), f"f={Path(work, 'f.csv')}"],
-                              capture_output=True, text=True)
-        return done.returncode, done.stdout
+    listed = entry("least jerk", "f", "[-1].peak_jerk", 100.0, "lower")
+    return check(listed, {"f.csv": "travel_time,peak_jerk\n" + "".join(f"{t},{j}\n" for t, j in rows)})
 
 
 code, out = run_csv([(1.0, 900.0), (2.0, 100.0)])
