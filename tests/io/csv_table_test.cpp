@@ -11,7 +11,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string error_of(const std::string& text) {
+std::string csv_error_of(const std::string& text) {
   return test::input_error_of([&] { (void)parse_csv_table(text, "data.csv"); });
 }
 
@@ -24,12 +24,12 @@ TEST(CsvTable, ReadsHeaderAndRowsWithSpacesAndCrLf) {
 }
 
 TEST(CsvTable, ErrorsNameTheLineAndTheColumn) {
-  EXPECT_THAT(error_of(""), HasSubstr("data.csv: empty file"));
-  EXPECT_THAT(error_of("a,b\n"), HasSubstr("no data rows"));
-  EXPECT_THAT(error_of("a,b\n1,2\n3\n"), HasSubstr("data.csv:3: 1 values, the header has 2 columns"));
-  EXPECT_THAT(error_of("a,b\n1,x\n"), HasSubstr("data.csv:2: column b is not a finite number ('x')"));
-  EXPECT_THAT(error_of("a,b\n1,nan\n"), HasSubstr("column b is not a finite number"));
-  EXPECT_THAT(error_of("a,,b\n1,2,3\n"), HasSubstr("empty column name"));
+  EXPECT_THAT(csv_error_of(""), HasSubstr("data.csv: empty file"));
+  EXPECT_THAT(csv_error_of("a,b\n"), HasSubstr("no data rows"));
+  EXPECT_THAT(csv_error_of("a,b\n1,2\n3\n"), HasSubstr("data.csv:3: 1 values, the header has 2 columns"));
+  EXPECT_THAT(csv_error_of("a,b\n1,x\n"), HasSubstr("data.csv:2: column b is not a finite number ('x')"));
+  EXPECT_THAT(csv_error_of("a,b\n1,nan\n"), HasSubstr("column b is not a finite number"));
+  EXPECT_THAT(csv_error_of("a,,b\n1,2,3\n"), HasSubstr("empty column name"));
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-std::string error_of(const std::string& text) {
+std::string spec_error_of(const std::string& text) {
   return test::input_error_of([&] { (void)parse_profile_spec(text, "spec.toml"); });
 }
 
@@ -43,34 +43,34 @@ TEST(ProfileSpec, ReadsTheIssuesExampleSpec) {
 }
 
 TEST(ProfileSpec, ErrorsNameTheFileTheKeyAndTheReason) {
-  EXPECT_THAT(error_of("kind = \"bezier\"\ndistance = 1\n"),
+  EXPECT_THAT(spec_error_of("kind = \"bezier\"\ndistance = 1\n"),
               AllOf(StartsWith("spec.toml: "), HasSubstr("velocity is missing")));
-  EXPECT_THAT(error_of("kind = \"bezier\"\ndistance = 1\nvelocity = 1\n[accel]\ndegree = 3\ntime = "
-                       "0.5\nratios = [0.4]\nspeed = 2\n"),
+  EXPECT_THAT(spec_error_of("kind = \"bezier\"\ndistance = 1\nvelocity = 1\n[accel]\ndegree = 3\ntime = "
+                            "0.5\nratios = [0.4]\nspeed = 2\n"),
               HasSubstr("unknown key 'accel.speed'"));
-  EXPECT_THAT(error_of("kind = \"bezier\"\ndistance = -1\nvelocity = 1\n[accel]\ndegree = 3\ntime = "
-                       "0.5\nratios = [0.4]\n"),
+  EXPECT_THAT(spec_error_of("kind = \"bezier\"\ndistance = -1\nvelocity = 1\n[accel]\ndegree = 3\ntime = "
+                            "0.5\nratios = [0.4]\n"),
               HasSubstr("distance must be a finite number in [1e-06, 1e+06]"));
-  EXPECT_THAT(error_of("kind = \"bezier\"\ndistance = nan\nvelocity = 1\n[accel]\ndegree = 3\ntime = "
-                       "0.5\nratios = [0.4]\n"),
+  EXPECT_THAT(spec_error_of("kind = \"bezier\"\ndistance = nan\nvelocity = 1\n[accel]\ndegree = 3\ntime = "
+                            "0.5\nratios = [0.4]\n"),
               HasSubstr("distance must be a finite number"));
-  EXPECT_THAT(error_of("kind = \"bezier\"\ndistance = 1\nvelocity = \"fast\"\n"),
+  EXPECT_THAT(spec_error_of("kind = \"bezier\"\ndistance = 1\nvelocity = \"fast\"\n"),
               HasSubstr("velocity must be a number (got a string)"));
   EXPECT_THAT(
-      error_of(
+      spec_error_of(
           "kind = \"bezier\"\ndistance = 1\nvelocity = 1\n[accel]\ndegree = 2\ntime = 0.5\nratios = []\n"),
       HasSubstr("accel.degree"));
-  EXPECT_THAT(error_of("kind = \"bezier\"\ndistance = 1\nvelocity = 1\n[accel]\ndegree = 3.0\ntime = "
-                       "0.5\nratios = [0.4]\n"),
+  EXPECT_THAT(spec_error_of("kind = \"bezier\"\ndistance = 1\nvelocity = 1\n[accel]\ndegree = 3.0\ntime = "
+                            "0.5\nratios = [0.4]\n"),
               HasSubstr("accel.degree must be an integer"));
-  EXPECT_THAT(error_of("kind = \"warp\"\ndistance = 1\n"), HasSubstr("kind must be one of"));
-  EXPECT_THAT(
-      error_of("kind = \"trapezoid\"\ndistance = 1\n[limits]\nvelocity = 1\nacceleration = 1\njerk = 5\n"),
-      HasSubstr("unknown key 'limits.jerk'"));
-  EXPECT_THAT(error_of("kind = \"time-optimal\"\ndistance = 1\nvelocity = 3\n[limits]\nvelocity = "
-                       "1\nacceleration = 1\njerk = 5\n"),
+  EXPECT_THAT(spec_error_of("kind = \"warp\"\ndistance = 1\n"), HasSubstr("kind must be one of"));
+  EXPECT_THAT(spec_error_of(
+                  "kind = \"trapezoid\"\ndistance = 1\n[limits]\nvelocity = 1\nacceleration = 1\njerk = 5\n"),
+              HasSubstr("unknown key 'limits.jerk'"));
+  EXPECT_THAT(spec_error_of("kind = \"time-optimal\"\ndistance = 1\nvelocity = 3\n[limits]\nvelocity = "
+                            "1\nacceleration = 1\njerk = 5\n"),
               HasSubstr("unknown key 'velocity'"));
-  EXPECT_THAT(error_of("kind = \"bezier\"\ndistance = [1\n"),
+  EXPECT_THAT(spec_error_of("kind = \"bezier\"\ndistance = [1\n"),
               AllOf(StartsWith("spec.toml:2:"), HasSubstr("TOML syntax error")));
 }
 
