@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 
 namespace takt {
 namespace {
@@ -12,13 +14,14 @@ constexpr int kBestSearchLength = 2;
 // Penalised like NSGA-II's ranking: every feasible design beats every infeasible one.
 constexpr double kSearchPenalty = 1e30;
 
-// f1 where f2 is at most `ceiling`; beyond it, infeasible by how far.
+// f1 where f2 is at most `ceiling`; beyond it, infeasible by how far (no ceiling: infinity).
 SearchProblem first_objective_below(const DesignProblem& problem, double ceiling) {
   const auto [lo, hi] = problem.bounds();
   return {.objective =
               [&problem, ceiling](const std::vector<double>& x) {
                 const DesignEvaluation e = problem.evaluate(x);
-                const double over = std::max(0.0, e.objectives[1] - ceiling) / std::abs(ceiling);
+                const double f2 = e.objectives[1];
+                const double over = f2 > ceiling ? (f2 - ceiling) / std::abs(ceiling) : 0.0;
                 return e.feasible() && over == 0.0 ? e.objectives[0]
                                                    : kSearchPenalty * (1.0 + e.violation + over);
               },
@@ -33,21 +36,23 @@ OptimizerOptions single_objective(const OptimizerOptions& options) {
           .threads = options.threads};
 }
 
-double seconds_since(std::chrono::steady_clock::time_point started) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+// The front with `found` joined to it (the designs it dominates leave; knee and hypervolume follow),
+// its evaluations and time added to the run's.
+DesignResult joined(const DesignProblem& problem, DesignResult result, const SearchResult& found,
+                    std::chrono::steady_clock::time_point started) {
+  std::vector<DesignPoint> points = std::move(result.front);
+  points.push_back({found.x, {}});
+  DesignResult out = front_result(problem, std::move(points));
+  out.evaluations = result.evaluations + found.evaluations;
+  out.wall_time =
+      result.wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
 }
 
 }  // namespace
 
 SearchProblem first_objective(const DesignProblem& problem) {
-  const auto [lo, hi] = problem.bounds();
-  return {.objective =
-              [&problem](const std::vector<double>& x) {
-                const DesignEvaluation e = problem.evaluate(x);
-                return e.feasible() ? e.objectives[0] : kSearchPenalty * (1.0 + e.violation);
-              },
-          .lower = lo,
-          .upper = hi};
+  return first_objective_below(problem, std::numeric_limits<double>::infinity());
 }
 
 DesignResult with_polished_best(const DesignProblem& problem, const OptimizerOptions& options,
@@ -59,12 +64,7 @@ DesignResult with_polished_best(const DesignProblem& problem, const OptimizerOpt
   seeds.resize(std::min<std::size_t>(seeds.size(), kBestSearchPopulation));
   const SearchResult found = population_search(search, single_objective(options), seeds, kPolishEvaluations);
   if (found.x == best.x) return result;
-  std::vector<DesignPoint> points = std::move(result.front);
-  points.push_back({found.x, {}});
-  DesignResult out = front_result(problem, std::move(points));
-  out.evaluations = result.evaluations + found.evaluations;
-  out.wall_time = result.wall_time + seconds_since(started);
-  return out;
+  return joined(problem, std::move(result), found, started);
 }
 
 DesignResult with_polished_knee(const DesignProblem& problem, const OptimizerOptions& options,
@@ -80,14 +80,10 @@ DesignResult with_polished_knee(const DesignProblem& problem, const OptimizerOpt
     seeds.push_back(result.front[i].x);
   const SearchResult found = population_search(search, single_objective(options), seeds, kPolishEvaluations);
   if (found.value >= knee.objectives[0]) return result;
-  std::vector<DesignPoint> points = std::move(result.front);
-  points.push_back({found.x, {}});
-  DesignResult out = front_result(problem, std::move(points));
+  DesignResult out = joined(problem, std::move(result), found, started);
   const auto at =
       std::find_if(out.front.begin(), out.front.end(), [&](const DesignPoint& p) { return p.x == found.x; });
   if (at != out.front.end()) out.knee = std::size_t(at - out.front.begin());
-  out.evaluations = result.evaluations + found.evaluations;
-  out.wall_time = result.wall_time + seconds_since(started);
   return out;
 }
 

@@ -194,7 +194,7 @@ SettlingPrediction SettlingModel::predict(const CommandSamples& s) const {
           }
         }
         first_input += centre * first_sum;
-        second_input += centre * second_sum;
+        if (!ideal_) second_input += centre * second_sum;
         centre *= step;
       }
     }
