@@ -191,6 +191,42 @@ DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) con
   return e;
 }
 
+std::vector<double> BezierDesignProblem::repaired(const std::vector<double>& x) const {
+  // A move-and-settle design's valleys lie along the ramp times: stretching a ramp would carry a
+  // candidate out of its valley, not along the limit.
+  if (settling_) return x;
+  // A stretched ramp lands this far inside its limit, so that rounding leaves it feasible.
+  constexpr double kRepairMargin = 1e-12;
+  constexpr auto kFiguresOnly = BezierRamp::TimeTable::kSkip;
+  const double velocity = x[1];
+  const double upper_time = bounds().second[0];
+  // How far a ramp's steepest acceleration and deceleration exceed what it meets: as the accel
+  // ramp, or the decel ramp (its shape run backwards), or both for a symmetric design's one ramp.
+  const auto stretch = [&](const RampShape& shape, bool meets_accel, bool meets_decel) {
+    const RampExtrema e = ramp_extrema(BezierRamp(shape, velocity, "ramp", kFiguresOnly));
+    double over = 0.0;
+    if (meets_accel)
+      over = std::max(
+          {over, e.max_acceleration / limits_.acceleration, -e.min_acceleration / limits_.deceleration});
+    if (meets_decel)
+      over = std::max(
+          {over, e.max_acceleration / limits_.deceleration, -e.min_acceleration / limits_.acceleration});
+    return over;
+  };
+  std::vector<double> out = x;
+  const auto stretch_time = [&](std::size_t at, double over) {
+    if (over > 1.0) out[at] = std::min(upper_time, x[at] * over * (1.0 + kRepairMargin));
+  };
+  try {
+    const std::optional<RampShape> down = decel_shape(x);
+    stretch_time(0, stretch(accel_shape(x), true, !down));
+    if (down) stretch_time(2 + accel_.ratio_min.size(), stretch(*down, false, true));
+  } catch (const InputError&) {
+    return x;
+  }
+  return out;
+}
+
 std::array<std::string, 2> BezierDesignProblem::objective_names() const {
   if (settling_) return settling_->names();
   return {"travel_time", "peak_jerk"};

@@ -1,6 +1,7 @@
 #include "takt/design/design_run.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "shaped_design_run.hpp"
 #include "takt/design/front_polish.hpp"
@@ -70,24 +71,66 @@ std::vector<std::vector<double>> mode_cancelling_seeds(const TimeOptimalDesignPr
 // periods of the first mode shorter and longer.
 constexpr int kShiftedHalfPeriods = 3;
 
-std::vector<std::vector<double>> period_shifted_seeds(const BezierDesignProblem& problem,
-                                                      const std::vector<double>& best,
-                                                      const RobotModel& robot) {
+// Halvings of the blend in the search for a shifted seed's feasible shape.
+constexpr int kBlendHalvings = 30;
+
+// A shifted seed back within the limits its best sat on (a shorter ramp at the same velocity is
+// steeper). First the ramp's shape, blended towards the box's lowest ratios by the least share that
+// fits (a cubic ramp's lower ratio lowers its peak acceleration, and keeps the velocity the valley
+// has); where no blend fits, the velocity falls with the ramp time instead, which keeps the ramp's
+// accelerations as they were.
+std::vector<double> within_limits(const BezierDesignProblem& problem, std::vector<double> x,
+                                  const std::vector<double>& best, std::size_t ramp, std::size_t first_ratio,
+                                  std::size_t ratios) {
+  if (problem.evaluate(x).feasible()) return x;
+  const std::vector<double>& lo = problem.bounds().first;
+  const auto blend = [&](double share) {
+    std::vector<double> b = x;
+    for (std::size_t j = first_ratio; j < first_ratio + ratios; ++j) b[j] = x[j] + share * (lo[j] - x[j]);
+    return b;
+  };
+  if (problem.evaluate(blend(1.0)).feasible()) {
+    double fits = 1.0, breaks = 0.0;
+    for (int i = 0; i < kBlendHalvings; ++i) {
+      const double mid = 0.5 * (fits + breaks);
+      (problem.evaluate(blend(mid)).feasible() ? fits : breaks) = mid;
+    }
+    return blend(fits);
+  }
+  if (x[ramp] < best[ramp])
+    x[1] = std::clamp(best[1] * x[ramp] / best[ramp], lo[1], problem.bounds().second[1]);
+  return x;
+}
+
+// The seeds of a Bezier design's search for the best, as shifted (for its populations, as they have
+// always been seeded), and each brought back within the limits (the starts of a multi-start polish).
+struct ShiftedSeeds {
+  std::vector<std::vector<double>> seeds;
+  std::vector<std::vector<double>> starts;
+};
+
+ShiftedSeeds period_shifted_seeds(const BezierDesignProblem& problem, const std::vector<double>& best,
+                                  const RobotModel& robot) {
   if (robot.modes.empty()) return {};
   const auto [lo, hi] = problem.bounds();
   const double half_period = 0.5 / robot.modes.front().frequency;
-  std::vector<std::size_t> ramp_times = {0};  // x = (accel_time, velocity, ratios…, decel_time, …)
-  if (problem.asymmetric()) ramp_times.push_back(2 + problem.accel_bounds().ratio_min.size());
-  std::vector<std::vector<double>> seeds;
-  for (const std::size_t i : ramp_times) {
+  // x = (accel_time, velocity, accel ratios…, decel_time, decel ratios…): each ramp's time, first
+  // ratio and ratio count.
+  const std::size_t accel_ratios = problem.accel_bounds().ratio_min.size();
+  std::vector<std::array<std::size_t, 3>> ramps = {{0, 2, accel_ratios}};
+  if (problem.asymmetric())
+    ramps.push_back({2 + accel_ratios, 3 + accel_ratios, problem.decel_bounds()->ratio_min.size()});
+  ShiftedSeeds out;
+  for (const auto& [time, first_ratio, ratios] : ramps) {
     for (int k = -kShiftedHalfPeriods; k <= kShiftedHalfPeriods; ++k) {
       if (k == 0) continue;
       std::vector<double> x = best;
-      x[i] = std::clamp(best[i] + k * half_period, lo[i], hi[i]);
-      seeds.push_back(std::move(x));
+      x[time] = std::clamp(best[time] + k * half_period, lo[time], hi[time]);
+      out.starts.push_back(within_limits(problem, x, best, time, first_ratio, ratios));
+      out.seeds.push_back(std::move(x));
     }
   }
-  return seeds;
+  return out;
 }
 
 DesignRun run_time_optimal(const DesignSpec& spec, const std::string& source, const DesignProgress& progress,
@@ -173,8 +216,9 @@ DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std:
     } else {
       result = design_nsga2(problem, spec.optimizer, progress);
       if (settling) {
-        auto seeds = period_shifted_seeds(problem, result.front.front().x, robot);
-        result = with_polished_best(problem, spec.optimizer, std::move(result), std::move(seeds));
+        ShiftedSeeds shifted = period_shifted_seeds(problem, result.front.front().x, robot);
+        result = with_polished_best(problem, spec.optimizer, std::move(result), std::move(shifted.seeds),
+                                    shifted.starts);
       } else {
         result = with_polished_knee(problem, spec.optimizer, std::move(result));
       }

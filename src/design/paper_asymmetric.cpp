@@ -1,11 +1,52 @@
 #include "takt/design/paper_asymmetric.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "takt/design/front_polish.hpp"
 #include "takt/error.hpp"
 
 namespace takt {
+namespace {
+
+// Decel-front designs whose velocity is within this share of the knee's have the knee's velocity.
+constexpr double kSameVelocity = 1e-4;
+// Halvings of the slope's logarithmic range [kEndSlope, 1/kEndSlope] in the search for the pick.
+constexpr int kSlopeHalvings = 14;
+
+// The design the paper takes from the decel front: the one with the knee's velocity. Where a whole
+// stretch of the front shares it (the velocity limit, where a fast knee sits), the smoothest of them.
+// Along the front by its slope (slope_weights()), each point a weighted-sum search, the velocity
+// falls as the slope grows: the largest slope whose point keeps the velocity is found by halving.
+SearchResult smoothest_at_velocity(const BezierDesignProblem& decel, const OptimizerOptions& options,
+                                   const std::vector<DesignPoint>& front, double velocity) {
+  const auto point = [&](double log_slope) {
+    return least_weighted_sum(decel, options, front, slope_weights(front, std::exp(log_slope)));
+  };
+  const auto keeps = [&](const SearchResult& r) { return r.x[1] >= velocity * (1.0 - kSameVelocity); };
+  double lo = std::log(kEndSlope);
+  double hi = -lo;
+  SearchResult best = point(lo);
+  long long evaluations = best.evaluations;
+  if (!keeps(best)) return best;  // even the front's fast end is slower: the nearest
+  for (int i = 0; i < kSlopeHalvings; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    SearchResult at = point(mid);
+    evaluations += at.evaluations;
+    if (keeps(at)) {
+      lo = mid;
+      best = std::move(at);
+    } else {
+      hi = mid;
+    }
+  }
+  best.evaluations = evaluations;
+  return best;
+}
+
+}  // namespace
 
 PaperAsymmetricDesign design_paper_asymmetric(const BezierDesignProblem& asymmetric,
                                               const OptimizerOptions& options,
@@ -19,33 +60,37 @@ PaperAsymmetricDesign design_paper_asymmetric(const BezierDesignProblem& asymmet
   const BezierDesignProblem decel_problem(decel_limits, *asymmetric.decel_bounds(), std::nullopt);
 
   PaperAsymmetricDesign d;
-  d.accel_design = design_nsga2(accel_problem, options, progress);
-  d.decel_design = design_nsga2(decel_problem, options, progress);
+  d.accel_design = with_polished_knee(accel_problem, options, design_nsga2(accel_problem, options, progress));
+  const DesignResult decel_nsga2 = design_nsga2(decel_problem, options, progress);
   const std::vector<double>& knee = d.accel_design.front[d.accel_design.knee].x;
   const double velocity = knee[1];
-  double nearest = std::numeric_limits<double>::infinity();
-  bool found = false;
-  for (std::size_t i = 0; i < d.decel_design.front.size(); ++i) {
-    const std::vector<double>& c = d.decel_design.front[i].x;
-    const double gap = std::abs(c[1] - velocity);
-    if (gap >= nearest) continue;
-    // The decel ramp (time and ratios) of this design, run at the knee's velocity.
-    std::vector<double> x = knee;
-    x.push_back(c[0]);
-    x.insert(x.end(), c.begin() + 2, c.end());
-    const DesignEvaluation e = asymmetric.evaluate(x);
-    if (!e.feasible()) continue;
-    nearest = gap;
-    d.decel_pick = i;
-    d.x = std::move(x);
-    d.evaluation = e;
-    found = true;
+  const auto started = std::chrono::steady_clock::now();
+  const SearchResult pick = smoothest_at_velocity(decel_problem, options, decel_nsga2.front, velocity);
+  d.decel_design = joined(decel_problem, decel_nsga2, {pick.x}, pick.evaluations, started);
+  // The decel ramp (time and ratios) of the pick, run at the knee's velocity: stretched onto the
+  // deceleration limit where the knee's velocity is the higher.
+  std::vector<double> x = knee;
+  x.push_back(pick.x[0]);
+  x.insert(x.end(), pick.x.begin() + 2, pick.x.end());
+  x = asymmetric.repaired(x);
+  const DesignEvaluation e = asymmetric.evaluate(x);
+  if (!e.feasible()) {
+    throw InputError(
+        "paper method: the decel front's design at the knee's velocity " + format_number(velocity) +
+        " does not fit the knee (the ramps overrun the distance or exceed the deceleration limit)");
   }
-  if (!found) {
-    throw InputError("paper method: no design on the decel front keeps the knee's velocity " +
-                     format_number(velocity) +
-                     " within the limits (the ramps overrun the distance or exceed the deceleration limit)");
-  }
+  // Where the pick is on the decel front (a front design may dominate it by a rounding): its index.
+  const auto& decel_front = d.decel_design.front;
+  const auto distance = [&](const DesignPoint& p) {
+    return std::abs(p.x[1] - pick.x[1]) + std::abs(p.x[0] - pick.x[0]);
+  };
+  d.decel_pick = std::size_t(std::min_element(decel_front.begin(), decel_front.end(),
+                                              [&](const DesignPoint& a, const DesignPoint& b) {
+                                                return distance(a) < distance(b);
+                                              }) -
+                             decel_front.begin());
+  d.x = std::move(x);
+  d.evaluation = e;
   return d;
 }
 

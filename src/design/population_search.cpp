@@ -62,29 +62,50 @@ SearchResult polished(const SearchProblem& problem, const SearchResult& start, u
   return out;
 }
 
-SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& o,
-                               const std::vector<std::vector<double>>& seeds, unsigned polish_evaluations) {
-  std::vector<SearchResult> found(kSearchPopulations);
+namespace {
+
+// Runs task(i) for i = 0 … count − 1 over `threads` threads; rethrows the first error by index.
+template <class Task>
+void for_each_index(int count, int threads, const Task& task) {
   std::atomic<int> next{0};
-  std::vector<std::exception_ptr> errors(kSearchPopulations);
+  std::vector<std::exception_ptr> errors(std::size_t(std::max(count, 0)));
   const auto work = [&] {
-    for (int i = next++; i < kSearchPopulations; i = next++) {
+    for (int i = next++; i < count; i = next++) {
       try {
-        found[std::size_t(i)] = evolve_one(problem, o, o.seed + unsigned(i), seeds);
-        if (polish_evaluations > 0)
-          found[std::size_t(i)] = polished(problem, found[std::size_t(i)], polish_evaluations);
+        task(std::size_t(i));
       } catch (...) {
         errors[std::size_t(i)] = std::current_exception();
       }
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(o.threads, kSearchPopulations); ++t) pool.emplace_back(work);
+  for (int t = 1; t < std::min(threads, count); ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
+}
+
+}  // namespace
+
+std::vector<SearchResult> polished_each(const SearchProblem& problem,
+                                        const std::vector<std::vector<double>>& starts, unsigned evaluations,
+                                        int threads) {
+  std::vector<SearchResult> out(starts.size());
+  for_each_index(int(starts.size()), threads, [&](std::size_t i) {
+    out[i] = polished(problem, {starts[i], problem.objective(starts[i]), 1}, evaluations);
+  });
+  return out;
+}
+
+SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& o,
+                               const std::vector<std::vector<double>>& seeds, unsigned polish_evaluations) {
+  std::vector<SearchResult> found(kSearchPopulations);
+  for_each_index(kSearchPopulations, o.threads, [&](std::size_t i) {
+    found[i] = evolve_one(problem, o, o.seed + unsigned(i), seeds);
+    if (polish_evaluations > 0) found[i] = polished(problem, found[i], polish_evaluations);
+  });
   SearchResult best = found.front();
   long long evaluations = 0;
   for (const SearchResult& f : found) {

@@ -41,6 +41,44 @@ TEST(BezierDesignProblem, ViolationsGrowWithTheExcess) {
   EXPECT_GT(a_lot.violation, a_little.violation);
 }
 
+// A cubic ramp's peak acceleration, x2/(x1·(1 − c)) (the closed form checked above), at `limit`:
+// the ramp time a repair must give.
+double cubic_time_at(double velocity, double ratio, double limit) {
+  return velocity / (limit * (1.0 - ratio));
+}
+
+TEST(BezierDesignProblem, RepairStretchesATooSteepRampOntoItsLimitAndLeavesTheRest) {
+  DesignLimits limits = test::kPaperLinearLimits;
+  limits.deceleration = 1500.0;  // a symmetric design's one ramp meets the lower limit
+  const BezierDesignProblem symmetric(limits, default_ramp_bounds(3), std::nullopt);
+  const std::vector<double> steep = {0.5, 700.0, 0.4};
+  ASSERT_FALSE(symmetric.evaluate(steep).feasible());
+  const std::vector<double> fixed = symmetric.repaired(steep);
+  EXPECT_NEAR(fixed[0], cubic_time_at(700.0, 0.4, 1500.0), 1e-9);
+  EXPECT_EQ(fixed[1], 700.0);
+  EXPECT_EQ(fixed[2], 0.4);
+  EXPECT_TRUE(symmetric.evaluate(fixed).feasible());
+  const std::vector<double> gentle = {1.0469, 647.8219, 0.4032};
+  EXPECT_EQ(symmetric.repaired(gentle), gentle);
+
+  // Asymmetric: each ramp meets its own limit, and only the steep one is stretched.
+  const BezierDesignProblem asymmetric(limits, default_ramp_bounds(3), default_ramp_bounds(3));
+  const std::vector<double> steep_decel = {1.0, 700.0, 0.4, 0.5, 0.4};
+  const std::vector<double> stretched = asymmetric.repaired(steep_decel);
+  EXPECT_EQ(stretched[0], 1.0);
+  EXPECT_NEAR(stretched[3], cubic_time_at(700.0, 0.4, 1500.0), 1e-9);
+  EXPECT_TRUE(asymmetric.evaluate(stretched).feasible());
+  const std::vector<double> steep_accel = {0.5, 700.0, 0.4, 1.0, 0.4};
+  EXPECT_NEAR(asymmetric.repaired(steep_accel)[0], cubic_time_at(700.0, 0.4, limits.acceleration), 1e-9);
+
+  // A ramp the box cannot stretch far enough ends at the box's longest and stays infeasible.
+  limits.deceleration = 200.0;
+  const BezierDesignProblem crawling(limits, default_ramp_bounds(3), std::nullopt);
+  const std::vector<double> clamped = crawling.repaired({0.5, 800.0, 0.9});
+  EXPECT_EQ(clamped[0], crawling.bounds().second[0]);
+  EXPECT_FALSE(crawling.evaluate(clamped).feasible());
+}
+
 TEST(BezierDesignProblem, InfeasibleLimitsAreRefusedWithTheCause) {
   DesignLimits slow = test::kPaperLinearLimits;
   slow.velocity = 100.0;

@@ -54,34 +54,34 @@ double grid_least_travel_time(const BezierDesignProblem& problem, double ceiling
   return least;
 }
 
-TEST(PolishedKnee, IsTheLeastTravelTimeAtTheKneesPeakJerkAndJoinsTheFront) {
+TEST(PolishedKnee, IsTheLeastTravelTimeAtItsPeakJerkAndJoinsTheFront) {
   const BezierDesignProblem problem(kLinearMove, default_ramp_bounds(3), std::nullopt);
   ASSERT_EQ(problem.dimension(), 3u);
   const DesignResult nsga2 = design_nsga2(problem, kSmall);
-  // The knee the ε-constraint search starts from: the knee of the front with its fast end searched.
-  const DesignResult fast_end = with_polished_best(problem, kSmall, nsga2);
-  const Objectives knee = fast_end.front[fast_end.knee].objectives;
   const DesignResult r = with_polished_knee(problem, kSmall, nsga2);
-  const DesignPoint& polished = r.front[r.knee];
-  // Re-measured from its profile: at most the knee's peak jerk, and no slower than the zooming grid's
-  // best there (which the knee searched from is not).
-  const ProfileMetrics m = compute_metrics(Profile(problem.profile(polished.x)));
-  EXPECT_LE(m.peak_jerk, knee[1] * (1 + kRoundoff));
-  EXPECT_LE(m.travel_time, knee[0]);
+  const DesignPoint& knee = r.front[r.knee];
+  // Re-measured from its profile: within the limit, and no slower than the zooming grid's best at
+  // its own peak jerk.
+  const ProfileMetrics m = compute_metrics(Profile(problem.profile(knee.x)));
   EXPECT_LE(m.peak_acceleration, kLinearMove.acceleration * (1 + kRoundoff));
-  const double grid = grid_least_travel_time(problem, knee[1]);
+  const double grid = grid_least_travel_time(problem, m.peak_jerk * (1 + kRoundoff));
   EXPECT_LE(m.travel_time, grid * (1 + kRoundoff));
-  EXPECT_GT(knee[0], grid * (1 + kRoundoff)) << "the knee searched from is as fast as the grid's: no check";
-  // The front stays strict, and nothing on it dominates the polished knee.
+  // NSGA-II's own designs within that jerk are slower than the grid's best: the check has teeth.
+  double nsga2_least = INFINITY;
+  for (const DesignPoint& p : nsga2.front) {
+    if (p.objectives[1] <= m.peak_jerk) nsga2_least = std::min(nsga2_least, p.objectives[0]);
+  }
+  EXPECT_GT(nsga2_least, grid * (1 + kRoundoff)) << "NSGA-II is already as fast as the grid: no check";
+  // The front stays strict, and nothing on it dominates the knee.
   for (std::size_t i = 1; i < r.front.size(); ++i) {
     EXPECT_LT(r.front[i - 1].objectives[0], r.front[i].objectives[0]);
     EXPECT_GT(r.front[i - 1].objectives[1], r.front[i].objectives[1]);
   }
-  EXPECT_GT(r.evaluations, fast_end.evaluations);
+  EXPECT_GT(r.evaluations, nsga2.evaluations);
 }
 
-TEST(PolishedKnee, GivesTheSameTravelTimeAtTheSameCeilingWhateverTheSeed) {
-  // The front's fast end searched first (the knee rule's line runs from it), seeds 1–3 agree on the
+TEST(PolishedKnee, GivesTheSameKneeWhateverTheSeed) {
+  // The ends of the knee rule's line and the knee itself each searched, seeds 1–3 agree on the
   // knee's travel time within 0.5 % (NSGA-II of 100 × 100).
   const BezierDesignProblem problem(kLinearMove, default_ramp_bounds(3), std::nullopt);
   std::vector<double> travel;

@@ -49,6 +49,35 @@ TEST(MoveAndSettleDesign, NeverWorseThanThePapersProfilesInTheSameModel) {
   EXPECT_GT(best_f1(run), 2 * std::sqrt(680.0 / 1709.14));
 }
 
+// The study's linear move on its robot: a cubic ramp whose settling valleys lie a mode's half period
+// apart along the ramp time, where SaDE's populations alone ended in the valley 1.8 % above the
+// best for seeds 4 and 6 (1.929 s against 1.895 s).
+constexpr const char* kCubicValleys = R"(
+distance = 680.0
+[limits]
+velocity = 800.0
+motor_time_constant = 0.42
+acceleration = 1721.6909984002307
+deceleration = 1705.0973855464608
+[accel]
+degree = 3
+[optimizer]
+objective = "move-and-settle"
+population = 60
+generations = 100
+threads = 2
+)";
+
+TEST(MoveAndSettleDesign, TheShiftedStartsReachTheSameValleyWhateverTheSeed) {
+  std::vector<double> best;
+  for (const int seed : {1, 4, 6}) {
+    const std::string spec = std::string(kCubicValleys) + "seed = " + std::to_string(seed) + "\n";
+    best.push_back(best_f1(run_design(parse_design_spec(spec, "spec"), default_robot(), "spec")));
+  }
+  const auto [least, most] = std::minmax_element(best.begin(), best.end());
+  EXPECT_LT(*most / *least - 1.0, 0.005) << best[0] << ", " << best[1] << ", " << best[2];
+}
+
 TEST(MoveAndSettleDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesigns) {
   const DesignRun nominal = run_design(parse_design_spec(kMove, "spec"), default_robot(), "spec");
   const std::string robust_text =

@@ -9,29 +9,30 @@
 namespace takt {
 namespace {
 
-TEST(PaperAsymmetric, KeepsTheAccelKneeAndTakesTheNearestFeasibleDecelDesign) {
+TEST(PaperAsymmetric, KeepsTheAccelKneeAndTakesTheSmoothestDecelDesignAtItsVelocity) {
   // Decel limit 20 mm/s² below the accel limit, as the tilted end effector gives (paper §4.1).
   const DesignLimits limits{680.0, 800.0, 0.42, 1709.14, 1689.14};
   const BezierDesignProblem problem(limits, default_ramp_bounds(5), default_ramp_bounds(3));
   const PaperAsymmetricDesign d =
       design_paper_asymmetric(problem, {.population = 40, .generations = 40, .seed = 2, .threads = 2});
   const auto& knee = d.accel_design.front[d.accel_design.knee].x;
-  const auto& pick = d.decel_design.front[d.decel_pick].x;
   ASSERT_EQ(d.x.size(), problem.dimension());
   for (size_t i = 0; i < knee.size(); ++i) EXPECT_EQ(d.x[i], knee[i]);  // accel ramp and velocity
-  EXPECT_EQ(d.x[knee.size()], pick[0]);                                 // decel ramp time
-  EXPECT_EQ(d.x.back(), pick[2]);                                       // decel shape
   EXPECT_TRUE(d.evaluation.feasible());
   const ProfileMetrics m = compute_metrics(Profile(problem.profile(d.x)));
   EXPECT_LE(m.peak_deceleration, limits.deceleration * (1 + 1e-12));
   EXPECT_LE(m.peak_acceleration, limits.acceleration * (1 + 1e-12));
-  // No other decel design that stays feasible at the knee's velocity is nearer in velocity.
+  // The fast knee cruises at the velocity limit. At that velocity the smoothest symmetric decel
+  // design has the longest ramps that fit: jerk and deceleration fall with the ramp time, and the
+  // two ramps cover the distance when each lasts distance/velocity (no cruise) — 0.85 s here.
+  ASSERT_NEAR(knee[1], limits.velocity, 1e-4 * limits.velocity);
+  const double no_cruise = limits.distance / limits.velocity;
+  EXPECT_NEAR(d.x[knee.size()], no_cruise, 1e-4 * no_cruise);
+  // The pick is on the decel front, and no design there that keeps the velocity is smoother.
+  const DesignPoint& pick = d.decel_design.front[d.decel_pick];
+  EXPECT_NEAR(pick.x[0], d.x[knee.size()], 1e-4 * no_cruise);
   for (const DesignPoint& other : d.decel_design.front) {
-    std::vector<double> x = knee;
-    x.push_back(other.x[0]);
-    x.push_back(other.x[2]);
-    if (problem.evaluate(x).feasible())
-      EXPECT_GE(std::abs(other.x[1] - knee[1]), std::abs(pick[1] - knee[1]));
+    if (other.x[1] >= knee[1] * (1 - 1e-4)) EXPECT_GE(other.objectives[1], pick.objectives[1] * (1 - 1e-9));
   }
 }
 

@@ -97,6 +97,10 @@ class BezierDesignProblem : public DesignProblem {
   [[nodiscard]] std::array<std::string, 2> objective_names() const override;
 
   [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const override;
+  /// Each ramp too steep for the acceleration or deceleration limit it meets stretched to reach it
+  /// (a ramp's accelerations scale as 1/its time), within the box; x where a ramp is invalid, and
+  /// for a move-and-settle design (its settling valleys lie along the ramp times).
+  [[nodiscard]] std::vector<double> repaired(const std::vector<double>& x) const override;
   /// The profile x describes (throws InputError when a ramp is invalid).
   [[nodiscard]] BezierProfile profile(const std::vector<double>& x) const;
   [[nodiscard]] Profile candidate_profile(const std::vector<double>& x) const override {

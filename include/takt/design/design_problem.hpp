@@ -32,6 +32,10 @@ class DesignProblem {
   [[nodiscard]] virtual std::size_t dimension() const = 0;
   [[nodiscard]] virtual std::pair<std::vector<double>, std::vector<double>> bounds() const = 0;
   [[nodiscard]] virtual DesignEvaluation evaluate(const std::vector<double>& x) const = 0;
+  /// A candidate moved onto its limits where a limit it breaks has a direct cure (a Bezier ramp too
+  /// steep for its acceleration limit made longer), so that a single-objective search walks along
+  /// the active limit instead of against a penalty's wall (docs/method.md §3). By default x itself.
+  [[nodiscard]] virtual std::vector<double> repaired(const std::vector<double>& x) const { return x; }
   /// Names of the two objectives (the first columns of pareto.csv).
   [[nodiscard]] virtual std::array<std::string, 2> objective_names() const = 0;
   /// The profile a candidate describes (throws InputError when it is invalid).

@@ -12,14 +12,16 @@ namespace takt {
 struct PaperAsymmetricDesign {
   DesignResult accel_design;    ///< symmetric, accel degree, accel limit both ways
   DesignResult decel_design;    ///< symmetric, decel degree, decel limit both ways
-  std::size_t decel_pick = 0;   ///< index into decel_design.front
+  std::size_t decel_pick = 0;   ///< index into decel_design.front (the design nearest the pick's ramp)
   std::vector<double> x;        ///< the asymmetric design's variables (x1_acc, x2, accel ratios, x1_dec, …)
   DesignEvaluation evaluation;  ///< of x in the asymmetric problem
 };
 
-/// Runs both symmetric designs with `options` and combines the accel design's knee with the decel
-/// front point whose velocity is nearest the knee's among those still feasible at the knee's
-/// velocity. Throws InputError when no decel design fits.
+/// Runs both symmetric designs with `options`, the accel design's knee searched further
+/// (with_polished_knee()), and combines that knee with the decel-front design at the knee's
+/// velocity: the smoothest of those that cruise within 1e-4 of it, searched along the decel front
+/// by its slope and joined to it; its ramp runs at the knee's velocity, stretched onto the
+/// deceleration limit where needed. Throws InputError when the ramps then overrun the distance.
 [[nodiscard]] PaperAsymmetricDesign design_paper_asymmetric(const BezierDesignProblem& asymmetric,
                                                             const OptimizerOptions& options,
                                                             const DesignProgress& progress = {});

@@ -43,4 +43,11 @@ struct SearchResult {
 [[nodiscard]] SearchResult polished(const SearchProblem& problem, const SearchResult& start,
                                     unsigned evaluations);
 
+/// Each start polished on its own (as polished() does, from its objective's value there): a
+/// multi-start that reaches the floor of every valley a start lies in. The starts are spread over
+/// `threads`; the results, in the starts' order, never depend on the thread count.
+[[nodiscard]] std::vector<SearchResult> polished_each(const SearchProblem& problem,
+                                                      const std::vector<std::vector<double>>& starts,
+                                                      unsigned evaluations, int threads);
+
 }  // namespace takt
