@@ -14,38 +14,30 @@ constexpr int kBestSearchLength = 2;
 // Penalised like NSGA-II's ranking: every feasible design beats every infeasible one.
 constexpr double kSearchPenalty = 1e30;
 
-// f1 where f2 is at most `ceiling`; beyond it, infeasible by how far (no ceiling: infinity).
-SearchProblem first_objective_below(const DesignProblem& problem, double ceiling) {
+// w·f where f2 is at most `ceiling`; beyond it, or infeasible, penalised by how far (no ceiling:
+// infinity).
+SearchProblem penalised_sum(const DesignProblem& problem, ObjectiveWeights w, double ceiling) {
   const auto [lo, hi] = problem.bounds();
   return {.objective =
-              [&problem, ceiling](const std::vector<double>& x) {
+              [&problem, w, ceiling](const std::vector<double>& x) {
                 const DesignEvaluation e = problem.evaluate(problem.repaired(x));
                 const double f2 = e.objectives[1];
                 const double over = f2 > ceiling ? (f2 - ceiling) / std::abs(ceiling) : 0.0;
-                return e.feasible() && over == 0.0 ? e.objectives[0]
+                return e.feasible() && over == 0.0 ? w.of(e.objectives)
                                                    : kSearchPenalty * (1.0 + e.violation + over);
               },
           .lower = lo,
           .upper = hi};
 }
 
+constexpr double kNoCeiling = std::numeric_limits<double>::infinity();
+constexpr ObjectiveWeights kFirstObjective{1.0, 0.0};
+
 OptimizerOptions single_objective(const OptimizerOptions& options) {
   return {.population = kBestSearchPopulation,
           .generations = kBestSearchLength * options.generations,
           .seed = options.seed,
           .threads = options.threads};
-}
-
-// w·f over the box, penalised like first_objective_below(): feasible designs first.
-SearchProblem weighted_sum(const DesignProblem& problem, ObjectiveWeights w) {
-  const auto [lo, hi] = problem.bounds();
-  return {.objective =
-              [&problem, w](const std::vector<double>& x) {
-                const DesignEvaluation e = problem.evaluate(problem.repaired(x));
-                return e.feasible() ? w.of(e.objectives) : kSearchPenalty * (1.0 + e.violation);
-              },
-          .lower = lo,
-          .upper = hi};
 }
 
 // The front's designs best by w, best first, as many as a search population takes.
@@ -73,7 +65,7 @@ SearchResult searched(const DesignProblem& problem, const SearchProblem& search,
 
 SearchResult least_weighted_sum(const DesignProblem& problem, const OptimizerOptions& options,
                                 const std::vector<DesignPoint>& front, ObjectiveWeights w) {
-  return searched(problem, weighted_sum(problem, w), options, best_by(front, w));
+  return searched(problem, penalised_sum(problem, w, kNoCeiling), options, best_by(front, w));
 }
 
 ObjectiveWeights slope_weights(const std::vector<DesignPoint>& front, double slope) {
@@ -93,7 +85,7 @@ DesignResult joined(const DesignProblem& problem, DesignResult result,
 }
 
 SearchProblem first_objective(const DesignProblem& problem) {
-  return first_objective_below(problem, std::numeric_limits<double>::infinity());
+  return penalised_sum(problem, kFirstObjective, kNoCeiling);
 }
 
 DesignResult with_polished_best(const DesignProblem& problem, const OptimizerOptions& options,
@@ -139,7 +131,7 @@ DesignResult with_polished_knee(const DesignProblem& problem, const OptimizerOpt
   // problem) starts there: a compass polish settles what the sum's flat floor left.
   const Objectives k = problem.evaluate(line_knee.x).objectives;
   SearchResult knee =
-      polished(first_objective_below(problem, k[1]), {line_knee.x, k[0], 0}, kPolishEvaluations);
+      polished(penalised_sum(problem, kFirstObjective, k[1]), {line_knee.x, k[0], 0}, kPolishEvaluations);
   knee.x = problem.repaired(knee.x);
   for (const SearchResult* end : {&fast_end, &slow_end, &line_knee}) knee.evaluations += end->evaluations;
   DesignResult out =

@@ -9,9 +9,11 @@ failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 strip() { grep -v -e '"wall_time"' -e '"threads"' "$1"; }
 
+# The jerk designs at fewer generations than the examples' own: the same searches, each smaller.
 for example in design_cubic_linear design_quintic_cubic_paper design_cubic_rotational; do
   for threads in 1 2; do
-    sed "s/^threads = .*/threads = $threads/" "$EXAMPLES/$example.toml" >"$work/$example-$threads.toml"
+    sed -e "s/^threads = .*/threads = $threads/" -e 's/^generations = .*/generations = 60/' \
+      "$EXAMPLES/$example.toml" >"$work/$example-$threads.toml"
     grep -q "^threads = $threads" "$work/$example-$threads.toml" || fail "$example: no threads key to set"
   done
   "$TAKT" design "$work/$example-1.toml" --out "$work/$example/one" 2>/dev/null || fail "$example: 1 thread"

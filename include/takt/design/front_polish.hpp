@@ -21,7 +21,10 @@ inline constexpr double kEndSlope = 1e-3;
 struct ObjectiveWeights {
   double f1 = 0.0;
   double f2 = 0.0;
-  [[nodiscard]] double of(const Objectives& f) const { return f1 * f[0] + f2 * f[1]; }
+  /// A zero weight drops its objective (an objective may be infinite: a design without a jerk).
+  [[nodiscard]] double of(const Objectives& f) const {
+    return (f1 == 0.0 ? 0.0 : f1 * f[0]) + (f2 == 0.0 ? 0.0 : f2 * f[1]);
+  }
 };
 
 /// The weights whose least sum is the point of the front where its slope, each objective relative
