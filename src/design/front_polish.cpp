@@ -20,7 +20,9 @@ SearchProblem penalised_sum(const DesignProblem& problem, ObjectiveWeights w, do
   const auto [lo, hi] = problem.bounds();
   return {.objective =
               [&problem, w, ceiling](const std::vector<double>& x) {
-                const DesignEvaluation e = problem.evaluate(problem.repaired(x));
+                // A feasible candidate needs no repair (it would come back unchanged).
+                DesignEvaluation e = problem.evaluate(x);
+                if (!e.feasible()) e = problem.evaluate(problem.repaired(x));
                 const double f2 = e.objectives[1];
                 const double over = f2 > ceiling ? (f2 - ceiling) / std::abs(ceiling) : 0.0;
                 return e.feasible() && over == 0.0 ? w.of(e.objectives)

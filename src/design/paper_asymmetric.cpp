@@ -79,16 +79,13 @@ PaperAsymmetricDesign design_paper_asymmetric(const BezierDesignProblem& asymmet
         "paper method: the decel front's design at the knee's velocity " + format_number(velocity) +
         " does not fit the knee (the ramps overrun the distance or exceed the deceleration limit)");
   }
-  // Where the pick is on the decel front (a front design may dominate it by a rounding): its index.
+  // The pick on the decel front: itself, or the front's design that dominates it by a rounding.
   const auto& decel_front = d.decel_design.front;
-  const auto distance = [&](const DesignPoint& p) {
-    return std::abs(p.x[1] - pick.x[1]) + std::abs(p.x[0] - pick.x[0]);
-  };
-  d.decel_pick = std::size_t(std::min_element(decel_front.begin(), decel_front.end(),
-                                              [&](const DesignPoint& a, const DesignPoint& b) {
-                                                return distance(a) < distance(b);
-                                              }) -
-                             decel_front.begin());
+  const Objectives picked = decel_problem.evaluate(pick.x).objectives;
+  const auto at = std::find_if(decel_front.begin(), decel_front.end(), [&](const DesignPoint& p) {
+    return p.x == pick.x || (p.objectives[0] <= picked[0] && p.objectives[1] <= picked[1]);
+  });
+  d.decel_pick = std::size_t(at - decel_front.begin());
   d.x = std::move(x);
   d.evaluation = e;
   return d;
