@@ -88,6 +88,7 @@ add_library(takt
   src/sim/simulation.cpp
   src/sim/spectrum.cpp
   src/sim/modal.cpp
+  src/sim/noisy_settling.cpp
   src/sim/settling_model.cpp
   src/ilc/learning_control.cpp
   src/cell/cell.cpp

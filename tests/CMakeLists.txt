@@ -65,6 +65,7 @@ add_executable(takt_tests
   study/calibration_step_test.cpp
   design/front_polish_test.cpp
   design/population_search_test.cpp
+  sim/noisy_settling_test.cpp
 )
 # The study's steps and sections are the library's own (src/study/*.hpp); their tests reach them there.
 target_include_directories(takt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -9,6 +9,7 @@
 #include "takt/design/shaped_design.hpp"
 #include "takt/design/time_optimal_design.hpp"
 #include "takt/error.hpp"
+#include "takt/math/bisection.hpp"
 #include "takt/profile/time_optimal.hpp"
 
 namespace takt {
@@ -42,8 +43,12 @@ namespace {
 
 // The ramps of a time-optimal move that leave a mode at rest: an acceleration ramp of duration
 // k/f averages the mode out. Seeds at the limits with the deceleration's ramps k = 1 … kCancelledPeriods
-// periods of the first mode long, the acceleration's at its shortest or one or two periods.
+// periods of the first mode long, the acceleration's at its shortest or one or two periods; where
+// such a seed breaks a limit the box does not hold (a rotary move's centripetal part), its
+// accelerations scaled down until it keeps them.
 constexpr int kCancelledPeriods = 4;
+// Halvings of the accelerations' share that brings a seed within the limits.
+constexpr int kFeasibleShareHalvings = 20;
 
 std::vector<std::vector<double>> mode_cancelling_seeds(const TimeOptimalDesignProblem& problem,
                                                        const RobotModel& robot) {
@@ -54,13 +59,24 @@ std::vector<std::vector<double>> mode_cancelling_seeds(const TimeOptimalDesignPr
   const auto jerk_for = [&](double limit, double phase, std::size_t i) {
     return std::clamp(limit / phase, lo[i], hi[i]);
   };
+  // The phases as set, the accelerations scaled by `share`.
+  const auto at = [&](double share, double accel_periods, int k) {
+    std::vector<double> x = hi;
+    x[1] = std::max(lo[1], share * hi[1]);
+    x[2] = std::max(lo[2], share * hi[2]);
+    if (accel_periods > 0.0) x[3] = jerk_for(x[1], accel_periods * period, 3);
+    x[4] = jerk_for(x[2], double(k) * period, 4);
+    return x;
+  };
   std::vector<std::vector<double>> seeds;
   for (const double accel_periods : {0.0, 1.0, 2.0}) {
     for (int k = 1; k <= kCancelledPeriods; ++k) {
-      std::vector<double> x = hi;
-      if (accel_periods > 0.0) x[3] = jerk_for(x[1], accel_periods * period, 3);
-      x[4] = jerk_for(x[2], double(k) * period, 4);
-      seeds.push_back(std::move(x));
+      const auto fits = [&](double share) {
+        return problem.evaluate(at(share, accel_periods, k)).feasible();
+      };
+      const double share =
+          fits(1.0) ? 1.0 : bisect({kLowestLimitShare, 1.0}, fits, kFeasibleShareHalvings, 0.0).lo;
+      seeds.push_back(at(share, accel_periods, k));
     }
   }
   return seeds;
@@ -183,7 +199,7 @@ DesignRun run_design(const DesignSpec& spec, const RobotModel& robot, const std:
       spec.shaper != ShaperFamily::kNone || spec.profile == DesignSpec::ProfileKind::kTrapezoid;
   if (spec.objective == DesignSpec::Objective::kMoveAndSettle) {
     try {
-      settling = std::make_shared<const SettlingObjective>(noise_guarded(robot), spec.robust, spec.against);
+      settling = std::make_shared<const SettlingObjective>(robot, spec.robust, spec.against);
     } catch (const InputError& e) {
       throw InputError(source + ": " + e.what());
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "takt/error.hpp"
+#include "takt/sim/noisy_settling.hpp"
 
 namespace takt {
 
@@ -12,15 +13,6 @@ RobotModel robot_variant(const RobotModel& robot, double multiple, std::optional
     m.frequency *= multiple;
     if (damping) m.damping = *damping;
   }
-  return r;
-}
-
-RobotModel noise_guarded(const RobotModel& robot) {
-  RobotModel r = robot;
-  r.settling.band = robot.settling.band - kNoiseGuardSigmas * robot.sensor_noise;
-  if (!(r.settling.band > 0.0))
-    throw InputError(
-        "the laser noise (3 sigma) fills the settling band: a shaped design cannot tell settled");
   return r;
 }
 
@@ -66,14 +58,17 @@ SettlingObjective::SettlingObjective(const RobotModel& robot, std::optional<Robu
 SettlingObjective::Score SettlingObjective::score(const Profile& profile) const {
   const CommandSamples samples = command_samples(profile, shortest_period_);
   Score s;
-  s.nominal = variants_.front().predict(samples).move_and_settle();
+  const auto figure = [&](const SettlingModel& variant) {
+    return mean_noisy_move_and_settle(variant.predict(samples), variant.robot());
+  };
+  s.nominal = figure(variants_.front());
   if (variants_.size() == 1) {
     s.robust = s.nominal;
     return s;
   }
   double worst = 0.0, sum = 0.0;
   for (std::size_t i = 1; i < variants_.size(); ++i) {
-    const double m = variants_[i].predict(samples).move_and_settle();
+    const double m = figure(variants_[i]);
     worst = std::max(worst, m);
     sum += m;
   }

@@ -209,7 +209,7 @@ DesignResult shaped_result(const DesignSpec& spec, const ShapedDesignProblem& pr
     nominal.against = SettlingObjective::Against::kJerk;
     const ShapedDesignProblem nominal_problem(
         problem.base_shared(), spec.shaper, problem.box(), spec.limits,
-        std::make_shared<const SettlingObjective>(noise_guarded(robot), std::nullopt, nominal.against));
+        std::make_shared<const SettlingObjective>(robot, std::nullopt, nominal.against));
     seeds.push_back(shaped_result(nominal, nominal_problem, robot, {}).front.front().x);
     for (auto& x : drift_seeds(spec, problem, robot)) seeds.push_back(std::move(x));
   }

@@ -6,6 +6,7 @@
 #include "support/input_error.hpp"
 #include "takt/design/design_run.hpp"
 #include "takt/design/settling_objective.hpp"
+#include "takt/sim/noisy_settling.hpp"
 #include "takt/spec/design_file.hpp"
 #include "takt/spec/profile_file.hpp"
 
@@ -35,16 +36,19 @@ double best_f1(const DesignRun& run) {
 TEST(MoveAndSettleDesign, NeverWorseThanThePapersProfilesInTheSameModel) {
   const DesignRun run = run_design(parse_design_spec(kMove, "spec"), default_robot(), "spec");
   ASSERT_EQ(run.front.columns[0], "move_and_settle");
-  // The design scores settling inside the band narrowed by the laser noise (docs/design-spec.md).
-  const SettlingModel model(noise_guarded(default_robot()));
+  // The design scores the mean move-and-settle over the laser noise (docs/design-spec.md).
+  const SettlingModel model(default_robot());
+  const auto mean = [&](const Profile& p) {
+    return mean_noisy_move_and_settle(model.predict(p), model.robot());
+  };
   double best_paper = INFINITY;
   for (const char* name : {"cubic_linear", "quintic_linear", "quintic_cubic_linear"}) {
     const Profile p = load_profile_spec(std::string(TAKT_EXAMPLES_DIR) + "/" + name + ".toml");
-    best_paper = std::min(best_paper, model.predict(p).move_and_settle());
+    best_paper = std::min(best_paper, mean(p));
   }
   EXPECT_LE(best_f1(run), best_paper);
   // The front's f1 is the design's move-and-settle, recomputed from its profile.
-  EXPECT_NEAR(model.predict(Profile(run.best_profile)).move_and_settle(), best_f1(run), 1e-12);
+  EXPECT_NEAR(mean(Profile(run.best_profile)), best_f1(run), 1e-12);
   // And the trapezoid at the slip limit (no settling counted) bounds every design from below.
   EXPECT_GT(best_f1(run), 2 * std::sqrt(680.0 / 1709.14));
 }
@@ -84,7 +88,7 @@ TEST(MoveAndSettleDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesign
       std::string(kMove) + "[robust]\nfrequency_range = [0.8, 1.2]\nmode = \"worst\"\npoints = 5\n";
   const DesignRun robust = run_design(parse_design_spec(robust_text, "spec"), default_robot(), "spec");
   ASSERT_EQ(robust.front.columns[0], "worst_move_and_settle");
-  const SettlingObjective worst(noise_guarded(default_robot()),
+  const SettlingObjective worst(default_robot(),
                                 RobustRange{.frequency_lo = 0.8, .frequency_hi = 1.2, .points = 5},
                                 SettlingObjective::Against::kJerk);
   const double nominal_worst = worst.score(Profile(nominal.best_profile)).robust;
@@ -128,11 +132,14 @@ threads = 2
   EXPECT_LE(l.velocity, 800.0);
   EXPECT_LE(l.acceleration, 1709.14);
   EXPECT_LE(l.deceleration, 1689.0);
-  const SettlingModel model(noise_guarded(default_robot()));
+  const SettlingModel model(default_robot());
+  const auto mean = [&](const Profile& p) {
+    return mean_noisy_move_and_settle(model.predict(p), model.robot());
+  };
   // Never worse than the time-optimal S-curve at the slip limits with a fixed jerk (examples/).
   const Profile comparator = load_profile_spec(std::string(TAKT_EXAMPLES_DIR) + "/time_optimal_linear.toml");
-  EXPECT_LE(best_f1(run), model.predict(comparator).move_and_settle());
-  EXPECT_NEAR(model.predict(run.best_profile).move_and_settle(), best_f1(run), 1e-12);
+  EXPECT_LE(best_f1(run), mean(comparator));
+  EXPECT_NEAR(mean(run.best_profile), best_f1(run), 1e-12);
   EXPECT_GT(best_f1(run), 2 * std::sqrt(680.0 / 1709.14));
 }
 

@@ -116,8 +116,8 @@ TEST(ShapedDesignProblem, FamilyNoneScoresCandidatesAsTheUnshapedDesignDoes) {
 TEST(ShapedDesign, NeverWorseThanEachHandBuiltShapedComparatorInTheSameModel) {
   const DesignRun run = run_design(parse_design_spec(spec_text("trapezoid", "any"), "spec"), robot(), "spec");
   ASSERT_EQ(run.front.rows.size(), 1u);  // a trapezoid without [robust]: one objective
-  // Shaped designs score settling inside the band by 3 σ of the laser noise (noise_guarded).
-  const SettlingObjective model(noise_guarded(robot()), std::nullopt, SettlingObjective::Against::kJerk);
+  // Shaped designs score the mean move-and-settle over the laser noise, as every design does.
+  const SettlingObjective model(robot(), std::nullopt, SettlingObjective::Against::kJerk);
   const double designed = model.score(run.best_profile).nominal;
   EXPECT_NEAR(designed, run.front.rows.front()[0], 1e-12);
   for (const auto& choice : kTunedShaperKinds) {
@@ -159,7 +159,7 @@ TEST(ShapedDesign, TheRobustDesignsWorstCaseIsNoWorseThanTheNominalDesigns) {
   const DesignRun robust =
       run_design(parse_design_spec(spec_text("time-optimal", "zv", range), "spec"), robot(), "spec");
   ASSERT_EQ(robust.front.columns[0], "worst_move_and_settle");
-  const SettlingObjective worst(noise_guarded(robot()),
+  const SettlingObjective worst(robot(),
                                 RobustRange{.frequency_lo = 0.8,
                                             .frequency_hi = 1.2,
                                             .damping = std::pair{0.01, 0.04},

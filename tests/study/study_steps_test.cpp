@@ -180,9 +180,7 @@ TEST(StudySteps, RecommendBreaksATieWithinHalfAPercentByTheSmootherProfile) {
 
 // The study's settle designs at the reduced study's budget (24 × 30), seeds 1, 2 and 3: each design's
 // figure in its own model within 0.5 % of the best of the three (docs/design-spec.md, "Move-and-settle
-// objective"). Not yet reached, so not checked: the linear move's cubic and time-optimal designs
-// (1.93/1.90/1.93 s and 1.443/1.458/1.438 s here; 1.7 % and 1.6 % apart over five seeds at the full
-// budget, simulated) — their searches still end in neighbouring valleys of the settling landscape.
+// objective").
 TEST(StudySteps, SettleDesignsGiveTheSameFigureWhateverTheSeed) {
   StudySpec spec = default_study_spec();
   spec.optimizer.population = 24;
@@ -194,13 +192,10 @@ TEST(StudySteps, SettleDesignsGiveTheSameFigureWhateverTheSeed) {
       spec.optimizer.seed = seed;
       MoveStudy m = start_move(spec, move);
       add_settle_designs(spec, m, kQuiet);
-      const SettlingObjective nominal(noise_guarded(m.robot), std::nullopt,
-                                      SettlingObjective::Against::kJerk);
-      const SettlingObjective robust(noise_guarded(m.robot), study_robust_range(),
-                                     SettlingObjective::Against::kJerk);
+      const SettlingObjective nominal(m.robot, std::nullopt, SettlingObjective::Against::kJerk);
+      const SettlingObjective robust(m.robot, study_robust_range(), SettlingObjective::Against::kJerk);
       for (const Role role :
            {Role::kSettleDesign, Role::kRobustSettleDesign, Role::kTimeOptimalSettleDesign}) {
-        if (!move.rotary() && role != Role::kRobustSettleDesign) continue;  // not yet (above)
         const Candidate* c = nullptr;
         for (const Candidate& k : m.candidates)
           if (k.key.role == role) c = &k;

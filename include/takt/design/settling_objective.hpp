@@ -28,7 +28,9 @@ inline constexpr Choices<RobustRange::Mode, 2> kRobustModes{
     {{"worst", RobustRange::Mode::kWorst}, {"mean", RobustRange::Mode::kMean}}};
 
 /// The move-and-settle objective of a design: the nominal robot, and when robust, the grid of
-/// robot variants it is scored on. Each evaluation samples the profile once for all variants.
+/// robot variants it is scored on. Each evaluation samples the profile once for all variants. A
+/// robot's move-and-settle is its mean over the laser noise (mean_noisy_move_and_settle(),
+/// docs/design-spec.md, "Move-and-settle designs"): what `takt simulate`'s repeats estimate.
 class SettlingObjective {
  public:
   /// What the second objective is set against: peak jerk, or the robust move-and-settle.
@@ -37,7 +39,7 @@ class SettlingObjective {
   SettlingObjective(const RobotModel& robot, std::optional<RobustRange> robust, Against against);
 
   struct Score {
-    double nominal = 0.0;  ///< move-and-settle on the nominal robot [s]
+    double nominal = 0.0;  ///< mean move-and-settle on the nominal robot [s]
     double robust = 0.0;   ///< worst or mean over the variants (= nominal without a range) [s]
   };
   [[nodiscard]] Score score(const Profile& profile) const;
@@ -65,15 +67,6 @@ class SettlingObjective {
 /// The names of `optimizer.against`.
 inline constexpr Choices<SettlingObjective::Against, 2> kAgainstChoices{
     {{"jerk", SettlingObjective::Against::kJerk}, {"robustness", SettlingObjective::Against::kRobustness}}};
-
-/// How far inside the band a move-and-settle design's residual must settle, in laser-noise σ: a
-/// design (a shaper most of all) can place the noise-free residual exactly at the band's edge, where the
-/// noisy reading that `takt simulate` (and a machine) judges settling by still crosses it.
-inline constexpr double kNoiseGuardSigmas = 3.0;
-
-/// The robot as a move-and-settle design scores it: its settling band narrowed by kNoiseGuardSigmas ×
-/// its sensor noise (docs/design-spec.md, "Move-and-settle designs").
-[[nodiscard]] RobotModel noise_guarded(const RobotModel& robot);
 
 /// The robot with every mode's frequency multiplied by `multiple` (and damping set, when given).
 [[nodiscard]] RobotModel robot_variant(const RobotModel& robot, double multiple,

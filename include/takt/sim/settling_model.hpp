@@ -22,6 +22,8 @@ struct SettlingPrediction {
   double residual_amplitude = 0.0;  ///< the residual's envelope at the end of the move [mm]
   /// The free response's envelope after the move, Σ |c_k|·e^{Re λ_k·σ}: its terms (|c_k| [mm], Re λ_k [1/s]).
   std::vector<std::pair<double, double>> envelope_terms;
+  /// The free response itself, z(σ) = Re Σ c_k·e^{λ_k·σ}: its terms (c_k [mm], λ_k [1/s]).
+  std::vector<std::pair<std::complex<double>, std::complex<double>>> free_response;
 
   /// The residual's envelope σ [s] after the end of the move [mm].
   [[nodiscard]] double envelope(double sigma) const;

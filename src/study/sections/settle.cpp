@@ -5,6 +5,7 @@
 #include "../study_sections.hpp"
 #include "takt/design/settling_objective.hpp"
 #include "takt/profile/trapezoid.hpp"
+#include "takt/sim/noisy_settling.hpp"
 #include "takt/sim/settling_model.hpp"
 
 namespace takt::study {
@@ -54,7 +55,8 @@ ReportTable settle_table(const MoveStudy& m) {
                " move: nominal and over the mode's frequency ±20 %",
       .note =
           "The settling model (docs/design-spec.md): the convolution of the command with the robot's "
-          "servo and modes, noise-free; the simulation table's settling adds the laser noise. The "
+          "servo and modes, each settling time its mean over the laser noise as the designs score it "
+          "(the simulation table's is the mean of its noisy repeats). The "
           "move-and-settle designs minimise the nominal figure, the robust design the worst over "
           "0.8…1.2 × the frequency; the shaped designs search a base and an input shaper together, "
           "beside the trapezoid and time-optimal comparators through each shaper at the nominal mode. "
@@ -65,8 +67,8 @@ ReportTable settle_table(const MoveStudy& m) {
   const SettlingModel nominal(m.robot);
   for (const auto& [name, profile] : compared(m)) {
     const SettlingPrediction p = nominal.predict(*profile);
-    t.add_row(
-        {name, p.travel_time, cell(p.settling_time), p.move_and_settle(), worst.score(*profile).robust});
+    t.add_row({name, p.travel_time, cell(mean_noisy_settling(p, m.robot)),
+               mean_noisy_move_and_settle(p, m.robot), worst.score(*profile).robust});
   }
   const double bound = lower_bound(m);
   t.add_row({"lower bound: fastest move within the slip limits", bound, 0.0, bound, bound});
@@ -118,8 +120,9 @@ std::string winner_paragraph(const MoveStudy& m) {
   bool best_shaped = false;
   for (const auto& [name, profile] : compared(m)) {
     const SettlingPrediction p = nominal.predict(*profile);
-    if (p.move_and_settle() < best) {
-      best = p.move_and_settle();
+    const double figure = mean_noisy_move_and_settle(p, m.robot);
+    if (figure < best) {
+      best = figure;
       best_name = name;
       best_split = p;
       best_shaped = profile->shaped() != nullptr;
