@@ -5,6 +5,7 @@
 #include <string>
 
 #include "takt/error.hpp"
+#include "takt/math/bisection.hpp"
 #include "takt/metrics/ramp_extrema.hpp"
 #include "takt/metrics/rotary_acceleration.hpp"
 
@@ -13,6 +14,8 @@ namespace {
 
 // Ramp times span tc … 2.5·tc and the velocity floor is S/(2·2.5·tc) (Eq 7).
 constexpr double kRampTimeSpan = kMaxRampTimeMultiple;
+// Halvings of the velocity that brings a move-and-settle candidate within its limits (to 1e-6 of it).
+constexpr int kSlowingHalvings = 20;
 
 bool is_time_ratio(size_t index) {
   return index == 0 || index % 2 == 1;
@@ -143,6 +146,12 @@ double rotary_violation(const Profile& profile, const DesignLimits& limits) {
 }
 
 DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) const {
+  DesignEvaluation e = evaluate_shape(x);
+  if (settling_ && e.feasible()) settling_->score_into(Profile(profile(x)), e);
+  return e;
+}
+
+DesignEvaluation BezierDesignProblem::evaluate_shape(const std::vector<double>& x) const {
   DesignEvaluation e;
   const RampShape up_shape = accel_shape(x);
   const std::optional<RampShape> down_shape = decel_shape(x);
@@ -187,14 +196,13 @@ DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) con
     e.violation = kInvalidShape;
   }
   e.objectives = {e.travel_time, e.peak_jerk};
-  if (settling_ && e.feasible()) settling_->score_into(Profile(profile(x)), e);
   return e;
 }
 
 std::vector<double> BezierDesignProblem::repaired(const std::vector<double>& x) const {
   // A move-and-settle design's valleys lie along the ramp times: stretching a ramp would carry a
-  // candidate out of its valley, not along the limit.
-  if (settling_) return x;
+  // candidate out of its valley, so its velocity falls instead.
+  if (settling_) return slowed_within_limits(x);
   // A stretched ramp lands this far inside its limit, so that rounding leaves it feasible.
   constexpr double kRepairMargin = 1e-12;
   constexpr auto kFiguresOnly = BezierRamp::TimeTable::kSkip;
@@ -225,6 +233,18 @@ std::vector<double> BezierDesignProblem::repaired(const std::vector<double>& x) 
     return x;
   }
   return out;
+}
+
+std::vector<double> BezierDesignProblem::slowed_within_limits(const std::vector<double>& x) const {
+  const double lowest = bounds().first[1];
+  const auto at = [&](double velocity) {
+    std::vector<double> out = x;
+    out[1] = velocity;
+    return out;
+  };
+  const auto keeps_limits = [&](double velocity) { return evaluate_shape(at(velocity)).feasible(); };
+  if (!(x[1] > lowest) || keeps_limits(x[1]) || !keeps_limits(lowest)) return x;
+  return at(bisect({lowest, x[1]}, keeps_limits, kSlowingHalvings, 0.0).lo);
 }
 
 std::array<std::string, 2> BezierDesignProblem::objective_names() const {

@@ -16,13 +16,14 @@ constexpr double kSearchPenalty = 1e30;
 
 // w·f where f2 is at most `ceiling`; beyond it, or infeasible, penalised by how far (no ceiling:
 // infinity).
-SearchProblem penalised_sum(const DesignProblem& problem, ObjectiveWeights w, double ceiling) {
+SearchProblem penalised_sum(const DesignProblem& problem, ObjectiveWeights w, double ceiling,
+                            Repair repair = Repair::kInfeasible) {
   const auto [lo, hi] = problem.bounds();
   return {.objective =
-              [&problem, w, ceiling](const std::vector<double>& x) {
+              [&problem, w, ceiling, repair](const std::vector<double>& x) {
                 // A feasible candidate needs no repair (it would come back unchanged).
                 DesignEvaluation e = problem.evaluate(x);
-                if (!e.feasible()) e = problem.evaluate(problem.repaired(x));
+                if (!e.feasible() && repair == Repair::kInfeasible) e = problem.evaluate(problem.repaired(x));
                 const double f2 = e.objectives[1];
                 const double over = f2 > ceiling ? (f2 - ceiling) / std::abs(ceiling) : 0.0;
                 return e.feasible() && over == 0.0 ? w.of(e.objectives)
@@ -57,8 +58,10 @@ std::vector<std::vector<double>> best_by(const std::vector<DesignPoint>& front, 
 
 // A search of the problem's designs (each candidate repaired first, so the design found is too).
 SearchResult searched(const DesignProblem& problem, const SearchProblem& search,
-                      const OptimizerOptions& options, const std::vector<std::vector<double>>& seeds) {
-  SearchResult found = population_search(search, single_objective(options), seeds, kPolishEvaluations);
+                      const OptimizerOptions& options, const std::vector<std::vector<double>>& seeds,
+                      const SearchProblem* polish = nullptr) {
+  SearchResult found =
+      population_search(search, single_objective(options), seeds, kPolishEvaluations, polish);
   found.x = problem.repaired(found.x);
   return found;
 }
@@ -86,8 +89,8 @@ DesignResult joined(const DesignProblem& problem, DesignResult result,
   return out;
 }
 
-SearchProblem first_objective(const DesignProblem& problem) {
-  return penalised_sum(problem, kFirstObjective, kNoCeiling);
+SearchProblem first_objective(const DesignProblem& problem, Repair repair) {
+  return penalised_sum(problem, kFirstObjective, kNoCeiling, repair);
 }
 
 DesignResult with_polished_best(const DesignProblem& problem, const OptimizerOptions& options,
@@ -95,12 +98,16 @@ DesignResult with_polished_best(const DesignProblem& problem, const OptimizerOpt
                                 const std::vector<std::vector<double>>& starts) {
   const auto started = std::chrono::steady_clock::now();
   const DesignPoint& best = result.front.front();  // the front is sorted by f1
-  const SearchProblem search = first_objective(problem);
+  // The populations explore, their infeasible candidates penalised (a repaired one would cost a
+  // whole evaluation, a move-and-settle design's settling included); the polishes repair them and
+  // so follow a limit instead of stopping where it cuts across the variables' axes.
+  const SearchProblem search = first_objective(problem, Repair::kNone);
+  const SearchProblem polish = first_objective(problem);
   seeds.insert(seeds.begin(), best.x);
   seeds.resize(std::min<std::size_t>(seeds.size(), kBestSearchPopulation));
-  SearchResult found = searched(problem, search, options, seeds);
+  SearchResult found = searched(problem, search, options, seeds, &polish);
   // The starts, each polished on its own as well: a population's search can leave a valley.
-  for (const SearchResult& r : polished_each(search, starts, kPolishEvaluations, options.threads)) {
+  for (const SearchResult& r : polished_each(polish, starts, kPolishEvaluations, options.threads)) {
     const long long evaluations = found.evaluations + r.evaluations;
     if (r.value < found.value) found = r;
     found.evaluations = evaluations;

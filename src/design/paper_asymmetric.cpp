@@ -15,6 +15,8 @@ namespace {
 constexpr double kSameVelocity = 1e-4;
 // Halvings of the slope's logarithmic range [kEndSlope, 1/kEndSlope] in the search for the pick.
 constexpr int kSlopeHalvings = 14;
+// A velocity lowered so that the ramps fit the distance lands this far inside it (rounding).
+constexpr double kFitMargin = 1e-12;
 
 // The design the paper takes from the decel front: the one with the knee's velocity. Where a whole
 // stretch of the front shares it (the velocity limit, where a fast knee sits), the smoothest of them.
@@ -70,9 +72,15 @@ PaperAsymmetricDesign design_paper_asymmetric(const BezierDesignProblem& asymmet
   // The decel ramp (time and ratios) of the pick, run at the knee's velocity: stretched onto the
   // deceleration limit where the knee's velocity is the higher.
   std::vector<double> x = knee;
+  const std::size_t decel_time = x.size();
   x.push_back(pick.x[0]);
   x.insert(x.end(), pick.x.begin() + 2, pick.x.end());
   x = asymmetric.repaired(x);
+  // A knee without cruise has ramps that fill the distance: a stretched decel ramp then overruns it,
+  // and the velocity falls to what the two ramps fit (0.5·(t_a + t_d)·v = S; each ramp then less steep).
+  const double ramps = x[0] + x[decel_time];
+  const double fitting = 2.0 * asymmetric.limits().distance / ramps * (1.0 - kFitMargin);
+  x[1] = std::min(x[1], fitting);
   const DesignEvaluation e = asymmetric.evaluate(x);
   if (!e.feasible()) {
     throw InputError(

@@ -5,6 +5,7 @@
 
 #include "support/input_error.hpp"
 #include "support/paper_moves.hpp"
+#include "takt/design/settling_objective.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 
 namespace takt {
@@ -77,6 +78,32 @@ TEST(BezierDesignProblem, RepairStretchesATooSteepRampOntoItsLimitAndLeavesTheRe
   const std::vector<double> clamped = crawling.repaired({0.5, 800.0, 0.9});
   EXPECT_EQ(clamped[0], crawling.bounds().second[0]);
   EXPECT_FALSE(crawling.evaluate(clamped).feasible());
+}
+
+TEST(BezierDesignProblem, RepairOfAMoveAndSettleCandidateSlowsItOntoItsLimitAndKeepsItsRamps) {
+  DesignLimits limits = test::kPaperLinearLimits;
+  limits.deceleration = 1500.0;
+  BezierDesignProblem settle(limits, default_ramp_bounds(3), std::nullopt);
+  settle.use_settling_objective(std::make_shared<const SettlingObjective>(default_robot(), std::nullopt,
+                                                                          SettlingObjective::Against::kJerk));
+  const std::vector<double> steep = {0.5, 700.0, 0.4};
+  ASSERT_FALSE(settle.evaluate(steep).feasible());
+  const std::vector<double> slowed = settle.repaired(steep);
+  EXPECT_EQ(slowed[0], 0.5);
+  EXPECT_EQ(slowed[2], 0.4);
+  // A cubic ramp's peak acceleration is v / (t·(1 − r)): the limit's velocity, to the bisection's 1e-6.
+  EXPECT_NEAR(slowed[1], 1500.0 * 0.5 * (1.0 - 0.4), 1e-6 * 700.0);
+  EXPECT_LE(slowed[1], 1500.0 * 0.5 * (1.0 - 0.4));
+  EXPECT_TRUE(settle.evaluate(slowed).feasible());
+  const std::vector<double> gentle = {1.0469, 647.8219, 0.4032};
+  EXPECT_EQ(settle.repaired(gentle), gentle);
+  // Where even the box's lowest velocity breaks a limit, the candidate comes back as it was.
+  limits.deceleration = 200.0;
+  BezierDesignProblem crawling(limits, default_ramp_bounds(3), std::nullopt);
+  crawling.use_settling_objective(std::make_shared<const SettlingObjective>(
+      default_robot(), std::nullopt, SettlingObjective::Against::kJerk));
+  const std::vector<double> hopeless = {0.5, 800.0, 0.9};
+  EXPECT_EQ(crawling.repaired(hopeless), hopeless);
 }
 
 TEST(BezierDesignProblem, InfeasibleLimitsAreRefusedWithTheCause) {

@@ -36,5 +36,26 @@ TEST(PaperAsymmetric, KeepsTheAccelKneeAndTakesTheSmoothestDecelDesignAtItsVeloc
   }
 }
 
+// With a slipperier wafer (μ = 0.15: the slip limits 1231.24 and 1214.99 mm/s²) the knee cruises
+// below the velocity limit with ramps that fill the distance, and the pick, a hair slower, has its
+// decel ramp stretched for the knee's velocity: the two ramps overran the distance by 1e-4 and the
+// design was refused. Now the velocity falls until they fit.
+TEST(PaperAsymmetric, AKneeWithoutCruiseGetsADecelRampThatFits) {
+  const DesignLimits limits{680.0, 800.0, 0.42, 1231.24, 1214.99};
+  const BezierDesignProblem problem(limits, default_ramp_bounds(5), default_ramp_bounds(3));
+  const PaperAsymmetricDesign d =
+      design_paper_asymmetric(problem, {.population = 32, .generations = 40, .seed = 1, .threads = 2});
+  EXPECT_TRUE(d.evaluation.feasible());
+  const auto& knee = d.accel_design.front[d.accel_design.knee].x;
+  const double ramps = d.x[0] + d.x[knee.size()];
+  EXPECT_LE(0.5 * ramps * d.x[1], limits.distance);
+  EXPECT_NEAR(d.x[1], knee[1], 1e-3 * knee[1]);
+  EXPECT_EQ(d.x[0], knee[0]);
+  const ProfileMetrics m = compute_metrics(Profile(problem.profile(d.x)));
+  EXPECT_LE(m.peak_deceleration, limits.deceleration * (1 + 1e-12));
+  EXPECT_LE(m.peak_acceleration, limits.acceleration * (1 + 1e-12));
+  EXPECT_NEAR(m.distance, limits.distance, 1e-9 * limits.distance);
+}
+
 }  // namespace
 }  // namespace takt

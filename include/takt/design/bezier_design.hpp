@@ -98,8 +98,9 @@ class BezierDesignProblem : public DesignProblem {
 
   [[nodiscard]] DesignEvaluation evaluate(const std::vector<double>& x) const override;
   /// Each ramp too steep for the acceleration or deceleration limit it meets stretched to reach it
-  /// (a ramp's accelerations scale as 1/its time), within the box; x where a ramp is invalid, and
-  /// for a move-and-settle design (its settling valleys lie along the ramp times).
+  /// (a ramp's accelerations scale as 1/its time), within the box; x where a ramp is invalid. A
+  /// move-and-settle design, whose settling valleys lie along the ramp times, keeps them and its
+  /// ramps' shapes, and its velocity falls to the highest that keeps every limit (x where none does).
   [[nodiscard]] std::vector<double> repaired(const std::vector<double>& x) const override;
   /// The profile x describes (throws InputError when a ramp is invalid).
   [[nodiscard]] BezierProfile profile(const std::vector<double>& x) const;
@@ -108,6 +109,9 @@ class BezierDesignProblem : public DesignProblem {
   }
 
  private:
+  /// evaluate() without the settling objective: the travel time, peak jerk and the limits' violation.
+  [[nodiscard]] DesignEvaluation evaluate_shape(const std::vector<double>& x) const;
+  [[nodiscard]] std::vector<double> slowed_within_limits(const std::vector<double>& x) const;
   [[nodiscard]] RampShape accel_shape(const std::vector<double>& x) const;
   [[nodiscard]] std::optional<RampShape> decel_shape(const std::vector<double>& x) const;
 

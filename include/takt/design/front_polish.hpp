@@ -43,15 +43,21 @@ struct ObjectiveWeights {
                                   const std::vector<std::vector<double>>& found, long long evaluations,
                                   std::chrono::steady_clock::time_point started);
 
+/// Whether a search's infeasible candidates are scored at DesignProblem::repaired() (then
+/// penalised only when that is infeasible too) or penalised as they are.
+enum class Repair { kInfeasible, kNone };
+
 /// A design problem's first objective alone, as a single-objective search over its box: every
 /// feasible design beats every infeasible one, less violation beats more (as NSGA-II ranks them).
-[[nodiscard]] SearchProblem first_objective(const DesignProblem& problem);
+[[nodiscard]] SearchProblem first_objective(const DesignProblem& problem,
+                                            Repair repair = Repair::kInfeasible);
 
 /// The front's least-f1 design searched further on f1 alone (what a move-and-settle design
 /// recommends; NSGA-II spreads its effort over the front and ends near the front's end, not on it):
 /// SaDE populations seeded with it and `seeds`, as many generations as `options` gives NSGA-II, each
 /// population's best then polished by a compass search; then each of `starts` polished on its own (a
-/// multi-start, polished_each()), the best of all kept. The design found joins the front, the designs
+/// multi-start, polished_each()), the best of all kept. The populations penalise infeasible
+/// candidates, the polishes repair them (Repair). The design found joins the front, the designs
 /// it dominates leave it, and the knee and hypervolume follow. Deterministic for a seed, whatever the
 /// threads.
 [[nodiscard]] DesignResult with_polished_best(const DesignProblem& problem, const OptimizerOptions& options,

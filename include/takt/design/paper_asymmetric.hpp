@@ -21,7 +21,9 @@ struct PaperAsymmetricDesign {
 /// (with_polished_knee()), and combines that knee with the decel-front design at the knee's
 /// velocity: the smoothest of those that cruise within 1e-4 of it, searched along the decel front
 /// by its slope and joined to it; its ramp runs at the knee's velocity, stretched onto the
-/// deceleration limit where needed. Throws InputError when the ramps then overrun the distance.
+/// deceleration limit where needed, and where the two ramps then overrun the distance (a knee
+/// without cruise) the velocity falls until they fit. Throws InputError when the result still breaks
+/// a limit.
 [[nodiscard]] PaperAsymmetricDesign design_paper_asymmetric(const BezierDesignProblem& asymmetric,
                                                             const OptimizerOptions& options,
                                                             const DesignProgress& progress = {});

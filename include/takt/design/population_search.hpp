@@ -31,11 +31,14 @@ struct SearchResult {
 /// the populations are spread over options.threads, so the result never depends on the thread
 /// count. With `polish_evaluations`, each population's best is polished (as polished() does) before
 /// the best is picked: populations that end in different valleys each reach their valley's floor.
-/// Returns the best point (the first of equals, in population order). The objective must be safe to
-/// call from several threads at once.
+/// The polish minimises `polish_problem` when given (the same function wherever the populations'
+/// candidates are valid, e.g. one that repairs the rest), else `problem`. Returns the best point
+/// (the first of equals, in population order). The objectives must be safe to call from several
+/// threads at once.
 [[nodiscard]] SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& options,
                                              const std::vector<std::vector<double>>& seeds,
-                                             unsigned polish_evaluations = 0);
+                                             unsigned polish_evaluations = 0,
+                                             const SearchProblem* polish_problem = nullptr);
 
 /// A local polish of a found point: pagmo's compass search from `start`, steps from 5 % of each
 /// variable's range down to 1e-7 of it, at most `evaluations` objective calls; the better of the two
