@@ -14,8 +14,11 @@ namespace {
 
 // Ramp times span tc … 2.5·tc and the velocity floor is S/(2·2.5·tc) (Eq 7).
 constexpr double kRampTimeSpan = kMaxRampTimeMultiple;
-// Halvings of the velocity that brings a move-and-settle candidate within its limits (to 1e-6 of it).
+// Halvings of the velocity that brings a move-and-settle candidate within a rotation's limits (to
+// 1e-6 of it).
 constexpr int kSlowingHalvings = 20;
+// A repaired ramp lands this far inside its limit, so that rounding leaves it feasible.
+constexpr double kRepairMargin = 1e-12;
 
 bool is_time_ratio(size_t index) {
   return index == 0 || index % 2 == 1;
@@ -151,7 +154,8 @@ DesignEvaluation BezierDesignProblem::evaluate(const std::vector<double>& x) con
   return e;
 }
 
-DesignEvaluation BezierDesignProblem::evaluate_shape(const std::vector<double>& x) const {
+DesignEvaluation BezierDesignProblem::evaluate_shape(const std::vector<double>& x,
+                                                     double* limit_share) const {
   DesignEvaluation e;
   const RampShape up_shape = accel_shape(x);
   const std::optional<RampShape> down_shape = decel_shape(x);
@@ -176,6 +180,8 @@ DesignEvaluation BezierDesignProblem::evaluate_shape(const std::vector<double>& 
     const double peak_decel = std::max(d.max_acceleration, -a.min_acceleration);
     e.violation += std::max(0.0, peak_accel / limits_.acceleration - 1.0);
     e.violation += std::max(0.0, peak_decel / limits_.deceleration - 1.0);
+    if (limit_share)
+      *limit_share = std::max(peak_accel / limits_.acceleration, peak_decel / limits_.deceleration);
     if (jerk_surface_) {
       std::vector<double> z;
       for (size_t i = 0; i < jerk_surface_->factors.size(); ++i) {
@@ -203,8 +209,6 @@ std::vector<double> BezierDesignProblem::repaired(const std::vector<double>& x) 
   // A move-and-settle design's valleys lie along the ramp times: stretching a ramp would carry a
   // candidate out of its valley, so its velocity falls instead.
   if (settling_) return slowed_within_limits(x);
-  // A stretched ramp lands this far inside its limit, so that rounding leaves it feasible.
-  constexpr double kRepairMargin = 1e-12;
   constexpr auto kFiguresOnly = BezierRamp::TimeTable::kSkip;
   const double velocity = x[1];
   const double upper_time = bounds().second[0];
@@ -243,8 +247,14 @@ std::vector<double> BezierDesignProblem::slowed_within_limits(const std::vector<
     return out;
   };
   const auto keeps_limits = [&](double velocity) { return evaluate_shape(at(velocity)).feasible(); };
-  if (!(x[1] > lowest) || keeps_limits(x[1]) || !keeps_limits(lowest)) return x;
-  return at(bisect({lowest, x[1]}, keeps_limits, kSlowingHalvings, 0.0).lo);
+  double share = 0.0;
+  if (!(x[1] > lowest) || evaluate_shape(x, &share).feasible()) return x;
+  // At fixed ramp times and shapes the accelerations scale with the velocity: the velocity that puts
+  // the steeper ramp on its limit. A rotation's centripetal part grows faster: below that, bisection.
+  const double scaled = share > 1.0 ? std::max(lowest, x[1] / share * (1.0 - kRepairMargin)) : x[1];
+  if (keeps_limits(scaled)) return at(scaled);
+  if (!keeps_limits(lowest)) return x;
+  return at(bisect({lowest, scaled}, keeps_limits, kSlowingHalvings, 0.0).lo);
 }
 
 std::array<std::string, 2> BezierDesignProblem::objective_names() const {

@@ -109,8 +109,10 @@ class BezierDesignProblem : public DesignProblem {
   }
 
  private:
-  /// evaluate() without the settling objective: the travel time, peak jerk and the limits' violation.
-  [[nodiscard]] DesignEvaluation evaluate_shape(const std::vector<double>& x) const;
+  /// evaluate() without the settling objective: the travel time, peak jerk and the limits' violation;
+  /// with `limit_share`, the larger of peak acceleration / its limit and peak deceleration / its limit.
+  [[nodiscard]] DesignEvaluation evaluate_shape(const std::vector<double>& x,
+                                                double* limit_share = nullptr) const;
   [[nodiscard]] std::vector<double> slowed_within_limits(const std::vector<double>& x) const;
   [[nodiscard]] RampShape accel_shape(const std::vector<double>& x) const;
   [[nodiscard]] std::optional<RampShape> decel_shape(const std::vector<double>& x) const;
