@@ -212,10 +212,8 @@ SettlingPrediction SettlingModel::predict(const CommandSamples& s) const {
   };
   SettlingPrediction out;
   out.travel_time = T;
-  for (std::size_t k = 0; k < n; ++k) {
-    out.envelope_terms.emplace_back(std::abs(c[k]), lambda_[k].real());
-    out.free_response.emplace_back(c[k], lambda_[k]);
-  }
+  for (std::size_t k = 0; k < n; ++k) out.envelope_terms.emplace_back(std::abs(c[k]), lambda_[k].real());
+  for (std::size_t k = 0; k < n; ++k) out.free_response.emplace_back(c[k], lambda_[k]);
   const auto envelope = [&](double t) { return out.envelope(t); };
   const double band = robot_.settling.band;
   out.residual_amplitude = envelope(0.0);
