@@ -192,10 +192,8 @@ TEST(StudySteps, SettleDesignsGiveTheSameFigureWhateverTheSeed) {
       spec.optimizer.seed = seed;
       MoveStudy m = start_move(spec, move);
       add_settle_designs(spec, m, kQuiet);
-      const SettlingObjective nominal(m.robot, std::nullopt,
-                                      SettlingObjective::Against::kJerk);
-      const SettlingObjective robust(m.robot, study_robust_range(),
-                                     SettlingObjective::Against::kJerk);
+      const SettlingObjective nominal(m.robot, std::nullopt, SettlingObjective::Against::kJerk);
+      const SettlingObjective robust(m.robot, study_robust_range(), SettlingObjective::Against::kJerk);
       for (const Role role :
            {Role::kSettleDesign, Role::kRobustSettleDesign, Role::kTimeOptimalSettleDesign}) {
         const Candidate* c = nullptr;
