@@ -125,6 +125,18 @@ TransferRun verify(std::string_view which, const Cell& cell, const TransferLeg& 
   return out;
 }
 
+// The populations' bests judged on the exact model, which moves a vibration-cancelling notch a little
+// from where the search's coarser model has it: the fastest that settles (the first of equals), else
+// the first.
+TransferRun fastest_settled(std::vector<TransferRun> runs) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    const TransferRun& b = runs[best];
+    if (!runs[i].not_settled && (b.not_settled || runs[i].transfer_time < b.transfer_time)) best = i;
+  }
+  return std::move(runs[best]);
+}
+
 // What a design hands back: the verified design, or the sequential transfer when that is faster (the
 // search's model is not the verified one) or when the design does not settle; never an unsettled run.
 TransferRun chosen(TransferRun designed, const TransferRun& sequential) {
@@ -238,6 +250,34 @@ class TransferProblem {
   double tail_;
 };
 
+// Seeds in the notches where the extension's last ramp leaves a radially driven mode at rest: that
+// ramp (deceleration / decel_jerk) 1 … kNotchPeriods periods of the mode at the target radius, on
+// the sequential shape with the turn as early and as late as it may start.
+constexpr int kNotchPeriods = 4;
+constexpr std::array<double, 2> kNotchSeedDelays = {0.0, 1.0};
+
+std::vector<std::vector<double>> notch_seeds(const Cell& cell, const TransferLeg& leg,
+                                             const TransferProblem& problem,
+                                             const TransferShape& sequential) {
+  const std::size_t extend = 1 + kLimitShares * std::size_t(TravelSegment::kExtend);
+  const std::size_t deceleration = extend + 2, decel_jerk = extend + 4;
+  const MotionLimits& drive = cell.limits[Axis::kR];
+  std::vector<std::vector<double>> seeds;
+  for (const ArmModeSpec& m : cell.arm.modes) {
+    if (m.driven_by != Direction::kRadial) continue;
+    const double period = 1.0 / m.frequency.at(leg.to.radius);
+    for (int n = 1; n <= kNotchPeriods; ++n) {
+      for (const double delay : kNotchSeedDelays) {
+        std::vector<double> x = problem.variables_of(sequential, delay);
+        const double ramp_jerk = drive.deceleration * x[deceleration] / (n * period);
+        x[decel_jerk] = std::clamp(ramp_jerk / drive.decel_jerk, kLeastShare, 1.0);
+        seeds.push_back(std::move(x));
+      }
+    }
+  }
+  return seeds;
+}
+
 ArmDynamics exact_arm(const Cell& cell, const TransferLeg& leg) {
   return ArmDynamics(cell.arm, cell.arm.rate, FrequencyModel::kPerStep, cell.home_radius,
                      std::max(leg.from.radius, leg.to.radius));
@@ -283,9 +323,14 @@ TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const O
       std::min<long long>(kPolishEvaluations, (long long)optimizer.population * optimizer.generations));
   std::vector<std::vector<double>> seeds;
   for (const double delay : kSeedDelays) seeds.push_back(problem.variables_of(sequential, delay));
-  const SearchResult found = population_search(problem.search(), optimizer, seeds, polish);
-  out.evaluations += found.evaluations;
-  out.designed = chosen(verify("designed", cell, leg, problem.travel(found.x), exact), out.sequential);
+  for (std::vector<double>& x : notch_seeds(cell, leg, problem, sequential)) seeds.push_back(std::move(x));
+  const std::vector<SearchResult> found = population_bests(problem.search(), optimizer, seeds, polish);
+  std::vector<TransferRun> verified;
+  for (const SearchResult& f : found) {
+    out.evaluations += f.evaluations;
+    verified.push_back(verify("designed", cell, leg, problem.travel(f.x), exact));
+  }
+  out.designed = chosen(fastest_settled(std::move(verified)), out.sequential);
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
 }

@@ -99,15 +99,23 @@ std::vector<SearchResult> polished_each(const SearchProblem& problem,
   return out;
 }
 
-SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& o,
-                               const std::vector<std::vector<double>>& seeds, unsigned polish_evaluations,
-                               const SearchProblem* polish_problem) {
+std::vector<SearchResult> population_bests(const SearchProblem& problem, const OptimizerOptions& o,
+                                           const std::vector<std::vector<double>>& seeds,
+                                           unsigned polish_evaluations, const SearchProblem* polish_problem) {
   const SearchProblem& polish = polish_problem ? *polish_problem : problem;
   std::vector<SearchResult> found(kSearchPopulations);
   for_each_index(kSearchPopulations, o.threads, [&](std::size_t i) {
     found[i] = evolve_one(problem, o, o.seed + unsigned(i), seeds);
     if (polish_evaluations > 0) found[i] = polished(polish, found[i], polish_evaluations);
   });
+  return found;
+}
+
+SearchResult population_search(const SearchProblem& problem, const OptimizerOptions& o,
+                               const std::vector<std::vector<double>>& seeds, unsigned polish_evaluations,
+                               const SearchProblem* polish_problem) {
+  const std::vector<SearchResult> found =
+      population_bests(problem, o, seeds, polish_evaluations, polish_problem);
   SearchResult best = found.front();
   long long evaluations = 0;
   for (const SearchResult& f : found) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace takt {
@@ -52,6 +53,26 @@ TEST(PopulationSearch, FindsTheDeeperValleyTheSameWhateverTheThreads) {
   EXPECT_NEAR(one.x[0], floor_of_valley(-1.0), 1e-5);
   EXPECT_EQ(one.x, two.x);
   EXPECT_EQ(one.evaluations, two.evaluations);
+}
+
+TEST(PopulationBests, GivesEachPopulationsPolishedBestOfWhichTheSearchPicksTheLeast) {
+  const SearchProblem problem = two_valleys();
+  const std::vector<std::vector<double>> seeds = {{1.0, 0.0}};
+  const OptimizerOptions o{.population = 12, .generations = 10, .seed = 5, .threads = 2};
+  const std::vector<SearchResult> bests = population_bests(problem, o, seeds, 2000);
+  ASSERT_EQ(bests.size(), std::size_t(kSearchPopulations));
+  long long evaluations = 0;
+  double least = INFINITY;
+  for (const SearchResult& b : bests) {
+    // Each polished to a valley's floor, whichever valley its population ended in.
+    EXPECT_NEAR(std::abs(b.x[0]), std::abs(floor_of_valley(b.x[0] < 0.0 ? -1.0 : 1.0)), 1e-5);
+    EXPECT_NEAR(b.value, problem.objective(b.x), 0.0);
+    evaluations += b.evaluations;
+    least = std::min(least, b.value);
+  }
+  const SearchResult picked = population_search(problem, o, seeds, 2000);
+  EXPECT_EQ(picked.value, least);
+  EXPECT_EQ(picked.evaluations, evaluations);
 }
 
 }  // namespace

@@ -40,6 +40,15 @@ struct SearchResult {
                                              unsigned polish_evaluations = 0,
                                              const SearchProblem* polish_problem = nullptr);
 
+/// What population_search() picks from: each population's best (polished when asked), in population
+/// order, each with its own evaluations. For a caller that judges them on a finer model than the
+/// search's.
+[[nodiscard]] std::vector<SearchResult> population_bests(const SearchProblem& problem,
+                                                         const OptimizerOptions& options,
+                                                         const std::vector<std::vector<double>>& seeds,
+                                                         unsigned polish_evaluations = 0,
+                                                         const SearchProblem* polish_problem = nullptr);
+
 /// A local polish of a found point: pagmo's compass search from `start`, steps from 5 % of each
 /// variable's range down to 1e-7 of it, at most `evaluations` objective calls; the better of the two
 /// (start on a tie). Deterministic.
