@@ -74,9 +74,11 @@ add_library(takt
   src/profile/shaped_profile.cpp
   src/profile/breakpoints.cpp
   src/profile/synchronization.cpp
+  src/kinematics/arm_kinematics.cpp
   src/physics/slip.cpp
   src/coordinated/move.cpp
   src/coordinated/wafer_extremes.cpp
+  src/coordinated/motor_extremes.cpp
   src/coordinated/move_metrics.cpp
   src/coordinated/path.cpp
   src/metrics/ramp_extrema.cpp
@@ -92,6 +94,7 @@ add_library(takt
   src/sim/settling_model.cpp
   src/ilc/learning_control.cpp
   src/cell/cell.cpp
+  src/cell/motor_check.cpp
   src/cell/transfer_leg.cpp
   src/cell/transfer_schedule.cpp
   src/cell/transfer_design.cpp

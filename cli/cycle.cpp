@@ -30,6 +30,7 @@ CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
 
 int run_cycle(const CycleOptions& options) {
   const Cell cell = load_cell(options.cell);
+  cell.require_polar("cycles", options.cell);
   const CycleResult cycle = [&] {
     try {
       return design_cycle(cell, options.route, options.search.optimizer,

@@ -7,6 +7,7 @@ namespace takt::cli {
 
 struct EvaluateOptions {
   std::string spec;
+  std::string cell;  ///< with a move or path file: its motors' figures on this cell
 };
 
 /// `takt evaluate SPEC.toml`: the profile's exact figures as one JSON object on stdout.

@@ -3,7 +3,10 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 
+#include "takt/cell/motor_check.hpp"
 #include "takt/error.hpp"
 #include "takt/export/move_csv.hpp"
 #include "takt/export/trajectory_csv.hpp"
@@ -14,6 +17,7 @@
 #include "takt/io/trajectory_manifest.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/report/result_json.hpp"
+#include "takt/spec/cell_file.hpp"
 #include "takt/spec/move_file.hpp"
 #include "takt/spec/path_file.hpp"
 #include "takt/spec/profile_file.hpp"
@@ -33,6 +37,11 @@ CLI::App* add_sample(CLI::App& app, SampleOptions& options) {
       ->required();
   cmd->add_option("--rate", options.rate, "Sampling rate [Hz], e.g. 10000 for a 10 kHz servo")->required();
   cmd->add_option("--out", options.out, "Output CSV file")->required();
+  cmd->add_option(
+      "--cell", options.cell,
+      "Cell file (docs/cell-spec.md): with a move or path file on a frog-leg or scara arm, each row "
+      "goes on with " +
+          std::string(kMotorCsvHeader) + " [rad, rad/s, rad/s², rad/s³]");
   cmd->add_flag(
       "--sidecar", options.sidecar,
       "Also write OUT.json: the file's SHA-256, sample count, rate, final position and the profile's "
@@ -45,11 +54,12 @@ namespace {
 // A move's or a path's sidecar: what was written and its exact wafer figures.
 template <class Motion>
 std::string move_manifest(const SampleOptions& options, const Motion& move, const TrajectoryExport& written,
-                          const nlohmann::ordered_json& figures) {
+                          const nlohmann::ordered_json& figures, bool with_motors) {
   nlohmann::ordered_json m;
   m["file"] = std::filesystem::path(options.out).filename().string();
   m["kind"] = figures["kind"];
-  m["columns"] = kMoveCsvHeader;
+  m["columns"] = with_motors ? std::string(kMoveCsvHeader) + "," + std::string(kMotorCsvHeader)
+                             : std::string(kMoveCsvHeader);
   m["rate"] = options.rate;
   m["samples"] = written.samples;
   m["travel_time"] = written.travel_time;
@@ -64,12 +74,29 @@ std::string move_manifest(const SampleOptions& options, const Motion& move, cons
   return m.dump(2) + "\n";
 }
 
+// The cell's linkage when --cell names a frog-leg or scara cell and the motion stays within its
+// reach (else an error naming the first instant out of it); none otherwise.
+template <class Motion>
+std::optional<Kinematics> motors_of(const SampleOptions& options, const Motion& move) {
+  if (options.cell.empty()) return std::nullopt;
+  const Cell cell = load_cell(options.cell);
+  if (cell.kinematics.polar()) return std::nullopt;
+  try {
+    (void)check_motors(move, cell);
+  } catch (const InputError& e) {
+    throw InputError(options.spec + ": " + e.what());
+  }
+  return cell.kinematics;
+}
+
 template <class Motion, class Figures>
 int sample_move(const SampleOptions& options, const Motion& move, Figures figures) {
   const std::filesystem::path out(options.out);
-  const TrajectoryExport written = write_move_csv(move, options.rate, out);
+  const std::optional<Kinematics> motors = motors_of(options, move);
+  const TrajectoryExport written = write_move_csv(move, options.rate, out, motors ? &*motors : nullptr);
   if (options.sidecar)
-    write_file_atomically(manifest_path(out), move_manifest(options, move, written, figures(move)), "--out");
+    write_file_atomically(manifest_path(out),
+                          move_manifest(options, move, written, figures(move), motors.has_value()), "--out");
   return 0;
 }
 
@@ -83,6 +110,8 @@ int run_sample(const SampleOptions& options) {
   if (is_path_text(text))
     return sample_move(options, make_path(parse_path_spec(text, options.spec), options.spec),
                        path_metrics_json);
+  if (!options.cell.empty())
+    throw InputError(options.spec + ": kind must be \"move\" or \"path\" with --cell");
   const Profile profile = parse_profile_spec(text, options.spec);
   const std::filesystem::path out(options.out);
   const TrajectoryExport written = write_trajectory_csv(profile, options.rate, out);

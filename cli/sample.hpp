@@ -10,6 +10,7 @@ struct SampleOptions {
   std::string spec;
   double rate = 0.0;
   std::string out;
+  std::string cell;  ///< with a move or path file: the motors' columns of this cell's arm
   bool sidecar = false;
 };
 

@@ -49,6 +49,7 @@ Path motion_of(const std::string& spec) {
 
 int run_on_cell(const SimulateOptions& options) {
   const Cell cell = load_cell(options.cell);
+  cell.require_polar("simulations on a cell", options.cell);
   const Path path = motion_of(options.spec);
   double r_lo = path.start()[Axis::kR], r_hi = r_lo;
   for (const double r : path.segment_targets(Axis::kR)) {

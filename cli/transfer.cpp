@@ -54,6 +54,7 @@ CLI::App* add_transfer(CLI::App& app, TransferOptions& options) {
 
 int run_transfer(const TransferOptions& options) {
   const Cell cell = load_cell(options.cell);
+  cell.require_polar("transfers", options.cell);
   const TransferLeg leg = plan_leg(cell, cell.station(options.from, "--from"),
                                    cell.station(options.to, "--to"), true, std::nullopt, "--to");
   std::cerr << "transfer: " << leg.from.name << " → " << leg.to.name << ", searching "

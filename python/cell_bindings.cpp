@@ -1,5 +1,7 @@
 // takt.transfer and takt.cycle: a cell file's path or a dict of its tables (docs/cell-spec.md), with
-// the numbers of `takt transfer` and `takt cycle` and their trajectories as arrays.
+// the numbers of `takt transfer` and `takt cycle` and their trajectories as arrays; takt.kinematics:
+// the cell's arm linkage.
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
@@ -12,6 +14,8 @@
 #include "takt/cell/cycle.hpp"
 #include "takt/cell/transfer_design.hpp"
 #include "takt/error.hpp"
+#include "takt/export/move_csv.hpp"
+#include "takt/kinematics/arm_kinematics.hpp"
 #include "takt/report/cell_json.hpp"
 #include "takt/spec/cell_file.hpp"
 #include "takt/spec/path_file.hpp"
@@ -23,10 +27,18 @@ namespace {
 
 constexpr std::string_view kCellDictSource = "cell";
 
-Cell cell_of(const py::object& spec) {
+Cell any_cell_of(const py::object& spec) {
   if (py::isinstance<py::dict>(spec))
     return read_cell_spec(to_toml(py::reinterpret_borrow<py::dict>(spec), ""), kCellDictSource);
   return load_cell(spec.cast<std::string>());
+}
+
+// A cell whose transfers takt designs: a polar one, for now.
+Cell cell_of(const py::object& spec) {
+  Cell cell = any_cell_of(spec);
+  cell.require_polar("transfers and cycles", py::isinstance<py::dict>(spec) ? std::string(kCellDictSource)
+                                                                            : spec.cast<std::string>());
+  return cell;
 }
 
 OptimizerOptions search_of(unsigned seed, int threads, std::optional<int> population,
@@ -72,9 +84,70 @@ py::object cycle_of(const py::object& spec, const std::vector<std::string>& rout
   return out;
 }
 
+// The motors' states of a trajectory's rows (the move CSV's columns): t, then motor 1 and 2's angle,
+// velocity and acceleration (its columns have no jerk).
+py::array_t<double> motor_states_of(const Kinematics& k, const py::array_t<double>& trajectory) {
+  constexpr py::ssize_t kT = 0, kR = 1, kTheta = 2, kRVelocity = 4, kThetaVelocity = 5, kRAcceleration = 7,
+                        kThetaAcceleration = 8, kColumns = 7;
+  const auto rows = trajectory.unchecked<2>();
+  if (rows.shape(1) < py::ssize_t(kMoveCsvColumns))
+    throw InputError("trajectory: needs the move CSV's " + std::to_string(kMoveCsvColumns) +
+                     " columns (got " + std::to_string(rows.shape(1)) + ")");
+  py::array_t<double> out({rows.shape(0), kColumns});
+  auto o = out.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < rows.shape(0); ++i) {
+    if (!k.reaches(rows(i, kR)))
+      throw InputError("trajectory: r = " + format_number(rows(i, kR)) +
+                       " mm at t = " + format_number(rows(i, kT)) + " s is beyond the arm's reach");
+    const JointJets q =
+        k.motor_jets({{rows(i, kR), rows(i, kRVelocity), rows(i, kRAcceleration), 0.0},
+                      {rows(i, kTheta), rows(i, kThetaVelocity), rows(i, kThetaAcceleration), 0.0}});
+    o(i, 0) = rows(i, kT);
+    for (py::ssize_t d = 0; d < 3; ++d) {
+      o(i, 1 + 2 * d) = q.first[std::size_t(d)];
+      o(i, 2 + 2 * d) = q.second[std::size_t(d)];
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void bind_cells(py::module_& m) {
+  py::class_<Kinematics>(m, "Kinematics",
+                         "A cell's arm linkage (docs/cell-spec.md, \"Kinematics\"): the map between its two "
+                         "motors' angles and the hand's (r, θ)")
+      .def_property_readonly("kind", [](const Kinematics& k) { return std::string(to_string(k.kind())); })
+      .def_property_readonly("reach", &Kinematics::reach, "the largest r [mm]")
+      .def_property_readonly("folded_radius", &Kinematics::folded_radius,
+                             "the least r, folded (excluded) [mm]")
+      .def_property_readonly("least_fold", &Kinematics::least_fold, "the straightest fold β [rad]")
+      .def(
+          "forward",
+          [](const Kinematics& k, double q1, double q2) {
+            return k.forward({q1, q2});
+          },
+          py::arg("q1"), py::arg("q2"), "(r [mm], θ [rad]) of the motor angles")
+      .def(
+          "inverse",
+          [](const Kinematics& k, double r, double theta) {
+            if (!k.reaches(r)) throw InputError("r: " + format_number(r) + " mm is beyond the arm's reach");
+            return k.inverse({r, theta});
+          },
+          py::arg("r"), py::arg("theta"), "the motor angles (q1, q2) [rad] that put the hand at (r, θ)")
+      .def(
+          "jacobian",
+          [](const Kinematics& k, double q1, double q2) {
+            return k.jacobian({q1, q2});
+          },
+          py::arg("q1"), py::arg("q2"), "∂(r, θ)/∂(q1, q2) as rows")
+      .def("motor_states", &motor_states_of, py::arg("trajectory"),
+           "The motors' states of a trajectory (an (N, 14) array with the move CSV's columns, as "
+           "takt.transfer gives): an (N, 7) array of t, motor1, motor2, motor1_velocity, motor2_velocity, "
+           "motor1_acceleration, motor2_acceleration");
+  m.def(
+      "kinematics", [](const py::object& cell) { return any_cell_of(cell).kinematics; }, py::arg("cell"),
+      "The arm linkage of a cell (a cell file's path or a dict of its tables)");
   m.def("transfer", &transfer_of, py::arg("cell"), py::arg("from_"), py::arg("to"), py::arg("seed") = 1,
         py::arg("threads") = 0, py::arg("population") = py::none(), py::arg("generations") = py::none(),
         "The fastest transfer between two stations of a cell (a cell file's path or a dict of its tables): "

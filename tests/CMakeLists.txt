@@ -18,6 +18,7 @@ add_executable(takt_tests
   metrics/profile_metrics_test.cpp
   metrics/rotary_acceleration_test.cpp
   metrics/shaped_peaks_test.cpp
+  kinematics/arm_kinematics_test.cpp
   physics/slip_test.cpp
   design/response_surface_test.cpp
   design/quintic_jerk_experiment_test.cpp
@@ -52,6 +53,7 @@ add_executable(takt_tests
   design/bezier_design_test.cpp
   design/time_optimal_design_test.cpp
   coordinated/move_test.cpp
+  coordinated/motor_extremes_test.cpp
   coordinated/move_properties_test.cpp
   export/move_csv_test.cpp
   export/knot_placement_test.cpp

@@ -36,6 +36,15 @@ void validate_station(const Station& s, const std::string& at, double home_radiu
           "a finite number >= 0 s", s.process_time);
 }
 
+// The arm reaches r with its fold within the workspace (docs/method.md §19).
+void require_reach(const Kinematics& k, double r, const std::string& field) {
+  require(k.reaches(r), field,
+          "within the " + std::string(to_string(k.kind())) + " arm's reach (" +
+              format_number(k.folded_radius()) + ", " + format_number(k.reach()) +
+              "] mm at kinematics.fold_limit = " + format_number(k.geometry().fold_limit) + " rad",
+          r);
+}
+
 }  // namespace
 
 void Cell::validate() const {
@@ -46,8 +55,15 @@ void Cell::validate() const {
   }
   require(std::isfinite(home_radius) && home_radius >= 0.0, "robot.home_radius", "a finite number >= 0 mm",
           home_radius);
-  for (const Axis a : kAllAxes)
-    validate_limits(limits[a], "robot.axis." + std::string(to_string(a)) + ".limits");
+  for (const Axis a : kAllAxes) {
+    if (kinematics.polar() || a == Axis::kZ)
+      validate_limits(limits[a], "robot.axis." + std::string(to_string(a)) + ".limits");
+  }
+  if (!kinematics.polar()) {
+    for (std::size_t m = 0; m < kMotors; ++m)
+      validate_limits(motor_limits[m], "robot.motor." + std::to_string(m + 1) + ".limits");
+    require_reach(kinematics, home_radius, "robot.home_radius");
+  }
   if (theta_range) {
     const auto [lo, hi] = *theta_range;
     require(std::isfinite(lo) && std::isfinite(hi) && lo < hi, "robot.theta_range",
@@ -62,7 +78,16 @@ void Cell::validate() const {
     if (!names.insert(stations[i].name).second)
       throw InputError(at + ".name '" + stations[i].name + "' names another station too");
     validate_station(stations[i], at, home_radius);
+    if (!kinematics.polar()) require_reach(kinematics, stations[i].radius, at + ".radius");
   }
+}
+
+void Cell::require_polar(std::string_view what, std::string_view source) const {
+  if (kinematics.polar()) return;
+  throw InputError(
+      std::string(source) + ": robot.kinematics.kind: " + std::string(what) +
+      " run on a polar arm only so far; a " + std::string(to_string(kinematics.kind())) +
+      " arm's motor limits are not yet constraints of its designs (docs/cell-spec.md, \"Kinematics\")");
 }
 
 const Station& Cell::station(std::string_view name, std::string_view field) const {

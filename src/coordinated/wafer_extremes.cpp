@@ -8,48 +8,17 @@
 #include <limits>
 #include <vector>
 
+#include "stretches.hpp"
 #include "takt/math/interval_roots.hpp"
 #include "takt/math/polynomial.hpp"
-#include "takt/profile/breakpoints.hpp"
 
 namespace takt {
 namespace {
 
-// Points per smooth stretch where a Bezier axis moves, before each local extreme is refined.
-constexpr int kScanPoints = 64;
-// Brent's method locates an extreme to √ε in t, which gives its value to rounding.
-constexpr int kBrentBits = std::numeric_limits<double>::digits / 2;
-constexpr std::uintmax_t kMaxBrentIterations = 100;
 // Values this close to the extreme count as reaching it (for "the earliest time" under rounding).
 constexpr double kTieShare = 1e-12;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// Is the profile's position a cubic in t near t (a constant-jerk piece, a Bezier profile's rest or
-// cruise), rather than inside a Bezier ramp, whose time is a polynomial of its own parameter?
-bool cubic_near(const Profile& p, double t) {
-  if (const ShapedProfile* s = p.shaped()) {
-    for (int i = 0; i < s->impulses().count; ++i) {
-      if (!cubic_near(s->base(), t - s->impulses().time[std::size_t(i)])) return false;
-    }
-    return true;
-  }
-  const BezierProfile* b = p.bezier();
-  if (b == nullptr) return true;
-  const bool in_accel = t > 0.0 && t < b->accel().time();
-  const bool in_decel = t > b->accel().time() + b->cruise_time() && t < b->duration();
-  return !in_accel && !in_decel;
-}
-
-template <class Motion>
-bool cubic_stretch(const Motion& motion, double t) {
-  for (const Axis a : kAllAxes) {
-    for (const AxisMotion& m : motion.segments(a)) {
-      if (!cubic_near(m.profile, t - m.start_time)) return false;
-    }
-  }
-  return true;
-}
 
 // Every candidate extreme seen, so that the earliest of equal extremes can be told apart from rounding.
 class Extremes {
@@ -171,12 +140,7 @@ void scanned_stretch(const Motion& move, double a, double b, double gravity, Ext
 // Between all breakpoints of all axes every stretch is smooth: a polynomial, or scanned.
 template <class Motion>
 WaferExtremes extremes_of(const Motion& move, double gravity) {
-  std::vector<double> breaks{0.0, move.duration()};
-  for (const Axis a : kAllAxes) {
-    for (const AxisMotion& m : move.segments(a)) add_breakpoints(m.profile, m.start_time, breaks);
-  }
-  std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  const std::vector<double> breaks = stretch_breaks(move);
   Extremes out;
   out.acceleration(0.0, move.at(0.0).wafer.magnitude());
   out.margin(0.0, margin_at(move, 0.0, gravity));

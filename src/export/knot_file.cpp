@@ -17,7 +17,7 @@ std::string column(const std::string& lane, std::string_view quantity) {
   return lane + "_" + std::string(quantity);
 }
 
-std::vector<std::string> split(std::string_view line) {
+std::vector<std::string> knot_cells(std::string_view line) {
   std::vector<std::string> out;
   std::size_t start = 0;
   while (true) {
@@ -31,7 +31,7 @@ std::vector<std::string> split(std::string_view line) {
 
 // The lanes a header names, and whether it carries accelerations; empty when it is no knot header.
 std::pair<std::vector<std::string>, KnotInterpolation> read_header(std::string_view header) {
-  const std::vector<std::string> cells = split(header);
+  const std::vector<std::string> cells = knot_cells(header);
   for (const KnotInterpolation interpolation :
        {KnotInterpolation::kCubicHermite, KnotInterpolation::kQuinticHermite}) {
     const std::size_t group = interpolation == KnotInterpolation::kCubicHermite ? 2 : 3;
@@ -102,7 +102,7 @@ KnotFile parse_knot_csv(std::string_view text, std::string_view name) {
   const std::size_t width = knot_columns(lanes, interpolation).size();
   const bool quintic = interpolation == KnotInterpolation::kQuinticHermite;
   for (long long number = 2; std::getline(in, line); ++number) {
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = knot_cells(line);
     if (cells.size() != width)
       throw InputError(std::string(name) + ":" + std::to_string(number) + ": " +
                        std::to_string(cells.size()) + " columns, the header has " + std::to_string(width));

@@ -1,5 +1,6 @@
 #include "takt/export/move_csv.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -63,8 +64,10 @@ void each_row(const Motion& move, double rate, std::string_view field, const Mov
 }
 
 template <class Motion>
-TrajectoryExport write_csv(const Motion& move, double rate, const std::filesystem::path& path) {
+TrajectoryExport write_csv(const Motion& move, double rate, const std::filesystem::path& path,
+                           const Kinematics* motors) {
   std::string chunk(kMoveCsvHeader);
+  if (motors) chunk += "," + std::string(kMotorCsvHeader);
   chunk += '\n';
   AtomicFile file(path, "--out");
   Sha256 sha;
@@ -77,7 +80,15 @@ TrajectoryExport write_csv(const Motion& move, double rate, const std::filesyste
     in_chunk = 0;
   };
   each_row(move, rate, "--rate", [&](const std::array<double, kMoveCsvColumns>& values) {
-    append_csv_row(chunk, values);
+    if (motors) {
+      std::array<double, kMoveCsvColumns + kMotorCsvColumns> wide{};
+      const std::array<double, kMotorCsvColumns> m = motor_row(*motors, move.at(values[0]));
+      std::copy(values.begin(), values.end(), wide.begin());
+      std::copy(m.begin(), m.end(), wide.begin() + kMoveCsvColumns);
+      append_csv_row(chunk, wide);
+    } else {
+      append_csv_row(chunk, values);
+    }
     ++written.samples;
     written.travel_time = values[0];
     written.final_position = values[1];
@@ -107,12 +118,27 @@ void for_each_move_row(const Path& path, double rate, std::string_view field, co
   each_row(path, rate, field, f);
 }
 
-TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path) {
-  return write_csv(move, rate, path);
+std::array<double, kMotorCsvColumns> motor_row(const Kinematics& kinematics, const MoveState& s) {
+  const State& r = s.axes[Axis::kR];
+  const State& th = s.axes[Axis::kTheta];
+  const JointJets q = kinematics.motor_jets({{r.position, r.velocity, r.acceleration, r.jerk},
+                                             {th.position, th.velocity, th.acceleration, th.jerk}});
+  std::array<double, kMotorCsvColumns> row{};
+  for (std::size_t d = 0; d < 4; ++d) {
+    row[2 * d] = q.first[d] == 0.0 ? 0.0 : q.first[d];  // −0 is written 0
+    row[2 * d + 1] = q.second[d] == 0.0 ? 0.0 : q.second[d];
+  }
+  return row;
 }
 
-TrajectoryExport write_move_csv(const Path& motion, double rate, const std::filesystem::path& path) {
-  return write_csv(motion, rate, path);
+TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path,
+                                const Kinematics* motors) {
+  return write_csv(move, rate, path, motors);
+}
+
+TrajectoryExport write_move_csv(const Path& motion, double rate, const std::filesystem::path& path,
+                                const Kinematics* motors) {
+  return write_csv(motion, rate, path, motors);
 }
 
 }  // namespace takt

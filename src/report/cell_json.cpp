@@ -32,6 +32,26 @@ void add_run(nlohmann::ordered_json& out, long long evaluations, double wall_tim
 
 }  // namespace
 
+void add_motors_json(nlohmann::ordered_json& out, const std::optional<MotorCheck>& check) {
+  if (!check) {
+    out["motors"] = nullptr;
+    out["motor_limits_ok"] = nullptr;
+    out["min_fold"] = nullptr;
+    return;
+  }
+  nlohmann::ordered_json motors;
+  for (std::size_t m = 0; m < kMotors; ++m) {
+    const MotorPeaks& p = check->extremes.motors[m];
+    motors[std::to_string(m + 1)] = {{"peak_velocity", p.velocity},
+                                     {"peak_acceleration", p.acceleration},
+                                     {"peak_jerk", p.jerk},
+                                     {"limit_ratio", check->limit_ratio[m]}};
+  }
+  out["motors"] = std::move(motors);
+  out["motor_limits_ok"] = check->limits_ok();
+  out["min_fold"] = check->extremes.min_fold;
+}
+
 nlohmann::ordered_json transfer_run_json(const TransferRun& run) {
   nlohmann::ordered_json out;
   out["transfer_time"] = optional_json(run.settled_time());

@@ -33,6 +33,85 @@ ArmModeSpec read_mode(TomlReader& mode) {
   return m;
 }
 
+// [robot.kinematics]: absent or kind = "polar" for r and θ as axes; a linkage's dimensions otherwise.
+Kinematics read_kinematics(TomlReader& robot) {
+  auto k = robot.table("kinematics");
+  if (!k) return {};
+  const KinematicsKind kind = k->has("kind") ? k->choice("kind", kKinematicsKinds) : KinematicsKind::kPolar;
+  if (kind == KinematicsKind::kPolar) {
+    k->reject_unknown("(a polar robot has no linkage)", {"kind"});
+    return {};
+  }
+  const ArmGeometry g{.upper_arm = k->number("upper_arm"),
+                      .forearm = k->number("forearm"),
+                      .hand = k->number("hand"),
+                      .pin_offset = k->optional_number("pin_offset").value_or(0.0),
+                      .fold_limit = k->number("fold_limit")};
+  k->reject_unknown("in [robot.kinematics]",
+                    {"kind", "upper_arm", "forearm", "hand", "pin_offset", "fold_limit"});
+  try {
+    return Kinematics(kind, g);
+  } catch (const InputError& e) {
+    throw InputError("robot." + std::string(e.what()));
+  }
+}
+
+// [robot.motor.1.limits] and [robot.motor.2.limits]: velocity, acceleration and jerk, symmetric.
+std::array<MotionLimits, kMotors> read_motor_limits(TomlReader& robot) {
+  auto motors = robot.table("motor");
+  if (!motors)
+    throw InputError(
+        robot.field("motor") +
+        " is missing (a frog-leg or scara arm's drives are its motors: [robot.motor.1.limits] and "
+        "[robot.motor.2.limits])");
+  std::array<MotionLimits, kMotors> out{};
+  for (std::size_t m = 0; m < kMotors; ++m) {
+    const std::string name = std::to_string(m + 1);
+    auto motor = motors->table(name);
+    auto limits = motor ? motor->table("limits") : std::nullopt;
+    if (!limits) throw InputError(motors->field(name) + ".limits is missing (velocity, acceleration, jerk)");
+    MotionLimits& l = out[m];
+    l.velocity = limits->number("velocity");
+    l.acceleration = l.deceleration = limits->number("acceleration");
+    l.jerk = l.decel_jerk = limits->number("jerk");
+    limits->reject_unknown("(a motor's limits hold both ways: velocity, acceleration, jerk)",
+                           {"velocity", "acceleration", "jerk"});
+    motor->reject_unknown("", {"limits"});
+  }
+  motors->reject_unknown("(motors 1 and 2)", {"1", "2"});
+  return out;
+}
+
+// The drive limits: r, θ and z as axes on a polar robot; z and the two motors on a linkage.
+void read_drive_limits(TomlReader& robot, Cell& cell) {
+  const bool polar = cell.kinematics.polar();
+  if (polar && robot.has("motor"))
+    throw InputError(
+        robot.field("motor") +
+        " is for frog-leg and scara arms (a polar robot's drives are its axes: [robot.axis.r.limits], "
+        "[robot.axis.theta.limits])");
+  if (!polar) cell.motor_limits = read_motor_limits(robot);
+  auto axes = robot.table("axis");
+  if (!axes) throw InputError(robot.field("axis") + " is missing (the drive limits of r, theta and z)");
+  for (const Axis a : kAllAxes) {
+    auto axis = axes->table(to_string(a));
+    if (!polar && a != Axis::kZ) {
+      if (axis)
+        throw InputError(
+            axes->field(to_string(a)) + " is not a drive of a " +
+            std::string(to_string(cell.kinematics.kind())) +
+            " arm: its motors rule r and theta ([robot.motor.1.limits], [robot.motor.2.limits])");
+      continue;
+    }
+    if (!axis)
+      throw InputError(axes->field(to_string(a)) + " is missing (a [" + axes->field(to_string(a)) +
+                       ".limits] table is required)");
+    cell.limits[a] = read_limits(*axis, "a drive", true);
+    axis->reject_unknown("", {"limits"});
+  }
+  axes->reject_unknown(polar ? "(an axis of a polar robot)" : "(a linkage's lift)", {"r", "theta", "z"});
+}
+
 void read_robot_table(TomlReader& robot, Cell& cell) {
   RobotModel servo_and_settling;
   read_servo_and_settling(robot, servo_and_settling);
@@ -46,21 +125,12 @@ void read_robot_table(TomlReader& robot, Cell& cell) {
     if (range.size() != 2) throw InputError(robot.field("theta_range") + " must be [lo, hi] [rad]");
     cell.theta_range = std::array<double, 2>{range[0], range[1]};
   }
-  auto axes = robot.table("axis");
-  if (!axes) throw InputError(robot.field("axis") + " is missing (the drive limits of r, theta and z)");
-  for (const Axis a : kAllAxes) {
-    auto axis = axes->table(to_string(a));
-    if (!axis)
-      throw InputError(axes->field(to_string(a)) + " is missing (a [" + axes->field(to_string(a)) +
-                       ".limits] table is required)");
-    cell.limits[a] = read_limits(*axis, "a drive", true);
-    axis->reject_unknown("", {"limits"});
-  }
-  axes->reject_unknown("(an axis of a polar robot)", {"r", "theta", "z"});
+  cell.kinematics = read_kinematics(robot);
+  read_drive_limits(robot, cell);
   cell.arm.modes.clear();
   for (TomlReader mode : robot.tables("mode")) cell.arm.modes.push_back(read_mode(mode));
-  robot.reject_unknown("in a cell's [robot]",
-                       {"rate", "servo", "sensor", "settling", "home_radius", "theta_range", "axis", "mode"});
+  robot.reject_unknown("in a cell's [robot]", {"rate", "servo", "sensor", "settling", "home_radius",
+                                               "theta_range", "kinematics", "motor", "axis", "mode"});
 }
 
 Station read_station(TomlReader& t) {
@@ -133,6 +203,23 @@ std::string mode_table(const ArmModeSpec& m) {
   return out + "\ndamping = " + format_number(m.damping) + "\ngain = " + format_number(m.gain) + "\n";
 }
 
+// [robot.kinematics] and the motors' limits of a linkage; nothing for a polar robot.
+std::string kinematics_tables(const Cell& cell) {
+  if (cell.kinematics.polar()) return {};
+  const ArmGeometry& g = cell.kinematics.geometry();
+  std::string out = "[robot.kinematics]\nkind = \"" + std::string(to_string(cell.kinematics.kind())) +
+                    "\"\nupper_arm = " + format_number(g.upper_arm) +
+                    "\nforearm = " + format_number(g.forearm) + "\nhand = " + format_number(g.hand) +
+                    "\npin_offset = " + format_number(g.pin_offset) +
+                    "\nfold_limit = " + format_number(g.fold_limit) + "\n";
+  for (std::size_t m = 0; m < kMotors; ++m) {
+    const MotionLimits& l = cell.motor_limits[m];
+    out += "[robot.motor." + std::to_string(m + 1) + ".limits]\nvelocity = " + format_number(l.velocity) +
+           "\nacceleration = " + format_number(l.acceleration) + "\njerk = " + format_number(l.jerk) + "\n";
+  }
+  return out;
+}
+
 std::string station_table(const Station& s) {
   std::string name;
   for (const char c : s.name) name += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
@@ -162,8 +249,11 @@ std::string format_cell_spec(const Cell& cell, std::string_view comment) {
   std::string robot_tables = format_robot_spec(robot, "robot.");
   robot_tables.insert(robot_tables.find("[robot.servo]"), keys);
   out += robot_tables;
-  for (const Axis a : kAllAxes)
-    out += format_limits_table("robot.axis." + std::string(to_string(a)) + ".limits", cell.limits[a], true);
+  out += kinematics_tables(cell);
+  for (const Axis a : kAllAxes) {
+    if (cell.kinematics.polar() || a == Axis::kZ)
+      out += format_limits_table("robot.axis." + std::string(to_string(a)) + ".limits", cell.limits[a], true);
+  }
   for (const ArmModeSpec& m : cell.arm.modes) out += mode_table(m);
   out += "[wafer]\nfriction_coefficient = " + format_number(cell.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(cell.wafer.safety_factor) + "\n";

@@ -205,6 +205,7 @@ StudyCell read_study_cell(TomlReader& c, const std::filesystem::path& base, int 
   if (c.has("file")) {
     out.file = c.string("file");
     out.cell = load_cell(base / out.file);
+    out.cell.require_polar("the study's transfers", (base / out.file).string());
   } else {
     out.cell = default_cell();
   }

@@ -36,6 +36,27 @@ if "$TAKT" transfer "$cell" --from chamber --to foup --out "$work/t" "${quick[@]
   "$TAKT" simulate "$work/t/transfer.toml" --cell "$cell" >"$work/sim.json" || fail "simulate --cell"
   [ "$(json "$work/sim.json" "abs(d['travel_time'] - $(json "$work/t/summary.json" "d['transfer_time']")) < 1e-12")" = True ] ||
     fail "simulate --cell: travel_time"
+  # The same motion held against a frog-leg arm's motors (docs/cell-spec.md, "Kinematics"): the
+  # motor columns map back through the linkage and are each other's derivatives; evaluate's least
+  # fold is where r is largest (r = c + 2L·cos β); a polar cell gives null motor keys.
+  frog="$EXAMPLES/cell_frogleg.toml"
+  "$TAKT" sample "$work/t/transfer.toml" --cell "$frog" --rate 10000 --out "$work/motors.csv" ||
+    fail "sample --cell"
+  cmp -s <(cut -d, -f1-14 "$work/motors.csv") "$work/t/trajectory.csv" || fail "sample --cell: other move columns"
+  python3 "$HERE/check_motor_columns.py" "$frog" "$work/motors.csv" >"$work/check" ||
+    fail "motor columns: $(cat "$work/check")"
+  "$TAKT" evaluate "$work/t/transfer.toml" --cell "$frog" >"$work/motors.json" || fail "evaluate --cell"
+  [ "$(json "$work/motors.json" "abs(d['min_fold'] - __import__('math').acos((700.0 - 100.0) / 640.0)) < 1e-12 and sorted(d['motors']) == ['1', '2'] and d['motor_limits_ok'] == all(m['limit_ratio'] <= 1 for m in d['motors'].values())")" = True ] ||
+    fail "evaluate --cell: $(json "$work/motors.json" "(d['min_fold'], d['motors'], d['motor_limits_ok'])")"
+  "$TAKT" evaluate "$work/t/transfer.toml" --cell "$cell" >"$work/polar.json" || fail "evaluate --cell on the polar cell"
+  [ "$(json "$work/polar.json" "(d['motors'], d['motor_limits_ok'], d['min_fold'])")" = "(None, None, None)" ] ||
+    fail "evaluate --cell polar: motor keys"
+  # Links of 290 mm reach 677 mm: the chamber (700 mm) where the motion starts is beyond it.
+  sed 's/^upper_arm = 320.0 /upper_arm = 290.0 /; s/^forearm = 320.0 /forearm = 290.0 /; s/^radius = 700.0/radius = 660.0/' \
+    "$frog" >"$work/short_arm.toml"
+  "$TAKT" evaluate "$work/t/transfer.toml" --cell "$work/short_arm.toml" >/dev/null 2>"$work/err"
+  [ $? -eq 2 ] && grep -q "transfer.toml: motion: r leaves the frog-leg arm's reach at t = 0 s" "$work/err" ||
+    fail "evaluate --cell beyond the reach: $(cat "$work/err")"
   # The checker refuses rows that break a rule: θ turning while the blade is still in the chamber.
   awk -F, 'BEGIN { OFS = "," } NR > 1 && NR < 50 { $3 = 3.2 } { print }' "$work/t/trajectory.csv" >"$work/bad.csv"
   python3 "$HERE/check_transfer.py" "$cell" "$work/bad.csv" chamber foup >/dev/null &&

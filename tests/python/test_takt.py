@@ -258,3 +258,32 @@ def test_a_cycle_from_a_dict_counts_wafers_per_hour():
                    ["foup", "aligner", "foup"])
     with pytest.raises(takt.InputError, match="--route"):
         takt.cycle(cell, ["foup", "attic"])
+
+
+def test_the_kinematics_of_a_frog_leg_cell_are_its_linkage_and_the_commands_columns(tmp_path):
+    import tomllib
+    frog = EXAMPLES / "cell_frogleg.toml"
+    k = takt.kinematics(str(frog))
+    assert k.kind == "frog-leg"
+    assert k.reach == pytest.approx(100.0 + 640.0 * math.cos(0.1), rel=1e-14)
+    # Equal links and no pin offset: r = c + 2L·cos β, β half the motors' difference, θ their mean.
+    q1, q2 = k.inverse(500.0, 0.7)
+    assert (q1 + q2) / 2 == pytest.approx(0.7, abs=1e-14)
+    assert 100.0 + 640.0 * math.cos((q1 - q2) / 2) == pytest.approx(500.0, rel=1e-14)
+    assert k.forward(q1, q2) == pytest.approx((500.0, 0.7), rel=1e-14)
+    assert np.array(k.jacobian(q1, q2)).shape == (2, 2)
+    cell = tomllib.loads(frog.read_text())
+    assert takt.kinematics(cell).reach == k.reach
+    assert takt.kinematics(str(EXAMPLES / "cell.toml")).kind == "polar"
+    with pytest.raises(takt.InputError, match="beyond the arm's reach"):
+        k.inverse(800.0, 0.0)
+    with pytest.raises(takt.InputError, match="polar arm only so far"):
+        takt.transfer(str(frog), "foup", "aligner")
+    # A move's trajectory on the frog-leg: the motor states are `takt sample --cell`'s columns.
+    command("sample", EXAMPLES / "move.toml", "--rate", "10000", "--out", tmp_path / "move.csv")
+    command("sample", EXAMPLES / "move.toml", "--cell", frog, "--rate", "10000", "--out", tmp_path / "motors.csv")
+    trajectory = np.loadtxt(tmp_path / "move.csv", delimiter=",", skiprows=1)
+    columns = np.loadtxt(tmp_path / "motors.csv", delimiter=",", skiprows=1)
+    states = k.motor_states(trajectory)
+    assert states.shape == (len(columns), 7)
+    np.testing.assert_allclose(states, columns[:, [0, 14, 15, 16, 17, 18, 19]], rtol=1e-12, atol=1e-12)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "takt/coordinated/move.hpp"
+#include "takt/kinematics/arm_kinematics.hpp"
 #include "takt/sim/arm_model.hpp"
 
 namespace takt {
@@ -23,17 +24,28 @@ struct Station {
   double process_time = 0.0;  ///< the wafer stays this long [s]
 };
 
-/// A work cell: a polar robot with its drive limits and arm, the wafer it carries, its stations.
+/// The motors a frog-leg or SCARA arm's drives limit: the same both ways (a motor reverses).
+inline constexpr std::size_t kMotors = 2;
+
+/// A work cell: a robot with its drive limits and arm, the wafer it carries, its stations.
 struct Cell {
   ArmModel arm;
   double home_radius = 0.0;  ///< fully retracted: r never goes below [mm]
+  /// r, θ and z's drive limits; on a frog-leg or SCARA arm only z's (the motors rule r and θ).
   PerAxis<MotionLimits> limits;
+  Kinematics kinematics;  ///< polar unless the file's [robot.kinematics] says otherwise
+  /// Motors 1 and 2 of a frog-leg or SCARA arm (deceleration = acceleration, decel_jerk = jerk)
+  /// [rad/s, rad/s², rad/s³].
+  std::array<MotionLimits, kMotors> motor_limits{};
   std::optional<std::array<double, 2>> theta_range;  ///< θ stays within [lo, hi] when given
   SlipCondition wafer;
   std::vector<Station> stations;
 
   /// Throws InputError naming the field at fault ("station[2].clearance", …).
   void validate() const;
+  /// InputError "SOURCE: robot.kinematics.kind: …" unless r and θ are axes: `what` (transfers,
+  /// cycles, the arm's simulation) runs on a polar robot only for now (docs/cell-spec.md).
+  void require_polar(std::string_view what, std::string_view source) const;
   /// The station of that name; InputError "FIELD: no station 'NAME' (stations: …)" otherwise.
   [[nodiscard]] const Station& station(std::string_view name, std::string_view field) const;
 };

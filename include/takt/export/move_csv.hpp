@@ -8,6 +8,7 @@
 #include "takt/coordinated/move.hpp"
 #include "takt/coordinated/path.hpp"
 #include "takt/export/trajectory_csv.hpp"
+#include "takt/kinematics/arm_kinematics.hpp"
 
 namespace takt {
 
@@ -16,6 +17,11 @@ inline constexpr std::string_view kMoveCsvHeader =
     "t,r,theta,z,r_velocity,theta_velocity,z_velocity,r_acceleration,theta_acceleration,z_acceleration,"
     "wafer_x,wafer_y,wafer_acceleration,slip_margin";
 inline constexpr std::size_t kMoveCsvColumns = 14;
+/// The columns a frog-leg or SCARA arm's motors add after them (`takt sample --cell`).
+inline constexpr std::string_view kMotorCsvHeader =
+    "motor1,motor2,motor1_velocity,motor2_velocity,motor1_acceleration,motor2_acceleration,motor1_jerk,"
+    "motor2_jerk";
+inline constexpr std::size_t kMotorCsvColumns = 8;
 
 /// What receives the rows of a sampled move, one at a time.
 using MoveRowSink = std::function<void(const std::array<double, kMoveCsvColumns>&)>;
@@ -30,10 +36,18 @@ using MoveRowSink = std::function<void(const std::array<double, kMoveCsvColumns>
 void for_each_move_row(const Move& move, double rate, std::string_view field, const MoveRowSink& f);
 void for_each_move_row(const Path& path, double rate, std::string_view field, const MoveRowSink& f);
 
+/// The motors' columns at one instant (kMotorCsvHeader): their angles [rad] and rates, from the
+/// hand's state through the kinematics.
+[[nodiscard]] std::array<double, kMotorCsvColumns> motor_row(const Kinematics& kinematics,
+                                                             const MoveState& s);
+
 /// Writes the rows of for_each_move_row as CSV, atomically; `final_position` of the result is r at
-/// the end. Throws InputError on a bad rate or a failed write.
-TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path);
+/// the end. With `motors` (a frog-leg or SCARA arm, the motion within its reach), each row goes on
+/// with the motors' columns. Throws InputError on a bad rate or a failed write.
+TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path,
+                                const Kinematics* motors = nullptr);
 /// The same for a path (docs/cell-spec.md): its columns are a move's.
-TrajectoryExport write_move_csv(const Path& path, double rate, const std::filesystem::path& out);
+TrajectoryExport write_move_csv(const Path& path, double rate, const std::filesystem::path& out,
+                                const Kinematics* motors = nullptr);
 
 }  // namespace takt

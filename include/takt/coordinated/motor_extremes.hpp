@@ -1,0 +1,36 @@
+#pragma once
+
+#include <array>
+
+#include "takt/coordinated/move.hpp"
+#include "takt/coordinated/path.hpp"
+#include "takt/kinematics/arm_kinematics.hpp"
+
+namespace takt {
+
+/// A motor's peaks over a motion: the largest |rate|, |acceleration| and |jerk| of its angle.
+struct MotorPeaks {
+  double velocity = 0.0;      ///< [rad/s]
+  double acceleration = 0.0;  ///< [rad/s²]
+  double jerk = 0.0;          ///< [rad/s³]
+};
+
+/// What a motion asks of a frog-leg or SCARA arm's two motors (docs/method.md §19).
+struct MotorExtremes {
+  std::array<MotorPeaks, 2> motors{};
+  double min_fold = 0.0;  ///< the least fold β over the motion (the straightest the arm gets) [rad]
+};
+
+/// Each peak is a value the motion reaches, and no value of the motion exceeds it by more than this
+/// share (on constant-jerk stretches; docs/method.md §19).
+inline constexpr double kMotorPeakTolerance = 1e-6;
+
+/// The motors' exact peaks: on every stretch where the axes are cubics in t, a branch and bound over
+/// interval enclosures of the motors' rates (Boost.Interval) until no part of the stretch can exceed
+/// a value found by more than kMotorPeakTolerance; stretches where a Bezier axis moves are scanned
+/// and each local peak refined by Brent's method. Throws InputError "motion: …" naming the first
+/// instant at which r leaves the arm's workspace. A polar kinematics' "motors" are r and θ.
+[[nodiscard]] MotorExtremes motor_extremes(const Path& path, const Kinematics& kinematics);
+[[nodiscard]] MotorExtremes motor_extremes(const Move& move, const Kinematics& kinematics);
+
+}  // namespace takt
