@@ -228,17 +228,9 @@ MotorExtremes extremes_of(const Motion& motion, const Kinematics& k) {
   MotorExtremes out;
   out.min_fold = k.polar() ? 0.0 : checked_least_fold(motion, k);
   Rates best{};
-  const std::vector<double> breaks = stretch_breaks(motion);
-  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-    const double a = std::max(0.0, breaks[i]);
-    const double b = std::min(motion.duration(), breaks[i + 1]);
-    if (!(b > a)) continue;
-    if (cubic_stretch(motion, 0.5 * (a + b))) {
-      bounded_stretch(motion, k, a, b, best);
-    } else {
-      scanned_stretch(motion, k, a, b, best);
-    }
-  }
+  for_each_stretch(
+      motion, [&](double a, double b) { bounded_stretch(motion, k, a, b, best); },
+      [&](double a, double b) { scanned_stretch(motion, k, a, b, best); });
   for (std::size_t m = 0; m < 2; ++m) out.motors[m] = {best[m][0], best[m][1], best[m][2]};
   return out;
 }

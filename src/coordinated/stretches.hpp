@@ -58,4 +58,21 @@ std::vector<double> stretch_breaks(const Motion& motion) {
   return breaks;
 }
 
+// Calls cubic(a, b) for each stretch [a, b] of the motion where every axis is a cubic in t, and
+// scanned(a, b) for each of the others (where a Bezier ramp moves), in time order.
+template <class Motion, class Cubic, class Scanned>
+void for_each_stretch(const Motion& motion, const Cubic& cubic, const Scanned& scanned) {
+  const std::vector<double> breaks = stretch_breaks(motion);
+  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const double a = std::max(0.0, breaks[i]);
+    const double b = std::min(motion.duration(), breaks[i + 1]);
+    if (!(b > a)) continue;
+    if (cubic_stretch(motion, 0.5 * (a + b))) {
+      cubic(a, b);
+    } else {
+      scanned(a, b);
+    }
+  }
+}
+
 }  // namespace takt

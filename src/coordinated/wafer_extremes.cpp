@@ -140,20 +140,12 @@ void scanned_stretch(const Motion& move, double a, double b, double gravity, Ext
 // Between all breakpoints of all axes every stretch is smooth: a polynomial, or scanned.
 template <class Motion>
 WaferExtremes extremes_of(const Motion& move, double gravity) {
-  const std::vector<double> breaks = stretch_breaks(move);
   Extremes out;
   out.acceleration(0.0, move.at(0.0).wafer.magnitude());
   out.margin(0.0, margin_at(move, 0.0, gravity));
-  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-    const double a = std::max(0.0, breaks[i]);
-    const double b = std::min(move.duration(), breaks[i + 1]);
-    if (!(b > a)) continue;
-    if (cubic_stretch(move, 0.5 * (a + b))) {
-      polynomial_stretch(move, a, b, gravity, out);
-    } else {
-      scanned_stretch(move, a, b, gravity, out);
-    }
-  }
+  for_each_stretch(
+      move, [&](double a, double b) { polynomial_stretch(move, a, b, gravity, out); },
+      [&](double a, double b) { scanned_stretch(move, a, b, gravity, out); });
   return out.result();
 }
 
