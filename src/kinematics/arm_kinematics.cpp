@@ -4,6 +4,7 @@
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <numbers>
 #include <string>
 
@@ -32,7 +33,10 @@ void validate_geometry(KinematicsKind kind, const ArmGeometry& g) {
   require_positive(g.forearm, "forearm", "L2");
   if (!(std::isfinite(g.hand) && g.hand >= 0.0))
     throw InputError(field("hand") + " must be a number ≥ 0 (c, wrist pivot to wafer centre) [mm]");
-  if (!std::isfinite(g.pin_offset)) throw InputError(field("pin_offset") + " must be a finite number [mm]");
+  if (!(std::isfinite(g.pin_offset) && g.pin_offset < g.upper_arm))
+    throw InputError(field("pin_offset") +
+                     " must be a finite number below upper_arm [mm] (the pin lies within the "
+                     "upper arm's reach of the hand's axis)");
   if (!(std::isfinite(g.fold_limit) && g.fold_limit >= 0.0 && g.fold_limit < kHalfPi))
     throw InputError(field("fold_limit") + " must be in [0, π/2) [rad]");
   if (kind == KinematicsKind::kScara) {
@@ -64,18 +68,28 @@ Kinematics::Kinematics(KinematicsKind kind, const ArmGeometry& geometry) : kind_
     const double crossing = std::asin(std::clamp(geometry.pin_offset / geometry.upper_arm, 0.0, 1.0));
     const auto slope = [&](double b) { return radius_of_fold(b)[1]; };
     std::uintmax_t iterations = kPeakIterations;
-    const auto [lo, hi] = boost::math::tools::toms748_solve(
-        slope, least_fold_, crossing, boost::math::tools::eps_tolerance<double>(kPeakBits), iterations);
-    least_fold_ = 0.5 * (lo + hi);
+    try {
+      const auto [lo, hi] = boost::math::tools::toms748_solve(
+          slope, least_fold_, crossing, boost::math::tools::eps_tolerance<double>(kPeakBits), iterations);
+      least_fold_ = 0.5 * (lo + hi);
+    } catch (const std::exception&) {  // dimensions so far apart that the slope cannot be bracketed
+      throw InputError(field("pin_offset") + ": the linkage's reach has no peak to find (got e = " +
+                       format_number(geometry.pin_offset) + " mm)");
+    }
   }
   reach_ = radius_of_fold(least_fold_)[0];
+  singular_reach_ = !(radius_of_fold(least_fold_)[1] < 0.0);
+  if (!std::isfinite(reach_))
+    throw InputError(field("upper_arm") + ": the linkage's dimensions give no finite reach");
   // Folded (β = π/2): the forearm spans L1 − e across the axis, the rest along it.
   const double across = geometry.upper_arm - geometry.pin_offset;
   folded_radius_ = geometry.hand + std::sqrt(geometry.forearm * geometry.forearm - across * across);
 }
 
 bool Kinematics::reaches(double r) const {
-  return polar() || (r > folded_radius_ && r <= reach_);
+  // Where r peaks (dr/dβ = 0: straight without a pin offset, or the offset's peak) the arm is
+  // singular, no motor rate moves the hand radially: that radius is outside.
+  return polar() || (r > folded_radius_ && (singular_reach_ ? r < reach_ : r <= reach_));
 }
 
 Jet Kinematics::radius_of_fold(double beta) const {

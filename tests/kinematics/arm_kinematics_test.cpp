@@ -208,6 +208,8 @@ TEST(Kinematics, ALinkageThatCannotBeBuiltNamesItsKey) {
   EXPECT_EQ(message(KinematicsKind::kFrogLeg, g).rfind("kinematics.forearm", 0), 0u);
   g = frog_leg_arm(40.0);
   EXPECT_EQ(message(KinematicsKind::kScara, g).rfind("kinematics.pin_offset", 0), 0u);
+  g = frog_leg_arm(320.0);  // the pin as far off the axis as the upper arm is long
+  EXPECT_EQ(message(KinematicsKind::kFrogLeg, g).rfind("kinematics.pin_offset", 0), 0u);
   g = frog_leg_arm();
   g.forearm = 100.0;
   EXPECT_EQ(message(KinematicsKind::kFrogLeg, g).rfind("kinematics.forearm", 0), 0u);

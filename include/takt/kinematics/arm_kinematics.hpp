@@ -70,7 +70,8 @@ class Kinematics {
   /// The largest radius the hand reaches (β = least_fold()) and the least (folded, β → π/2) [mm].
   [[nodiscard]] double reach() const { return reach_; }
   [[nodiscard]] double folded_radius() const { return folded_radius_; }
-  /// Is r within the workspace: folded_radius() < r ≤ reach()? (Polar: every r.)
+  /// Is r within the workspace: folded_radius() < r ≤ reach(), and r < reach() where the arm is
+  /// singular there (straight, or at a pin offset's peak)? (Polar: every r.)
   [[nodiscard]] bool reaches(double r) const;
 
   /// r as a function of the fold and its first three derivatives in β: {r, dr/dβ, d²r/dβ², d³r/dβ³}.
@@ -100,6 +101,7 @@ class Kinematics {
   ArmGeometry geometry_{};
   double least_fold_ = 0.0;
   double reach_ = 0.0;
+  bool singular_reach_ = false;
   double folded_radius_ = 0.0;
 };
 
