@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "takt/cell/motor_check.hpp"
+#include "takt/coordinated/motor_extremes.hpp"
 #include "takt/error.hpp"
 #include "takt/export/move_csv.hpp"
 #include "takt/export/trajectory_csv.hpp"
@@ -82,7 +82,7 @@ std::optional<Kinematics> motors_of(const SampleOptions& options, const Motion& 
   const Cell cell = load_cell(options.cell);
   if (cell.kinematics.polar()) return std::nullopt;
   try {
-    (void)check_motors(move, cell);
+    (void)least_fold(move, cell.kinematics);
   } catch (const InputError& e) {
     throw InputError(options.spec + ": " + e.what());
   }

@@ -85,8 +85,8 @@ void Cell::validate() const {
 void Cell::require_polar(std::string_view what, std::string_view source) const {
   if (kinematics.polar()) return;
   throw InputError(
-      std::string(source) + ": robot.kinematics.kind: " + std::string(what) +
-      " run on a polar arm only so far; a " + std::string(to_string(kinematics.kind())) +
+      (source.empty() ? std::string() : std::string(source) + ": ") + "robot.kinematics.kind: " +
+      std::string(what) + " run on a polar arm only so far; a " + std::string(to_string(kinematics.kind())) +
       " arm's motor limits are not yet constraints of its designs (docs/cell-spec.md, \"Kinematics\")");
 }
 

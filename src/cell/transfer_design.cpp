@@ -302,6 +302,7 @@ ArmRun with_arm_timeseries(const Cell& cell, const TransferLeg& leg, const Trans
 }
 
 TransferRun sequential_transfer(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& optimizer) {
+  cell.require_polar("transfers");
   long long evaluations = 0;
   TransferShape shape;
   return sequential_run(cell, leg, optimizer, exact_arm(cell, leg), evaluations, shape);
@@ -310,6 +311,7 @@ TransferRun sequential_transfer(const Cell& cell, const TransferLeg& leg, const 
 TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& optimizer) {
   const auto started = std::chrono::steady_clock::now();
   optimizer.validate();
+  cell.require_polar("transfers");
   TransferDesign out;
   out.leg = leg;
   const ArmDynamics exact = exact_arm(cell, leg);
@@ -326,9 +328,12 @@ TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const O
   for (std::vector<double>& x : notch_seeds(cell, leg, problem, sequential)) seeds.push_back(std::move(x));
   const std::vector<SearchResult> found = population_bests(problem.search(), optimizer, seeds, polish);
   std::vector<TransferRun> verified;
-  for (const SearchResult& f : found) {
-    out.evaluations += f.evaluations;
-    verified.push_back(verify("designed", cell, leg, problem.travel(f.x), exact));
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    out.evaluations += found[i].evaluations;
+    // Populations that ended on the same point are verified once.
+    const auto same = [&](const SearchResult& f) { return f.x == found[i].x; };
+    if (std::none_of(found.begin(), found.begin() + std::ptrdiff_t(i), same))
+      verified.push_back(verify("designed", cell, leg, problem.travel(found[i].x), exact));
   }
   out.designed = chosen(fastest_settled(std::move(verified)), out.sequential);
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -81,10 +81,8 @@ FoldOf<double> fold_of(const Kinematics& k, double r) {
 }
 
 Rates rates_at(const Kinematics& k, const MoveState& s) {
-  const State& r = s.axes[Axis::kR];
-  const State& th = s.axes[Axis::kTheta];
-  return motor_rates<double>(k, {r.position, r.velocity, r.acceleration, r.jerk},
-                             {th.position, th.velocity, th.acceleration, th.jerk}, fold_of(k, r.position));
+  const JointJets hand = polar_jets(s);
+  return motor_rates<double>(k, hand.first, hand.second, fold_of(k, hand.first[0]));
 }
 
 // An axis on a constant-jerk stretch: the cubic about the stretch's midpoint, at a point and over a
@@ -203,6 +201,7 @@ void scanned_stretch(const Motion& motion, const Kinematics& k, double a, double
 // first instant out of reach.
 template <class Motion>
 double checked_least_fold(const Motion& motion, const Kinematics& k) {
+  if (k.polar()) return 0.0;
   const auto r_at = [&](double t) { return motion.at(t).axes[Axis::kR].position; };
   const auto out_of_reach = [&](double t) {
     return InputError("motion: r leaves the " + std::string(to_string(k.kind())) + " arm's reach at t = " +
@@ -226,7 +225,7 @@ double checked_least_fold(const Motion& motion, const Kinematics& k) {
 template <class Motion>
 MotorExtremes extremes_of(const Motion& motion, const Kinematics& k) {
   MotorExtremes out;
-  out.min_fold = k.polar() ? 0.0 : checked_least_fold(motion, k);
+  out.min_fold = checked_least_fold(motion, k);
   Rates best{};
   for_each_stretch(
       motion, [&](double a, double b) { bounded_stretch(motion, k, a, b, best); },
@@ -243,6 +242,21 @@ MotorExtremes motor_extremes(const Path& path, const Kinematics& kinematics) {
 
 MotorExtremes motor_extremes(const Move& move, const Kinematics& kinematics) {
   return extremes_of(move, kinematics);
+}
+
+double least_fold(const Path& path, const Kinematics& kinematics) {
+  return checked_least_fold(path, kinematics);
+}
+
+double least_fold(const Move& move, const Kinematics& kinematics) {
+  return checked_least_fold(move, kinematics);
+}
+
+JointJets polar_jets(const MoveState& s) {
+  const State& r = s.axes[Axis::kR];
+  const State& th = s.axes[Axis::kTheta];
+  return {{r.position, r.velocity, r.acceleration, r.jerk},
+          {th.position, th.velocity, th.acceleration, th.jerk}};
 }
 
 }  // namespace takt

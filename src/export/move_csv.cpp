@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "takt/coordinated/motor_extremes.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
@@ -119,10 +120,7 @@ void for_each_move_row(const Path& path, double rate, std::string_view field, co
 }
 
 std::array<double, kMotorCsvColumns> motor_row(const Kinematics& kinematics, const MoveState& s) {
-  const State& r = s.axes[Axis::kR];
-  const State& th = s.axes[Axis::kTheta];
-  const JointJets q = kinematics.motor_jets({{r.position, r.velocity, r.acceleration, r.jerk},
-                                             {th.position, th.velocity, th.acceleration, th.jerk}});
+  const JointJets q = kinematics.motor_jets(polar_jets(s));
   std::array<double, kMotorCsvColumns> row{};
   for (std::size_t d = 0; d < 4; ++d) {
     row[2 * d] = q.first[d] == 0.0 ? 0.0 : q.first[d];  // −0 is written 0

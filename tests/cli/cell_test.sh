@@ -38,7 +38,8 @@ if "$TAKT" transfer "$cell" --from chamber --to foup --out "$work/t" "${quick[@]
     fail "simulate --cell: travel_time"
   # The same motion held against a frog-leg arm's motors (docs/cell-spec.md, "Kinematics"): the
   # motor columns map back through the linkage and are each other's derivatives; evaluate's least
-  # fold is where r is largest (r = c + 2L·cos β); a polar cell gives null motor keys.
+  # fold is where r is largest (r = c + 2L·cos β), each limit ratio its peaks over the file's motor
+  # limits (2 rad/s, 12 rad/s², 200 rad/s³); a polar cell gives null motor keys.
   frog="$EXAMPLES/cell_frogleg.toml"
   "$TAKT" sample "$work/t/transfer.toml" --cell "$frog" --rate 10000 --out "$work/motors.csv" ||
     fail "sample --cell"
@@ -46,7 +47,7 @@ if "$TAKT" transfer "$cell" --from chamber --to foup --out "$work/t" "${quick[@]
   python3 "$HERE/check_motor_columns.py" "$frog" "$work/motors.csv" >"$work/check" ||
     fail "motor columns: $(cat "$work/check")"
   "$TAKT" evaluate "$work/t/transfer.toml" --cell "$frog" >"$work/motors.json" || fail "evaluate --cell"
-  [ "$(json "$work/motors.json" "abs(d['min_fold'] - __import__('math').acos((700.0 - 100.0) / 640.0)) < 1e-12 and sorted(d['motors']) == ['1', '2'] and d['motor_limits_ok'] == all(m['limit_ratio'] <= 1 for m in d['motors'].values())")" = True ] ||
+  [ "$(json "$work/motors.json" "abs(d['min_fold'] - __import__('math').acos((700.0 - 100.0) / 640.0)) < 1e-12 and sorted(d['motors']) == ['1', '2'] and all(abs(m['limit_ratio'] - max(m['peak_velocity'] / 2.0, m['peak_acceleration'] / 12.0, m['peak_jerk'] / 200.0)) < 1e-12 for m in d['motors'].values()) and d['motor_limits_ok'] == all(m['limit_ratio'] <= 1 for m in d['motors'].values())")" = True ] ||
     fail "evaluate --cell: $(json "$work/motors.json" "(d['min_fold'], d['motors'], d['motor_limits_ok'])")"
   "$TAKT" evaluate "$work/t/transfer.toml" --cell "$cell" >"$work/polar.json" || fail "evaluate --cell on the polar cell"
   [ "$(json "$work/polar.json" "(d['motors'], d['motor_limits_ok'], d['min_fold'])")" = "(None, None, None)" ] ||

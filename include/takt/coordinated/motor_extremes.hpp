@@ -33,4 +33,12 @@ inline constexpr double kMotorPeakTolerance = 1e-6;
 [[nodiscard]] MotorExtremes motor_extremes(const Path& path, const Kinematics& kinematics);
 [[nodiscard]] MotorExtremes motor_extremes(const Move& move, const Kinematics& kinematics);
 
+/// The least fold over the motion alone (MotorExtremes::min_fold, without the peaks), with the same
+/// reach check and error; 0 on a polar kinematics.
+[[nodiscard]] double least_fold(const Path& path, const Kinematics& kinematics);
+[[nodiscard]] double least_fold(const Move& move, const Kinematics& kinematics);
+
+/// The hand's r and θ jets (position to jerk) of a motion's state: what Kinematics::motor_jets takes.
+[[nodiscard]] JointJets polar_jets(const MoveState& s);
+
 }  // namespace takt
