@@ -95,6 +95,8 @@ add_library(takt
   src/ilc/learning_control.cpp
   src/cell/cell.cpp
   src/cell/motor_check.cpp
+  src/cell/polar_equivalent.cpp
+  src/cell/path_lower_bound.cpp
   src/cell/transfer_leg.cpp
   src/cell/transfer_schedule.cpp
   src/cell/transfer_design.cpp

@@ -30,7 +30,6 @@ CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
 
 int run_cycle(const CycleOptions& options) {
   const Cell cell = load_cell(options.cell);
-  cell.require_polar("cycles", options.cell);
   const CycleResult cycle = [&] {
     try {
       return design_cycle(cell, options.route, options.search.optimizer,
@@ -44,7 +43,8 @@ int run_cycle(const CycleOptions& options) {
   const nlohmann::ordered_json summary = cycle_json(cycle, options.search.optimizer);
   const std::filesystem::path dir(options.out);
   create_output_folder(dir, "--out");
-  (void)write_move_csv(Path(cycle.trajectory), cell.arm.rate, dir / "cycle.csv");  // the large file first
+  // The large file first.
+  (void)write_move_csv(Path(cycle.trajectory), cell.arm.rate, dir / "cycle.csv", cell.linkage());
   write_file_atomically(dir / "cycle.json", summary.dump(2) + "\n", "--out");
   std::cerr << "cycle: robot " << summary["robot_cycle_time"] << " s a cycle (sequential "
             << (cycle.sequential_robot_cycle_time ? summary["sequential_robot_cycle_time"].dump() + " s"

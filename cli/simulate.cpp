@@ -4,6 +4,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "takt/cell/motor_check.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/io/csv_table.hpp"
@@ -49,14 +50,21 @@ Path motion_of(const std::string& spec) {
 
 int run_on_cell(const SimulateOptions& options) {
   const Cell cell = load_cell(options.cell);
-  cell.require_polar("simulations on a cell", options.cell);
   const Path path = motion_of(options.spec);
+  // The motion within the arm's reach (named at its first instant outside), and its motors' figures.
+  const std::optional<MotorCheck> motors = [&] {
+    try {
+      return check_motors(path, cell);
+    } catch (const InputError& e) {
+      throw InputError(options.spec + ": " + e.what());
+    }
+  }();
   double r_lo = path.start()[Axis::kR], r_hi = r_lo;
   for (const double r : path.segment_targets(Axis::kR)) {
     r_lo = std::min(r_lo, r);
     r_hi = std::max(r_hi, r);
   }
-  const ArmDynamics arm(cell.arm, cell.arm.rate, FrequencyModel::kPerStep, r_lo, r_hi);
+  const ArmDynamics arm(cell.arm, cell.arm.rate, FrequencyModel::kPerStep, r_lo, r_hi, cell.kinematics);
   const ArmRun run = simulate_arm(path, arm, path.duration(), !options.out.empty());
   if (!options.out.empty()) {
     std::string csv = "t,r,theta,z,r_actual,theta_actual,z_actual,radial,tangential,vertical,deflection\n";
@@ -68,7 +76,9 @@ int run_on_cell(const SimulateOptions& options) {
     create_output_folder(options.out, "--out");
     write_file_atomically(std::filesystem::path(options.out) / "timeseries.csv", csv, "--out");
   }
-  std::cout << arm_run_json(run, path).dump(2) << '\n';
+  nlohmann::ordered_json out = arm_run_json(run, path);
+  if (motors) add_motors_json(out, motors);  // a polar cell's figures stay as they were
+  std::cout << out.dump(2) << '\n';
   return 0;
 }
 

@@ -54,7 +54,6 @@ CLI::App* add_transfer(CLI::App& app, TransferOptions& options) {
 
 int run_transfer(const TransferOptions& options) {
   const Cell cell = load_cell(options.cell);
-  cell.require_polar("transfers", options.cell);
   const TransferLeg leg = plan_leg(cell, cell.station(options.from, "--from"),
                                    cell.station(options.to, "--to"), true, std::nullopt, "--to");
   std::cerr << "transfer: " << leg.from.name << " → " << leg.to.name << ", searching "
@@ -75,7 +74,7 @@ int run_transfer(const TransferOptions& options) {
                                                  " designed for " + options.cell);
   // The large file first: should it fail, nothing else has been written.
   create_output_folder(dir, "--out");
-  (void)write_move_csv(path, cell.arm.rate, dir / "trajectory.csv");
+  (void)write_move_csv(path, cell.arm.rate, dir / "trajectory.csv", cell.linkage());
   write_file_atomically(dir / "transfer.toml", path_file, "--out");
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
   const bool reference = design.sequential.settled_time().has_value();

@@ -27,18 +27,10 @@ namespace {
 
 constexpr std::string_view kCellDictSource = "cell";
 
-Cell any_cell_of(const py::object& spec) {
+Cell cell_of(const py::object& spec) {
   if (py::isinstance<py::dict>(spec))
     return read_cell_spec(to_toml(py::reinterpret_borrow<py::dict>(spec), ""), kCellDictSource);
   return load_cell(spec.cast<std::string>());
-}
-
-// A cell whose transfers takt designs: a polar one, for now.
-Cell cell_of(const py::object& spec) {
-  Cell cell = any_cell_of(spec);
-  cell.require_polar("transfers and cycles", py::isinstance<py::dict>(spec) ? std::string(kCellDictSource)
-                                                                            : spec.cast<std::string>());
-  return cell;
 }
 
 OptimizerOptions search_of(unsigned seed, int threads, std::optional<int> population,
@@ -146,7 +138,7 @@ void bind_cells(py::module_& m) {
            "takt.transfer gives): an (N, 7) array of t, motor1, motor2, motor1_velocity, motor2_velocity, "
            "motor1_acceleration, motor2_acceleration");
   m.def(
-      "kinematics", [](const py::object& cell) { return any_cell_of(cell).kinematics; }, py::arg("cell"),
+      "kinematics", [](const py::object& cell) { return cell_of(cell).kinematics; }, py::arg("cell"),
       "The arm linkage of a cell (a cell file's path or a dict of its tables)");
   m.def("transfer", &transfer_of, py::arg("cell"), py::arg("from_"), py::arg("to"), py::arg("seed") = 1,
         py::arg("threads") = 0, py::arg("population") = py::none(), py::arg("generations") = py::none(),

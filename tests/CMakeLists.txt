@@ -63,6 +63,7 @@ add_executable(takt_tests
   design/move_design_test.cpp
   cell/transfer_test.cpp
   cell/cycle_test.cpp
+  cell/motor_limited_transfer_test.cpp
   calibration/calibration_test.cpp
   study/calibration_step_test.cpp
   design/front_polish_test.cpp

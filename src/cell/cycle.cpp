@@ -51,6 +51,7 @@ CycleLeg lift_in_place(const Cell& cell, const Station& s, double theta) {
     run.stroke_time = run.transfer_time = Path(run.path).duration();
   }
   run.keep_out.min_radius = s.radius;
+  run.motors = check_motors(Path(run.path), cell);
   out.designed = out.sequential = run;
   return out;
 }
@@ -61,7 +62,7 @@ CycleLeg design_leg(const Cell& cell, const Station& from, const Station& to, bo
   const TransferLeg leg = plan_leg(cell, from, to, loaded, theta, kRouteField);
   const TransferDesign d = design_transfer(cell, leg, o);
   evaluations += d.evaluations;
-  return {leg, d.designed, d.sequential, 0.0};
+  return {leg, d.designed, d.sequential, 0.0, d.scaled_polar, d.path_lower_bound};
 }
 
 // The legs in the pull schedule's order: L_{k−1}, E_{k−1}, …, L_0, E_0, with L_i = S_i → S_{i+1} and

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "takt/cell/polar_equivalent.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/design/front_polish.hpp"
 #include "takt/design/move_design.hpp"
@@ -83,6 +84,43 @@ TransferShape sequential_shape(const Cell& cell, const TransferLeg& leg, const O
   return s;
 }
 
+// The least scale at which a travel keeps the cell's motors (0 on a polar cell: its axes' limits
+// rule).
+double motor_scale(const Cell& cell, const PathSpec& travel) {
+  return motor_time_scale(Path(travel), cell);
+}
+
+// One segment of the sequential travel alone, from where the segments before it leave the arm.
+PathSpec segment_alone(const Cell& cell, const TransferLeg& leg, const TransferShape& s, TravelSegment seg) {
+  const std::array<double, kTravelSegments> targets = {s.retract_radius, leg.theta_target, leg.z_clear,
+                                                       leg.to.radius};
+  PathSpec out;
+  out.start = leg.start;
+  out.wafer = cell.wafer;
+  for (const TravelSegment before : kAllTravelSegments) {
+    if (before == seg) break;
+    out.start[axis_of(before)] = targets[std::size_t(before)];
+  }
+  const std::size_t i = std::size_t(seg);
+  const double distance = std::abs(targets[i] - out.start[axis_of(seg)]);
+  if (distance > 0.0)
+    out.axes[axis_of(seg)].push_back({targets[i], 0.0,
+                                      limit_driven_profile(ProfileKind::kTimeOptimal, distance, s.limits[i]),
+                                      s.limits[i]});
+  return out;
+}
+
+// The sequential shape with each segment as much slower as its motors need: the segments never
+// overlap, so each keeps its own pace (a polar cell's shape is unchanged).
+TransferShape motor_paced(const Cell& cell, const TransferLeg& leg, TransferShape s) {
+  if (cell.kinematics.polar()) return s;
+  for (const TravelSegment seg : kAllTravelSegments) {
+    const double k = std::max(1.0, motor_scale(cell, segment_alone(cell, leg, s, seg)));
+    s.limits[std::size_t(seg)] = time_scaled_limits(s.limits[std::size_t(seg)], k);
+  }
+  return s;
+}
+
 // The settling after `end` of a travel on an arm: noise-free, or none within the window.
 ArmRun settle(const PathSpec& travel, const ArmDynamics& arm, bool keep) {
   return simulate_arm(Path(travel), arm, travel_end(travel), keep);
@@ -122,31 +160,8 @@ TransferRun verify(std::string_view which, const Cell& cell, const TransferLeg& 
   out.peak_wafer_acceleration = e.peak_acceleration;
   if (leg.loaded && std::isfinite(e.min_margin)) out.min_slip_margin = e.min_margin;
   out.keep_out = check_keep_out(whole, leg, cell);
+  out.motors = check_motors(whole, cell);
   return out;
-}
-
-// The populations' bests judged on the exact model, which moves a vibration-cancelling notch a little
-// from where the search's coarser model has it: the fastest that settles (the first of equals), else
-// the first.
-TransferRun fastest_settled(std::vector<TransferRun> runs) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < runs.size(); ++i) {
-    const TransferRun& b = runs[best];
-    if (!runs[i].not_settled && (b.not_settled || runs[i].transfer_time < b.transfer_time)) best = i;
-  }
-  return std::move(runs[best]);
-}
-
-// What a design hands back: the verified design, or the sequential transfer when that is faster (the
-// search's model is not the verified one) or when the design does not settle; never an unsettled run.
-TransferRun chosen(TransferRun designed, const TransferRun& sequential) {
-  if (designed.not_settled && sequential.not_settled)
-    throw InputError("robot.settling.window: " + *designed.not_settled +
-                     ", nor after the sequential one (residual " +
-                     format_number(sequential.arm.residual_magnitude) + " mm; a longer window lets it)");
-  if (designed.not_settled || (!sequential.not_settled && sequential.transfer_time < designed.transfer_time))
-    return sequential;
-  return designed;
 }
 
 // The search simulates this long after the travel, until the servo has caught up with its command
@@ -170,12 +185,17 @@ double search_rate(const Cell& cell) {
 }
 
 // The variables of a transfer and what they make (docs/method.md §14). Every candidate runs k times
-// slower with the least k that keeps the drive limits and, loaded, the wafer; its objective is the
-// time to placement on the search's settling model.
+// slower with the least k that keeps the drive limits, the motors' on a frog-leg or SCARA arm, and,
+// loaded, the wafer; its objective is the time to placement on the search's settling model. The
+// segments' limits are shares of `polar`'s: the cell's own, or what its motors give (polar_equivalent()).
+// The search's model lets the servos follow r and θ even on a frog-leg or SCARA arm: the motors'
+// servos move the hand differently only by the square of their small lag, at a third of the model's
+// cost; the verification runs them on the motors.
 class TransferProblem {
  public:
-  TransferProblem(const Cell& cell, const TransferLeg& leg)
+  TransferProblem(const Cell& cell, const Cell& polar, const TransferLeg& leg)
       : cell_(cell),
+        polar_(polar),
         leg_(leg),
         fast_(cell.arm, search_rate(cell), FrequencyModel::kTabulated, cell.home_radius,
               std::max(leg.from.radius, leg.to.radius)),
@@ -194,22 +214,26 @@ class TransferProblem {
     s.retract_radius = cell_.home_radius + x[0] * (deepest - cell_.home_radius);
     for (const TravelSegment seg : kAllTravelSegments) {
       const std::size_t i = std::size_t(seg);
-      s.limits[i] = shares_of(cell_.limits[axis_of(seg)], &x[1 + kLimitShares * i]);
+      s.limits[i] = shares_of(polar_.limits[axis_of(seg)], &x[1 + kLimitShares * i]);
     }
     s.turn_delay = x[kDimension - 2];
     s.height_delay = x[kDimension - 1];
     return s;
   }
 
-  // The candidate's travel, run at its scale.
-  [[nodiscard]] PathSpec travel(const std::vector<double>& x) const {
+  // The candidate's shape at its scale.
+  [[nodiscard]] TransferShape scaled(const std::vector<double>& x) const {
     const TransferShape s = shape(x);
     double floor = 0.0;
     for (const TravelSegment seg : kAllTravelSegments)
-      floor = std::max(floor, drive_scale(s.limits[std::size_t(seg)], cell_.limits[axis_of(seg)]));
-    double k = floor;
-    if (leg_.loaded) k = slip_scale(Path(overlapped_travel(leg_, cell_.wafer, s)), floor);
-    return overlapped_travel(leg_, cell_.wafer, slowed(s, k));
+      floor = std::max(floor, drive_scale(s.limits[std::size_t(seg)], polar_.limits[axis_of(seg)]));
+    const PathSpec unscaled = overlapped_travel(leg_, cell_.wafer, s);
+    const double k = leg_.loaded ? slip_scale(Path(unscaled), floor) : floor;
+    return slowed(s, std::max(k, motor_scale(cell_, unscaled)));
+  }
+
+  [[nodiscard]] PathSpec travel(const std::vector<double>& x) const {
+    return overlapped_travel(leg_, cell_.wafer, scaled(x));
   }
 
   [[nodiscard]] double objective(const std::vector<double>& x) const {
@@ -232,7 +256,7 @@ class TransferProblem {
     for (const TravelSegment seg : kAllTravelSegments) {
       const std::size_t i = std::size_t(seg);
       const MotionLimits& l = s.limits[i];
-      const MotionLimits& d = cell_.limits[axis_of(seg)];
+      const MotionLimits& d = polar_.limits[axis_of(seg)];
       const double shares[kLimitShares] = {l.velocity / d.velocity, l.acceleration / d.acceleration,
                                            l.deceleration / d.deceleration, l.jerk / d.jerk,
                                            l.decel_jerk / d.decel_jerk};
@@ -244,6 +268,7 @@ class TransferProblem {
 
  private:
   const Cell& cell_;
+  const Cell& polar_;
   const TransferLeg& leg_;
   ArmDynamics fast_;
   double stroke_;
@@ -256,14 +281,14 @@ class TransferProblem {
 constexpr int kNotchPeriods = 4;
 constexpr std::array<double, 2> kNotchSeedDelays = {0.0, 1.0};
 
-std::vector<std::vector<double>> notch_seeds(const Cell& cell, const TransferLeg& leg,
+std::vector<std::vector<double>> notch_seeds(const Cell& polar, const TransferLeg& leg,
                                              const TransferProblem& problem,
                                              const TransferShape& sequential) {
   const std::size_t extend = 1 + kLimitShares * std::size_t(TravelSegment::kExtend);
   const std::size_t deceleration = extend + 2, decel_jerk = extend + 4;
-  const MotionLimits& drive = cell.limits[Axis::kR];
+  const MotionLimits& drive = polar.limits[Axis::kR];
   std::vector<std::vector<double>> seeds;
-  for (const ArmModeSpec& m : cell.arm.modes) {
+  for (const ArmModeSpec& m : polar.arm.modes) {
     if (m.driven_by != Direction::kRadial) continue;
     const double period = 1.0 / m.frequency.at(leg.to.radius);
     for (int n = 1; n <= kNotchPeriods; ++n) {
@@ -280,13 +305,106 @@ std::vector<std::vector<double>> notch_seeds(const Cell& cell, const TransferLeg
 
 ArmDynamics exact_arm(const Cell& cell, const TransferLeg& leg) {
   return ArmDynamics(cell.arm, cell.arm.rate, FrequencyModel::kPerStep, cell.home_radius,
-                     std::max(leg.from.radius, leg.to.radius));
+                     std::max(leg.from.radius, leg.to.radius), cell.kinematics);
 }
 
-TransferRun sequential_run(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& o,
-                           const ArmDynamics& exact, long long& evaluations, TransferShape& shape) {
-  shape = sequential_shape(cell, leg, o, evaluations);
-  return verify("sequential", cell, leg, sequential_travel(leg, cell.wafer, shape), exact);
+// A verified transfer with the shape it was made of (at its scale) and how that shape is run.
+struct Candidate {
+  TransferShape shape;
+  bool overlapped = true;  // false: the segments one after another
+  TransferRun run;
+};
+
+PathSpec travel_of(const Cell& cell, const TransferLeg& leg, const Candidate& c) {
+  return c.overlapped ? overlapped_travel(leg, cell.wafer, c.shape)
+                      : sequential_travel(leg, cell.wafer, c.shape);
+}
+
+// The sequential transfer on the cell, its segments at `polar`'s limits, each as much slower as the
+// cell's motors need.
+Candidate sequential_candidate(const Cell& cell, const Cell& polar, const TransferLeg& leg,
+                               const OptimizerOptions& o, const ArmDynamics& exact, long long& evaluations) {
+  Candidate out;
+  out.shape = motor_paced(cell, leg, sequential_shape(polar, leg, o, evaluations));
+  out.overlapped = false;
+  out.run = verify("sequential", cell, leg, travel_of(cell, leg, out), exact);
+  return out;
+}
+
+// The populations' bests judged on the exact model, which moves a vibration-cancelling notch a little
+// from where the search's coarser model has it: the fastest that settles (the first of equals), else
+// the first. The sequential transfer instead when that is faster (the search's model is not the
+// verified one) or when no best settles; never an unsettled run.
+Candidate chosen(std::vector<Candidate> bests, const Candidate& sequential) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < bests.size(); ++i) {
+    const TransferRun& b = bests[best].run;
+    if (!bests[i].run.not_settled && (b.not_settled || bests[i].run.transfer_time < b.transfer_time))
+      best = i;
+  }
+  const TransferRun& designed = bests[best].run;
+  const TransferRun& reference = sequential.run;
+  if (designed.not_settled && reference.not_settled)
+    throw InputError("robot.settling.window: " + *designed.not_settled +
+                     ", nor after the sequential one (residual " +
+                     format_number(reference.arm.residual_magnitude) + " mm; a longer window lets it)");
+  if (designed.not_settled || (!reference.not_settled && reference.transfer_time < designed.transfer_time))
+    return sequential;
+  return std::move(bests[best]);
+}
+
+// The search over the leg's transfers on `cell`, its limits `polar`'s (docs/method.md §14): each
+// population's best polished, verified on the exact model, the fastest chosen.
+Candidate designed_candidate(const Cell& cell, const Cell& polar, const TransferLeg& leg,
+                             const OptimizerOptions& optimizer, const ArmDynamics& exact,
+                             const Candidate& sequential, const std::optional<TransferShape>& known,
+                             long long& evaluations) {
+  const TransferProblem problem(cell, polar, leg);
+  // Each population's best, polished: SaDE ends near a valley's floor, not on it, and which valleys
+  // its populations end in moves with the seed (docs/design-spec.md, "Convergence"). A polish spends
+  // no more than its population did: a small search stays small.
+  const auto polish = unsigned(
+      std::min<long long>(kPolishEvaluations, (long long)optimizer.population * optimizer.generations));
+  std::vector<std::vector<double>> seeds;
+  for (const double delay : kSeedDelays) seeds.push_back(problem.variables_of(sequential.shape, delay));
+  for (std::vector<double>& x : notch_seeds(polar, leg, problem, sequential.shape))
+    seeds.push_back(std::move(x));
+  if (known) {
+    seeds.push_back(problem.variables_of(*known, known->turn_delay));
+    seeds.back()[kDimension - 1] = known->height_delay;  // and the height its own delay
+  }
+  const std::vector<SearchResult> found = population_bests(problem.search(), optimizer, seeds, polish);
+  std::vector<Candidate> verified;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    evaluations += found[i].evaluations;
+    // Populations that ended on the same point are verified once.
+    const auto same = [&](const SearchResult& f) { return f.x == found[i].x; };
+    if (std::none_of(found.begin(), found.begin() + std::ptrdiff_t(i), same)) {
+      Candidate c{problem.scaled(found[i].x), true, {}};
+      c.run = verify("designed", cell, leg, travel_of(cell, leg, c), exact);
+      verified.push_back(std::move(c));
+    }
+  }
+  return chosen(std::move(verified), sequential);
+}
+
+// What a polar planner gives on the cell's arm: the design for its polar equivalent, run uniformly
+// slower until every motor limit holds, verified on the arm (docs/cell-spec.md, "Kinematics").
+struct ScaledPolar {
+  Candidate candidate;
+  double factor = 1.0;
+};
+
+ScaledPolar scaled_polar(const Cell& cell, const Cell& polar, const TransferLeg& leg,
+                         const OptimizerOptions& o, const ArmDynamics& exact, long long& evaluations) {
+  const ArmDynamics polar_arm = exact_arm(polar, leg);
+  const Candidate sequential = sequential_candidate(polar, polar, leg, o, polar_arm, evaluations);
+  ScaledPolar out{designed_candidate(polar, polar, leg, o, polar_arm, sequential, std::nullopt, evaluations),
+                  1.0};
+  out.factor = std::max(1.0, motor_scale(cell, travel_of(polar, leg, out.candidate)));
+  out.candidate.shape = slowed(out.candidate.shape, out.factor);
+  out.candidate.run = verify("scaled polar", cell, leg, travel_of(cell, leg, out.candidate), exact);
+  return out;
 }
 
 }  // namespace
@@ -302,40 +420,37 @@ ArmRun with_arm_timeseries(const Cell& cell, const TransferLeg& leg, const Trans
 }
 
 TransferRun sequential_transfer(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& optimizer) {
-  cell.require_polar("transfers");
   long long evaluations = 0;
-  TransferShape shape;
-  return sequential_run(cell, leg, optimizer, exact_arm(cell, leg), evaluations, shape);
+  return sequential_candidate(cell, polar_equivalent(cell), leg, optimizer, exact_arm(cell, leg), evaluations)
+      .run;
 }
 
 TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& optimizer) {
   const auto started = std::chrono::steady_clock::now();
   optimizer.validate();
-  cell.require_polar("transfers");
   TransferDesign out;
   out.leg = leg;
+  const Cell polar = polar_equivalent(cell);
   const ArmDynamics exact = exact_arm(cell, leg);
-  TransferShape sequential;
-  out.sequential = sequential_run(cell, leg, optimizer, exact, out.evaluations, sequential);
-  const TransferProblem problem(cell, leg);
-  // Each population's best, polished: SaDE ends near a valley's floor, not on it, and which valleys
-  // its populations end in moves with the seed (docs/design-spec.md, "Convergence"). A polish spends
-  // no more than its population did: a small search stays small.
-  const auto polish = unsigned(
-      std::min<long long>(kPolishEvaluations, (long long)optimizer.population * optimizer.generations));
-  std::vector<std::vector<double>> seeds;
-  for (const double delay : kSeedDelays) seeds.push_back(problem.variables_of(sequential, delay));
-  for (std::vector<double>& x : notch_seeds(cell, leg, problem, sequential)) seeds.push_back(std::move(x));
-  const std::vector<SearchResult> found = population_bests(problem.search(), optimizer, seeds, polish);
-  std::vector<TransferRun> verified;
-  for (std::size_t i = 0; i < found.size(); ++i) {
-    out.evaluations += found[i].evaluations;
-    // Populations that ended on the same point are verified once.
-    const auto same = [&](const SearchResult& f) { return f.x == found[i].x; };
-    if (std::none_of(found.begin(), found.begin() + std::ptrdiff_t(i), same))
-      verified.push_back(verify("designed", cell, leg, problem.travel(found[i].x), exact));
+  const Candidate sequential = sequential_candidate(cell, polar, leg, optimizer, exact, out.evaluations);
+  out.sequential = sequential.run;
+  // On a linkage, the scaled polar transfer first: it runs on the arm as it is, so the search starts
+  // from it too, and where the search finds nothing faster it is the design.
+  std::optional<ScaledPolar> reference;
+  if (!cell.kinematics.polar()) {
+    reference = scaled_polar(cell, polar, leg, optimizer, exact, out.evaluations);
+    const TransferRun& run = reference->candidate.run;
+    out.scaled_polar = ScaledPolarReference{run, reference->factor, run.not_settled};
   }
-  out.designed = chosen(fastest_settled(std::move(verified)), out.sequential);
+  Candidate designed =
+      designed_candidate(cell, polar, leg, optimizer, exact, sequential,
+                         reference ? std::optional(reference->candidate.shape) : std::nullopt, out.evaluations);
+  if (reference && !reference->candidate.run.not_settled &&
+      reference->candidate.run.transfer_time < designed.run.transfer_time)
+    designed = reference->candidate;
+  out.designed = std::move(designed.run);
+  if (!cell.kinematics.polar())
+    out.path_lower_bound = path_lower_bound(Path(travel_of(out.designed, leg)), cell, leg.loaded);
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
 }

@@ -68,11 +68,65 @@ RatesOf<T> motor_rates(const Kinematics& k, const linkage::JetOf<T>& r, const li
   return out;
 }
 
-void note(Rates& best, const Rates& value) {
-  for (std::size_t m = 0; m < 2; ++m) {
-    for (std::size_t d = 0; d < kRates; ++d) best[m][d] = std::max(best[m][d], std::abs(value[m][d]));
-  }
+double most_of(const Interval& x) {
+  return std::max(std::abs(x.lower()), std::abs(x.upper()));
 }
+
+// What a search is after: every peak (each to kMotorPeakTolerance), or only the time scale they set
+// (only the rate that sets it need be resolved).
+class PeakGoal {
+ public:
+  void note(std::size_t m, std::size_t d, double value) {
+    best_[m][d] = std::max(best_[m][d], std::abs(value));
+  }
+  void note(const Rates& value) {
+    for (std::size_t m = 0; m < 2; ++m) {
+      for (std::size_t d = 0; d < kRates; ++d) note(m, d, value[m][d]);
+    }
+  }
+  [[nodiscard]] bool may_exceed(const RatesOf<Interval>& bounds) const {
+    for (std::size_t m = 0; m < 2; ++m) {
+      for (std::size_t d = 0; d < kRates; ++d) {
+        if (!(most_of(bounds[m][d]) <= best_[m][d] * (1.0 + kMotorPeakTolerance) + kZeroPeak)) return true;
+      }
+    }
+    return false;
+  }
+  [[nodiscard]] const Rates& best() const { return best_; }
+
+ private:
+  Rates best_{};
+};
+
+class ScaleGoal {
+ public:
+  explicit ScaleGoal(const MotorRateLimits& limits) : limits_(limits) {}
+  void note(std::size_t m, std::size_t d, double value) { scale_ = std::max(scale_, scale_of(m, d, value)); }
+  void note(const Rates& value) {
+    for (std::size_t m = 0; m < 2; ++m) {
+      for (std::size_t d = 0; d < kRates; ++d) note(m, d, value[m][d]);
+    }
+  }
+  [[nodiscard]] bool may_exceed(const RatesOf<Interval>& bounds) const {
+    for (std::size_t m = 0; m < 2; ++m) {
+      for (std::size_t d = 0; d < kRates; ++d) {
+        if (!(scale_of(m, d, most_of(bounds[m][d])) <= scale_ * (1.0 + kMotorPeakTolerance) + kZeroPeak))
+          return true;
+      }
+    }
+    return false;
+  }
+  [[nodiscard]] double scale() const { return scale_; }
+
+ private:
+  // The slow-down a rate of order d + 1 asks for: its share of the limit to the power 1/(d + 1).
+  [[nodiscard]] double scale_of(std::size_t m, std::size_t d, double value) const {
+    const double share = std::abs(value) / limits_[m][d];
+    return d == 0 ? share : d == 1 ? std::sqrt(share) : std::cbrt(share);
+  }
+  MotorRateLimits limits_;
+  double scale_ = 0.0;
+};
 
 FoldOf<double> fold_of(const Kinematics& k, double r) {
   if (k.polar()) return {0.0, 0.0, 1.0};
@@ -116,20 +170,10 @@ FoldOf<Interval> fold_over(const Kinematics& k, const Interval& r) {
           Interval(most_folded.cos_beta, straightest.cos_beta)};
 }
 
-bool may_exceed(const RatesOf<Interval>& bounds, const Rates& best) {
-  for (std::size_t m = 0; m < 2; ++m) {
-    for (std::size_t d = 0; d < kRates; ++d) {
-      const double most = std::max(std::abs(bounds[m][d].lower()), std::abs(bounds[m][d].upper()));
-      if (!(most <= best[m][d] * (1.0 + kMotorPeakTolerance) + kZeroPeak)) return true;
-    }
-  }
-  return false;
-}
-
 // A stretch [a, b] where r and θ are cubics: pieces whose enclosure may exceed a peak found are
 // split, their midpoints evaluated, until none may.
-template <class Motion>
-void bounded_stretch(const Motion& motion, const Kinematics& k, double a, double b, Rates& best) {
+template <class Motion, class Goal>
+void bounded_stretch(const Motion& motion, const Kinematics& k, double a, double b, Goal& goal) {
   const double half = 0.5 * (b - a);
   const MoveState s = motion.at(a + half);
   const CubicAxis r(s.axes[Axis::kR]);
@@ -137,7 +181,7 @@ void bounded_stretch(const Motion& motion, const Kinematics& k, double a, double
   const auto point = [&](double x) {
     const linkage::JetOf<double> rx = r.at(x);
     const Rates value = motor_rates<double>(k, rx, th.at(x), fold_of(k, rx[0]));
-    note(best, value);
+    goal.note(value);
     return value;
   };
   // The piece's enclosure: natural, and for the velocity and acceleration also the mean-value form
@@ -163,21 +207,21 @@ void bounded_stretch(const Motion& motion, const Kinematics& k, double a, double
     const auto [x0, x1] = pieces.back();
     pieces.pop_back();
     const double c = 0.5 * (x0 + x1);
-    if (!may_exceed(enclosure(x0, x1, point(c)), best) || x1 - x0 < finest) continue;
+    if (!goal.may_exceed(enclosure(x0, x1, point(c))) || x1 - x0 < finest) continue;
     pieces.emplace_back(x0, c);
     pieces.emplace_back(c, x1);
   }
 }
 
 // A stretch where a Bezier axis moves: scanned, each rate's sampled local peak refined by Brent.
-template <class Motion>
-void scanned_stretch(const Motion& motion, const Kinematics& k, double a, double b, Rates& best) {
+template <class Motion, class Goal>
+void scanned_stretch(const Motion& motion, const Kinematics& k, double a, double b, Goal& goal) {
   std::array<double, kScanPoints + 1> t{};
   std::array<Rates, kScanPoints + 1> v{};
   for (std::size_t i = 0; i <= kScanPoints; ++i) {
     t[i] = i == kScanPoints ? b : a + (b - a) * double(i) / kScanPoints;
     v[i] = rates_at(k, motion.at(t[i]));
-    note(best, v[i]);
+    goal.note(v[i]);
   }
   for (std::size_t m = 0; m < 2; ++m) {
     for (std::size_t d = 0; d < kRates; ++d) {
@@ -190,7 +234,7 @@ void scanned_stretch(const Motion& motion, const Kinematics& k, double a, double
         const auto found = boost::math::tools::brent_find_minima(lowered, t[i == 0 ? 0 : i - 1],
                                                                  t[std::min(i + 1, std::size_t(kScanPoints))],
                                                                  kBrentBits, iterations);
-        best[m][d] = std::max(best[m][d], -found.second);
+        goal.note(m, d, found.second);
       }
     }
   }
@@ -222,16 +266,30 @@ double checked_least_fold(const Motion& motion, const Kinematics& k) {
   return k.fold_of_radius(largest);
 }
 
+template <class Motion, class Goal>
+void search(const Motion& motion, const Kinematics& k, Goal& goal) {
+  for_each_stretch(
+      motion, [&](double a, double b) { bounded_stretch(motion, k, a, b, goal); },
+      [&](double a, double b) { scanned_stretch(motion, k, a, b, goal); });
+}
+
 template <class Motion>
 MotorExtremes extremes_of(const Motion& motion, const Kinematics& k) {
   MotorExtremes out;
   out.min_fold = checked_least_fold(motion, k);
-  Rates best{};
-  for_each_stretch(
-      motion, [&](double a, double b) { bounded_stretch(motion, k, a, b, best); },
-      [&](double a, double b) { scanned_stretch(motion, k, a, b, best); });
+  PeakGoal goal;
+  search(motion, k, goal);
+  const Rates& best = goal.best();
   for (std::size_t m = 0; m < 2; ++m) out.motors[m] = {best[m][0], best[m][1], best[m][2]};
   return out;
+}
+
+template <class Motion>
+double time_scale_of(const Motion& motion, const Kinematics& k, const MotorRateLimits& limits) {
+  (void)checked_least_fold(motion, k);
+  ScaleGoal goal(limits);
+  search(motion, k, goal);
+  return goal.scale();
 }
 
 }  // namespace
@@ -242,6 +300,14 @@ MotorExtremes motor_extremes(const Path& path, const Kinematics& kinematics) {
 
 MotorExtremes motor_extremes(const Move& move, const Kinematics& kinematics) {
   return extremes_of(move, kinematics);
+}
+
+double motor_time_scale(const Path& path, const Kinematics& kinematics, const MotorRateLimits& limits) {
+  return time_scale_of(path, kinematics, limits);
+}
+
+double motor_time_scale(const Move& move, const Kinematics& kinematics, const MotorRateLimits& limits) {
+  return time_scale_of(move, kinematics, limits);
 }
 
 double least_fold(const Path& path, const Kinematics& kinematics) {

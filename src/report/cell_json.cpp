@@ -30,6 +30,29 @@ void add_run(nlohmann::ordered_json& out, long long evaluations, double wall_tim
   out["takt_version"] = version();
 }
 
+// A frog-leg or SCARA arm's figures of a run: its worst motor-limit ratio and least fold.
+void add_motor_figures(nlohmann::ordered_json& out, const TransferRun& run) {
+  if (!run.motors) return;  // a polar cell's figures stay as they were
+  out["motor_limit_ratio"] = run.motors->worst_ratio();
+  out["min_fold"] = run.motors->extremes.min_fold;
+}
+
+// The references beside a design on a frog-leg or SCARA arm (docs/cell-spec.md).
+void add_references(nlohmann::ordered_json& out, const std::optional<ScaledPolarReference>& reference,
+                    const std::optional<PathLowerBound>& bound, double transfer_time) {
+  if (bound) {
+    out["path_lower_bound"] = bound->time;
+    out["path_bound_intervals"] = bound->intervals;
+  }
+  if (!reference) return;
+  const std::optional<double> time = reference->settled_time();
+  out["scaled_polar_time"] = optional_json(time);
+  out["scaled_polar_factor"] = reference->factor;
+  out["arm_saving_percent"] =
+      time ? nlohmann::ordered_json((1.0 - transfer_time / *time) * kPercent) : nlohmann::ordered_json();
+  if (reference->unavailable) out["scaled_polar_unavailable"] = *reference->unavailable;
+}
+
 }  // namespace
 
 void add_motors_json(nlohmann::ordered_json& out, const std::optional<MotorCheck>& check) {
@@ -64,6 +87,7 @@ nlohmann::ordered_json transfer_run_json(const TransferRun& run) {
   if (!run.keep_out.ok) out["keep_out_violation"] = run.keep_out.violation;
   out["retract_radius"] = least_radius(run.path);
   out["residual_peak"] = run.arm.residual_magnitude;
+  add_motor_figures(out, run);
   if (run.not_settled) out["not_settled"] = *run.not_settled;
   return out;
 }
@@ -108,6 +132,8 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
     l["min_slip_margin"] =
         leg.designed.min_slip_margin ? nlohmann::ordered_json(*leg.designed.min_slip_margin) : nullptr;
     l["keep_out_ok"] = leg.designed.keep_out.ok;
+    add_motor_figures(l, leg.designed);
+    add_references(l, leg.scaled_polar, leg.path_lower_bound, leg.designed.transfer_time);
     out["legs"].push_back(l);
   }
   out["robot_cycle_time"] = c.robot_cycle_time;
@@ -146,7 +172,9 @@ nlohmann::ordered_json transfer_summary_json(const TransferDesign& d, const Opti
   out["theta_target"] = d.leg.theta_target;
   out["stations_passed"] = nlohmann::ordered_json::array();
   for (const Station& s : d.leg.passed) out["stations_passed"].push_back(s.name);
+  add_references(out, d.scaled_polar, d.path_lower_bound, d.designed.transfer_time);
   out["sequential"] = transfer_run_json(d.sequential);
+  if (d.scaled_polar && d.scaled_polar->run) out["scaled_polar"] = transfer_run_json(*d.scaled_polar->run);
   add_run(out, d.evaluations, d.wall_time, o);
   return out;
 }

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "takt/coordinated/motor_extremes.hpp"
 #include "takt/math/bisection.hpp"
 #include "takt/physics/slip.hpp"
 #include "takt/physics/wafer_acceleration.hpp"
@@ -28,8 +29,9 @@ std::size_t index_of(Direction d) {
 
 }  // namespace
 
-ArmDynamics::ArmDynamics(const ArmModel& arm, double rate, FrequencyModel model, double r_lo, double r_hi)
-    : arm_(arm), rate_(rate), r_lo_(r_lo) {
+ArmDynamics::ArmDynamics(const ArmModel& arm, double rate, FrequencyModel model, double r_lo, double r_hi,
+                         const Kinematics& kinematics)
+    : arm_(arm), kinematics_(kinematics), rate_(rate), r_lo_(r_lo) {
   arm_.validate();
   const double dt = 1.0 / rate;
   const double tau = arm_.servo.motor_time_constant;
@@ -122,6 +124,57 @@ class AxisServo {
   double v_ = 0.0;
 };
 
+// The servos of an arm: one per axis, or on a frog-leg or SCARA arm one per motor and z's, the
+// motors' steps mapped to the hand's r and θ through the linkage.
+class ArmServos {
+ public:
+  ArmServos(const ArmDynamics& arm, const PolarPoint& start)
+      : arm_(&arm),
+        axes_{{AxisServo(arm, start[Axis::kR]), AxisServo(arm, start[Axis::kTheta]),
+               AxisServo(arm, start[Axis::kZ])}} {
+    if (arm.kinematics().polar()) return;
+    const std::array<double, 2> q = arm.kinematics().inverse({start[Axis::kR], start[Axis::kTheta]});
+    axes_[Axis::kR] = AxisServo(arm, q[0]);
+    axes_[Axis::kTheta] = AxisServo(arm, q[1]);
+  }
+
+  // The actual motion over the tick from `now` towards `next` (the commands at the tick's ends).
+  PerAxis<AxisStep> step(const MoveState& now, const MoveState& next) {
+    PerAxis<AxisStep> s;
+    s[Axis::kZ] = axes_[Axis::kZ].step(now.axes[Axis::kZ], next.axes[Axis::kZ]);
+    if (arm_->kinematics().polar()) {
+      for (const Axis a : {Axis::kR, Axis::kTheta}) s[a] = axes_[a].step(now.axes[a], next.axes[a]);
+      return s;
+    }
+    // A run steps from each tick's command to the next: the last step's `next` is this one's `now`.
+    const JointJets q_now = primed_ ? q_next_ : arm_->kinematics().motor_jets(polar_jets(now));
+    const JointJets q_next = arm_->kinematics().motor_jets(polar_jets(next));
+    q_next_ = q_next;
+    primed_ = true;
+    const AxisStep m1 = axes_[Axis::kR].step(state_of(q_now.first), state_of(q_next.first));
+    const AxisStep m2 = axes_[Axis::kTheta].step(state_of(q_now.second), state_of(q_next.second));
+    const JointJets start =
+        arm_->kinematics().hand_jets({{m1.x0, m1.v0, m1.a0, 0.0}, {m2.x0, m2.v0, m2.a0, 0.0}});
+    const JointJets end =
+        arm_->kinematics().hand_jets({{m1.x1, m1.v1, m1.a1, 0.0}, {m2.x1, m2.v1, m2.a1, 0.0}});
+    s[Axis::kR] = held(start.first, end.first);
+    s[Axis::kTheta] = held(start.second, end.second);
+    return s;
+  }
+
+ private:
+  static State state_of(const Jet& j) { return {j[0], j[1], j[2], j[3]}; }
+  // A hand axis over a step from its jets at the step's ends, its acceleration held first-order.
+  [[nodiscard]] AxisStep held(const Jet& a, const Jet& b) const {
+    return {a[0], a[1], a[2], (b[2] - a[2]) * arm_->rate(), b[0], b[1], b[2], 0.0};
+  }
+
+  const ArmDynamics* arm_;
+  PerAxis<AxisServo> axes_;
+  JointJets q_next_{};
+  bool primed_ = false;
+};
+
 // The wafer acceleration a mode sees over a step, as its inputs (p, q, e): the servo's own
 // acceleration exactly (an exponential, or the command's a + j·τ), the product terms (centripetal,
 // Coriolis, r's change under θ̈) by first-order hold between the step's ends.
@@ -207,9 +260,7 @@ Ticks run_ticks(const Path& path, const ArmDynamics& arm, double settle_from, lo
                 bool keep_timeseries) {
   const double dt = 1.0 / arm.rate();
   const auto first = static_cast<long long>(std::ceil(settle_from * arm.rate()));
-  PerAxis<AxisServo> servos{{AxisServo(arm, path.start()[Axis::kR]),
-                             AxisServo(arm, path.start()[Axis::kTheta]),
-                             AxisServo(arm, path.start()[Axis::kZ])}};
+  ArmServos servos(arm, path.start());
   Ticks out{{},
             std::vector<double>(std::size_t(last) + 1, 0.0),
             std::vector<ModeState>(arm.arm().modes.size()),
@@ -220,8 +271,7 @@ Ticks run_ticks(const Path& path, const ArmDynamics& arm, double settle_from, lo
   MoveState now = path.at(0.0);
   for (long long k = 0; k <= last; ++k) {
     const MoveState next = path.at(double(k + 1) * dt);
-    PerAxis<AxisStep> s;
-    for (const Axis a : kAllAxes) s[a] = servos[a].step(now.axes[a], next.axes[a]);
+    const PerAxis<AxisStep> s = servos.step(now, next);
     const std::array<double, kDirectionCount> deflection = advance_modes(arm, out.modes, s);
     const double d = magnitude(deflection);
     out.size[std::size_t(k)] = d;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <numbers>
 #include <vector>
 
@@ -209,18 +208,6 @@ TEST(TransferDesign, AnArmThatSettlesAfterNeitherTransferIsAnInputError) {
   c.arm.settling.window = 1e-3;
   test::expect_input_error([&] { (void)design_transfer(c, leg(c, "a", "c"), quick_search()); },
                            {"robot.settling.window", "designed transfer a → c", "nor after the sequential"});
-}
-
-// The motors of a frog-leg are not yet constraints of the design: it refuses the cell rather than
-// design with r and θ limits the cell does not have.
-TEST(TransferDesign, AFrogLegCellIsRefusedUntilItsMotorsAreConstraints) {
-  Cell c = test_cell();
-  const TransferLeg l = leg(c, "a", "c");
-  c.kinematics = Kinematics(KinematicsKind::kFrogLeg,
-                            {.upper_arm = 320.0, .forearm = 320.0, .hand = 100.0, .fold_limit = 0.1});
-  for (const auto& run : {std::function<void()>([&] { (void)design_transfer(c, l, quick_search()); }),
-                          std::function<void()>([&] { (void)sequential_transfer(c, l, quick_search()); })})
-    test::expect_input_error(run, {"robot.kinematics.kind: transfers run on a polar arm only so far"});
 }
 
 TEST(KeepOut, FindsATurnBeforeTheBladeIsClear) {

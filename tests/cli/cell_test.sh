@@ -66,6 +66,34 @@ else
   fail "transfer: $(cat "$work/err")"
 fi
 
+# On the frog-leg the design keeps the motors: the rows of trajectory.csv alone map back through the
+# linkage and their differences stay within the motor limits; the summary holds the references (the
+# design is never slower than the scaled polar one, nor its travel faster than its curve allows).
+check
+frog="$EXAMPLES/cell_frogleg.toml"
+tiny=(--population 8 --generations 6 --threads 2)
+if "$TAKT" transfer "$frog" --from foup --to aligner --out "$work/f" "${tiny[@]}" 2>"$work/err"; then
+  python3 "$HERE/check_motor_columns.py" "$frog" "$work/f/trajectory.csv" --limits >"$work/check" ||
+    fail "frog-leg transfer rows: $(cat "$work/check")"
+  python3 "$HERE/check_transfer.py" "$frog" "$work/f/trajectory.csv" foup aligner >"$work/check" ||
+    fail "frog-leg transfer rules: $(cat "$work/check")"
+  [ "$(json "$work/f/summary.json" "d['motor_limit_ratio'] <= 1 + 1e-6 and d['scaled_polar_factor'] >= 1 and d['transfer_time'] <= d['scaled_polar_time'] and abs(d['arm_saving_percent'] - 100 * (1 - d['transfer_time'] / d['scaled_polar_time'])) < 1e-9 and d['travel_time'] >= d['path_lower_bound'] * (1 - 1e-3) and abs(d['min_fold'] - __import__('math').acos(560.0 / 640.0)) < 1e-12")" = True ] ||
+    fail "frog-leg summary: $(json "$work/f/summary.json" "[(k, d.get(k)) for k in ('motor_limit_ratio', 'scaled_polar_factor', 'scaled_polar_time', 'arm_saving_percent', 'path_lower_bound', 'min_fold')]")"
+  "$TAKT" simulate "$work/f/transfer.toml" --cell "$frog" >"$work/fsim.json" || fail "simulate --cell frog-leg"
+  [ "$(json "$work/fsim.json" "d['motor_limits_ok']")" = True ] || fail "simulate --cell frog-leg: motors"
+else
+  fail "frog-leg transfer: $(cat "$work/err")"
+fi
+check
+if "$TAKT" cycle "$frog" --route foup,aligner --out "$work/fc" "${tiny[@]}" 2>"$work/err"; then
+  python3 "$HERE/check_motor_columns.py" "$frog" "$work/fc/cycle.csv" --limits >"$work/check" ||
+    fail "frog-leg cycle rows: $(cat "$work/check")"
+  [ "$(json "$work/fc/cycle.json" "all(l['motor_limit_ratio'] <= 1 + 1e-6 for l in d['legs']) and all(l['transfer_time'] <= l['scaled_polar_time'] for l in d['legs'] if 'scaled_polar_time' in l)")" = True ] ||
+    fail "frog-leg cycle legs: $(json "$work/fc/cycle.json" "[(l.get('motor_limit_ratio'), l.get('scaled_polar_time')) for l in d['legs']]")"
+else
+  fail "frog-leg cycle: $(cat "$work/err")"
+fi
+
 # A window of 1 s: the sequential transfer loadlock → chamber rings past it, the design does not. The
 # reference is reported as missing, never blocks the design.
 check

@@ -1,8 +1,9 @@
 """Checks the motor columns of a sampled move against the cell's linkage from the rows alone
 (docs/cell-spec.md, "Kinematics"): the forward kinematics written out here maps motor1, motor2 back to
 r and theta, and the motors' angle, velocity and acceleration columns are each other's derivatives
-(central differences between neighbouring rows).
-Usage: check_motor_columns.py CELL.toml TRAJECTORY.csv
+(central differences between neighbouring rows). With --limits, the angles' own differences (the
+rate and its rate) also stay within the file's [robot.motor.N.limits].
+Usage: check_motor_columns.py CELL.toml TRAJECTORY.csv [--limits]
 """
 import csv
 import math
@@ -11,6 +12,7 @@ import tomllib
 
 POSITION_TOL = 1e-9  # [mm], [rad]
 DERIVATIVE_SHARE = 1e-3  # of the column's largest magnitude
+LIMIT_SHARE = {"velocity": 1e-6, "acceleration": 1e-3}  # over a limit that differences may show
 
 
 def forward(k, m1, m2):
@@ -22,9 +24,25 @@ def forward(k, m1, m2):
     return c + l1 * math.cos(beta) + math.sqrt(l2**2 - (l1 * math.sin(beta) - e) ** 2), theta
 
 
-def main(cell_path, csv_path):
+def limit_problems(rows, limits):
+    problems = []
+    for n, motor in ((1, "motor1"), (2, "motor2")):
+        lim = limits[str(n)]["limits"]
+        for before, at, after in zip(rows, rows[1:], rows[2:-1]):  # the last row is off the grid
+            h = after["t"] - at["t"]
+            velocity = abs(after[motor] - before[motor]) / (after["t"] - before["t"])
+            acceleration = abs(after[motor] - 2 * at[motor] + before[motor]) / h**2
+            for name, value in (("velocity", velocity), ("acceleration", acceleration)):
+                if value > lim[name] * (1 + LIMIT_SHARE[name]):
+                    problems.append(f"t = {at['t']}: {motor} {name} {value} over its limit {lim[name]}")
+                    break
+    return problems
+
+
+def main(cell_path, csv_path, *options):
     with open(cell_path, "rb") as f:
-        k = tomllib.load(f)["robot"]["kinematics"]
+        robot = tomllib.load(f)["robot"]
+    k = robot["kinematics"]
     with open(csv_path, newline="") as f:
         rows = [{key: float(v) for key, v in row.items()} for row in csv.DictReader(f)]
     problems = []
@@ -40,6 +58,8 @@ def main(cell_path, csv_path):
                 if abs(slope - at[high]) > DERIVATIVE_SHARE * scale:
                     problems.append(f"t = {at['t']}: d{low}/dt = {slope} against {high} = {at[high]}")
                     break
+    if "--limits" in options:
+        problems += limit_problems(rows, robot["motor"])
     if problems:
         print("\n".join(problems[:5]))
         return 1

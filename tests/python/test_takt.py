@@ -277,8 +277,14 @@ def test_the_kinematics_of_a_frog_leg_cell_are_its_linkage_and_the_commands_colu
     assert takt.kinematics(str(EXAMPLES / "cell.toml")).kind == "polar"
     with pytest.raises(takt.InputError, match="beyond the arm's reach"):
         k.inverse(800.0, 0.0)
-    with pytest.raises(takt.InputError, match="polar arm only so far"):
-        takt.transfer(str(frog), "foup", "aligner")
+    # A transfer on the frog-leg keeps its motors; the references bound it.
+    t = takt.transfer(str(frog), "foup", "aligner", population=8, generations=4)
+    assert t["motor_limit_ratio"] <= 1 + 1e-6
+    assert t["transfer_time"] <= t["scaled_polar_time"]
+    assert t["path_lower_bound"] <= t["travel_time"] * (1 + 1e-3)
+    motors = k.motor_states(t["trajectory"])
+    assert np.abs(motors[:, 3:5]).max() <= 2.0 * (1 + 1e-6)  # the file's motor limits
+    assert np.abs(motors[:, 5:7]).max() <= 12.0 * (1 + 1e-6)
     # A move's trajectory on the frog-leg: the motor states are `takt sample --cell`'s columns.
     command("sample", EXAMPLES / "move.toml", "--rate", "10000", "--out", tmp_path / "move.csv")
     command("sample", EXAMPLES / "move.toml", "--cell", frog, "--rate", "10000", "--out", tmp_path / "motors.csv")

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "takt/kinematics/arm_kinematics.hpp"
 #include "takt/profile/synchronization.hpp"
 #include "takt/sim/simulation.hpp"
 
@@ -126,6 +127,41 @@ TEST(ArmSimulation, TabulatedFrequenciesFollowThePerStepModel) {
   const ArmRun held =
       simulate_arm(path, ArmDynamics(frozen, 10000.0, FrequencyModel::kPerStep, 250.0, 650.0), p.duration());
   EXPECT_GT(std::abs(held.residual_magnitude - exact.residual_magnitude), 0.05 * exact.residual_magnitude);
+}
+
+// On a frog-leg both motors follow their commands through the same servo: a turn at fixed r moves
+// them alike, so the fold (and r) never lags and θ lags as a polar θ axis would; an extension moves
+// them opposite, so θ never moves.
+TEST(ArmSimulation, AFrogLegsServosFollowItsMotors) {
+  ArmModel arm;
+  arm.rate = 5000.0;
+  arm.modes = {{Direction::kTangential, Direction::kTangential, FrequencyCurve{{{0.0, 15.0}}}, 0.03, 0.0015}};
+  const Kinematics frog(KinematicsKind::kFrogLeg,
+                        {.upper_arm = 320.0, .forearm = 320.0, .hand = 100.0, .fold_limit = 0.1});
+  const auto run = [&](const Path& path, const Kinematics& k) {
+    return simulate_arm(path, ArmDynamics(arm, arm.rate, FrequencyModel::kPerStep, 250.0, 650.0, k),
+                        path.duration());
+  };
+  PathSpec turn;
+  turn.start = {{400.0, 0.0, 0.0}};
+  turn.axes[Axis::kTheta].push_back(
+      {1.2, 0.0, limit_driven_profile(ProfileKind::kTimeOptimal, 1.2, {2.0, 12.0, 12.0, 200.0, 200.0}), {}});
+  const ArmRun polar_turn = run(Path(turn), Kinematics());
+  const ArmRun frog_turn = run(Path(turn), frog);
+  EXPECT_LT(frog_turn.max_tracking_error[Axis::kR], 1e-9);
+  EXPECT_GT(polar_turn.max_tracking_error[Axis::kTheta], 1e-3);
+  EXPECT_NEAR(frog_turn.max_tracking_error[Axis::kTheta], polar_turn.max_tracking_error[Axis::kTheta], 1e-9);
+  EXPECT_NEAR(frog_turn.residual_magnitude, polar_turn.residual_magnitude,
+              0.01 * polar_turn.residual_magnitude);
+  const Profile p =
+      limit_driven_profile(ProfileKind::kTimeOptimal, 300.0, {800.0, 3000.0, 3000.0, 30000.0, 30000.0});
+  const ArmRun polar_extend = run(radial_path(p, 300.0), Kinematics());
+  const ArmRun frog_extend = run(radial_path(p, 300.0), frog);
+  EXPECT_LT(frog_extend.max_tracking_error[Axis::kTheta], 1e-12);
+  // r lags through the linkage: not as the r axis would, but near it.
+  const double r_lag = polar_extend.max_tracking_error[Axis::kR];
+  EXPECT_GT(std::abs(frog_extend.max_tracking_error[Axis::kR] - r_lag), 1e-6 * r_lag);
+  EXPECT_NEAR(frog_extend.max_tracking_error[Axis::kR], r_lag, 0.1 * r_lag);
 }
 
 TEST(ArmModel, FrequencyCurveIsLinearBetweenPointsAndHeldOutside) {

@@ -26,6 +26,21 @@ inline Cell test_cell() {
   return c;
 }
 
+// The test cell's stations served by a frog-leg arm (equal links L = 320 mm, hand c = 100 mm, no pin
+// offset: r = c + 2L·cos β) whose two motors allow 2 rad/s, 12 rad/s², 200 rad/s³.
+inline constexpr double kTestLink = 320.0;
+inline constexpr double kTestHand = 100.0;
+inline constexpr MotionLimits kTestMotor = {2.0, 12.0, 12.0, 200.0, 200.0};
+
+inline Cell frog_leg_test_cell() {
+  Cell c = test_cell();
+  c.kinematics =
+      Kinematics(KinematicsKind::kFrogLeg,
+                 {.upper_arm = kTestLink, .forearm = kTestLink, .hand = kTestHand, .fold_limit = 0.1});
+  c.motor_limits = {kTestMotor, kTestMotor};
+  return c;
+}
+
 inline OptimizerOptions quick_search() {
   return {.population = 12, .generations = 20, .seed = 3, .threads = 2};
 }

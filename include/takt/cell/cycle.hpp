@@ -14,7 +14,9 @@ struct CycleLeg {
   TransferLeg leg;
   TransferRun designed;
   TransferRun sequential;
-  double start_time = 0.0;  ///< within the cycle [s]
+  double start_time = 0.0;                           ///< within the cycle [s]
+  std::optional<ScaledPolarReference> scaled_polar;  ///< on a frog-leg or SCARA arm
+  std::optional<PathLowerBound> path_lower_bound;    ///< on a frog-leg or SCARA arm
 };
 
 /// How long a station of the route stands without a wafer each cycle: its wafer picked, the empty

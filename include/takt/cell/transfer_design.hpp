@@ -3,6 +3,8 @@
 #include <optional>
 #include <string>
 
+#include "takt/cell/motor_check.hpp"
+#include "takt/cell/path_lower_bound.hpp"
 #include "takt/cell/transfer_leg.hpp"
 #include "takt/coordinated/path.hpp"
 #include "takt/design/nsga2_design.hpp"
@@ -28,6 +30,9 @@ struct TransferRun {
   std::optional<double> min_slip_margin;  ///< none for an empty leg (no wafer carried while moving)
   double peak_wafer_acceleration = 0.0;   ///< [mm/s²], of the commanded motion
   KeepOutCheck keep_out;
+  /// On a frog-leg or SCARA arm, the motors' peaks of the whole transfer against their limits; none
+  /// on a polar one.
+  std::optional<MotorCheck> motors;
   ArmRun arm;  ///< the verified run's figures (no time series: with_arm_timeseries gives it)
   /// Why the arm does not settle within the window after this run's travel; none when it does. Only
   /// a sequential reference may be unsettled (a design never is): its settling_time and transfer_time
@@ -40,6 +45,20 @@ struct TransferRun {
   }
 };
 
+/// What a polar planner gives on a frog-leg or SCARA arm (docs/cell-spec.md, "Kinematics"): the
+/// transfer designed for the cell's polar equivalent (polar_equivalent()), then run uniformly slower
+/// by the least factor that keeps every motor limit, verified on the cell's own arm.
+struct ScaledPolarReference {
+  std::optional<TransferRun> run;          ///< none when the polar design cannot run on the arm
+  double factor = 1.0;                     ///< k ≥ 1: velocities /k, accelerations /k², jerks /k³
+  std::optional<std::string> unavailable;  ///< why there is no settled run
+
+  /// The run's transfer time; none when unavailable.
+  [[nodiscard]] std::optional<double> settled_time() const {
+    return run && !unavailable ? run->settled_time() : std::nullopt;
+  }
+};
+
 /// The fastest transfer of a leg, and the sequential one it is measured against.
 struct TransferDesign {
   TransferLeg leg;
@@ -47,12 +66,19 @@ struct TransferDesign {
   /// Retract to the deepest clearance, turn, change height, extend, settle, stroke: the reference,
   /// which may not settle within the window (the design goes on without it).
   TransferRun sequential;
+  /// On a frog-leg or SCARA arm; none on a polar one.
+  std::optional<ScaledPolarReference> scaled_polar;
+  /// The designed travel's own curve run time-optimally, jerk unbounded (docs/method.md §20): what
+  /// the jerk limits and the curve's shape cost. On a frog-leg or SCARA arm; none on a polar one.
+  std::optional<PathLowerBound> path_lower_bound;
   long long evaluations = 0;
   double wall_time = 0.0;  ///< [s]
 };
 
 /// Designs the leg's transfer (docs/method.md §14): the retract depth, each segment's limits and how
-/// far the segments overlap, for the least time to placement on the arm model. Throws InputError
+/// far the segments overlap, for the least time to placement on the arm model. On a frog-leg or
+/// SCARA arm every candidate runs as much slower as its motors need (docs/method.md §19), and the
+/// scaled polar reference is designed beside it. Throws InputError
 /// when the cell leaves no slip-safe transfer, or when neither the design nor the sequential
 /// transfer settles within the arm's window.
 [[nodiscard]] TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg,

@@ -33,6 +33,18 @@ inline constexpr double kMotorPeakTolerance = 1e-6;
 [[nodiscard]] MotorExtremes motor_extremes(const Path& path, const Kinematics& kinematics);
 [[nodiscard]] MotorExtremes motor_extremes(const Move& move, const Kinematics& kinematics);
 
+/// Each motor's velocity, acceleration and jerk limits [rad/s, rad/s², rad/s³]: [motor][rate].
+using MotorRateLimits = std::array<std::array<double, 3>, 2>;
+
+/// The least k at which the motion, run k times slower, keeps the limits: max over the motors of
+/// (v/V, √(a/A), ∛(j/J)) at their peaks, to kMotorPeakTolerance, by the same search as
+/// motor_extremes() pruned against the scale alone (only the rate that sets it is resolved); with the
+/// same reach check and error.
+[[nodiscard]] double motor_time_scale(const Path& path, const Kinematics& kinematics,
+                                      const MotorRateLimits& limits);
+[[nodiscard]] double motor_time_scale(const Move& move, const Kinematics& kinematics,
+                                      const MotorRateLimits& limits);
+
 /// The least fold over the motion alone (MotorExtremes::min_fold, without the peaks), with the same
 /// reach check and error; 0 on a polar kinematics.
 [[nodiscard]] double least_fold(const Path& path, const Kinematics& kinematics);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "takt/coordinated/path.hpp"
+#include "takt/kinematics/arm_kinematics.hpp"
 #include "takt/sim/arm_model.hpp"
 
 namespace takt {
@@ -19,7 +20,8 @@ enum class FrequencyModel { kPerStep, kTabulated };
 struct ArmSample {
   double t = 0.0;  ///< [s]
   PerAxis<double> command;
-  PerAxis<double> actual;                            ///< each axis as its servo follows the command
+  PerAxis<double>
+      actual;  ///< each axis as its servo (or, through the linkage, the motors') follows the command
   std::array<double, kDirectionCount> deflection{};  ///< the tip's deflection per direction [mm]
   double deflection_magnitude = 0.0;                 ///< |deflection| [mm]
 };
@@ -39,12 +41,15 @@ struct ArmRun {
 };
 
 /// An arm discretized at one rate: the servo's exact step and the modes' steps (per step, or a table
-/// over [r_lo, r_hi]). Immutable: one serves runs on many threads.
+/// over [r_lo, r_hi]), and the linkage whose motors the servos drive (polar: the axes themselves).
+/// Immutable: one serves runs on many threads.
 class ArmDynamics {
  public:
-  ArmDynamics(const ArmModel& arm, double rate, FrequencyModel model, double r_lo, double r_hi);
+  ArmDynamics(const ArmModel& arm, double rate, FrequencyModel model, double r_lo, double r_hi,
+              const Kinematics& kinematics = Kinematics());
 
   [[nodiscard]] const ArmModel& arm() const { return arm_; }
+  [[nodiscard]] const Kinematics& kinematics() const { return kinematics_; }
   [[nodiscard]] double rate() const { return rate_; }
 
   /// One mode's exact step for input u(τ) = p + q·τ + e·exp(−τ/τm) over a step: the state (d, d′)
@@ -62,6 +67,7 @@ class ArmDynamics {
 
  private:
   ArmModel arm_;
+  Kinematics kinematics_;
   double rate_ = 0.0;
   double r_lo_ = 0.0;
   double spacing_ = 1.0;
@@ -75,7 +81,9 @@ class ArmDynamics {
 /// the window, and any tick outside the band there leaves the run unsettled.
 /// Each axis follows its command through the servo; each mode is driven by the wafer acceleration of
 /// the axes' actual motion, exact for the servo's own acceleration within a step and first-order
-/// hold for the rest (the centripetal and Coriolis terms).
+/// hold for the rest (the centripetal and Coriolis terms). On a frog-leg or SCARA arm the servos
+/// follow the motors' commands (the path through the inverse kinematics) and r and θ are where the
+/// linkage puts the hand: their accelerations are then held first-order within a step.
 [[nodiscard]] ArmRun simulate_arm(const Path& path, const ArmDynamics& arm, double settle_from,
                                   bool keep_timeseries = false);
 
