@@ -106,11 +106,16 @@ std::string xy_plots(const ReportFigure& f, const std::filesystem::path& csv) {
     }
     const std::string x = "column(" + quoted(f.columns.at(panel.x)) + ")";
     const std::string y = "column(" + quoted(f.columns.at(panel.y)) + ")";
+    // The CSV holds each series' points as one run of rows: `every` picks that run, which gnuplot
+    // reads far faster than testing every row's series name. An empty series keeps its key entry.
+    std::size_t row = 0;
     for (std::size_t i = 0; i < f.series.size(); ++i) {
       const FigureSeries& s = f.series[i];
+      const std::size_t last = s.points.empty() ? row : row + s.points.size() - 1;
       gp << (first ? "" : ", \\\n     ") << (i == 0 ? quoted(csv.string()) : std::string("\"\""))
-         << " using (" << x << "):(strcol(\"series\") eq " << quoted(s.name) << " ? " << y << " : NaN) "
-         << style_of(s, i) << " title " << quoted(s.name);
+         << " using (" << x << "):(" << (s.points.empty() ? std::string("NaN") : y) << ") every ::" << row
+         << "::" << last << " " << style_of(s, i) << " title " << quoted(s.name);
+      row += s.points.size();
       first = false;
     }
     gp << "\n";

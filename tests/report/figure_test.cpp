@@ -39,7 +39,9 @@ TEST(ReportFigure, ScriptReadsTheDataAndWritesBothImages) {
   EXPECT_NE(gp.find("set output \"xy.svg\""), std::string::npos);
   EXPECT_NE(gp.find("set output \"xy.png\""), std::string::npos);
   EXPECT_NE(gp.find("\"xy.csv\" using"), std::string::npos);
-  EXPECT_NE(gp.find("strcol(\"series\") eq \"b, c\""), std::string::npos);
+  // Each series is its own run of the CSV's rows: "b, c" the third and fourth.
+  EXPECT_NE(gp.find("every ::2::3 with lines"), std::string::npos);
+  EXPECT_NE(gp.find("every ::0::1 with lines"), std::string::npos);
   EXPECT_NE(gp.find("set xlabel \"time [s]\""), std::string::npos);
   // The reference line does not take the data file's place.
   EXPECT_NE(gp.find("plot 0.5 with lines"), std::string::npos);
