@@ -175,6 +175,7 @@ add_library(takt
   src/study/sections/response_surface.cpp
   src/study/sections/settle.cpp
   src/study/sections/transfers.cpp
+  src/study/sections/linkage.cpp
   src/study/steps/transfers.cpp
   src/study/steps/calibration.cpp
   src/study/sections/calibration.cpp
@@ -182,6 +183,7 @@ add_library(takt
   src/study/study.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cell.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_linkage_cell.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
 )
 add_library(takt::takt ALIAS takt)
@@ -190,9 +192,14 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/study.toml TAKT_DEFAULT_STUDY)
 configure_file(cmake/default_study.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp @ONLY)
 # The built-in cell (the study's transfers) is examples/cell.toml, compiled in the same way; editing
 # either example reconfigures.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS examples/study.toml examples/cell.toml)
+# The study's frog-leg beside it is examples/cell_frogleg.toml.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS examples/study.toml examples/cell.toml
+                                                               examples/cell_frogleg.toml)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/cell.toml TAKT_DEFAULT_CELL)
 configure_file(cmake/default_cell.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cell.cpp @ONLY)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/cell_frogleg.toml TAKT_DEFAULT_LINKAGE_CELL)
+configure_file(cmake/default_linkage_cell.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_linkage_cell.cpp
+               @ONLY)
 # takt_version in sidecars and summaries, `takt --version`.
 configure_file(cmake/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
 target_include_directories(takt PUBLIC

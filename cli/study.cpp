@@ -46,6 +46,10 @@ int run_study_command(const StudyOptions& options) {
         result.report.extra_files.begin() + 1,
         {std::string(kStudyCellFile),
          format_cell_spec(spec.cell->cell, "the cell of the study's transfers")});
+  if (spec.cell && spec.cell->linkage && !spec.cell->linkage->file.empty())
+    result.report.extra_files.push_back(
+        {std::string(kStudyLinkageFile),
+         format_cell_spec(spec.cell->linkage->cell, "the arm the study's route also runs on")});
   std::cerr << "study: writing the report\n";
   write_report(result.report, options.out, !options.no_plots);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

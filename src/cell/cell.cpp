@@ -82,14 +82,6 @@ void Cell::validate() const {
   }
 }
 
-void Cell::require_polar(std::string_view what, std::string_view source) const {
-  if (kinematics.polar()) return;
-  throw InputError(
-      (source.empty() ? std::string() : std::string(source) + ": ") + "robot.kinematics.kind: " +
-      std::string(what) + " run on a polar arm only so far; a " + std::string(to_string(kinematics.kind())) +
-      " arm's motor limits are not yet constraints of its designs (docs/cell-spec.md, \"Kinematics\")");
-}
-
 const Station& Cell::station(std::string_view name, std::string_view field) const {
   std::string known;
   for (const Station& s : stations) {

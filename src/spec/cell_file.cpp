@@ -186,6 +186,10 @@ Cell default_cell() {
   return parse_cell_spec(default_cell_text(), "built-in cell");
 }
 
+Cell default_linkage_cell() {
+  return parse_cell_spec(default_linkage_cell_text(), "built-in frog-leg cell");
+}
+
 namespace {
 
 std::string mode_table(const ArmModeSpec& m) {

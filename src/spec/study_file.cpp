@@ -198,6 +198,40 @@ RobotModel read_study_robot(TomlReader& root, const std::filesystem::path& base)
   return robot;
 }
 
+// A transfer search's settings from a table: population (a multiple of 4), generations and seed.
+OptimizerOptions read_transfer_search(TomlReader& t, OptimizerOptions out) {
+  out.population = t.integer_in("population", 8, 100000, out.population);
+  out.generations = t.integer_in("generations", 1, 1000000, out.generations);
+  out.seed = unsigned(t.integer_in("seed", 0, 4294967295LL, out.seed));
+  if (out.population % 4 != 0)
+    throw InputError(t.field("population") + " must be a multiple of 4 (got " +
+                     std::to_string(out.population) + ")");
+  return out;
+}
+
+// [cell.linkage]: the route on a frog-leg or SCARA arm (a file relative to the study, or the built-in
+// frog-leg) and its search (the cell's seed unless given).
+StudyLinkage read_study_linkage(TomlReader& l, const std::filesystem::path& base,
+                                const OptimizerOptions& cell) {
+  StudyLinkage out;
+  if (l.has("file")) {
+    out.file = l.string("file");
+    out.cell = load_cell(base / out.file);
+  } else {
+    out.cell = default_linkage_cell();
+  }
+  if (out.cell.kinematics.polar())
+    throw InputError(l.field("file") +
+                     ": must be a frog-leg or SCARA cell (its robot.kinematics.kind is polar)");
+  OptimizerOptions search = default_transfer_optimizer();
+  search.generations = kStudyLinkageGenerations;
+  search.seed = cell.seed;
+  search.threads = cell.threads;
+  out.search = read_transfer_search(l, search);
+  l.reject_unknown("", {"file", "population", "generations", "seed"});
+  return out;
+}
+
 // [cell]: the route, the cell (a file relative to the study, or the built-in one) and its search.
 StudyCell read_study_cell(TomlReader& c, const std::filesystem::path& base, int threads) {
   StudyCell out;
@@ -205,19 +239,14 @@ StudyCell read_study_cell(TomlReader& c, const std::filesystem::path& base, int 
   if (c.has("file")) {
     out.file = c.string("file");
     out.cell = load_cell(base / out.file);
-    out.cell.require_polar("the study's transfers", (base / out.file).string());
   } else {
     out.cell = default_cell();
   }
-  out.search = default_transfer_optimizer();
-  out.search.population = c.integer_in("population", 8, 100000, out.search.population);
-  out.search.generations = c.integer_in("generations", 1, 1000000, out.search.generations);
-  out.search.seed = unsigned(c.integer_in("seed", 0, 4294967295LL, out.search.seed));
-  out.search.threads = threads;
-  c.reject_unknown("", {"route", "file", "population", "generations", "seed"});
-  if (out.search.population % 4 != 0)
-    throw InputError(c.field("population") + " must be a multiple of 4 (got " +
-                     std::to_string(out.search.population) + ")");
+  OptimizerOptions search = default_transfer_optimizer();
+  search.threads = threads;
+  out.search = read_transfer_search(c, search);
+  if (auto l = c.table("linkage")) out.linkage = read_study_linkage(*l, base, out.search);
+  c.reject_unknown("", {"route", "file", "population", "generations", "seed", "linkage"});
   return out;
 }
 
@@ -304,6 +333,13 @@ std::string format_study_spec(const StudySpec& spec) {
       out += "\n[cell]";
     out += "\nroute = [" + route + "]\npopulation = " + std::to_string(c.population) +
            "\ngenerations = " + std::to_string(c.generations) + "\nseed = " + std::to_string(c.seed) + "\n";
+    if (const std::optional<StudyLinkage>& l = spec.cell->linkage) {
+      out += "\n[cell.linkage]\n";
+      if (!l->file.empty()) out += "file = \"" + std::string(kStudyLinkageFile) + "\"\n";
+      out += "population = " + std::to_string(l->search.population) +
+             "\ngenerations = " + std::to_string(l->search.generations) +
+             "\nseed = " + std::to_string(l->search.seed) + "\n";
+    }
   }
   return out;
 }

@@ -39,6 +39,33 @@ Json move_json(const StudySpec& spec, const MoveStudy& m) {
   return move;
 }
 
+// The route on [cell.linkage]'s arm: its cycle, each leg beside its scaled polar reference, and the
+// cell's own cycle held against its motors.
+Json linkage_json(const LinkageStudy& l) {
+  const CycleResult& r = l.cycle;
+  Json out{{"kind", to_string(l.spec->cell.kinematics.kind())},
+           {"robot_cycle_time", r.robot_cycle_time},
+           {"cycle_time", r.cycle_time},
+           {"bottleneck", r.bottleneck},
+           {"wafers_per_hour", r.wafers_per_hour},
+           {"own_cycle_motor_limit_ratio", optional_json(l.polar_cycle_ratio)}};
+  out["legs"] = Json::array();
+  for (const CycleLeg& leg : r.legs) {
+    const std::optional<double> reference =
+        leg.scaled_polar ? leg.scaled_polar->settled_time() : std::optional<double>();
+    out["legs"].push_back(
+        {{"from", leg.leg.from.name},
+         {"to", leg.leg.to.name},
+         {"loaded", leg.leg.loaded},
+         {"transfer_time", leg.designed.transfer_time},
+         {"travel_time", leg.designed.travel_time},
+         {"scaled_polar_time", optional_json(reference)},
+         {"path_lower_bound", leg.path_lower_bound ? Json(leg.path_lower_bound->time) : Json()},
+         {"motor_limit_ratio", leg.designed.motors ? Json(leg.designed.motors->worst_ratio()) : Json()}});
+  }
+  return out;
+}
+
 Json cell_json(const CellStudy& c) {
   const CycleResult& r = c.cycle;
   Json out{{"route", r.route},
@@ -55,6 +82,7 @@ Json cell_json(const CellStudy& c) {
                            {"transfer_time", leg.designed.transfer_time},
                            {"sequential_time", optional_json(leg.sequential.settled_time())}});
   }
+  if (c.linkage) out["linkage"] = linkage_json(*c.linkage);
   return out;
 }
 
@@ -96,6 +124,14 @@ std::string summary_text(const std::vector<MoveStudy>& moves, const std::optiona
             (r.sequential_robot_cycle_time ? format_significant(*r.sequential_robot_cycle_time, 4) + " s"
                                            : std::string("not settled")) +
             "; bottleneck " + r.bottleneck + ")\n";
+    if (const std::optional<LinkageStudy>& l = cell->linkage)
+      text += "cell on the " + std::string(to_string(l->spec->cell.kinematics.kind())) +
+              " arm: " + format_significant(l->cycle.wafers_per_hour, 4) + " wafers per hour (robot cycle " +
+              format_significant(l->cycle.robot_cycle_time, 4) +
+              " s; the cell's own cycle would ask its motors " +
+              (l->polar_cycle_ratio ? format_significant(*l->polar_cycle_ratio, 3) + " × their limits"
+                                    : std::string("for what they cannot reach")) +
+              ")\n";
   }
   return text;
 }

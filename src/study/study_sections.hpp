@@ -17,6 +17,10 @@ using Style = FigureSeries::Style;
 [[nodiscard]] std::string ratios_text(std::span<const double> ratios);
 /// How far `value` is from `reference` [%].
 [[nodiscard]] double percent_difference(double value, double reference);
+/// What a time saves on a reference: (1 − time / reference) · 100 [%].
+[[nodiscard]] double saving_percent(double time, double reference);
+/// A cycle leg as "from → to".
+[[nodiscard]] std::string leg_name(const CycleLeg& leg);
 
 /// Gives a table its page headings: each column name in words, with its unit (`unit`: the move's
 /// length unit, mm or rad). The CSV files keep the names.
@@ -43,6 +47,9 @@ struct FigureGroup {
 [[nodiscard]] ReportSection response_surface_section(const ResponseSurfaceStudy& rsm);
 [[nodiscard]] ReportSection settle_section(const std::vector<MoveStudy>& moves);
 [[nodiscard]] ReportSection transfer_section(const CellStudy& cell);
+/// Section 8's route on [cell.linkage]'s arm: its legs and cycle beside the cell's own robot, and a
+/// leg's motor speeds against their limits (nothing without a linkage).
+void add_linkage(ReportSection& section, const CellStudy& cell);
 [[nodiscard]] ReportSection calibration_section(const CalibrationStudy& calibration);
 
 }  // namespace takt::study

@@ -53,6 +53,18 @@ struct ResponseSurfaceStudy {
 [[nodiscard]] ResponseSurfaceStudy run_response_surface(const StudyProgress& progress);
 
 /// Step 8's findings: the cell's cycle, every leg designed against its sequential transfer.
+/// The route on [cell.linkage]'s frog-leg or SCARA arm, and the cell's own designs held against that
+/// arm's motors as they are (what running them there would ask).
+struct LinkageStudy {
+  const StudyLinkage* spec = nullptr;
+  CycleResult cycle;
+  /// Per leg of the cell's cycle, its design's worst motor-limit ratio on the linkage; none where the
+  /// motion leaves the linkage's reach (`unavailable` says why).
+  std::vector<std::optional<double>> polar_leg_ratio;
+  std::optional<double> polar_cycle_ratio;
+  std::optional<std::string> unavailable;
+};
+
 struct CellStudy {
   const StudyCell* spec = nullptr;
   CycleResult cycle;
@@ -60,6 +72,7 @@ struct CellStudy {
       plotted;          ///< in cycle.legs: the route's first loaded leg, which the figures show
   ArmRun designed_arm;  ///< its verified arm runs with their time series
   ArmRun sequential_arm;
+  std::optional<LinkageStudy> linkage;  ///< with [cell.linkage]
 };
 /// Step 8: the cell's route as a single-blade robot serves it (none without a [cell] table).
 [[nodiscard]] std::optional<CellStudy> study_cell(const StudySpec& spec, const StudyProgress& progress);

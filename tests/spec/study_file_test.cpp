@@ -77,6 +77,28 @@ TEST(StudySpec, ErrorsNameTheSourceAndTheKey) {
             std::string::npos);
   EXPECT_NE(error(move + "[comparators]\nshaper = 3\n").find("comparators.shaper"), std::string::npos);
   EXPECT_NE(error("title = \"x\"\n").find("move is missing"), std::string::npos);
+  // [cell.linkage] takes a frog-leg or SCARA cell only, and its own keys.
+  const std::string cell = "[cell]\nroute = [\"foup\", \"aligner\"]\n[cell.linkage]\n";
+  EXPECT_NE(error(move + cell + "file = \"" TAKT_EXAMPLES_DIR "/cell.toml\"\n")
+                .find("s.toml: cell.linkage.file: must be a frog-leg or SCARA cell"),
+            std::string::npos);
+  EXPECT_NE(error(move + cell + "threads = 2\n").find("cell.linkage.threads"), std::string::npos);
+  EXPECT_NE(error(move + cell + "population = 10\n").find("cell.linkage.population must be a multiple of 4"),
+            std::string::npos);
+}
+
+TEST(StudySpec, TheBuiltInStudyRunsItsRouteOnTheBuiltInFrogLegToo) {
+  const StudySpec spec = default_study_spec();
+  ASSERT_TRUE(spec.cell && spec.cell->linkage);
+  const StudyLinkage& l = *spec.cell->linkage;
+  EXPECT_EQ(l.cell.kinematics.kind(), KinematicsKind::kFrogLeg);
+  EXPECT_TRUE(l.file.empty());
+  EXPECT_EQ(l.search.generations, kStudyLinkageGenerations);
+  EXPECT_EQ(l.search.seed, spec.cell->search.seed);
+  // The effective configuration keeps it.
+  const StudySpec back = parse_study_spec(format_study_spec(spec), "effective");
+  ASSERT_TRUE(back.cell && back.cell->linkage);
+  EXPECT_EQ(back.cell->linkage->search.generations, l.search.generations);
 }
 
 }  // namespace

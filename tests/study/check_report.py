@@ -113,6 +113,29 @@ table2 = table("rsm-table2")
 check(abs(number(table2[0]["r2"]) - 94.80) < 0.01 and abs(number(table2[1]["pred_r2"]) - 71.55) < 0.01,
       "Table 2 not reproduced")
 
+# The route on the frog-leg: each design keeps its motors and is never slower than the scaled polar
+# reference, nor its travel faster than its curve allows; the robot cycle is the legs' sum, and the
+# cell's own cycle asks that arm's motors for more than they give.
+if (folder / "tables" / "linkage-transfers.csv").exists():
+    legs = table("linkage-transfers")
+    for r in legs:
+        name = f"linkage-transfers {r['leg']}"
+        check(number(r["motor_limit_ratio"]) <= 1 + 1e-6, f"{name}: motor-limit ratio {r['motor_limit_ratio']}")
+        check(number(r["scaled_polar_factor"]) >= 1, f"{name}: slow-down below 1")
+        check(number(r["transfer_time"]) <= number(r["scaled_polar_time"]), f"{name}: slower than scaled polar")
+        saving = (1 - number(r["transfer_time"]) / number(r["scaled_polar_time"])) * 100
+        check(math.isclose(number(r["arm_saving_percent"]), saving, rel_tol=1e-9, abs_tol=1e-9),
+              f"{name}: arm saving {r['arm_saving_percent']} != {saving}")
+        check(number(r["travel_over_path_bound"]) >= 1 - 1e-3, f"{name}: travel under its path's bound")
+    cycle = {r["figure"]: r for r in table("linkage-cycle")}
+    robot = number(cycle["robot cycle time [s]"]["linkage"])
+    check(math.isclose(robot, sum(number(r["transfer_time"]) for r in legs), rel_tol=1e-12),
+          f"linkage-cycle: robot cycle {robot} is not the legs' sum")
+    linkage = summary["cell"]["linkage"]
+    check(math.isclose(linkage["robot_cycle_time"], robot, rel_tol=1e-15), "summary.json: linkage robot cycle")
+    ratio = number(cycle["the cell's cycle on this arm: motor-limit ratio"]["linkage"])
+    check(ratio is not None and ratio > 1, f"linkage-cycle: the cell's cycle within the arm's motors ({ratio})")
+
 if failures:
     print("\n".join(failures))
     sys.exit(1)

@@ -43,9 +43,6 @@ struct Cell {
 
   /// Throws InputError naming the field at fault ("station[2].clearance", …).
   void validate() const;
-  /// InputError "SOURCE: robot.kinematics.kind: …" unless r and θ are axes: `what` (the study's
-  /// cell) runs on a polar robot only for now (docs/cell-spec.md).
-  void require_polar(std::string_view what, std::string_view source = {}) const;
   /// The linkage whose motors the drives limit (what motor columns and checks take); none on a polar
   /// cell.
   [[nodiscard]] const Kinematics* linkage() const { return kinematics.polar() ? nullptr : &kinematics; }

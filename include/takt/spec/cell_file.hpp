@@ -18,6 +18,10 @@ namespace takt {
 /// The built-in cell: examples/cell.toml, compiled in (the study's transfers run on it by default).
 [[nodiscard]] std::string_view default_cell_text();
 [[nodiscard]] Cell default_cell();
+/// The built-in frog-leg cell (examples/cell_frogleg.toml, compiled in): the built-in cell's
+/// stations on a frog-leg arm, which the study's [cell.linkage] runs beside it.
+[[nodiscard]] std::string_view default_linkage_cell_text();
+[[nodiscard]] Cell default_linkage_cell();
 
 /// The cell file that reads back as `cell` (numbers round-trip exactly).
 [[nodiscard]] std::string format_cell_spec(const Cell& cell, std::string_view comment = {});

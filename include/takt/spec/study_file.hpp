@@ -22,5 +22,7 @@ namespace takt {
 /// from a file as kStudyCellFile beside it, which format_cell_spec writes; the built-in cell by name).
 [[nodiscard]] std::string format_study_spec(const StudySpec& spec);
 inline constexpr std::string_view kStudyCellFile = "cell.toml";
+/// The same for [cell.linkage]'s file.
+inline constexpr std::string_view kStudyLinkageFile = "cell_linkage.toml";
 
 }  // namespace takt

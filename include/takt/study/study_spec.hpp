@@ -38,6 +38,18 @@ struct StudyMove {
   [[nodiscard]] std::string unit() const { return rotary() ? "rad" : "mm"; }
 };
 
+/// [cell.linkage]'s generations when none are given: the route on the frog-leg, two designs a leg (its
+/// own and the scaled polar reference's), adds about 20 s to the study on two cores (docs/study.md).
+inline constexpr int kStudyLinkageGenerations = 40;
+
+/// The study's route again on a frog-leg or SCARA arm with the same stations (docs/study.md,
+/// [cell.linkage]), beside the cell's own robot.
+struct StudyLinkage {
+  Cell cell;
+  std::string file;  ///< relative to the study; empty: the built-in frog-leg (examples/cell_frogleg.toml)
+  OptimizerOptions search;
+};
+
 /// The study's station transfers (docs/study.md, [cell]): a cell, the route its robot serves, and the
 /// search each leg's design runs.
 struct StudyCell {
@@ -45,6 +57,7 @@ struct StudyCell {
   std::vector<std::string> route;
   std::string file;  ///< the cell file it was read from, relative to the study; empty: the built-in cell
   OptimizerOptions search;
+  std::optional<StudyLinkage> linkage;  ///< none: the route on the cell's robot alone
 };
 
 /// A study (format in docs/study.md): the robot, the wafer, the moves and the settings of each step.

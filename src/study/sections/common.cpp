@@ -103,6 +103,14 @@ double percent_difference(double value, double reference) {
   return 100.0 * (value - reference) / reference;
 }
 
+double saving_percent(double time, double reference) {
+  return (1.0 - time / reference) * 100.0;
+}
+
+std::string leg_name(const CycleLeg& leg) {
+  return leg.leg.from.name + " → " + leg.leg.to.name;
+}
+
 std::vector<FigureGroup> figure_groups(const MoveStudy& m) {
   const bool papers_move = published(*m.move) != nullptr;
   FigureGroup paper{.id = "paper"}, takt{.id = "takt"};

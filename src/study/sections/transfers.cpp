@@ -11,11 +11,6 @@ namespace {
 // Figures sample the motion every 10 ms and draw a clearance circle in 180 segments.
 constexpr double kFigureStep = 0.01;
 constexpr int kCircleSegments = 180;
-constexpr double kPercent = 100.0;
-
-std::string leg_name(const CycleLeg& leg) {
-  return leg.leg.from.name + " → " + leg.leg.to.name;
-}
 
 // The loaded legs, in the order a wafer meets them on the route.
 std::vector<const CycleLeg*> loaded_legs(const CellStudy& c) {
@@ -51,7 +46,7 @@ ReportTable legs_table(const CellStudy& c) {
     const TransferRun& d = leg.designed;
     const std::optional<double> sequential = leg.sequential.settled_time();
     const std::optional<double> saving =
-        sequential ? std::optional<double>((1.0 - d.transfer_time / *sequential) * kPercent) : std::nullopt;
+        sequential ? std::optional<double>(saving_percent(d.transfer_time, *sequential)) : std::nullopt;
     t.add_row({leg_name(leg), leg.leg.loaded ? "yes" : "no", cell(sequential), d.transfer_time, cell(saving),
                d.travel_time, d.settling_time, cell(d.min_slip_margin), d.keep_out.min_radius,
                d.keep_out.ok ? "yes" : "no"});
@@ -228,6 +223,7 @@ ReportSection transfer_section(const CellStudy& c) {
     s.figures.push_back(acceleration_figure(leg, c.spec->cell.wafer));
     s.figures.push_back(residual_figure(c));
   }
+  add_linkage(s, c);
   return s;
 }
 

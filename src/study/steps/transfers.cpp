@@ -1,5 +1,6 @@
 // Step 8 (beyond the paper): the cell's route, each leg's transfer designed and verified on its arm.
 #include "../study_steps.hpp"
+#include "takt/cell/motor_check.hpp"
 #include "takt/error.hpp"
 
 namespace takt::study {
@@ -17,6 +18,27 @@ void add_plotted_leg(CellStudy& c) {
   }
 }
 
+// The worst motor-limit ratio of a motion on the linkage as it is; none (and why) off its reach.
+std::optional<double> ratio_on(const PathSpec& motion, const Cell& linkage, std::optional<std::string>& why) {
+  try {
+    return check_motors(Path(motion), linkage)->worst_ratio();
+  } catch (const InputError& e) {
+    if (!why) why = e.what();
+    return std::nullopt;
+  }
+}
+
+LinkageStudy study_linkage(const CellStudy& c, const StudyProgress& progress) {
+  const StudyLinkage& l = *c.spec->linkage;
+  progress("cell: the route on the " + std::string(to_string(l.cell.kinematics.kind())) + " arm");
+  LinkageStudy out{&l, design_cycle(l.cell, c.spec->route, l.search,
+                                    [&](const std::string& leg) { progress("cell (linkage): " + leg); })};
+  for (const CycleLeg& leg : c.cycle.legs)
+    out.polar_leg_ratio.push_back(ratio_on(leg.designed.path, l.cell, out.unavailable));
+  out.polar_cycle_ratio = ratio_on(c.cycle.trajectory, l.cell, out.unavailable);
+  return out;
+}
+
 }  // namespace
 
 std::optional<CellStudy> study_cell(const StudySpec& spec, const StudyProgress& progress) {
@@ -26,6 +48,7 @@ std::optional<CellStudy> study_cell(const StudySpec& spec, const StudyProgress& 
     CellStudy out{&*spec.cell, design_cycle(spec.cell->cell, spec.cell->route, spec.cell->search,
                                             [&](const std::string& leg) { progress("cell: " + leg); })};
     add_plotted_leg(out);
+    if (spec.cell->linkage) out.linkage = study_linkage(out, progress);
     return out;
   } catch (const InputError& e) {
     throw InputError("cell: " + std::string(e.what()));
