@@ -73,24 +73,15 @@ double most_of(const Interval& x) {
 }
 
 // What a search is after: every peak (each to kMotorPeakTolerance), or only the time scale they set
-// (only the rate that sets it need be resolved).
+// (only the rate that sets it need be resolved). A goal notes a value of a motor's rate and says
+// whether a bound on one may still matter.
 class PeakGoal {
  public:
   void note(std::size_t m, std::size_t d, double value) {
     best_[m][d] = std::max(best_[m][d], std::abs(value));
   }
-  void note(const Rates& value) {
-    for (std::size_t m = 0; m < 2; ++m) {
-      for (std::size_t d = 0; d < kRates; ++d) note(m, d, value[m][d]);
-    }
-  }
-  [[nodiscard]] bool may_exceed(const RatesOf<Interval>& bounds) const {
-    for (std::size_t m = 0; m < 2; ++m) {
-      for (std::size_t d = 0; d < kRates; ++d) {
-        if (!(most_of(bounds[m][d]) <= best_[m][d] * (1.0 + kMotorPeakTolerance) + kZeroPeak)) return true;
-      }
-    }
-    return false;
+  [[nodiscard]] bool matters(std::size_t m, std::size_t d, double most) const {
+    return !(most <= best_[m][d] * (1.0 + kMotorPeakTolerance) + kZeroPeak);
   }
   [[nodiscard]] const Rates& best() const { return best_; }
 
@@ -102,19 +93,8 @@ class ScaleGoal {
  public:
   explicit ScaleGoal(const MotorRateLimits& limits) : limits_(limits) {}
   void note(std::size_t m, std::size_t d, double value) { scale_ = std::max(scale_, scale_of(m, d, value)); }
-  void note(const Rates& value) {
-    for (std::size_t m = 0; m < 2; ++m) {
-      for (std::size_t d = 0; d < kRates; ++d) note(m, d, value[m][d]);
-    }
-  }
-  [[nodiscard]] bool may_exceed(const RatesOf<Interval>& bounds) const {
-    for (std::size_t m = 0; m < 2; ++m) {
-      for (std::size_t d = 0; d < kRates; ++d) {
-        if (!(scale_of(m, d, most_of(bounds[m][d])) <= scale_ * (1.0 + kMotorPeakTolerance) + kZeroPeak))
-          return true;
-      }
-    }
-    return false;
+  [[nodiscard]] bool matters(std::size_t m, std::size_t d, double most) const {
+    return !(scale_of(m, d, most) <= scale_ * (1.0 + kMotorPeakTolerance) + kZeroPeak);
   }
   [[nodiscard]] double scale() const { return scale_; }
 
@@ -127,6 +107,25 @@ class ScaleGoal {
   MotorRateLimits limits_;
   double scale_ = 0.0;
 };
+
+// Every rate of an instant, noted by the goal.
+template <class Goal>
+void note_all(Goal& goal, const Rates& value) {
+  for (std::size_t m = 0; m < 2; ++m) {
+    for (std::size_t d = 0; d < kRates; ++d) goal.note(m, d, value[m][d]);
+  }
+}
+
+// May a piece whose rates lie within `bounds` hold a value that matters to the goal?
+template <class Goal>
+bool may_exceed(const Goal& goal, const RatesOf<Interval>& bounds) {
+  for (std::size_t m = 0; m < 2; ++m) {
+    for (std::size_t d = 0; d < kRates; ++d) {
+      if (goal.matters(m, d, most_of(bounds[m][d]))) return true;
+    }
+  }
+  return false;
+}
 
 FoldOf<double> fold_of(const Kinematics& k, double r) {
   if (k.polar()) return {0.0, 0.0, 1.0};
@@ -181,7 +180,7 @@ void bounded_stretch(const Motion& motion, const Kinematics& k, double a, double
   const auto point = [&](double x) {
     const linkage::JetOf<double> rx = r.at(x);
     const Rates value = motor_rates<double>(k, rx, th.at(x), fold_of(k, rx[0]));
-    goal.note(value);
+    note_all(goal, value);
     return value;
   };
   // The piece's enclosure: natural, and for the velocity and acceleration also the mean-value form
@@ -207,7 +206,7 @@ void bounded_stretch(const Motion& motion, const Kinematics& k, double a, double
     const auto [x0, x1] = pieces.back();
     pieces.pop_back();
     const double c = 0.5 * (x0 + x1);
-    if (!goal.may_exceed(enclosure(x0, x1, point(c))) || x1 - x0 < finest) continue;
+    if (!may_exceed(goal, enclosure(x0, x1, point(c))) || x1 - x0 < finest) continue;
     pieces.emplace_back(x0, c);
     pieces.emplace_back(c, x1);
   }
@@ -221,7 +220,7 @@ void scanned_stretch(const Motion& motion, const Kinematics& k, double a, double
   for (std::size_t i = 0; i <= kScanPoints; ++i) {
     t[i] = i == kScanPoints ? b : a + (b - a) * double(i) / kScanPoints;
     v[i] = rates_at(k, motion.at(t[i]));
-    goal.note(v[i]);
+    note_all(goal, v[i]);
   }
   for (std::size_t m = 0; m < 2; ++m) {
     for (std::size_t d = 0; d < kRates; ++d) {

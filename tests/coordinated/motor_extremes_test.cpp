@@ -85,6 +85,32 @@ TEST(MotorExtremes, PinOffsetFrogLegAndScaraPeaksAgreeWithADenseSearch) {
   expect_dense_agreement(overlapped_transfer(), scara());
 }
 
+// The time scale alone, against the dense search's peaks: max over the motors of (v/V, √(a/A), ∛(j/J)),
+// whichever rate sets it (limits chosen so that each of the three does once).
+TEST(MotorExtremes, TheTimeScaleIsWhatTheDensePeaksAskFor) {
+  const Path path = overlapped_transfer();
+  const Kinematics k = frog_leg();
+  MotorRateLimits peaks{};
+  for (std::size_t m = 0; m < 2; ++m) {
+    for (std::size_t d = 0; d < 3; ++d) {
+      const auto size = [&](double t) { return std::abs(motor_rate(k, path.at(t), m, d)); };
+      peaks[m][d] = test::dense_max(size, 0.0, path.duration(), kDensePoints).value;
+    }
+  }
+  for (const MotorRateLimits& limits : {MotorRateLimits{{{0.5, 50.0, 5000.0}, {0.6, 50.0, 5000.0}}},
+                                        MotorRateLimits{{{50.0, 0.5, 5000.0}, {50.0, 0.7, 5000.0}}},
+                                        MotorRateLimits{{{50.0, 50.0, 0.5}, {50.0, 50.0, 0.9}}}}) {
+    double dense = 0.0;
+    for (std::size_t m = 0; m < 2; ++m) {
+      for (std::size_t d = 0; d < 3; ++d)
+        dense = std::max(dense, std::pow(peaks[m][d] / limits[m][d], 1.0 / double(d + 1)));
+    }
+    const double scale = motor_time_scale(path, k, limits);
+    EXPECT_LE(dense, scale * (1.0 + kMotorPeakTolerance));
+    EXPECT_LE(scale, dense * (1.0 + 1e-9));
+  }
+}
+
 TEST(MotorExtremes, PolarMotorsAreTheAxesThemselves) {
   const MotorExtremes e = motor_extremes(overlapped_transfer(), Kinematics());
   EXPECT_NEAR(e.motors[0].velocity, kRadial.velocity, 1e-9);
