@@ -25,17 +25,19 @@ using test::kTestMotor;
 double fold(double r) {
   return std::acos((r - kTestHand) / (2.0 * kTestLink));
 }
-std::array<double, 2> motors(double r, double theta) {
+// Frog-leg: q = θ ± β; SCARA: the shoulder at θ − β, the elbow at 2β.
+std::array<double, 2> motors(double r, double theta, KinematicsKind kind) {
+  if (kind == KinematicsKind::kScara) return {theta - fold(r), 2.0 * fold(r)};
   return {theta + fold(r), theta - fold(r)};
 }
 
 // The largest motor velocity and acceleration of a path, by central differences of the motors'
 // angles on a fine grid.
-std::array<double, 2> sampled_motor_peaks(const Path& path) {
+std::array<double, 2> sampled_motor_peaks(const Path& path, KinematicsKind kind) {
   constexpr double h = 1e-4;
   const auto q = [&](double t) {
     const MoveState s = path.at(std::clamp(t, 0.0, path.duration()));
-    return motors(s.axes[Axis::kR].position, s.axes[Axis::kTheta].position);
+    return motors(s.axes[Axis::kR].position, s.axes[Axis::kTheta].position, kind);
   };
   std::array<double, 2> peak{};
   for (double t = h; t + h <= path.duration(); t += h) {
@@ -48,8 +50,8 @@ std::array<double, 2> sampled_motor_peaks(const Path& path) {
   return peak;
 }
 
-void expect_motors_kept(const Path& path, const char* what) {
-  const std::array<double, 2> peak = sampled_motor_peaks(path);
+void expect_motors_kept(const Path& path, const char* what, KinematicsKind kind = KinematicsKind::kFrogLeg) {
+  const std::array<double, 2> peak = sampled_motor_peaks(path, kind);
   EXPECT_LE(peak[0], kTestMotor.velocity * (1.0 + 1e-4)) << what;
   EXPECT_LE(peak[1], kTestMotor.acceleration * (1.0 + 1e-2)) << what;
 }
@@ -80,6 +82,21 @@ TEST(MotorLimitedTransfer, EveryRunKeepsTheMotorsAndTheReferencesBoundTheDesign)
     EXPECT_GE(d.designed.travel_time, d.path_lower_bound->time * (1.0 - kPathBoundAccuracy));
     EXPECT_GT(d.designed.travel_time, 0.5 * d.path_lower_bound->time);
   }
+}
+
+// A SCARA turns the elbow twice as far as a frog-leg turns each upper arm: its transfers keep those
+// motors too.
+TEST(MotorLimitedTransfer, AScarasTransferKeepsItsMotors) {
+  Cell c = frog_leg_test_cell();
+  c.kinematics =
+      Kinematics(KinematicsKind::kScara,
+                 {.upper_arm = kTestLink, .forearm = kTestLink, .hand = kTestHand, .fold_limit = 0.1});
+  const TransferDesign d = design_transfer(c, leg(c, "a", "c", true), test::quick_search());
+  expect_motors_kept(Path(d.designed.path), "designed", KinematicsKind::kScara);
+  expect_motors_kept(Path(d.sequential.path), "sequential", KinematicsKind::kScara);
+  ASSERT_TRUE(d.scaled_polar && d.scaled_polar->settled_time());
+  EXPECT_GT(d.scaled_polar->factor, 1.05);  // the motors bind: the polar design runs over them
+  EXPECT_LE(d.designed.transfer_time, *d.scaled_polar->settled_time());
 }
 
 // The trapezoid: the least time over distance D at velocity V and acceleration A, jerk unbounded.
