@@ -84,38 +84,12 @@ TransferShape sequential_shape(const Cell& cell, const TransferLeg& leg, const O
   return s;
 }
 
-// The least scale at which a travel keeps the cell's motors (0 on a polar cell: its axes' limits
-// rule).
-double motor_scale(const Cell& cell, const PathSpec& travel) {
-  return motor_time_scale(Path(travel), cell);
-}
-
-// One segment of the sequential travel alone, from where the segments before it leave the arm.
-PathSpec segment_alone(const Cell& cell, const TransferLeg& leg, const TransferShape& s, TravelSegment seg) {
-  const std::array<double, kTravelSegments> targets = {s.retract_radius, leg.theta_target, leg.z_clear,
-                                                       leg.to.radius};
-  PathSpec out;
-  out.start = leg.start;
-  out.wafer = cell.wafer;
-  for (const TravelSegment before : kAllTravelSegments) {
-    if (before == seg) break;
-    out.start[axis_of(before)] = targets[std::size_t(before)];
-  }
-  const std::size_t i = std::size_t(seg);
-  const double distance = std::abs(targets[i] - out.start[axis_of(seg)]);
-  if (distance > 0.0)
-    out.axes[axis_of(seg)].push_back({targets[i], 0.0,
-                                      limit_driven_profile(ProfileKind::kTimeOptimal, distance, s.limits[i]),
-                                      s.limits[i]});
-  return out;
-}
-
 // The sequential shape with each segment as much slower as its motors need: the segments never
 // overlap, so each keeps its own pace (a polar cell's shape is unchanged).
 TransferShape motor_paced(const Cell& cell, const TransferLeg& leg, TransferShape s) {
   if (cell.kinematics.polar()) return s;
   for (const TravelSegment seg : kAllTravelSegments) {
-    const double k = std::max(1.0, motor_scale(cell, segment_alone(cell, leg, s, seg)));
+    const double k = std::max(1.0, motor_time_scale(Path(sequential_segment(leg, cell.wafer, s, seg)), cell));
     s.limits[std::size_t(seg)] = time_scaled_limits(s.limits[std::size_t(seg)], k);
   }
   return s;
@@ -227,9 +201,9 @@ class TransferProblem {
     double floor = 0.0;
     for (const TravelSegment seg : kAllTravelSegments)
       floor = std::max(floor, drive_scale(s.limits[std::size_t(seg)], polar_.limits[axis_of(seg)]));
-    const PathSpec unscaled = overlapped_travel(leg_, cell_.wafer, s);
-    const double k = leg_.loaded ? slip_scale(Path(unscaled), floor) : floor;
-    return slowed(s, std::max(k, motor_scale(cell_, unscaled)));
+    const Path unscaled(overlapped_travel(leg_, cell_.wafer, s));
+    const double k = leg_.loaded ? slip_scale(unscaled, floor) : floor;
+    return slowed(s, std::max(k, motor_time_scale(unscaled, cell_)));
   }
 
   [[nodiscard]] PathSpec travel(const std::vector<double>& x) const {
@@ -354,11 +328,12 @@ Candidate chosen(std::vector<Candidate> bests, const Candidate& sequential) {
 }
 
 // The search over the leg's transfers on `cell`, its limits `polar`'s (docs/method.md §14): each
-// population's best polished, verified on the exact model, the fastest chosen.
+// population's best polished, verified on the exact model, the fastest chosen. A `known` transfer
+// that runs on the cell (the scaled polar one) seeds the search and is chosen where nothing found
+// is faster.
 Candidate designed_candidate(const Cell& cell, const Cell& polar, const TransferLeg& leg,
                              const OptimizerOptions& optimizer, const ArmDynamics& exact,
-                             const Candidate& sequential, const std::optional<TransferShape>& known,
-                             long long& evaluations) {
+                             const Candidate& sequential, const Candidate* known, long long& evaluations) {
   const TransferProblem problem(cell, polar, leg);
   // Each population's best, polished: SaDE ends near a valley's floor, not on it, and which valleys
   // its populations end in moves with the seed (docs/design-spec.md, "Convergence"). A polish spends
@@ -370,8 +345,8 @@ Candidate designed_candidate(const Cell& cell, const Cell& polar, const Transfer
   for (std::vector<double>& x : notch_seeds(polar, leg, problem, sequential.shape))
     seeds.push_back(std::move(x));
   if (known) {
-    seeds.push_back(problem.variables_of(*known, known->turn_delay));
-    seeds.back()[kDimension - 1] = known->height_delay;  // and the height its own delay
+    seeds.push_back(problem.variables_of(known->shape, known->shape.turn_delay));
+    seeds.back()[kDimension - 1] = known->shape.height_delay;  // and the height its own delay
   }
   const std::vector<SearchResult> found = population_bests(problem.search(), optimizer, seeds, polish);
   std::vector<Candidate> verified;
@@ -385,6 +360,7 @@ Candidate designed_candidate(const Cell& cell, const Cell& polar, const Transfer
       verified.push_back(std::move(c));
     }
   }
+  if (known) verified.push_back(*known);  // last: the search's equals come first
   return chosen(std::move(verified), sequential);
 }
 
@@ -399,9 +375,8 @@ ScaledPolar scaled_polar(const Cell& cell, const Cell& polar, const TransferLeg&
                          const OptimizerOptions& o, const ArmDynamics& exact, long long& evaluations) {
   const ArmDynamics polar_arm = exact_arm(polar, leg);
   const Candidate sequential = sequential_candidate(polar, polar, leg, o, polar_arm, evaluations);
-  ScaledPolar out{designed_candidate(polar, polar, leg, o, polar_arm, sequential, std::nullopt, evaluations),
-                  1.0};
-  out.factor = std::max(1.0, motor_scale(cell, travel_of(polar, leg, out.candidate)));
+  ScaledPolar out{designed_candidate(polar, polar, leg, o, polar_arm, sequential, nullptr, evaluations), 1.0};
+  out.factor = std::max(1.0, motor_time_scale(Path(travel_of(polar, leg, out.candidate)), cell));
   out.candidate.shape = slowed(out.candidate.shape, out.factor);
   out.candidate.run = verify("scaled polar", cell, leg, travel_of(cell, leg, out.candidate), exact);
   return out;
@@ -439,15 +414,10 @@ TransferDesign design_transfer(const Cell& cell, const TransferLeg& leg, const O
   std::optional<ScaledPolar> reference;
   if (!cell.kinematics.polar()) {
     reference = scaled_polar(cell, polar, leg, optimizer, exact, out.evaluations);
-    const TransferRun& run = reference->candidate.run;
-    out.scaled_polar = ScaledPolarReference{run, reference->factor, run.not_settled};
+    out.scaled_polar = ScaledPolarReference{reference->candidate.run, reference->factor};
   }
-  Candidate designed =
-      designed_candidate(cell, polar, leg, optimizer, exact, sequential,
-                         reference ? std::optional(reference->candidate.shape) : std::nullopt, out.evaluations);
-  if (reference && !reference->candidate.run.not_settled &&
-      reference->candidate.run.transfer_time < designed.run.transfer_time)
-    designed = reference->candidate;
+  Candidate designed = designed_candidate(cell, polar, leg, optimizer, exact, sequential,
+                                          reference ? &reference->candidate : nullptr, out.evaluations);
   out.designed = std::move(designed.run);
   if (!cell.kinematics.polar())
     out.path_lower_bound = path_lower_bound(Path(travel_of(out.designed, leg)), cell, leg.loaded);

@@ -133,6 +133,22 @@ PathSpec sequential_travel(const TransferLeg& leg, const SlipCondition& wafer, c
   return path_of(leg, wafer, s, shape.limits);
 }
 
+PathSpec sequential_segment(const TransferLeg& leg, const SlipCondition& wafer, const TransferShape& shape,
+                            TravelSegment segment) {
+  const std::array<Placed, kTravelSegments> s = segments_of(leg, shape);
+  PathSpec out;
+  out.start = leg.start;
+  out.wafer = wafer;
+  for (const TravelSegment before : kAllTravelSegments) {
+    if (before == segment) break;
+    out.start[axis_of(before)] = s[std::size_t(before)].to;
+  }
+  const Placed& p = s[std::size_t(segment)];
+  if (p.profile)
+    out.axes[axis_of(segment)].push_back({p.to, 0.0, *p.profile, shape.limits[std::size_t(segment)]});
+  return out;
+}
+
 double travel_end(const PathSpec& travel) {
   double end = 0.0;
   for (const Axis a : kAllAxes) {

@@ -40,6 +40,11 @@ struct TransferShape {
 [[nodiscard]] PathSpec sequential_travel(const TransferLeg& leg, const SlipCondition& wafer,
                                          const TransferShape& shape);
 
+/// One segment of the sequential travel alone, from t = 0 and from where the segments before it
+/// leave the arm (no segment when it does not move).
+[[nodiscard]] PathSpec sequential_segment(const TransferLeg& leg, const SlipCondition& wafer,
+                                          const TransferShape& shape, TravelSegment segment);
+
 /// The travel's end: the last segment's end [s].
 [[nodiscard]] double travel_end(const PathSpec& travel);
 

@@ -45,12 +45,12 @@ void add_references(nlohmann::ordered_json& out, const std::optional<ScaledPolar
     out["path_bound_intervals"] = bound->intervals;
   }
   if (!reference) return;
-  const std::optional<double> time = reference->settled_time();
+  const std::optional<double> time = reference->run.settled_time();
   out["scaled_polar_time"] = optional_json(time);
   out["scaled_polar_factor"] = reference->factor;
   out["arm_saving_percent"] =
       time ? nlohmann::ordered_json((1.0 - transfer_time / *time) * kPercent) : nlohmann::ordered_json();
-  if (reference->unavailable) out["scaled_polar_unavailable"] = *reference->unavailable;
+  if (reference->run.not_settled) out["scaled_polar_unavailable"] = *reference->run.not_settled;
 }
 
 }  // namespace
@@ -174,7 +174,7 @@ nlohmann::ordered_json transfer_summary_json(const TransferDesign& d, const Opti
   for (const Station& s : d.leg.passed) out["stations_passed"].push_back(s.name);
   add_references(out, d.scaled_polar, d.path_lower_bound, d.designed.transfer_time);
   out["sequential"] = transfer_run_json(d.sequential);
-  if (d.scaled_polar && d.scaled_polar->run) out["scaled_polar"] = transfer_run_json(*d.scaled_polar->run);
+  if (d.scaled_polar) out["scaled_polar"] = transfer_run_json(d.scaled_polar->run);
   add_run(out, d.evaluations, d.wall_time, o);
   return out;
 }

@@ -52,7 +52,7 @@ Json linkage_json(const LinkageStudy& l) {
   out["legs"] = Json::array();
   for (const CycleLeg& leg : r.legs) {
     const std::optional<double> reference =
-        leg.scaled_polar ? leg.scaled_polar->settled_time() : std::optional<double>();
+        leg.scaled_polar ? leg.scaled_polar->run.settled_time() : std::optional<double>();
     out["legs"].push_back(
         {{"from", leg.leg.from.name},
          {"to", leg.leg.to.name},

@@ -72,11 +72,11 @@ TEST(MotorLimitedTransfer, EveryRunKeepsTheMotorsAndTheReferencesBoundTheDesign)
     EXPECT_NEAR(d.designed.motors->extremes.min_fold, fold(700.0), 1e-9);  // c's radius is the largest
     EXPECT_TRUE(d.designed.keep_out.ok) << d.designed.keep_out.violation;
     // The scaled polar reference runs on the arm, slowed until its motors fit; the design is never slower.
-    ASSERT_TRUE(d.scaled_polar && d.scaled_polar->run);
+    ASSERT_TRUE(d.scaled_polar);
     EXPECT_GE(d.scaled_polar->factor, 1.0);
-    expect_motors_kept(Path(d.scaled_polar->run->path), "scaled polar");
-    ASSERT_TRUE(d.scaled_polar->settled_time());
-    EXPECT_LE(d.designed.transfer_time, *d.scaled_polar->settled_time());
+    expect_motors_kept(Path(d.scaled_polar->run.path), "scaled polar");
+    ASSERT_TRUE(d.scaled_polar->run.settled_time());
+    EXPECT_LE(d.designed.transfer_time, *d.scaled_polar->run.settled_time());
     // No traversal of the travel's own curve beats the time-optimal one.
     ASSERT_TRUE(d.path_lower_bound);
     EXPECT_GE(d.designed.travel_time, d.path_lower_bound->time * (1.0 - kPathBoundAccuracy));
@@ -94,9 +94,9 @@ TEST(MotorLimitedTransfer, AScarasTransferKeepsItsMotors) {
   const TransferDesign d = design_transfer(c, leg(c, "a", "c", true), test::quick_search());
   expect_motors_kept(Path(d.designed.path), "designed", KinematicsKind::kScara);
   expect_motors_kept(Path(d.sequential.path), "sequential", KinematicsKind::kScara);
-  ASSERT_TRUE(d.scaled_polar && d.scaled_polar->settled_time());
+  ASSERT_TRUE(d.scaled_polar && d.scaled_polar->run.settled_time());
   EXPECT_GT(d.scaled_polar->factor, 1.05);  // the motors bind: the polar design runs over them
-  EXPECT_LE(d.designed.transfer_time, *d.scaled_polar->settled_time());
+  EXPECT_LE(d.designed.transfer_time, *d.scaled_polar->run.settled_time());
 }
 
 // The trapezoid: the least time over distance D at velocity V and acceleration A, jerk unbounded.

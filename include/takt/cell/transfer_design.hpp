@@ -49,14 +49,8 @@ struct TransferRun {
 /// transfer designed for the cell's polar equivalent (polar_equivalent()), then run uniformly slower
 /// by the least factor that keeps every motor limit, verified on the cell's own arm.
 struct ScaledPolarReference {
-  std::optional<TransferRun> run;          ///< none when the polar design cannot run on the arm
-  double factor = 1.0;                     ///< k ≥ 1: velocities /k, accelerations /k², jerks /k³
-  std::optional<std::string> unavailable;  ///< why there is no settled run
-
-  /// The run's transfer time; none when unavailable.
-  [[nodiscard]] std::optional<double> settled_time() const {
-    return run && !unavailable ? run->settled_time() : std::nullopt;
-  }
+  TransferRun run;      ///< unavailable when it does not settle (run.not_settled says why)
+  double factor = 1.0;  ///< k ≥ 1: velocities /k, accelerations /k², jerks /k³
 };
 
 /// The fastest transfer of a leg, and the sequential one it is measured against.

@@ -52,7 +52,7 @@ ReportTable linkage_legs_table(const CellStudy& c, const LinkageStudy& l) {
     const TransferRun& d = leg.designed;
     std::optional<double> reference, factor, saving, bound;
     if (leg.scaled_polar) {
-      reference = leg.scaled_polar->settled_time();
+      reference = leg.scaled_polar->run.settled_time();
       factor = leg.scaled_polar->factor;
       if (reference) saving = saving_percent(d.transfer_time, *reference);
     }
