@@ -49,6 +49,27 @@ find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Pagmo REQUIRED)
+# pagmo's shared library fills its benchmark problems' tables as it loads, some 40 ms at the start of
+# every takt run and every test process; its static archive brings in only the algorithms takt calls
+# (docs/building.md). An installed takt's users link pagmo as its package exports it.
+find_library(TAKT_PAGMO_ARCHIVE NAMES libpagmo.a)
+if(TAKT_PAGMO_ARCHIVE)
+  find_package(TBB REQUIRED)  # the archive's own dependency, which the shared library carries inside
+  add_library(takt_pagmo STATIC IMPORTED)
+  get_target_property(TAKT_PAGMO_INCLUDES Pagmo::pagmo INTERFACE_INCLUDE_DIRECTORIES)
+  get_target_property(TAKT_PAGMO_DEPENDENCIES Pagmo::pagmo INTERFACE_LINK_LIBRARIES)
+  set_target_properties(takt_pagmo PROPERTIES
+    IMPORTED_LOCATION ${TAKT_PAGMO_ARCHIVE}
+    INTERFACE_INCLUDE_DIRECTORIES "${TAKT_PAGMO_INCLUDES}"
+    INTERFACE_LINK_LIBRARIES "${TAKT_PAGMO_DEPENDENCIES};TBB::tbb")
+else()
+  add_library(takt_pagmo INTERFACE IMPORTED)
+  set_target_properties(takt_pagmo PROPERTIES INTERFACE_LINK_LIBRARIES Pagmo::pagmo)
+endif()
+# The archive's code is not position-independent: a shared object (the Python module) takes the
+# shared library.
+set(TAKT_SHARED_CONSUMER "$<OR:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY>,$<STREQUAL:$<TARGET_PROPERTY:TYPE>,MODULE_LIBRARY>>")
+set(TAKT_PAGMO "$<IF:${TAKT_SHARED_CONSUMER},Pagmo::pagmo,takt_pagmo>")
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(Ceres 2 REQUIRED)  # the calibration's least squares
 
@@ -100,6 +121,8 @@ add_library(takt
   src/cell/transfer_leg.cpp
   src/cell/transfer_schedule.cpp
   src/cell/transfer_design.cpp
+  src/cell/periodic_schedule.cpp
+  src/cell/cycle_schedule.cpp
   src/cell/cycle.cpp
   src/calibration/robot_parameter.cpp
   src/calibration/residuals.cpp
@@ -152,6 +175,7 @@ add_library(takt
   src/io/trajectory_check.cpp
   src/report/table.cpp
   src/report/figure.cpp
+  src/report/gantt_chart.cpp
   src/report/html_report.cpp
   src/report/result_json.cpp
   src/report/cell_json.cpp
@@ -210,7 +234,8 @@ target_compile_features(takt PUBLIC cxx_std_20)
 set(TAKT_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 target_compile_options(takt PRIVATE ${TAKT_WARNINGS})
 target_link_libraries(takt PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-  PRIVATE Eigen3::Eigen Boost::headers Pagmo::pagmo OpenSSL::Crypto Ceres::ceres)
+  PRIVATE Eigen3::Eigen Boost::headers $<BUILD_INTERFACE:${TAKT_PAGMO}> $<INSTALL_INTERFACE:Pagmo::pagmo>
+          OpenSSL::Crypto Ceres::ceres)
 set_target_properties(takt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The headers most of the library's sources read, parsed once per build (docs/building.md).
 set(TAKT_COMMON_HEADERS <algorithm> <array> <cmath> <limits> <memory> <optional> <string> <vector>)

@@ -7,22 +7,39 @@
 #include "takt/export/move_csv.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/report/cell_json.hpp"
+#include "takt/report/gantt_chart.hpp"
 #include "takt/spec/cell_file.hpp"
 
 namespace takt::cli {
+namespace {
+
+std::string join_route(const std::vector<std::string>& route) {
+  std::string out;
+  for (const std::string& s : route) out += (out.empty() ? "" : " → ") + s;
+  return out;
+}
+
+}  // namespace
 
 CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "cycle",
-      "Wafers per hour of a single-blade robot serving a route: the steady state with a wafer at every "
-      "station, in the pull schedule (docs/cell-spec.md), each leg designed as `takt transfer` does. Writes "
-      "DIR/cycle.json (legs, robot_cycle_time, exchange, bottleneck, cycle_time, wafers_per_hour) and "
-      "DIR/cycle.csv (one robot cycle, the move CSV's columns at the cell's rate)");
+      "Wafers per hour of the robot serving a route of steps: the steady state with a wafer at every "
+      "chamber, parallel chambers served in turn (docs/cell-spec.md, \"Cycle\"), each leg designed as "
+      "`takt transfer` does, the period scheduled to keep every process and residency limit. Writes "
+      "DIR/cycle.json (legs, steps, bottleneck, period_time, cycle_time, wafers_per_hour, robot_waits, "
+      "residency), DIR/cycle.csv (the period's legs back to back, the move CSV's columns at the cell's "
+      "rate), DIR/gantt.csv and DIR/gantt.svg (one steady period, per station and the robot)");
   cmd->add_option("cell", options.cell, "Cell file (TOML), see docs/cell-spec.md")->required();
   cmd->add_option("--route", options.route,
-                  "Stations in the order a wafer visits them, e.g. foup,aligner,foup")
+                  "Steps in the order a wafer visits them, e.g. foup,aligner,etch,foup (a station's step is "
+                  "its name unless its `step` says otherwise)")
       ->required()
       ->delimiter(',');
+  cmd->add_option("--sequence", options.sequence,
+                  "backward (the pull sequence, one blade), swap (a dual-blade robot's swap at each chamber) "
+                  "or auto (the faster the robot has that keeps every residency limit)")
+      ->capture_default_str();
   cmd->add_option("--out", options.out, "Output folder")->required();
   options.search.add_to(*cmd);
   return cmd;
@@ -30,10 +47,12 @@ CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
 
 int run_cycle(const CycleOptions& options) {
   const Cell cell = load_cell(options.cell);
+  const Sequence sequence = choose(kSequenceNames, options.sequence, "--sequence");
   const CycleResult cycle = [&] {
     try {
-      return design_cycle(cell, options.route, options.search.optimizer,
-                          [](const std::string& leg) { std::cerr << "cycle: " << leg << "\n"; });
+      return design_cycle(
+          cell, options.route, options.search.optimizer,
+          [](const std::string& leg) { std::cerr << "cycle: " << leg << "\n"; }, sequence);
     } catch (const InputError& e) {
       const std::string what = e.what();
       if (what.starts_with("--")) throw;
@@ -45,6 +64,10 @@ int run_cycle(const CycleOptions& options) {
   create_output_folder(dir, "--out");
   // The large file first.
   (void)write_move_csv(Path(cycle.trajectory), cell.arm.rate, dir / "cycle.csv", cell.linkage());
+  write_file_atomically(dir / "gantt.csv", gantt_csv(cycle.gantt), "--out");
+  write_file_atomically(
+      dir / "gantt.svg",
+      gantt_svg(cycle.gantt, cycle.period_time, "one steady period: " + join_route(options.route)), "--out");
   write_file_atomically(dir / "cycle.json", summary.dump(2) + "\n", "--out");
   std::cerr << "cycle: robot " << summary["robot_cycle_time"] << " s a cycle (sequential "
             << (cycle.sequential_robot_cycle_time ? summary["sequential_robot_cycle_time"].dump() + " s"

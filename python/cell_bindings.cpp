@@ -62,17 +62,35 @@ py::object transfer_of(const py::object& spec, const std::string& from, const st
   return out;
 }
 
+// gantt.csv's rows: resource, start, end, activity and wafer (None for none).
+py::list gantt_rows(const std::vector<GanttActivity>& activities) {
+  py::list out;
+  for (const GanttActivity& a : activities) {
+    py::dict row;
+    row["resource"] = a.resource;
+    row["start"] = a.start;
+    row["end"] = a.end;
+    row["activity"] = a.activity;
+    row["wafer"] = a.wafer ? py::object(py::int_(*a.wafer)) : py::object(py::none());
+    out.append(row);
+  }
+  return out;
+}
+
 py::object cycle_of(const py::object& spec, const std::vector<std::string>& route, unsigned seed, int threads,
-                    std::optional<int> population, std::optional<int> generations) {
+                    std::optional<int> population, std::optional<int> generations,
+                    const std::string& sequence) {
   const Cell cell = cell_of(spec);
   const OptimizerOptions o = search_of(seed, threads, population, generations);
+  const Sequence order = choose(kSequenceNames, sequence, "sequence");
   std::optional<CycleResult> c;
   {
     py::gil_scoped_release release;
-    c.emplace(design_cycle(cell, route, o));
+    c.emplace(design_cycle(cell, route, o, {}, order));
   }
   py::dict out = to_python(cycle_json(*c, o));
   out["trajectory"] = rows_of(Path(c->trajectory), cell.arm.rate);
+  out["gantt"] = gantt_rows(c->gantt);
   return out;
 }
 
@@ -147,8 +165,10 @@ void bind_cells(py::module_& m) {
         "columns at the cell's rate) and 'path_spec' (the path file)");
   m.def("cycle", &cycle_of, py::arg("cell"), py::arg("route"), py::arg("seed") = 1, py::arg("threads") = 0,
         py::arg("population") = py::none(), py::arg("generations") = py::none(),
-        "A single-blade robot's cycle over a route (a list of station names): the keys of `takt cycle`'s "
-        "cycle.json and 'trajectory' (one robot cycle as an (N, 14) array)");
+        py::arg("sequence") = "backward",
+        "The robot's steady cycle over a route (a list of step names) in a sequence ('backward', 'swap' or "
+        "'auto'): the keys of `takt cycle`'s cycle.json, 'trajectory' (the period's legs back to back as an "
+        "(N, 14) array) and 'gantt' (gantt.csv's rows as dicts)");
 }
 
 }  // namespace takt::python

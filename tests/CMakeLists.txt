@@ -63,6 +63,8 @@ add_executable(takt_tests
   design/move_design_test.cpp
   cell/transfer_test.cpp
   cell/cycle_test.cpp
+  cell/periodic_schedule_test.cpp
+  cell/cycle_schedule_test.cpp
   cell/motor_limited_transfer_test.cpp
   calibration/calibration_test.cpp
   study/calibration_step_test.cpp

@@ -1,5 +1,6 @@
 #include "takt/cell/cell.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -34,6 +35,37 @@ void validate_station(const Station& s, const std::string& at, double home_radiu
   require(std::isfinite(s.stroke) && s.stroke >= 0.0, at + ".stroke", "a finite number >= 0 mm", s.stroke);
   require(std::isfinite(s.process_time) && s.process_time >= 0.0, at + ".process_time",
           "a finite number >= 0 s", s.process_time);
+  if (s.max_wait)
+    require(std::isfinite(*s.max_wait) && *s.max_wait >= 0.0, at + ".max_wait", "a finite number >= 0 s",
+            *s.max_wait);
+  require(std::isfinite(s.valve_time) && s.valve_time >= 0.0, at + ".valve_time", "a finite number >= 0 s",
+          s.valve_time);
+}
+
+// Stations of one step are identical chambers: the same process, residency limit and valve; a step's
+// name names no station of another step (a route's entry means one thing).
+void validate_steps(const std::vector<Station>& stations) {
+  for (std::size_t i = 0; i < stations.size(); ++i) {
+    const Station& s = stations[i];
+    const std::string at = "station[" + std::to_string(i) + "]";
+    for (std::size_t j = 0; j < i; ++j) {
+      const Station& first = stations[j];
+      if (first.name == s.step_name() && first.step_name() != s.step_name())
+        throw InputError(at + ".step '" + s.step_name() + "' is the name of station[" + std::to_string(j) +
+                         "], which serves step '" + first.step_name() + "'");
+      if (s.name == first.step_name() && first.step_name() != s.step_name())
+        throw InputError(at + ".name '" + s.name + "' is the step station[" + std::to_string(j) + "] serves");
+      if (first.step_name() != s.step_name()) continue;
+      const auto differs = [&](std::string_view key) {
+        return InputError(at + "." + std::string(key) + " differs from station[" + std::to_string(j) +
+                          "]'s: stations of step '" + s.step_name() + "' are identical chambers");
+      };
+      if (s.process_time != first.process_time) throw differs("process_time");
+      if (s.max_wait != first.max_wait) throw differs("max_wait");
+      if (s.valve_time != first.valve_time) throw differs("valve_time");
+      break;
+    }
+  }
 }
 
 // The arm reaches r with its fold within the workspace (docs/method.md §19).
@@ -80,6 +112,25 @@ void Cell::validate() const {
     validate_station(stations[i], at, home_radius);
     if (!kinematics.polar()) require_reach(kinematics, stations[i].radius, at + ".radius");
   }
+  validate_steps(stations);
+}
+
+std::vector<const Station*> Cell::step(std::string_view name, std::string_view field) const {
+  std::vector<const Station*> out;
+  std::vector<std::string> steps;
+  for (const Station& s : stations) {
+    if (s.step_name() == name) out.push_back(&s);
+    if (std::find(steps.begin(), steps.end(), s.step_name()) == steps.end()) steps.push_back(s.step_name());
+  }
+  if (!out.empty()) return out;
+  for (const Station& s : stations) {
+    if (s.name == name)
+      throw InputError(std::string(field) + ": '" + s.name + "' is a station of step '" + s.step_name() +
+                       "': a route names steps");
+  }
+  std::string known;
+  for (const std::string& s : steps) known += (known.empty() ? "" : ", ") + s;
+  throw InputError(std::string(field) + ": no step '" + std::string(name) + "' (steps: " + known + ")");
 }
 
 const Station& Cell::station(std::string_view name, std::string_view field) const {

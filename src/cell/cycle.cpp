@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
+#include <numeric>
 #include <set>
 
+#include "cycle_schedule.hpp"
 #include "takt/design/move_scaling.hpp"
 #include "takt/error.hpp"
 #include "takt/profile/synchronization.hpp"
@@ -14,27 +17,40 @@ namespace takt {
 namespace {
 
 constexpr std::string_view kRouteField = "--route";
+// Legs whose start angles differ by less than this are the same leg (sums of turns round) [rad].
+constexpr double kSameAngle = 1e-9;
 
-std::vector<const Station*> route_stations(const Cell& cell, const std::vector<std::string>& route) {
+RouteSteps route_steps(const Cell& cell, const std::vector<std::string>& route) {
   if (route.size() < 2)
-    throw InputError("--route must name at least two stations (got " + std::to_string(route.size()) + ")");
-  std::vector<const Station*> out;
+    throw InputError("--route must name at least two steps (got " + std::to_string(route.size()) + ")");
+  RouteSteps out;
+  out.stations = &cell.stations;
   std::set<std::string> seen;
   for (std::size_t i = 0; i < route.size(); ++i) {
-    out.push_back(&cell.station(route[i], kRouteField));
+    out.chambers.push_back(cell.step(route[i], kRouteField));
+    out.names.push_back(route[i]);
     if (i > 0 && route[i] == route[i - 1])
-      throw InputError("--route: station '" + route[i] + "' twice in a row");
+      throw InputError("--route: step '" + route[i] + "' twice in a row");
     const bool closes = i + 1 == route.size() && route[i] == route.front();
     if (!seen.insert(route[i]).second && !closes)
-      throw InputError("--route: station '" + route[i] +
+      throw InputError("--route: step '" + route[i] +
                        "' is visited twice (only the first may close the route)");
+    out.closes = closes;
   }
   return out;
+}
+
+// The rounds after which every step's chambers have taken their turns: one wafer a round.
+int rounds_of(const RouteSteps& route) {
+  int rounds = 1;
+  for (const auto& chambers : route.chambers) rounds = std::lcm(rounds, int(chambers.size()));
+  return rounds;
 }
 
 // An empty leg from a station to itself: the blade, lowered after placing, lifts under the next wafer.
 CycleLeg lift_in_place(const Cell& cell, const Station& s, double theta) {
   CycleLeg out;
+  out.kind = "empty";
   out.leg.from = out.leg.to = s;
   out.leg.loaded = false;
   out.leg.start = {{s.radius, theta, s.z}};
@@ -62,30 +78,74 @@ CycleLeg design_leg(const Cell& cell, const Station& from, const Station& to, bo
   const TransferLeg leg = plan_leg(cell, from, to, loaded, theta, kRouteField);
   const TransferDesign d = design_transfer(cell, leg, o);
   evaluations += d.evaluations;
-  return {leg, d.designed, d.sequential, 0.0, d.scaled_polar, d.path_lower_bound};
+  return {loaded ? "loaded" : "empty", "A", leg, d.designed, d.sequential, 0.0, d.scaled_polar,
+          d.path_lower_bound};
 }
 
-// The legs in the pull schedule's order: L_{k−1}, E_{k−1}, …, L_0, E_0, with L_i = S_i → S_{i+1} and
-// E_i the empty leg from S_{i+1} to the next pick, S_{i−1} (S_{k−1} after L_0).
-std::vector<CycleLeg> cycle_legs(const Cell& cell, const std::vector<const Station*>& s,
-                                 const OptimizerOptions& o, const CycleProgress& progress,
-                                 long long& evaluations) {
-  const std::size_t k = s.size() - 1;
+// A path turned by `delta` in θ.
+void turn_path(PathSpec& path, double delta) {
+  path.start[Axis::kTheta] += delta;
+  for (PathSegmentSpec& s : path.axes[Axis::kTheta]) s.target += delta;
+}
+
+// The same leg from a start angle `delta` further on (a whole turn, or a rounding's worth).
+CycleLeg turned(CycleLeg leg, double delta) {
+  if (delta == 0.0) return leg;
+  leg.leg.start[Axis::kTheta] += delta;
+  leg.leg.theta_target += delta;
+  turn_path(leg.designed.path, delta);
+  turn_path(leg.sequential.path, delta);
+  if (leg.scaled_polar) turn_path(leg.scaled_polar->run.path, delta);
+  return leg;
+}
+
+// Each distinct leg of a period (stations, load and turn) designed once, the first time it is run.
+class LegDesigns {
+ public:
+  LegDesigns(const Cell& cell, const OptimizerOptions& o, const CycleProgress& progress)
+      : cell_(cell), optimizer_(o), progress_(progress) {}
+
+  CycleLeg leg(const PlannedLeg& p, std::optional<double> theta) {
+    const TransferLeg plan = p.from == p.to ? lift_in_place(cell_, *p.from, theta.value_or(p.from->theta)).leg
+                                            : plan_leg(cell_, *p.from, *p.to, p.loaded, theta, kRouteField);
+    for (const CycleLeg& d : designed_) {
+      if (same_leg(d.leg, plan)) return turned(d, plan.start[Axis::kTheta] - d.leg.start[Axis::kTheta]);
+    }
+    if (progress_)
+      progress_(std::string(p.loaded ? "loaded " : "empty ") + p.from->name + " → " + p.to->name);
+    designed_.push_back(design_leg(cell_, *p.from, *p.to, p.loaded, theta, optimizer_, evaluations_));
+    return designed_.back();
+  }
+  [[nodiscard]] long long evaluations() const { return evaluations_; }
+
+ private:
+  static bool same_leg(const TransferLeg& a, const TransferLeg& b) {
+    const double turn_a = a.theta_target - a.start[Axis::kTheta];
+    const double turn_b = b.theta_target - b.start[Axis::kTheta];
+    return a.from.name == b.from.name && a.to.name == b.to.name && a.loaded == b.loaded &&
+           std::abs(turn_a - turn_b) < kSameAngle &&
+           std::abs(std::remainder(a.start[Axis::kTheta] - b.start[Axis::kTheta], 2.0 * std::numbers::pi)) <
+               kSameAngle;
+  }
+
+  const Cell& cell_;
+  const OptimizerOptions& optimizer_;
+  const CycleProgress& progress_;
+  std::vector<CycleLeg> designed_;
+  long long evaluations_ = 0;
+};
+
+// The period's legs as designed, each starting where the one before it left θ, back to back.
+std::vector<CycleLeg> period_legs(const std::vector<PlannedLeg>& planned, LegDesigns& designs) {
   std::vector<CycleLeg> legs;
   std::optional<double> theta;
   double t = 0.0;
-  for (std::size_t n = 0; n < k; ++n) {
-    const std::size_t i = k - 1 - n;
-    const std::size_t next_pick = (i + k - 1) % k;
-    for (const auto& [from, to, loaded] :
-         {std::tuple{s[i], s[i + 1], true}, {s[i + 1], s[next_pick], false}}) {
-      if (progress) progress(std::string(loaded ? "loaded " : "empty ") + from->name + " → " + to->name);
-      CycleLeg leg = design_leg(cell, *from, *to, loaded, theta, o, evaluations);
-      leg.start_time = t;
-      t += leg.designed.transfer_time;
-      theta = leg.leg.theta_target;
-      legs.push_back(std::move(leg));
-    }
+  for (const PlannedLeg& p : planned) {
+    CycleLeg leg = designs.leg(p, theta);
+    leg.start_time = t;
+    t += leg.designed.transfer_time;
+    theta = leg.leg.theta_target;
+    legs.push_back(std::move(leg));
   }
   return legs;
 }
@@ -106,45 +166,36 @@ PathSpec trajectory_of(const Cell& cell, const std::vector<CycleLeg>& legs) {
   return out;
 }
 
-// Station S_i (i < k) stands empty from L_i's pick through E_i until L_{i−1} places the next wafer.
-void exchanges(const std::vector<const Station*>& s, const std::vector<CycleLeg>& legs, CycleResult& out) {
-  const std::size_t k = s.size() - 1;
-  const auto loaded = [&](std::size_t i) { return legs[2 * (k - 1 - i)].designed.transfer_time; };
-  const auto empty = [&](std::size_t i) { return legs[2 * (k - 1 - i) + 1].designed.transfer_time; };
-  double worst = 0.0;
-  out.bottleneck = "robot";
-  for (std::size_t i = 0; i < k; ++i) {
-    const double e = loaded(i) + empty(i) + loaded((i + k - 1) % k);
-    out.exchange.push_back({s[i]->name, e, s[i]->process_time});
-    const double need = s[i]->process_time + e;
-    if (need > out.robot_cycle_time && need > worst) {
-      worst = need;
-      out.bottleneck = s[i]->name;
-    }
-  }
-  out.cycle_time = std::max(out.robot_cycle_time, worst);
-  out.wafers_per_hour = kSecondsPerHour / out.cycle_time;
-}
-
 }  // namespace
 
 CycleResult design_cycle(const Cell& cell, const std::vector<std::string>& route, const OptimizerOptions& o,
-                         const CycleProgress& progress) {
+                         const CycleProgress& progress, Sequence sequence) {
   const auto started = std::chrono::steady_clock::now();
   o.validate();
-  const std::vector<const Station*> stations = route_stations(cell, route);
+  if (sequence == Sequence::kSwap)
+    throw InputError("--sequence swap needs a robot with two blades ([[robot.blade]], docs/cell-spec.md)");
+  const RouteSteps steps = route_steps(cell, route);
   CycleResult out;
   out.route = route;
-  out.legs = cycle_legs(cell, stations, o, progress, out.evaluations);
+  out.sequence = Sequence::kBackward;  // the only sequence of a single-blade robot
+  out.wafers_per_period = rounds_of(steps);
+  const std::vector<PlannedLeg> planned = backward_period(steps, out.wafers_per_period);
+  LegDesigns designs(cell, o, progress);
+  out.legs = period_legs(planned, designs);
+  out.evaluations = designs.evaluations();
+  double robot = 0.0;
   out.sequential_robot_cycle_time = 0.0;
   for (const CycleLeg& leg : out.legs) {
-    out.robot_cycle_time += leg.designed.transfer_time;
+    robot += leg.designed.transfer_time;
     const std::optional<double> sequential = leg.sequential.settled_time();
     out.sequential_robot_cycle_time = sequential && out.sequential_robot_cycle_time
                                           ? *out.sequential_robot_cycle_time + *sequential
                                           : std::optional<double>();
   }
-  exchanges(stations, out.legs, out);
+  out.robot_cycle_time = robot / out.wafers_per_period;
+  if (out.sequential_robot_cycle_time) *out.sequential_robot_cycle_time /= out.wafers_per_period;
+  schedule_period(steps, planned, cell.arm.rate, out);
+  out.wafers_per_hour = kSecondsPerHour / out.cycle_time;
   out.trajectory = trajectory_of(cell, out.legs);
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;

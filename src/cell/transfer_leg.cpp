@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "takt/error.hpp"
+#include "takt/math/bisection.hpp"
 
 namespace takt {
 namespace {
@@ -14,6 +15,8 @@ constexpr double kTurn = 2.0 * std::numbers::pi;
 constexpr double kTieAngle = 1e-9;
 // Positions within this of a rule's value keep it (rounding of the path's evaluation) [mm, rad].
 constexpr double kRuleTolerance = 1e-9;
+// Halvings of a clearance crossing's bracket (a tick of the arm's rate) down to the double's ulp.
+constexpr int kCrossingHalvings = 64;
 
 // The first value of `angle` + 2πn at or above `lo`.
 double first_at_or_above(double angle, double lo) {
@@ -122,7 +125,35 @@ double stroke_start(const Path& path, const TransferLeg& leg) {
   return z.back().start_time;
 }
 
+// The instant within [lo, hi] where r crosses `radius`, `inside_at_lo` telling which side lo is on.
+double crossing(const Path& path, double radius, double lo, double hi, bool inside_at_lo) {
+  const auto lo_side = [&](double t) {
+    return (path.axis_at(Axis::kR, t).position <= radius + kRuleTolerance) == inside_at_lo;
+  };
+  return bisect({lo, hi}, lo_side, kCrossingHalvings, 0.0).hi;
+}
+
 }  // namespace
+
+ClearanceCrossings clearance_crossings(const Path& path, const TransferLeg& leg, double rate) {
+  ClearanceCrossings out;
+  if (leg.from.name == leg.to.name) return out;
+  const std::vector<double> t = check_times(path, rate);
+  const auto inside = [&](std::size_t i, double clearance) {
+    return path.axis_at(Axis::kR, t[i]).position <= clearance + kRuleTolerance;
+  };
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!inside(i, leg.from.clearance)) continue;
+    out.leaves_from = i == 0 ? t[0] : crossing(path, leg.from.clearance, t[i - 1], t[i], false);
+    break;
+  }
+  for (std::size_t i = t.size(); i-- > 0;) {
+    if (!inside(i, leg.to.clearance)) continue;
+    out.enters_to = i + 1 == t.size() ? t[i] : crossing(path, leg.to.clearance, t[i], t[i + 1], true);
+    break;
+  }
+  return out;
+}
 
 KeepOutCheck check_keep_out(const Path& path, const TransferLeg& leg, const Cell& cell) {
   KeepOutCheck out;

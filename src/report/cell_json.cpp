@@ -115,6 +115,39 @@ nlohmann::ordered_json arm_run_json(const ArmRun& run, const Path& path) {
   return out;
 }
 
+namespace {
+
+// How the cycle is served and scheduled: its sequence, its period, its steps' loads, the robot's
+// waits and the residency limits (docs/cell-spec.md, "Cycle").
+void add_schedule(nlohmann::ordered_json& out, const CycleResult& c) {
+  out["sequence"] = name_of(kSequenceNames, c.sequence);
+  out["blades"] = c.blades;
+  out["wafers_per_period"] = c.wafers_per_period;
+  out["period_time"] = c.period_time;
+  out["steps"] = nlohmann::ordered_json::array();
+  for (const StepLoad& s : c.steps) {
+    nlohmann::ordered_json step;
+    step["step"] = s.step;
+    step["stations"] = s.stations;
+    step["chambers"] = s.stations.size();
+    step["process_time"] = s.process_time;
+    step["robot_work"] = optional_json(s.robot_work);
+    step["workload"] = optional_json(s.workload);
+    out["steps"].push_back(step);
+  }
+  out["robot_waits"] = nlohmann::ordered_json::array();
+  for (const RobotWait& w : c.robot_waits)
+    out["robot_waits"].push_back({{"before_leg", w.before_leg}, {"at", w.at}, {"wait", w.wait}});
+  out["residency_cost"] = c.residency_cost;
+  nlohmann::ordered_json residency = nlohmann::ordered_json::object();
+  for (const StationResidency& r : c.residency)
+    residency[r.station] = {{"longest_wait", r.longest_wait}, {"limit", optional_json(r.limit)}};
+  out["residency"] = residency;
+  out["residency_ok"] = c.residency_ok;
+}
+
+}  // namespace
+
 nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& o) {
   nlohmann::ordered_json out;
   out["route"] = c.route;
@@ -124,6 +157,8 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
     l["from"] = leg.leg.from.name;
     l["to"] = leg.leg.to.name;
     l["loaded"] = leg.leg.loaded;
+    l["kind"] = leg.kind;
+    l["blade"] = leg.blade;
     l["transfer_time"] = leg.designed.transfer_time;
     l["start_time"] = leg.start_time;
     l["sequential_time"] = optional_json(leg.sequential.settled_time());
@@ -148,6 +183,7 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
   out["bottleneck"] = c.bottleneck;
   out["cycle_time"] = c.cycle_time;
   out["wafers_per_hour"] = c.wafers_per_hour;
+  add_schedule(out, c);
   add_run(out, c.evaluations, c.wall_time, o);
   return out;
 }

@@ -142,7 +142,11 @@ Station read_station(TomlReader& t) {
   s.z = t.optional_number("z").value_or(0.0);
   s.stroke = t.optional_number("stroke").value_or(0.0);
   s.process_time = t.optional_number("process_time").value_or(0.0);
-  t.reject_unknown("", {"name", "theta", "radius", "clearance", "z", "stroke", "process_time"});
+  s.step = t.has("step") ? t.string("step") : s.name;
+  s.max_wait = t.optional_number("max_wait");
+  s.valve_time = t.optional_number("valve_time").value_or(0.0);
+  t.reject_unknown("", {"name", "theta", "radius", "clearance", "z", "stroke", "process_time", "step",
+                        "max_wait", "valve_time"});
   return s;
 }
 
@@ -224,13 +228,21 @@ std::string kinematics_tables(const Cell& cell) {
   return out;
 }
 
+// A TOML basic string's content.
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+  return out;
+}
+
 std::string station_table(const Station& s) {
-  std::string name;
-  for (const char c : s.name) name += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
-  return "[[station]]\nname = \"" + name + "\"\ntheta = " + format_number(s.theta) +
+  return "[[station]]\nname = \"" + escaped(s.name) + "\"\ntheta = " + format_number(s.theta) +
          "\nradius = " + format_number(s.radius) + "\nclearance = " + format_number(s.clearance) +
          "\nz = " + format_number(s.z) + "\nstroke = " + format_number(s.stroke) +
-         "\nprocess_time = " + format_number(s.process_time) + "\n";
+         "\nprocess_time = " + format_number(s.process_time) + "\n" +
+         (s.step_name() == s.name ? "" : "step = \"" + escaped(s.step_name()) + "\"\n") +
+         (s.max_wait ? "max_wait = " + format_number(*s.max_wait) + "\n" : "") +
+         (s.valve_time > 0.0 ? "valve_time = " + format_number(s.valve_time) + "\n" : "");
 }
 
 }  // namespace

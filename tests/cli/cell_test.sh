@@ -132,6 +132,27 @@ else
   fail "cycle: $(cat "$work/err")"
 fi
 
+# A cluster tool: parallel etch chambers behind slit valves with a residency limit. gantt.csv checked
+# against the cell file and cycle.csv by a separate reader; the closed form from the cycle's own legs.
+check
+if "$TAKT" cycle "$EXAMPLES/cluster.toml" --route foup,aligner,etch,cool,foup --sequence auto --out "$work/k" "${tiny[@]}" 2>"$work/err"; then
+  for f in cycle.json cycle.csv gantt.csv gantt.svg; do [ -s "$work/k/$f" ] || fail "cluster: no $f"; done
+  python3 "$HERE/check_gantt.py" "$EXAMPLES/cluster.toml" "$work/k" >"$work/check" 2>&1 || fail "cluster gantt: $(tail -1 "$work/check")"
+  [ "$(json "$work/k/cycle.json" "(d['sequence'], d['wafers_per_period'], d['bottleneck'], d['residency_ok'], d['steps'][2]['chambers'])")" = \
+    "('backward', 2, 'etch', True, 2)" ] || fail "cluster: $(json "$work/k/cycle.json" "(d['sequence'], d['wafers_per_period'], d['bottleneck'])")"
+  [ "$(json "$work/k/cycle.json" "abs(d['cycle_time'] - max(sum(l['transfer_time'] for l in d['legs']) / 2, max(s['workload'] for s in d['steps']))) < 1e-9 and abs(d['steps'][2]['workload'] - (60 + d['steps'][2]['robot_work']) / 2) < 1e-9")" = True ] ||
+    fail "cluster: the closed form $(json "$work/k/cycle.json" "(d['cycle_time'], [s['workload'] for s in d['steps']])")"
+  grep -q '<svg' "$work/k/gantt.svg" && grep -q '>pm2<' "$work/k/gantt.svg" || fail "cluster: gantt.svg lacks its rows"
+else
+  fail "cluster cycle: $(cat "$work/err")"
+fi
+# The fast etch leaves each processed wafer waiting longer than 5 s for the single blade: an error
+# naming the limit, nothing written.
+check
+"$TAKT" cycle "$EXAMPLES/cluster_fast.toml" --route foup,aligner,etch,cool,foup --out "$work/kf" "${tiny[@]}" 2>"$work/err"
+[ $? -eq 2 ] && grep -q 'station\[2\].max_wait = 5 s is kept by no schedule' "$work/err" && [ ! -e "$work/kf" ] ||
+  fail "cluster_fast: $(cat "$work/err")"
+
 # One mode of constant frequency, θ and z still: a radial move on the cell's arm is the one-axis
 # simulation of the same profile on the same robot (noise-free, so that both settle alike).
 check
@@ -180,7 +201,8 @@ fi
 
 # Bad options name the option, exit 2, and write nothing.
 for args in "transfer --from foup --to nowhere" "transfer --from foup --to foup" \
-            "cycle --route foup" "cycle --route foup,attic" "transfer --from foup --to aligner --population 10"; do
+            "cycle --route foup" "cycle --route foup,attic" "transfer --from foup --to aligner --population 10" \
+            "cycle --route foup,aligner,foup --sequence swap" "cycle --route foup,aligner,foup --sequence sideways"; do
   check
   read -r command rest <<<"$args"
   # shellcheck disable=SC2086

@@ -258,6 +258,14 @@ def test_a_cycle_from_a_dict_counts_wafers_per_hour():
                    ["foup", "aligner", "foup"])
     with pytest.raises(takt.InputError, match="--route"):
         takt.cycle(cell, ["foup", "attic"])
+    # The gantt's robot rows are the legs (waits between), filling the period.
+    robot = [g for g in cycle["gantt"] if g["resource"] == "robot"]
+    assert sum(g["end"] - g["start"] for g in robot) == pytest.approx(cycle["period_time"], rel=1e-12)
+    assert [g["activity"] for g in robot if g["activity"] != "wait"] == [leg["kind"] for leg in cycle["legs"]]
+    assert takt.cycle(cell, ["foup", "aligner", "foup"], population=12, generations=10,
+                      sequence="auto")["sequence"] == "backward"
+    with pytest.raises(takt.InputError, match="sequence"):
+        takt.cycle(cell, ["foup", "aligner", "foup"], sequence="swap")
 
 
 def test_the_kinematics_of_a_frog_leg_cell_are_its_linkage_and_the_commands_columns(tmp_path):

@@ -22,6 +22,13 @@ struct Station {
   double z = 0.0;             ///< the placing height [mm]
   double stroke = 0.0;        ///< lift to pick, lower to place [mm]
   double process_time = 0.0;  ///< the wafer stays this long [s]
+  /// The route's step the station serves: stations of one step are parallel, identical chambers
+  /// (the file's default is the station's own name).
+  std::string step;
+  std::optional<double> max_wait;  ///< a processed wafer is picked within this [s] (residency limit)
+  double valve_time = 0.0;         ///< the slit valve opens (or closes) in this long [s]; 0: no valve
+
+  [[nodiscard]] const std::string& step_name() const { return step.empty() ? name : step; }
 };
 
 /// The motors a frog-leg or SCARA arm's drives limit: the same both ways (a motor reverses).
@@ -46,6 +53,8 @@ struct Cell {
   /// The linkage whose motors the drives limit (what motor columns and checks take); none on a polar
   /// cell.
   [[nodiscard]] const Kinematics* linkage() const { return kinematics.polar() ? nullptr : &kinematics; }
+  /// The stations of a step, in file order; InputError naming `field` and the steps otherwise.
+  [[nodiscard]] std::vector<const Station*> step(std::string_view name, std::string_view field) const;
   /// The station of that name; InputError "FIELD: no station 'NAME' (stations: …)" otherwise.
   [[nodiscard]] const Station& station(std::string_view name, std::string_view field) const;
 };

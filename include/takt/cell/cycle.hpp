@@ -6,11 +6,22 @@
 #include <vector>
 
 #include "takt/cell/transfer_design.hpp"
+#include "takt/choice.hpp"
 
 namespace takt {
 
+/// How a robot serves a route (docs/cell-spec.md, "Cycle"): the pull (backward) sequence with one
+/// blade; the swap of a dual-blade robot; the faster of those the robot has that keeps every
+/// residency limit.
+enum class Sequence { kBackward, kSwap, kAuto };
+inline constexpr Choices<Sequence, 3> kSequenceNames{
+    {{"backward", Sequence::kBackward}, {"swap", Sequence::kSwap}, {"auto", Sequence::kAuto}}};
+
 /// One leg of a robot cycle, as designed.
 struct CycleLeg {
+  /// "loaded" (a pick at `from` to a place at `to`) or "empty" (from a place to the next pick).
+  std::string kind;
+  std::string blade = "A";  ///< the blade that runs it (a single-blade robot's is A)
   TransferLeg leg;
   TransferRun designed;
   TransferRun sequential;
@@ -27,29 +38,80 @@ struct StationExchange {
   double process_time = 0.0;  ///< [s]
 };
 
-/// The steady state of a single-blade robot serving a route in the pull schedule (docs/cell-spec.md).
+/// A step of the route and how much of the cell's time it asks for (docs/cell-spec.md, "Cycle").
+struct StepLoad {
+  std::string step;
+  std::vector<std::string> stations;  ///< its parallel chambers
+  double process_time = 0.0;          ///< [s]
+  /// The longest robot time that keeps one of its chambers from processing: from its wafer's pick to
+  /// the next wafer's place (from the blade's entry to its exit, and the valve's two strokes, at a
+  /// valved chamber); none at a step that only gives or only takes wafers [s].
+  std::optional<double> robot_work;
+  std::optional<double> workload;  ///< (process_time + robot_work) / chambers [s]
+};
+
+/// Where the robot waits in the steady period: before a leg, at the station it starts from.
+struct RobotWait {
+  std::size_t before_leg = 0;  ///< an index into the legs
+  std::string at;
+  double wait = 0.0;  ///< [s]
+};
+
+/// How long a processed wafer waits at a station before its pick, at the most, against its limit.
+struct StationResidency {
+  std::string station;
+  double longest_wait = 0.0;  ///< [s]
+  std::optional<double> limit;
+};
+
+/// One thing a resource does in the steady period (a row of gantt.csv): a station's `process` or
+/// `wait`, the robot's legs (`loaded`, `empty`, …) and its `wait`. Activities that run past the
+/// period's end are split there, the rest starting again at 0.
+struct GanttActivity {
+  std::string resource;  ///< a station's name or "robot"
+  double start = 0.0;    ///< [s]
+  double end = 0.0;      ///< [s]
+  std::string activity;
+  std::optional<int> wafer;  ///< counted from 1 by the order the wafers entered the route
+};
+
+/// The steady state of the robot serving a route (docs/cell-spec.md, "Cycle").
 struct CycleResult {
   std::vector<std::string> route;
-  std::vector<CycleLeg> legs;  ///< in the order the robot runs them
-  double robot_cycle_time = 0.0;
+  Sequence sequence = Sequence::kBackward;
+  int blades = 1;
+  std::vector<CycleLeg> legs;     ///< one period's, in the order the robot runs them
+  int wafers_per_period = 1;      ///< the least common multiple of the steps' chambers
+  double period_time = 0.0;       ///< [s]
+  double robot_cycle_time = 0.0;  ///< the robot's own time a wafer: its legs' over wafers_per_period [s]
   /// The same legs run sequentially; none when a leg's sequential transfer does not settle.
   std::optional<double> sequential_robot_cycle_time;
   std::vector<StationExchange> exchange;
-  std::string bottleneck;  ///< a station, or "robot"
-  double cycle_time = 0.0;
+  std::vector<StepLoad> steps;
+  std::string bottleneck;  ///< a step, or "robot"
+  std::vector<RobotWait> robot_waits;
+  /// How much longer the residency limits make the period than it is without them [s].
+  double residency_cost = 0.0;
+  std::vector<StationResidency> residency;
+  bool residency_ok = true;
+  std::vector<GanttActivity> gantt;
+  double cycle_time = 0.0;  ///< period_time / wafers_per_period [s]
   double wafers_per_hour = 0.0;
   PathSpec trajectory;  ///< one robot cycle as one path
   long long evaluations = 0;
   double wall_time = 0.0;
 };
 
-/// Designs every leg of the route's cycle (loaded S_{k−1}→S_k, …, S_0→S_1, each followed by the empty
-/// leg to the next pick) and sums them up. Throws InputError naming "--route" for an unknown station,
-/// a route shorter than two, a station twice in a row or visited twice (the first may close the route).
-/// Told each leg's name ("loaded foup → aligner") before it is designed.
+/// Designs every distinct leg of the route's period (in each round, loaded S_{k−1}→S_k, …, S_0→S_1,
+/// each followed by the empty leg to the next pick; parallel chambers served in turn) and schedules
+/// the period. The route names steps. Throws InputError naming "--route" for an unknown step, a route
+/// shorter than two, a step twice in a row or visited twice (the first may close the route), and
+/// naming the station whose residency limit no schedule keeps; "--sequence" for a swap without two
+/// blades. Told each leg's name ("loaded foup → aligner") before it is designed.
 using CycleProgress = std::function<void(const std::string&)>;
 [[nodiscard]] CycleResult design_cycle(const Cell& cell, const std::vector<std::string>& route,
-                                       const OptimizerOptions& optimizer, const CycleProgress& progress = {});
+                                       const OptimizerOptions& optimizer, const CycleProgress& progress = {},
+                                       Sequence sequence = Sequence::kBackward);
 
 /// 3600 / cycle_time.
 inline constexpr double kSecondsPerHour = 3600.0;

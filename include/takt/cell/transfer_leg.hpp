@@ -36,6 +36,15 @@ struct TransferLeg {
 [[nodiscard]] TransferLeg plan_leg(const Cell& cell, const Station& from, const Station& to, bool loaded,
                                    std::optional<double> theta_start, std::string_view field);
 
+/// When a leg's blade crosses its stations' clearances (a valve's timing, docs/cell-spec.md): it
+/// has left `from` when r first comes within from.clearance, and enters `to` when r last leaves
+/// to.clearance [s, from the path's start]; neither on a leg that stays at one station.
+struct ClearanceCrossings {
+  std::optional<double> leaves_from;
+  std::optional<double> enters_to;
+};
+[[nodiscard]] ClearanceCrossings clearance_crossings(const Path& path, const TransferLeg& leg, double rate);
+
 /// What the keep-out rules found on a path of the leg: the first rule broken, if any, and the least r.
 struct KeepOutCheck {
   bool ok = true;

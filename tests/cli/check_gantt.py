@@ -1,0 +1,103 @@
+"""Checks a cycle's gantt.csv against the cell file and the cycle's own trajectory, with nothing of
+takt's code: no resource does two things at once, every processed wafer's wait keeps its station's
+max_wait, each chamber processes its process_time per wafer, and a valved chamber processes (and
+works its valve) with the blade out of its clearance, read from cycle.csv (docs/cell-spec.md).
+
+usage: python3 check_gantt.py CELL.toml OUT_DIR
+"""
+import bisect
+import csv
+import json
+import math
+import sys
+import tomllib
+
+TOLERANCE = 1e-9  # [s]
+ANGLE = 1e-6  # [rad] the blade points at a station
+EDGE = 1e-3  # [s] the valve's instants are looked at this far inside (cycle.csv's rows are ticks)
+
+
+def rows_of(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def main(cell_path, out):
+    with open(cell_path, "rb") as f:
+        stations = {s["name"]: s for s in tomllib.load(f)["station"]}
+    with open(f"{out}/cycle.json") as f:
+        cycle = json.load(f)
+    period = cycle["period_time"]
+    gantt = rows_of(f"{out}/gantt.csv")
+    assert list(gantt[0].keys()) == ["resource", "start", "end", "activity", "wafer"], gantt[0].keys()
+    for g in gantt:
+        g["start"], g["end"] = float(g["start"]), float(g["end"])
+        assert -TOLERANCE <= g["start"] <= g["end"] <= period + TOLERANCE, g
+    by_resource = {}
+    for g in gantt:
+        by_resource.setdefault(g["resource"], []).append(g)
+    for resource, acts in by_resource.items():
+        acts.sort(key=lambda g: g["start"])
+        for a, b in zip(acts, acts[1:]):
+            assert a["end"] <= b["start"] + TOLERANCE, f"{resource} does two things at once: {a} {b}"
+    robot = sum(g["end"] - g["start"] for g in by_resource["robot"])
+    assert abs(robot - period) < 1e-6, f"the robot's rows fill {robot} s of a {period} s period"
+    # Per wafer and station: its process time whole, its wait within the limit (rows split at the
+    # period's end are joined again).
+    spent = {}
+    for g in gantt:
+        if g["resource"] != "robot":
+            key = (g["resource"], g["activity"], g["wafer"])
+            spent[key] = spent.get(key, 0.0) + g["end"] - g["start"]
+    for (station, activity, wafer), t in spent.items():
+        s = stations[station]
+        if activity == "process":
+            assert abs(t - s.get("process_time", 0.0)) < 1e-6, (station, wafer, t)
+        if activity == "wait" and "max_wait" in s:
+            assert t <= s["max_wait"] + 1e-6, f"wafer {wafer} waits {t} s at {station} (max_wait {s['max_wait']})"
+    check_valves(stations, cycle, by_resource, out)
+    print("gantt: ok")
+
+
+def check_valves(stations, cycle, by_resource, out):
+    """The blade is out of a valved station while its valve closes, it processes, and its valve opens."""
+    legs = cycle["legs"]
+    runs = [g for g in by_resource["robot"] if g["activity"] != "wait"]
+    joined = []  # the robot's leg rows, those split at the period's end joined again
+    for g in sorted(runs, key=lambda g: g["start"]):
+        if joined and abs(joined[-1]["end"] - cycle["period_time"]) < TOLERANCE and g["start"] < TOLERANCE:
+            continue
+        joined.append(g)
+    traj = rows_of(f"{out}/cycle.csv")
+    times = [float(r["t"]) for r in traj]
+
+    def blade_in(station, t):
+        # The leg the robot runs at t (the period's times), and its row of cycle.csv.
+        for k, g in enumerate(sorted(joined, key=lambda g: g["start"])):
+            end = g["start"] + legs[k]["transfer_time"]
+            if g["start"] - TOLERANCE <= t <= end + TOLERANCE:
+                local = legs[k]["start_time"] + (t - g["start"])
+                i = min(bisect.bisect_left(times, local), len(times) - 1)
+                r, theta = float(traj[i]["r"]), float(traj[i]["theta"])
+                s = stations[station]
+                toward = abs(math.remainder(theta - s["theta"], 2 * math.pi)) < ANGLE
+                return toward and r > s["clearance"] + 1e-6
+        return False  # the robot waits where its last leg left it: checked at that leg's end
+
+    for station, s in stations.items():
+        valve = s.get("valve_time", 0.0)
+        if valve <= 0.0 or station not in by_resource:
+            continue
+        for g in by_resource[station]:
+            if g["activity"] != "process":
+                continue
+            lo, hi = g["start"] - (valve if g["start"] > TOLERANCE else 0.0), g["end"] + valve
+            lo, hi = lo + EDGE, hi - EDGE
+            n = 200
+            for j in range(n + 1):
+                t = (lo + (hi - lo) * j / n) % cycle["period_time"]
+                assert not blade_in(station, t), f"the blade is in {station} at t = {t} s, its valve shut"
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
