@@ -11,15 +11,32 @@
 #include "takt/spec/cell_file.hpp"
 
 namespace takt::cli {
-namespace {
+
+void add_route_options(CLI::App& cmd, CycleOptions& options) {
+  cmd.add_option("cell", options.cell, "Cell file (TOML), see docs/cell-spec.md")->required();
+  cmd.add_option("--route", options.route,
+                 "Steps in the order a wafer visits them, e.g. foup,aligner,etch,foup (a station's step is "
+                 "its name unless its `step` says otherwise)")
+      ->required()
+      ->delimiter(',');
+  cmd.add_option("--sequence", options.sequence,
+                 "backward (the pull sequence, one blade), swap (a dual-blade robot's swap at each chamber) "
+                 "or auto (the faster the robot has that keeps every residency limit)")
+      ->capture_default_str();
+  cmd.add_option("--out", options.out, "Output folder")->required();
+}
+
+void write_gantt(const std::vector<GanttActivity>& gantt, double span, const std::string& title,
+                 const std::filesystem::path& dir) {
+  write_file_atomically(dir / "gantt.csv", gantt_csv(gantt), "--out");
+  write_file_atomically(dir / "gantt.svg", gantt_svg(gantt, span, title), "--out");
+}
 
 std::string join_route(const std::vector<std::string>& route) {
   std::string out;
   for (const std::string& s : route) out += (out.empty() ? "" : " → ") + s;
   return out;
 }
-
-}  // namespace
 
 CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
   CLI::App* cmd = app.add_subcommand(
@@ -30,17 +47,7 @@ CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
       "DIR/cycle.json (legs, steps, bottleneck, period_time, cycle_time, wafers_per_hour, robot_waits, "
       "residency), DIR/cycle.csv (the period's legs back to back, the move CSV's columns at the cell's "
       "rate), DIR/gantt.csv and DIR/gantt.svg (one steady period, per station and the robot)");
-  cmd->add_option("cell", options.cell, "Cell file (TOML), see docs/cell-spec.md")->required();
-  cmd->add_option("--route", options.route,
-                  "Steps in the order a wafer visits them, e.g. foup,aligner,etch,foup (a station's step is "
-                  "its name unless its `step` says otherwise)")
-      ->required()
-      ->delimiter(',');
-  cmd->add_option("--sequence", options.sequence,
-                  "backward (the pull sequence, one blade), swap (a dual-blade robot's swap at each chamber) "
-                  "or auto (the faster the robot has that keeps every residency limit)")
-      ->capture_default_str();
-  cmd->add_option("--out", options.out, "Output folder")->required();
+  add_route_options(*cmd, options);
   options.search.add_to(*cmd);
   return cmd;
 }
@@ -64,10 +71,7 @@ int run_cycle(const CycleOptions& options) {
   create_output_folder(dir, "--out");
   // The large file first.
   (void)write_move_csv(Path(cycle.trajectory), cell.arm.rate, dir / "cycle.csv", cell.linkage());
-  write_file_atomically(dir / "gantt.csv", gantt_csv(cycle.gantt), "--out");
-  write_file_atomically(
-      dir / "gantt.svg",
-      gantt_svg(cycle.gantt, cycle.period_time, "one steady period: " + join_route(options.route)), "--out");
+  write_gantt(cycle.gantt, cycle.period_time, "one steady period: " + join_route(options.route), dir);
   write_file_atomically(dir / "cycle.json", summary.dump(2) + "\n", "--out");
   std::cerr << "cycle: robot " << summary["robot_cycle_time"] << " s a cycle (sequential "
             << (cycle.sequential_robot_cycle_time ? summary["sequential_robot_cycle_time"].dump() + " s"

@@ -15,6 +15,7 @@
 #include "export.hpp"
 #include "help_formatter.hpp"
 #include "ilc.hpp"
+#include "lot.hpp"
 #include "modal.hpp"
 #include "rsm.hpp"
 #include "sample.hpp"
@@ -55,6 +56,7 @@ int run(int argc, char** argv) {
   takt::cli::StudyOptions study;
   takt::cli::TransferOptions transfer;
   takt::cli::CycleOptions cycle;
+  takt::cli::LotOptions lot;
   takt::cli::CalibrateOptions calibrate;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
@@ -71,6 +73,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_study(app, study), [&] { return takt::cli::run_study_command(study); }},
       {takt::cli::add_transfer(app, transfer), [&] { return takt::cli::run_transfer(transfer); }},
       {takt::cli::add_cycle(app, cycle), [&] { return takt::cli::run_cycle(cycle); }},
+      {takt::cli::add_lot(app, lot), [&] { return takt::cli::run_lot(lot); }},
       {takt::cli::add_calibrate(app, calibrate), [&] { return takt::cli::run_calibrate(calibrate); }},
   };
   try {

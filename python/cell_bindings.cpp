@@ -12,6 +12,7 @@
 
 #include "python_json.hpp"
 #include "takt/cell/cycle.hpp"
+#include "takt/cell/lot.hpp"
 #include "takt/cell/transfer_design.hpp"
 #include "takt/error.hpp"
 #include "takt/export/move_csv.hpp"
@@ -94,6 +95,22 @@ py::object cycle_of(const py::object& spec, const std::vector<std::string>& rout
   return out;
 }
 
+py::object lot_of(const py::object& spec, const std::vector<std::string>& route, int wafers, unsigned seed,
+                  int threads, std::optional<int> population, std::optional<int> generations,
+                  const std::string& sequence) {
+  const Cell cell = cell_of(spec);
+  const OptimizerOptions o = search_of(seed, threads, population, generations);
+  const Sequence order = choose(kSequenceNames, sequence, "sequence");
+  std::optional<LotResult> lot;
+  {
+    py::gil_scoped_release release;
+    lot.emplace(run_lot(cell, route, wafers, o, {}, order));
+  }
+  py::dict out = to_python(lot_json(*lot, o));
+  out["gantt"] = gantt_rows(lot->gantt);
+  return out;
+}
+
 // The motors' states of a trajectory's rows (the move CSV's columns): t, then motor 1 and 2's angle,
 // velocity and acceleration (its columns have no jerk).
 py::array_t<double> motor_states_of(const Kinematics& k, const py::array_t<double>& trajectory) {
@@ -169,6 +186,11 @@ void bind_cells(py::module_& m) {
         "The robot's steady cycle over a route (a list of step names) in a sequence ('backward', 'swap' or "
         "'auto'): the keys of `takt cycle`'s cycle.json, 'trajectory' (the period's legs back to back as an "
         "(N, 14) array) and 'gantt' (gantt.csv's rows as dicts)");
+  m.def("lot", &lot_of, py::arg("cell"), py::arg("route"), py::arg("wafers") = 25, py::arg("seed") = 1,
+        py::arg("threads") = 0, py::arg("population") = py::none(), py::arg("generations") = py::none(),
+        py::arg("sequence") = "backward",
+        "One lot of `wafers` through a route from an empty tool until the last wafer is back: the keys of "
+        "`takt lot`'s lot.json and 'gantt' (gantt.csv's rows as dicts)");
 }
 
 }  // namespace takt::python

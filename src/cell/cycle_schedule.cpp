@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <tuple>
@@ -31,21 +32,33 @@ struct Instant {
 // robot then works until the next place into it.
 struct ChamberUse {
   const Station* station = nullptr;
-  std::size_t step = 0;  // its route entry
-  Instant placed;        // the place leg's end
-  Instant picked;        // the pick leg's start (the empty leg before it lifts the wafer)
-  Instant leaves;        // the blade out of the clearance after the place (a valved chamber)
-  Instant enters;        // the blade in again for the pick (a valved chamber)
+  std::size_t step = 0;   // its route entry
+  Instant placed;         // the place leg's end
+  Instant picked;         // the pick leg's start (the empty leg before it lifts the wafer)
+  Instant leaves;         // the blade out of the clearance after the place (a valved chamber)
+  Instant enters;         // the blade in again for the pick (a valved chamber)
+  std::size_t wafer = 0;  // the place leg, which carries the wafer
   double robot_work = 0.0;
   double exchange = 0.0;  // from the pick to the next place
 };
 
+// The legs the robot runs, in order: a period that repeats, or a lot run once.
 struct PeriodLegs {
   const std::vector<CycleLeg>& legs;
   std::vector<ClearanceCrossings> crossings;
+  bool periodic = true;
 
+  PeriodLegs(const std::vector<CycleLeg>& run, double rate, bool repeats) : legs(run), periodic(repeats) {
+    for (const CycleLeg& leg : legs)
+      crossings.push_back(clearance_crossings(Path(leg.designed.path), leg.leg, rate));
+  }
   [[nodiscard]] std::size_t size() const { return legs.size(); }
   [[nodiscard]] double duration(std::size_t a) const { return legs[a].designed.transfer_time; }
+  // Is there a leg `steps` after (or before) leg a? Always, in a period.
+  [[nodiscard]] bool has(std::size_t a, int steps) const {
+    const std::ptrdiff_t b = std::ptrdiff_t(a) + steps;
+    return periodic || (b >= 0 && b < std::ptrdiff_t(size()));
+  }
   // The leg `steps` after (or before) leg a, as an instant at its start.
   [[nodiscard]] Instant from(std::size_t a, int steps) const {
     const auto n = std::ptrdiff_t(size());
@@ -74,13 +87,29 @@ std::pair<std::size_t, const Station*> step_of(const RouteSteps& route, const st
   throw std::logic_error("cycle: station '" + name + "' serves no step of the route");
 }
 
+// The robot's time from a use's pick to the next place into its chamber (to its blade's exit after
+// that place, and the valve's strokes, at a valved chamber).
+void robot_work(const PeriodLegs& p, const Instant& pick, const Instant& refill, ChamberUse& u) {
+  const Instant refilled{refill.leg, pick.shift + refill.shift, p.duration(refill.leg)};
+  u.exchange = p.between(u.picked, refilled);
+  if (u.station->valve_time > 0.0) {
+    if (!p.has(refill.leg, 1)) return;
+    Instant out_again = p.from(refill.leg, 1);
+    out_again.shift += refilled.shift;
+    out_again.offset = p.crossings[out_again.leg].leaves_from.value_or(0.0);
+    u.robot_work = p.between(u.enters, out_again) + 2.0 * u.station->valve_time;
+  } else {
+    u.robot_work = u.exchange;
+  }
+}
+
 // Every stay at every chamber in the period: each place paired with the next pick from the chamber,
 // and that pick with the next place into it.
 std::vector<ChamberUse> chamber_uses(const RouteSteps& route, const PeriodLegs& p) {
   std::vector<ChamberUse> out;
   const std::size_t n = p.size();
   const auto next_loaded = [&](std::size_t after, auto&& matches) -> std::optional<Instant> {
-    for (std::size_t d = 1; d <= n; ++d) {
+    for (std::size_t d = 1; d <= n && p.has(after, int(d)); ++d) {
       const std::size_t a = (after + d) % n;
       if (p.legs[a].leg.loaded && matches(p.legs[a].leg)) return Instant{a, int((after + d) / n), 0.0};
     }
@@ -95,6 +124,7 @@ std::vector<ChamberUse> chamber_uses(const RouteSteps& route, const PeriodLegs& 
     if (!pick) continue;
     const std::optional<Instant> refill = next_loaded(pick->leg, into_here);
     ChamberUse u;
+    u.wafer = a;
     std::tie(u.step, u.station) = step_of(route, place.to.name);
     u.placed = {a, 0, p.duration(a)};
     u.picked = *pick;
@@ -103,16 +133,7 @@ std::vector<ChamberUse> chamber_uses(const RouteSteps& route, const PeriodLegs& 
     u.enters = p.from(pick->leg, -1);
     u.enters.shift += pick->shift;
     u.enters.offset = p.crossings[u.enters.leg].enters_to.value_or(0.0);
-    Instant refilled{refill->leg, pick->shift + refill->shift, p.duration(refill->leg)};
-    u.exchange = p.between(u.picked, refilled);
-    if (u.station->valve_time > 0.0) {
-      Instant out_again = p.from(refill->leg, 1);
-      out_again.shift += refilled.shift;
-      out_again.offset = p.crossings[out_again.leg].leaves_from.value_or(0.0);
-      u.robot_work = p.between(u.enters, out_again) + 2.0 * u.station->valve_time;
-    } else {
-      u.robot_work = u.exchange;
-    }
+    if (refill) robot_work(p, *pick, *refill, u);
     out.push_back(u);
   }
   return out;
@@ -127,8 +148,8 @@ void at_least(std::vector<Precedence>& rules, const Instant& earlier, const Inst
 std::vector<Precedence> robot_rules(const PeriodLegs& p) {
   std::vector<Precedence> rules;
   for (std::size_t a = 0; a < p.size(); ++a) {
-    at_least(rules, {a, 0, 0.0}, p.from(a, 1), p.duration(a));
-    if (!p.legs[a].leg.loaded) continue;
+    if (p.has(a, 1)) at_least(rules, {a, 0, 0.0}, p.from(a, 1), p.duration(a));
+    if (!p.legs[a].leg.loaded || !p.has(a, -1)) continue;
     Instant lifted = p.from(a, -1);
     lifted.offset = p.duration(lifted.leg);
     at_least(rules, {a, 0, 0.0}, lifted, 0.0);
@@ -262,6 +283,10 @@ double closed_form(const RouteSteps& route, const std::vector<ChamberUse>& uses,
 // Splits [start, end) at the period's ends, into [0, period).
 void add_activity(std::vector<GanttActivity>& gantt, GanttActivity a, double period) {
   if (a.end - a.start <= kScheduleTolerance) return;
+  if (!std::isfinite(period)) {  // a lot: its times as they are
+    gantt.push_back(a);
+    return;
+  }
   const double turns = std::floor(a.start / period);
   a.start -= turns * period;
   a.end -= turns * period;
@@ -278,48 +303,82 @@ void add_activity(std::vector<GanttActivity>& gantt, GanttActivity a, double per
   gantt.push_back(rest);
 }
 
+// The schedule's time of an instant; a lot's has no period (its activities are not split).
 struct Timing {
   const PeriodicSchedule& schedule;
+  bool periodic = true;
   [[nodiscard]] double at(const Instant& x) const {
     return schedule.times[x.leg] + x.shift * schedule.period + x.offset;
   }
+  [[nodiscard]] double period() const {
+    return periodic ? schedule.period : std::numeric_limits<double>::infinity();
+  }
+};
+
+// What the schedule's times give: the gantt's rows, the robot's waits, the residency at each chamber
+// that holds wafers, and each wafer's longest wait (by its number).
+struct Timelines {
+  std::vector<GanttActivity> gantt;
+  std::vector<RobotWait> robot_waits;
+  std::vector<StationResidency> residency;
+  bool residency_ok = true;
+  std::map<int, double> longest_wait;
 };
 
 void robot_timeline(const PeriodLegs& p, const std::vector<PlannedLeg>& planned, const Timing& t,
-                    int first_round, CycleResult& out) {
+                    int first_round, Timelines& out) {
   for (std::size_t a = 0; a < p.size(); ++a) {
     const double start = t.at({a, 0, 0.0}), end = start + p.duration(a);
     std::optional<int> wafer;
     if (planned[a].loaded) wafer = planned[a].wafer_round - first_round + 1;
-    add_activity(out.gantt, {"robot", start, end, p.legs[a].kind, wafer}, t.schedule.period);
+    add_activity(out.gantt, {"robot", start, end, p.legs[a].kind, wafer}, t.period());
+    if (!p.has(a, 1)) continue;
     const double next = t.at(p.from(a, 1));
     if (next - end > kScheduleTolerance) {
       out.robot_waits.push_back({p.from(a, 1).leg, p.legs[p.from(a, 1).leg].leg.from.name, next - end});
-      add_activity(out.gantt, {"robot", end, next, "wait", std::nullopt}, t.schedule.period);
+      add_activity(out.gantt, {"robot", end, next, "wait", std::nullopt}, t.period());
     }
   }
 }
 
 void station_timelines(const RouteSteps& route, const std::vector<ChamberUse>& uses,
                        const std::vector<PlannedLeg>& planned, const Timing& t, int first_round,
-                       CycleResult& out) {
+                       Timelines& out) {
   for (std::size_t i = 0; i < route.names.size(); ++i) {
     if (!holds_wafers(route, i)) continue;
     for (const Station* s : route.chambers[i]) {
       StationResidency r{s->name, 0.0, s->max_wait};
       for (const ChamberUse& u : uses) {
         if (u.station != s) continue;
-        const int wafer = planned[u.placed.leg].wafer_round - first_round + 1;
+        const int wafer = planned[u.wafer].wafer_round - first_round + 1;
         const double start = t.at(process_start(u)), done = start + s->process_time;
         const double picked = t.at(u.picked);
         r.longest_wait = std::max(r.longest_wait, picked - done);
-        add_activity(out.gantt, {s->name, start, done, "process", wafer}, t.schedule.period);
-        add_activity(out.gantt, {s->name, done, picked, "wait", wafer}, t.schedule.period);
+        out.longest_wait[wafer] = std::max(out.longest_wait[wafer], picked - done);
+        add_activity(out.gantt, {s->name, start, done, "process", wafer}, t.period());
+        add_activity(out.gantt, {s->name, done, picked, "wait", wafer}, t.period());
       }
       if (r.limit && r.longest_wait > *r.limit + kScheduleTolerance) out.residency_ok = false;
       out.residency.push_back(r);
     }
   }
+}
+
+int first_round_of(const std::vector<PlannedLeg>& planned) {
+  int first = std::numeric_limits<int>::max();
+  for (const PlannedLeg& l : planned) {
+    if (l.loaded) first = std::min(first, l.wafer_round);
+  }
+  return first;
+}
+
+Timelines timelines(const RouteSteps& route, const PeriodLegs& p, const std::vector<ChamberUse>& uses,
+                    const std::vector<PlannedLeg>& planned, const Timing& t) {
+  Timelines out;
+  const int first = first_round_of(planned);
+  robot_timeline(p, planned, t, first, out);
+  station_timelines(route, uses, planned, t, first, out);
+  return out;
 }
 
 }  // namespace
@@ -349,9 +408,7 @@ std::vector<PlannedLeg> backward_period(const RouteSteps& route, int rounds) {
 
 void schedule_period(const RouteSteps& route, const std::vector<PlannedLeg>& planned, double rate,
                      CycleResult& out) {
-  PeriodLegs p{out.legs, {}};
-  for (const CycleLeg& leg : out.legs)
-    p.crossings.push_back(clearance_crossings(Path(leg.designed.path), leg.leg, rate));
+  const PeriodLegs p(out.legs, rate, true);
   const std::vector<ChamberUse> uses = chamber_uses(route, p);
   const double formula = closed_form(route, uses, out);
   const Rules rules = period_rules(route, p, uses);
@@ -367,13 +424,65 @@ void schedule_period(const RouteSteps& route, const std::vector<PlannedLeg>& pla
   out.residency_cost = limited.period - free.period > kScheduleTolerance ? limited.period - free.period : 0.0;
   out.cycle_time = formula_holds && out.residency_cost == 0.0 ? formula : limited.period / rounds;
   out.period_time = out.cycle_time * rounds;
-  int first_round = std::numeric_limits<int>::max();
-  for (const PlannedLeg& l : planned) {
-    if (l.loaded) first_round = std::min(first_round, l.wafer_round);
+  Timelines t = timelines(route, p, uses, planned, Timing{limited, true});
+  out.gantt = std::move(t.gantt);
+  out.robot_waits = std::move(t.robot_waits);
+  out.residency = std::move(t.residency);
+  out.residency_ok = t.residency_ok;
+}
+
+std::vector<PlannedLeg> backward_lot(const RouteSteps& route, int wafers) {
+  const std::size_t k = route.names.size() - 1;
+  const auto chamber = [&](std::size_t i, int round) {
+    const auto& c = route.chambers[route.closes && i == k ? 0 : i];
+    return c[std::size_t(round) % c.size()];
+  };
+  // Wafer w leaves step i in round w + (the rounds it stays in the steps before and at i).
+  int stays = 0;
+  for (std::size_t j = 1; j < k; ++j) stays += int(route.chambers[j].size());
+  std::vector<PlannedLeg> loaded;
+  for (int n = 0; n < wafers + stays; ++n) {
+    int before = stays;  // the rounds wafer w has stayed in steps 1 … i, for i = k − 1 down to 0
+    for (std::size_t step = k; step-- > 0;) {
+      const int w = n - before;
+      if (step > 0) before -= int(route.chambers[step].size());
+      if (w >= 0 && w < wafers) loaded.push_back({chamber(step, n), chamber(step + 1, n), true, w});
+    }
   }
-  const Timing timing{limited};
-  robot_timeline(p, planned, timing, first_round, out);
-  station_timelines(route, uses, planned, timing, first_round, out);
+  // The robot starts lifting the first wafer, and runs empty from each place to the next pick.
+  std::vector<PlannedLeg> out{{loaded.front().from, loaded.front().from, false, 0}};
+  for (std::size_t i = 0; i < loaded.size(); ++i) {
+    out.push_back(loaded[i]);
+    if (i + 1 < loaded.size()) out.push_back({loaded[i].to, loaded[i + 1].from, false, 0});
+  }
+  return out;
+}
+
+void schedule_lot(const RouteSteps& route, const std::vector<PlannedLeg>& planned, double rate,
+                  LotResult& out) {
+  const PeriodLegs p(out.legs, rate, false);
+  const std::vector<ChamberUse> uses = chamber_uses(route, p);
+  const Rules rules = period_rules(route, p, uses);
+  const PeriodicSchedule s = solve_periodic_schedule(p.size(), rules.all, 0.0);
+  if (!s.feasible) no_schedule_keeps(route, p, uses, rules, s);
+  Timelines t = timelines(route, p, uses, planned, Timing{s, false});
+  out.gantt = std::move(t.gantt);
+  out.residency = std::move(t.residency);
+  out.residency_ok = t.residency_ok;
+  const int wafers = out.lot_size;
+  out.wafers.assign(std::size_t(wafers), {});
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    if (!planned[a].loaded) continue;
+    LotWafer& w = out.wafers[std::size_t(planned[a].wafer_round)];
+    if (w.wafer == 0) {  // its first leg: the pick from the route's first step
+      w.wafer = planned[a].wafer_round + 1;
+      w.start = s.times[a];
+    }
+    w.end = s.times[a] + p.duration(a);
+    w.longest_wait = t.longest_wait[w.wafer];
+  }
+  out.makespan = s.times.back() + p.duration(p.size() - 1);
+  out.first_wafer_out = out.wafers.front().end;
 }
 
 }  // namespace takt

@@ -4,8 +4,11 @@
 #include <vector>
 
 #include "takt/cell/cycle.hpp"
+#include "takt/cell/lot.hpp"
 
 namespace takt {
+
+class LegDesigns;
 
 /// A route as the cycle serves it: each entry's step and its parallel chambers, in route order.
 struct RouteSteps {
@@ -29,7 +32,8 @@ struct PlannedLeg {
   const Station* from = nullptr;
   const Station* to = nullptr;
   bool loaded = true;
-  /// On a loaded leg: the round its wafer entered the route (rounds count from the period's first).
+  /// On a loaded leg: the round its wafer entered the route (rounds count from the period's first;
+  /// in a lot, the wafer's index).
   int wafer_round = 0;
 };
 
@@ -38,6 +42,11 @@ struct PlannedLeg {
 /// empty leg to the next round's S_{k−1}; a step's chambers take their turns round by round.
 [[nodiscard]] std::vector<PlannedLeg> backward_period(const RouteSteps& route, int rounds);
 
+/// One lot of the backward sequence from an empty tool until its last wafer is back: the rounds
+/// as in a period, each loaded leg only while it has a wafer to carry, the robot running empty from
+/// each place to the next pick, and lifting the first wafer first.
+[[nodiscard]] std::vector<PlannedLeg> backward_lot(const RouteSteps& route, int wafers);
+
 /// Schedules the designed legs of one period: the closed form (exchange, steps, bottleneck), then
 /// the earliest periodic schedule that keeps every process and residency rule (period_time,
 /// cycle_time, robot_waits, residency_cost, residency, gantt). `out.legs` holds the designed legs,
@@ -45,5 +54,18 @@ struct PlannedLeg {
 /// residency limit no schedule keeps.
 void schedule_period(const RouteSteps& route, const std::vector<PlannedLeg>& planned, double rate,
                      CycleResult& out);
+
+/// Schedules a lot's designed legs (`out.legs`) as early as every rule allows, the same rules as a
+/// period's without its repetition: makespan, first_wafer_out, the wafers' runs, residency, gantt.
+void schedule_lot(const RouteSteps& route, const std::vector<PlannedLeg>& planned, double rate,
+                  LotResult& out);
+
+/// The sequence the robot runs for the one asked: InputError naming "--sequence" for a swap without
+/// two blades.
+[[nodiscard]] Sequence sequence_of(const Cell& cell, Sequence requested);
+
+/// The steady cycle of the route on the robot's designs (design_cycle's work; the designs may serve
+/// more runs after it).
+[[nodiscard]] CycleResult steady_cycle(const Cell& cell, const RouteSteps& route, LegDesigns& designs);
 
 }  // namespace takt

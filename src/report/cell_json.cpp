@@ -117,15 +117,17 @@ nlohmann::ordered_json arm_run_json(const ArmRun& run, const Path& path) {
 
 namespace {
 
-// How the cycle is served and scheduled: its sequence, its period, its steps' loads, the robot's
-// waits and the residency limits (docs/cell-spec.md, "Cycle").
-void add_schedule(nlohmann::ordered_json& out, const CycleResult& c) {
-  out["sequence"] = name_of(kSequenceNames, c.sequence);
-  out["blades"] = c.blades;
-  out["wafers_per_period"] = c.wafers_per_period;
-  out["period_time"] = c.period_time;
-  out["steps"] = nlohmann::ordered_json::array();
-  for (const StepLoad& s : c.steps) {
+// Per chamber holding wafers: the longest wait of a processed wafer there and its limit.
+nlohmann::ordered_json residency_json(const std::vector<StationResidency>& stations) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const StationResidency& r : stations)
+    out[r.station] = {{"longest_wait", r.longest_wait}, {"limit", optional_json(r.limit)}};
+  return out;
+}
+
+nlohmann::ordered_json steps_json(const std::vector<StepLoad>& steps) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const StepLoad& s : steps) {
     nlohmann::ordered_json step;
     step["step"] = s.step;
     step["stations"] = s.stations;
@@ -133,16 +135,24 @@ void add_schedule(nlohmann::ordered_json& out, const CycleResult& c) {
     step["process_time"] = s.process_time;
     step["robot_work"] = optional_json(s.robot_work);
     step["workload"] = optional_json(s.workload);
-    out["steps"].push_back(step);
+    out.push_back(step);
   }
+  return out;
+}
+
+// How the cycle is served and scheduled: its sequence, its period, its steps' loads, the robot's
+// waits and the residency limits (docs/cell-spec.md, "Cycle").
+void add_schedule(nlohmann::ordered_json& out, const CycleResult& c) {
+  out["sequence"] = name_of(kSequenceNames, c.sequence);
+  out["blades"] = c.blades;
+  out["wafers_per_period"] = c.wafers_per_period;
+  out["period_time"] = c.period_time;
+  out["steps"] = steps_json(c.steps);
   out["robot_waits"] = nlohmann::ordered_json::array();
   for (const RobotWait& w : c.robot_waits)
     out["robot_waits"].push_back({{"before_leg", w.before_leg}, {"at", w.at}, {"wait", w.wait}});
   out["residency_cost"] = c.residency_cost;
-  nlohmann::ordered_json residency = nlohmann::ordered_json::object();
-  for (const StationResidency& r : c.residency)
-    residency[r.station] = {{"longest_wait", r.longest_wait}, {"limit", optional_json(r.limit)}};
-  out["residency"] = residency;
+  out["residency"] = residency_json(c.residency);
   out["residency_ok"] = c.residency_ok;
 }
 
@@ -185,6 +195,38 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
   out["wafers_per_hour"] = c.wafers_per_hour;
   add_schedule(out, c);
   add_run(out, c.evaluations, c.wall_time, o);
+  return out;
+}
+
+nlohmann::ordered_json lot_json(const LotResult& lot, const OptimizerOptions& o) {
+  nlohmann::ordered_json out;
+  out["route"] = lot.route;
+  out["sequence"] = name_of(kSequenceNames, lot.sequence);
+  out["blades"] = lot.blades;
+  out["lot_size"] = lot.lot_size;
+  out["makespan"] = lot.makespan;
+  out["first_wafer_out"] = lot.first_wafer_out;
+  out["steady_cycle_time"] = lot.steady.cycle_time;
+  out["wafers_per_hour"] = lot.wafers_per_hour;
+  out["steady_wafers_per_hour"] = lot.steady.wafers_per_hour;
+  out["wafers_per_period"] = lot.steady.wafers_per_period;
+  out["period_time"] = lot.steady.period_time;
+  out["bottleneck"] = lot.steady.bottleneck;
+  out["steps"] = steps_json(lot.steady.steps);
+  out["wafers"] = nlohmann::ordered_json::array();
+  for (const LotWafer& w : lot.wafers)
+    out["wafers"].push_back(
+        {{"wafer", w.wafer}, {"start", w.start}, {"end", w.end}, {"longest_wait", w.longest_wait}});
+  out["residency"] = residency_json(lot.residency);
+  out["residency_ok"] = lot.residency_ok;
+  out["legs"] = nlohmann::ordered_json::array();
+  for (const CycleLeg& leg : lot.legs)
+    out["legs"].push_back({{"from", leg.leg.from.name},
+                           {"to", leg.leg.to.name},
+                           {"kind", leg.kind},
+                           {"blade", leg.blade},
+                           {"transfer_time", leg.designed.transfer_time}});
+  add_run(out, lot.evaluations, lot.wall_time, o);
   return out;
 }
 

@@ -146,6 +146,17 @@ if "$TAKT" cycle "$EXAMPLES/cluster.toml" --route foup,aligner,etch,cool,foup --
 else
   fail "cluster cycle: $(cat "$work/err")"
 fi
+# A lot of 6 through the cluster: every wafer through every step in order, one thing at a time.
+check
+route=foup,aligner,etch,cool,foup
+if "$TAKT" lot "$EXAMPLES/cluster.toml" --route "$route" --wafers 6 --out "$work/lot" "${tiny[@]}" 2>"$work/err"; then
+  python3 "$HERE/check_gantt.py" "$EXAMPLES/cluster.toml" "$work/lot" --lot "$route" >"$work/check" 2>&1 ||
+    fail "lot gantt: $(tail -1 "$work/check")"
+  [ "$(json "$work/lot/lot.json" "(d['lot_size'], len(d['wafers']), abs(d['wafers_per_hour'] - 3600 * 6 / d['makespan']) < 1e-9, d['makespan'] == d['wafers'][-1]['end'])")" = \
+    "(6, 6, True, True)" ] || fail "lot: $(json "$work/lot/lot.json" "(d['lot_size'], d['makespan'])")"
+else
+  fail "lot: $(cat "$work/err")"
+fi
 # The fast etch leaves each processed wafer waiting longer than 5 s for the single blade: an error
 # naming the limit, nothing written.
 check
@@ -202,7 +213,8 @@ fi
 # Bad options name the option, exit 2, and write nothing.
 for args in "transfer --from foup --to nowhere" "transfer --from foup --to foup" \
             "cycle --route foup" "cycle --route foup,attic" "transfer --from foup --to aligner --population 10" \
-            "cycle --route foup,aligner,foup --sequence swap" "cycle --route foup,aligner,foup --sequence sideways"; do
+            "cycle --route foup,aligner,foup --sequence swap" "cycle --route foup,aligner,foup --sequence sideways" \
+            "lot --route foup,aligner,foup --wafers 0" "lot --route foup,attic"; do
   check
   read -r command rest <<<"$args"
   # shellcheck disable=SC2086

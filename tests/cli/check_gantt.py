@@ -3,7 +3,10 @@ takt's code: no resource does two things at once, every processed wafer's wait k
 max_wait, each chamber processes its process_time per wafer, and a valved chamber processes (and
 works its valve) with the blade out of its clearance, read from cycle.csv (docs/cell-spec.md).
 
-usage: python3 check_gantt.py CELL.toml OUT_DIR
+A lot's gantt (--lot ROUTE: its lot.json beside it, no trajectory) is checked the same way, and
+every wafer processed at every step of the route between its first and last, in order.
+
+usage: python3 check_gantt.py CELL.toml OUT_DIR [--lot STEP,STEP,...]
 """
 import bisect
 import csv
@@ -22,12 +25,12 @@ def rows_of(path):
         return list(csv.DictReader(f))
 
 
-def main(cell_path, out):
+def main(cell_path, out, lot_route=None):
     with open(cell_path, "rb") as f:
         stations = {s["name"]: s for s in tomllib.load(f)["station"]}
-    with open(f"{out}/cycle.json") as f:
+    with open(f"{out}/{'lot' if lot_route else 'cycle'}.json") as f:
         cycle = json.load(f)
-    period = cycle["period_time"]
+    period = cycle["makespan"] if lot_route else cycle["period_time"]
     gantt = rows_of(f"{out}/gantt.csv")
     assert list(gantt[0].keys()) == ["resource", "start", "end", "activity", "wafer"], gantt[0].keys()
     for g in gantt:
@@ -41,7 +44,7 @@ def main(cell_path, out):
         for a, b in zip(acts, acts[1:]):
             assert a["end"] <= b["start"] + TOLERANCE, f"{resource} does two things at once: {a} {b}"
     robot = sum(g["end"] - g["start"] for g in by_resource["robot"])
-    assert abs(robot - period) < 1e-6, f"the robot's rows fill {robot} s of a {period} s period"
+    assert abs(robot - period) < 1e-6, f"the robot's rows fill {robot} s of {period} s"
     # Per wafer and station: its process time whole, its wait within the limit (rows split at the
     # period's end are joined again).
     spent = {}
@@ -55,8 +58,23 @@ def main(cell_path, out):
             assert abs(t - s.get("process_time", 0.0)) < 1e-6, (station, wafer, t)
         if activity == "wait" and "max_wait" in s:
             assert t <= s["max_wait"] + 1e-6, f"wafer {wafer} waits {t} s at {station} (max_wait {s['max_wait']})"
-    check_valves(stations, cycle, by_resource, out)
+    if lot_route:
+        check_visits(stations, lot_route, gantt, cycle["lot_size"])
+    else:
+        check_valves(stations, cycle, by_resource, out)
     print("gantt: ok")
+
+
+def check_visits(stations, route, gantt, wafers):
+    """Every wafer is processed once at each step between the route's ends, in the route's order."""
+    steps = [stations[g["resource"]].get("step", g["resource"]) for g in gantt if g["activity"] == "process"]
+    visits = {}
+    for g, step in zip([g for g in gantt if g["activity"] == "process"], steps):
+        visits.setdefault(int(g["wafer"]), []).append((g["start"], step))
+    middle = route[1:-1]
+    assert sorted(visits) == list(range(1, wafers + 1)), sorted(visits)
+    for wafer, v in visits.items():
+        assert [step for _, step in sorted(v)] == middle, f"wafer {wafer} visits {sorted(v)}, not {middle}"
 
 
 def check_valves(stations, cycle, by_resource, out):
@@ -100,4 +118,4 @@ def check_valves(stations, cycle, by_resource, out):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    main(sys.argv[1], sys.argv[2], sys.argv[4].split(",") if len(sys.argv) > 4 and sys.argv[3] == "--lot" else None)

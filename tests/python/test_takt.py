@@ -268,6 +268,20 @@ def test_a_cycle_from_a_dict_counts_wafers_per_hour():
         takt.cycle(cell, ["foup", "aligner", "foup"], sequence="swap")
 
 
+def test_a_lot_brings_every_wafer_back_in_order():
+    import tomllib
+    cell = tomllib.loads((EXAMPLES / "cell.toml").read_text())
+    lot = takt.lot(cell, ["foup", "aligner", "foup"], wafers=4, population=8, generations=4)
+    assert [w["wafer"] for w in lot["wafers"]] == [1, 2, 3, 4]
+    assert lot["makespan"] == pytest.approx(lot["wafers"][-1]["end"], rel=1e-12)
+    assert lot["wafers_per_hour"] == pytest.approx(3600.0 * 4 / lot["makespan"], rel=1e-12)
+    assert all(a["start"] < b["start"] and a["end"] < b["end"] for a, b in zip(lot["wafers"], lot["wafers"][1:]))
+    aligner = [g for g in lot["gantt"] if g["resource"] == "aligner" and g["activity"] == "process"]
+    assert [g["wafer"] for g in aligner] == [1, 2, 3, 4]
+    with pytest.raises(takt.InputError, match="--wafers"):
+        takt.lot(cell, ["foup", "aligner", "foup"], wafers=0)
+
+
 def test_the_kinematics_of_a_frog_leg_cell_are_its_linkage_and_the_commands_columns(tmp_path):
     import tomllib
     frog = EXAMPLES / "cell_frogleg.toml"

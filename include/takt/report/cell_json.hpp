@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "takt/cell/cycle.hpp"
+#include "takt/cell/lot.hpp"
 #include "takt/cell/motor_check.hpp"
 #include "takt/cell/transfer_design.hpp"
 
@@ -28,5 +29,8 @@ nlohmann::ordered_json arm_run_json(const ArmRun& run, const Path& path);
 /// A cycle's cycle.json (docs/cell-spec.md): legs (from, to, loaded, transfer_time, …),
 /// robot_cycle_time, exchange (per station), bottleneck, cycle_time, wafers_per_hour.
 nlohmann::ordered_json cycle_json(const CycleResult& cycle, const OptimizerOptions& optimizer);
+
+/// lot.json (docs/cell-spec.md, "Lot").
+nlohmann::ordered_json lot_json(const LotResult& lot, const OptimizerOptions& optimizer);
 
 }  // namespace takt

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cycle_schedule.hpp"
+#include "takt/cell/cycle.hpp"
+
+namespace takt {
+
+/// The route's steps and their chambers. Throws InputError naming "--route" for an unknown step, a
+/// route shorter than two, a step twice in a row or visited twice (the first may close the route).
+[[nodiscard]] RouteSteps route_steps(const Cell& cell, const std::vector<std::string>& route);
+
+/// The rounds after which every step's chambers have taken their turns: one wafer a round.
+[[nodiscard]] int rounds_of(const RouteSteps& route);
+
+/// Each distinct leg a cell's robot runs (its stations, load and turn) designed once, the first time
+/// it is asked for; later runs of it are the same design, turned to where θ starts.
+class LegDesigns {
+ public:
+  LegDesigns(const Cell& cell, const OptimizerOptions& o, const CycleProgress& progress)
+      : cell_(cell), optimizer_(o), progress_(progress) {}
+
+  /// The planned leg from θ = theta (the station's own angle when none).
+  [[nodiscard]] CycleLeg leg(const PlannedLeg& p, std::optional<double> theta);
+  [[nodiscard]] long long evaluations() const { return evaluations_; }
+
+ private:
+  static bool same_leg(const TransferLeg& a, const TransferLeg& b);
+
+  const Cell& cell_;
+  const OptimizerOptions& optimizer_;
+  const CycleProgress& progress_;
+  std::vector<CycleLeg> designed_;
+  long long evaluations_ = 0;
+};
+
+/// The planned legs as designed, each starting where the one before it left θ, back to back
+/// (start_time the sum of the legs before).
+[[nodiscard]] std::vector<CycleLeg> legs_in_order(const std::vector<PlannedLeg>& planned,
+                                                  LegDesigns& designs);
+
+}  // namespace takt
