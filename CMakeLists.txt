@@ -121,6 +121,7 @@ add_library(takt
   src/cell/transfer_leg.cpp
   src/cell/transfer_schedule.cpp
   src/cell/transfer_design.cpp
+  src/cell/swap_design.cpp
   src/cell/periodic_schedule.cpp
   src/cell/cycle_schedule.cpp
   src/cell/leg_designs.cpp
@@ -161,6 +162,7 @@ add_library(takt
   src/io/atomic_file.cpp
   src/export/trajectory_csv.cpp
   src/export/move_csv.cpp
+  src/export/blade_csv.cpp
   src/export/hermite_segment.cpp
   src/export/knot_source.cpp
   src/export/knot_placement.cpp
@@ -245,7 +247,7 @@ target_precompile_headers(takt PRIVATE ${TAKT_COMMON_HEADERS} <Eigen/Dense> <nlo
   <toml++/toml.h>)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/lot.cpp cli/calibrate.cpp
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/lot.cpp cli/swap.cpp cli/calibrate.cpp
   cli/help_formatter.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The command's own code parses options and writes JSON; the numeric work is the library's, built at

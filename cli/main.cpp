@@ -22,6 +22,7 @@
 #include "simulate.hpp"
 #include "spectrum.hpp"
 #include "study.hpp"
+#include "swap.hpp"
 #include "takt/error.hpp"
 #include "takt/version.hpp"
 #include "transfer.hpp"
@@ -57,6 +58,7 @@ int run(int argc, char** argv) {
   takt::cli::TransferOptions transfer;
   takt::cli::CycleOptions cycle;
   takt::cli::LotOptions lot;
+  takt::cli::SwapOptions swap;
   takt::cli::CalibrateOptions calibrate;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
@@ -74,6 +76,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_transfer(app, transfer), [&] { return takt::cli::run_transfer(transfer); }},
       {takt::cli::add_cycle(app, cycle), [&] { return takt::cli::run_cycle(cycle); }},
       {takt::cli::add_lot(app, lot), [&] { return takt::cli::run_lot(lot); }},
+      {takt::cli::add_swap(app, swap), [&] { return takt::cli::run_swap(swap); }},
       {takt::cli::add_calibrate(app, calibrate), [&] { return takt::cli::run_calibrate(calibrate); }},
   };
   try {

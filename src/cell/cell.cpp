@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include "takt/error.hpp"
@@ -77,6 +78,29 @@ void require_reach(const Kinematics& k, double r, const std::string& field) {
           r);
 }
 
+// Two blades, A then B, each stacked (angle 0) or back to back (π) with a finite height; on a polar
+// robot only (docs/cell-spec.md, "Blades").
+void validate_blades(const std::vector<Blade>& blades, const Kinematics& kinematics) {
+  if (blades.empty()) return;
+  if (blades.size() != kBlades)
+    throw InputError("robot.blade: a dual-blade robot has two [[robot.blade]] tables, A and B (got " +
+                     std::to_string(blades.size()) + ")");
+  for (std::size_t i = 0; i < blades.size(); ++i) {
+    const std::string at = "robot.blade[" + std::to_string(i) + "]";
+    const Blade& b = blades[i];
+    if (b.name != kBladeNames[i])
+      throw InputError(at + ".name must be \"" + std::string(kBladeNames[i]) + "\" (got \"" + b.name + "\")");
+    const bool stacked = std::abs(b.angle) <= kBladeAngleTolerance;
+    const bool opposite = std::abs(b.angle - std::numbers::pi) <= kBladeAngleTolerance;
+    require(std::isfinite(b.angle) && (stacked || opposite), at + ".angle", "0 or π [rad]", b.angle);
+    require(std::isfinite(b.height), at + ".height", "a finite number [mm]", b.height);
+  }
+  if (!kinematics.polar())
+    throw InputError(
+        "robot.blade: a dual-blade " + std::string(to_string(kinematics.kind())) +
+        " arm is not modelled yet (two blades run on a polar robot; docs/cell-spec.md, \"Blades\")");
+}
+
 }  // namespace
 
 void Cell::validate() const {
@@ -113,6 +137,7 @@ void Cell::validate() const {
     if (!kinematics.polar()) require_reach(kinematics, stations[i].radius, at + ".radius");
   }
   validate_steps(stations);
+  validate_blades(blades, kinematics);
 }
 
 std::vector<const Station*> Cell::step(std::string_view name, std::string_view field) const {

@@ -16,18 +16,12 @@
 #include "takt/design/population_search.hpp"
 #include "takt/error.hpp"
 #include "takt/profile/synchronization.hpp"
+#include "transfer_parts.hpp"
 #include "transfer_schedule.hpp"
 
 namespace takt {
 namespace {
 
-// The search's settling model: the arm at this rate with tabulated frequencies (its result is then
-// verified per step at the cell's rate). 1 kHz keeps a 20 Hz mode and a 5 ms motor lag exact to
-// well under a millisecond of settling.
-constexpr double kSearchRate = 1000.0;
-// The least share of a drive limit a segment may use: slower segments never pay.
-constexpr double kLeastShare = 0.05;
-constexpr std::size_t kLimitShares = 5;
 // Variables: the retract depth, five shares per travel segment, the turn's and height's delays.
 constexpr std::size_t kDimension = 1 + kLimitShares * kTravelSegments + 2;
 // The search starts from the sequential transfer's shape with its turn and height change this far
@@ -36,52 +30,8 @@ constexpr std::array<double, 5> kSeedDelays = {1.0, 0.0, 0.5, 0.25, 0.75};
 // A candidate that does not settle within the window costs the window and more, the more it rings.
 constexpr double kUnsettledWeight = 1.0;
 
-MotionLimits shares_of(const MotionLimits& drive, const double* x) {
-  return {drive.velocity * x[0], drive.acceleration * x[1], drive.deceleration * x[2], drive.jerk * x[3],
-          drive.decel_jerk * x[4]};
-}
-
 MotionLimits vertical_limits(const Cell& cell, double from, double to) {
   return vertical_slip_limits(cell.limits[Axis::kZ], cell.wafer, to > from);
-}
-
-MotionLimits stroke_limits(const Cell& cell, const TransferLeg& leg) {
-  return vertical_limits(cell, leg.z_clear, leg.z_final);
-}
-
-// θ alone at radius r with the wafer: the fastest slip-safe time-optimal turn is itself a design.
-MotionLimits turn_limits(const Cell& cell, const TransferLeg& leg, double r, const OptimizerOptions& o,
-                         long long& evaluations) {
-  MoveDesignSpec spec;
-  spec.start = leg.start;
-  spec.start[Axis::kR] = r;
-  spec.target = spec.start;
-  spec.target[Axis::kTheta] = leg.theta_target;
-  spec.wafer = cell.wafer;
-  spec.drive[Axis::kTheta] = cell.limits[Axis::kTheta];
-  spec.optimizer = o;
-  const MoveDesign d = design_move(spec);
-  evaluations += d.evaluations;
-  return *d.best.axes[Axis::kTheta]->limits;
-}
-
-// The sequential transfer's segments: each alone, time-optimal at its slip-safe limits when loaded
-// (at the drive limits when empty).
-TransferShape sequential_shape(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& o,
-                               long long& evaluations) {
-  TransferShape s;
-  s.retract_radius = std::max(cell.home_radius, leg.deepest_clearance);
-  const bool turns = leg.theta_target != leg.start[Axis::kTheta];
-  auto& l = s.limits;
-  l[std::size_t(TravelSegment::kRetract)] =
-      leg.loaded ? radial_slip_limits(cell.limits[Axis::kR], cell.wafer) : cell.limits[Axis::kR];
-  l[std::size_t(TravelSegment::kExtend)] = l[std::size_t(TravelSegment::kRetract)];
-  l[std::size_t(TravelSegment::kTurn)] = leg.loaded && turns
-                                             ? turn_limits(cell, leg, s.retract_radius, o, evaluations)
-                                             : cell.limits[Axis::kTheta];
-  l[std::size_t(TravelSegment::kHeight)] =
-      leg.loaded ? vertical_limits(cell, leg.start[Axis::kZ], leg.z_clear) : cell.limits[Axis::kZ];
-  return s;
 }
 
 // The sequential shape with each segment as much slower as its motors need: the segments never
@@ -93,11 +43,6 @@ TransferShape motor_paced(const Cell& cell, const TransferLeg& leg, TransferShap
     s.limits[std::size_t(seg)] = time_scaled_limits(s.limits[std::size_t(seg)], k);
   }
   return s;
-}
-
-// The settling after `end` of a travel on an arm: noise-free, or none within the window.
-ArmRun settle(const PathSpec& travel, const ArmDynamics& arm, bool keep) {
-  return simulate_arm(Path(travel), arm, travel_end(travel), keep);
 }
 
 double stroke_duration(const Cell& cell, const TransferLeg& leg) {
@@ -136,26 +81,6 @@ TransferRun verify(std::string_view which, const Cell& cell, const TransferLeg& 
   out.keep_out = check_keep_out(whole, leg, cell);
   out.motors = check_motors(whole, cell);
   return out;
-}
-
-// The search simulates this long after the travel, until the servo has caught up with its command
-// (that many of its time constants), and bounds the rest by the modes' free decay.
-constexpr double kServoTimeConstants = 15.0;
-constexpr double kIdealServoTail = 0.01;  // [s]
-
-double servo_tail(const ServoModel& s) {
-  if (s.kind == ServoModel::Kind::kIdeal) return kIdealServoTail;
-  return kServoTimeConstants * (1.0 / s.position_gain + s.motor_time_constant);
-}
-
-// The search rate: kSearchRate, raised for stiff modes (ten steps a period at least), never above
-// the cell's own.
-constexpr double kStepsPerPeriod = 10.0;
-
-double search_rate(const Cell& cell) {
-  double highest = 0.0;
-  for (const ArmModeSpec& m : cell.arm.modes) highest = std::max(highest, m.frequency.highest());
-  return std::min(cell.arm.rate, std::max(kSearchRate, kStepsPerPeriod * highest));
 }
 
 // The variables of a transfer and what they make (docs/method.md §14). Every candidate runs k times
@@ -213,12 +138,7 @@ class TransferProblem {
   [[nodiscard]] double objective(const std::vector<double>& x) const {
     const PathSpec t = travel(x);
     const ArmRun run = settling_bound(Path(t), fast_, travel_end(t), tail_);
-    const double window = cell_.arm.settling.window;
-    const double settling =
-        run.settling_time
-            ? *run.settling_time
-            : window * (1.0 + kUnsettledWeight * run.residual_magnitude / cell_.arm.settling.band);
-    return travel_end(t) + settling + stroke_;
+    return travel_end(t) + scored_settling(run, cell_) + stroke_;
   }
 
   [[nodiscard]] std::vector<double> variables_of(const TransferShape& s, double delay) const {
@@ -275,11 +195,6 @@ std::vector<std::vector<double>> notch_seeds(const Cell& polar, const TransferLe
     }
   }
   return seeds;
-}
-
-ArmDynamics exact_arm(const Cell& cell, const TransferLeg& leg) {
-  return ArmDynamics(cell.arm, cell.arm.rate, FrequencyModel::kPerStep, cell.home_radius,
-                     std::max(leg.from.radius, leg.to.radius), cell.kinematics);
 }
 
 // A verified transfer with the shape it was made of (at its scale) and how that shape is run.
@@ -383,6 +298,86 @@ ScaledPolar scaled_polar(const Cell& cell, const Cell& polar, const TransferLeg&
 }
 
 }  // namespace
+
+MotionLimits shares_of(const MotionLimits& drive, const double* x) {
+  return {drive.velocity * x[0], drive.acceleration * x[1], drive.deceleration * x[2], drive.jerk * x[3],
+          drive.decel_jerk * x[4]};
+}
+
+MotionLimits stroke_limits(const Cell& cell, const TransferLeg& leg) {
+  return vertical_limits(cell, leg.z_clear, leg.z_final);
+}
+
+// θ alone at radius r with the wafer: the fastest slip-safe time-optimal turn is itself a design.
+MotionLimits turn_limits(const Cell& cell, const TransferLeg& leg, double r, const OptimizerOptions& o,
+                         long long& evaluations) {
+  MoveDesignSpec spec;
+  spec.start = leg.start;
+  spec.start[Axis::kR] = r;
+  spec.target = spec.start;
+  spec.target[Axis::kTheta] = leg.theta_target;
+  spec.wafer = cell.wafer;
+  spec.drive[Axis::kTheta] = cell.limits[Axis::kTheta];
+  spec.optimizer = o;
+  const MoveDesign d = design_move(spec);
+  evaluations += d.evaluations;
+  return *d.best.axes[Axis::kTheta]->limits;
+}
+
+// The sequential transfer's segments: each alone, time-optimal at its slip-safe limits when loaded
+// (at the drive limits when empty).
+TransferShape sequential_shape(const Cell& cell, const TransferLeg& leg, const OptimizerOptions& o,
+                               long long& evaluations) {
+  TransferShape s;
+  s.retract_radius = std::max(cell.home_radius, leg.deepest_clearance);
+  const bool turns = leg.theta_target != leg.start[Axis::kTheta];
+  auto& l = s.limits;
+  l[std::size_t(TravelSegment::kRetract)] =
+      leg.loaded ? radial_slip_limits(cell.limits[Axis::kR], cell.wafer) : cell.limits[Axis::kR];
+  l[std::size_t(TravelSegment::kExtend)] = l[std::size_t(TravelSegment::kRetract)];
+  l[std::size_t(TravelSegment::kTurn)] = leg.loaded && turns
+                                             ? turn_limits(cell, leg, s.retract_radius, o, evaluations)
+                                             : cell.limits[Axis::kTheta];
+  l[std::size_t(TravelSegment::kHeight)] =
+      leg.loaded ? vertical_limits(cell, leg.start[Axis::kZ], leg.z_clear) : cell.limits[Axis::kZ];
+  return s;
+}
+
+// The settling after `end` of a travel on an arm: noise-free, or none within the window.
+ArmRun settle(const PathSpec& travel, const ArmDynamics& arm, bool keep) {
+  return simulate_arm(Path(travel), arm, travel_end(travel), keep);
+}
+
+// The search simulates this long after the travel, until the servo has caught up with its command
+// (that many of its time constants), and bounds the rest by the modes' free decay.
+constexpr double kServoTimeConstants = 15.0;
+constexpr double kIdealServoTail = 0.01;  // [s]
+
+double servo_tail(const ServoModel& s) {
+  if (s.kind == ServoModel::Kind::kIdeal) return kIdealServoTail;
+  return kServoTimeConstants * (1.0 / s.position_gain + s.motor_time_constant);
+}
+
+// The search rate: kSearchRate, raised for stiff modes (ten steps a period at least), never above
+// the cell's own.
+constexpr double kStepsPerPeriod = 10.0;
+
+double search_rate(const Cell& cell) {
+  double highest = 0.0;
+  for (const ArmModeSpec& m : cell.arm.modes) highest = std::max(highest, m.frequency.highest());
+  return std::min(cell.arm.rate, std::max(kSearchRate, kStepsPerPeriod * highest));
+}
+
+ArmDynamics exact_arm(const Cell& cell, const TransferLeg& leg) {
+  return ArmDynamics(cell.arm, cell.arm.rate, FrequencyModel::kPerStep, cell.home_radius,
+                     std::max(leg.from.radius, leg.to.radius), cell.kinematics);
+}
+
+double scored_settling(const ArmRun& run, const Cell& cell) {
+  if (run.settling_time) return *run.settling_time;
+  return cell.arm.settling.window *
+         (1.0 + kUnsettledWeight * run.residual_magnitude / cell.arm.settling.band);
+}
 
 PathSpec travel_of(const TransferRun& run, const TransferLeg& leg) {
   PathSpec travel = run.path;

@@ -149,6 +149,72 @@ PathSpec sequential_segment(const TransferLeg& leg, const SlipCondition& wafer, 
   return out;
 }
 
+namespace {
+
+// The exchange's segments: A's retract to home, the turn, the height change, B's extension from home.
+std::array<Placed, kTravelSegments> exchange_segments(const TransferLeg& leg, const TransferShape& shape,
+                                                      double home_radius) {
+  TransferShape to_home = shape;
+  to_home.retract_radius = home_radius;
+  return segments_of(leg, to_home);
+}
+
+// Each blade's path: A's r from the station, B's r from home, θ and z shared.
+BladePaths exchange_paths(const TransferLeg& leg, const SlipCondition& wafer,
+                          const std::array<Placed, kTravelSegments>& s, const TransferShape& shape,
+                          double home_radius) {
+  const PathSpec both = path_of(leg, wafer, s, shape.limits);
+  BladePaths out{both, both};
+  const Placed& retract = s[std::size_t(TravelSegment::kRetract)];
+  const Placed& extend = s[std::size_t(TravelSegment::kExtend)];
+  out.a.axes[Axis::kR].clear();
+  out.b.axes[Axis::kR].clear();
+  out.b.start[Axis::kR] = home_radius;
+  if (retract.profile)
+    out.a.axes[Axis::kR].push_back({retract.to, retract.start_time, *retract.profile,
+                                    shape.limits[std::size_t(TravelSegment::kRetract)]});
+  if (extend.profile)
+    out.b.axes[Axis::kR].push_back(
+        {extend.to, extend.start_time, *extend.profile, shape.limits[std::size_t(TravelSegment::kExtend)]});
+  return out;
+}
+
+}  // namespace
+
+BladePaths exchange_travel(const TransferLeg& leg, const SlipCondition& wafer, const TransferShape& shape,
+                           double home_radius) {
+  std::array<Placed, kTravelSegments> s = exchange_segments(leg, shape, home_radius);
+  Placed& retract = s[std::size_t(TravelSegment::kRetract)];
+  Placed& turn = s[std::size_t(TravelSegment::kTurn)];
+  Placed& height = s[std::size_t(TravelSegment::kHeight)];
+  Placed& extend = s[std::size_t(TravelSegment::kExtend)];
+  const double r = leg.start[Axis::kR];
+  // A is within the deepest clearance (θ may turn, z move) from this time on, within the station's
+  // own (B may pass it) from that one.
+  const double clear = retract.time_to_cover(r - leg.deepest_clearance);
+  const double out_of_station = retract.time_to_cover(r - leg.from.clearance);
+  const double retracted = retract.end_time();
+  turn.start_time = clear + shape.turn_delay * std::max(0.0, retracted - clear);
+  height.start_time = clear + shape.height_delay * std::max(0.0, retracted - clear);
+  // B reaches the station's clearance, and the deepest, this long after it starts.
+  const double to_station = extend.time_to_cover(leg.to.clearance - home_radius);
+  const double to_deepest = extend.time_to_cover(leg.deepest_clearance - home_radius);
+  extend.start_time = std::max(
+      {0.0, out_of_station - to_station, height.end_time() - to_station, turn.end_time() - to_deepest});
+  return exchange_paths(leg, wafer, s, shape, home_radius);
+}
+
+BladePaths sequential_exchange(const TransferLeg& leg, const SlipCondition& wafer, const TransferShape& shape,
+                               double home_radius) {
+  std::array<Placed, kTravelSegments> s = exchange_segments(leg, shape, home_radius);
+  double t = 0.0;
+  for (Placed& p : s) {
+    p.start_time = t;
+    t = p.end_time();
+  }
+  return exchange_paths(leg, wafer, s, shape, home_radius);
+}
+
 double travel_end(const PathSpec& travel) {
   double end = 0.0;
   for (const Axis a : kAllAxes) {

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "takt/cell/swap_design.hpp"
 #include "takt/cell/transfer_leg.hpp"
 #include "takt/coordinated/path.hpp"
 
@@ -44,6 +45,19 @@ struct TransferShape {
 /// leave the arm (no segment when it does not move).
 [[nodiscard]] PathSpec sequential_segment(const TransferLeg& leg, const SlipCondition& wafer,
                                           const TransferShape& shape, TravelSegment segment);
+
+/// A dual-blade exchange at one station, the leg from the station to itself: blade A retracts from
+/// it with its wafer to `home_radius` (shape.limits' retract), θ turns to blade B's direction, z moves
+/// to B's height, and blade B extends with its wafer from home_radius (shape.limits' extend). θ and z
+/// start once A is within the leg's deepest clearance, each as late as its delay says; B extends as
+/// early as the rules allow: beyond the station's clearance only once A is within it and z is done,
+/// beyond the deepest clearance only once θ is done.
+[[nodiscard]] BladePaths exchange_travel(const TransferLeg& leg, const SlipCondition& wafer,
+                                         const TransferShape& shape, double home_radius);
+
+/// The same segments one after another: A's retract, the turn, the height change, B's extension.
+[[nodiscard]] BladePaths sequential_exchange(const TransferLeg& leg, const SlipCondition& wafer,
+                                             const TransferShape& shape, double home_radius);
 
 /// The travel's end: the last segment's end [s].
 [[nodiscard]] double travel_end(const PathSpec& travel);

@@ -198,6 +198,57 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
   return out;
 }
 
+namespace {
+
+// A swap's figures per blade: {"A": …, "B": …}.
+nlohmann::ordered_json per_blade(const std::array<double, kBlades>& values) {
+  nlohmann::ordered_json out;
+  for (std::size_t i = 0; i < kBlades; ++i)
+    out[std::string(kBladeNames[i])] = std::isfinite(values[i]) ? nlohmann::ordered_json(values[i]) : nullptr;
+  return out;
+}
+
+nlohmann::ordered_json swap_run_json(const SwapRun& run, const SlipCondition& wafer) {
+  nlohmann::ordered_json out;
+  out["swap_time"] = optional_json(run.not_settled ? std::nullopt : std::optional<double>(run.swap_time));
+  out["pick_settling_time"] =
+      optional_json(std::isfinite(run.pick_settling) ? std::optional(run.pick_settling) : std::nullopt);
+  out["place_settling_time"] =
+      optional_json(std::isfinite(run.place_settling) ? std::optional(run.place_settling) : std::nullopt);
+  out["min_slip_margin"] = per_blade(run.min_slip_margin);
+  out["slip_ok"] = !(std::min(run.min_slip_margin[0], run.min_slip_margin[1]) < wafer.safety_factor);
+  out["peak_wafer_acceleration"] = per_blade(run.peak_wafer_acceleration);
+  out["keep_out_ok"] = run.keep_out.ok;
+  if (!run.keep_out.ok) out["keep_out_violation"] = run.keep_out.violation;
+  if (run.not_settled) out["not_settled"] = *run.not_settled;
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json swap_summary_json(const Cell& cell, const SwapDesign& d, const OptimizerOptions& o) {
+  nlohmann::ordered_json out;
+  out["station"] = d.leg.station.name;
+  out["swap_time"] = d.designed.swap_time;
+  const std::optional<double> sequential =
+      d.sequential.not_settled ? std::nullopt : std::optional<double>(d.sequential.swap_time);
+  out["sequential_time"] = optional_json(sequential);
+  out["saving_percent"] =
+      optional_json(sequential ? std::optional<double>((1.0 - d.designed.swap_time / *sequential) * kPercent)
+                               : std::nullopt);
+  const nlohmann::ordered_json designed = swap_run_json(d.designed, cell.wafer);
+  for (const auto& [key, value] : designed.items()) {
+    if (key != "swap_time") out[key] = value;
+  }
+  out["theta_a"] = d.leg.theta_a;
+  out["theta_b"] = d.leg.theta_b;
+  out["blades"] = nlohmann::ordered_json::object();
+  for (const Blade& b : cell.blades) out["blades"][b.name] = {{"angle", b.angle}, {"height", b.height}};
+  out["sequential"] = swap_run_json(d.sequential, cell.wafer);
+  add_run(out, d.evaluations, d.wall_time, o);
+  return out;
+}
+
 nlohmann::ordered_json lot_json(const LotResult& lot, const OptimizerOptions& o) {
   nlohmann::ordered_json out;
   out["route"] = lot.route;

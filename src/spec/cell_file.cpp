@@ -129,8 +129,17 @@ void read_robot_table(TomlReader& robot, Cell& cell) {
   read_drive_limits(robot, cell);
   cell.arm.modes.clear();
   for (TomlReader mode : robot.tables("mode")) cell.arm.modes.push_back(read_mode(mode));
-  robot.reject_unknown("in a cell's [robot]", {"rate", "servo", "sensor", "settling", "home_radius",
-                                               "theta_range", "kinematics", "motor", "axis", "mode"});
+  for (TomlReader blade : robot.has("blade") ? robot.tables("blade") : std::vector<TomlReader>{}) {
+    Blade b;
+    b.name = blade.string("name");
+    b.angle = blade.optional_number("angle").value_or(0.0);
+    b.height = blade.optional_number("height").value_or(0.0);
+    blade.reject_unknown("", {"name", "angle", "height"});
+    cell.blades.push_back(b);
+  }
+  robot.reject_unknown("in a cell's [robot]",
+                       {"rate", "servo", "sensor", "settling", "home_radius", "theta_range", "kinematics",
+                        "motor", "axis", "mode", "blade"});
 }
 
 Station read_station(TomlReader& t) {
@@ -271,6 +280,9 @@ std::string format_cell_spec(const Cell& cell, std::string_view comment) {
       out += format_limits_table("robot.axis." + std::string(to_string(a)) + ".limits", cell.limits[a], true);
   }
   for (const ArmModeSpec& m : cell.arm.modes) out += mode_table(m);
+  for (const Blade& b : cell.blades)
+    out += "[[robot.blade]]\nname = \"" + escaped(b.name) + "\"\nangle = " + format_number(b.angle) +
+           "\nheight = " + format_number(b.height) + "\n";
   out += "[wafer]\nfriction_coefficient = " + format_number(cell.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(cell.wafer.safety_factor) + "\n";
   for (const Station& s : cell.stations) out += station_table(s);

@@ -64,11 +64,11 @@ PathSpec read_path_root(TomlReader& root) {
   return spec;
 }
 
-std::string segment_table(Axis a, const PathSegmentSpec& s) {
+std::string segment_table(const std::string& axis, const PathSegmentSpec& s) {
   if (!limit_driven(s.profile.kind()) || !s.limits || s.profile.shaped())
     throw std::logic_error("format_path_spec writes limit-driven segments without a shaper only");
   const MotionLimits& l = *s.limits;
-  const std::string name = axis_field(a) + ".segment";
+  const std::string name = axis + ".segment";
   std::string out = "[[" + name + "]]\ntarget = " + format_number(s.target) +
                     "\nstart_time = " + format_number(s.start_time) + "\nkind = \"" +
                     std::string(to_string(s.profile.kind())) + "\"\n";
@@ -115,7 +115,25 @@ std::string format_path_spec(const PathSpec& spec, std::string_view comment) {
   out += "[wafer]\nfriction_coefficient = " + format_number(spec.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(spec.wafer.safety_factor) + "\n";
   for (const Axis a : kAllAxes) {
-    for (const PathSegmentSpec& s : spec.axes[a]) out += segment_table(a, s);
+    for (const PathSegmentSpec& s : spec.axes[a]) out += segment_table(axis_field(a), s);
+  }
+  return out;
+}
+
+std::string format_blade_path_spec(const BladePaths& paths, std::string_view comment) {
+  std::string out;
+  if (!comment.empty()) out += "# " + std::string(comment) + "\n";
+  out += "kind = \"path\"\n[start]\nr_A = " + format_number(paths.a.start[Axis::kR]) +
+         "\nr_B = " + format_number(paths.b.start[Axis::kR]) +
+         "\ntheta = " + format_number(paths.a.start[Axis::kTheta]) +
+         "\nz = " + format_number(paths.a.start[Axis::kZ]) + "\n";
+  out += "[wafer]\nfriction_coefficient = " + format_number(paths.a.wafer.friction_coefficient) +
+         "\nsafety_factor = " + format_number(paths.a.wafer.safety_factor) + "\n";
+  for (const auto& [name, segments] : {std::pair{"axis.r_A", &paths.a.axes[Axis::kR]},
+                                       {"axis.r_B", &paths.b.axes[Axis::kR]},
+                                       {"axis.theta", &paths.a.axes[Axis::kTheta]},
+                                       {"axis.z", &paths.a.axes[Axis::kZ]}}) {
+    for (const PathSegmentSpec& s : *segments) out += segment_table(name, s);
   }
   return out;
 }

@@ -146,6 +146,23 @@ if "$TAKT" cycle "$EXAMPLES/cluster.toml" --route foup,aligner,etch,cool,foup --
 else
   fail "cluster cycle: $(cat "$work/err")"
 fi
+# A dual-blade swap at an etch chamber: its rows checked by a separate reader against the cell file.
+check
+if "$TAKT" swap "$EXAMPLES/cluster.toml" --station pm1 --out "$work/swap" "${tiny[@]}" 2>"$work/err"; then
+  for f in summary.json trajectory.csv swap.toml; do [ -s "$work/swap/$f" ] || fail "swap: no $f"; done
+  python3 "$HERE/check_swap.py" "$EXAMPLES/cluster.toml" "$work/swap/trajectory.csv" pm1 >"$work/check" 2>&1 ||
+    fail "swap rows: $(tail -1 "$work/check")"
+  [ "$(json "$work/swap/summary.json" "d['keep_out_ok'] and d['swap_time'] <= d['sequential_time'] and min(d['min_slip_margin'].values()) >= 1.2 - 1e-9")" = True ] ||
+    fail "swap: $(json "$work/swap/summary.json" "(d['swap_time'], d['sequential_time'], d['min_slip_margin'])")"
+  grep -q '^\[\[axis.r_B.segment\]\]' "$work/swap/swap.toml" && grep -q '^r_A = ' "$work/swap/swap.toml" || fail "swap.toml: no r_A, r_B axes"
+else
+  fail "swap: $(cat "$work/err")"
+fi
+check
+"$TAKT" swap "$cell" --station chamber --out "$work/swap1" "${tiny[@]}" 2>"$work/err"
+[ $? -eq 2 ] && grep -q -- '--station: a swap needs a robot with two blades' "$work/err" && [ ! -e "$work/swap1" ] ||
+  fail "swap on one blade: $(cat "$work/err")"
+
 # A lot of 6 through the cluster: every wafer through every step in order, one thing at a time.
 check
 route=foup,aligner,etch,cool,foup

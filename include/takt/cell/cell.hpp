@@ -31,6 +31,20 @@ struct Station {
   [[nodiscard]] const std::string& step_name() const { return step.empty() ? name : step; }
 };
 
+/// One blade of a dual-blade robot (docs/cell-spec.md, "Blades"): its own radial axis with the same
+/// drive limits, θ and z shared with the other.
+struct Blade {
+  std::string name;     ///< "A" or "B"
+  double angle = 0.0;   ///< [rad] its direction relative to θ: 0 (stacked) or π (back to back)
+  double height = 0.0;  ///< [mm] its wafer plane above z
+};
+
+/// A dual-blade robot's blades, in the order its cell file names them.
+inline constexpr std::size_t kBlades = 2;
+inline constexpr std::array<std::string_view, kBlades> kBladeNames{"A", "B"};
+/// A blade's angle within this of 0 or π is that angle (decimals of π in files) [rad].
+inline constexpr double kBladeAngleTolerance = 1e-9;
+
 /// The motors a frog-leg or SCARA arm's drives limit: the same both ways (a motor reverses).
 inline constexpr std::size_t kMotors = 2;
 
@@ -47,6 +61,8 @@ struct Cell {
   std::optional<std::array<double, 2>> theta_range;  ///< θ stays within [lo, hi] when given
   SlipCondition wafer;
   std::vector<Station> stations;
+  /// None: one blade (its plane at z, pointing along θ); else A and B, in this order.
+  std::vector<Blade> blades;
 
   /// Throws InputError naming the field at fault ("station[2].clearance", …).
   void validate() const;

@@ -6,6 +6,7 @@
 #include "takt/cell/cycle.hpp"
 #include "takt/cell/lot.hpp"
 #include "takt/cell/motor_check.hpp"
+#include "takt/cell/swap_design.hpp"
 #include "takt/cell/transfer_design.hpp"
 
 namespace takt {
@@ -29,6 +30,10 @@ nlohmann::ordered_json arm_run_json(const ArmRun& run, const Path& path);
 /// A cycle's cycle.json (docs/cell-spec.md): legs (from, to, loaded, transfer_time, …),
 /// robot_cycle_time, exchange (per station), bottleneck, cycle_time, wafers_per_hour.
 nlohmann::ordered_json cycle_json(const CycleResult& cycle, const OptimizerOptions& optimizer);
+
+/// A swap's summary.json (docs/cell-spec.md, "takt swap").
+nlohmann::ordered_json swap_summary_json(const Cell& cell, const SwapDesign& swap,
+                                         const OptimizerOptions& optimizer);
 
 /// lot.json (docs/cell-spec.md, "Lot").
 nlohmann::ordered_json lot_json(const LotResult& lot, const OptimizerOptions& optimizer);

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "takt/cell/swap_design.hpp"
 #include "takt/coordinated/path.hpp"
 
 namespace takt {
@@ -25,5 +26,8 @@ namespace takt {
 /// shaper, with their limits (what a transfer design writes): it reads back as the same path, numbers
 /// round-tripping exactly.
 [[nodiscard]] std::string format_path_spec(const PathSpec& spec, std::string_view comment = {});
+/// A dual-blade robot's path file (docs/cell-spec.md, "takt swap"): the axes r_A, r_B, theta and z,
+/// blade A's r and blade B's, θ and z shared.
+[[nodiscard]] std::string format_blade_path_spec(const BladePaths& paths, std::string_view comment = {});
 
 }  // namespace takt

@@ -1,0 +1,401 @@
+#include "takt/cell/swap_design.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "takt/coordinated/wafer_extremes.hpp"
+#include "takt/design/front_polish.hpp"
+#include "takt/design/move_scaling.hpp"
+#include "takt/design/population_search.hpp"
+#include "takt/error.hpp"
+#include "takt/profile/synchronization.hpp"
+#include "transfer_parts.hpp"
+#include "transfer_schedule.hpp"
+
+namespace takt {
+namespace {
+
+// The segments whose limits a swap's design chooses, as shares of their drives' (docs/method.md §22):
+// A's extension and the turn to face the station, A's retraction, the turn back, the height change
+// and B's extension; then the turn's and the height change's delays.
+enum class SwapSegment : std::size_t { kExtendA, kTurnIn, kRetractA, kTurnOut, kHeight, kExtendB };
+constexpr std::size_t kSwapSegments = 6;
+constexpr std::size_t kSwapDimension = kSwapSegments * kLimitShares + 2;
+constexpr std::array<Axis, kSwapSegments> kSegmentAxes{Axis::kR,     Axis::kTheta, Axis::kR,
+                                                       Axis::kTheta, Axis::kZ,     Axis::kR};
+// The search starts from the sequential swap's limits with the turn and height change this far into
+// their windows.
+constexpr std::array<double, 3> kSwapSeedDelays = {0.0, 0.5, 1.0};
+// Positions within this of a rule's value keep it (the path's rounding) [mm, rad].
+constexpr double kSwapTolerance = 1e-9;
+constexpr double kUnsettled = std::numeric_limits<double>::quiet_NaN();
+
+// What a swap's legs are run with: each leg's transfer shape.
+struct SwapShape {
+  TransferShape pick_in;
+  TransferShape exchange;
+};
+
+TransferShape& shape_of(SwapShape& s, SwapSegment seg) {
+  return seg == SwapSegment::kExtendA || seg == SwapSegment::kTurnIn ? s.pick_in : s.exchange;
+}
+
+MotionLimits& limits_of(SwapShape& s, SwapSegment seg) {
+  switch (seg) {
+    case SwapSegment::kExtendA:
+      return s.pick_in.limits[std::size_t(TravelSegment::kExtend)];
+    case SwapSegment::kTurnIn:
+      return s.pick_in.limits[std::size_t(TravelSegment::kTurn)];
+    case SwapSegment::kRetractA:
+      return s.exchange.limits[std::size_t(TravelSegment::kRetract)];
+    case SwapSegment::kTurnOut:
+      return s.exchange.limits[std::size_t(TravelSegment::kTurn)];
+    case SwapSegment::kHeight:
+      return s.exchange.limits[std::size_t(TravelSegment::kHeight)];
+    case SwapSegment::kExtendB:
+      return s.exchange.limits[std::size_t(TravelSegment::kExtend)];
+  }
+  return s.pick_in.limits[0];
+}
+
+// A blade's view of a station: where the robot's z and θ put that blade's wafer plane at it.
+Station seen_by(const Station& s, const Blade& b, std::string_view suffix) {
+  Station out = s;
+  out.name += suffix;
+  out.z -= b.height;
+  out.theta -= b.angle;
+  return out;
+}
+
+// The segments one after another at slip-safe limits (drive limits where no wafer feels them).
+SwapShape sequential_swap_shape(const Cell& cell, const SwapLeg& leg, const OptimizerOptions& o,
+                                long long& evaluations) {
+  SwapShape s;
+  for (TransferShape* t : {&s.pick_in, &s.exchange}) {
+    t->retract_radius = cell.home_radius;
+    t->limits = {cell.limits[Axis::kR], cell.limits[Axis::kTheta], cell.limits[Axis::kZ],
+                 cell.limits[Axis::kR]};
+  }
+  const auto turn = [&](const TransferLeg& l) {
+    return l.theta_target != l.start[Axis::kTheta] ? turn_limits(cell, l, cell.home_radius, o, evaluations)
+                                                   : cell.limits[Axis::kTheta];
+  };
+  limits_of(s, SwapSegment::kTurnIn) = turn(leg.pick_in);  // B's wafer turns with it
+  limits_of(s, SwapSegment::kRetractA) = radial_slip_limits(cell.limits[Axis::kR], cell.wafer);
+  limits_of(s, SwapSegment::kExtendB) = limits_of(s, SwapSegment::kRetractA);
+  limits_of(s, SwapSegment::kTurnOut) = turn(leg.exchange);
+  limits_of(s, SwapSegment::kHeight) = vertical_slip_limits(
+      cell.limits[Axis::kZ], cell.wafer, leg.exchange.z_clear > leg.exchange.start[Axis::kZ]);
+  return s;
+}
+
+void delayed(PathSpec& p, double dt) {
+  for (const Axis a : kAllAxes) {
+    for (PathSegmentSpec& s : p.axes[a]) s.start_time += dt;
+  }
+}
+
+void append_axis(PathSpec& to, const PathSpec& from, Axis a) {
+  to.axes[a].insert(to.axes[a].end(), from.axes[a].begin(), from.axes[a].end());
+}
+
+PathSegmentSpec time_optimal_segment(double from, double to, double start, const MotionLimits& limits) {
+  return {to, start, limit_driven_profile(ProfileKind::kTimeOptimal, std::abs(to - from), limits), limits};
+}
+
+// The swap's two legs run and joined: A's travel in, its settling, the lift; the exchange, B's
+// settling (and A home), the lowering; B back to the clearance. `settle_a` and `settle_b` give each
+// blade's settling from its path and the time it settles from.
+template <class SettleA, class SettleB>
+SwapRun joined_swap(const Cell& cell, const SwapLeg& leg, const SwapShape& shape, bool overlapped,
+                    SettleA&& settle_a, SettleB&& settle_b) {
+  SwapRun out;
+  PathSpec in = overlapped ? overlapped_travel(leg.pick_in, cell.wafer, shape.pick_in)
+                           : sequential_travel(leg.pick_in, cell.wafer, shape.pick_in);
+  const std::optional<double> a_settles = settle_a(in, travel_end(in));
+  out.pick_settling = a_settles.value_or(kUnsettled);
+  const double lift_at = travel_end(in) + a_settles.value_or(cell.arm.settling.window);
+  in = with_stroke(in, leg.pick_in, lift_at, stroke_limits(cell, leg.pick_in));
+  const double exchange_at = travel_end(in);
+  BladePaths ex = overlapped
+                      ? exchange_travel(leg.exchange, cell.wafer, shape.exchange, cell.home_radius)
+                      : sequential_exchange(leg.exchange, cell.wafer, shape.exchange, cell.home_radius);
+  delayed(ex.a, exchange_at);
+  delayed(ex.b, exchange_at);
+  // Blade A's path and blade B's until its lowering: A's r in and out, B's r in, θ and z shared.
+  PathSpec a = in, b = in;
+  b.axes[Axis::kR].clear();
+  b.start[Axis::kR] = cell.home_radius;
+  append_axis(a, ex.a, Axis::kR);
+  append_axis(b, ex.b, Axis::kR);
+  for (PathSpec* p : {&a, &b}) {
+    append_axis(*p, ex.a, Axis::kTheta);
+    append_axis(*p, ex.a, Axis::kZ);
+  }
+  const std::optional<double> b_settles = settle_b(b, travel_end(b));
+  out.place_settling = b_settles.value_or(kUnsettled);
+  const double lower_at =
+      std::max(travel_end(b) + b_settles.value_or(cell.arm.settling.window), travel_end(a));
+  const TransferLeg& ex_leg = leg.exchange;
+  const PathSegmentSpec lower =
+      time_optimal_segment(ex_leg.z_clear, ex_leg.z_final, lower_at, stroke_limits(cell, ex_leg));
+  a.axes[Axis::kZ].push_back(lower);
+  b.axes[Axis::kZ].push_back(lower);
+  const double lowered = lower_at + lower.profile.duration();
+  b.axes[Axis::kR].push_back(
+      time_optimal_segment(leg.station.radius, leg.station.clearance, lowered, cell.limits[Axis::kR]));
+  out.carried = {std::pair{lift_at, travel_end(b)}, std::pair{0.0, lowered}};
+  out.strokes = {std::pair{lift_at, exchange_at}, std::pair{lower_at, lowered}};
+  out.swap_time = travel_end(b);
+  if (!a_settles || !b_settles) {
+    out.not_settled = "the arm does not settle within " + format_number(cell.arm.settling.window) +
+                      " s before the " + std::string(a_settles ? "placing" : "pick") + " at " +
+                      leg.station.name;
+    out.swap_time = kUnsettled;
+  }
+  out.path = {a, b};
+  return out;
+}
+
+// The part of a path within [from, until], from its state at `from` (no segment runs across either).
+PathSpec carried_part(const PathSpec& spec, double from, double until) {
+  const Path path(spec);
+  PathSpec out;
+  out.wafer = spec.wafer;
+  const MoveState at = path.at(from);
+  for (const Axis a : kAllAxes) {
+    out.start[a] = at.axes[a].position;
+    for (const PathSegmentSpec& s : spec.axes[a]) {
+      if (s.start_time >= from - kSwapTolerance &&
+          s.start_time + s.profile.duration() <= until + kSwapTolerance) {
+        PathSegmentSpec moved = s;
+        moved.start_time = std::max(0.0, s.start_time - from);
+        out.axes[a].push_back(moved);
+      }
+    }
+  }
+  return out;
+}
+
+// Does the angle `at` (+ 2πn) lie between a and b?
+bool sweeps(double a, double b, double at) {
+  const double lo = std::min(a, b), hi = std::max(a, b);
+  const double first = at + 2.0 * std::numbers::pi * std::ceil((lo - at) / (2.0 * std::numbers::pi));
+  return first <= hi + kSwapTolerance;
+}
+
+// The swap's keep-out rules, at the arm's rate and every segment's ends: one blade at a time beyond
+// the station's clearance; a blade points past a station only within its clearance; z still while a
+// blade is beyond the station's clearance but for the strokes; r never below home radius.
+KeepOutCheck check_swap_keep_out(const Cell& cell, const SwapLeg& leg, const SwapRun& run) {
+  const std::array<Path, kBlades> blade{Path(run.path.a), Path(run.path.b)};
+  const double end = std::max(blade[0].duration(), blade[1].duration());
+  std::vector<double> times;
+  const auto ticks = (long long)std::ceil(end * cell.arm.rate);
+  for (long long k = 0; k <= ticks; ++k) times.push_back(std::min(end, double(k) / cell.arm.rate));
+  for (const Path& p : blade) {
+    for (const Axis ax : kAllAxes) {
+      for (const AxisMotion& m : p.segments(ax))
+        times.insert(times.end(), {m.start_time, std::min(end, m.start_time + m.profile.duration())});
+    }
+  }
+  std::sort(times.begin(), times.end());
+  KeepOutCheck out;
+  out.min_radius = cell.home_radius;
+  const auto fail = [&](const std::string& why, double t) {
+    if (out.ok) out.violation = why + " at t = " + format_number(t) + " s";
+    out.ok = false;
+  };
+  const auto in_stroke = [&](double t) {
+    return std::any_of(run.strokes.begin(), run.strokes.end(), [&](const auto& s) {
+      return t >= s.first - kSwapTolerance && t <= s.second + kSwapTolerance;
+    });
+  };
+  const double clearance = leg.station.clearance + kSwapTolerance;
+  std::array<double, kBlades> last_r{cell.home_radius, cell.home_radius};
+  double last_theta = blade[0].axis_at(Axis::kTheta, 0.0).position;
+  double last_z = blade[0].axis_at(Axis::kZ, 0.0).position;
+  for (const double t : times) {
+    const std::array<double, kBlades> r{blade[0].axis_at(Axis::kR, t).position,
+                                        blade[1].axis_at(Axis::kR, t).position};
+    const double theta = blade[0].axis_at(Axis::kTheta, t).position;
+    const double z = blade[0].axis_at(Axis::kZ, t).position;
+    out.min_radius = std::min({out.min_radius, r[0], r[1]});
+    if (std::min(r[0], r[1]) < cell.home_radius - kSwapTolerance) fail("a blade below robot.home_radius", t);
+    if (r[0] > clearance && r[1] > clearance)
+      fail("both blades beyond the clearance of " + leg.station.name, t);
+    for (std::size_t i = 0; i < kBlades; ++i) {
+      const double reach = std::max(r[i], last_r[i]);
+      if (theta != last_theta) {
+        for (const Station& s : cell.stations) {
+          if (reach > s.clearance + kSwapTolerance &&
+              sweeps(last_theta + cell.blades[i].angle, theta + cell.blades[i].angle, s.theta))
+            fail("blade " + cell.blades[i].name + " passes " + s.name + " beyond its clearance", t);
+        }
+      }
+      if (std::abs(z - last_z) > kSwapTolerance && reach > clearance && !in_stroke(t))
+        fail("z moves with blade " + cell.blades[i].name + " in " + leg.station.name, t);
+    }
+    last_r = r;
+    last_theta = theta;
+    last_z = z;
+  }
+  return out;
+}
+
+// A swap run on the exact model, its figures and rules.
+SwapRun verified_swap(const Cell& cell, const SwapLeg& leg, const SwapShape& shape, bool overlapped,
+                      const ArmDynamics& exact) {
+  const auto settles = [&](const PathSpec& p, double from) {
+    return simulate_arm(Path(p), exact, from, false).settling_time;
+  };
+  SwapRun run = joined_swap(cell, leg, shape, overlapped, settles, settles);
+  const std::array<const PathSpec*, kBlades> paths{&run.path.a, &run.path.b};
+  for (std::size_t i = 0; i < kBlades; ++i) {
+    const WaferExtremes e =
+        wafer_extremes(Path(carried_part(*paths[i], run.carried[i].first, run.carried[i].second)));
+    run.min_slip_margin[i] = e.min_margin;
+    run.peak_wafer_acceleration[i] = e.peak_acceleration;
+  }
+  run.keep_out = check_swap_keep_out(cell, leg, run);
+  return run;
+}
+
+// The variables of a swap and what they make (docs/method.md §22): each leg runs as much slower as
+// its drive limits and both wafers need; the objective is the swap's time on the search's settling
+// model.
+class SwapProblem {
+ public:
+  SwapProblem(const Cell& cell, const SwapLeg& leg)
+      : cell_(cell),
+        leg_(leg),
+        fast_(cell.arm, search_rate(cell), FrequencyModel::kTabulated, cell.home_radius, leg.station.radius),
+        tail_(servo_tail(cell.arm.servo)) {}
+
+  [[nodiscard]] SearchProblem search() const {
+    std::vector<double> lower(kSwapDimension, kLeastShare), upper(kSwapDimension, 1.0);
+    lower[kSwapDimension - 2] = lower[kSwapDimension - 1] = 0.0;
+    return {[this](const std::vector<double>& x) { return objective(x); }, lower, upper};
+  }
+
+  [[nodiscard]] SwapShape shape(const std::vector<double>& x) const {
+    SwapShape s;
+    s.pick_in.retract_radius = s.exchange.retract_radius = cell_.home_radius;
+    s.pick_in.limits = s.exchange.limits = {cell_.limits[Axis::kR], cell_.limits[Axis::kTheta],
+                                            cell_.limits[Axis::kZ], cell_.limits[Axis::kR]};
+    for (std::size_t i = 0; i < kSwapSegments; ++i)
+      limits_of(s, SwapSegment(i)) = shares_of(cell_.limits[kSegmentAxes[i]], &x[kLimitShares * i]);
+    s.exchange.turn_delay = x[kSwapDimension - 2];
+    s.exchange.height_delay = x[kSwapDimension - 1];
+    return s;
+  }
+
+  // The candidate's shape, each leg at its scale.
+  [[nodiscard]] SwapShape scaled(const std::vector<double>& x) const {
+    SwapShape s = shape(x);
+    std::array<double, 2> floor{};
+    for (std::size_t i = 0; i < kSwapSegments; ++i) {
+      const auto seg = SwapSegment(i);
+      double& f = floor[&shape_of(s, seg) == &s.pick_in ? 0 : 1];
+      f = std::max(f, drive_scale(limits_of(s, seg), cell_.limits[kSegmentAxes[i]]));
+    }
+    // B's wafer turns with the robot while A goes in; both wafers feel the exchange.
+    PathSpec b_in = overlapped_travel(leg_.pick_in, cell_.wafer, s.pick_in);
+    b_in.axes[Axis::kR].clear();
+    s.pick_in = slowed(s.pick_in, slip_scale(Path(b_in), floor[0]));
+    const BladePaths ex = exchange_travel(leg_.exchange, cell_.wafer, s.exchange, cell_.home_radius);
+    s.exchange =
+        slowed(s.exchange, std::max(slip_scale(Path(ex.a), floor[1]), slip_scale(Path(ex.b), floor[1])));
+    return s;
+  }
+
+  [[nodiscard]] double objective(const std::vector<double>& x) const {
+    const auto settles = [&](const PathSpec& p, double from) {
+      return std::optional<double>(scored_settling(settling_bound(Path(p), fast_, from, tail_), cell_));
+    };
+    return joined_swap(cell_, leg_, scaled(x), true, settles, settles).swap_time;
+  }
+
+  [[nodiscard]] std::vector<double> variables_of(SwapShape s, double delay) const {
+    std::vector<double> x(kSwapDimension, delay);
+    for (std::size_t i = 0; i < kSwapSegments; ++i) {
+      const MotionLimits& l = limits_of(s, SwapSegment(i));
+      const MotionLimits& d = cell_.limits[kSegmentAxes[i]];
+      const double shares[kLimitShares] = {l.velocity / d.velocity, l.acceleration / d.acceleration,
+                                           l.deceleration / d.deceleration, l.jerk / d.jerk,
+                                           l.decel_jerk / d.decel_jerk};
+      for (std::size_t k = 0; k < kLimitShares; ++k)
+        x[kLimitShares * i + k] = std::clamp(shares[k], kLeastShare, 1.0);
+    }
+    return x;
+  }
+
+ private:
+  const Cell& cell_;
+  const SwapLeg& leg_;
+  ArmDynamics fast_;
+  double tail_;
+};
+
+bool swap_beats(const SwapRun& a, const SwapRun& b) {
+  if (a.not_settled || !a.keep_out.ok) return false;
+  return b.not_settled || !b.keep_out.ok || a.swap_time < b.swap_time;
+}
+
+}  // namespace
+
+SwapLeg plan_swap(const Cell& cell, const std::string& station, std::string_view field) {
+  if (cell.blades.size() != kBlades)
+    throw InputError(std::string(field) +
+                     ": a swap needs a robot with two blades ([[robot.blade]], docs/cell-spec.md)");
+  const Station& s = cell.station(station, field);
+  const Blade& a = cell.blades[0];
+  const Blade& b = cell.blades[1];
+  SwapLeg leg;
+  leg.station = s;
+  Station home = seen_by(s, a, " (home)");
+  home.theta = s.theta - b.angle;
+  home.radius = home.clearance = cell.home_radius;
+  home.stroke = 0.0;
+  leg.pick_in = plan_leg(cell, home, seen_by(s, a, " (blade A)"), false, home.theta, field);
+  leg.exchange = plan_leg(cell, seen_by(s, a, " (blade A)"), seen_by(s, b, " (blade B)"), true,
+                          leg.pick_in.theta_target, field);
+  leg.theta_b = home.theta;
+  leg.theta_a = leg.pick_in.theta_target;
+  return leg;
+}
+
+SwapDesign design_swap(const Cell& cell, const SwapLeg& leg, const OptimizerOptions& o) {
+  const auto started = std::chrono::steady_clock::now();
+  o.validate();
+  SwapDesign out;
+  out.leg = leg;
+  const ArmDynamics exact = exact_arm(cell, leg.exchange);
+  const SwapShape sequential = sequential_swap_shape(cell, leg, o, out.evaluations);
+  out.sequential = verified_swap(cell, leg, sequential, false, exact);
+  const SwapProblem problem(cell, leg);
+  std::vector<std::vector<double>> seeds;
+  for (const double delay : kSwapSeedDelays) seeds.push_back(problem.variables_of(sequential, delay));
+  const auto polish =
+      unsigned(std::min<long long>(kPolishEvaluations, (long long)o.population * o.generations));
+  const std::vector<SearchResult> found = population_bests(problem.search(), o, seeds, polish);
+  std::optional<SwapRun> best;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    out.evaluations += found[i].evaluations;
+    const auto same = [&](const SearchResult& f) { return f.x == found[i].x; };
+    if (std::any_of(found.begin(), found.begin() + std::ptrdiff_t(i), same)) continue;
+    SwapRun run = verified_swap(cell, leg, problem.scaled(found[i].x), true, exact);
+    if (!best || swap_beats(run, *best)) best = std::move(run);
+  }
+  // The sequential swap where it is faster, or where nothing found settles and keeps the rules.
+  out.designed = best && !swap_beats(out.sequential, *best) ? std::move(*best) : out.sequential;
+  if (out.designed.not_settled)
+    throw InputError("robot.settling.window: " + *out.designed.not_settled + ", designed or sequential");
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+}  // namespace takt

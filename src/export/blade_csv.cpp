@@ -1,0 +1,99 @@
+#include "takt/export/blade_csv.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "takt/io/atomic_file.hpp"
+#include "takt/io/csv_table.hpp"
+#include "takt/io/sha256.hpp"
+#include "takt/physics/wafer_acceleration.hpp"
+#include "takt/profile/sampling.hpp"
+
+namespace takt {
+namespace {
+
+constexpr int kBladeRowsPerChunk = 256;
+
+bool carries(const std::pair<double, double>& span, double t) {
+  return t >= span.first && t <= span.second;
+}
+
+}  // namespace
+
+std::array<double, kBladeCsvColumns> blade_row(const Path& a, const Path& b,
+                                               const std::array<std::pair<double, double>, 2>& carried,
+                                               double t) {
+  const MoveState sa = a.at(t), sb = b.at(t);
+  const State& ra = sa.axes[Axis::kR];
+  const State& rb = sb.axes[Axis::kR];
+  const State& th = sa.axes[Axis::kTheta];
+  const State& z = sa.axes[Axis::kZ];
+  const SlipCondition& w = a.wafer();
+  std::array<double, 2> acceleration{}, margin{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const MoveState& s = i == 0 ? sa : sb;
+    acceleration[i] = carries(carried[i], t) ? s.wafer.magnitude() : 0.0;
+    margin[i] = carries(carried[i], t)
+                    ? slip_margin(w.friction_coefficient, w.gravity, z.acceleration, acceleration[i])
+                    : std::numeric_limits<double>::infinity();
+  }
+  const std::array<double, kBladeCsvColumns> values{t,
+                                                    ra.position,
+                                                    rb.position,
+                                                    th.position,
+                                                    z.position,
+                                                    ra.velocity,
+                                                    rb.velocity,
+                                                    th.velocity,
+                                                    z.velocity,
+                                                    ra.acceleration,
+                                                    rb.acceleration,
+                                                    th.acceleration,
+                                                    z.acceleration,
+                                                    acceleration[0],
+                                                    acceleration[1],
+                                                    margin[0],
+                                                    margin[1]};
+  std::array<double, kBladeCsvColumns> row{};
+  for (std::size_t i = 0; i < kBladeCsvColumns; ++i) row[i] = values[i] == 0.0 ? 0.0 : values[i];
+  return row;
+}
+
+TrajectoryExport write_blade_csv(const Path& a, const Path& b,
+                                 const std::array<std::pair<double, double>, 2>& carried, double rate,
+                                 const std::filesystem::path& path) {
+  const double duration = std::max(a.duration(), b.duration());
+  (void)sample_count(duration, rate, "--rate");  // refuses a rate that gives too many rows
+  std::string chunk(kBladeCsvHeader);
+  chunk += '\n';
+  AtomicFile file(path, "--out");
+  Sha256 sha;
+  TrajectoryExport written;
+  int in_chunk = 0;
+  const auto flush = [&] {
+    sha.update(chunk);
+    file.write(chunk);
+    chunk.clear();
+    in_chunk = 0;
+  };
+  const auto row = [&](double t) {
+    append_csv_row(chunk, blade_row(a, b, carried, t));
+    ++written.samples;
+    written.travel_time = t;
+    if (++in_chunk == kBladeRowsPerChunk) flush();
+  };
+  for (long long k = 0;; ++k) {
+    const double t = double(k) / rate;
+    if (!(t < duration)) break;
+    row(t);
+  }
+  row(duration);
+  flush();
+  file.commit();
+  written.sha256 = sha.hex_digest();
+  return written;
+}
+
+}  // namespace takt
