@@ -13,10 +13,10 @@ namespace takt::cli {
 CLI::App* add_lot(CLI::App& app, LotOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "lot",
-      "One lot through a route of steps, from an empty tool until its last wafer is back in the FOUP "
-      "(docs/cell-spec.md, \"Lot\"): the sequence's legs, each distinct leg designed once, scheduled as "
-      "early as the cycle's rules allow. Writes DIR/lot.json (makespan, first_wafer_out, "
-      "steady_cycle_time, wafers_per_hour, wafers), DIR/gantt.csv and DIR/gantt.svg (the whole lot)");
+      "Run one lot from an empty tool until its last wafer is back: a route of steps (docs/cell-spec.md, "
+      "\"Lot\"), the sequence's legs, each distinct leg designed once, scheduled as early as the cycle's "
+      "rules allow. Writes DIR/lot.json (makespan, first_wafer_out, steady_cycle_time, wafers_per_hour, "
+      "wafers), DIR/gantt.csv and DIR/gantt.svg (the whole lot)");
   add_route_options(*cmd, options.run);
   cmd->add_option("--wafers", options.wafers, "Wafers in the lot")->capture_default_str();
   options.run.search.add_to(*cmd);

@@ -13,8 +13,10 @@
 #include "python_json.hpp"
 #include "takt/cell/cycle.hpp"
 #include "takt/cell/lot.hpp"
+#include "takt/cell/swap_design.hpp"
 #include "takt/cell/transfer_design.hpp"
 #include "takt/error.hpp"
+#include "takt/export/blade_csv.hpp"
 #include "takt/export/move_csv.hpp"
 #include "takt/kinematics/arm_kinematics.hpp"
 #include "takt/report/cell_json.hpp"
@@ -60,6 +62,38 @@ py::object transfer_of(const py::object& spec, const std::string& from, const st
   py::dict out = to_python(transfer_summary_json(*d, o));
   out["trajectory"] = rows_of(Path(d->designed.path), cell.arm.rate);
   out["path_spec"] = format_path_spec(d->designed.path);
+  return out;
+}
+
+// A swap's trajectory.csv rows (both blades' columns) at the cell's rate and at the swap's end.
+py::array_t<double> blade_rows_of(const SwapRun& run, double rate) {
+  const Path a(run.path.a), b(run.path.b);
+  const double end = std::max(a.duration(), b.duration());
+  std::vector<std::array<double, kBladeCsvColumns>> rows;
+  for (long long k = 0; double(k) / rate < end; ++k)
+    rows.push_back(blade_row(a, b, run.carried, double(k) / rate));
+  rows.push_back(blade_row(a, b, run.carried, end));
+  py::array_t<double> out({py::ssize_t(rows.size()), py::ssize_t(kBladeCsvColumns)});
+  auto m = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (std::size_t c = 0; c < kBladeCsvColumns; ++c) m(py::ssize_t(k), py::ssize_t(c)) = rows[k][c];
+  }
+  return out;
+}
+
+py::object swap_of(const py::object& spec, const std::string& station, unsigned seed, int threads,
+                   std::optional<int> population, std::optional<int> generations) {
+  const Cell cell = cell_of(spec);
+  const OptimizerOptions o = search_of(seed, threads, population, generations);
+  const SwapLeg leg = plan_swap(cell, station, "station");
+  std::optional<SwapDesign> d;
+  {
+    py::gil_scoped_release release;
+    d.emplace(design_swap(cell, leg, o));
+  }
+  py::dict out = to_python(swap_summary_json(cell, *d, o));
+  out["trajectory"] = blade_rows_of(d->designed, cell.arm.rate);
+  out["path_spec"] = format_blade_path_spec(d->designed.path);
   return out;
 }
 
@@ -186,6 +220,10 @@ void bind_cells(py::module_& m) {
         "The robot's steady cycle over a route (a list of step names) in a sequence ('backward', 'swap' or "
         "'auto'): the keys of `takt cycle`'s cycle.json, 'trajectory' (the period's legs back to back as an "
         "(N, 14) array) and 'gantt' (gantt.csv's rows as dicts)");
+  m.def("swap", &swap_of, py::arg("cell"), py::arg("station"), py::arg("seed") = 1, py::arg("threads") = 0,
+        py::arg("population") = py::none(), py::arg("generations") = py::none(),
+        "A dual-blade robot's fastest swap at a station: the keys of `takt swap`'s summary.json, "
+        "'trajectory' (an (N, 17) array with trajectory.csv's columns) and 'path_spec' (swap.toml)");
   m.def("lot", &lot_of, py::arg("cell"), py::arg("route"), py::arg("wafers") = 25, py::arg("seed") = 1,
         py::arg("threads") = 0, py::arg("population") = py::none(), py::arg("generations") = py::none(),
         py::arg("sequence") = "backward",

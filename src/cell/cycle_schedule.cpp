@@ -381,14 +381,18 @@ Timelines timelines(const RouteSteps& route, const PeriodLegs& p, const std::vec
   return out;
 }
 
+// The chamber of route entry i that round `round` serves: its chambers take their turns.
+const Station* chamber_of(const RouteSteps& route, std::size_t i, int round) {
+  const std::size_t k = route.names.size() - 1;
+  const auto& c = route.chambers[route.closes && i == k ? 0 : i];
+  return c[std::size_t(round) % c.size()];
+}
+
 }  // namespace
 
 std::vector<PlannedLeg> backward_period(const RouteSteps& route, int rounds) {
   const std::size_t k = route.names.size() - 1;
-  const auto chamber = [&](std::size_t i, int round) {
-    const auto& c = route.chambers[route.closes && i == k ? 0 : i];
-    return c[std::size_t(round) % c.size()];
-  };
+  const auto chamber = [&](std::size_t i, int round) { return chamber_of(route, i, round); };
   // A wafer picked from step i in round n entered the route as many rounds before as it has stayed
   // in the steps before i (each stay lasts as many rounds as its step has chambers).
   const auto entered = [&](std::size_t i, int round) {
@@ -433,10 +437,7 @@ void schedule_period(const RouteSteps& route, const std::vector<PlannedLeg>& pla
 
 std::vector<PlannedLeg> backward_lot(const RouteSteps& route, int wafers) {
   const std::size_t k = route.names.size() - 1;
-  const auto chamber = [&](std::size_t i, int round) {
-    const auto& c = route.chambers[route.closes && i == k ? 0 : i];
-    return c[std::size_t(round) % c.size()];
-  };
+  const auto chamber = [&](std::size_t i, int round) { return chamber_of(route, i, round); };
   // Wafer w leaves step i in round w + (the rounds it stays in the steps before and at i).
   int stays = 0;
   for (std::size_t j = 1; j < k; ++j) stays += int(route.chambers[j].size());

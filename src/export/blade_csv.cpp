@@ -5,16 +5,12 @@
 #include <limits>
 #include <string>
 
-#include "takt/io/atomic_file.hpp"
-#include "takt/io/csv_table.hpp"
-#include "takt/io/sha256.hpp"
+#include "chunked_csv.hpp"
 #include "takt/physics/wafer_acceleration.hpp"
 #include "takt/profile/sampling.hpp"
 
 namespace takt {
 namespace {
-
-constexpr int kBladeRowsPerChunk = 256;
 
 bool carries(const std::pair<double, double>& span, double t) {
   return t >= span.first && t <= span.second;
@@ -66,23 +62,11 @@ TrajectoryExport write_blade_csv(const Path& a, const Path& b,
                                  const std::filesystem::path& path) {
   const double duration = std::max(a.duration(), b.duration());
   (void)sample_count(duration, rate, "--rate");  // refuses a rate that gives too many rows
-  std::string chunk(kBladeCsvHeader);
-  chunk += '\n';
-  AtomicFile file(path, "--out");
-  Sha256 sha;
-  TrajectoryExport written;
-  int in_chunk = 0;
-  const auto flush = [&] {
-    sha.update(chunk);
-    file.write(chunk);
-    chunk.clear();
-    in_chunk = 0;
-  };
+  ChunkedCsv csv(path, std::string(kBladeCsvHeader));
+  double last = 0.0;
   const auto row = [&](double t) {
-    append_csv_row(chunk, blade_row(a, b, carried, t));
-    ++written.samples;
-    written.travel_time = t;
-    if (++in_chunk == kBladeRowsPerChunk) flush();
+    csv.add(blade_row(a, b, carried, t));
+    last = t;
   };
   for (long long k = 0;; ++k) {
     const double t = double(k) / rate;
@@ -90,9 +74,8 @@ TrajectoryExport write_blade_csv(const Path& a, const Path& b,
     row(t);
   }
   row(duration);
-  flush();
-  file.commit();
-  written.sha256 = sha.hex_digest();
+  TrajectoryExport written = csv.commit();
+  written.travel_time = last;
   return written;
 }
 

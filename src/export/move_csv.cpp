@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "chunked_csv.hpp"
 #include "takt/coordinated/motor_extremes.hpp"
 #include "takt/error.hpp"
 #include "takt/io/atomic_file.hpp"
@@ -14,9 +15,6 @@
 
 namespace takt {
 namespace {
-
-// Rows are written in chunks of this many, so that a long move never sits whole in memory.
-constexpr int kRowsPerChunk = 256;
 
 template <class Motion>
 std::array<double, kMoveCsvColumns> row_of(const Motion& move, double t) {
@@ -67,37 +65,24 @@ void each_row(const Motion& move, double rate, std::string_view field, const Mov
 template <class Motion>
 TrajectoryExport write_csv(const Motion& move, double rate, const std::filesystem::path& path,
                            const Kinematics* motors) {
-  std::string chunk(kMoveCsvHeader);
-  if (motors) chunk += "," + std::string(kMotorCsvHeader);
-  chunk += '\n';
-  AtomicFile file(path, "--out");
-  Sha256 sha;
-  TrajectoryExport written;
-  int in_chunk = 0;
-  const auto flush = [&] {
-    sha.update(chunk);
-    file.write(chunk);
-    chunk.clear();
-    in_chunk = 0;
-  };
+  ChunkedCsv csv(path, std::string(kMoveCsvHeader) + (motors ? "," + std::string(kMotorCsvHeader) : ""));
+  double travel_time = 0.0, final_position = 0.0;
   each_row(move, rate, "--rate", [&](const std::array<double, kMoveCsvColumns>& values) {
     if (motors) {
       std::array<double, kMoveCsvColumns + kMotorCsvColumns> wide{};
       const std::array<double, kMotorCsvColumns> m = motor_row(*motors, move.at(values[0]));
       std::copy(values.begin(), values.end(), wide.begin());
       std::copy(m.begin(), m.end(), wide.begin() + kMoveCsvColumns);
-      append_csv_row(chunk, wide);
+      csv.add(wide);
     } else {
-      append_csv_row(chunk, values);
+      csv.add(values);
     }
-    ++written.samples;
-    written.travel_time = values[0];
-    written.final_position = values[1];
-    if (++in_chunk == kRowsPerChunk) flush();
+    travel_time = values[0];
+    final_position = values[1];
   });
-  flush();
-  file.commit();
-  written.sha256 = sha.hex_digest();
+  TrajectoryExport written = csv.commit();
+  written.travel_time = travel_time;
+  written.final_position = final_position;
   return written;
 }
 

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "takt/error.hpp"
+#include "takt/report/table.hpp"
 
 namespace takt {
 namespace {
@@ -39,29 +40,6 @@ std::string_view colour_of(std::string_view activity) {
     if (name == activity) return colour;
   }
   return kOtherActivityColour;
-}
-
-std::string xml_escaped(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::vector<std::string> resources_of(const std::vector<GanttActivity>& activities) {
@@ -108,12 +86,12 @@ std::string gantt_svg(const std::vector<GanttActivity>& activities, double span,
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(kChartWidth) +
                     "\" height=\"" + number(height) + "\" font-family=\"Helvetica, Arial, sans-serif\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg +=
-      "<text x=\"" + number(kLabelWidth) + "\" y=\"24\" font-size=\"15\">" + xml_escaped(title) + "</text>\n";
+  svg += "<text x=\"" + number(kLabelWidth) + "\" y=\"24\" font-size=\"15\">" +
+         html_escape(std::string(title)) + "</text>\n";
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y = kTopMargin + kRowHeight * double(r);
     svg += "<text x=\"" + number(kLabelWidth - 8.0) + "\" y=\"" + number(y + kRowHeight * 0.65) +
-           "\" font-size=\"12\" text-anchor=\"end\">" + xml_escaped(rows[r]) + "</text>\n";
+           "\" font-size=\"12\" text-anchor=\"end\">" + html_escape(rows[r]) + "</text>\n";
     svg += "<line x1=\"" + number(kLabelWidth) + "\" x2=\"" + number(kLabelWidth + plot) + "\" y1=\"" +
            number(y + kRowHeight) + "\" y2=\"" + number(y + kRowHeight) + "\" stroke=\"#dddddd\"/>\n";
   }
@@ -123,7 +101,7 @@ std::string gantt_svg(const std::vector<GanttActivity>& activities, double span,
     const double x = x_of(a.start), w = std::max(0.0, x_of(a.end) - x);
     svg += "<rect x=\"" + number(x) + "\" y=\"" + number(y) + "\" width=\"" + number(w) + "\" height=\"" +
            number(kRowHeight - 2.0 * kBarInset) + "\" fill=\"" + std::string(colour_of(a.activity)) +
-           "\" stroke=\"white\" stroke-width=\"0.5\"><title>" + xml_escaped(a.resource + ": " + a.activity) +
+           "\" stroke=\"white\" stroke-width=\"0.5\"><title>" + html_escape(a.resource + ": " + a.activity) +
            (a.wafer ? " (wafer " + std::to_string(*a.wafer) + ")" : std::string()) + ", " +
            format_number(a.start) + "–" + format_number(a.end) + " s</title></rect>\n";
     if (a.wafer && w >= kLabelledBar)

@@ -268,6 +268,19 @@ def test_a_cycle_from_a_dict_counts_wafers_per_hour():
         takt.cycle(cell, ["foup", "aligner", "foup"], sequence="swap")
 
 
+def test_a_swap_from_a_dict_has_both_blades_columns(tmp_path):
+    import tomllib
+    cell = tomllib.loads((EXAMPLES / "cluster.toml").read_text())
+    swap = takt.swap(cell, "pm1", population=8, generations=4)
+    assert swap["keep_out_ok"] and swap["swap_time"] <= swap["sequential_time"]
+    assert swap["trajectory"].shape[1] == 17
+    assert swap["trajectory"][-1, 0] == pytest.approx(swap["swap_time"], rel=1e-12)
+    assert swap["trajectory"][-1, 2] == pytest.approx(cell["station"][2]["clearance"], rel=1e-12)  # r_B
+    assert "[[axis.r_A.segment]]" in swap["path_spec"]
+    with pytest.raises(takt.InputError, match="two blades"):
+        takt.swap(tomllib.loads((EXAMPLES / "cell.toml").read_text()), "chamber")
+
+
 def test_a_lot_brings_every_wafer_back_in_order():
     import tomllib
     cell = tomllib.loads((EXAMPLES / "cell.toml").read_text())
