@@ -177,7 +177,7 @@ fi
 # The fast etch leaves each processed wafer waiting longer than 5 s for the single blade: an error
 # naming the limit, nothing written.
 check
-"$TAKT" cycle "$EXAMPLES/cluster_fast.toml" --route foup,aligner,etch,cool,foup --out "$work/kf" "${tiny[@]}" 2>"$work/err"
+"$TAKT" cycle "$EXAMPLES/cluster_fast.toml" --route foup,aligner,etch,cool,foup --out "$work/kf" --population 8 --generations 2 2>"$work/err"
 [ $? -eq 2 ] && grep -q 'station\[2\].max_wait = 5 s is kept by no schedule' "$work/err" && [ ! -e "$work/kf" ] ||
   fail "cluster_fast: $(cat "$work/err")"
 
