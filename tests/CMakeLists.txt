@@ -133,7 +133,9 @@ if(NOT TAKT_SANITIZE)
   add_test(NAME cli.cell
     COMMAND ${CMAKE_COMMAND} -E env ${takt_test_env} HERE=${CMAKE_CURRENT_SOURCE_DIR}/cli
             bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cell_test.sh)
-  set_tests_properties(cli.bad_inputs cli.determinism PROPERTIES COST 500)
+  # The longest scripts first: on a fresh build ctest has no timings of its own, and one of them
+  # started last would leave a core idle for its whole run.
+  set_tests_properties(cli.bad_inputs cli.determinism cli.cell PROPERTIES COST 500)
 
   # The install rules and package config: a separate project finds and links takt::takt.
   add_test(NAME install.find_package
@@ -146,6 +148,7 @@ if(NOT TAKT_SANITIZE)
       COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python TAKT=$<TARGET_FILE:takt_cli>
               EXAMPLES=${PROJECT_SOURCE_DIR}/examples PYTHONDONTWRITEBYTECODE=1
               ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.bindings PROPERTIES COST 300)
   endif()
 
   # The headline-figures checker (scripts/check-figures) on cases of its own.

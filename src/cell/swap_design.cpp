@@ -140,16 +140,20 @@ SwapRun joined_swap(const Cell& cell, const SwapLeg& leg, const SwapShape& shape
   const double lower_at =
       std::max(travel_end(b) + b_settles.value_or(cell.arm.settling.window), travel_end(a));
   const TransferLeg& ex_leg = leg.exchange;
-  const PathSegmentSpec lower =
-      time_optimal_segment(ex_leg.z_clear, ex_leg.z_final, lower_at, stroke_limits(cell, ex_leg));
-  a.axes[Axis::kZ].push_back(lower);
-  b.axes[Axis::kZ].push_back(lower);
-  const double lowered = lower_at + lower.profile.duration();
-  b.axes[Axis::kR].push_back(
-      time_optimal_segment(leg.station.radius, leg.station.clearance, lowered, cell.limits[Axis::kR]));
-  out.carried = {std::pair{lift_at, travel_end(b)}, std::pair{0.0, lowered}};
+  double lowered = lower_at;
+  if (ex_leg.has_stroke()) {  // a station without a stroke places as B arrives
+    const PathSegmentSpec lower =
+        time_optimal_segment(ex_leg.z_clear, ex_leg.z_final, lower_at, stroke_limits(cell, ex_leg));
+    a.axes[Axis::kZ].push_back(lower);
+    b.axes[Axis::kZ].push_back(lower);
+    lowered += lower.profile.duration();
+  }
+  if (leg.station.clearance < leg.station.radius)
+    b.axes[Axis::kR].push_back(
+        time_optimal_segment(leg.station.radius, leg.station.clearance, lowered, cell.limits[Axis::kR]));
+  out.carried = {std::pair{lift_at, std::max(travel_end(a), travel_end(b))}, std::pair{0.0, lowered}};
   out.strokes = {std::pair{lift_at, exchange_at}, std::pair{lower_at, lowered}};
-  out.swap_time = travel_end(b);
+  out.swap_time = std::max({travel_end(a), travel_end(b), lowered});
   if (!a_settles || !b_settles) {
     out.not_settled = "the arm does not settle within " + format_number(cell.arm.settling.window) +
                       " s before the " + std::string(a_settles ? "placing" : "pick") + " at " +
@@ -340,6 +344,36 @@ class SwapProblem {
   double tail_;
 };
 
+// Seeds in the notches where an extension's last ramp leaves a radially driven mode at rest: that
+// ramp (deceleration / decel_jerk) 1 … kSwapNotchPeriods periods of the mode at the station, for A's
+// extension and B's together, on the sequential limits with the delays at their ends.
+constexpr int kSwapNotchPeriods = 4;
+// Each seed's own polish spends this share of a population's (the seeds start near their floors).
+constexpr unsigned kSeedPolishShare = 2;
+constexpr std::array<double, 2> kSwapNotchDelays = {0.0, 1.0};
+
+std::vector<std::vector<double>> swap_notch_seeds(const Cell& cell, const SwapLeg& leg,
+                                                  const SwapProblem& problem, const SwapShape& sequential) {
+  const MotionLimits& drive = cell.limits[Axis::kR];
+  std::vector<std::vector<double>> seeds;
+  for (const ArmModeSpec& m : cell.arm.modes) {
+    if (m.driven_by != Direction::kRadial) continue;
+    const double period = 1.0 / m.frequency.at(leg.station.radius);
+    for (int n = 1; n <= kSwapNotchPeriods; ++n) {
+      for (const double delay : kSwapNotchDelays) {
+        std::vector<double> x = problem.variables_of(sequential, delay);
+        for (const SwapSegment seg : {SwapSegment::kExtendA, SwapSegment::kExtendB}) {
+          const std::size_t at = kLimitShares * std::size_t(seg);
+          const double ramp_jerk = drive.deceleration * x[at + 2] / (n * period);
+          x[at + 4] = std::clamp(ramp_jerk / drive.decel_jerk, kLeastShare, 1.0);
+        }
+        seeds.push_back(std::move(x));
+      }
+    }
+  }
+  return seeds;
+}
+
 bool swap_beats(const SwapRun& a, const SwapRun& b) {
   if (a.not_settled || !a.keep_out.ok) return false;
   return b.not_settled || !b.keep_out.ok || a.swap_time < b.swap_time;
@@ -379,9 +413,15 @@ SwapDesign design_swap(const Cell& cell, const SwapLeg& leg, const OptimizerOpti
   const SwapProblem problem(cell, leg);
   std::vector<std::vector<double>> seeds;
   for (const double delay : kSwapSeedDelays) seeds.push_back(problem.variables_of(sequential, delay));
+  for (std::vector<double>& x : swap_notch_seeds(cell, leg, problem, sequential))
+    seeds.push_back(std::move(x));
   const auto polish =
       unsigned(std::min<long long>(kPolishEvaluations, (long long)o.population * o.generations));
-  const std::vector<SearchResult> found = population_bests(problem.search(), o, seeds, polish);
+  // The populations' bests and every seed polished on its own: each notch is a valley of its own,
+  // and its floor is found whatever valleys the populations end in.
+  std::vector<SearchResult> found = population_bests(problem.search(), o, seeds, polish);
+  for (SearchResult& r : polished_each(problem.search(), seeds, polish / kSeedPolishShare, o.threads))
+    found.push_back(std::move(r));
   std::optional<SwapRun> best;
   for (std::size_t i = 0; i < found.size(); ++i) {
     out.evaluations += found[i].evaluations;

@@ -39,9 +39,12 @@ def main(cell_path, csv_path, name):
     for i, row in enumerate(rows):
         inside = [b for b in "AB" if row[f"r_{b}"] > station["clearance"] + TOL]
         assert len(inside) < 2, f"both blades in {name} at t = {row['t']}"
-        if inside and i > 0:
-            b = inside[0]
-            prev = rows[i - 1]
+        # θ and z still while a blade is in the station over a whole row step (rows are ticks: the rules
+        # meet at instants between them)
+        prev = rows[i - 1] if i > 0 else row
+        inside_step = [b for b in inside if prev[f"r_{b}"] > station["clearance"] + TOL]
+        if inside_step and i > 0:
+            b = inside_step[0]
             assert abs(row["theta"] - prev["theta"]) < 1e-9, f"θ turns with blade {b} in {name} at t = {row['t']}"
             if abs(row["z"] - prev["z"]) > 1e-9:
                 assert abs(row[f"r_{b}"] - station["radius"]) < TOL and abs(prev[f"r_{b}"] - station["radius"]) < TOL, \

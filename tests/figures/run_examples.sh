@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every example whose figures tests/data/figures.toml records, at the example's own budget, into
 # OUT (replaced), and prints one NAME=RESULT.json per run for tests/figures/check_figures.py:
-# each example design (`takt design`), the example cell's cycle and one transfer, and knot exports.
+# each example design (`takt design`), the example cell's cycle and one transfer, the cluster tool's
+# lot and swap, and knot exports.
 #   run_examples.sh OUT        (TAKT: the command; EXAMPLES: the examples folder)
 set -euo pipefail
 out=$(realpath -m "$1")
@@ -24,6 +25,12 @@ echo "cycle=$out/cycle/cycle.json"
 "$TAKT" transfer cell.toml --from foup --to chamber --out "$out/transfer" >/dev/null 2>"$out/transfer.log" ||
   fail transfer "$out/transfer.log"
 echo "transfer=$out/transfer/summary.json"
+# The cluster tool: a lot of 25 (its steady cycle beside it) and the dual-blade swap at an etch chamber.
+"$TAKT" lot cluster.toml --route foup,aligner,etch,cool,foup --wafers 25 --out "$out/lot" >/dev/null 2>"$out/lot.log" ||
+  fail lot "$out/lot.log"
+echo "lot=$out/lot/lot.json"
+"$TAKT" swap cluster.toml --station pm1 --out "$out/swap" >/dev/null 2>"$out/swap.log" || fail swap "$out/swap.log"
+echo "swap=$out/swap/summary.json"
 # The knots: the paper's quintic-cubic profile in each format (the programs in counts), and a move.
 knots() {
   local name=$1
