@@ -20,7 +20,8 @@ void add_route_options(CLI::App& cmd, CycleOptions& options) {
       ->required()
       ->delimiter(',');
   cmd.add_option("--sequence", options.sequence,
-                 "backward (the pull sequence, one blade), swap (a dual-blade robot's swap at each chamber) "
+                 "backward (the pull sequence, one blade), swap (a dual-blade robot's swap at each chamber: "
+                 "not built yet) "
                  "or auto (the faster the robot has that keeps every residency limit)")
       ->capture_default_str();
   cmd.add_option("--out", options.out, "Output folder")->required();

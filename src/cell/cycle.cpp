@@ -35,10 +35,14 @@ PathSpec trajectory_of(const Cell& cell, const std::vector<CycleLeg>& legs) {
 
 }  // namespace
 
-Sequence sequence_of(const Cell&, Sequence requested) {
-  if (requested == Sequence::kSwap)
+Sequence sequence_of(const Cell& cell, Sequence requested) {
+  if (requested == Sequence::kSwap && cell.blades.size() != kBlades)
     throw InputError("--sequence swap needs a robot with two blades ([[robot.blade]], docs/cell-spec.md)");
-  return Sequence::kBackward;  // the only sequence of a single-blade robot, whatever auto could choose
+  if (requested == Sequence::kSwap)
+    throw InputError(
+        "--sequence swap: the swap sequence of a dual-blade robot's cycle is not built yet "
+        "(`takt swap` designs one swap; docs/cell-spec.md, \"Cycle\")");
+  return Sequence::kBackward;  // auto: the only sequence built so far
 }
 
 CycleResult steady_cycle(const Cell& cell, const RouteSteps& route, LegDesigns& designs) {
