@@ -56,17 +56,11 @@ CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
 int run_cycle(const CycleOptions& options) {
   const Cell cell = load_cell(options.cell);
   const Sequence sequence = choose(kSequenceNames, options.sequence, "--sequence");
-  const CycleResult cycle = [&] {
-    try {
-      return design_cycle(
-          cell, options.route, options.search.optimizer,
-          [](const std::string& leg) { std::cerr << "cycle: " << leg << "\n"; }, sequence);
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      if (what.starts_with("--")) throw;
-      throw InputError(options.cell + ": " + what);
-    }
-  }();
+  const CycleResult cycle = naming_cell_file(options.cell, [&] {
+    return design_cycle(
+        cell, options.route, options.search.optimizer,
+        [](const std::string& leg) { std::cerr << "cycle: " << leg << "\n"; }, sequence);
+  });
   const nlohmann::ordered_json summary = cycle_json(cycle, options.search.optimizer);
   const std::filesystem::path dir(options.out);
   create_output_folder(dir, "--out");

@@ -27,17 +27,11 @@ int run_lot(const LotOptions& options) {
   const CycleOptions& o = options.run;
   const Cell cell = load_cell(o.cell);
   const Sequence sequence = choose(kSequenceNames, o.sequence, "--sequence");
-  const LotResult lot = [&] {
-    try {
-      return takt::run_lot(
-          cell, o.route, options.wafers, o.search.optimizer,
-          [](const std::string& leg) { std::cerr << "lot: " << leg << "\n"; }, sequence);
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      if (what.starts_with("--")) throw;
-      throw InputError(o.cell + ": " + what);
-    }
-  }();
+  const LotResult lot = naming_cell_file(o.cell, [&] {
+    return takt::run_lot(
+        cell, o.route, options.wafers, o.search.optimizer,
+        [](const std::string& leg) { std::cerr << "lot: " << leg << "\n"; }, sequence);
+  });
   const nlohmann::ordered_json summary = lot_json(lot, o.search.optimizer);
   const std::filesystem::path dir(o.out);
   create_output_folder(dir, "--out");

@@ -32,13 +32,8 @@ int run_swap(const SwapOptions& options) {
   const SwapLeg leg = plan_swap(cell, options.station, "--station");
   std::cerr << "swap: at " << leg.station.name << ", searching " << options.search.optimizer.population
             << " × " << options.search.optimizer.generations << "\n";
-  const SwapDesign d = [&] {
-    try {
-      return design_swap(cell, leg, options.search.optimizer);
-    } catch (const InputError& e) {
-      throw InputError(options.cell + ": " + e.what());
-    }
-  }();
+  const SwapDesign d =
+      naming_cell_file(options.cell, [&] { return design_swap(cell, leg, options.search.optimizer); });
   const nlohmann::ordered_json summary = swap_summary_json(cell, d, options.search.optimizer);
   const std::filesystem::path dir(options.out);
   create_output_folder(dir, "--out");

@@ -59,13 +59,8 @@ int run_transfer(const TransferOptions& options) {
   std::cerr << "transfer: " << leg.from.name << " → " << leg.to.name << ", searching "
             << options.search.optimizer.population << " × " << options.search.optimizer.generations << " on "
             << options.search.optimizer.threads << " threads\n";
-  const TransferDesign design = [&] {
-    try {
-      return design_transfer(cell, leg, options.search.optimizer);
-    } catch (const InputError& e) {
-      throw InputError(options.cell + ": " + e.what());
-    }
-  }();
+  const TransferDesign design =
+      naming_cell_file(options.cell, [&] { return design_transfer(cell, leg, options.search.optimizer); });
   const nlohmann::ordered_json summary = transfer_summary_json(design, options.search.optimizer);
   const Path path(design.designed.path);
   const std::filesystem::path dir(options.out);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "takt/design/nsga2_design.hpp"
+#include "takt/error.hpp"
 
 namespace takt::cli {
 
@@ -13,6 +14,19 @@ struct CellSearchOptions {
   /// Adds --seed, --threads, --population, --generations to a command.
   void add_to(CLI::App& cmd);
 };
+
+/// f()'s result; an InputError it throws names the cell file first, unless it names an option (its
+/// message starts with "--").
+template <class F>
+auto naming_cell_file(const std::string& cell, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.starts_with("--")) throw;
+    throw InputError(cell + ": " + what);
+  }
+}
 
 struct TransferOptions {
   std::string cell;
