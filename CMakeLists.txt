@@ -122,9 +122,12 @@ add_library(takt
   src/cell/transfer_schedule.cpp
   src/cell/transfer_design.cpp
   src/cell/swap_design.cpp
+  src/cell/carry_design.cpp
   src/cell/periodic_schedule.cpp
+  src/cell/sequences.cpp
   src/cell/cycle_schedule.cpp
   src/cell/leg_designs.cpp
+  src/cell/swap_legs.cpp
   src/cell/cycle.cpp
   src/cell/lot.cpp
   src/calibration/robot_parameter.cpp

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "takt/cell/cycle.hpp"
+#include "takt/export/blade_csv.hpp"
 #include "takt/export/move_csv.hpp"
 #include "takt/io/atomic_file.hpp"
 #include "takt/report/cell_json.hpp"
@@ -20,9 +21,9 @@ void add_route_options(CLI::App& cmd, CycleOptions& options) {
       ->required()
       ->delimiter(',');
   cmd.add_option("--sequence", options.sequence,
-                 "backward (the pull sequence, one blade), swap (a dual-blade robot's swap at each chamber: "
-                 "not built yet) "
-                 "or auto (the faster the robot has that keeps every residency limit)")
+                 "backward (the pull sequence, one blade), swap (a dual-blade robot's swap at each step, "
+                 "carrying the next wafer from one to the next) or auto (the faster the robot has that "
+                 "keeps every residency limit)")
       ->capture_default_str();
   cmd.add_option("--out", options.out, "Output folder")->required();
 }
@@ -47,7 +48,8 @@ CLI::App* add_cycle(CLI::App& app, CycleOptions& options) {
       "`takt transfer` does, the period scheduled to keep every process and residency limit. Writes "
       "DIR/cycle.json (legs, steps, bottleneck, period_time, cycle_time, wafers_per_hour, robot_waits, "
       "residency), DIR/cycle.csv (the period's legs back to back, the move CSV's columns at the cell's "
-      "rate), DIR/gantt.csv and DIR/gantt.svg (one steady period, per station and the robot)");
+      "rate; the swap sequence's both blades' columns, as `takt swap`'s trajectory.csv), DIR/gantt.csv and "
+      "DIR/gantt.svg (one steady period, per station and the robot)");
   add_route_options(*cmd, options);
   options.search.add_to(*cmd);
   return cmd;
@@ -65,10 +67,21 @@ int run_cycle(const CycleOptions& options) {
   const std::filesystem::path dir(options.out);
   create_output_folder(dir, "--out");
   // The large file first.
-  (void)write_move_csv(Path(cycle.trajectory), cell.arm.rate, dir / "cycle.csv", cell.linkage());
+  if (cycle.blade_trajectory) {
+    (void)write_blade_csv(Path(cycle.blade_trajectory->a), Path(cycle.blade_trajectory->b), cycle.carried,
+                          cell.arm.rate, dir / "cycle.csv");
+  } else {
+    (void)write_move_csv(Path(cycle.trajectory), cell.arm.rate, dir / "cycle.csv", cell.linkage());
+  }
   write_gantt(cycle.gantt, cycle.period_time, "one steady period: " + join_route(options.route), dir);
   write_file_atomically(dir / "cycle.json", summary.dump(2) + "\n", "--out");
-  std::cerr << "cycle: robot " << summary["robot_cycle_time"] << " s a cycle (sequential "
+  std::cerr << "cycle: the " << summary["sequence"].get<std::string>() << " sequence";
+  for (const SequenceOption& o : cycle.options) {
+    if (o.sequence != cycle.sequence)
+      std::cerr << " (" << name_of(kSequenceNames, o.sequence)
+                << (o.cycle_time ? ": " + format_number(*o.cycle_time) + " s a wafer)" : ": unavailable)");
+  }
+  std::cerr << ", robot " << summary["robot_cycle_time"] << " s a cycle (sequential "
             << (cycle.sequential_robot_cycle_time ? summary["sequential_robot_cycle_time"].dump() + " s"
                                                   : "not settled within the window")
             << "), bottleneck " << summary["bottleneck"] << ", " << summary["wafers_per_hour"]

@@ -37,7 +37,8 @@ int run_swap(const SwapOptions& options) {
   const nlohmann::ordered_json summary = swap_summary_json(cell, d, options.search.optimizer);
   const std::filesystem::path dir(options.out);
   create_output_folder(dir, "--out");
-  (void)write_blade_csv(Path(d.designed.path.a), Path(d.designed.path.b), d.designed.carried, cell.arm.rate,
+  (void)write_blade_csv(Path(d.designed.path.a), Path(d.designed.path.b),
+                        {{{d.designed.carried[0]}, {d.designed.carried[1]}}}, cell.arm.rate,
                         dir / "trajectory.csv");
   write_file_atomically(
       dir / "swap.toml",

@@ -65,14 +65,13 @@ py::object transfer_of(const py::object& spec, const std::string& from, const st
   return out;
 }
 
-// A swap's trajectory.csv rows (both blades' columns) at the cell's rate and at the swap's end.
-py::array_t<double> blade_rows_of(const SwapRun& run, double rate) {
-  const Path a(run.path.a), b(run.path.b);
+// A dual-blade trajectory.csv's rows (both blades' columns) at the cell's rate and at its end.
+py::array_t<double> blade_rows_of(const BladePaths& paths, const BladeSpans& spans, double rate) {
+  const Path a(paths.a), b(paths.b);
   const double end = std::max(a.duration(), b.duration());
   std::vector<std::array<double, kBladeCsvColumns>> rows;
-  for (long long k = 0; double(k) / rate < end; ++k)
-    rows.push_back(blade_row(a, b, run.carried, double(k) / rate));
-  rows.push_back(blade_row(a, b, run.carried, end));
+  for (long long k = 0; double(k) / rate < end; ++k) rows.push_back(blade_row(a, b, spans, double(k) / rate));
+  rows.push_back(blade_row(a, b, spans, end));
   py::array_t<double> out({py::ssize_t(rows.size()), py::ssize_t(kBladeCsvColumns)});
   auto m = out.mutable_unchecked<2>();
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -92,7 +91,8 @@ py::object swap_of(const py::object& spec, const std::string& station, unsigned 
     d.emplace(design_swap(cell, leg, o));
   }
   py::dict out = to_python(swap_summary_json(cell, *d, o));
-  out["trajectory"] = blade_rows_of(d->designed, cell.arm.rate);
+  out["trajectory"] =
+      blade_rows_of(d->designed.path, {{{d->designed.carried[0]}, {d->designed.carried[1]}}}, cell.arm.rate);
   out["path_spec"] = format_blade_path_spec(d->designed.path);
   return out;
 }
@@ -124,7 +124,8 @@ py::object cycle_of(const py::object& spec, const std::vector<std::string>& rout
     c.emplace(design_cycle(cell, route, o, {}, order));
   }
   py::dict out = to_python(cycle_json(*c, o));
-  out["trajectory"] = rows_of(Path(c->trajectory), cell.arm.rate);
+  out["trajectory"] = c->blade_trajectory ? blade_rows_of(*c->blade_trajectory, c->carried, cell.arm.rate)
+                                          : rows_of(Path(c->trajectory), cell.arm.rate);
   out["gantt"] = gantt_rows(c->gantt);
   return out;
 }

@@ -67,6 +67,7 @@ add_executable(takt_tests
   cell/cycle_schedule_test.cpp
   cell/lot_test.cpp
   cell/swap_test.cpp
+  cell/swap_cycle_test.cpp
   cell/motor_limited_transfer_test.cpp
   calibration/calibration_test.cpp
   study/calibration_step_test.cpp

@@ -6,9 +6,12 @@
 #include <numbers>
 #include <numeric>
 #include <set>
+#include <string>
+#include <variant>
 
 #include "cycle_schedule.hpp"
 #include "leg_designs.hpp"
+#include "swap_legs.hpp"
 #include "takt/design/move_scaling.hpp"
 #include "takt/error.hpp"
 #include "takt/profile/synchronization.hpp"
@@ -36,21 +39,20 @@ PathSpec trajectory_of(const Cell& cell, const std::vector<CycleLeg>& legs) {
 }  // namespace
 
 Sequence sequence_of(const Cell& cell, Sequence requested) {
-  if (requested == Sequence::kSwap && cell.blades.size() != kBlades)
+  const bool dual = cell.blades.size() == kBlades;
+  if (requested == Sequence::kSwap && !dual)
     throw InputError("--sequence swap needs a robot with two blades ([[robot.blade]], docs/cell-spec.md)");
-  if (requested == Sequence::kSwap)
-    throw InputError(
-        "--sequence swap: the swap sequence of a dual-blade robot's cycle is not built yet "
-        "(`takt swap` designs one swap; docs/cell-spec.md, \"Cycle\")");
-  return Sequence::kBackward;  // auto: the only sequence built so far
+  return requested == Sequence::kAuto && !dual ? Sequence::kBackward : requested;
 }
 
-CycleResult steady_cycle(const Cell& cell, const RouteSteps& route, LegDesigns& designs) {
-  CycleResult out;
+namespace {
+
+// The figures every sequence's period shares once its legs are designed: the robot's own time, the
+// schedule, the trajectory.
+void finish_period(const Cell& cell, const RouteSteps& route, const std::vector<PlannedLeg>& planned,
+                   CycleResult& out) {
   out.route = route.names;
-  out.wafers_per_period = rounds_of(route);
-  const std::vector<PlannedLeg> planned = backward_period(route, out.wafers_per_period);
-  out.legs = legs_in_order(planned, designs);
+  out.blades = cell.blades.empty() ? 1 : int(cell.blades.size());
   double robot = 0.0;
   out.sequential_robot_cycle_time = 0.0;
   for (const CycleLeg& leg : out.legs) {
@@ -65,8 +67,100 @@ CycleResult steady_cycle(const Cell& cell, const RouteSteps& route, LegDesigns& 
   schedule_period(route, planned, cell.arm.rate, out);
   out.wafers_per_hour = kSecondsPerHour / out.cycle_time;
   out.trajectory = trajectory_of(cell, out.legs);
+}
+
+// Each blade's path through the swap sequence's legs back to back, and when it carries a wafer.
+void blade_trajectory(const Cell& cell, CycleResult& out) {
+  BladePaths paths{out.legs.front().blades->a, out.legs.front().blades->b};
+  for (PathSpec* p : {&paths.a, &paths.b}) {
+    p->wafer = cell.wafer;
+    for (const Axis a : kAllAxes) p->axes[a].clear();
+  }
+  for (const CycleLeg& leg : out.legs) {
+    for (std::size_t i = 0; i < kBlades; ++i) {
+      const PathSpec& from = i == 0 ? leg.blades->a : leg.blades->b;
+      PathSpec& to = i == 0 ? paths.a : paths.b;
+      for (const Axis a : kAllAxes) {
+        for (PathSegmentSpec s : from.axes[a]) {
+          s.start_time += leg.start_time;
+          to.axes[a].push_back(std::move(s));
+        }
+      }
+      for (const auto& [first, last] : leg.carried[i])
+        out.carried[i].emplace_back(first + leg.start_time, last + leg.start_time);
+    }
+  }
+  out.blade_trajectory = std::move(paths);
+}
+
+}  // namespace
+
+CycleResult steady_cycle(const Cell& cell, const RouteSteps& route, LegDesigns& designs) {
+  CycleResult out;
+  out.wafers_per_period = rounds_of(route);
+  const std::vector<PlannedLeg> planned = backward_period(route, out.wafers_per_period);
+  out.legs = legs_in_order(planned, designs);
+  finish_period(cell, route, planned, out);
   return out;
 }
+
+CycleResult steady_swap_cycle(const Cell& cell, const RouteSteps& route, SwapLegDesigns& designs) {
+  if (!route.closes)
+    throw InputError(
+        "--route: the swap sequence serves a route that closes (its last step its first, the "
+        "FOUP its wafers return to; docs/cell-spec.md, \"Cycle\")");
+  CycleResult out;
+  out.sequence = Sequence::kSwap;
+  out.wafers_per_period = swap_rounds(route);
+  const std::vector<PlannedLeg> planned = swap_period(route, out.wafers_per_period);
+  out.legs = swap_legs_in_order(planned, designs);
+  finish_period(cell, route, planned, out);
+  blade_trajectory(cell, out);
+  return out;
+}
+
+namespace {
+
+// One sequence's steady cycle, or why it has none (a residency limit no schedule of it keeps, a route
+// it does not serve).
+std::variant<CycleResult, std::string> weighed(const std::function<CycleResult()>& design) {
+  try {
+    return design();
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+}
+
+// `auto`: both sequences, the faster that keeps every residency limit.
+CycleResult faster_sequence(const Cell& cell, const RouteSteps& steps, const OptimizerOptions& o,
+                            const CycleProgress& progress) {
+  LegDesigns transfers(cell, o, progress);
+  SwapLegDesigns swaps(cell, o, progress);
+  std::vector<std::variant<CycleResult, std::string>> found;
+  found.push_back(weighed([&] { return steady_cycle(cell, steps, transfers); }));
+  found.push_back(weighed([&] { return steady_swap_cycle(cell, steps, swaps); }));
+  std::vector<SequenceOption> options;
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    SequenceOption option{i == 0 ? Sequence::kBackward : Sequence::kSwap, {}, {}};
+    if (const auto* c = std::get_if<CycleResult>(&found[i])) {
+      option.cycle_time = c->cycle_time;
+      if (!best || c->cycle_time < *options[*best].cycle_time) best = i;
+    } else {
+      option.unavailable = std::get<std::string>(found[i]);
+    }
+    options.push_back(std::move(option));
+  }
+  if (!best)
+    throw InputError(std::get<std::string>(found[0]) + " (backward); " + std::get<std::string>(found[1]) +
+                     " (swap)");
+  CycleResult out = std::get<CycleResult>(std::move(found[*best]));
+  out.options = std::move(options);
+  out.evaluations = transfers.evaluations() + swaps.evaluations();
+  return out;
+}
+
+}  // namespace
 
 CycleResult design_cycle(const Cell& cell, const std::vector<std::string>& route, const OptimizerOptions& o,
                          const CycleProgress& progress, Sequence sequence) {
@@ -74,10 +168,18 @@ CycleResult design_cycle(const Cell& cell, const std::vector<std::string>& route
   o.validate();
   const Sequence run = sequence_of(cell, sequence);
   const RouteSteps steps = route_steps(cell, route);
-  LegDesigns designs(cell, o, progress);
-  CycleResult out = steady_cycle(cell, steps, designs);
-  out.sequence = run;
-  out.evaluations = designs.evaluations();
+  CycleResult out;
+  if (run == Sequence::kAuto) {
+    out = faster_sequence(cell, steps, o, progress);
+  } else if (run == Sequence::kSwap) {
+    SwapLegDesigns designs(cell, o, progress);
+    out = steady_swap_cycle(cell, steps, designs);
+    out.evaluations = designs.evaluations();
+  } else {
+    LegDesigns designs(cell, o, progress);
+    out = steady_cycle(cell, steps, designs);
+    out.evaluations = designs.evaluations();
+  }
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
 }

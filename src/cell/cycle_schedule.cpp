@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <tuple>
 
 #include "takt/cell/periodic_schedule.hpp"
@@ -103,21 +104,56 @@ void robot_work(const PeriodLegs& p, const Instant& pick, const Instant& refill,
   }
 }
 
+// The next leg of that kind after leg `after` that matches, as an instant at its start.
+template <class Matches>
+std::optional<Instant> next_of_kind(const PeriodLegs& p, std::size_t after, std::string_view kind,
+                                    Matches&& matches) {
+  const std::size_t n = p.size();
+  for (std::size_t d = 1; d <= n && p.has(after, int(d)); ++d) {
+    const std::size_t a = (after + d) % n;
+    if (p.legs[a].kind == kind && matches(p.legs[a].leg)) return Instant{a, int((after + d) / n), 0.0};
+  }
+  return std::nullopt;
+}
+
+// A swap's stay at its chamber: placed by the swap's placing blade, picked by the next swap there,
+// whose picking blade enters (a valve open by then) and whose placing blade leaves at its end.
+std::optional<ChamberUse> swap_use(const RouteSteps& route, const PeriodLegs& p, std::size_t a) {
+  const std::string& here = p.legs[a].leg.from.name;
+  const std::optional<Instant> next =
+      next_of_kind(p, a, "swap", [&](const TransferLeg& l) { return l.from.name == here; });
+  if (!next) return std::nullopt;
+  const auto placed_at = [&](std::size_t leg) { return p.legs[leg].swap->designed.carried[1].second; };
+  const auto enters_at = [&](std::size_t leg) { return p.legs[leg].swap->designed.a_enters; };
+  ChamberUse u;
+  u.wafer = a;
+  std::tie(u.step, u.station) = step_of(route, here);
+  u.placed = {a, 0, placed_at(a)};
+  u.leaves = {a, 0, p.duration(a)};
+  u.picked = *next;
+  u.enters = {next->leg, next->shift, enters_at(next->leg)};
+  u.exchange = placed_at(next->leg);
+  u.robot_work = u.station->valve_time > 0.0
+                     ? p.duration(next->leg) - enters_at(next->leg) + 2.0 * u.station->valve_time
+                     : u.exchange;
+  return u;
+}
+
 // Every stay at every chamber in the period: each place paired with the next pick from the chamber,
 // and that pick with the next place into it.
 std::vector<ChamberUse> chamber_uses(const RouteSteps& route, const PeriodLegs& p) {
   std::vector<ChamberUse> out;
   const std::size_t n = p.size();
-  const auto next_loaded = [&](std::size_t after, auto&& matches) -> std::optional<Instant> {
-    for (std::size_t d = 1; d <= n && p.has(after, int(d)); ++d) {
-      const std::size_t a = (after + d) % n;
-      if (p.legs[a].leg.loaded && matches(p.legs[a].leg)) return Instant{a, int((after + d) / n), 0.0};
-    }
-    return std::nullopt;
+  const auto next_loaded = [&](std::size_t after, auto&& matches) {
+    return next_of_kind(p, after, "loaded", matches);
   };
   for (std::size_t a = 0; a < n; ++a) {
     const TransferLeg& place = p.legs[a].leg;
-    if (!place.loaded) continue;
+    if (p.legs[a].kind == "swap") {
+      if (const std::optional<ChamberUse> u = swap_use(route, p, a)) out.push_back(*u);
+      continue;
+    }
+    if (p.legs[a].kind != "loaded") continue;
     const auto from_here = [&](const TransferLeg& l) { return l.from.name == place.to.name; };
     const auto into_here = [&](const TransferLeg& l) { return l.to.name == place.to.name; };
     const std::optional<Instant> pick = next_loaded(a, from_here);
@@ -144,12 +180,13 @@ void at_least(std::vector<Precedence>& rules, const Instant& earlier, const Inst
   rules.push_back({earlier.leg, later.leg, earlier.offset + gap - later.offset, later.shift - earlier.shift});
 }
 
-// The robot runs its legs in order, and lifts no wafer before it carries it away at once.
+// The robot runs its legs in order, and lifts no wafer before it carries it away at once (a swap
+// carries its wafer away within itself; the carry after it may wait).
 std::vector<Precedence> robot_rules(const PeriodLegs& p) {
   std::vector<Precedence> rules;
   for (std::size_t a = 0; a < p.size(); ++a) {
     if (p.has(a, 1)) at_least(rules, {a, 0, 0.0}, p.from(a, 1), p.duration(a));
-    if (!p.legs[a].leg.loaded || !p.has(a, -1)) continue;
+    if (p.legs[a].kind != "loaded" || !p.has(a, -1)) continue;
     Instant lifted = p.from(a, -1);
     lifted.offset = p.duration(lifted.leg);
     at_least(rules, {a, 0, 0.0}, lifted, 0.0);
@@ -260,12 +297,18 @@ double closed_form(const RouteSteps& route, const std::vector<ChamberUse>& uses,
     StepLoad step{route.names[i], {}, route.chambers[i].front()->process_time, {}, {}};
     for (const Station* s : route.chambers[i]) {
       step.stations.push_back(s->name);
+      // A chamber's stays in the period follow one another: its work is their mean (the blades of a
+      // swap sequence take turns at it), the step's its busiest chamber's.
       std::optional<double> exchange;
+      double work = 0.0;
+      int stays = 0;
       for (const ChamberUse& u : uses) {
         if (u.station != s) continue;
         exchange = std::max(exchange.value_or(0.0), u.exchange);
-        step.robot_work = std::max(step.robot_work.value_or(0.0), u.robot_work);
+        work += u.robot_work;
+        ++stays;
       }
+      if (stays > 0) step.robot_work = std::max(step.robot_work.value_or(0.0), work / stays);
       if (exchange) out.exchange.push_back({s->name, *exchange, s->process_time});
     }
     if (step.robot_work) {
@@ -381,34 +424,7 @@ Timelines timelines(const RouteSteps& route, const PeriodLegs& p, const std::vec
   return out;
 }
 
-// The chamber of route entry i that round `round` serves: its chambers take their turns.
-const Station* chamber_of(const RouteSteps& route, std::size_t i, int round) {
-  const std::size_t k = route.names.size() - 1;
-  const auto& c = route.chambers[route.closes && i == k ? 0 : i];
-  return c[std::size_t(round) % c.size()];
-}
-
 }  // namespace
-
-std::vector<PlannedLeg> backward_period(const RouteSteps& route, int rounds) {
-  const std::size_t k = route.names.size() - 1;
-  const auto chamber = [&](std::size_t i, int round) { return chamber_of(route, i, round); };
-  // A wafer picked from step i in round n entered the route as many rounds before as it has stayed
-  // in the steps before i (each stay lasts as many rounds as its step has chambers).
-  const auto entered = [&](std::size_t i, int round) {
-    for (std::size_t j = 1; j <= i; ++j) round -= int(route.chambers[j].size());
-    return round;
-  };
-  std::vector<PlannedLeg> out;
-  for (int n = 0; n < rounds; ++n) {
-    for (std::size_t step = k; step-- > 0;) {
-      out.push_back({chamber(step, n), chamber(step + 1, n), true, entered(step, n)});
-      const Station* next_pick = step >= 1 ? chamber(step - 1, n) : chamber(k - 1, n + 1);
-      out.push_back({chamber(step + 1, n), next_pick, false, 0});
-    }
-  }
-  return out;
-}
 
 void schedule_period(const RouteSteps& route, const std::vector<PlannedLeg>& planned, double rate,
                      CycleResult& out) {
@@ -433,30 +449,6 @@ void schedule_period(const RouteSteps& route, const std::vector<PlannedLeg>& pla
   out.robot_waits = std::move(t.robot_waits);
   out.residency = std::move(t.residency);
   out.residency_ok = t.residency_ok;
-}
-
-std::vector<PlannedLeg> backward_lot(const RouteSteps& route, int wafers) {
-  const std::size_t k = route.names.size() - 1;
-  const auto chamber = [&](std::size_t i, int round) { return chamber_of(route, i, round); };
-  // Wafer w leaves step i in round w + (the rounds it stays in the steps before and at i).
-  int stays = 0;
-  for (std::size_t j = 1; j < k; ++j) stays += int(route.chambers[j].size());
-  std::vector<PlannedLeg> loaded;
-  for (int n = 0; n < wafers + stays; ++n) {
-    int before = stays;  // the rounds wafer w has stayed in steps 1 … i, for i = k − 1 down to 0
-    for (std::size_t step = k; step-- > 0;) {
-      const int w = n - before;
-      if (step > 0) before -= int(route.chambers[step].size());
-      if (w >= 0 && w < wafers) loaded.push_back({chamber(step, n), chamber(step + 1, n), true, w});
-    }
-  }
-  // The robot starts lifting the first wafer, and runs empty from each place to the next pick.
-  std::vector<PlannedLeg> out{{loaded.front().from, loaded.front().from, false, 0}};
-  for (std::size_t i = 0; i < loaded.size(); ++i) {
-    out.push_back(loaded[i]);
-    if (i + 1 < loaded.size()) out.push_back({loaded[i].to, loaded[i + 1].from, false, 0});
-  }
-  return out;
 }
 
 void schedule_lot(const RouteSteps& route, const std::vector<PlannedLeg>& planned, double rate,

@@ -9,6 +9,7 @@
 namespace takt {
 
 class LegDesigns;
+class SwapLegDesigns;
 
 /// A route as the cycle serves it: each entry's step and its parallel chambers, in route order.
 struct RouteSteps {
@@ -27,15 +28,30 @@ struct RouteSteps {
   [[nodiscard]] std::size_t steps() const { return closes ? names.size() - 1 : names.size(); }
 };
 
-/// One leg of a period of the backward sequence, before it is designed.
+/// What a planned leg is: a transfer of one blade (loaded or empty), or a dual-blade robot's swap or
+/// carry.
+enum class LegKind { kTransfer, kSwap, kCarry };
+
+/// One leg of a period (or a lot), before it is designed.
 struct PlannedLeg {
   const Station* from = nullptr;
   const Station* to = nullptr;
-  bool loaded = true;
+  bool loaded = true;  ///< a wafer is carried (always, on a swap or a carry)
   /// On a loaded leg: the round its wafer entered the route (rounds count from the period's first;
-  /// in a lot, the wafer's index).
+  /// in a lot, the wafer's index); a swap's is the wafer it places.
   int wafer_round = 0;
+  LegKind kind = LegKind::kTransfer;
+  std::size_t blade = 0;  ///< a swap's picking blade, a carry's carrying one: 0 for A, 1 for B
 };
+
+/// The chamber of route entry i that round `round` serves: its chambers take their turns (the
+/// last entry of a route that closes is the first's).
+[[nodiscard]] const Station* chamber_of(const RouteSteps& route, std::size_t i, int round);
+
+/// The round in which the wafer picked from route entry i in round `round` entered the route: as many
+/// rounds before as it has stayed in the steps before i (each stay as many rounds as the step has
+/// chambers).
+[[nodiscard]] int entered_round(const RouteSteps& route, std::size_t i, int round);
 
 /// The backward (pull) sequence over `rounds` rounds (docs/cell-spec.md, "Cycle"): each round empties
 /// the route from its end, loaded S_{k−1}→S_k, the empty leg to S_{k−2}, …, loaded S_0→S_1, the
@@ -46,6 +62,15 @@ struct PlannedLeg {
 /// as in a period, each loaded leg only while it has a wafer to carry, the robot running empty from
 /// each place to the next pick, and lifting the first wafer first.
 [[nodiscard]] std::vector<PlannedLeg> backward_lot(const RouteSteps& route, int wafers);
+
+/// The swap sequence of a dual-blade robot over `rounds` rounds (docs/cell-spec.md, "Cycle"): each
+/// round swaps at S_0, carries to S_1, swaps there, …, swaps at S_{k−1} and carries back to S_0; the
+/// blades take turns picking, A first. The route closes.
+[[nodiscard]] std::vector<PlannedLeg> swap_period(const RouteSteps& route, int rounds);
+
+/// The rounds of the swap sequence's period: every step's chambers have taken their turns and each
+/// blade picks where it picked before (two rounds when a round has an odd number of swaps).
+[[nodiscard]] int swap_rounds(const RouteSteps& route);
 
 /// Schedules the designed legs of one period: the closed form (exchange, steps, bottleneck), then
 /// the earliest periodic schedule that keeps every process and residency rule (period_time,
@@ -60,12 +85,15 @@ void schedule_period(const RouteSteps& route, const std::vector<PlannedLeg>& pla
 void schedule_lot(const RouteSteps& route, const std::vector<PlannedLeg>& planned, double rate,
                   LotResult& out);
 
-/// The sequence the robot runs for the one asked: InputError naming "--sequence" for a swap without
-/// two blades.
+/// The sequence asked for, `auto` on a single-blade robot its backward sequence: InputError naming
+/// "--sequence" for a swap without two blades.
 [[nodiscard]] Sequence sequence_of(const Cell& cell, Sequence requested);
 
 /// The steady cycle of the route on the robot's designs (design_cycle's work; the designs may serve
-/// more runs after it).
+/// more runs after it): the backward sequence's, and the swap sequence's (InputError naming "--route"
+/// for a route that does not close).
 [[nodiscard]] CycleResult steady_cycle(const Cell& cell, const RouteSteps& route, LegDesigns& designs);
+[[nodiscard]] CycleResult steady_swap_cycle(const Cell& cell, const RouteSteps& route,
+                                            SwapLegDesigns& designs);
 
 }  // namespace takt

@@ -88,24 +88,35 @@ void turn_path(PathSpec& path, double delta) {
   for (PathSegmentSpec& s : path.axes[Axis::kTheta]) s.target += delta;
 }
 
-// The same leg from a start angle `delta` further on (a whole turn, or a rounding's worth).
-CycleLeg turned(CycleLeg leg, double delta) {
+void turn_paths(BladePaths& paths, double delta) {
+  turn_path(paths.a, delta);
+  turn_path(paths.b, delta);
+}
+
+}  // namespace
+
+CycleLeg turned_leg(CycleLeg leg, double delta) {
   if (delta == 0.0) return leg;
   leg.leg.start[Axis::kTheta] += delta;
   leg.leg.theta_target += delta;
   turn_path(leg.designed.path, delta);
   turn_path(leg.sequential.path, delta);
   if (leg.scaled_polar) turn_path(leg.scaled_polar->run.path, delta);
+  if (leg.blades) turn_paths(*leg.blades, delta);
+  if (leg.swap) {
+    turn_paths(leg.swap->designed.path, delta);
+    turn_paths(leg.swap->sequential.path, delta);
+    leg.swap->leg.theta_a += delta;
+    leg.swap->leg.theta_b += delta;
+  }
   return leg;
 }
-
-}  // namespace
 
 CycleLeg LegDesigns::leg(const PlannedLeg& p, std::optional<double> theta) {
   const TransferLeg plan = p.from == p.to ? lift_in_place(cell_, *p.from, theta.value_or(p.from->theta)).leg
                                           : plan_leg(cell_, *p.from, *p.to, p.loaded, theta, kRouteField);
   for (const CycleLeg& d : designed_) {
-    if (same_leg(d.leg, plan)) return turned(d, plan.start[Axis::kTheta] - d.leg.start[Axis::kTheta]);
+    if (same_leg(d.leg, plan)) return turned_leg(d, plan.start[Axis::kTheta] - d.leg.start[Axis::kTheta]);
   }
   if (progress_) progress_(std::string(p.loaded ? "loaded " : "empty ") + p.from->name + " → " + p.to->name);
   designed_.push_back(design_leg(cell_, *p.from, *p.to, p.loaded, theta, optimizer_, evaluations_));

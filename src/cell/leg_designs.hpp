@@ -37,6 +37,10 @@ class LegDesigns {
   long long evaluations_ = 0;
 };
 
+/// The same leg from a start angle `delta` further on (a whole turn, or a rounding's worth): every
+/// path it holds turned.
+[[nodiscard]] CycleLeg turned_leg(CycleLeg leg, double delta);
+
 /// The planned legs as designed, each starting where the one before it left θ, back to back
 /// (start_time the sum of the legs before).
 [[nodiscard]] std::vector<CycleLeg> legs_in_order(const std::vector<PlannedLeg>& planned,

@@ -15,6 +15,10 @@ LotResult run_lot(const Cell& cell, const std::vector<std::string>& route, int w
   if (wafers < 1) throw InputError("--wafers must be at least 1 (got " + std::to_string(wafers) + ")");
   LotResult out;
   out.sequence = sequence_of(cell, sequence);
+  if (out.sequence != Sequence::kBackward)
+    throw InputError("--sequence " + std::string(name_of(kSequenceNames, out.sequence)) +
+                     ": a lot in a dual-blade robot's swap sequence is not built yet (`takt cycle` runs its "
+                     "steady cycle; docs/cell-spec.md, \"Lot\")");
   const RouteSteps steps = route_steps(cell, route);
   out.route = route;
   out.lot_size = wafers;

@@ -184,13 +184,6 @@ PathSpec carried_part(const PathSpec& spec, double from, double until) {
   return out;
 }
 
-// Does the angle `at` (+ 2πn) lie between a and b?
-bool sweeps(double a, double b, double at) {
-  const double lo = std::min(a, b), hi = std::max(a, b);
-  const double first = at + 2.0 * std::numbers::pi * std::ceil((lo - at) / (2.0 * std::numbers::pi));
-  return first <= hi + kSwapTolerance;
-}
-
 // The swap's keep-out rules, at the arm's rate and every segment's ends: one blade at a time beyond
 // the station's clearance; a blade points past a station only within its clearance; z still while a
 // blade is beyond the station's clearance but for the strokes; r never below home radius.
@@ -236,7 +229,7 @@ KeepOutCheck check_swap_keep_out(const Cell& cell, const SwapLeg& leg, const Swa
       if (theta != last_theta) {
         for (const Station& s : cell.stations) {
           if (reach > s.clearance + kSwapTolerance &&
-              sweeps(last_theta + cell.blades[i].angle, theta + cell.blades[i].angle, s.theta))
+              angle_sweeps(last_theta + cell.blades[i].angle, theta + cell.blades[i].angle, s.theta))
             fail("blade " + cell.blades[i].name + " passes " + s.name + " beyond its clearance", t);
         }
       }
@@ -265,6 +258,8 @@ SwapRun verified_swap(const Cell& cell, const SwapLeg& leg, const SwapShape& sha
     run.peak_wafer_acceleration[i] = e.peak_acceleration;
   }
   run.keep_out = check_swap_keep_out(cell, leg, run);
+  const PathSpec in = carried_part(run.path.a, 0.0, run.strokes[0].first);
+  run.a_enters = clearance_crossings(Path(in), leg.pick_in, cell.arm.rate).enters_to.value_or(0.0);
   return run;
 }
 
@@ -380,6 +375,13 @@ bool swap_beats(const SwapRun& a, const SwapRun& b) {
 }
 
 }  // namespace
+
+// Does the angle `at` (+ 2πn) lie between a and b?
+bool angle_sweeps(double a, double b, double at) {
+  const double lo = std::min(a, b), hi = std::max(a, b);
+  const double first = at + 2.0 * std::numbers::pi * std::ceil((lo - at) / (2.0 * std::numbers::pi));
+  return first <= hi + kSwapTolerance;
+}
 
 SwapLeg plan_swap(const Cell& cell, const std::string& station, std::string_view field) {
   if (cell.blades.size() != kBlades)

@@ -42,4 +42,7 @@ inline constexpr std::size_t kLimitShares = 5;
 /// the more it rings.
 [[nodiscard]] double scored_settling(const ArmRun& run, const Cell& cell);
 
+/// Does the angle `at` (+ 2πn) lie between a and b (a blade's direction sweeping from a to b)?
+[[nodiscard]] bool angle_sweeps(double a, double b, double at);
+
 }  // namespace takt

@@ -12,14 +12,14 @@
 namespace takt {
 namespace {
 
-bool carries(const std::pair<double, double>& span, double t) {
-  return t >= span.first && t <= span.second;
+bool carries(const std::vector<std::pair<double, double>>& spans, double t) {
+  return std::any_of(spans.begin(), spans.end(),
+                     [&](const auto& s) { return t >= s.first && t <= s.second; });
 }
 
 }  // namespace
 
-std::array<double, kBladeCsvColumns> blade_row(const Path& a, const Path& b,
-                                               const std::array<std::pair<double, double>, 2>& carried,
+std::array<double, kBladeCsvColumns> blade_row(const Path& a, const Path& b, const BladeSpans& carried,
                                                double t) {
   const MoveState sa = a.at(t), sb = b.at(t);
   const State& ra = sa.axes[Axis::kR];
@@ -57,8 +57,7 @@ std::array<double, kBladeCsvColumns> blade_row(const Path& a, const Path& b,
   return row;
 }
 
-TrajectoryExport write_blade_csv(const Path& a, const Path& b,
-                                 const std::array<std::pair<double, double>, 2>& carried, double rate,
+TrajectoryExport write_blade_csv(const Path& a, const Path& b, const BladeSpans& carried, double rate,
                                  const std::filesystem::path& path) {
   const double duration = std::max(a.duration(), b.duration());
   (void)sample_count(duration, rate, "--rate");  // refuses a rate that gives too many rows

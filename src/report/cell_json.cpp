@@ -154,6 +154,28 @@ void add_schedule(nlohmann::ordered_json& out, const CycleResult& c) {
   out["residency_cost"] = c.residency_cost;
   out["residency"] = residency_json(c.residency);
   out["residency_ok"] = c.residency_ok;
+  if (c.options.empty()) return;
+  nlohmann::ordered_json options;
+  for (const SequenceOption& o : c.options) {
+    const std::string name(name_of(kSequenceNames, o.sequence));
+    options[name] = o.cycle_time
+                        ? nlohmann::ordered_json{{"cycle_time", *o.cycle_time},
+                                                 {"wafers_per_hour", kSecondsPerHour / *o.cycle_time}}
+                        : nlohmann::ordered_json{{"unavailable", o.unavailable}};
+  }
+  out["sequences"] = options;
+}
+
+// A swap leg's own figures beside a transfer's: each blade's settling and wafer, by blade name.
+void add_swap_figures(nlohmann::ordered_json& l, const SwapDesign& d, std::size_t picker) {
+  const SwapRun& r = d.designed;
+  l["pick_settling_time"] = r.pick_settling;
+  l["place_settling_time"] = r.place_settling;
+  l["pick_entry_time"] = r.a_enters;      // the picking blade passes the station's clearance
+  l["place_time"] = r.carried[1].second;  // the placed wafer is down
+  const std::size_t placer = 1 - picker;
+  l["min_slip_margin_per_blade"] = {{std::string(kBladeNames[picker]), r.min_slip_margin[0]},
+                                    {std::string(kBladeNames[placer]), r.min_slip_margin[1]}};
 }
 
 }  // namespace
@@ -177,6 +199,7 @@ nlohmann::ordered_json cycle_json(const CycleResult& c, const OptimizerOptions& 
     l["min_slip_margin"] =
         leg.designed.min_slip_margin ? nlohmann::ordered_json(*leg.designed.min_slip_margin) : nullptr;
     l["keep_out_ok"] = leg.designed.keep_out.ok;
+    if (leg.swap) add_swap_figures(l, *leg.swap, leg.picker);
     add_motor_figures(l, leg.designed);
     add_references(l, leg.scaled_polar, leg.path_lower_bound, leg.designed.transfer_time);
     out["legs"].push_back(l);

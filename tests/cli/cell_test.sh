@@ -132,25 +132,48 @@ else
   fail "cycle: $(cat "$work/err")"
 fi
 
-# A cluster tool: parallel etch chambers behind slit valves with a residency limit. gantt.csv checked
-# against the cell file and cycle.csv by a separate reader; the closed form from the cycle's own legs.
+# A cluster tool: parallel etch chambers behind slit valves with a residency limit, served by the
+# backward and the swap sequence (`auto` weighs both). gantt.csv checked against the cell file and
+# cycle.csv by a separate reader; the closed forms from the cycle's own legs; the swap sequence's rows
+# (both wafers' margins, one blade at a time in a station) by the swap's reader. The cluster's runs
+# here simulate the robot at 1 kHz: the rules are the same, the rows and the runs ten times fewer.
 check
-if "$TAKT" cycle "$EXAMPLES/cluster.toml" --route foup,aligner,etch,cool,foup --sequence auto --out "$work/k" "${tiny[@]}" 2>"$work/err"; then
+sed 's/^rate = .*/rate = 1000.0/' "$EXAMPLES/cluster.toml" >"$work/cluster.toml"
+if "$TAKT" cycle "$work/cluster.toml" --route foup,aligner,etch,cool,foup --sequence auto --out "$work/k" "${tiny[@]}" 2>"$work/err"; then
   for f in cycle.json cycle.csv gantt.csv gantt.svg; do [ -s "$work/k/$f" ] || fail "cluster: no $f"; done
-  python3 "$HERE/check_gantt.py" "$EXAMPLES/cluster.toml" "$work/k" >"$work/check" 2>&1 || fail "cluster gantt: $(tail -1 "$work/check")"
-  [ "$(json "$work/k/cycle.json" "(d['sequence'], d['wafers_per_period'], d['bottleneck'], d['residency_ok'], d['steps'][2]['chambers'])")" = \
-    "('backward', 2, 'etch', True, 2)" ] || fail "cluster: $(json "$work/k/cycle.json" "(d['sequence'], d['wafers_per_period'], d['bottleneck'])")"
-  [ "$(json "$work/k/cycle.json" "abs(d['cycle_time'] - max(sum(l['transfer_time'] for l in d['legs']) / 2, max(s['workload'] for s in d['steps']))) < 1e-9 and abs(d['steps'][2]['workload'] - (60 + d['steps'][2]['robot_work']) / 2) < 1e-9")" = True ] ||
-    fail "cluster: the closed form $(json "$work/k/cycle.json" "(d['cycle_time'], [s['workload'] for s in d['steps']])")"
+  python3 "$HERE/check_gantt.py" "$work/cluster.toml" "$work/k" >"$work/check" 2>&1 || fail "cluster gantt: $(tail -1 "$work/check")"
+  python3 "$HERE/check_swap_cycle.py" "$work/cluster.toml" "$work/k/cycle.json" >"$work/check" 2>&1 || fail "cluster swap cycle: $(tail -1 "$work/check")"
+  python3 "$HERE/check_swap.py" "$work/cluster.toml" "$work/k/cycle.csv" --cycle >"$work/check" 2>&1 || fail "cluster swap rows: $(tail -1 "$work/check")"
+  [ "$(json "$work/k/cycle.json" "(d['sequence'], d['blades'], d['wafers_per_period'], d['bottleneck'], d['residency_ok'], d['steps'][2]['chambers'])")" = \
+    "('swap', 2, 2, 'etch', True, 2)" ] || fail "cluster: $(json "$work/k/cycle.json" "(d['sequence'], d['wafers_per_period'], d['bottleneck'])")"
+  [ "$(json "$work/k/cycle.json" "d['sequences']['swap']['cycle_time'] == d['cycle_time'] < d['sequences']['backward']['cycle_time']")" = True ] ||
+    fail "cluster: auto $(json "$work/k/cycle.json" "d['sequences']")"
   grep -q '<svg' "$work/k/gantt.svg" && grep -q '>pm2<' "$work/k/gantt.svg" || fail "cluster: gantt.svg lacks its rows"
 else
   fail "cluster cycle: $(cat "$work/err")"
 fi
+check
+if "$TAKT" cycle "$work/cluster.toml" --route foup,aligner,etch,cool,foup --out "$work/kb" "${tiny[@]}" 2>"$work/err"; then
+  python3 "$HERE/check_gantt.py" "$work/cluster.toml" "$work/kb" >"$work/check" 2>&1 || fail "cluster backward gantt: $(tail -1 "$work/check")"
+  [ "$(json "$work/kb/cycle.json" "abs(d['cycle_time'] - max(sum(l['transfer_time'] for l in d['legs']) / 2, max(s['workload'] for s in d['steps']))) < 1e-9 and abs(d['steps'][2]['workload'] - (60 + d['steps'][2]['robot_work']) / 2) < 1e-9 and d['sequence'] == 'backward'")" = True ] ||
+    fail "cluster: the closed form $(json "$work/kb/cycle.json" "(d['cycle_time'], [s['workload'] for s in d['steps']])")"
+else
+  fail "cluster backward cycle: $(cat "$work/err")"
+fi
+# Without its residency limits the fast etch leaves the robot pacing the swap sequence: its closed form.
+check
+grep -v '^max_wait' "$EXAMPLES/cluster_fast.toml" | sed 's/^rate = .*/rate = 1000.0/' >"$work/fast.toml"
+if "$TAKT" cycle "$work/fast.toml" --route foup,aligner,etch,cool,foup --sequence swap --out "$work/kr" "${tiny[@]}" 2>"$work/err"; then
+  python3 "$HERE/check_swap_cycle.py" "$work/fast.toml" "$work/kr/cycle.json" >"$work/check" 2>&1 || fail "robot-bound swap cycle: $(tail -1 "$work/check")"
+  [ "$(json "$work/kr/cycle.json" "d['bottleneck']")" = robot ] || fail "robot-bound swap cycle: $(json "$work/kr/cycle.json" "d['bottleneck']")"
+else
+  fail "robot-bound swap cycle: $(cat "$work/err")"
+fi
 # A dual-blade swap at an etch chamber: its rows checked by a separate reader against the cell file.
 check
-if "$TAKT" swap "$EXAMPLES/cluster.toml" --station pm1 --out "$work/swap" "${tiny[@]}" 2>"$work/err"; then
+if "$TAKT" swap "$work/cluster.toml" --station pm1 --out "$work/swap" "${tiny[@]}" 2>"$work/err"; then
   for f in summary.json trajectory.csv swap.toml; do [ -s "$work/swap/$f" ] || fail "swap: no $f"; done
-  python3 "$HERE/check_swap.py" "$EXAMPLES/cluster.toml" "$work/swap/trajectory.csv" pm1 >"$work/check" 2>&1 ||
+  python3 "$HERE/check_swap.py" "$work/cluster.toml" "$work/swap/trajectory.csv" pm1 >"$work/check" 2>&1 ||
     fail "swap rows: $(tail -1 "$work/check")"
   [ "$(json "$work/swap/summary.json" "d['keep_out_ok'] and d['swap_time'] <= d['sequential_time'] and min(d['min_slip_margin'].values()) >= 1.2 - 1e-9")" = True ] ||
     fail "swap: $(json "$work/swap/summary.json" "(d['swap_time'], d['sequential_time'], d['min_slip_margin'])")"
@@ -166,19 +189,20 @@ check
 # A lot of 6 through the cluster: every wafer through every step in order, one thing at a time.
 check
 route=foup,aligner,etch,cool,foup
-if "$TAKT" lot "$EXAMPLES/cluster.toml" --route "$route" --wafers 6 --out "$work/lot" "${tiny[@]}" 2>"$work/err"; then
-  python3 "$HERE/check_gantt.py" "$EXAMPLES/cluster.toml" "$work/lot" --lot "$route" >"$work/check" 2>&1 ||
+if "$TAKT" lot "$work/cluster.toml" --route "$route" --wafers 6 --out "$work/lot" "${tiny[@]}" 2>"$work/err"; then
+  python3 "$HERE/check_gantt.py" "$work/cluster.toml" "$work/lot" --lot "$route" >"$work/check" 2>&1 ||
     fail "lot gantt: $(tail -1 "$work/check")"
   [ "$(json "$work/lot/lot.json" "(d['lot_size'], len(d['wafers']), abs(d['wafers_per_hour'] - 3600 * 6 / d['makespan']) < 1e-9, d['makespan'] == d['wafers'][-1]['end'])")" = \
     "(6, 6, True, True)" ] || fail "lot: $(json "$work/lot/lot.json" "(d['lot_size'], d['makespan'])")"
 else
   fail "lot: $(cat "$work/err")"
 fi
-# The fast etch leaves each processed wafer waiting longer than 5 s for the single blade: an error
-# naming the limit, nothing written.
+# At a 5 s limit the fast etch leaves each processed wafer waiting longer in either sequence: an error
+# naming the limit and both sequences' least waits, nothing written.
 check
-"$TAKT" cycle "$EXAMPLES/cluster_fast.toml" --route foup,aligner,etch,cool,foup --out "$work/kf" --population 8 --generations 2 2>"$work/err"
-[ $? -eq 2 ] && grep -q 'station\[2\].max_wait = 5 s is kept by no schedule' "$work/err" && [ ! -e "$work/kf" ] ||
+sed -e 's/^max_wait = .*/max_wait = 5.0/' -e 's/^rate = .*/rate = 1000.0/' "$EXAMPLES/cluster_fast.toml" >"$work/fast5.toml"
+"$TAKT" cycle "$work/fast5.toml" --route foup,aligner,etch,cool,foup --sequence auto --out "$work/kf" --population 8 --generations 2 2>"$work/err"
+[ $? -eq 2 ] && grep -q 'max_wait = 5 s is kept by no schedule .*(backward); station.*(swap)$' "$work/err" && [ ! -e "$work/kf" ] ||
   fail "cluster_fast: $(cat "$work/err")"
 
 # One mode of constant frequency, θ and z still: a radial move on the cell's arm is the one-axis
@@ -231,6 +255,7 @@ fi
 for args in "transfer --from foup --to nowhere" "transfer --from foup --to foup" \
             "cycle --route foup" "cycle --route foup,attic" "transfer --from foup --to aligner --population 10" \
             "cycle --route foup,aligner,foup --sequence swap" "cycle --route foup,aligner,foup --sequence sideways" \
+            "lot --route foup,aligner,foup --sequence swap" \
             "lot --route foup,aligner,foup --wafers 0" "lot --route foup,attic"; do
   check
   read -r command rest <<<"$args"

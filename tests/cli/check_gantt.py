@@ -27,7 +27,10 @@ def rows_of(path):
 
 def main(cell_path, out, lot_route=None):
     with open(cell_path, "rb") as f:
-        stations = {s["name"]: s for s in tomllib.load(f)["station"]}
+        cell = tomllib.load(f)
+    stations = {s["name"]: s for s in cell["station"]}
+    # A dual-blade cycle's cycle.csv has each blade's r (r_A, r_B), the blade pointing along θ + angle.
+    blades = {b["name"]: b.get("angle", 0.0) for b in cell["robot"].get("blade", [])}
     with open(f"{out}/{'lot' if lot_route else 'cycle'}.json") as f:
         cycle = json.load(f)
     period = cycle["makespan"] if lot_route else cycle["period_time"]
@@ -61,7 +64,7 @@ def main(cell_path, out, lot_route=None):
     if lot_route:
         check_visits(stations, lot_route, gantt, cycle["lot_size"])
     else:
-        check_valves(stations, cycle, by_resource, out)
+        check_valves(stations, blades, cycle, by_resource, out)
     print("gantt: ok")
 
 
@@ -77,7 +80,7 @@ def check_visits(stations, route, gantt, wafers):
         assert [step for _, step in sorted(v)] == middle, f"wafer {wafer} visits {sorted(v)}, not {middle}"
 
 
-def check_valves(stations, cycle, by_resource, out):
+def check_valves(stations, blades, cycle, by_resource, out):
     """The blade is out of a valved station while its valve closes, it processes, and its valve opens."""
     legs = cycle["legs"]
     runs = [g for g in by_resource["robot"] if g["activity"] != "wait"]
@@ -88,6 +91,8 @@ def check_valves(stations, cycle, by_resource, out):
         joined.append(g)
     traj = rows_of(f"{out}/cycle.csv")
     times = [float(r["t"]) for r in traj]
+    if "r_A" not in traj[0]:  # one blade's columns (a backward cycle)
+        blades = {"": 0.0}
 
     def blade_in(station, t):
         # The leg the robot runs at t (the period's times), and its row of cycle.csv.
@@ -96,10 +101,13 @@ def check_valves(stations, cycle, by_resource, out):
             if g["start"] - TOLERANCE <= t <= end + TOLERANCE:
                 local = legs[k]["start_time"] + (t - g["start"])
                 i = min(bisect.bisect_left(times, local), len(times) - 1)
-                r, theta = float(traj[i]["r"]), float(traj[i]["theta"])
-                s = stations[station]
-                toward = abs(math.remainder(theta - s["theta"], 2 * math.pi)) < ANGLE
-                return toward and r > s["clearance"] + 1e-6
+                theta, s = float(traj[i]["theta"]), stations[station]
+                for name, angle in blades.items():
+                    r = float(traj[i][f"r_{name}" if name else "r"])
+                    toward = abs(math.remainder(theta + angle - s["theta"], 2 * math.pi)) < ANGLE
+                    if toward and r > s["clearance"] + 1e-6:
+                        return True
+                return False
         return False  # the robot waits where its last leg left it: checked at that leg's end
 
     for station, s in stations.items():

@@ -279,6 +279,15 @@ def test_a_swap_from_a_dict_has_both_blades_columns(tmp_path):
     assert "[[axis.r_A.segment]]" in swap["path_spec"]
     with pytest.raises(takt.InputError, match="two blades"):
         takt.swap(tomllib.loads((EXAMPLES / "cell.toml").read_text()), "chamber")
+    # The swap sequence's cycle: both blades' columns, the robot swapping and carrying by turns.
+    cell["robot"]["rate"] = 1000.0
+    cycle = takt.cycle(cell, ["foup", "aligner", "etch", "cool", "foup"], sequence="swap", population=8,
+                       generations=4)
+    assert cycle["sequence"] == "swap" and cycle["blades"] == 2
+    assert cycle["trajectory"].shape[1] == 17
+    assert [leg["kind"] for leg in cycle["legs"]] == ["swap", "carry"] * 8
+    robot = [g["activity"] for g in cycle["gantt"] if g["resource"] == "robot" and g["activity"] != "wait"]
+    assert set(robot) == {"swap", "carry"}
 
 
 def test_a_lot_brings_every_wafer_back_in_order():

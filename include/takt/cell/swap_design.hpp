@@ -41,6 +41,7 @@ struct SwapRun {
   /// When each blade carries its wafer, [from, until] (A from its lift on, B until its lowering ends).
   std::array<std::pair<double, double>, 2> carried{};
   std::array<std::pair<double, double>, 2> strokes{};  ///< A's lift and B's lowering, [from, until]
+  double a_enters = 0.0;  ///< when A's r first passes the station's clearance (a valve is open by then) [s]
   KeepOutCheck keep_out;
   /// Why an arm does not settle within the window (a sequential swap may not; a design never is).
   std::optional<std::string> not_settled;
