@@ -116,26 +116,23 @@ TEST(SwapCycle, ParallelChambersShareOneSwapAndAProcessBoundStepSetsTheCycle) {
   EXPECT_NEAR(r.cycle_time, (60.0 + r.legs[2].swap->designed.carried[1].second) / 2.0, 1e-9 * r.cycle_time);
 }
 
-TEST(SwapCycle, AutoKeepsTheFasterSequenceAndASwapNeedsTwoBladesAndARouteThatCloses) {
+// `auto` weighing both sequences of a dual-blade robot is the command's test (tests/cli/cell_test.sh):
+// here, the sequences' refusals and `auto` on a single blade.
+TEST(SwapCycle, ASwapNeedsTwoBladesAndARouteThatClosesAndAutoOnOneBladeRunsBackward) {
   const Cell cell = stacked_cell();
-  const CycleResult r = design_cycle(cell, {"a", "b", "c", "a"}, small_search(), {}, Sequence::kAuto);
-  ASSERT_EQ(r.options.size(), 2u);
-  ASSERT_TRUE(r.options[0].cycle_time && r.options[1].cycle_time);
-  EXPECT_EQ(r.cycle_time, std::min(*r.options[0].cycle_time, *r.options[1].cycle_time));
-  EXPECT_EQ(r.sequence,
-            *r.options[0].cycle_time < *r.options[1].cycle_time ? Sequence::kBackward : Sequence::kSwap);
   test::expect_input_error(
       [&] {
         (void)design_cycle(cell, {"a", "b", "c"}, small_search(), {}, Sequence::kSwap);
       },
-      {"--route"});
+      {"--route", "a route that closes"});
   test::expect_input_error(
       [&] {
         (void)design_cycle(test::test_cell(), {"a", "b", "a"}, small_search(), {}, Sequence::kSwap);
       },
-      {"--sequence"});
-  EXPECT_EQ(design_cycle(test::test_cell(), {"a", "b", "a"}, small_search(), {}, Sequence::kAuto).sequence,
-            Sequence::kBackward);
+      {"--sequence", "two blades"});
+  const CycleResult r = design_cycle(test::test_cell(), {"a", "b", "a"}, small_search(), {}, Sequence::kAuto);
+  EXPECT_EQ(r.sequence, Sequence::kBackward);
+  EXPECT_TRUE(r.options.empty());
 }
 
 TEST(Carry, TheEmptyBladeClearsBeforeThetaTurnsAndTheWaferKeepsItsMargin) {

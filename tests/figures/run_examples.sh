@@ -2,7 +2,7 @@
 # Runs every example whose figures tests/data/figures.toml records, at the example's own budget, into
 # OUT (replaced), and prints one NAME=RESULT.json per run for tests/figures/check_figures.py:
 # each example design (`takt design`), the example cell's cycle and one transfer, the cluster tool's
-# lot and swap, and knot exports.
+# lot, swap and swap-sequence cycle, the robot-bound cluster's auto cycle, and knot exports.
 #   run_examples.sh OUT        (TAKT: the command; EXAMPLES: the examples folder)
 set -euo pipefail
 out=$(realpath -m "$1")
@@ -31,6 +31,13 @@ echo "transfer=$out/transfer/summary.json"
 echo "lot=$out/lot/lot.json"
 "$TAKT" swap cluster.toml --station pm1 --out "$out/swap" >/dev/null 2>"$out/swap.log" || fail swap "$out/swap.log"
 echo "swap=$out/swap/summary.json"
+# Its cycle in the swap sequence, and the robot-bound cluster's auto (the swap sequence unavailable there).
+"$TAKT" cycle cluster.toml --route foup,aligner,etch,cool,foup --sequence swap --out "$out/swap_cycle" >/dev/null \
+  2>"$out/swap_cycle.log" || fail swap_cycle "$out/swap_cycle.log"
+echo "swap_cycle=$out/swap_cycle/cycle.json"
+"$TAKT" cycle cluster_fast.toml --route foup,aligner,etch,cool,foup --sequence auto --out "$out/fast_auto" >/dev/null \
+  2>"$out/fast_auto.log" || fail fast_auto "$out/fast_auto.log"
+echo "fast_auto=$out/fast_auto/cycle.json"
 # The knots: the paper's quintic-cubic profile in each format (the programs in counts), and a move.
 knots() {
   local name=$1
