@@ -133,17 +133,8 @@ bool LegDesigns::same_leg(const TransferLeg& a, const TransferLeg& b) {
 }
 
 std::vector<CycleLeg> legs_in_order(const std::vector<PlannedLeg>& planned, LegDesigns& designs) {
-  std::vector<CycleLeg> legs;
-  std::optional<double> theta;
-  double t = 0.0;
-  for (const PlannedLeg& p : planned) {
-    CycleLeg leg = designs.leg(p, theta);
-    leg.start_time = t;
-    t += leg.designed.transfer_time;
-    theta = leg.leg.theta_target;
-    legs.push_back(std::move(leg));
-  }
-  return legs;
+  return back_to_back(
+      planned, [&](const PlannedLeg& p, std::optional<double> theta) { return designs.leg(p, theta); });
 }
 
 }  // namespace takt

@@ -138,18 +138,10 @@ CycleLeg SwapLegDesigns::carry(const Station& from, const Station& to, std::size
 }
 
 std::vector<CycleLeg> swap_legs_in_order(const std::vector<PlannedLeg>& planned, SwapLegDesigns& designs) {
-  std::vector<CycleLeg> legs;
-  std::optional<double> theta;
-  double t = 0.0;
-  for (const PlannedLeg& p : planned) {
-    CycleLeg leg = p.kind == LegKind::kSwap ? designs.swap(*p.from, p.blade, theta)
-                                            : designs.carry(*p.from, *p.to, p.blade, theta.value_or(0.0));
-    leg.start_time = t;
-    t += leg.designed.transfer_time;
-    theta = leg.leg.theta_target;
-    legs.push_back(std::move(leg));
-  }
-  return legs;
+  return back_to_back(planned, [&](const PlannedLeg& p, std::optional<double> theta) {
+    return p.kind == LegKind::kSwap ? designs.swap(*p.from, p.blade, theta)
+                                    : designs.carry(*p.from, *p.to, p.blade, theta.value_or(0.0));
+  });
 }
 
 }  // namespace takt

@@ -14,11 +14,6 @@
 namespace takt {
 namespace {
 
-// The schedule, not the legs' quality, is under test here: a small search keeps the tests quick.
-OptimizerOptions schedule_search() {
-  return {.population = 8, .generations = 4, .seed = 3, .threads = 2};
-}
-
 double leg_time(const CycleResult& r, std::size_t i) {
   return r.legs[i].designed.transfer_time;
 }
@@ -55,7 +50,7 @@ void expect_no_overlap(const CycleResult& r) {
 }
 
 TEST(CycleSchedule, ParallelChambersTakeTurnsAndAProcessBoundStepSetsTheCycle) {
-  const CycleResult r = design_cycle(parallel_cell(40.0), {"a", "b", "c", "a"}, schedule_search());
+  const CycleResult r = design_cycle(parallel_cell(40.0), {"a", "b", "c", "a"}, test::schedule_search());
   ASSERT_EQ(r.wafers_per_period, 2);
   ASSERT_EQ(r.legs.size(), 12u);
   // Round 0 serves c, round 1 d; the last empty leg goes to the next round's chamber of step c.
@@ -96,7 +91,7 @@ TEST(CycleSchedule, ParallelChambersTakeTurnsAndAProcessBoundStepSetsTheCycle) {
 }
 
 TEST(CycleSchedule, ATransportBoundCellRunsItsLegsBackToBack) {
-  const CycleResult r = design_cycle(parallel_cell(1.0), {"a", "c", "a"}, schedule_search());
+  const CycleResult r = design_cycle(parallel_cell(1.0), {"a", "c", "a"}, test::schedule_search());
   ASSERT_EQ(r.wafers_per_period, 2);
   EXPECT_EQ(r.bottleneck, "robot");
   EXPECT_NEAR(r.cycle_time, robot_time(r) / 2.0, 1e-9);
@@ -116,11 +111,11 @@ TEST(CycleSchedule, AResidencyLimitMovesTheRobotsWaitsOrIsAnErrorWithTheLeastWai
   // leg to c, the next period's c → a and the empty leg back to b, less its 1 s process, at the least:
   // the robot's waits can all go before c → a's empty leg (leg 3), outside that stretch.
   Cell cell = test::test_cell();
-  const CycleResult free = design_cycle(cell, {"a", "b", "c", "a"}, schedule_search());
+  const CycleResult free = design_cycle(cell, {"a", "b", "c", "a"}, test::schedule_search());
   const double least = leg_time(free, 5) + leg_time(free, 0) + leg_time(free, 1) - 1.0;
   ASSERT_GT(free.residency[0].longest_wait, least + 0.1);  // the earliest schedule waits elsewhere
   cell.stations[1].max_wait = least + 0.05;
-  const CycleResult kept = design_cycle(cell, {"a", "b", "c", "a"}, schedule_search());
+  const CycleResult kept = design_cycle(cell, {"a", "b", "c", "a"}, test::schedule_search());
   EXPECT_TRUE(kept.residency_ok);
   EXPECT_EQ(kept.residency[0].station, "b");
   EXPECT_LE(kept.residency[0].longest_wait, least + 0.05 + 1e-9);
@@ -131,7 +126,7 @@ TEST(CycleSchedule, AResidencyLimitMovesTheRobotsWaitsOrIsAnErrorWithTheLeastWai
   }
   cell.stations[1].max_wait = least - 0.05;
   const std::string message = test::input_error_of([&] {
-    (void)design_cycle(cell, {"a", "b", "c", "a"}, schedule_search());
+    (void)design_cycle(cell, {"a", "b", "c", "a"}, test::schedule_search());
   });
   EXPECT_NE(message.find("station[1].max_wait"), std::string::npos) << message;
   EXPECT_NEAR(least_wait_in(message), least, 2e-6);
@@ -159,7 +154,7 @@ TEST(CycleSchedule, AValvedChamberProcessesWithItsBladeOutAndItsValveShut) {
   Cell cell = test::test_cell();
   constexpr double kValve = 0.5;
   cell.stations[2].valve_time = kValve;
-  const CycleResult r = design_cycle(cell, {"a", "b", "c", "a"}, schedule_search());
+  const CycleResult r = design_cycle(cell, {"a", "b", "c", "a"}, test::schedule_search());
   const double clearance = cell.stations[2].clearance;
   // From the blade's entry in the empty leg b → c (leg 5) through c → a, a → b, b → c to its exit in
   // the empty leg c → a (leg 3), and the valve's two strokes.
@@ -179,12 +174,12 @@ TEST(CycleSchedule, StepsAndSequencesAreCheckedWithTheirFields) {
   cell = parallel_cell(40.0);
   test::expect_input_error(
       [&] {
-        (void)design_cycle(cell, {"a", "d", "a"}, schedule_search());
+        (void)design_cycle(cell, {"a", "d", "a"}, test::schedule_search());
       },
       {"--route", "'d' is a station of step 'c'"});
   test::expect_input_error(
       [&] {
-        (void)design_cycle(cell, {"a", "c", "a"}, schedule_search(), {}, Sequence::kSwap);
+        (void)design_cycle(cell, {"a", "c", "a"}, test::schedule_search(), {}, Sequence::kSwap);
       },
       {"--sequence", "two blades"});
   cell.stations[0].step = "d";

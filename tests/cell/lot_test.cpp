@@ -14,10 +14,6 @@
 namespace takt {
 namespace {
 
-OptimizerOptions lot_search() {
-  return {.population = 8, .generations = 4, .seed = 3, .threads = 2};
-}
-
 // Stations c and d serve step "c" as two chambers of 12 s, a process-bound step.
 Cell two_chamber_cell() {
   Cell c = test::test_cell();
@@ -32,7 +28,7 @@ TEST(Lot, ItsSteadyPartRepeatsTheCycleAndItsMakespanKeepsEachStepsBound) {
   constexpr int kWafers = 9;
   const Cell cell = two_chamber_cell();
   const std::vector<std::string> route{"a", "b", "c", "a"};
-  const LotResult lot = run_lot(cell, route, kWafers, lot_search());
+  const LotResult lot = run_lot(cell, route, kWafers, test::schedule_search());
   ASSERT_EQ(int(lot.wafers.size()), kWafers);
   const CycleResult& cycle = lot.steady;
   const int w = cycle.wafers_per_period;
@@ -69,7 +65,7 @@ TEST(Lot, ItsSteadyPartRepeatsTheCycleAndItsMakespanKeepsEachStepsBound) {
 }
 
 TEST(Lot, ItsGanttDoesOneThingAtATimeAndTakesEveryWaferThroughEveryStepInOrder) {
-  const LotResult lot = run_lot(two_chamber_cell(), {"a", "b", "c", "a"}, 5, lot_search());
+  const LotResult lot = run_lot(two_chamber_cell(), {"a", "b", "c", "a"}, 5, test::schedule_search());
   std::map<std::string, std::vector<const GanttActivity*>> by_resource;
   std::map<int, std::vector<const GanttActivity*>> processed;
   for (const GanttActivity& a : lot.gantt) {
@@ -99,7 +95,7 @@ TEST(Lot, ItsGanttDoesOneThingAtATimeAndTakesEveryWaferThroughEveryStepInOrder) 
 TEST(Lot, ALotOfNoWafersIsAnError) {
   test::expect_input_error(
       [&] {
-        (void)run_lot(test::test_cell(), {"a", "b", "a"}, 0, lot_search());
+        (void)run_lot(test::test_cell(), {"a", "b", "a"}, 0, test::schedule_search());
       },
       {"--wafers", "at least 1"});
 }

@@ -16,10 +16,6 @@
 namespace takt {
 namespace {
 
-OptimizerOptions small_search() {
-  return {.population = 8, .generations = 4, .seed = 3, .threads = 2};
-}
-
 Cell stacked_cell() {
   Cell c = test::test_cell();
   c.blades = {{"A", 0.0, 0.0}, {"B", 0.0, 12.0}};
@@ -60,7 +56,8 @@ double closed_form(const Cell& cell, const CycleResult& r, const std::vector<std
 
 TEST(SwapCycle, EachRoundSwapsAndCarriesStepByStepTheBladesTakingTurns) {
   const Cell cell = stacked_cell();
-  const CycleResult r = design_cycle(cell, {"a", "b", "c", "a"}, small_search(), {}, Sequence::kSwap);
+  const CycleResult r =
+      design_cycle(cell, {"a", "b", "c", "a"}, test::schedule_search(), {}, Sequence::kSwap);
   EXPECT_EQ(r.sequence, Sequence::kSwap);
   EXPECT_EQ(r.blades, 2);
   ASSERT_EQ(r.wafers_per_period, 2);  // three swaps a round: the blades pick where they picked after two
@@ -103,7 +100,7 @@ TEST(SwapCycle, ParallelChambersShareOneSwapAndAProcessBoundStepSetsTheCycle) {
     cell.stations[i].process_time = 60.0;
   }
   // Two swaps a round (b, then c or d), so blade B picks at both chambers: one design serves them.
-  const CycleResult r = design_cycle(cell, {"b", "c", "b"}, small_search(), {}, Sequence::kSwap);
+  const CycleResult r = design_cycle(cell, {"b", "c", "b"}, test::schedule_search(), {}, Sequence::kSwap);
   ASSERT_EQ(r.wafers_per_period, 2);
   ASSERT_EQ(r.legs.size(), 8u);
   EXPECT_EQ(r.bottleneck, "c");
@@ -122,15 +119,16 @@ TEST(SwapCycle, ASwapNeedsTwoBladesAndARouteThatClosesAndAutoOnOneBladeRunsBackw
   const Cell cell = stacked_cell();
   test::expect_input_error(
       [&] {
-        (void)design_cycle(cell, {"a", "b", "c"}, small_search(), {}, Sequence::kSwap);
+        (void)design_cycle(cell, {"a", "b", "c"}, test::schedule_search(), {}, Sequence::kSwap);
       },
       {"--route", "a route that closes"});
   test::expect_input_error(
       [&] {
-        (void)design_cycle(test::test_cell(), {"a", "b", "a"}, small_search(), {}, Sequence::kSwap);
+        (void)design_cycle(test::test_cell(), {"a", "b", "a"}, test::schedule_search(), {}, Sequence::kSwap);
       },
       {"--sequence", "two blades"});
-  const CycleResult r = design_cycle(test::test_cell(), {"a", "b", "a"}, small_search(), {}, Sequence::kAuto);
+  const CycleResult r =
+      design_cycle(test::test_cell(), {"a", "b", "a"}, test::schedule_search(), {}, Sequence::kAuto);
   EXPECT_EQ(r.sequence, Sequence::kBackward);
   EXPECT_TRUE(r.options.empty());
 }
