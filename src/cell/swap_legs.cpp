@@ -49,7 +49,7 @@ CycleLeg swap_leg(const Cell& cell, const Station& s, std::size_t picker, SwapDe
   out.picker = picker;
   out.leg.from = out.leg.to = s;
   out.leg.start = {cell.home_radius, d.leg.theta_b, d.leg.pick_in.start[Axis::kZ]};
-  out.leg.theta_target = d.leg.theta_b;
+  out.leg.theta_target = d.leg.exchange.theta_target;  // where the turn back ends (θ_b + 2πn)
   out.leg.z_clear = out.leg.z_final = d.leg.exchange.z_final;
   out.leg.deepest_clearance = s.clearance;
   out.designed = as_transfer(d.designed, picker);

@@ -113,6 +113,27 @@ TEST(SwapCycle, ParallelChambersShareOneSwapAndAProcessBoundStepSetsTheCycle) {
   EXPECT_NEAR(r.cycle_time, (60.0 + r.legs[2].swap->designed.carried[1].second) / 2.0, 1e-9 * r.cycle_time);
 }
 
+TEST(SwapCycle, BackToBackBladesTurnOnFromLegToLeg) {
+  Cell cell = stacked_cell();
+  cell.blades[1].angle = std::numbers::pi;
+  const CycleResult r = design_cycle(cell, {"a", "b", "a"}, test::schedule_search(), {}, Sequence::kSwap);
+  ASSERT_EQ(r.legs.size(), 4u);
+  ASSERT_TRUE(r.blade_trajectory);
+  const Path a(r.blade_trajectory->a);  // a path whose θ jumped between legs would not build
+  for (const CycleLeg& l : r.legs) {
+    EXPECT_TRUE(l.designed.keep_out.ok)
+        << l.kind << " " << l.leg.from.name << ": " << l.designed.keep_out.violation;
+    const double end = l.start_time + l.designed.transfer_time;
+    EXPECT_NEAR(a.axis_at(Axis::kTheta, end).position, l.leg.theta_target, 1e-9);
+    if (l.kind != "swap") continue;
+    // The picking blade faces the station as it lifts: A along θ, B along θ + π.
+    const double lift = l.start_time + l.swap->designed.strokes[0].first;
+    const double facing = a.axis_at(Axis::kTheta, lift).position + (l.blade == "A" ? 0.0 : std::numbers::pi);
+    EXPECT_NEAR(std::remainder(facing - l.leg.from.theta, 2 * std::numbers::pi), 0.0, 1e-9)
+        << l.leg.from.name;
+  }
+}
+
 // `auto` weighing both sequences of a dual-blade robot is the command's test (tests/cli/cell_test.sh):
 // here, the sequences' refusals and `auto` on a single blade.
 TEST(SwapCycle, ASwapNeedsTwoBladesAndARouteThatClosesAndAutoOnOneBladeRunsBackward) {
