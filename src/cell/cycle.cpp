@@ -1,21 +1,14 @@
 #include "takt/cell/cycle.hpp"
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <numbers>
-#include <numeric>
-#include <set>
+#include <functional>
 #include <string>
 #include <variant>
 
 #include "cycle_schedule.hpp"
 #include "leg_designs.hpp"
 #include "swap_legs.hpp"
-#include "takt/design/move_scaling.hpp"
 #include "takt/error.hpp"
-#include "takt/profile/synchronization.hpp"
-#include "transfer_schedule.hpp"
 
 namespace takt {
 namespace {

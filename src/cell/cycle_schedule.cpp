@@ -144,9 +144,6 @@ std::optional<ChamberUse> swap_use(const RouteSteps& route, const PeriodLegs& p,
 std::vector<ChamberUse> chamber_uses(const RouteSteps& route, const PeriodLegs& p) {
   std::vector<ChamberUse> out;
   const std::size_t n = p.size();
-  const auto next_loaded = [&](std::size_t after, auto&& matches) {
-    return next_of_kind(p, after, "loaded", matches);
-  };
   for (std::size_t a = 0; a < n; ++a) {
     const TransferLeg& place = p.legs[a].leg;
     if (p.legs[a].kind == "swap") {
@@ -156,9 +153,9 @@ std::vector<ChamberUse> chamber_uses(const RouteSteps& route, const PeriodLegs& 
     if (p.legs[a].kind != "loaded") continue;
     const auto from_here = [&](const TransferLeg& l) { return l.from.name == place.to.name; };
     const auto into_here = [&](const TransferLeg& l) { return l.to.name == place.to.name; };
-    const std::optional<Instant> pick = next_loaded(a, from_here);
+    const std::optional<Instant> pick = next_of_kind(p, a, "loaded", from_here);
     if (!pick) continue;
-    const std::optional<Instant> refill = next_loaded(pick->leg, into_here);
+    const std::optional<Instant> refill = next_of_kind(p, pick->leg, "loaded", into_here);
     ChamberUse u;
     u.wafer = a;
     std::tie(u.step, u.station) = step_of(route, place.to.name);

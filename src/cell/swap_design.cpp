@@ -339,31 +339,22 @@ class SwapProblem {
   double tail_;
 };
 
-// Seeds in the notches where an extension's last ramp leaves a radially driven mode at rest: that
-// ramp (deceleration / decel_jerk) 1 … kSwapNotchPeriods periods of the mode at the station, for A's
-// extension and B's together, on the sequential limits with the delays at their ends.
-constexpr int kSwapNotchPeriods = 4;
 // Each seed's own polish spends this share of a population's (the seeds start near their floors).
 constexpr unsigned kSeedPolishShare = 2;
-constexpr std::array<double, 2> kSwapNotchDelays = {0.0, 1.0};
 
+// Seeds in the notches of A's and B's extensions' last ramps together, on the sequential limits
+// (transfer_parts.hpp).
 std::vector<std::vector<double>> swap_notch_seeds(const Cell& cell, const SwapLeg& leg,
                                                   const SwapProblem& problem, const SwapShape& sequential) {
-  const MotionLimits& drive = cell.limits[Axis::kR];
   std::vector<std::vector<double>> seeds;
-  for (const ArmModeSpec& m : cell.arm.modes) {
-    if (m.driven_by != Direction::kRadial) continue;
-    const double period = 1.0 / m.frequency.at(leg.station.radius);
-    for (int n = 1; n <= kSwapNotchPeriods; ++n) {
-      for (const double delay : kSwapNotchDelays) {
-        std::vector<double> x = problem.variables_of(sequential, delay);
-        for (const SwapSegment seg : {SwapSegment::kExtendA, SwapSegment::kExtendB}) {
-          const std::size_t at = kLimitShares * std::size_t(seg);
-          const double ramp_jerk = drive.deceleration * x[at + 2] / (n * period);
-          x[at + 4] = std::clamp(ramp_jerk / drive.decel_jerk, kLeastShare, 1.0);
-        }
-        seeds.push_back(std::move(x));
+  for (const double ramp : notch_ramps(cell, leg.station.radius)) {
+    for (const double delay : kNotchSeedDelays) {
+      std::vector<double> x = problem.variables_of(sequential, delay);
+      for (const SwapSegment seg : {SwapSegment::kExtendA, SwapSegment::kExtendB}) {
+        const std::size_t at = kLimitShares * std::size_t(seg);
+        x[at + 4] = notch_jerk_share(cell.limits[Axis::kR], x[at + 2], ramp);
       }
+      seeds.push_back(std::move(x));
     }
   }
   return seeds;

@@ -169,29 +169,18 @@ class TransferProblem {
   double tail_;
 };
 
-// Seeds in the notches where the extension's last ramp leaves a radially driven mode at rest: that
-// ramp (deceleration / decel_jerk) 1 … kNotchPeriods periods of the mode at the target radius, on
-// the sequential shape with the turn as early and as late as it may start.
-constexpr int kNotchPeriods = 4;
-constexpr std::array<double, 2> kNotchSeedDelays = {0.0, 1.0};
-
+// Seeds in the notches of the extension's last ramp, on the sequential shape (transfer_parts.hpp).
 std::vector<std::vector<double>> notch_seeds(const Cell& polar, const TransferLeg& leg,
                                              const TransferProblem& problem,
                                              const TransferShape& sequential) {
   const std::size_t extend = 1 + kLimitShares * std::size_t(TravelSegment::kExtend);
   const std::size_t deceleration = extend + 2, decel_jerk = extend + 4;
-  const MotionLimits& drive = polar.limits[Axis::kR];
   std::vector<std::vector<double>> seeds;
-  for (const ArmModeSpec& m : polar.arm.modes) {
-    if (m.driven_by != Direction::kRadial) continue;
-    const double period = 1.0 / m.frequency.at(leg.to.radius);
-    for (int n = 1; n <= kNotchPeriods; ++n) {
-      for (const double delay : kNotchSeedDelays) {
-        std::vector<double> x = problem.variables_of(sequential, delay);
-        const double ramp_jerk = drive.deceleration * x[deceleration] / (n * period);
-        x[decel_jerk] = std::clamp(ramp_jerk / drive.decel_jerk, kLeastShare, 1.0);
-        seeds.push_back(std::move(x));
-      }
+  for (const double ramp : notch_ramps(polar, leg.to.radius)) {
+    for (const double delay : kNotchSeedDelays) {
+      std::vector<double> x = problem.variables_of(sequential, delay);
+      x[decel_jerk] = notch_jerk_share(polar.limits[Axis::kR], x[deceleration], ramp);
+      seeds.push_back(std::move(x));
     }
   }
   return seeds;
@@ -298,6 +287,21 @@ ScaledPolar scaled_polar(const Cell& cell, const Cell& polar, const TransferLeg&
 }
 
 }  // namespace
+
+std::vector<double> notch_ramps(const Cell& cell, double radius) {
+  std::vector<double> out;
+  for (const ArmModeSpec& m : cell.arm.modes) {
+    if (m.driven_by != Direction::kRadial) continue;
+    const double period = 1.0 / m.frequency.at(radius);
+    for (int n = 1; n <= kNotchPeriods; ++n) out.push_back(n * period);
+  }
+  return out;
+}
+
+double notch_jerk_share(const MotionLimits& drive, double deceleration_share, double ramp) {
+  const double ramp_jerk = drive.deceleration * deceleration_share / ramp;
+  return std::clamp(ramp_jerk / drive.decel_jerk, kLeastShare, 1.0);
+}
 
 MotionLimits shares_of(const MotionLimits& drive, const double* x) {
   return {drive.velocity * x[0], drive.acceleration * x[1], drive.deceleration * x[2], drive.jerk * x[3],

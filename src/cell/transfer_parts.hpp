@@ -1,6 +1,8 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #include "takt/cell/transfer_design.hpp"
 #include "takt/sim/arm_simulation.hpp"
@@ -41,6 +43,17 @@ inline constexpr std::size_t kLimitShares = 5;
 /// The settling a search scores: the run's, or, when it rings past the window, the window and more
 /// the more it rings.
 [[nodiscard]] double scored_settling(const ArmRun& run, const Cell& cell);
+
+/// Seeds in the notches where an extension's last ramp leaves a radially driven mode at rest (the
+/// transfer's and the swap's searches): that ramp lasting n = 1 … kNotchPeriods periods of each such
+/// mode at the station, with the turn (and height) delays at both ends of their windows.
+inline constexpr int kNotchPeriods = 4;
+inline constexpr std::array<double, 2> kNotchSeedDelays = {0.0, 1.0};
+/// The ramps' durations, mode by mode, n rising [s].
+[[nodiscard]] std::vector<double> notch_ramps(const Cell& cell, double radius);
+/// The decel_jerk share at which a ramp at `deceleration_share` of the drive's deceleration lasts
+/// `ramp` (within [kLeastShare, 1]).
+[[nodiscard]] double notch_jerk_share(const MotionLimits& drive, double deceleration_share, double ramp);
 
 /// Does the angle `at` (+ 2πn) lie between a and b (a blade's direction sweeping from a to b)?
 [[nodiscard]] bool angle_sweeps(double a, double b, double at);
