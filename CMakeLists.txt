@@ -122,6 +122,8 @@ add_library(takt
   src/cell/transfer_schedule.cpp
   src/cell/transfer_design.cpp
   src/cell/swap_design.cpp
+  src/cell/swap_parts.cpp
+  src/cell/half_swap_design.cpp
   src/cell/carry_design.cpp
   src/cell/periodic_schedule.cpp
   src/cell/sequences.cpp
@@ -208,29 +210,34 @@ add_library(takt
   src/study/sections/transfers.cpp
   src/study/sections/linkage.cpp
   src/study/steps/transfers.cpp
+  src/study/steps/cluster.cpp
+  src/study/sections/cluster.cpp
   src/study/steps/calibration.cpp
   src/study/sections/calibration.cpp
   src/study/study_output.cpp
   src/study/study.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cell.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_linkage_cell.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study_text.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cell_text.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_linkage_cell_text.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cluster_cell_text.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
 )
 add_library(takt::takt ALIAS takt)
 # The built-in study is examples/study.toml itself, compiled in: the file users copy is the default.
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/study.toml TAKT_DEFAULT_STUDY)
-configure_file(cmake/default_study.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study.cpp @ONLY)
-# The built-in cell (the study's transfers) is examples/cell.toml, compiled in the same way; editing
-# either example reconfigures.
-# The study's frog-leg beside it is examples/cell_frogleg.toml.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS examples/study.toml examples/cell.toml
-                                                               examples/cell_frogleg.toml)
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/cell.toml TAKT_DEFAULT_CELL)
-configure_file(cmake/default_cell.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cell.cpp @ONLY)
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/cell_frogleg.toml TAKT_DEFAULT_LINKAGE_CELL)
-configure_file(cmake/default_linkage_cell.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_linkage_cell.cpp
-               @ONLY)
+# The built-in cells (the study's transfers, its frog-leg and its cluster tool) are examples/cell.toml,
+# cell_frogleg.toml and cluster.toml, compiled in the same way; editing an example reconfigures.
+function(takt_embed_example function header example)
+  set(TAKT_EMBED_SOURCE examples/${example})
+  set(TAKT_EMBED_HEADER ${header})
+  set(TAKT_EMBED_FUNCTION ${function})
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/${example} TAKT_EMBED_TEXT)
+  configure_file(cmake/embedded_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/${function}.cpp @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS examples/${example})
+endfunction()
+takt_embed_example(default_study_text takt/spec/study_file.hpp study.toml)
+takt_embed_example(default_cell_text takt/spec/cell_file.hpp cell.toml)
+takt_embed_example(default_linkage_cell_text takt/spec/cell_file.hpp cell_frogleg.toml)
+takt_embed_example(default_cluster_cell_text takt/spec/cell_file.hpp cluster.toml)
 # takt_version in sidecars and summaries, `takt --version`.
 configure_file(cmake/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
 target_include_directories(takt PUBLIC

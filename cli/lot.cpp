@@ -1,5 +1,6 @@
 #include "lot.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -35,8 +36,12 @@ int run_lot(const LotOptions& options) {
   const nlohmann::ordered_json summary = lot_json(lot, o.search.optimizer);
   const std::filesystem::path dir(o.out);
   create_output_folder(dir, "--out");
-  write_gantt(lot.gantt, lot.makespan,
-              "a lot of " + std::to_string(lot.lot_size) + " wafers: " + join_route(o.route), dir);
+  // The chart spans the robot's last leg too (a dual-blade robot's blade leaves the FOUP after the last
+  // wafer is back).
+  double span = lot.makespan;
+  for (const GanttActivity& a : lot.gantt) span = std::max(span, a.end);
+  write_gantt(lot.gantt, span, "a lot of " + std::to_string(lot.lot_size) + " wafers: " + join_route(o.route),
+              dir);
   write_file_atomically(dir / "lot.json", summary.dump(2) + "\n", "--out");
   std::cerr << "lot: " << lot.lot_size << " wafers in " << summary["makespan"] << " s (first out after "
             << summary["first_wafer_out"] << " s), " << summary["wafers_per_hour"]

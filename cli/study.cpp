@@ -50,6 +50,10 @@ int run_study_command(const StudyOptions& options) {
     result.report.extra_files.push_back(
         {std::string(kStudyLinkageFile),
          format_cell_spec(spec.cell->linkage->cell, "the arm the study's route also runs on")});
+  if (spec.cell && spec.cell->cluster && !spec.cell->cluster->file.empty())
+    result.report.extra_files.push_back(
+        {std::string(kStudyClusterFile),
+         format_cell_spec(spec.cell->cluster->cell, "the study's cluster tool")});
   std::cerr << "study: writing the report\n";
   write_report(result.report, options.out, !options.no_plots);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

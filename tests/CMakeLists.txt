@@ -66,6 +66,7 @@ add_executable(takt_tests
   cell/periodic_schedule_test.cpp
   cell/cycle_schedule_test.cpp
   cell/lot_test.cpp
+  cell/swap_lot_test.cpp
   cell/swap_test.cpp
   cell/swap_cycle_test.cpp
   cell/motor_limited_transfer_test.cpp

@@ -55,14 +55,16 @@ double within_at(const PathSpec& empty, double radius) {
 
 // θ and z as the carry runs them, from t = 0 with r at home radius: together (`concurrent`) or z after
 // θ. Each starts at its drive limits, z's downward acceleration within lift-off; θ alone, and then the
-// two together, run as much slower as the wafer needs (one factor each: docs/method.md §23).
+// two together, run as much slower as the wafer needs (one factor each: docs/method.md §23). An empty
+// move runs at the drive limits.
 PathSpec turn_and_height(const Cell& cell, const CarryLeg& leg, bool concurrent) {
   PathSpec move;
   move.start = leg.start;
   move.wafer = cell.wafer;
   const double dz = leg.target[Axis::kZ] - leg.start[Axis::kZ];
   MotionLimits theta = cell.limits[Axis::kTheta];
-  MotionLimits z = vertical_slip_limits(cell.limits[Axis::kZ], cell.wafer, dz > 0.0);
+  MotionLimits z =
+      leg.loaded ? vertical_slip_limits(cell.limits[Axis::kZ], cell.wafer, dz > 0.0) : cell.limits[Axis::kZ];
   const auto build = [&] {
     move.axes[Axis::kTheta].clear();
     move.axes[Axis::kZ].clear();
@@ -78,7 +80,7 @@ PathSpec turn_and_height(const Cell& cell, const CarryLeg& leg, bool concurrent)
                                      limit_driven_profile(ProfileKind::kTimeOptimal, std::abs(dz), z), z});
   };
   build();
-  if (!turns(leg)) return move;
+  if (!turns(leg) || !leg.loaded) return move;
   PathSpec turn_alone = move;
   turn_alone.axes[Axis::kZ].clear();
   theta = time_scaled_limits(theta, slip_scale(Path(turn_alone), 1.0));
@@ -138,36 +140,39 @@ KeepOutCheck check_carry_keep_out(const Cell& cell, const BladePaths& paths) {
   return out;
 }
 
-// The carry run: the empty blade home from t = 0, θ and z from when it is clear (the designed carry,
-// together) or home (the sequential one, one after the other); settled and checked.
+// The carry run: the blade out at `from` home from t = 0 (the other holds the wafer, if any, at home
+// radius), θ and z from when it is clear (the designed carry, together) or home (the sequential one,
+// one after the other); settled and checked.
 CarryRun run_carry(const Cell& cell, const CarryLeg& leg, bool sequential, const ArmDynamics& arm) {
-  PathSpec carrier;
-  carrier.start = leg.start;
-  carrier.wafer = cell.wafer;
-  PathSpec empty = carrier;
-  empty.start[Axis::kR] = leg.empty_radius;
-  empty.axes[Axis::kR] = empty_retraction(cell, leg);
+  PathSpec home;
+  home.start = leg.start;
+  home.wafer = cell.wafer;
+  PathSpec leaving = home;
+  leaving.start[Axis::kR] = leg.empty_radius;
+  leaving.axes[Axis::kR] = empty_retraction(cell, leg);
   double move_from = 0.0;
   if (sequential) {
-    move_from = Path(empty).duration();
+    move_from = Path(leaving).duration();
   } else if (turns(leg)) {
-    const Blade& y = cell.blades[1 - leg.carrier];
-    move_from = within_at(empty, swept_clearance(cell, leg, y));
+    move_from = within_at(leaving, swept_clearance(cell, leg, cell.blades[leg.retracting]));
   }
   const PathSpec move = turn_and_height(cell, leg, !sequential);
-  append_move(carrier, move, move_from);
-  append_move(empty, move, move_from);
+  append_move(home, move, move_from);
+  append_move(leaving, move, move_from);
   CarryRun out;
-  out.path = leg.carrier == 0 ? BladePaths{carrier, empty} : BladePaths{empty, carrier};
-  out.travel_time = std::max(Path(carrier).duration(), Path(empty).duration());
+  out.path = leg.retracting == 0 ? BladePaths{leaving, home} : BladePaths{home, leaving};
+  out.travel_time = std::max(Path(home).duration(), Path(leaving).duration());
   std::optional<double> settled = 0.0;
-  for (const PathSpec* p : {&carrier, &empty}) {
+  for (const PathSpec* p : {&home, &leaving}) {
     const std::optional<double> s = simulate_arm(Path(*p), arm, out.travel_time).settling_time;
     settled = s && settled ? std::optional(std::max(*settled, *s)) : std::nullopt;
   }
-  const WaferExtremes e = wafer_extremes(Path(carrier));
-  out.min_slip_margin = e.min_margin;
-  out.peak_wafer_acceleration = e.peak_acceleration;
+  out.min_slip_margin = std::numeric_limits<double>::infinity();
+  if (leg.loaded) {  // the wafer rides on the blade at home radius
+    const WaferExtremes e = wafer_extremes(Path(home));
+    out.min_slip_margin = e.min_margin;
+    out.peak_wafer_acceleration = e.peak_acceleration;
+  }
   out.keep_out = check_carry_keep_out(cell, out.path);
   out.settling_time = settled.value_or(std::numeric_limits<double>::quiet_NaN());
   out.carry_time = out.travel_time + out.settling_time;
@@ -184,23 +189,37 @@ bool carry_beats(const CarryRun& a, const CarryRun& b) {
 
 }  // namespace
 
-CarryLeg plan_carry(const Cell& cell, const Station& from, const Station& to, std::size_t carrier,
-                    double theta_start, std::string_view field) {
-  const Blade& x = cell.blades[carrier];
-  const Blade& y = cell.blades[1 - carrier];
-  Station facing_from = from;  // θ with the empty blade facing `from`
-  facing_from.theta -= y.angle;
-  Station facing_to = to;  // θ with the carrier facing `to`
-  facing_to.theta -= x.angle;
-  const TransferLeg turn = plan_leg(cell, facing_from, facing_to, true, theta_start, field);
+CarryLeg plan_move(const Cell& cell, const Station& from, const Station& to, const MoveEnds& ends,
+                   std::string_view field) {
+  Station leaving = from;  // θ as the leg before leaves it (named apart: a move may return to `from`)
+  leaving.name += " (leaving)";
+  leaving.theta = ends.theta_start;
+  Station facing_to = to;  // θ with the facing blade facing `to`
+  facing_to.theta -= cell.blades[ends.facing].angle;
+  const TransferLeg turn = plan_leg(cell, leaving, facing_to, true, ends.theta_start, field);
   CarryLeg out;
   out.from = from;
   out.to = to;
-  out.carrier = carrier;
-  out.empty_radius = std::min(from.radius, from.clearance);
-  out.start = {cell.home_radius, turn.start[Axis::kTheta], from.z - y.height};
-  out.target = {cell.home_radius, turn.theta_target, to.z - y.height};
+  out.carrier = ends.facing;
+  out.loaded = ends.loaded;
+  out.retracting = ends.retracting;
+  out.empty_radius = ends.retract_from;
+  out.start = {cell.home_radius, ends.theta_start, ends.z_start};
+  out.target = {cell.home_radius, turn.theta_target, ends.z_target};
   return out;
+}
+
+CarryLeg plan_carry(const Cell& cell, const Station& from, const Station& to, std::size_t carrier,
+                    double theta_start, std::string_view field) {
+  const Blade& y = cell.blades[1 - carrier];
+  MoveEnds ends;
+  ends.theta_start = theta_start;
+  ends.z_start = from.z - y.height;
+  ends.retracting = 1 - carrier;
+  ends.retract_from = std::min(from.radius, from.clearance);
+  ends.facing = carrier;
+  ends.z_target = to.z - y.height;
+  return plan_move(cell, from, to, ends, field);
 }
 
 CarryDesign design_carry(const Cell& cell, const CarryLeg& leg) {

@@ -1,7 +1,6 @@
 #include "takt/cell/cycle.hpp"
 
 #include <chrono>
-#include <functional>
 #include <string>
 #include <variant>
 
@@ -106,7 +105,7 @@ CycleResult steady_swap_cycle(const Cell& cell, const RouteSteps& route, SwapLeg
   out.sequence = Sequence::kSwap;
   out.wafers_per_period = swap_rounds(route);
   const std::vector<PlannedLeg> planned = swap_period(route, out.wafers_per_period);
-  out.legs = swap_legs_in_order(planned, designs);
+  out.legs = swap_legs_in_order(cell, planned, designs);
   finish_period(cell, route, planned, out);
   blade_trajectory(cell, out);
   return out;
@@ -114,24 +113,14 @@ CycleResult steady_swap_cycle(const Cell& cell, const RouteSteps& route, SwapLeg
 
 namespace {
 
-// One sequence's steady cycle, or why it has none (a residency limit no schedule of it keeps, a route
-// it does not serve).
-std::variant<CycleResult, std::string> weighed(const std::function<CycleResult()>& design) {
-  try {
-    return design();
-  } catch (const InputError& e) {
-    return std::string(e.what());
-  }
-}
-
 // `auto`: both sequences, the faster that keeps every residency limit.
 CycleResult faster_sequence(const Cell& cell, const RouteSteps& steps, const OptimizerOptions& o,
                             const CycleProgress& progress) {
   LegDesigns transfers(cell, o, progress);
   SwapLegDesigns swaps(cell, o, progress);
   std::vector<std::variant<CycleResult, std::string>> found;
-  found.push_back(weighed([&] { return steady_cycle(cell, steps, transfers); }));
-  found.push_back(weighed([&] { return steady_swap_cycle(cell, steps, swaps); }));
+  found.push_back(weighed<CycleResult>([&] { return steady_cycle(cell, steps, transfers); }));
+  found.push_back(weighed<CycleResult>([&] { return steady_swap_cycle(cell, steps, swaps); }));
   std::vector<SequenceOption> options;
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < found.size(); ++i) {

@@ -111,17 +111,18 @@ std::optional<Instant> next_of_kind(const PeriodLegs& p, std::size_t after, std:
   const std::size_t n = p.size();
   for (std::size_t d = 1; d <= n && p.has(after, int(d)); ++d) {
     const std::size_t a = (after + d) % n;
-    if (p.legs[a].kind == kind && matches(p.legs[a].leg)) return Instant{a, int((after + d) / n), 0.0};
+    if (p.legs[a].kind == kind && matches(p.legs[a])) return Instant{a, int((after + d) / n), 0.0};
   }
   return std::nullopt;
 }
 
-// A swap's stay at its chamber: placed by the swap's placing blade, picked by the next swap there,
-// whose picking blade enters (a valve open by then) and whose placing blade leaves at its end.
+// A swap's stay at its chamber: placed by the swap's placing blade, picked by the next swap there
+// that picks, whose picking blade enters (a valve open by then) and whose placing blade leaves at its
+// end.
 std::optional<ChamberUse> swap_use(const RouteSteps& route, const PeriodLegs& p, std::size_t a) {
   const std::string& here = p.legs[a].leg.from.name;
-  const std::optional<Instant> next =
-      next_of_kind(p, a, "swap", [&](const TransferLeg& l) { return l.from.name == here; });
+  const std::optional<Instant> next = next_of_kind(
+      p, a, "swap", [&](const CycleLeg& l) { return l.leg.from.name == here && l.half != SwapHalf::kPlace; });
   if (!next) return std::nullopt;
   const auto placed_at = [&](std::size_t leg) { return p.legs[leg].swap->designed.carried[1].second; };
   const auto enters_at = [&](std::size_t leg) { return p.legs[leg].swap->designed.a_enters; };
@@ -147,12 +148,13 @@ std::vector<ChamberUse> chamber_uses(const RouteSteps& route, const PeriodLegs& 
   for (std::size_t a = 0; a < n; ++a) {
     const TransferLeg& place = p.legs[a].leg;
     if (p.legs[a].kind == "swap") {
+      if (p.legs[a].half == SwapHalf::kPick) continue;  // it places nothing
       if (const std::optional<ChamberUse> u = swap_use(route, p, a)) out.push_back(*u);
       continue;
     }
     if (p.legs[a].kind != "loaded") continue;
-    const auto from_here = [&](const TransferLeg& l) { return l.from.name == place.to.name; };
-    const auto into_here = [&](const TransferLeg& l) { return l.to.name == place.to.name; };
+    const auto from_here = [&](const CycleLeg& l) { return l.leg.from.name == place.to.name; };
+    const auto into_here = [&](const CycleLeg& l) { return l.leg.to.name == place.to.name; };
     const std::optional<Instant> pick = next_of_kind(p, a, "loaded", from_here);
     if (!pick) continue;
     const std::optional<Instant> refill = next_of_kind(p, pick->leg, "loaded", into_here);
@@ -421,6 +423,29 @@ Timelines timelines(const RouteSteps& route, const PeriodLegs& p, const std::vec
   return out;
 }
 
+// Each wafer's run in a lot: from its lift at the route's first step to its last place (a transfer
+// lifts at its start and places at its end; a swap at its blades' own times).
+void lot_wafers(const PeriodLegs& p, const std::vector<PlannedLeg>& planned, const PeriodicSchedule& s,
+                const std::map<int, double>& longest_wait, LotResult& out) {
+  out.wafers.assign(std::size_t(out.lot_size), {});
+  const auto lifted = [&](int w, double t) {
+    LotWafer& x = out.wafers[std::size_t(w)];
+    if (x.wafer == 0) x = {w + 1, t, t, longest_wait.count(w + 1) ? longest_wait.at(w + 1) : 0.0};
+  };
+  const auto placed = [&](int w, double t) { out.wafers[std::size_t(w)].end = t; };
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    const double start = s.times[a];
+    if (planned[a].kind == LegKind::kTransfer && planned[a].loaded) {
+      lifted(planned[a].wafer_round, start);
+      placed(planned[a].wafer_round, start + p.duration(a));
+    } else if (planned[a].kind == LegKind::kSwap) {
+      const SwapRun& run = p.legs[a].swap->designed;
+      if (planned[a].picked) lifted(*planned[a].picked, start + run.carried[0].first);
+      if (planned[a].half != SwapHalf::kPick) placed(planned[a].wafer_round, start + run.carried[1].second);
+    }
+  }
+}
+
 }  // namespace
 
 void schedule_period(const RouteSteps& route, const std::vector<PlannedLeg>& planned, double rate,
@@ -459,19 +484,10 @@ void schedule_lot(const RouteSteps& route, const std::vector<PlannedLeg>& planne
   out.gantt = std::move(t.gantt);
   out.residency = std::move(t.residency);
   out.residency_ok = t.residency_ok;
-  const int wafers = out.lot_size;
-  out.wafers.assign(std::size_t(wafers), {});
-  for (std::size_t a = 0; a < p.size(); ++a) {
-    if (!planned[a].loaded) continue;
-    LotWafer& w = out.wafers[std::size_t(planned[a].wafer_round)];
-    if (w.wafer == 0) {  // its first leg: the pick from the route's first step
-      w.wafer = planned[a].wafer_round + 1;
-      w.start = s.times[a];
-    }
-    w.end = s.times[a] + p.duration(a);
-    w.longest_wait = t.longest_wait[w.wafer];
-  }
-  out.makespan = s.times.back() + p.duration(p.size() - 1);
+  lot_wafers(p, planned, s, t.longest_wait, out);
+  // The lot ends as its last wafer is back (a swap's placing blade then still leaves the FOUP).
+  out.makespan = 0.0;
+  for (const LotWafer& w : out.wafers) out.makespan = std::max(out.makespan, w.end);
   out.first_wafer_out = out.wafers.front().end;
 }
 

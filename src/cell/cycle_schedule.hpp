@@ -1,10 +1,13 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "takt/cell/cycle.hpp"
 #include "takt/cell/lot.hpp"
+#include "takt/error.hpp"
 
 namespace takt {
 
@@ -28,9 +31,9 @@ struct RouteSteps {
   [[nodiscard]] std::size_t steps() const { return closes ? names.size() - 1 : names.size(); }
 };
 
-/// What a planned leg is: a transfer of one blade (loaded or empty), or a dual-blade robot's swap or
-/// carry.
-enum class LegKind { kTransfer, kSwap, kCarry };
+/// What a planned leg is: a transfer of one blade (loaded or empty), or a dual-blade robot's swap,
+/// carry, or (in a lot's start-up and drain) empty move.
+enum class LegKind { kTransfer, kSwap, kCarry, kEmptyMove };
 
 /// One leg of a period (or a lot), before it is designed.
 struct PlannedLeg {
@@ -41,7 +44,11 @@ struct PlannedLeg {
   /// in a lot, the wafer's index); a swap's is the wafer it places.
   int wafer_round = 0;
   LegKind kind = LegKind::kTransfer;
-  std::size_t blade = 0;  ///< a swap's picking blade, a carry's carrying one: 0 for A, 1 for B
+  /// A swap's picking blade (whose other blade places), a carry's carrying one, an empty move's that
+  /// faces its `to`: 0 for A, 1 for B.
+  std::size_t blade = 0;
+  SwapHalf half = SwapHalf::kBoth;  ///< a swap's halves: a lot's start-up and drain run one alone
+  std::optional<int> picked;        ///< a lot's swap: the wafer it picks, when one
 };
 
 /// The chamber of route entry i that round `round` serves: its chambers take their turns (the
@@ -72,6 +79,11 @@ struct PlannedLeg {
 /// blade picks where it picked before (two rounds when a round has an odd number of swaps).
 [[nodiscard]] int swap_rounds(const RouteSteps& route);
 
+/// One lot of the swap sequence from an empty tool until its last wafer is back (docs/method.md §24):
+/// the rounds as in a period, each swap halved where it has nothing to pick or to place and left out
+/// where it has neither, carries only with a wafer, and an empty move from a place to the next pick.
+[[nodiscard]] std::vector<PlannedLeg> swap_lot(const RouteSteps& route, int wafers);
+
 /// Schedules the designed legs of one period: the closed form (exchange, steps, bottleneck), then
 /// the earliest periodic schedule that keeps every process and residency rule (period_time,
 /// cycle_time, robot_waits, residency_cost, residency, gantt). `out.legs` holds the designed legs,
@@ -95,5 +107,16 @@ void schedule_lot(const RouteSteps& route, const std::vector<PlannedLeg>& planne
 [[nodiscard]] CycleResult steady_cycle(const Cell& cell, const RouteSteps& route, LegDesigns& designs);
 [[nodiscard]] CycleResult steady_swap_cycle(const Cell& cell, const RouteSteps& route,
                                             SwapLegDesigns& designs);
+
+/// One sequence's run (`auto` weighs both), or why it has none: a residency limit no schedule of it
+/// keeps, a route it does not serve.
+template <class Run, class Design>
+[[nodiscard]] std::variant<Run, std::string> weighed(Design&& design) {
+  try {
+    return design();
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+}
 
 }  // namespace takt

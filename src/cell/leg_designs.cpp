@@ -133,8 +133,9 @@ bool LegDesigns::same_leg(const TransferLeg& a, const TransferLeg& b) {
 }
 
 std::vector<CycleLeg> legs_in_order(const std::vector<PlannedLeg>& planned, LegDesigns& designs) {
-  return back_to_back(
-      planned, [&](const PlannedLeg& p, std::optional<double> theta) { return designs.leg(p, theta); });
+  return back_to_back(planned, [&](std::size_t i, const CycleLeg* before) {
+    return designs.leg(planned[i], theta_after(before));
+  });
 }
 
 }  // namespace takt

@@ -41,21 +41,24 @@ class LegDesigns {
 /// path it holds turned.
 [[nodiscard]] CycleLeg turned_leg(CycleLeg leg, double delta);
 
-/// The planned legs as `design(leg, θ)` gives each, starting where the one before it left θ (none
-/// for the first), back to back (start_time the sum of the legs before).
+/// The planned legs as `design(i, leg before)` gives leg i (none before the first), each starting
+/// where the one before it left θ, back to back (start_time the sum of the legs before).
 template <class Design>
 [[nodiscard]] std::vector<CycleLeg> back_to_back(const std::vector<PlannedLeg>& planned, Design&& design) {
   std::vector<CycleLeg> legs;
-  std::optional<double> theta;
   double t = 0.0;
-  for (const PlannedLeg& p : planned) {
-    CycleLeg leg = design(p, theta);
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    CycleLeg leg = design(i, legs.empty() ? nullptr : &legs.back());
     leg.start_time = t;
     t += leg.designed.transfer_time;
-    theta = leg.leg.theta_target;
     legs.push_back(std::move(leg));
   }
   return legs;
+}
+
+/// Where the leg before leaves θ: none before the first.
+[[nodiscard]] inline std::optional<double> theta_after(const CycleLeg* before) {
+  return before ? std::optional(before->leg.theta_target) : std::nullopt;
 }
 
 /// The planned legs as designed, each starting where the one before it left θ, back to back

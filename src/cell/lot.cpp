@@ -1,36 +1,101 @@
 #include "takt/cell/lot.hpp"
 
+#include <array>
 #include <chrono>
+#include <optional>
+#include <string>
+#include <variant>
 
 #include "cycle_schedule.hpp"
 #include "leg_designs.hpp"
+#include "swap_legs.hpp"
 #include "takt/error.hpp"
 
 namespace takt {
+
+namespace {
+
+// One sequence's lot: its steady cycle first (the lot's start-up and drain add only the legs they
+// alone run), then the lot on the same designs.
+template <class Designs, class Steady, class Plan, class InOrder>
+LotResult lot_of(const Cell& cell, const RouteSteps& steps, int wafers, Designs& designs, Steady&& steady,
+                 Plan&& plan, InOrder&& in_order) {
+  LotResult out;
+  out.route = steps.names;
+  out.blades = cell.blades.empty() ? 1 : int(cell.blades.size());
+  out.lot_size = wafers;
+  out.steady = steady(designs);
+  out.sequence = out.steady.sequence;
+  const std::vector<PlannedLeg> planned = plan(steps, wafers);
+  out.legs = in_order(planned, designs);
+  schedule_lot(steps, planned, cell.arm.rate, out);
+  out.wafers_per_hour = kSecondsPerHour * wafers / out.makespan;
+  out.evaluations = designs.evaluations();
+  return out;
+}
+
+LotResult backward_lot_of(const Cell& cell, const RouteSteps& steps, int wafers, const OptimizerOptions& o,
+                          const CycleProgress& progress) {
+  LegDesigns designs(cell, o, progress);
+  return lot_of(
+      cell, steps, wafers, designs, [&](LegDesigns& d) { return steady_cycle(cell, steps, d); }, backward_lot,
+      [](const std::vector<PlannedLeg>& planned, LegDesigns& d) { return legs_in_order(planned, d); });
+}
+
+LotResult swap_lot_of(const Cell& cell, const RouteSteps& steps, int wafers, const OptimizerOptions& o,
+                      const CycleProgress& progress) {
+  SwapLegDesigns designs(cell, o, progress);
+  return lot_of(
+      cell, steps, wafers, designs, [&](SwapLegDesigns& d) { return steady_swap_cycle(cell, steps, d); },
+      swap_lot,
+      [&](const std::vector<PlannedLeg>& planned, SwapLegDesigns& d) {
+        return swap_legs_in_order(cell, planned, d);
+      });
+}
+
+// `auto`: both sequences' lots, the shorter that keeps every residency limit.
+LotResult shorter_lot(const Cell& cell, const RouteSteps& steps, int wafers, const OptimizerOptions& o,
+                      const CycleProgress& progress) {
+  std::array<std::variant<LotResult, std::string>, 2> found{
+      weighed<LotResult>([&] { return backward_lot_of(cell, steps, wafers, o, progress); }),
+      weighed<LotResult>([&] { return swap_lot_of(cell, steps, wafers, o, progress); })};
+  std::optional<std::size_t> best;
+  std::vector<SequenceOption> options;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    SequenceOption option{i == 0 ? Sequence::kBackward : Sequence::kSwap, {}, {}};
+    if (const auto* l = std::get_if<LotResult>(&found[i])) {
+      option.cycle_time = l->steady.cycle_time;
+      option.makespan = l->makespan;
+      if (!best || l->makespan < std::get<LotResult>(found[*best]).makespan) best = i;
+    } else {
+      option.unavailable = std::get<std::string>(found[i]);
+    }
+    options.push_back(std::move(option));
+  }
+  if (!best)
+    throw InputError(std::get<std::string>(found[0]) + " (backward); " + std::get<std::string>(found[1]) +
+                     " (swap)");
+  LotResult out = std::get<LotResult>(std::move(found[*best]));
+  out.evaluations = 0;
+  for (const auto& f : found) {
+    if (const auto* l = std::get_if<LotResult>(&f)) out.evaluations += l->evaluations;
+  }
+  out.steady.options = std::move(options);
+  return out;
+}
+
+}  // namespace
 
 LotResult run_lot(const Cell& cell, const std::vector<std::string>& route, int wafers,
                   const OptimizerOptions& o, const CycleProgress& progress, Sequence sequence) {
   const auto started = std::chrono::steady_clock::now();
   o.validate();
   if (wafers < 1) throw InputError("--wafers must be at least 1 (got " + std::to_string(wafers) + ")");
-  LotResult out;
-  out.sequence = sequence_of(cell, sequence);
-  if (out.sequence != Sequence::kBackward)
-    throw InputError("--sequence " + std::string(name_of(kSequenceNames, out.sequence)) +
-                     ": a lot in a dual-blade robot's swap sequence is not built yet (`takt cycle` runs its "
-                     "steady cycle; docs/cell-spec.md, \"Lot\")");
+  const Sequence run = sequence_of(cell, sequence);
   const RouteSteps steps = route_steps(cell, route);
-  out.route = route;
-  out.lot_size = wafers;
-  // The steady cycle's legs first: the lot's start-up and drain add only the legs they alone run.
-  LegDesigns designs(cell, o, progress);
-  out.steady = steady_cycle(cell, steps, designs);
-  out.steady.sequence = out.sequence;
-  const std::vector<PlannedLeg> planned = backward_lot(steps, wafers);
-  out.legs = legs_in_order(planned, designs);
-  schedule_lot(steps, planned, cell.arm.rate, out);
-  out.wafers_per_hour = kSecondsPerHour * wafers / out.makespan;
-  out.evaluations = designs.evaluations();
+  LotResult out = run == Sequence::kAuto   ? shorter_lot(cell, steps, wafers, o, progress)
+                  : run == Sequence::kSwap ? swap_lot_of(cell, steps, wafers, o, progress)
+                                           : backward_lot_of(cell, steps, wafers, o, progress);
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out.steady.evaluations = out.evaluations;
   out.steady.wall_time = out.wall_time;

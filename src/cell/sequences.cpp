@@ -1,6 +1,7 @@
 // The order in which the robot serves a route: the backward sequence's period and lot, the swap
 // sequence's period (docs/cell-spec.md, "Cycle").
 #include <numeric>
+#include <optional>
 
 #include "cycle_schedule.hpp"
 #include "leg_designs.hpp"
@@ -75,6 +76,57 @@ std::vector<PlannedLeg> swap_period(const RouteSteps& route, int rounds) {
       // The last carry takes its wafer back to where the next round's first swap is.
       const Station* next = i + 1 < k ? chamber_of(route, i + 1, n) : chamber_of(route, 0, n + 1);
       out.push_back({here, next, true, entered_round(route, i, n), LegKind::kCarry, picker});
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// A slot of the swap sequence: round n's swap at route entry i, what it picks and places in a lot.
+struct LotSlot {
+  const Station* station = nullptr;
+  std::size_t picker = 0;
+  std::optional<int> picks;
+  std::optional<int> places;
+};
+
+LotSlot lot_slot(const RouteSteps& route, int n, std::size_t i, int wafers) {
+  const std::size_t k = route.steps();
+  const auto in_lot = [&](int w) { return w >= 0 && w < wafers ? std::optional(w) : std::nullopt; };
+  LotSlot s;
+  s.station = chamber_of(route, i, n);
+  s.picker = (std::size_t(n) * k + i) % kBlades;  // the period's turns, slot by slot
+  s.picks = in_lot(entered_round(route, i, n));
+  s.places = in_lot(i > 0 ? entered_round(route, i - 1, n) : entered_round(route, k - 1, n - 1));
+  return s;
+}
+
+}  // namespace
+
+std::vector<PlannedLeg> swap_lot(const RouteSteps& route, int wafers) {
+  const std::size_t k = route.steps();
+  // The last wafer is back at the FOUP in the round after it has stayed in every step.
+  int stays = 0;
+  for (std::size_t j = 1; j < k; ++j) stays += int(route.chambers[j].size());
+  std::vector<PlannedLeg> out;
+  std::optional<LotSlot> before;
+  for (int n = 0; n <= wafers + stays; ++n) {
+    for (std::size_t i = 0; i < k; ++i) {
+      const LotSlot s = lot_slot(route, n, i, wafers);
+      if (!s.picks && !s.places) continue;
+      if (before) {  // a carry takes the wafer picked before to this slot, which places it
+        PlannedLeg move{before->station, s.station, false, 0, LegKind::kEmptyMove, 1 - s.picker};
+        if (before->picks)
+          move = {before->station, s.station, true, *before->picks, LegKind::kCarry, before->picker};
+        out.push_back(move);
+      }
+      PlannedLeg swap{s.station,      s.station, true, s.places.value_or(s.picks.value_or(0)),
+                      LegKind::kSwap, s.picker};
+      swap.half = !s.places ? SwapHalf::kPick : !s.picks ? SwapHalf::kPlace : SwapHalf::kBoth;
+      swap.picked = s.picks;
+      out.push_back(swap);
+      before = s;
     }
   }
   return out;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "swap_parts.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/design/front_polish.hpp"
 #include "takt/design/move_scaling.hpp"
@@ -29,9 +30,6 @@ constexpr std::array<Axis, kSwapSegments> kSegmentAxes{Axis::kR,     Axis::kThet
 // The search starts from the sequential swap's limits with the turn and height change this far into
 // their windows.
 constexpr std::array<double, 3> kSwapSeedDelays = {0.0, 0.5, 1.0};
-// Positions within this of a rule's value keep it (the path's rounding) [mm, rad].
-constexpr double kSwapTolerance = 1e-9;
-constexpr double kUnsettled = std::numeric_limits<double>::quiet_NaN();
 
 // What a swap's legs are run with: each leg's transfer shape.
 struct SwapShape {
@@ -102,10 +100,6 @@ void append_axis(PathSpec& to, const PathSpec& from, Axis a) {
   to.axes[a].insert(to.axes[a].end(), from.axes[a].begin(), from.axes[a].end());
 }
 
-PathSegmentSpec time_optimal_segment(double from, double to, double start, const MotionLimits& limits) {
-  return {to, start, limit_driven_profile(ProfileKind::kTimeOptimal, std::abs(to - from), limits), limits};
-}
-
 // The swap's two legs run and joined: A's travel in, its settling, the lift; the exchange, B's
 // settling (and A home), the lowering; B back to the clearance. `settle_a` and `settle_b` give each
 // blade's settling from its path and the time it settles from.
@@ -164,85 +158,6 @@ SwapRun joined_swap(const Cell& cell, const SwapLeg& leg, const SwapShape& shape
   return out;
 }
 
-// The part of a path within [from, until], from its state at `from` (no segment runs across either).
-PathSpec carried_part(const PathSpec& spec, double from, double until) {
-  const Path path(spec);
-  PathSpec out;
-  out.wafer = spec.wafer;
-  const MoveState at = path.at(from);
-  for (const Axis a : kAllAxes) {
-    out.start[a] = at.axes[a].position;
-    for (const PathSegmentSpec& s : spec.axes[a]) {
-      if (s.start_time >= from - kSwapTolerance &&
-          s.start_time + s.profile.duration() <= until + kSwapTolerance) {
-        PathSegmentSpec moved = s;
-        moved.start_time = std::max(0.0, s.start_time - from);
-        out.axes[a].push_back(moved);
-      }
-    }
-  }
-  return out;
-}
-
-// The swap's keep-out rules, at the arm's rate and every segment's ends: one blade at a time beyond
-// the station's clearance; a blade points past a station only within its clearance; z still while a
-// blade is beyond the station's clearance but for the strokes; r never below home radius.
-KeepOutCheck check_swap_keep_out(const Cell& cell, const SwapLeg& leg, const SwapRun& run) {
-  const std::array<Path, kBlades> blade{Path(run.path.a), Path(run.path.b)};
-  const double end = std::max(blade[0].duration(), blade[1].duration());
-  std::vector<double> times;
-  const auto ticks = (long long)std::ceil(end * cell.arm.rate);
-  for (long long k = 0; k <= ticks; ++k) times.push_back(std::min(end, double(k) / cell.arm.rate));
-  for (const Path& p : blade) {
-    for (const Axis ax : kAllAxes) {
-      for (const AxisMotion& m : p.segments(ax))
-        times.insert(times.end(), {m.start_time, std::min(end, m.start_time + m.profile.duration())});
-    }
-  }
-  std::sort(times.begin(), times.end());
-  KeepOutCheck out;
-  out.min_radius = cell.home_radius;
-  const auto fail = [&](const std::string& why, double t) {
-    if (out.ok) out.violation = why + " at t = " + format_number(t) + " s";
-    out.ok = false;
-  };
-  const auto in_stroke = [&](double t) {
-    return std::any_of(run.strokes.begin(), run.strokes.end(), [&](const auto& s) {
-      return t >= s.first - kSwapTolerance && t <= s.second + kSwapTolerance;
-    });
-  };
-  const double clearance = leg.station.clearance + kSwapTolerance;
-  std::array<double, kBlades> last_r{cell.home_radius, cell.home_radius};
-  double last_theta = blade[0].axis_at(Axis::kTheta, 0.0).position;
-  double last_z = blade[0].axis_at(Axis::kZ, 0.0).position;
-  for (const double t : times) {
-    const std::array<double, kBlades> r{blade[0].axis_at(Axis::kR, t).position,
-                                        blade[1].axis_at(Axis::kR, t).position};
-    const double theta = blade[0].axis_at(Axis::kTheta, t).position;
-    const double z = blade[0].axis_at(Axis::kZ, t).position;
-    out.min_radius = std::min({out.min_radius, r[0], r[1]});
-    if (std::min(r[0], r[1]) < cell.home_radius - kSwapTolerance) fail("a blade below robot.home_radius", t);
-    if (r[0] > clearance && r[1] > clearance)
-      fail("both blades beyond the clearance of " + leg.station.name, t);
-    for (std::size_t i = 0; i < kBlades; ++i) {
-      const double reach = std::max(r[i], last_r[i]);
-      if (theta != last_theta) {
-        for (const Station& s : cell.stations) {
-          if (reach > s.clearance + kSwapTolerance &&
-              angle_sweeps(last_theta + cell.blades[i].angle, theta + cell.blades[i].angle, s.theta))
-            fail("blade " + cell.blades[i].name + " passes " + s.name + " beyond its clearance", t);
-        }
-      }
-      if (std::abs(z - last_z) > kSwapTolerance && reach > clearance && !in_stroke(t))
-        fail("z moves with blade " + cell.blades[i].name + " in " + leg.station.name, t);
-    }
-    last_r = r;
-    last_theta = theta;
-    last_z = z;
-  }
-  return out;
-}
-
 // A swap run on the exact model, its figures and rules.
 SwapRun verified_swap(const Cell& cell, const SwapLeg& leg, const SwapShape& shape, bool overlapped,
                       const ArmDynamics& exact) {
@@ -250,16 +165,7 @@ SwapRun verified_swap(const Cell& cell, const SwapLeg& leg, const SwapShape& sha
     return simulate_arm(Path(p), exact, from, false).settling_time;
   };
   SwapRun run = joined_swap(cell, leg, shape, overlapped, settles, settles);
-  const std::array<const PathSpec*, kBlades> paths{&run.path.a, &run.path.b};
-  for (std::size_t i = 0; i < kBlades; ++i) {
-    const WaferExtremes e =
-        wafer_extremes(Path(carried_part(*paths[i], run.carried[i].first, run.carried[i].second)));
-    run.min_slip_margin[i] = e.min_margin;
-    run.peak_wafer_acceleration[i] = e.peak_acceleration;
-  }
-  run.keep_out = check_swap_keep_out(cell, leg, run);
-  const PathSpec in = carried_part(run.path.a, 0.0, run.strokes[0].first);
-  run.a_enters = clearance_crossings(Path(in), leg.pick_in, cell.arm.rate).enters_to.value_or(0.0);
+  check_swap_run(cell, leg, run);
   return run;
 }
 

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "leg_designs.hpp"
+#include "takt/cell/half_swap_design.hpp"
 
 namespace takt {
 namespace {
@@ -42,29 +43,37 @@ TransferRun as_transfer(const CarryRun& r) {
   return t;
 }
 
-CycleLeg swap_leg(const Cell& cell, const Station& s, std::size_t picker, SwapDesign d) {
+CycleLeg swap_leg(const Cell& cell, const Station& s, std::size_t picker, SwapHalf half, SwapDesign d) {
   CycleLeg out;
   out.kind = "swap";
   out.blade = cell.blades[picker].name;
   out.picker = picker;
+  out.half = half;
   out.leg.from = out.leg.to = s;
-  out.leg.start = {cell.home_radius, d.leg.theta_b, d.leg.pick_in.start[Axis::kZ]};
-  out.leg.theta_target = d.leg.exchange.theta_target;  // where the turn back ends (θ_b + 2πn)
-  out.leg.z_clear = out.leg.z_final = d.leg.exchange.z_final;
+  const SwapLeg& l = d.leg;
+  // Where it starts and ends: a pick alone ends with A's lift facing the station, a place alone
+  // starts at B's entry height.
+  const double z_start = half == SwapHalf::kPlace ? l.exchange.z_clear : l.pick_in.start[Axis::kZ];
+  out.leg.start = {cell.home_radius, l.theta_b, z_start};
+  out.leg.theta_target = half == SwapHalf::kPick    ? l.pick_in.theta_target
+                         : half == SwapHalf::kPlace ? l.theta_b
+                                                    : l.exchange.theta_target;  // θ_b + 2πn
+  out.leg.z_final = half == SwapHalf::kPick ? l.pick_in.z_final : l.exchange.z_final;
+  out.leg.z_clear = out.leg.z_final;
   out.leg.deepest_clearance = s.clearance;
   out.designed = as_transfer(d.designed, picker);
   out.sequential = as_transfer(d.sequential, picker);
   const BladePaths& p = d.designed.path;
   out.blades = picker == 0 ? p : BladePaths{p.b, p.a};
-  out.carried[picker] = {d.designed.carried[0]};
-  out.carried[1 - picker] = {d.designed.carried[1]};
+  if (half != SwapHalf::kPlace) out.carried[picker] = {d.designed.carried[0]};
+  if (half != SwapHalf::kPick) out.carried[1 - picker] = {d.designed.carried[1]};
   out.swap = std::move(d);
   return out;
 }
 
 CycleLeg carry_leg(const Cell& cell, const CarryDesign& c) {
   CycleLeg out;
-  out.kind = "carry";
+  out.kind = c.leg.loaded ? "carry" : "empty";
   out.blade = cell.blades[c.leg.carrier].name;
   out.picker = 1 - c.leg.carrier;
   out.leg.from = c.leg.from;
@@ -76,6 +85,11 @@ CycleLeg carry_leg(const Cell& cell, const CarryDesign& c) {
   out.designed = as_transfer(c.designed);
   out.sequential = as_transfer(c.sequential);
   out.blades = c.designed.path;
+  out.leg.loaded = c.leg.loaded;
+  if (!c.leg.loaded) {
+    out.designed.min_slip_margin = out.sequential.min_slip_margin = std::nullopt;
+    return out;
+  }
   out.carried[c.leg.carrier] = {{0.0, c.designed.carry_time}};
   return out;
 }
@@ -104,43 +118,85 @@ SwapLegDesigns::SwapLegDesigns(const Cell& cell, const OptimizerOptions& o, cons
   std::swap(by_picker_[1].blades[0], by_picker_[1].blades[1]);
 }
 
-CycleLeg SwapLegDesigns::swap(const Station& s, std::size_t picker, std::optional<double> theta) {
+CycleLeg SwapLegDesigns::swap(const Station& s, std::size_t picker, std::optional<double> theta,
+                              SwapHalf half) {
   const auto at_theta = [&](CycleLeg leg) {
     return theta ? turned_leg(std::move(leg), *theta - leg.leg.start[Axis::kTheta]) : leg;
   };
   for (const CycleLeg& d : swaps_) {
-    if (d.picker == picker && serves(d, s)) return at_theta(moved_to(d, s));
+    if (d.picker == picker && d.half == half && serves(d, s)) return at_theta(moved_to(d, s));
   }
-  if (progress_) progress_("swap at " + s.name + " (blade " + cell_.blades[picker].name + " picks)");
+  const std::string blade = cell_.blades[picker].name;
+  const std::string other = cell_.blades[1 - picker].name;
+  if (progress_)
+    progress_(half == SwapHalf::kBoth   ? "swap at " + s.name + " (blade " + blade + " picks)"
+              : half == SwapHalf::kPick ? "pick at " + s.name + " (blade " + blade + ")"
+                                        : "place at " + s.name + " (blade " + other + ")");
   const Cell& ordered = by_picker_[picker];
-  SwapDesign d = design_swap(ordered, plan_swap(ordered, s.name, kSwapRouteField), optimizer_);
+  const SwapLeg plan = plan_swap(ordered, s.name, kSwapRouteField);
+  SwapDesign d = half == SwapHalf::kBoth ? design_swap(ordered, plan, optimizer_)
+                                         : design_half_swap(ordered, plan, half);
   evaluations_ += d.evaluations;
-  swaps_.push_back(swap_leg(cell_, s, picker, std::move(d)));
+  swaps_.push_back(swap_leg(cell_, s, picker, half, std::move(d)));
   return at_theta(swaps_.back());
 }
 
-CycleLeg SwapLegDesigns::carry(const Station& from, const Station& to, std::size_t carrier, double theta) {
-  const CarryLeg plan = plan_carry(cell_, from, to, carrier, theta, kSwapRouteField);
-  const double turn = plan.target[Axis::kTheta] - plan.start[Axis::kTheta];
-  for (const CycleLeg& d : carries_) {
-    const double delta = plan.start[Axis::kTheta] - d.leg.start[Axis::kTheta];
-    const bool same = d.leg.from.name == from.name && d.leg.to.name == to.name &&
-                      d.blade == cell_.blades[carrier].name &&
-                      std::abs(d.leg.theta_target - d.leg.start[Axis::kTheta] - turn) < kSameTurn &&
+CycleLeg SwapLegDesigns::move(const Station& from, const Station& to, const MoveEnds& ends) {
+  const CarryLeg plan = plan_move(cell_, from, to, ends, kSwapRouteField);
+  const auto turn = [](const CarryLeg& c) { return c.target[Axis::kTheta] - c.start[Axis::kTheta]; };
+  for (const auto& [c, d] : carries_) {
+    const double delta = plan.start[Axis::kTheta] - c.start[Axis::kTheta];
+    const bool same = c.from.name == from.name && c.to.name == to.name && c.carrier == plan.carrier &&
+                      c.loaded == plan.loaded && c.retracting == plan.retracting &&
+                      c.empty_radius == plan.empty_radius && c.start[Axis::kZ] == plan.start[Axis::kZ] &&
+                      c.target[Axis::kZ] == plan.target[Axis::kZ] &&
+                      std::abs(turn(c) - turn(plan)) < kSameTurn &&
                       std::abs(std::remainder(delta, 2.0 * std::numbers::pi)) < kSameTurn;
     if (same) return turned_leg(d, delta);
   }
   if (progress_)
-    progress_("carry " + from.name + " → " + to.name + " (blade " + cell_.blades[carrier].name + ")");
+    progress_((plan.loaded ? "carry " : "empty move ") + from.name + " → " + to.name + " (blade " +
+              cell_.blades[plan.carrier].name + ")");
   const CarryDesign c = design_carry(cell_, plan);
-  carries_.push_back(carry_leg(cell_, c));
-  return carries_.back();
+  carries_.emplace_back(plan, carry_leg(cell_, c));
+  return carries_.back().second;
 }
 
-std::vector<CycleLeg> swap_legs_in_order(const std::vector<PlannedLeg>& planned, SwapLegDesigns& designs) {
-  return back_to_back(planned, [&](const PlannedLeg& p, std::optional<double> theta) {
-    return p.kind == LegKind::kSwap ? designs.swap(*p.from, p.blade, theta)
-                                    : designs.carry(*p.from, *p.to, p.blade, theta.value_or(0.0));
+namespace {
+
+// What the swap before a move leaves: θ and z where it ends, its placing blade out at the station's
+// clearance (none out after a pick alone).
+void left_by(const Cell& cell, const CycleLeg& swap, MoveEnds& ends) {
+  ends.theta_start = swap.leg.theta_target;
+  ends.z_start = swap.leg.z_final;
+  ends.retracting = 1 - swap.picker;
+  const Station& s = swap.leg.from;
+  ends.retract_from = swap.half == SwapHalf::kPick ? cell.home_radius : std::min(s.radius, s.clearance);
+}
+
+// What the swap after a move needs: its placing blade facing the station, z at its picking blade's
+// entry height (at the placing blade's, above the station, for a place alone).
+void needed_by(const Cell& cell, const PlannedLeg& swap, MoveEnds& ends) {
+  const Station& s = *swap.from;
+  const Blade& picker = cell.blades[swap.blade];
+  const Blade& placer = cell.blades[1 - swap.blade];
+  ends.facing = 1 - swap.blade;
+  ends.z_target = swap.half == SwapHalf::kPlace ? s.z - placer.height + s.stroke : s.z - picker.height;
+}
+
+}  // namespace
+
+std::vector<CycleLeg> swap_legs_in_order(const Cell& cell, const std::vector<PlannedLeg>& planned,
+                                         SwapLegDesigns& designs) {
+  return back_to_back(planned, [&](std::size_t i, const CycleLeg* before) {
+    const PlannedLeg& p = planned[i];
+    if (p.kind == LegKind::kSwap) return designs.swap(*p.from, p.blade, theta_after(before), p.half);
+    // A move joins two swaps: in a period the last carry leads to the first swap again.
+    MoveEnds ends;
+    left_by(cell, *before, ends);
+    needed_by(cell, planned[(i + 1) % planned.size()], ends);
+    ends.loaded = p.kind == LegKind::kCarry;
+    return designs.move(*p.from, *p.to, ends);
   });
 }
 

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "cycle_schedule.hpp"
@@ -19,10 +20,11 @@ class SwapLegDesigns {
   SwapLegDesigns(const Cell& cell, const OptimizerOptions& o, const CycleProgress& progress);
 
   /// The swap at station s with blade `picker` picking, θ at `theta` (with the placing blade facing
-  /// the station; the station's own angle when none).
-  [[nodiscard]] CycleLeg swap(const Station& s, std::size_t picker, std::optional<double> theta);
-  /// The carry from `from` to `to` with blade `carrier` holding the wafer, θ starting at `theta`.
-  [[nodiscard]] CycleLeg carry(const Station& from, const Station& to, std::size_t carrier, double theta);
+  /// the station; the station's own angle when none); a lot's half swap when `half` says so.
+  [[nodiscard]] CycleLeg swap(const Station& s, std::size_t picker, std::optional<double> theta,
+                              SwapHalf half = SwapHalf::kBoth);
+  /// The carry (or a lot's empty move) from `from` to `to` between the legs that leave and need `ends`.
+  [[nodiscard]] CycleLeg move(const Station& from, const Station& to, const MoveEnds& ends);
   [[nodiscard]] long long evaluations() const { return evaluations_; }
 
  private:
@@ -31,13 +33,15 @@ class SwapLegDesigns {
   const OptimizerOptions& optimizer_;
   const CycleProgress& progress_;
   std::vector<CycleLeg> swaps_;
-  std::vector<CycleLeg> carries_;
+  std::vector<std::pair<CarryLeg, CycleLeg>> carries_;
   long long evaluations_ = 0;
 };
 
-/// The planned swaps and carries as designed, each starting where the one before it left θ, back to
-/// back (start_time the sum of the legs before).
-[[nodiscard]] std::vector<CycleLeg> swap_legs_in_order(const std::vector<PlannedLeg>& planned,
+/// The planned swaps and moves as designed, each starting where the one before it left θ and z, back
+/// to back (start_time the sum of the legs before). A move is always between two swaps (in a period,
+/// the last leads to the first).
+[[nodiscard]] std::vector<CycleLeg> swap_legs_in_order(const Cell& cell,
+                                                       const std::vector<PlannedLeg>& planned,
                                                        SwapLegDesigns& designs);
 
 }  // namespace takt

@@ -293,13 +293,28 @@ nlohmann::ordered_json lot_json(const LotResult& lot, const OptimizerOptions& o)
         {{"wafer", w.wafer}, {"start", w.start}, {"end", w.end}, {"longest_wait", w.longest_wait}});
   out["residency"] = residency_json(lot.residency);
   out["residency_ok"] = lot.residency_ok;
+  if (!lot.steady.options.empty()) {
+    nlohmann::ordered_json options;
+    for (const SequenceOption& o : lot.steady.options) {
+      options[std::string(name_of(kSequenceNames, o.sequence))] =
+          o.makespan
+              ? nlohmann::ordered_json{{"makespan", *o.makespan},
+                                       {"wafers_per_hour", kSecondsPerHour * lot.lot_size / *o.makespan},
+                                       {"steady_cycle_time", optional_json(o.cycle_time)}}
+              : nlohmann::ordered_json{{"unavailable", o.unavailable}};
+    }
+    out["sequences"] = options;
+  }
   out["legs"] = nlohmann::ordered_json::array();
-  for (const CycleLeg& leg : lot.legs)
-    out["legs"].push_back({{"from", leg.leg.from.name},
-                           {"to", leg.leg.to.name},
-                           {"kind", leg.kind},
-                           {"blade", leg.blade},
-                           {"transfer_time", leg.designed.transfer_time}});
+  for (const CycleLeg& leg : lot.legs) {
+    nlohmann::ordered_json l{{"from", leg.leg.from.name},
+                             {"to", leg.leg.to.name},
+                             {"kind", leg.kind},
+                             {"blade", leg.blade},
+                             {"transfer_time", leg.designed.transfer_time}};
+    if (leg.half != SwapHalf::kBoth) l["half"] = leg.half == SwapHalf::kPick ? "pick" : "place";
+    out["legs"].push_back(l);
+  }
   add_run(out, lot.evaluations, lot.wall_time, o);
   return out;
 }

@@ -203,6 +203,10 @@ Cell default_linkage_cell() {
   return parse_cell_spec(default_linkage_cell_text(), "built-in frog-leg cell");
 }
 
+Cell default_cluster_cell() {
+  return parse_cell_spec(default_cluster_cell_text(), "built-in cluster tool");
+}
+
 namespace {
 
 std::string mode_table(const ArmModeSpec& m) {

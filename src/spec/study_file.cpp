@@ -232,6 +232,30 @@ StudyLinkage read_study_linkage(TomlReader& l, const std::filesystem::path& base
   return out;
 }
 
+// [cell.cluster]: a cluster tool (a file relative to the study, or the built-in one), its route, its
+// lot and its search (the cell's seed unless given).
+StudyCluster read_study_cluster(TomlReader& k, const std::filesystem::path& base,
+                                const OptimizerOptions& cell) {
+  StudyCluster out;
+  if (k.has("file")) {
+    out.file = k.string("file");
+    out.cell = load_cell(base / out.file);
+  } else {
+    out.cell = default_cluster_cell();
+  }
+  out.route = k.has("route") ? k.strings("route")
+                             : std::vector<std::string>(kStudyClusterRoute.begin(), kStudyClusterRoute.end());
+  out.wafers = int(k.integer_in("wafers", 1, 100000, kStudyClusterWafers));
+  OptimizerOptions search = default_transfer_optimizer();
+  search.population = kStudyClusterPopulation;
+  search.generations = kStudyClusterGenerations;
+  search.seed = cell.seed;
+  search.threads = cell.threads;
+  out.search = read_transfer_search(k, search);
+  k.reject_unknown("", {"file", "route", "wafers", "population", "generations", "seed"});
+  return out;
+}
+
 // [cell]: the route, the cell (a file relative to the study, or the built-in one) and its search.
 StudyCell read_study_cell(TomlReader& c, const std::filesystem::path& base, int threads) {
   StudyCell out;
@@ -246,7 +270,8 @@ StudyCell read_study_cell(TomlReader& c, const std::filesystem::path& base, int 
   search.threads = threads;
   out.search = read_transfer_search(c, search);
   if (auto l = c.table("linkage")) out.linkage = read_study_linkage(*l, base, out.search);
-  c.reject_unknown("", {"route", "file", "population", "generations", "seed", "linkage"});
+  if (auto k = c.table("cluster")) out.cluster = read_study_cluster(*k, base, out.search);
+  c.reject_unknown("", {"route", "file", "population", "generations", "seed", "linkage", "cluster"});
   return out;
 }
 
@@ -339,6 +364,16 @@ std::string format_study_spec(const StudySpec& spec) {
       out += "population = " + std::to_string(l->search.population) +
              "\ngenerations = " + std::to_string(l->search.generations) +
              "\nseed = " + std::to_string(l->search.seed) + "\n";
+    }
+    if (const std::optional<StudyCluster>& k = spec.cell->cluster) {
+      out += "\n[cell.cluster]\n";
+      if (!k->file.empty()) out += "file = \"" + std::string(kStudyClusterFile) + "\"\n";
+      std::string route;
+      for (const std::string& s : k->route) route += (route.empty() ? "" : ", ") + toml_string(s);
+      out += "route = [" + route + "]\nwafers = " + std::to_string(k->wafers) +
+             "\npopulation = " + std::to_string(k->search.population) +
+             "\ngenerations = " + std::to_string(k->search.generations) +
+             "\nseed = " + std::to_string(k->search.seed) + "\n";
     }
   }
   return out;

@@ -66,6 +66,31 @@ Json linkage_json(const LinkageStudy& l) {
   return out;
 }
 
+// The cluster tool: each sequence's steady cycle and lot, or why it is unavailable, and the sequence
+// of the shorter lot.
+Json cluster_json(const ClusterStudy& k) {
+  Json out{{"route", k.spec->route}, {"wafers", k.spec->wafers}};
+  out["sequences"] = Json::object();
+  for (const ClusterSequence& s : k.sequences) {
+    const std::string name(name_of(kSequenceNames, s.sequence));
+    if (!s.lot) {
+      out["sequences"][name] = {{"unavailable", s.unavailable}};
+      continue;
+    }
+    const LotResult& l = *s.lot;
+    out["sequences"][name] = {{"cycle_time", l.steady.cycle_time},
+                              {"wafers_per_hour", l.steady.wafers_per_hour},
+                              {"robot_cycle_time", l.steady.robot_cycle_time},
+                              {"bottleneck", l.steady.bottleneck},
+                              {"residency_cost", l.steady.residency_cost},
+                              {"makespan", l.makespan},
+                              {"lot_wafers_per_hour", l.wafers_per_hour},
+                              {"first_wafer_out", l.first_wafer_out}};
+  }
+  out["faster"] = name_of(kSequenceNames, *k.faster);
+  return out;
+}
+
 Json cell_json(const CellStudy& c) {
   const CycleResult& r = c.cycle;
   Json out{{"route", r.route},
@@ -83,6 +108,7 @@ Json cell_json(const CellStudy& c) {
                            {"sequential_time", optional_json(leg.sequential.settled_time())}});
   }
   if (c.linkage) out["linkage"] = linkage_json(*c.linkage);
+  if (c.cluster) out["cluster"] = cluster_json(*c.cluster);
   return out;
 }
 
@@ -132,6 +158,17 @@ std::string summary_text(const std::vector<MoveStudy>& moves, const std::optiona
               (l->polar_cycle_ratio ? format_significant(*l->polar_cycle_ratio, 3) + " × their limits"
                                     : std::string("for what they cannot reach")) +
               ")\n";
+    if (const std::optional<ClusterStudy>& k = cell->cluster) {
+      text += "cluster tool, a lot of " + std::to_string(k->spec->wafers) + ":";
+      for (const ClusterSequence& q : k->sequences) {
+        text += std::string(q.sequence == Sequence::kSwap ? ";" : "") + " " +
+                std::string(name_of(kSequenceNames, q.sequence)) + " ";
+        text += q.lot ? format_significant(q.lot->steady.wafers_per_hour, 4) + " wafers per hour steady, " +
+                            format_significant(q.lot->makespan, 4) + " s a lot"
+                      : std::string("unavailable");
+      }
+      text += " (the shorter lot: " + std::string(name_of(kSequenceNames, *k->faster)) + ")\n";
+    }
   }
   return text;
 }

@@ -50,6 +50,9 @@ struct FigureGroup {
 /// Section 8's route on [cell.linkage]'s arm: its legs and cycle beside the cell's own robot, and a
 /// leg's motor speeds against their limits (nothing without a linkage).
 void add_linkage(ReportSection& section, const CellStudy& cell);
+/// Section 8's cluster tool ([cell.cluster]): both sequences' cycles and lots side by side, and the
+/// swap sequence's swaps.
+void add_cluster(ReportSection& section, const CellStudy& cell);
 [[nodiscard]] ReportSection calibration_section(const CalibrationStudy& calibration);
 
 }  // namespace takt::study

@@ -2,12 +2,15 @@
 // The study's steps: each computes into the MoveStudy model (or its own result) and writes no text
 // but its progress line. run_study calls them in order; the report's sections read what they found.
 
+#include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "move_study.hpp"
 #include "takt/calibration/calibration.hpp"
 #include "takt/cell/cycle.hpp"
+#include "takt/cell/lot.hpp"
 #include "takt/design/bezier_design.hpp"
 #include "takt/design/quintic_jerk_experiment.hpp"
 #include "takt/design/response_surface.hpp"
@@ -65,6 +68,21 @@ struct LinkageStudy {
   std::optional<std::string> unavailable;
 };
 
+/// A sequence's lot on [cell.cluster]'s tool (its steady cycle within), or why it has none.
+struct ClusterSequence {
+  Sequence sequence = Sequence::kBackward;
+  std::optional<LotResult> lot;
+  std::string unavailable;
+};
+
+/// Step 8's cluster tool: its route in the backward and the swap sequence, a lot in each, and the
+/// sequence whose lot is the shorter (`auto`'s choice).
+struct ClusterStudy {
+  const StudyCluster* spec = nullptr;
+  std::array<ClusterSequence, 2> sequences;  ///< backward, swap
+  std::optional<Sequence> faster;
+};
+
 struct CellStudy {
   const StudyCell* spec = nullptr;
   CycleResult cycle;
@@ -73,9 +91,13 @@ struct CellStudy {
   ArmRun designed_arm;  ///< its verified arm runs with their time series
   ArmRun sequential_arm;
   std::optional<LinkageStudy> linkage;  ///< with [cell.linkage]
+  std::optional<ClusterStudy> cluster;  ///< with [cell.cluster]
 };
 /// Step 8: the cell's route as a single-blade robot serves it (none without a [cell] table).
 [[nodiscard]] std::optional<CellStudy> study_cell(const StudySpec& spec, const StudyProgress& progress);
+/// Step 8's cluster tool: both sequences' lots (a sequence the tool cannot run is unavailable, with
+/// why). Throws InputError when neither runs.
+[[nodiscard]] ClusterStudy study_cluster(const StudyCluster& spec, const StudyProgress& progress);
 
 /// A parameter of a model family and the box the ordering search covers (log: searched in log₁₀).
 struct FamilyBox {

@@ -197,6 +197,16 @@ if "$TAKT" lot "$work/cluster.toml" --route "$route" --wafers 6 --out "$work/lot
 else
   fail "lot: $(cat "$work/err")"
 fi
+# The same lot in the swap sequence: its start-up picks and its drain places alone.
+check
+if "$TAKT" lot "$work/cluster.toml" --route "$route" --wafers 6 --sequence swap --out "$work/lots" "${tiny[@]}" 2>"$work/err"; then
+  python3 "$HERE/check_gantt.py" "$work/cluster.toml" "$work/lots" --lot "$route" >"$work/check" 2>&1 ||
+    fail "swap lot gantt: $(tail -1 "$work/check")"
+  [ "$(json "$work/lots/lot.json" "(d['sequence'], len(d['wafers']), d['makespan'] == d['wafers'][-1]['end'], d['legs'][0].get('half'), d['legs'][-1].get('half'))")" = \
+    "('swap', 6, True, 'pick', 'place')" ] || fail "swap lot: $(json "$work/lots/lot.json" "(d['sequence'], d['makespan'])")"
+else
+  fail "swap lot: $(cat "$work/err")"
+fi
 # At a 5 s limit the fast etch leaves each processed wafer waiting longer in either sequence: an error
 # naming the limit and both sequences' least waits, nothing written.
 check

@@ -38,7 +38,15 @@ def main(cell_path, out, lot_route=None):
     assert list(gantt[0].keys()) == ["resource", "start", "end", "activity", "wafer"], gantt[0].keys()
     for g in gantt:
         g["start"], g["end"] = float(g["start"]), float(g["end"])
-        assert -TOLERANCE <= g["start"] <= g["end"] <= period + TOLERANCE, g
+    if lot_route:
+        # A lot ends as its last wafer is back; a dual-blade robot's placing blade then still leaves the
+        # FOUP, within its last leg.
+        robot_end = max(g["end"] for g in gantt if g["resource"] == "robot")
+        last = max(l["transfer_time"] for l in cycle["legs"])
+        assert period - TOLERANCE <= robot_end <= period + last, (robot_end, period)
+    for g in gantt:
+        end = robot_end if lot_route and g["resource"] == "robot" else period
+        assert -TOLERANCE <= g["start"] <= g["end"] <= end + TOLERANCE, g
     by_resource = {}
     for g in gantt:
         by_resource.setdefault(g["resource"], []).append(g)
@@ -47,7 +55,8 @@ def main(cell_path, out, lot_route=None):
         for a, b in zip(acts, acts[1:]):
             assert a["end"] <= b["start"] + TOLERANCE, f"{resource} does two things at once: {a} {b}"
     robot = sum(g["end"] - g["start"] for g in by_resource["robot"])
-    assert abs(robot - period) < 1e-6, f"the robot's rows fill {robot} s of {period} s"
+    filled = robot_end if lot_route else period
+    assert abs(robot - filled) < 1e-6, f"the robot's rows fill {robot} s of {filled} s"
     # Per wafer and station: its process time whole, its wait within the limit (rows split at the
     # period's end are joined again).
     spent = {}

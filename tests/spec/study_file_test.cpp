@@ -85,6 +85,28 @@ TEST(StudySpec, ErrorsNameTheSourceAndTheKey) {
   EXPECT_NE(error(move + cell + "threads = 2\n").find("cell.linkage.threads"), std::string::npos);
   EXPECT_NE(error(move + cell + "population = 10\n").find("cell.linkage.population must be a multiple of 4"),
             std::string::npos);
+  // [cell.cluster] names its own keys.
+  const std::string cluster = "[cell]\nroute = [\"foup\", \"aligner\"]\n[cell.cluster]\n";
+  EXPECT_NE(error(move + cluster + "lot = 25\n").find("cell.cluster.lot"), std::string::npos);
+  EXPECT_NE(error(move + cluster + "wafers = 0\n").find("cell.cluster.wafers"), std::string::npos);
+  EXPECT_NE(error(move + cluster + "file = \"missing.toml\"\n").find("missing.toml"), std::string::npos);
+}
+
+TEST(StudySpec, TheBuiltInStudyRunsTheBuiltInClusterToolsLot) {
+  const StudySpec spec = default_study_spec();
+  ASSERT_TRUE(spec.cell && spec.cell->cluster);
+  const StudyCluster& k = *spec.cell->cluster;
+  EXPECT_EQ(k.cell.blades.size(), kBlades);
+  EXPECT_TRUE(k.file.empty());
+  EXPECT_EQ(k.route, (std::vector<std::string>{"foup", "aligner", "etch", "cool", "foup"}));
+  EXPECT_EQ(k.wafers, kStudyClusterWafers);
+  EXPECT_EQ(k.search.population, kStudyClusterPopulation);
+  EXPECT_EQ(k.search.generations, kStudyClusterGenerations);
+  const StudySpec back = parse_study_spec(format_study_spec(spec), "effective");
+  ASSERT_TRUE(back.cell && back.cell->cluster);
+  EXPECT_EQ(back.cell->cluster->route, k.route);
+  EXPECT_EQ(back.cell->cluster->wafers, k.wafers);
+  EXPECT_EQ(back.cell->cluster->search.generations, k.search.generations);
 }
 
 TEST(StudySpec, TheBuiltInStudyRunsItsRouteOnTheBuiltInFrogLegToo) {

@@ -136,6 +136,29 @@ if (folder / "tables" / "linkage-transfers.csv").exists():
     ratio = number(cycle["the cell's cycle on this arm: motor-limit ratio"]["linkage"])
     check(ratio is not None and ratio > 1, f"linkage-cycle: the cell's cycle within the arm's motors ({ratio})")
 
+# The cluster tool: each lot's wafers per hour is 3600 · wafers / makespan, the shorter lot's sequence
+# is the one named, the table agrees with summary.json, and every swap is no slower than its
+# sequential swap and keeps both wafers' margins at the safety factor.
+if (folder / "tables" / "cluster.csv").exists():
+    cluster = summary["cell"]["cluster"]
+    rows = {r["figure"]: r for r in table("cluster")}
+    makespans = {}
+    for name, s in cluster["sequences"].items():
+        if "unavailable" in s:
+            continue
+        makespans[name] = s["makespan"]
+        check(math.isclose(s["lot_wafers_per_hour"], 3600 * cluster["wafers"] / s["makespan"], rel_tol=1e-12),
+              f"cluster {name}: lot wafers per hour")
+        check(math.isclose(s["wafers_per_hour"], 3600 / s["cycle_time"], rel_tol=1e-12), f"cluster {name}: wafers per hour")
+        check(number(rows["lot: makespan [s]"][name]) == s["makespan"], f"cluster {name}: table makespan")
+        check(s["first_wafer_out"] < s["makespan"], f"cluster {name}: the first wafer back after the lot")
+    check(cluster["faster"] == min(makespans, key=makespans.get), f"cluster: faster {cluster['faster']} of {makespans}")
+    if (folder / "tables" / "cluster-swaps.csv").exists():
+        for r in table("cluster-swaps"):
+            name = f"cluster-swaps {r['station']} ({r['picking_blade']})"
+            check(number(r["swap_time"]) <= number(r["sequential_time"]) + 1e-12, f"{name}: slower than sequential")
+            check(min(number(r["min_slip_margin_A"]), number(r["min_slip_margin_B"])) >= 1.2 - 1e-9, f"{name}: slip margin")
+
 if failures:
     print("\n".join(failures))
     sys.exit(1)

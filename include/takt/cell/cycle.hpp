@@ -23,7 +23,7 @@ inline constexpr Choices<Sequence, 3> kSequenceNames{
 struct CycleLeg {
   /// "loaded" (a pick at `from` to a place at `to`), "empty" (from a place to the next pick), and on
   /// a dual-blade robot's swap sequence "swap" (at `from` = `to`) and "carry" (from a swap to the
-  /// next, ready to swap there).
+  /// next, ready to swap there); a lot's start-up and drain add its "empty" moves, nothing on board.
   std::string kind;
   /// The blade that runs it (a single-blade robot's is A): a swap's picking blade, a carry's carrying
   /// one.
@@ -41,6 +41,8 @@ struct CycleLeg {
   /// A swap's design, its blades in the order picker, placer (SwapRun's A and B).
   std::optional<SwapDesign> swap;
   std::size_t picker = 0;  ///< a swap's picking blade: 0 for A, 1 for B
+  /// A swap's halves: a lot's start-up and drain run the pick or the place alone.
+  SwapHalf half = SwapHalf::kBoth;
 };
 
 /// How long a station of the route stands without a wafer each cycle: its wafer picked, the empty
@@ -89,11 +91,12 @@ struct GanttActivity {
   std::optional<int> wafer;  ///< counted from 1 by the order the wafers entered the route
 };
 
-/// A sequence `auto` weighed: its cycle time, or why it serves no cycle.
+/// A sequence `auto` weighed: its cycle time (and a lot's makespan), or why it serves none.
 struct SequenceOption {
   Sequence sequence = Sequence::kBackward;
   std::optional<double> cycle_time;  ///< [s]
   std::string unavailable;           ///< why not, when it has no cycle time
+  std::optional<double> makespan;    ///< `takt lot`'s [s]
 };
 
 /// The steady state of the robot serving a route (docs/cell-spec.md, "Cycle").

@@ -29,6 +29,10 @@ struct SwapLeg {
   TransferLeg exchange;
 };
 
+/// What of a swap a lot's start-up and drain run (docs/method.md §24): both halves, only the pick
+/// (nothing to place yet) or only the place (nothing left to pick).
+enum class SwapHalf { kBoth, kPick, kPlace };
+
 /// A verified swap.
 struct SwapRun {
   BladePaths path;

@@ -22,6 +22,10 @@ namespace takt {
 /// stations on a frog-leg arm, which the study's [cell.linkage] runs beside it.
 [[nodiscard]] std::string_view default_linkage_cell_text();
 [[nodiscard]] Cell default_linkage_cell();
+/// The built-in cluster tool (examples/cluster.toml, compiled in): two stacked blades, parallel etch
+/// chambers with a residency limit and slit valves, which the study's [cell.cluster] runs.
+[[nodiscard]] std::string_view default_cluster_cell_text();
+[[nodiscard]] Cell default_cluster_cell();
 
 /// The cell file that reads back as `cell` (numbers round-trip exactly).
 [[nodiscard]] std::string format_cell_spec(const Cell& cell, std::string_view comment = {});

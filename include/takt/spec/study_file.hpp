@@ -24,5 +24,7 @@ namespace takt {
 inline constexpr std::string_view kStudyCellFile = "cell.toml";
 /// The same for [cell.linkage]'s file.
 inline constexpr std::string_view kStudyLinkageFile = "cell_linkage.toml";
+/// The same for [cell.cluster]'s file.
+inline constexpr std::string_view kStudyClusterFile = "cell_cluster.toml";
 
 }  // namespace takt

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -50,6 +51,24 @@ struct StudyLinkage {
   OptimizerOptions search;
 };
 
+/// [cell.cluster]'s defaults: the built-in cluster tool's route and a lot of 25; its searches at a
+/// budget that keeps both sequences' cycles and lots within about 20 s on two cores (docs/study.md).
+inline constexpr std::array<std::string_view, 5> kStudyClusterRoute = {"foup", "aligner", "etch", "cool",
+                                                                       "foup"};
+inline constexpr int kStudyClusterWafers = 25;
+inline constexpr int kStudyClusterPopulation = 12;
+inline constexpr int kStudyClusterGenerations = 30;
+
+/// A cluster tool beside the study's cell (docs/study.md, [cell.cluster]): its route in the
+/// single-blade backward sequence and in the dual-blade swap sequence, and a lot in each.
+struct StudyCluster {
+  Cell cell;
+  std::string file;  ///< relative to the study; empty: the built-in cluster (examples/cluster.toml)
+  std::vector<std::string> route;
+  int wafers = kStudyClusterWafers;
+  OptimizerOptions search;
+};
+
 /// The study's station transfers (docs/study.md, [cell]): a cell, the route its robot serves, and the
 /// search each leg's design runs.
 struct StudyCell {
@@ -58,6 +77,7 @@ struct StudyCell {
   std::string file;  ///< the cell file it was read from, relative to the study; empty: the built-in cell
   OptimizerOptions search;
   std::optional<StudyLinkage> linkage;  ///< none: the route on the cell's robot alone
+  std::optional<StudyCluster> cluster;  ///< none: no cluster tool
 };
 
 /// A study (format in docs/study.md): the robot, the wafer, the moves and the settings of each step.

@@ -224,6 +224,7 @@ ReportSection transfer_section(const CellStudy& c) {
     s.figures.push_back(residual_figure(c));
   }
   add_linkage(s, c);
+  add_cluster(s, c);
   return s;
 }
 

@@ -49,6 +49,7 @@ std::optional<CellStudy> study_cell(const StudySpec& spec, const StudyProgress& 
                                             [&](const std::string& leg) { progress("cell: " + leg); })};
     add_plotted_leg(out);
     if (spec.cell->linkage) out.linkage = study_linkage(out, progress);
+    if (spec.cell->cluster) out.cluster = study_cluster(*spec.cell->cluster, progress);
     return out;
   } catch (const InputError& e) {
     throw InputError("cell: " + std::string(e.what()));
