@@ -17,10 +17,10 @@
 namespace takt {
 namespace {
 
-constexpr int kWafers = 10;
+constexpr int kWafers = 9;
 // The last wafers return in rounds in which the FOUP has none left to give, and its place alone is
-// quicker than its swap: those that stay in b and c's three chambers as it gives the last, and the last.
-constexpr int kDraining = 4;
+// quicker than its swap: those in c's two chambers as it gives the last, and the last.
+constexpr int kDraining = 3;
 constexpr double kSampling = 1e-3;  // [s]
 
 // Two stacked blades; stations c and d serve step "c" as two chambers of 12 s.
@@ -34,7 +34,8 @@ Cell dual_cell() {
   return c;
 }
 
-const std::vector<std::string> kRoute{"a", "b", "c", "a"};
+// Two swaps a round, so that the blades pick at the same steps every round: a few designs.
+const std::vector<std::string> kRoute{"a", "c", "a"};
 
 const LotResult& swap_lot_run() {
   static const LotResult lot =
@@ -123,7 +124,7 @@ TEST(SwapLot, EachLegFindsItsBladesAndChambersAsItNeedsThemAndLeavesThemEmpty) {
   }
   EXPECT_FALSE(holds[0] || holds[1]);
   for (const auto& [station, has] : full) EXPECT_FALSE(has) << station;
-  for (const std::string step : {"a", "b", "c"}) EXPECT_EQ(picks[step], kWafers) << step;
+  for (const std::string step : {"a", "c"}) EXPECT_EQ(picks[step], kWafers) << step;
 }
 
 TEST(SwapLot, EveryWaferKeepsItsMarginOnItsBladeAndOneBladeAtATimeIsInAStation) {

@@ -7,14 +7,15 @@
 #include <random>
 
 #include "support/bezier_reference.hpp"
+#include "support/random_cases.hpp"
 #include "takt/error.hpp"
 
 namespace takt {
 namespace {
 
-// The dense comparison: 10⁶ random times per degree, over this many random ramps.
+// The dense comparison: random times per degree (TAKT_RANDOM_CASES of them, 10⁶ in CI's random
+// stage), over this many random ramps.
 constexpr int kRampsPerDegree = 16;
-constexpr int kPointsPerDegree = 1000000;
 
 struct Errors {
   double position = 0.0, velocity = 0.0, acceleration = 0.0, jerk = 0.0;
@@ -59,7 +60,8 @@ std::optional<BezierRamp> random_ramp(int degree, std::mt19937_64& rng) {
   }
 }
 
-TEST(CompiledRamp, CertifiedBoundHoldsOnAMillionPointsPerDegree) {
+TEST(CompiledRamp, CertifiedBoundHoldsOnRandomPointsOfEveryDegree) {
+  const int points_per_ramp = std::max(1, test::random_cases() / kRampsPerDegree);
   std::mt19937_64 rng(2157);
   for (int degree = BezierRamp::kMinDegree; degree <= BezierRamp::kMaxDegree; degree += 2) {
     int compiled_ramps = 0;
@@ -70,7 +72,7 @@ TEST(CompiledRamp, CertifiedBoundHoldsOnAMillionPointsPerDegree) {
       const std::optional<CompiledRamp> compiled = CompiledRamp::compile(*ramp);
       if (!compiled) continue;
       ++compiled_ramps;
-      const Errors e = measured_errors(*ramp, *compiled, kPointsPerDegree / kRampsPerDegree, rng);
+      const Errors e = measured_errors(*ramp, *compiled, points_per_ramp, rng);
       const RampErrorBound& bound = compiled->bound();
       const RampErrorBound& tolerance = compiled->tolerance();
       SCOPED_TRACE("degree " + std::to_string(degree) + ", ramp " + std::to_string(r) + ", " +

@@ -288,6 +288,12 @@ def test_a_swap_from_a_dict_has_both_blades_columns(tmp_path):
     assert [leg["kind"] for leg in cycle["legs"]] == ["swap", "carry"] * 8
     robot = [g["activity"] for g in cycle["gantt"] if g["resource"] == "robot" and g["activity"] != "wait"]
     assert set(robot) == {"swap", "carry"}
+    # Its lot: picks alone fill the tool, places alone drain it, every wafer back in order.
+    lot = takt.lot(cell, ["foup", "aligner", "etch", "cool", "foup"], wafers=3, sequence="swap", population=8,
+                   generations=4)
+    assert lot["sequence"] == "swap" and [w["wafer"] for w in lot["wafers"]] == [1, 2, 3]
+    assert lot["legs"][0]["half"] == "pick" and lot["legs"][-1]["half"] == "place"
+    assert lot["makespan"] == pytest.approx(lot["wafers"][-1]["end"], rel=1e-12)
 
 
 def test_a_lot_brings_every_wafer_back_in_order():

@@ -8,7 +8,7 @@
 #            (8 × 4 finds no feasible rotation design).
 set -u
 out=$1 budget=$2
-rm -rf "$out" "$out.toml" "$out.log"
+rm -rf "$out" "$out.toml" "${out}_cluster.toml" "$out.log"
 mkdir -p "$(dirname "$out")"
 # The route on the frog-leg ([cell.linkage]: two designs a leg) and the cluster tool's lots
 # ([cell.cluster], both sequences) at 8 × 4 in both: their code paths, not their convergence (the
@@ -23,6 +23,9 @@ case $budget in
     -e 's/^iterations = .*/iterations = 2/' -e 's/^repeats = .*/repeats = 2/' "${linkage[@]}") ;;
   *) echo "run_study.sh: unknown budget $budget" >&2; exit 2 ;;
 esac
+# The cluster tool's arm simulated at 1 kHz (its own rate is 10 kHz): the same code, a tenth of the steps.
+sed 's/^rate = .*/rate = 1000.0/' "$EXAMPLES/cluster.toml" >"${out}_cluster.toml"
+edits+=(-e "/^\[cell.cluster\]/a file = \"$(basename "$out")_cluster.toml\"")
 sed "${edits[@]}" "$EXAMPLES/study.toml" >"$out.toml"
 "$TAKT" study "$out.toml" --out "$out" 2>"$out.log" || { echo "FAIL: study ($budget): $(tail -n 1 "$out.log")"; exit 1; }
 echo "study ($budget) written to $out"
