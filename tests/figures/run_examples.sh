@@ -2,7 +2,7 @@
 # Runs every example whose figures tests/data/figures.toml records, at the example's own budget, into
 # OUT (replaced), and prints one NAME=RESULT.json per run for tests/figures/check_figures.py:
 # each example design (`takt design`), the example cell's cycle and one transfer, the cluster tool's
-# lot, swap and swap-sequence cycle, the robot-bound cluster's auto cycle, and knot exports.
+# lots in both sequences, swap and swap-sequence cycle, the robot-bound cluster's auto cycle, and knot exports.
 #   run_examples.sh OUT        (TAKT: the command; EXAMPLES: the examples folder)
 set -euo pipefail
 out=$(realpath -m "$1")
@@ -25,10 +25,14 @@ echo "cycle=$out/cycle/cycle.json"
 "$TAKT" transfer cell.toml --from foup --to chamber --out "$out/transfer" >/dev/null 2>"$out/transfer.log" ||
   fail transfer "$out/transfer.log"
 echo "transfer=$out/transfer/summary.json"
-# The cluster tool: a lot of 25 (its steady cycle beside it) and the dual-blade swap at an etch chamber.
+# The cluster tool: a lot of 25 in each sequence (its steady cycle beside it) and the dual-blade swap at
+# an etch chamber.
 "$TAKT" lot cluster.toml --route foup,aligner,etch,cool,foup --wafers 25 --out "$out/lot" >/dev/null 2>"$out/lot.log" ||
   fail lot "$out/lot.log"
 echo "lot=$out/lot/lot.json"
+"$TAKT" lot cluster.toml --route foup,aligner,etch,cool,foup --wafers 25 --sequence swap --out "$out/swap_lot" \
+  >/dev/null 2>"$out/swap_lot.log" || fail swap_lot "$out/swap_lot.log"
+echo "swap_lot=$out/swap_lot/lot.json"
 "$TAKT" swap cluster.toml --station pm1 --out "$out/swap" >/dev/null 2>"$out/swap.log" || fail swap "$out/swap.log"
 echo "swap=$out/swap/summary.json"
 # Its cycle in the swap sequence, and the robot-bound cluster's auto (the swap sequence unavailable there).
