@@ -1,5 +1,6 @@
 #include "takt/cell/cycle.hpp"
 
+#include <array>
 #include <chrono>
 #include <string>
 #include <variant>
@@ -118,25 +119,13 @@ CycleResult faster_sequence(const Cell& cell, const RouteSteps& steps, const Opt
                             const CycleProgress& progress) {
   LegDesigns transfers(cell, o, progress);
   SwapLegDesigns swaps(cell, o, progress);
-  std::vector<std::variant<CycleResult, std::string>> found;
-  found.push_back(weighed<CycleResult>([&] { return steady_cycle(cell, steps, transfers); }));
-  found.push_back(weighed<CycleResult>([&] { return steady_swap_cycle(cell, steps, swaps); }));
+  std::array<std::variant<CycleResult, std::string>, 2> found{
+      weighed<CycleResult>([&] { return steady_cycle(cell, steps, transfers); }),
+      weighed<CycleResult>([&] { return steady_swap_cycle(cell, steps, swaps); })};
   std::vector<SequenceOption> options;
-  std::optional<std::size_t> best;
-  for (std::size_t i = 0; i < found.size(); ++i) {
-    SequenceOption option{i == 0 ? Sequence::kBackward : Sequence::kSwap, {}, {}};
-    if (const auto* c = std::get_if<CycleResult>(&found[i])) {
-      option.cycle_time = c->cycle_time;
-      if (!best || c->cycle_time < *options[*best].cycle_time) best = i;
-    } else {
-      option.unavailable = std::get<std::string>(found[i]);
-    }
-    options.push_back(std::move(option));
-  }
-  if (!best)
-    throw InputError(std::get<std::string>(found[0]) + " (backward); " + std::get<std::string>(found[1]) +
-                     " (swap)");
-  CycleResult out = std::get<CycleResult>(std::move(found[*best]));
+  CycleResult out = least_of(
+      found, [](const CycleResult& c) { return c.cycle_time; },
+      [](const CycleResult& c, SequenceOption& option) { option.cycle_time = c.cycle_time; }, options);
   out.options = std::move(options);
   out.evaluations = transfers.evaluations() + swaps.evaluations();
   return out;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <variant>
@@ -117,6 +118,29 @@ template <class Run, class Design>
   } catch (const InputError& e) {
     return std::string(e.what());
   }
+}
+
+/// `auto`'s choice among both sequences' runs (backward, then swap): the run whose `figure` is the
+/// least, each weighed into `options` (`describe` fills what a run gives; why not, where it has none).
+/// Throws InputError naming both reasons when neither runs.
+template <class Run, class Figure, class Describe>
+[[nodiscard]] Run least_of(std::array<std::variant<Run, std::string>, 2>& found, Figure&& figure,
+                           Describe&& describe, std::vector<SequenceOption>& options) {
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    SequenceOption option{i == 0 ? Sequence::kBackward : Sequence::kSwap, {}, {}};
+    if (const auto* run = std::get_if<Run>(&found[i])) {
+      describe(*run, option);
+      if (!best || figure(*run) < figure(std::get<Run>(found[*best]))) best = i;
+    } else {
+      option.unavailable = std::get<std::string>(found[i]);
+    }
+    options.push_back(std::move(option));
+  }
+  if (!best)
+    throw InputError(std::get<std::string>(found[0]) + " (backward); " + std::get<std::string>(found[1]) +
+                     " (swap)");
+  return std::get<Run>(std::move(found[*best]));
 }
 
 }  // namespace takt

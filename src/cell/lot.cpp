@@ -59,27 +59,19 @@ LotResult shorter_lot(const Cell& cell, const RouteSteps& steps, int wafers, con
   std::array<std::variant<LotResult, std::string>, 2> found{
       weighed<LotResult>([&] { return backward_lot_of(cell, steps, wafers, o, progress); }),
       weighed<LotResult>([&] { return swap_lot_of(cell, steps, wafers, o, progress); })};
-  std::optional<std::size_t> best;
-  std::vector<SequenceOption> options;
-  for (std::size_t i = 0; i < found.size(); ++i) {
-    SequenceOption option{i == 0 ? Sequence::kBackward : Sequence::kSwap, {}, {}};
-    if (const auto* l = std::get_if<LotResult>(&found[i])) {
-      option.cycle_time = l->steady.cycle_time;
-      option.makespan = l->makespan;
-      if (!best || l->makespan < std::get<LotResult>(found[*best]).makespan) best = i;
-    } else {
-      option.unavailable = std::get<std::string>(found[i]);
-    }
-    options.push_back(std::move(option));
-  }
-  if (!best)
-    throw InputError(std::get<std::string>(found[0]) + " (backward); " + std::get<std::string>(found[1]) +
-                     " (swap)");
-  LotResult out = std::get<LotResult>(std::move(found[*best]));
-  out.evaluations = 0;
+  long long evaluations = 0;
   for (const auto& f : found) {
-    if (const auto* l = std::get_if<LotResult>(&f)) out.evaluations += l->evaluations;
+    if (const auto* l = std::get_if<LotResult>(&f)) evaluations += l->evaluations;
   }
+  std::vector<SequenceOption> options;
+  LotResult out = least_of(
+      found, [](const LotResult& l) { return l.makespan; },
+      [](const LotResult& l, SequenceOption& option) {
+        option.cycle_time = l.steady.cycle_time;
+        option.makespan = l.makespan;
+      },
+      options);
+  out.evaluations = evaluations;
   out.steady.options = std::move(options);
   return out;
 }
