@@ -136,10 +136,12 @@ fi
 # backward and the swap sequence (`auto` weighs both). gantt.csv checked against the cell file and
 # cycle.csv by a separate reader; the closed forms from the cycle's own legs; the swap sequence's rows
 # (both wafers' margins, one blade at a time in a station) by the swap's reader. The cluster's runs
-# here simulate the robot at 1 kHz: the rules are the same, the rows and the runs ten times fewer.
+# here simulate the robot at 1 kHz (the rules are the same, the rows and the runs ten times fewer) and
+# search one generation: the sequences' rules and schedules are under test, not the legs' quality.
+least=(--population 8 --generations 1 --threads 2)
 check
 sed 's/^rate = .*/rate = 1000.0/' "$EXAMPLES/cluster.toml" >"$work/cluster.toml"
-if "$TAKT" cycle "$work/cluster.toml" --route foup,aligner,etch,cool,foup --sequence auto --out "$work/k" "${tiny[@]}" 2>"$work/err"; then
+if "$TAKT" cycle "$work/cluster.toml" --route foup,aligner,etch,cool,foup --sequence auto --out "$work/k" "${least[@]}" 2>"$work/err"; then
   for f in cycle.json cycle.csv gantt.csv gantt.svg; do [ -s "$work/k/$f" ] || fail "cluster: no $f"; done
   python3 "$HERE/check_gantt.py" "$work/cluster.toml" "$work/k" >"$work/check" 2>&1 || fail "cluster gantt: $(tail -1 "$work/check")"
   python3 "$HERE/check_swap_cycle.py" "$work/cluster.toml" "$work/k/cycle.json" >"$work/check" 2>&1 || fail "cluster swap cycle: $(tail -1 "$work/check")"
@@ -153,7 +155,7 @@ else
   fail "cluster cycle: $(cat "$work/err")"
 fi
 check
-if "$TAKT" cycle "$work/cluster.toml" --route foup,aligner,etch,cool,foup --out "$work/kb" "${tiny[@]}" 2>"$work/err"; then
+if "$TAKT" cycle "$work/cluster.toml" --route foup,aligner,etch,cool,foup --out "$work/kb" "${least[@]}" 2>"$work/err"; then
   python3 "$HERE/check_gantt.py" "$work/cluster.toml" "$work/kb" >"$work/check" 2>&1 || fail "cluster backward gantt: $(tail -1 "$work/check")"
   [ "$(json "$work/kb/cycle.json" "abs(d['cycle_time'] - max(sum(l['transfer_time'] for l in d['legs']) / 2, max(s['workload'] for s in d['steps']))) < 1e-9 and abs(d['steps'][2]['workload'] - (60 + d['steps'][2]['robot_work']) / 2) < 1e-9 and d['sequence'] == 'backward'")" = True ] ||
     fail "cluster: the closed form $(json "$work/kb/cycle.json" "(d['cycle_time'], [s['workload'] for s in d['steps']])")"
@@ -163,7 +165,7 @@ fi
 # Without its residency limits the fast etch leaves the robot pacing the swap sequence: its closed form.
 check
 grep -v '^max_wait' "$EXAMPLES/cluster_fast.toml" | sed 's/^rate = .*/rate = 1000.0/' >"$work/fast.toml"
-if "$TAKT" cycle "$work/fast.toml" --route foup,aligner,etch,cool,foup --sequence swap --out "$work/kr" "${tiny[@]}" 2>"$work/err"; then
+if "$TAKT" cycle "$work/fast.toml" --route foup,aligner,etch,cool,foup --sequence swap --out "$work/kr" "${least[@]}" 2>"$work/err"; then
   python3 "$HERE/check_swap_cycle.py" "$work/fast.toml" "$work/kr/cycle.json" >"$work/check" 2>&1 || fail "robot-bound swap cycle: $(tail -1 "$work/check")"
   [ "$(json "$work/kr/cycle.json" "d['bottleneck']")" = robot ] || fail "robot-bound swap cycle: $(json "$work/kr/cycle.json" "d['bottleneck']")"
 else
@@ -171,7 +173,7 @@ else
 fi
 # A dual-blade swap at an etch chamber: its rows checked by a separate reader against the cell file.
 check
-if "$TAKT" swap "$work/cluster.toml" --station pm1 --out "$work/swap" "${tiny[@]}" 2>"$work/err"; then
+if "$TAKT" swap "$work/cluster.toml" --station pm1 --out "$work/swap" "${least[@]}" 2>"$work/err"; then
   for f in summary.json trajectory.csv swap.toml; do [ -s "$work/swap/$f" ] || fail "swap: no $f"; done
   python3 "$HERE/check_swap.py" "$work/cluster.toml" "$work/swap/trajectory.csv" pm1 >"$work/check" 2>&1 ||
     fail "swap rows: $(tail -1 "$work/check")"
@@ -182,14 +184,14 @@ else
   fail "swap: $(cat "$work/err")"
 fi
 check
-"$TAKT" swap "$cell" --station chamber --out "$work/swap1" "${tiny[@]}" 2>"$work/err"
+"$TAKT" swap "$cell" --station chamber --out "$work/swap1" "${least[@]}" 2>"$work/err"
 [ $? -eq 2 ] && grep -q -- '--station: a swap needs a robot with two blades' "$work/err" && [ ! -e "$work/swap1" ] ||
   fail "swap on one blade: $(cat "$work/err")"
 
 # A lot of 6 through the cluster: every wafer through every step in order, one thing at a time.
 check
 route=foup,aligner,etch,cool,foup
-if "$TAKT" lot "$work/cluster.toml" --route "$route" --wafers 6 --out "$work/lot" "${tiny[@]}" 2>"$work/err"; then
+if "$TAKT" lot "$work/cluster.toml" --route "$route" --wafers 6 --out "$work/lot" "${least[@]}" 2>"$work/err"; then
   python3 "$HERE/check_gantt.py" "$work/cluster.toml" "$work/lot" --lot "$route" >"$work/check" 2>&1 ||
     fail "lot gantt: $(tail -1 "$work/check")"
   [ "$(json "$work/lot/lot.json" "(d['lot_size'], len(d['wafers']), abs(d['wafers_per_hour'] - 3600 * 6 / d['makespan']) < 1e-9, d['makespan'] == d['wafers'][-1]['end'])")" = \
@@ -199,7 +201,7 @@ else
 fi
 # The same lot in the swap sequence: its start-up picks and its drain places alone.
 check
-if "$TAKT" lot "$work/cluster.toml" --route "$route" --wafers 6 --sequence swap --out "$work/lots" "${tiny[@]}" 2>"$work/err"; then
+if "$TAKT" lot "$work/cluster.toml" --route "$route" --wafers 6 --sequence swap --out "$work/lots" "${least[@]}" 2>"$work/err"; then
   python3 "$HERE/check_gantt.py" "$work/cluster.toml" "$work/lots" --lot "$route" >"$work/check" 2>&1 ||
     fail "swap lot gantt: $(tail -1 "$work/check")"
   [ "$(json "$work/lots/lot.json" "(d['sequence'], len(d['wafers']), d['makespan'] == d['wafers'][-1]['end'], d['legs'][0].get('half'), d['legs'][-1].get('half'))")" = \

@@ -3,20 +3,20 @@
 # for the checks that share it (study_test.sh, render_test.sh). Its stderr is kept in OUT.log.
 #   run_study.sh OUT reduced|smoke
 #   reduced: NSGA-II of 24 × 30 and each transfer leg's search 24 × 30 (every step, smaller searches);
-#            the frog-leg's legs and the cluster tool's 8 × 4;
+#            the frog-leg's legs 8 × 4, the cluster tool's 8 × 1;
 #   smoke:   16 × 10 searches, 2 ILC iterations, 2 settling repeats: every code path under the sanitizers
 #            (8 × 4 finds no feasible rotation design).
 set -u
 out=$1 budget=$2
 rm -rf "$out" "$out.toml" "${out}_cluster.toml" "$out.log"
 mkdir -p "$(dirname "$out")"
-# The route on the frog-leg ([cell.linkage]: two designs a leg) and the cluster tool's lots
-# ([cell.cluster], both sequences) at 8 × 4 in both: their code paths, not their convergence (the
+# The route on the frog-leg ([cell.linkage]: two designs a leg) at 8 × 4 and the cluster tool's lots
+# ([cell.cluster], both sequences) at 8 × 1 in both: their code paths, not their convergence (the
 # figures check runs them at their default budgets).
 linkage=(-e '/^\[cell.linkage\]/,/^\[/ s/^population = .*/population = 8/'
   -e '/^\[cell.linkage\]/,/^\[/ s/^generations = .*/generations = 4/'
   -e '/^\[cell.cluster\]/,$ s/^population = .*/population = 8/'
-  -e '/^\[cell.cluster\]/,$ s/^generations = .*/generations = 4/')
+  -e '/^\[cell.cluster\]/,$ s/^generations = .*/generations = 1/')
 case $budget in
   reduced) edits=(-e 's/^population = .*/population = 24/' -e 's/^generations = .*/generations = 30/' "${linkage[@]}") ;;
   smoke) edits=(-e 's/^population = .*/population = 16/' -e 's/^generations = .*/generations = 10/'

@@ -43,7 +43,7 @@ inline Cell frog_leg_test_cell() {
 
 // Where the schedule, not the legs' quality, is under test: the smallest search that designs them.
 inline OptimizerOptions schedule_search() {
-  return {.population = 8, .generations = 4, .seed = 3, .threads = 2};
+  return {.population = 8, .generations = 1, .seed = 3, .threads = 2};
 }
 
 inline OptimizerOptions quick_search() {
