@@ -67,6 +67,14 @@ int run_on_cell(const EvaluateOptions& options, const std::string& text) {
 
 int run_evaluate(const EvaluateOptions& options) {
   const std::string text = read_text_file(options.spec);
+  if (is_blade_path_text(text)) {
+    if (!options.cell.empty())
+      throw InputError(
+          "--cell: a dual-blade path's motors are not modelled (its robot is polar: docs/cell-spec.md)");
+    const BladePathSpec spec = parse_blade_path_spec(text, options.spec);
+    std::cout << blade_path_metrics_json(spec.paths, spec.carried).dump(2) << '\n';
+    return 0;
+  }
   if (!options.cell.empty()) return run_on_cell(options, text);
   if (is_move_text(text)) {
     std::cout << move_metrics_json(make_move(parse_move_spec(text, options.spec), options.spec)).dump(2)

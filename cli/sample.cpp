@@ -31,7 +31,8 @@ CLI::App* add_sample(CLI::App& app, SampleOptions& options) {
       "Write the trajectory as CSV (t,position,velocity,acceleration,jerk) at t = k/rate, with a last "
       "row at exactly the travel time where position = distance. A move file (docs/move-spec.md) gives "
       "t,r,theta,z, the axes' velocities and accelerations, wafer_x, wafer_y, wafer_acceleration, "
-      "slip_margin; a path file (docs/cell-spec.md) the same columns. "
+      "slip_margin; a path file (docs/cell-spec.md) the same columns, and a dual-blade robot's path file "
+      "(r_A, r_B) takt swap's trajectory.csv columns. "
       "The file appears whole or not at all.");
   cmd->add_option("spec", options.spec, "Profile spec, move or path file (TOML), see docs/profile-spec.md")
       ->required();
@@ -100,10 +101,23 @@ int sample_move(const SampleOptions& options, const Motion& move, Figures figure
   return 0;
 }
 
+// A dual-blade path's rows: both blades' columns, each blade's wafer while it carries one.
+int sample_blades(const SampleOptions& options, const BladePathSpec& spec) {
+  if (!options.cell.empty())
+    throw InputError(
+        "--cell: a dual-blade path's motors are not modelled (its robot is polar: docs/cell-spec.md)");
+  if (options.sidecar)
+    throw InputError("--sidecar: takt check reads a move's or a single-blade path's rows, not both blades'");
+  (void)write_blade_csv(make_path(spec.paths.a, options.spec), make_path(spec.paths.b, options.spec),
+                        spec.carried, options.rate, options.out);
+  return 0;
+}
+
 }  // namespace
 
 int run_sample(const SampleOptions& options) {
   const std::string text = read_text_file(options.spec);
+  if (is_blade_path_text(text)) return sample_blades(options, parse_blade_path_spec(text, options.spec));
   if (is_move_text(text))
     return sample_move(options, make_move(parse_move_spec(text, options.spec), options.spec),
                        move_metrics_json);

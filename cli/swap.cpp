@@ -37,13 +37,13 @@ int run_swap(const SwapOptions& options) {
   const nlohmann::ordered_json summary = swap_summary_json(cell, d, options.search.optimizer);
   const std::filesystem::path dir(options.out);
   create_output_folder(dir, "--out");
-  (void)write_blade_csv(Path(d.designed.path.a), Path(d.designed.path.b),
-                        {{{d.designed.carried[0]}, {d.designed.carried[1]}}}, cell.arm.rate,
+  const BladeSpans carried = carried_spans(d.designed);
+  (void)write_blade_csv(Path(d.designed.path.a), Path(d.designed.path.b), carried, cell.arm.rate,
                         dir / "trajectory.csv");
-  write_file_atomically(
-      dir / "swap.toml",
-      format_blade_path_spec(d.designed.path, "takt swap at " + leg.station.name + ", " + options.cell),
-      "--out");
+  write_file_atomically(dir / "swap.toml",
+                        format_blade_path_spec(d.designed.path, carried,
+                                               "takt swap at " + leg.station.name + ", " + options.cell),
+                        "--out");
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n", "--out");
   std::cerr << "swap: " << summary["swap_time"] << " s (sequential "
             << (summary["sequential_time"].is_null() ? std::string("not settled")

@@ -91,9 +91,9 @@ py::object swap_of(const py::object& spec, const std::string& station, unsigned 
     d.emplace(design_swap(cell, leg, o));
   }
   py::dict out = to_python(swap_summary_json(cell, *d, o));
-  out["trajectory"] =
-      blade_rows_of(d->designed.path, {{{d->designed.carried[0]}, {d->designed.carried[1]}}}, cell.arm.rate);
-  out["path_spec"] = format_blade_path_spec(d->designed.path);
+  const BladeSpans carried = carried_spans(d->designed);
+  out["trajectory"] = blade_rows_of(d->designed.path, carried, cell.arm.rate);
+  out["path_spec"] = format_blade_path_spec(d->designed.path, carried);
   return out;
 }
 

@@ -16,25 +16,6 @@ PathSegmentSpec time_optimal_segment(double from, double to, double start, const
   return {to, start, limit_driven_profile(ProfileKind::kTimeOptimal, std::abs(to - from), limits), limits};
 }
 
-PathSpec carried_part(const PathSpec& spec, double from, double until) {
-  const Path path(spec);
-  PathSpec out;
-  out.wafer = spec.wafer;
-  const MoveState at = path.at(from);
-  for (const Axis a : kAllAxes) {
-    out.start[a] = at.axes[a].position;
-    for (const PathSegmentSpec& s : spec.axes[a]) {
-      if (s.start_time >= from - kSwapTolerance &&
-          s.start_time + s.profile.duration() <= until + kSwapTolerance) {
-        PathSegmentSpec moved = s;
-        moved.start_time = std::max(0.0, s.start_time - from);
-        out.axes[a].push_back(moved);
-      }
-    }
-  }
-  return out;
-}
-
 KeepOutCheck check_swap_keep_out(const Cell& cell, const SwapLeg& leg, const SwapRun& run) {
   const std::array<Path, kBlades> blade{Path(run.path.a), Path(run.path.b)};
   const double end = std::max(blade[0].duration(), blade[1].duration());
@@ -100,12 +81,12 @@ void check_swap_run(const Cell& cell, const SwapLeg& leg, SwapRun& run) {
       run.peak_wafer_acceleration[i] = 0.0;
       continue;
     }
-    const WaferExtremes e = wafer_extremes(Path(carried_part(*paths[i], from, until)));
+    const WaferExtremes e = wafer_extremes(Path(path_part(*paths[i], from, until)));
     run.min_slip_margin[i] = e.min_margin;
     run.peak_wafer_acceleration[i] = e.peak_acceleration;
   }
   run.keep_out = check_swap_keep_out(cell, leg, run);
-  const PathSpec in = carried_part(run.path.a, 0.0, run.strokes[0].first);
+  const PathSpec in = path_part(run.path.a, 0.0, run.strokes[0].first);
   run.a_enters = clearance_crossings(Path(in), leg.pick_in, cell.arm.rate).enters_to.value_or(0.0);
 }
 

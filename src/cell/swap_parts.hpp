@@ -18,9 +18,6 @@ inline constexpr double kUnsettled = std::numeric_limits<double>::quiet_NaN();
 [[nodiscard]] PathSegmentSpec time_optimal_segment(double from, double to, double start,
                                                    const MotionLimits& limits);
 
-/// The part of a path within [from, until], from its state at `from` (no segment runs across either).
-[[nodiscard]] PathSpec carried_part(const PathSpec& spec, double from, double until);
-
 /// The swap's keep-out rules, at the arm's rate and every segment's ends: one blade at a time beyond
 /// the station's clearance; a blade points past a station only within its clearance; z still while a
 /// blade is beyond the station's clearance but for the strokes; r never below home radius.

@@ -14,6 +14,8 @@ using axis_checks::require_finite;
 // A segment may start this much before the previous one ends (a time written back from a sum of
 // durations).
 constexpr double kTimeAgreement = 1e-12;
+// A segment within this of a part's ends runs within it (times written back from sums) [s].
+constexpr double kPartTolerance = 1e-9;
 
 void check_segment(Axis a, std::size_t i, const PathSegmentSpec& s, double from, double previous_end) {
   const std::string field = segment_field(a, i);
@@ -96,6 +98,25 @@ MoveState Path::at(double t) const {
   const State z = axis_at(Axis::kZ, t);
   return {{{r, th, z}},
           wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
+}
+
+PathSpec path_part(const PathSpec& spec, double from, double until) {
+  const Path path(spec);
+  PathSpec out;
+  out.wafer = spec.wafer;
+  const MoveState at = path.at(from);
+  for (const Axis a : kAllAxes) {
+    out.start[a] = at.axes[a].position;
+    for (const PathSegmentSpec& s : spec.axes[a]) {
+      if (s.start_time >= from - kPartTolerance &&
+          s.start_time + s.profile.duration() <= until + kPartTolerance) {
+        PathSegmentSpec moved = s;
+        moved.start_time = std::max(0.0, s.start_time - from);
+        out.axes[a].push_back(moved);
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace takt

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "takt/coordinated/move_metrics.hpp"
+#include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 #include "takt/version.hpp"
 
@@ -52,6 +54,36 @@ nlohmann::ordered_json move_metrics_json(const Move& move) {
 nlohmann::ordered_json path_metrics_json(const Path& path) {
   nlohmann::ordered_json out = motion_figures_json(path, "path", Sync::kNone);
   for (const Axis a : kAllAxes) out["axes"][std::string(to_string(a))]["segments"] = path.segments(a).size();
+  return out;
+}
+
+nlohmann::ordered_json blade_path_metrics_json(const BladePaths& paths, const BladeSpans& carried) {
+  nlohmann::ordered_json out;
+  out["kind"] = "path";
+  double duration = 0.0;
+  nlohmann::ordered_json blades = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < kBlades; ++i) {
+    const PathSpec& spec = i == 0 ? paths.a : paths.b;
+    const Path path(spec);
+    duration = std::max(duration, path.duration());
+    nlohmann::ordered_json b = path_metrics_json(path);
+    double least = std::numeric_limits<double>::infinity(), peak = 0.0;
+    nlohmann::ordered_json spans = nlohmann::ordered_json::array();
+    for (const auto& [from, until] : carried[i]) {
+      spans.push_back({from, until});
+      if (until <= from) continue;
+      const WaferExtremes e = wafer_extremes(Path(path_part(spec, from, until)));
+      least = std::min(least, e.min_margin);
+      peak = std::max(peak, e.peak_acceleration);
+    }
+    b["carried"] = spans;
+    b["carried_min_slip_margin"] = std::isfinite(least) ? nlohmann::ordered_json(least) : nullptr;
+    b["carried_peak_wafer_acceleration"] = peak;
+    b["carried_slip_ok"] = !(least < spec.wafer.safety_factor);
+    blades[std::string(kBladeNames[i])] = std::move(b);
+  }
+  out["duration"] = duration;
+  out["blades"] = std::move(blades);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "takt/spec/path_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,6 +52,10 @@ std::vector<PathSegmentSpec> read_segments(TomlReader& axis, double from) {
 
 PathSpec read_path_root(TomlReader& root) {
   if (root.string("kind") != kPathKind) throw InputError("kind must be \"path\"");
+  if (auto start = root.table("start"); start && (start->has("r_A") || start->has("r_B")))
+    throw InputError(start->field("r_A") +
+                     ": a dual-blade robot's path (r_A, r_B), which takt evaluate and takt sample read; "
+                     "this command runs a single blade's (docs/cell-spec.md, \"takt swap\")");
   PathSpec spec;
   spec.start = read_polar_point(root, "start");
   spec.wafer = read_slip_condition(root);
@@ -61,6 +66,74 @@ PathSpec read_path_root(TomlReader& root) {
     axes->reject_unknown("(an axis of a polar robot)", {"r", "theta", "z"});
   }
   root.reject_unknown("in a path file", {"kind", "start", "wafer", "axis"});
+  return spec;
+}
+
+// [start] of a dual-blade path: each blade's r, the shared θ and z.
+BladePaths read_blade_start(TomlReader& root) {
+  auto start = root.table("start");
+  if (!start) throw InputError("start is missing (a [start] table with r_A, r_B, theta, z is required)");
+  BladePaths out;
+  for (PathSpec* p : {&out.a, &out.b}) {
+    p->start[Axis::kR] = start->number(p == &out.a ? "r_A" : "r_B");
+    p->start[Axis::kTheta] = start->optional_number("theta").value_or(0.0);
+    p->start[Axis::kZ] = start->optional_number("z").value_or(0.0);
+  }
+  start->reject_unknown("(a dual-blade robot's start)", {"r_A", "r_B", "theta", "z"});
+  return out;
+}
+
+// [carried]: each blade's spans [from, until] [s], ordered and within the path.
+BladeSpans read_carried(TomlReader& root, double duration) {
+  BladeSpans out;
+  auto carried = root.table("carried");
+  if (!carried) {  // each blade carries a wafer throughout
+    out = {{{{0.0, duration}}, {{0.0, duration}}}};
+    return out;
+  }
+  for (std::size_t i = 0; i < kBlades; ++i) {
+    const std::string_view name = kBladeNames[i];
+    if (!carried->has(name)) continue;
+    double last = 0.0;
+    for (const std::vector<double>& span : carried->number_rows(name)) {
+      if (span.size() != 2 || span[0] < last || span[1] < span[0] || span[1] > duration)
+        throw InputError(carried->field(name) + ": each span is [from, until], in order, within the path's " +
+                         format_number(duration) + " s");
+      out[i].emplace_back(span[0], last = span[1]);
+    }
+  }
+  carried->reject_unknown("(a blade's spans)", {"A", "B"});
+  return out;
+}
+
+BladePathSpec read_blade_path_root(TomlReader& root) {
+  if (root.string("kind") != kPathKind) throw InputError("kind must be \"path\"");
+  BladePathSpec spec;
+  BladePaths& p = spec.paths;
+  p = read_blade_start(root);
+  p.a.wafer = p.b.wafer = read_slip_condition(root);
+  if (auto axes = root.table("axis")) {
+    if (auto r = axes->table("r_A")) p.a.axes[Axis::kR] = read_segments(*r, p.a.start[Axis::kR]);
+    if (auto r = axes->table("r_B")) p.b.axes[Axis::kR] = read_segments(*r, p.b.start[Axis::kR]);
+    for (const Axis a : {Axis::kTheta, Axis::kZ}) {
+      if (auto axis = axes->table(to_string(a)))
+        p.a.axes[a] = p.b.axes[a] = read_segments(*axis, p.a.start[a]);
+    }
+    axes->reject_unknown("(an axis of a dual-blade robot)", {"r_A", "r_B", "theta", "z"});
+  }
+  // Each blade's path checked on its own; its r named as the file names it.
+  double duration = 0.0;
+  for (const auto& [path, axis] : {std::pair{&p.a, "axis.r_A."}, std::pair{&p.b, "axis.r_B."}}) {
+    try {
+      duration = std::max(duration, Path(*path).duration());
+    } catch (const InputError& e) {
+      std::string what = e.what();
+      if (const auto at = what.find("axis.r."); at != std::string::npos) what.replace(at, 7, axis);
+      throw InputError(what);
+    }
+  }
+  spec.carried = read_carried(root, duration);
+  root.reject_unknown("in a dual-blade path file", {"kind", "start", "wafer", "axis", "carried"});
   return spec;
 }
 
@@ -120,7 +193,31 @@ std::string format_path_spec(const PathSpec& spec, std::string_view comment) {
   return out;
 }
 
-std::string format_blade_path_spec(const BladePaths& paths, std::string_view comment) {
+bool is_blade_path_text(std::string_view toml_text) {
+  if (!is_path_text(toml_text)) return false;
+  try {
+    const toml::table table = toml::parse(toml_text);
+    const toml::table* start = table["start"].as_table();
+    return start && (start->contains("r_A") || start->contains("r_B"));
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
+BladePathSpec parse_blade_path_spec(std::string_view toml_text, std::string_view source) {
+  try {
+    const toml::table table = parse_toml(toml_text, source);
+    TomlReader root(table, "");
+    return read_blade_path_root(root);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind(std::string(source), 0) == 0) throw;
+    throw InputError(std::string(source) + ": " + what);
+  }
+}
+
+std::string format_blade_path_spec(const BladePaths& paths, const BladeSpans& carried,
+                                   std::string_view comment) {
   std::string out;
   if (!comment.empty()) out += "# " + std::string(comment) + "\n";
   out += "kind = \"path\"\n[start]\nr_A = " + format_number(paths.a.start[Axis::kR]) +
@@ -134,6 +231,16 @@ std::string format_blade_path_spec(const BladePaths& paths, std::string_view com
                                        {"axis.theta", &paths.a.axes[Axis::kTheta]},
                                        {"axis.z", &paths.a.axes[Axis::kZ]}}) {
     for (const PathSegmentSpec& s : *segments) out += segment_table(name, s);
+  }
+  // When each blade carries a wafer: a blade it does not name carries none.
+  out += "[carried]\n";
+  for (std::size_t i = 0; i < kBlades; ++i) {
+    if (carried[i].empty()) continue;
+    out += std::string(kBladeNames[i]) + " = [";
+    for (std::size_t k = 0; k < carried[i].size(); ++k)
+      out += (k ? ", [" : "[") + format_number(carried[i][k].first) + ", " +
+             format_number(carried[i][k].second) + "]";
+    out += "]\n";
   }
   return out;
 }

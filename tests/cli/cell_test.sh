@@ -180,6 +180,15 @@ if "$TAKT" swap "$work/cluster.toml" --station pm1 --out "$work/swap" "${least[@
   [ "$(json "$work/swap/summary.json" "d['keep_out_ok'] and d['swap_time'] <= d['sequential_time'] and min(d['min_slip_margin'].values()) >= 1.2 - 1e-9")" = True ] ||
     fail "swap: $(json "$work/swap/summary.json" "(d['swap_time'], d['sequential_time'], d['min_slip_margin'])")"
   grep -q '^\[\[axis.r_B.segment\]\]' "$work/swap/swap.toml" && grep -q '^r_A = ' "$work/swap/swap.toml" || fail "swap.toml: no r_A, r_B axes"
+  # swap.toml reads back: sampled at the arm's rate it is trajectory.csv to the byte, and its figures
+  # are the summary's.
+  "$TAKT" sample "$work/swap/swap.toml" --rate 1000 --out "$work/swap/back.csv" 2>"$work/err" &&
+    cmp -s "$work/swap/back.csv" "$work/swap/trajectory.csv" || fail "swap.toml sampled: $(cat "$work/err")"
+  "$TAKT" evaluate "$work/swap/swap.toml" >"$work/swap/evaluate.json" 2>"$work/err" || fail "swap.toml evaluated: $(cat "$work/err")"
+  [ "$(python3 -c "import json, sys; e, s = (json.load(open(f)) for f in sys.argv[1:]); print(e['duration'] == s['swap_time'] and all(e['blades'][b]['carried_min_slip_margin'] == s['min_slip_margin'][b] for b in 'AB'))" "$work/swap/evaluate.json" "$work/swap/summary.json")" = True ] ||
+    fail "swap.toml's figures: $(cat "$work/swap/evaluate.json" | head -c 300)"
+  "$TAKT" simulate "$work/swap/swap.toml" --cell "$work/cluster.toml" 2>"$work/err" >/dev/null
+  [ $? -eq 2 ] && grep -q 'start.r_A: a dual-blade' "$work/err" || fail "simulate on swap.toml: $(cat "$work/err")"
 else
   fail "swap: $(cat "$work/err")"
 fi

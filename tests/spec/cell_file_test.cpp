@@ -4,6 +4,7 @@
 
 #include "support/input_error.hpp"
 #include "support/test_cell.hpp"
+#include "takt/cell/swap_design.hpp"
 #include "takt/cell/transfer_design.hpp"
 #include "takt/spec/path_file.hpp"
 
@@ -65,6 +66,45 @@ TEST(PathFile, ADesignedTransferReadsBackAsTheSamePath) {
       ASSERT_EQ(a.axes[x].acceleration, b.axes[x].acceleration) << t;
     }
   }
+}
+
+TEST(PathFile, ADesignedSwapReadsBackAsBothBladesPathsAndWhenTheyCarry) {
+  Cell c = test::test_cell();
+  c.blades = {{"A", 0.0, 0.0}, {"B", 0.0, 12.0}};
+  const SwapDesign d = design_swap(c, plan_swap(c, "c", "--station"), test::schedule_search());
+  const BladeSpans carried = carried_spans(d.designed);
+  const std::string text = format_blade_path_spec(d.designed.path, carried, "swap");
+  ASSERT_TRUE(is_blade_path_text(text));
+  EXPECT_FALSE(is_blade_path_text(format_path_spec(d.designed.path.a)));
+  const BladePathSpec back = parse_blade_path_spec(text, "s.toml");
+  EXPECT_EQ(back.carried, carried);
+  for (const auto& [made, read] :
+       {std::pair{&d.designed.path.a, &back.paths.a}, {&d.designed.path.b, &back.paths.b}}) {
+    const Path m(*made), r(*read);
+    ASSERT_EQ(m.duration(), r.duration());
+    for (double t = 0.0; t <= m.duration(); t += 1e-3) {
+      for (const Axis x : kAllAxes) ASSERT_EQ(m.axis_at(x, t).position, r.axis_at(x, t).position) << t;
+    }
+  }
+  // Single-blade readers name what they are given; the dual-blade reader names its own keys.
+  test::expect_input_error([&] { (void)parse_path_spec(text, "s.toml"); },
+                           {"s.toml", "start.r_A", "dual-blade"});
+  // Every occurrence of `from` in the written file replaced.
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    for (std::size_t at = t.find(from); at != std::string::npos; at = t.find(from, at + to.size()))
+      t.replace(at, from.size(), to);
+    return t;
+  };
+  test::expect_input_error([&] { (void)parse_blade_path_spec(with("axis.r_B.", "axis.r."), "s.toml"); },
+                           {"s.toml", "axis.r", "dual-blade"});
+  test::expect_input_error(
+      [&] { (void)parse_blade_path_spec(with("[carried]\nA = [[", "[carried]\nA = [[-1, 0], ["), "s.toml"); },
+      {"s.toml", "carried.A", "in order"});
+  // Without [carried] each blade carries throughout.
+  const BladePathSpec all = parse_blade_path_spec(text.substr(0, text.find("[carried]")), "s.toml");
+  const double end = std::max(Path(all.paths.a).duration(), Path(all.paths.b).duration());
+  EXPECT_EQ(all.carried, (BladeSpans{{{{0.0, end}}, {{0.0, end}}}}));
 }
 
 }  // namespace

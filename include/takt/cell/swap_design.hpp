@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "takt/cell/transfer_design.hpp"
+#include "takt/export/blade_csv.hpp"
 
 namespace takt {
 
@@ -50,6 +51,11 @@ struct SwapRun {
   /// Why an arm does not settle within the window (a sequential swap may not; a design never is).
   std::optional<std::string> not_settled;
 };
+
+/// A swap's carried spans as the blade CSV and path file take them.
+[[nodiscard]] inline BladeSpans carried_spans(const SwapRun& run) {
+  return {{{run.carried[0]}, {run.carried[1]}}};
+}
 
 struct SwapDesign {
   SwapLeg leg;

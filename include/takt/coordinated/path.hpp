@@ -60,6 +60,10 @@ class Path {
   double duration_ = 0.0;
 };
 
+/// The part of a path within [from, until], from its state at `from`, its times from 0: the segments
+/// that run within it (those that run across either end are left out, so cut where none does).
+[[nodiscard]] PathSpec path_part(const PathSpec& spec, double from, double until);
+
 /// The segment field of an axis: "axis.r.segment[0]" (counted from 0, as the file reader names tables).
 [[nodiscard]] std::string segment_field(Axis a, std::size_t index);
 

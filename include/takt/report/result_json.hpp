@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "takt/cell/swap_design.hpp"
 #include "takt/coordinated/move.hpp"
 #include "takt/coordinated/path.hpp"
 #include "takt/design/design_run.hpp"
@@ -25,6 +26,10 @@ nlohmann::ordered_json move_metrics_json(const Move& move);
 /// A path's figures with the same keys (kind "path", sync "none": its segments are timed each on its
 /// own), and per axis the number of its segments (docs/cell-spec.md).
 nlohmann::ordered_json path_metrics_json(const Path& path);
+/// A dual-blade path's figures (docs/cell-spec.md, "takt swap"): its duration, and per blade its
+/// path's (as path_metrics_json, a wafer on it throughout) with, over the spans it carries one, its
+/// wafer's least slip margin and peak acceleration.
+nlohmann::ordered_json blade_path_metrics_json(const BladePaths& paths, const BladeSpans& carried);
 
 /// A move design's summary.json (docs/move-spec.md): travel_time, sequential_time,
 /// synchronized_time, saving_percent, min_slip_margin, evaluations, wall_time, seed and settings.
