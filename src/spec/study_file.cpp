@@ -209,25 +209,32 @@ OptimizerOptions read_transfer_search(TomlReader& t, OptimizerOptions out) {
   return out;
 }
 
+// A table's cell: its `file`, relative to the study (kept in `file`), or the built-in one.
+Cell table_cell(TomlReader& t, const std::filesystem::path& base, std::string& file, Cell (*built_in)()) {
+  if (!t.has("file")) return built_in();
+  file = t.string("file");
+  return load_cell(base / file);
+}
+
+// A nested table's search: its defaults, with the cell's seed unless given and the cell's threads.
+OptimizerOptions nested_search(TomlReader& t, OptimizerOptions defaults, const OptimizerOptions& cell) {
+  defaults.seed = cell.seed;
+  defaults.threads = cell.threads;
+  return read_transfer_search(t, defaults);
+}
+
 // [cell.linkage]: the route on a frog-leg or SCARA arm (a file relative to the study, or the built-in
 // frog-leg) and its search (the cell's seed unless given).
 StudyLinkage read_study_linkage(TomlReader& l, const std::filesystem::path& base,
                                 const OptimizerOptions& cell) {
   StudyLinkage out;
-  if (l.has("file")) {
-    out.file = l.string("file");
-    out.cell = load_cell(base / out.file);
-  } else {
-    out.cell = default_linkage_cell();
-  }
+  out.cell = table_cell(l, base, out.file, default_linkage_cell);
   if (out.cell.kinematics.polar())
     throw InputError(l.field("file") +
                      ": must be a frog-leg or SCARA cell (its robot.kinematics.kind is polar)");
   OptimizerOptions search = default_transfer_optimizer();
   search.generations = kStudyLinkageGenerations;
-  search.seed = cell.seed;
-  search.threads = cell.threads;
-  out.search = read_transfer_search(l, search);
+  out.search = nested_search(l, search, cell);
   l.reject_unknown("", {"file", "population", "generations", "seed"});
   return out;
 }
@@ -237,21 +244,14 @@ StudyLinkage read_study_linkage(TomlReader& l, const std::filesystem::path& base
 StudyCluster read_study_cluster(TomlReader& k, const std::filesystem::path& base,
                                 const OptimizerOptions& cell) {
   StudyCluster out;
-  if (k.has("file")) {
-    out.file = k.string("file");
-    out.cell = load_cell(base / out.file);
-  } else {
-    out.cell = default_cluster_cell();
-  }
+  out.cell = table_cell(k, base, out.file, default_cluster_cell);
   out.route = k.has("route") ? k.strings("route")
                              : std::vector<std::string>(kStudyClusterRoute.begin(), kStudyClusterRoute.end());
   out.wafers = int(k.integer_in("wafers", 1, 100000, kStudyClusterWafers));
   OptimizerOptions search = default_transfer_optimizer();
   search.population = kStudyClusterPopulation;
   search.generations = kStudyClusterGenerations;
-  search.seed = cell.seed;
-  search.threads = cell.threads;
-  out.search = read_transfer_search(k, search);
+  out.search = nested_search(k, search, cell);
   k.reject_unknown("", {"file", "route", "wafers", "population", "generations", "seed"});
   return out;
 }
@@ -260,12 +260,7 @@ StudyCluster read_study_cluster(TomlReader& k, const std::filesystem::path& base
 StudyCell read_study_cell(TomlReader& c, const std::filesystem::path& base, int threads) {
   StudyCell out;
   out.route = c.strings("route");
-  if (c.has("file")) {
-    out.file = c.string("file");
-    out.cell = load_cell(base / out.file);
-  } else {
-    out.cell = default_cell();
-  }
+  out.cell = table_cell(c, base, out.file, default_cell);
   OptimizerOptions search = default_transfer_optimizer();
   search.threads = threads;
   out.search = read_transfer_search(c, search);

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "support/input_error.hpp"
+#include "support/lot_bounds.hpp"
 #include "support/test_cell.hpp"
 
 namespace takt {
@@ -43,16 +44,7 @@ TEST(Lot, ItsSteadyPartRepeatsTheCycleAndItsMakespanKeepsEachStepsBound) {
   ASSERT_GE(repeating, 3);
   // makespan ≥ one wafer's own route (its loaded legs, the fastest chamber's, and its processes) and
   // the rest of the lot through each step's chambers at (p + robot work) apart.
-  std::map<std::string, double> fastest;  // per step pair "from step → to step"
-  for (const CycleLeg& leg : lot.legs) {
-    if (leg.kind != "loaded") continue;
-    const std::string key = leg.leg.from.step_name() + ">" + leg.leg.to.step_name();
-    fastest[key] =
-        fastest.count(key) ? std::min(fastest[key], leg.designed.transfer_time) : leg.designed.transfer_time;
-  }
-  double own_route = 0.0;
-  for (std::size_t i = 0; i + 1 < route.size(); ++i) own_route += fastest.at(route[i] + ">" + route[i + 1]);
-  for (std::size_t i = 1; i + 1 < route.size(); ++i) own_route += cell.step(route[i], "")[0]->process_time;
+  const double own_route = test::own_route_time(cell, lot.legs, route, "loaded");
   for (const StepLoad& s : cycle.steps) {
     if (!s.robot_work || s.step == route.front()) continue;
     const double m = double(s.stations.size());

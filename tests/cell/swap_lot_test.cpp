@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "support/lot_bounds.hpp"
 #include "support/polar_wafer.hpp"
 #include "support/test_cell.hpp"
 #include "takt/cell/lot.hpp"
@@ -61,17 +62,7 @@ TEST(SwapLot, ItsSteadyPartRepeatsTheSwapCycleAndItsMakespanKeepsEachStepsBound)
   ASSERT_GE(repeating, 3);
   // A wafer rides at least the fastest carry between each two steps and is processed at each; the
   // rest of the lot passes each step's chambers (p + robot work) apart.
-  std::map<std::string, double> fastest;
-  for (const CycleLeg& leg : lot.legs) {
-    if (leg.kind != "carry") continue;
-    const std::string key = leg.leg.from.step_name() + ">" + leg.leg.to.step_name();
-    fastest[key] =
-        fastest.count(key) ? std::min(fastest[key], leg.designed.transfer_time) : leg.designed.transfer_time;
-  }
-  double own_route = 0.0;
-  for (std::size_t i = 0; i + 1 < kRoute.size(); ++i)
-    own_route += fastest.at(kRoute[i] + ">" + kRoute[i + 1]);
-  for (std::size_t i = 1; i + 1 < kRoute.size(); ++i) own_route += cell.step(kRoute[i], "")[0]->process_time;
+  const double own_route = test::own_route_time(cell, lot.legs, kRoute, "carry");
   for (const StepLoad& s : cycle.steps) {
     if (!s.robot_work || s.step == kRoute.front()) continue;
     const double m = double(s.stations.size());
