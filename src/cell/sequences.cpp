@@ -1,5 +1,5 @@
-// The order in which the robot serves a route: the backward sequence's period and lot, the swap
-// sequence's period (docs/cell-spec.md, "Cycle").
+// The order in which the robot serves a route: each sequence's period and lot, backward and swap
+// (docs/cell-spec.md, "Cycle" and "Lot"; docs/method.md §24).
 #include <numeric>
 #include <optional>
 
