@@ -106,7 +106,7 @@ CycleResult steady_swap_cycle(const Cell& cell, const RouteSteps& route, SwapLeg
   out.sequence = Sequence::kSwap;
   out.wafers_per_period = swap_rounds(route);
   const std::vector<PlannedLeg> planned = swap_period(route, out.wafers_per_period);
-  out.legs = swap_legs_in_order(cell, planned, designs);
+  out.legs = swap_legs_in_order(planned, designs);
   finish_period(cell, route, planned, out);
   blade_trajectory(cell, out);
   return out;

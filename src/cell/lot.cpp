@@ -17,14 +17,16 @@ namespace {
 
 // One sequence's lot: its steady cycle first (the lot's start-up and drain add only the legs they
 // alone run), then the lot on the same designs.
-template <class Designs, class Steady, class Plan, class InOrder>
-LotResult lot_of(const Cell& cell, const RouteSteps& steps, int wafers, Designs& designs, Steady&& steady,
-                 Plan&& plan, InOrder&& in_order) {
+template <class Designs>
+LotResult lot_of(const Cell& cell, const RouteSteps& steps, int wafers, Designs& designs,
+                 CycleResult (*steady)(const Cell&, const RouteSteps&, Designs&),
+                 std::vector<PlannedLeg> (*plan)(const RouteSteps&, int),
+                 std::vector<CycleLeg> (*in_order)(const std::vector<PlannedLeg>&, Designs&)) {
   LotResult out;
   out.route = steps.names;
   out.blades = cell.blades.empty() ? 1 : int(cell.blades.size());
   out.lot_size = wafers;
-  out.steady = steady(designs);
+  out.steady = steady(cell, steps, designs);
   out.sequence = out.steady.sequence;
   const std::vector<PlannedLeg> planned = plan(steps, wafers);
   out.legs = in_order(planned, designs);
@@ -37,20 +39,13 @@ LotResult lot_of(const Cell& cell, const RouteSteps& steps, int wafers, Designs&
 LotResult backward_lot_of(const Cell& cell, const RouteSteps& steps, int wafers, const OptimizerOptions& o,
                           const CycleProgress& progress) {
   LegDesigns designs(cell, o, progress);
-  return lot_of(
-      cell, steps, wafers, designs, [&](LegDesigns& d) { return steady_cycle(cell, steps, d); }, backward_lot,
-      [](const std::vector<PlannedLeg>& planned, LegDesigns& d) { return legs_in_order(planned, d); });
+  return lot_of(cell, steps, wafers, designs, steady_cycle, backward_lot, legs_in_order);
 }
 
 LotResult swap_lot_of(const Cell& cell, const RouteSteps& steps, int wafers, const OptimizerOptions& o,
                       const CycleProgress& progress) {
   SwapLegDesigns designs(cell, o, progress);
-  return lot_of(
-      cell, steps, wafers, designs, [&](SwapLegDesigns& d) { return steady_swap_cycle(cell, steps, d); },
-      swap_lot,
-      [&](const std::vector<PlannedLeg>& planned, SwapLegDesigns& d) {
-        return swap_legs_in_order(cell, planned, d);
-      });
+  return lot_of(cell, steps, wafers, designs, steady_swap_cycle, swap_lot, swap_legs_in_order);
 }
 
 // `auto`: both sequences' lots, the shorter that keeps every residency limit.

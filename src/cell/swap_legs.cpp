@@ -43,6 +43,13 @@ TransferRun as_transfer(const CarryRun& r) {
   return t;
 }
 
+// Where a swap starts: both blades home, the placing blade facing the station, z at the picking
+// blade's entry height (at the placing blade's, above the station, for a place alone).
+PolarPoint swap_start(const Cell& cell, const SwapLeg& l, SwapHalf half) {
+  return {cell.home_radius, l.theta_b,
+          half == SwapHalf::kPlace ? l.exchange.z_clear : l.pick_in.start[Axis::kZ]};
+}
+
 CycleLeg swap_leg(const Cell& cell, const Station& s, std::size_t picker, SwapHalf half, SwapDesign d) {
   CycleLeg out;
   out.kind = "swap";
@@ -51,10 +58,8 @@ CycleLeg swap_leg(const Cell& cell, const Station& s, std::size_t picker, SwapHa
   out.half = half;
   out.leg.from = out.leg.to = s;
   const SwapLeg& l = d.leg;
-  // Where it starts and ends: a pick alone ends with A's lift facing the station, a place alone
-  // starts at B's entry height.
-  const double z_start = half == SwapHalf::kPlace ? l.exchange.z_clear : l.pick_in.start[Axis::kZ];
-  out.leg.start = {cell.home_radius, l.theta_b, z_start};
+  out.leg.start = swap_start(cell, l, half);
+  // Where it ends: a pick alone with A's lift, facing the station.
   out.leg.theta_target = half == SwapHalf::kPick    ? l.pick_in.theta_target
                          : half == SwapHalf::kPlace ? l.theta_b
                                                     : l.exchange.theta_target;  // θ_b + 2πn
@@ -164,37 +169,31 @@ CycleLeg SwapLegDesigns::move(const Station& from, const Station& to, const Move
 
 namespace {
 
-// What the swap before a move leaves: θ and z where it ends, its placing blade out at the station's
-// clearance (none out after a pick alone).
-void left_by(const Cell& cell, const CycleLeg& swap, MoveEnds& ends) {
+// What the swap before a move leaves: θ and z where it ends, and its placing blade out where its path
+// ends (at the station's clearance; home after a pick alone).
+void left_by(const CycleLeg& swap, MoveEnds& ends) {
   ends.theta_start = swap.leg.theta_target;
   ends.z_start = swap.leg.z_final;
   ends.retracting = 1 - swap.picker;
-  const Station& s = swap.leg.from;
-  ends.retract_from = swap.half == SwapHalf::kPick ? cell.home_radius : std::min(s.radius, s.clearance);
-}
-
-// What the swap after a move needs: its placing blade facing the station, z at its picking blade's
-// entry height (at the placing blade's, above the station, for a place alone).
-void needed_by(const Cell& cell, const PlannedLeg& swap, MoveEnds& ends) {
-  const Station& s = *swap.from;
-  const Blade& picker = cell.blades[swap.blade];
-  const Blade& placer = cell.blades[1 - swap.blade];
-  ends.facing = 1 - swap.blade;
-  ends.z_target = swap.half == SwapHalf::kPlace ? s.z - placer.height + s.stroke : s.z - picker.height;
+  ends.retract_from = Path(ends.retracting == 0 ? swap.blades->a : swap.blades->b).target()[Axis::kR];
 }
 
 }  // namespace
 
-std::vector<CycleLeg> swap_legs_in_order(const Cell& cell, const std::vector<PlannedLeg>& planned,
-                                         SwapLegDesigns& designs) {
+void SwapLegDesigns::need(const PlannedLeg& swap, MoveEnds& ends) const {
+  const SwapLeg plan = plan_swap(by_picker_[swap.blade], swap.from->name, kSwapRouteField);
+  ends.facing = 1 - swap.blade;
+  ends.z_target = swap_start(cell_, plan, swap.half)[Axis::kZ];
+}
+
+std::vector<CycleLeg> swap_legs_in_order(const std::vector<PlannedLeg>& planned, SwapLegDesigns& designs) {
   return back_to_back(planned, [&](std::size_t i, const CycleLeg* before) {
     const PlannedLeg& p = planned[i];
     if (p.kind == LegKind::kSwap) return designs.swap(*p.from, p.blade, theta_after(before), p.half);
     // A move joins two swaps: in a period the last carry leads to the first swap again.
     MoveEnds ends;
-    left_by(cell, *before, ends);
-    needed_by(cell, planned[(i + 1) % planned.size()], ends);
+    left_by(*before, ends);
+    designs.need(planned[(i + 1) % planned.size()], ends);
     ends.loaded = p.kind == LegKind::kCarry;
     return designs.move(*p.from, *p.to, ends);
   });

@@ -25,6 +25,9 @@ class SwapLegDesigns {
                               SwapHalf half = SwapHalf::kBoth);
   /// The carry (or a lot's empty move) from `from` to `to` between the legs that leave and need `ends`.
   [[nodiscard]] CycleLeg move(const Station& from, const Station& to, const MoveEnds& ends);
+  /// What the planned swap needs of the move before it: its placing blade facing its station, z at
+  /// the height it starts from.
+  void need(const PlannedLeg& swap, MoveEnds& ends) const;
   [[nodiscard]] long long evaluations() const { return evaluations_; }
 
  private:
@@ -40,8 +43,7 @@ class SwapLegDesigns {
 /// The planned swaps and moves as designed, each starting where the one before it left θ and z, back
 /// to back (start_time the sum of the legs before). A move is always between two swaps (in a period,
 /// the last leads to the first).
-[[nodiscard]] std::vector<CycleLeg> swap_legs_in_order(const Cell& cell,
-                                                       const std::vector<PlannedLeg>& planned,
+[[nodiscard]] std::vector<CycleLeg> swap_legs_in_order(const std::vector<PlannedLeg>& planned,
                                                        SwapLegDesigns& designs);
 
 }  // namespace takt

@@ -194,11 +194,11 @@ std::string format_path_spec(const PathSpec& spec, std::string_view comment) {
 }
 
 bool is_blade_path_text(std::string_view toml_text) {
-  if (!is_path_text(toml_text)) return false;
   try {
     const toml::table table = toml::parse(toml_text);
     const toml::table* start = table["start"].as_table();
-    return start && (start->contains("r_A") || start->contains("r_B"));
+    return table["kind"].value<std::string>() == kPathKind && start &&
+           (start->contains("r_A") || start->contains("r_B"));
   } catch (const toml::parse_error&) {
     return false;
   }
