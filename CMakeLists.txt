@@ -80,6 +80,7 @@ add_library(takt
   src/math/polynomial.cpp
   src/math/interval_roots.cpp
   src/math/bernstein.cpp
+  src/math/small_roots.cpp
   src/profile/bezier_ramp.cpp
   src/profile/bezier_profile.cpp
   src/profile/compiled_ramp.cpp
@@ -88,6 +89,11 @@ add_library(takt
   src/profile/valid_ranges.cpp
   src/profile/scurve.cpp
   src/profile/time_optimal.cpp
+  src/profile/time_optimal_from_state.cpp
+  src/profile/uddu_candidates.cpp
+  src/profile/brake.cpp
+  src/profile/jerk_trajectory.cpp
+  src/profile/state_limits.cpp
   src/profile/trapezoid.cpp
   src/profile/profile.cpp
   src/profile/sampling.cpp

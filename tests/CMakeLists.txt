@@ -6,12 +6,14 @@ add_executable(takt_tests
   math/polynomial_test.cpp
   math/interval_roots_test.cpp
   math/bernstein_test.cpp
+  math/small_roots_test.cpp
   profile/bezier_ramp_test.cpp
   profile/compiled_ramp_test.cpp
   profile/error_shapes_test.cpp
   profile/bezier_profile_test.cpp
   profile/piecewise_profiles_test.cpp
   profile/profile_properties_test.cpp
+  profile/time_optimal_from_state_test.cpp
   profile/sampling_test.cpp
   profile/input_shaper_test.cpp
   profile/valid_ranges_test.cpp

@@ -16,7 +16,7 @@ constexpr double kTieAngle = 1e-9;
 // Positions within this of a rule's value keep it (rounding of the path's evaluation) [mm, rad].
 constexpr double kRuleTolerance = 1e-9;
 // Halvings of a clearance crossing's bracket (a tick of the arm's rate) down to the double's ulp.
-constexpr int kCrossingHalvings = 64;
+constexpr int kClearanceHalvings = 64;
 
 // The first value of `angle` + 2πn at or above `lo`.
 double first_at_or_above(double angle, double lo) {
@@ -130,7 +130,7 @@ double crossing(const Path& path, double radius, double lo, double hi, bool insi
   const auto lo_side = [&](double t) {
     return (path.axis_at(Axis::kR, t).position <= radius + kRuleTolerance) == inside_at_lo;
   };
-  return bisect({lo, hi}, lo_side, kCrossingHalvings, 0.0).hi;
+  return bisect({lo, hi}, lo_side, kClearanceHalvings, 0.0).hi;
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 #pragma once
 
+#include "takt/profile/jerk_trajectory.hpp"
 #include "takt/profile/motion_limits.hpp"
 #include "takt/profile/piecewise_jerk_profile.hpp"
+#include "takt/profile/state.hpp"
+#include "takt/profile/state_limits.hpp"
 
 namespace takt {
 
@@ -9,5 +12,14 @@ namespace takt {
 /// seven constant-jerk segments). Handles moves too short to reach the velocity or acceleration
 /// limit. Throws InputError on an invalid distance or limit.
 [[nodiscard]] PiecewiseJerkProfile time_optimal_profile(double distance, const MotionLimits& limits);
+
+/// The shortest motion from any start state to any target state (position, velocity, acceleration;
+/// their jerks are ignored) under signed velocity and acceleration bounds and a jerk bound: a start
+/// outside the bounds, or one whose velocity would inevitably pass them, first brakes back inside
+/// (the trajectory's brake_duration()), then the motion runs time-optimally (docs/method.md, "Motion
+/// from any state"). Throws InputError naming the field for a non-finite state, a bad limit, a
+/// target outside the limits, or a target the limits cannot have led to.
+[[nodiscard]] JerkTrajectory time_optimal_profile(const State& start, const State& target,
+                                                  const StateLimits& limits);
 
 }  // namespace takt

@@ -1,0 +1,165 @@
+// The time-optimal motion from any state to any state (docs/method.md, "Motion from any state").
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "brake.hpp"
+#include "takt/error.hpp"
+#include "takt/profile/time_optimal.hpp"
+#include "takt/profile/valid_ranges.hpp"
+#include "uddu_candidates.hpp"
+
+namespace takt {
+namespace {
+
+using detail::Boundary;
+using detail::Bounds;
+using detail::Durations;
+
+// A candidate's phase may come out this far below zero from rounding [share of its duration, or s].
+constexpr double kNegativeTime = 1e-12;
+// Limits are kept to this share of their size; the end is reached to this share of the state's.
+constexpr double kLimitSlack = 1e-10;
+constexpr double kEndSlack = 1e-9;
+
+bool bounded(double value) {
+  return std::abs(value) <= kDistanceRange.hi;
+}  // false for NaN
+
+void require_state(const char* name, const State& s) {
+  if (bounded(s.position) && bounded(s.velocity) && bounded(s.acceleration)) [[likely]]
+    return;
+  for (const auto& [field, value] :
+       {std::pair{".position", s.position}, {".velocity", s.velocity}, {".acceleration", s.acceleration}}) {
+    if (!bounded(value)) {
+      throw InputError(std::string(name) + field + " must be a finite number of magnitude <= " +
+                       format_number(kDistanceRange.hi) + " (got " + format_number(value) + ")");
+    }
+  }
+}
+
+[[noreturn]] void refuse_target(const std::string& what) {
+  throw InputError("target." + what);
+}
+
+// A target is reachable when it lies inside the limits and the velocity before it did too: arriving
+// with the acceleration falling below zero means the velocity was higher just before.
+void require_reachable(const State& target, const StateLimits& l) {
+  const auto bound = [](double limit) { return format_number(limit); };
+  if (target.velocity > l.v_max || target.velocity < l.v_min) {
+    refuse_target("velocity " + format_number(target.velocity) + " lies outside the velocity limits [" +
+                  bound(l.v_min) + ", " + bound(l.v_max) + "]");
+  }
+  if (target.acceleration > l.a_max || target.acceleration < l.a_min) {
+    refuse_target("acceleration " + format_number(target.acceleration) +
+                  " lies outside the acceleration limits [" + bound(l.a_min) + ", " + bound(l.a_max) + "]");
+  }
+  const double a = target.acceleration, before = a * a / (2 * l.j_max);
+  if (a < 0.0 && target.velocity + before > l.v_max) {
+    refuse_target("acceleration " + format_number(a) +
+                  " cannot be reached: just before it the velocity was " +
+                  format_number(target.velocity + before) + " > limits.v_max " + bound(l.v_max));
+  }
+  if (a > 0.0 && target.velocity - before < l.v_min) {
+    refuse_target("acceleration " + format_number(a) +
+                  " cannot be reached: just before it the velocity was " +
+                  format_number(target.velocity - before) + " < limits.v_min " + bound(l.v_min));
+  }
+}
+
+// The total duration of a candidate that keeps the bounds and ends at the boundary, else nothing.
+// Rounding-level negative phases are set to zero. The velocity is not checked during the rise
+// (phases 0 and 1): from a start that needs no brake it stays inside there by the brake's own rule,
+// and after a brake it is still on its unavoidable way back inside.
+std::optional<double> checked(Durations& t, const Boundary& b, const Bounds& l) {
+  double total = 0.0;
+  for (const double d : t) total += std::abs(d);
+  for (double& d : t) {
+    if (!(d >= -kNegativeTime * std::max(1.0, total))) return std::nullopt;
+    d = std::max(d, 0.0);
+  }
+  const double v_slack = kLimitSlack * std::max(l.v_up, -l.v_low);
+  const double a_slack = kLimitSlack * std::max(l.a_up, -l.a_low);
+  const auto velocity_ok = [&](double v) { return v <= l.v_up + v_slack && v >= l.v_low - v_slack; };
+  double p = 0.0, v = b.v0, a = b.a0, duration = 0.0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const double jerk = detail::kPhaseJerkSigns[i] * l.jerk, dt = t[i];
+    if (dt == 0.0) continue;
+    const double a_end = a + dt * jerk;
+    const bool rise = i < 2;
+    if (!rise && a * a_end < 0.0 && !velocity_ok(v - a * a / (2 * jerk)))
+      return std::nullopt;  // a turning point
+    p += dt * (v + dt * (0.5 * a + dt * jerk / 6.0));
+    v += dt * (a + 0.5 * dt * jerk);
+    a = a_end;
+    duration += dt;
+    if ((!rise && !velocity_ok(v)) || a > l.a_up + a_slack || a < l.a_low - a_slack) return std::nullopt;
+  }
+  const bool reached = std::abs(p - b.distance) <= kEndSlack * std::max(1.0, std::abs(b.distance)) &&
+                       std::abs(v - b.vf) <= kEndSlack * std::max(1.0, std::abs(b.vf)) &&
+                       std::abs(a - b.af) <= kEndSlack * std::max(1.0, std::abs(b.af));
+  if (!reached) return std::nullopt;
+  return duration;
+}
+
+struct Best {
+  Durations durations{};
+  double duration = std::numeric_limits<double>::infinity();
+  double sign = 1.0;  // +1: the first jerk is +j_max; −1: the mirrored direction
+};
+
+// The fastest candidate of one direction, mirrored into it by `sign`.
+void search_direction(double sign, const State& from, const State& target, const StateLimits& lim,
+                      Best& best) {
+  const Boundary b{sign * from.velocity, sign * from.acceleration, sign * (target.position - from.position),
+                   sign * target.velocity, sign * target.acceleration};
+  const Bounds l = sign > 0 ? Bounds{lim.v_max, lim.v_min, lim.a_max, lim.a_min, lim.j_max}
+                            : Bounds{-lim.v_min, -lim.v_max, -lim.a_min, -lim.a_max, lim.j_max};
+  detail::Candidates candidates = detail::uddu_candidates(b, l);
+  for (int i = 0; i < candidates.count; ++i) {
+    Durations& t = candidates.list[size_t(i)];
+    const std::optional<double> duration = checked(t, b, l);
+    if (duration && *duration < best.duration) best = {t, *duration, sign};
+  }
+}
+
+std::string describe(const State& from, const State& target) {
+  return "from (" + format_number(from.position) + ", " + format_number(from.velocity) + ", " +
+         format_number(from.acceleration) + ") to (" + format_number(target.position) + ", " +
+         format_number(target.velocity) + ", " + format_number(target.acceleration) + ")";
+}
+
+}  // namespace
+
+JerkTrajectory time_optimal_profile(const State& start, const State& target, const StateLimits& limits) {
+  require_state("start", start);
+  require_state("target", target);
+  validate(limits);
+  require_reachable(target, limits);
+  const std::array<JerkPhase, 2> brake = detail::brake_phases(start.velocity, start.acceleration, limits);
+  State from{start.position, start.velocity, start.acceleration, 0.0};
+  for (const JerkPhase& phase : brake) {
+    from.jerk = phase.jerk;
+    from = advance(from, phase.duration);
+  }
+  Best best;
+  search_direction(1.0, from, target, limits, best);
+  search_direction(-1.0, from, target, limits, best);
+  if (!std::isfinite(best.duration)) {
+    throw std::runtime_error("no time-optimal profile found " + describe(from, target) +
+                             " (a defect of takt: please report this case)");
+  }
+  std::array<JerkPhase, JerkTrajectory::kMaxPhases> phases{};
+  phases[0] = brake[0];
+  phases[1] = brake[1];
+  for (size_t i = 0; i < best.durations.size(); ++i) {
+    phases[2 + i] = {best.durations[i], best.sign * detail::kPhaseJerkSigns[i] * limits.j_max};
+  }
+  return {start, phases, JerkTrajectory::kMaxBrakePhases};
+}
+
+}  // namespace takt
