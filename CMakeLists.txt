@@ -94,6 +94,7 @@ add_library(takt
   src/profile/brake.cpp
   src/profile/jerk_trajectory.cpp
   src/profile/state_limits.cpp
+  src/profile/time_optimal_batch.cpp
   src/profile/trapezoid.cpp
   src/profile/profile.cpp
   src/profile/sampling.cpp
@@ -185,6 +186,7 @@ add_library(takt
   src/spec/design_file.cpp
   src/spec/robot_file.cpp
   src/spec/calibration_file.cpp
+  src/spec/solve_file.cpp
   src/io/sha256.cpp
   src/io/trajectory_manifest.cpp
   src/io/trajectory_check.cpp
@@ -263,7 +265,7 @@ target_precompile_headers(takt PRIVATE ${TAKT_COMMON_HEADERS} <Eigen/Dense> <nlo
   <toml++/toml.h>)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/lot.cpp cli/swap.cpp cli/calibrate.cpp
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/lot.cpp cli/swap.cpp cli/calibrate.cpp cli/solve.cpp
   cli/help_formatter.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The command's own code parses options and writes JSON; the numeric work is the library's, built at

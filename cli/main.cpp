@@ -20,6 +20,7 @@
 #include "rsm.hpp"
 #include "sample.hpp"
 #include "simulate.hpp"
+#include "solve.hpp"
 #include "spectrum.hpp"
 #include "study.hpp"
 #include "swap.hpp"
@@ -60,6 +61,7 @@ int run(int argc, char** argv) {
   takt::cli::LotOptions lot;
   takt::cli::SwapOptions swap;
   takt::cli::CalibrateOptions calibrate;
+  takt::cli::SolveOptions solve;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
       {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
@@ -78,6 +80,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_lot(app, lot), [&] { return takt::cli::run_lot(lot); }},
       {takt::cli::add_swap(app, swap), [&] { return takt::cli::run_swap(swap); }},
       {takt::cli::add_calibrate(app, calibrate), [&] { return takt::cli::run_calibrate(calibrate); }},
+      {takt::cli::add_solve(app, solve), [&] { return takt::cli::run_solve(solve); }},
   };
   try {
     app.parse(argc, argv);

@@ -157,7 +157,8 @@ JerkTrajectory time_optimal_profile(const State& start, const State& target, con
   phases[0] = brake[0];
   phases[1] = brake[1];
   for (size_t i = 0; i < best.durations.size(); ++i) {
-    phases[2 + i] = {best.durations[i], best.sign * detail::kPhaseJerkSigns[i] * limits.j_max};
+    const double sign = detail::kPhaseJerkSigns[i];  // a hold is +0, never −0
+    phases[2 + i] = {best.durations[i], sign == 0.0 ? 0.0 : best.sign * sign * limits.j_max};
   }
   return {start, phases, JerkTrajectory::kMaxBrakePhases};
 }
