@@ -27,6 +27,8 @@ void bind_cells(pybind11::module_& m);
 
 /// Binds takt.Move, takt.move and the move design (python/move_bindings.cpp).
 void bind_moves(pybind11::module_& m);
+/// takt.JerkTrajectory, takt.time_optimal_from and takt.solve.
+void bind_any_state(pybind11::module_& m);
 
 /// The result of `takt design` on a move design file, as takt.design returns it.
 pybind11::object move_design_of(const std::string& path);

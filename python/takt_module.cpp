@@ -466,6 +466,7 @@ PYBIND11_MODULE(takt, m) {
   bind_design(m);
   takt::python::bind_moves(m);
   takt::python::bind_cells(m);
+  takt::python::bind_any_state(m);
   bind_simulation(m);
   bind_ilc(m);
   bind_slip_limits(m);

@@ -343,3 +343,30 @@ def test_the_kinematics_of_a_frog_leg_cell_are_its_linkage_and_the_commands_colu
     states = k.motor_states(trajectory)
     assert states.shape == (len(columns), 7)
     np.testing.assert_allclose(states, columns[:, [0, 14, 15, 16, 17, 18, 19]], rtol=1e-12, atol=1e-12)
+
+
+def test_motion_from_any_state_is_the_commands(tmp_path):
+    peer = Path(os.environ["DATA"]).resolve() / "time_optimal" / "peer_durations.csv"
+    cases = np.loadtxt(peer, delimiter=",", skiprows=1)[:50, :11]
+    np.savetxt(tmp_path / "cases.csv", cases, delimiter=",", fmt="%.17g",
+               header="p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max", comments="")
+    command("solve", tmp_path / "cases.csv", "--out", tmp_path / "out.csv")
+    with open(tmp_path / "out.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    batch = takt.solve(cases, threads=2)
+    assert batch["ok"].all() and batch["message"] == [""] * len(cases)
+    np.testing.assert_array_equal(batch["duration"], [float(r["duration"]) for r in rows])
+    limits = dict(zip(("v_max", "v_min", "a_max", "a_min", "j_max"), cases[0, 6:]))
+    one = takt.time_optimal_from(tuple(cases[0, :3]), {"position": cases[0, 3], "velocity": cases[0, 4],
+                                                        "acceleration": cases[0, 5]}, limits)
+    assert one.duration == batch["duration"][0]
+    assert one.phases == [tuple(map(float, pair.split(":"))) for pair in rows[0]["phases"].split(";")]
+    end = one.at(one.duration)
+    assert abs(end[0] - cases[0, 3]) <= 1e-8 * max(1, abs(cases[0, 3]))
+    bad = cases[:2].copy()
+    bad[1, 7] = 0.5  # v_min of the wrong sign
+    out = takt.solve(bad)
+    assert list(out["ok"]) == [True, False] and "limits.v_min" in out["message"][1]
+    assert math.isnan(out["duration"][1])
+    with pytest.raises(ValueError, match="limits.speed"):
+        takt.time_optimal_from((0, 0, 0), (1, 0, 0), {"speed": 1})
