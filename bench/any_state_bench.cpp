@@ -42,7 +42,8 @@ const std::vector<Case>& cases() {
 void BM_AnyStateTimeOptimal(benchmark::State& state) {
   const std::vector<Case>& table = cases();
   for (auto _ : state) {
-    for (const Case& c : table) benchmark::DoNotOptimize(takt::time_optimal_profile(c.start, c.target, c.limits));
+    for (const Case& c : table)
+      benchmark::DoNotOptimize(takt::time_optimal_profile(c.start, c.target, c.limits));
   }
   state.SetItemsProcessed(state.iterations() * int64_t(table.size()));
   std::vector<double> each;
@@ -51,7 +52,8 @@ void BM_AnyStateTimeOptimal(benchmark::State& state) {
     for (int i = 0; i < kRepeats; ++i) {
       const auto t0 = std::chrono::steady_clock::now();
       benchmark::DoNotOptimize(takt::time_optimal_profile(c.start, c.target, c.limits));
-      least = std::min(least, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count());
+      least = std::min(
+          least, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count());
     }
     each.push_back(least);
   }

@@ -29,14 +29,16 @@ CLI::App* add_solve(CLI::App& app, SolveOptions& options) {
   cmd->add_option("cases", options.cases, "Cases (CSV: p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max)")
       ->required();
   cmd->add_option("--out", options.out, "Results file (CSV)")->required();
-  cmd->add_option("--threads", options.threads, "Threads (default: one per core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", options.threads, "Threads (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
   return cmd;
 }
 
 int run_solve(const SolveOptions& options) {
   const std::string text = read_text_file(options.cases);
   SolveCasesReader reader(text, options.cases);
-  const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads =
+      options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   AtomicFile out(options.out, "--out");
   out.write(solve_results_header(reader.header()));
   std::size_t total = 0, failed = 0;

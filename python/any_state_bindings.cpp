@@ -27,7 +27,8 @@ State state_of(const py::object& value, const std::string& name) {
       double& slot = key == "position"       ? s.position
                      : key == "velocity"     ? s.velocity
                      : key == "acceleration" ? s.acceleration
-                                             : throw InputError(name + "." + key + " is not a key of a state "
+                                             : throw InputError(name + "." + key +
+                                                                " is not a key of a state "
                                                                 "(position, velocity, acceleration)");
       slot = v.cast<double>();
     }
@@ -47,19 +48,23 @@ StateLimits limits_of(const py::dict& d) {
                    : key == "a_max" ? l.a_max
                    : key == "a_min" ? l.a_min
                    : key == "j_max" ? l.j_max
-                                    : throw InputError("limits." + key + " is not a limit (v_max, v_min, a_max, "
+                                    : throw InputError("limits." + key +
+                                                       " is not a limit (v_max, v_min, a_max, "
                                                        "a_min, j_max)");
     slot = v.cast<double>();
   }
   return l;
 }
 
-py::tuple state_tuple(const State& s) { return py::make_tuple(s.position, s.velocity, s.acceleration, s.jerk); }
+py::tuple state_tuple(const State& s) {
+  return py::make_tuple(s.position, s.velocity, s.acceleration, s.jerk);
+}
 
 // The columns of a batch, in takt solve's order.
 constexpr py::ssize_t kCaseColumns = 11;
 
-py::dict solve_batch(const py::array_t<double, py::array::c_style | py::array::forcecast>& cases, int threads) {
+py::dict solve_batch(const py::array_t<double, py::array::c_style | py::array::forcecast>& cases,
+                     int threads) {
   if (cases.ndim() != 2 || cases.shape(1) != kCaseColumns) {
     throw InputError("cases must be an (N, 11) array: p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max");
   }

@@ -25,6 +25,8 @@ constexpr double kNegativeTime = 1e-12;
 // Limits are kept to this share of their size; the end is reached to this share of the state's.
 constexpr double kLimitSlack = 1e-10;
 constexpr double kEndSlack = 1e-9;
+// A quartic case is searched a little past the best duration so far: a tie to rounding still counts.
+constexpr double kBoundSlack = 1e-9;
 
 bool bounded(double value) {
   return std::abs(value) <= kDistanceRange.hi;
@@ -112,19 +114,42 @@ struct Best {
   double sign = 1.0;  // +1: the first jerk is +j_max; −1: the mirrored direction
 };
 
-// The fastest candidate of one direction, mirrored into it by `sign`.
-void search_direction(double sign, const State& from, const State& target, const StateLimits& lim,
-                      Best& best) {
-  const Boundary b{sign * from.velocity, sign * from.acceleration, sign * (target.position - from.position),
-                   sign * target.velocity, sign * target.acceleration};
-  const Bounds l = sign > 0 ? Bounds{lim.v_max, lim.v_min, lim.a_max, lim.a_min, lim.j_max}
-                            : Bounds{-lim.v_min, -lim.v_max, -lim.a_min, -lim.a_max, lim.j_max};
-  detail::Candidates candidates = detail::uddu_candidates(b, l);
+// The boundary and the limits seen from one direction: `sign` = −1 mirrors them so that the
+// first jerk is positive.
+struct Frame {
+  double sign;
+  Boundary boundary;
+  Bounds bounds;
+};
+
+Frame frame_of(double sign, const State& from, const State& target, const StateLimits& lim) {
+  return {sign,
+          {sign * from.velocity, sign * from.acceleration, sign * (target.position - from.position),
+           sign * target.velocity, sign * target.acceleration},
+          sign > 0 ? Bounds{lim.v_max, lim.v_min, lim.a_max, lim.a_min, lim.j_max}
+                   : Bounds{-lim.v_min, -lim.v_max, -lim.a_min, -lim.a_max, lim.j_max}};
+}
+
+void keep_fastest(detail::Candidates&& candidates, const Frame& f, Best& best) {
   for (int i = 0; i < candidates.count; ++i) {
     Durations& t = candidates.list[size_t(i)];
-    const std::optional<double> duration = checked(t, b, l);
-    if (duration && *duration < best.duration) best = {t, *duration, sign};
+    const std::optional<double> duration = checked(t, f.boundary, f.bounds);
+    if (duration && *duration < best.duration) best = {t, *duration, f.sign};
   }
+}
+
+// The fastest candidate of both directions: the closed-form cases first, so that the quartic cases
+// search only below the best duration found.
+Best fastest(const State& from, const State& target, const StateLimits& limits) {
+  const std::array<Frame, 2> frames{frame_of(1.0, from, target, limits),
+                                    frame_of(-1.0, from, target, limits)};
+  Best best;
+  for (const Frame& f : frames) keep_fastest(detail::closed_form_candidates(f.boundary, f.bounds), f, best);
+  for (const Frame& f : frames) {
+    keep_fastest(detail::quartic_candidates(f.boundary, f.bounds, best.duration * (1 + kBoundSlack)), f,
+                 best);
+  }
+  return best;
 }
 
 std::string describe(const State& from, const State& target) {
@@ -146,9 +171,7 @@ JerkTrajectory time_optimal_profile(const State& start, const State& target, con
     from.jerk = phase.jerk;
     from = advance(from, phase.duration);
   }
-  Best best;
-  search_direction(1.0, from, target, limits, best);
-  search_direction(-1.0, from, target, limits, best);
+  const Best best = fastest(from, target, limits);
   if (!std::isfinite(best.duration)) {
     throw std::runtime_error("no time-optimal profile found " + describe(from, target) +
                              " (a defect of takt: please report this case)");

@@ -29,9 +29,8 @@ using Durations = std::array<double, 7>;
 /// The jerk of each of the seven phases, in units of Bounds::jerk.
 inline constexpr std::array<double, 7> kPhaseJerkSigns{1.0, 0.0, -1.0, 0.0, -1.0, 0.0, 1.0};
 
-/// Every profile of this family that solves the boundary conditions for one set of active limits:
-/// the cruise at v_up, holds at both acceleration limits, at either, at none, and a single jerk
-/// phase. Each is exact in its case's equations but not yet checked against the limits.
+/// Profiles of this family that solve the boundary conditions for one set of active limits, each
+/// exact in its case's equations but not yet checked against the limits.
 struct Candidates {
   static constexpr int kCapacity = 16;
   std::array<Durations, kCapacity> list{};
@@ -41,6 +40,12 @@ struct Candidates {
   }
 };
 
-[[nodiscard]] Candidates uddu_candidates(const Boundary& b, const Bounds& l);
+/// The cases solved in closed form: already at the target, a single jerk phase, the cruise at v_up,
+/// both acceleration peaks held.
+[[nodiscard]] Candidates closed_form_candidates(const Boundary& b, const Bounds& l);
+/// The cases whose distance equation is a quartic: the first peak held, the second, neither; only
+/// those shorter than `bound` [s] (a candidate already found), as each case's duration grows with
+/// its variable.
+[[nodiscard]] Candidates quartic_candidates(const Boundary& b, const Bounds& l, double bound);
 
 }  // namespace takt::detail

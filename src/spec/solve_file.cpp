@@ -19,7 +19,8 @@ std::vector<std::string> fields_of(std::string_view line) {
   std::vector<std::string> cells;
   for (size_t start = 0;;) {
     const size_t comma = line.find(',', start);
-    cells.emplace_back(without_blanks(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+    cells.emplace_back(
+        without_blanks(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
     if (comma == std::string_view::npos) return cells;
     start = comma + 1;
   }
@@ -41,7 +42,8 @@ std::array<size_t, kSolveCaseColumns.size()> column_places(const std::vector<std
     slot = i;
   }
   for (size_t k = 0; k < place.size(); ++k) {
-    if (place[k] == header.size()) throw InputError(at + ": column '" + std::string(kSolveCaseColumns[k]) + "' is missing");
+    if (place[k] == header.size())
+      throw InputError(at + ": column '" + std::string(kSolveCaseColumns[k]) + "' is missing");
   }
   return place;
 }
@@ -129,7 +131,8 @@ bool SolveCasesReader::next(SolveRow& row) {
 std::string solve_results_header(const std::vector<std::string>& header) {
   std::string line;
   for (const std::string& column : header) line += column + ",";
-  for (size_t i = 0; i < kSolveResultColumns.size(); ++i) line += std::string(kSolveResultColumns[i]) + (i + 1 < kSolveResultColumns.size() ? "," : "\n");
+  for (size_t i = 0; i < kSolveResultColumns.size(); ++i)
+    line += std::string(kSolveResultColumns[i]) + (i + 1 < kSolveResultColumns.size() ? "," : "\n");
   return line;
 }
 
