@@ -1,18 +1,26 @@
 #include "takt/profile/jerk_trajectory.hpp"
 
 #include <cassert>
+#include <cmath>
 
 #include "takt/profile/piecewise_jerk_profile.hpp"
 
 namespace takt {
 
-JerkTrajectory::JerkTrajectory(const State& start, std::span<const JerkPhase> phases, int brake_phases) {
+JerkTrajectory::JerkTrajectory(const State& start, std::span<const JerkPhase> phases, int brake_phases)
+    : JerkTrajectory(start, phases, brake_phases, {}) {}
+
+JerkTrajectory::JerkTrajectory(const State& start, std::span<const JerkPhase> phases, int brake_phases,
+                               std::span<const double> entry_accelerations) {
   assert(phases.size() <= size_t(kMaxPhases) && brake_phases <= kMaxBrakePhases);
+  assert(entry_accelerations.empty() || entry_accelerations.size() == phases.size());
   State state{start.position, start.velocity, start.acceleration, 0.0};
   double t = 0.0;
   for (size_t i = 0; i < phases.size(); ++i) {
     if (int(i) == brake_phases) brake_count_ = count_;
     if (!(phases[i].duration > 0.0)) continue;
+    if (!entry_accelerations.empty() && !std::isnan(entry_accelerations[i]))
+      state.acceleration = entry_accelerations[i];
     state.jerk = phases[i].jerk;
     phases_[size_t(count_)] = phases[i];
     entry_[size_t(count_)] = state;

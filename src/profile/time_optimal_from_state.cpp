@@ -25,6 +25,11 @@ constexpr double kNegativeTime = 1e-12;
 // Limits are kept to this share of their size; the end is reached to this share of the state's.
 constexpr double kLimitSlack = 1e-10;
 constexpr double kEndSlack = 1e-9;
+// The end a motion is looked for at when none reaches kEndSlack: finding one tells a precision limit
+// from a defect.
+constexpr double kCoarseEndSlack = 1e-3;
+// What the returned motion's end must match the target to (the contract), relative to its size.
+constexpr double kReachedShare = 1e-8;
 // A quartic case is searched a little past the best duration so far: a tie to rounding still counts.
 constexpr double kBoundSlack = 1e-9;
 
@@ -73,11 +78,17 @@ void require_reachable(const State& target, const StateLimits& l) {
   }
 }
 
+// The acceleration a phase ends at, set to the value the next phase holds exactly when it is that to
+// rounding (a long hold or cruise would otherwise integrate the rounding into the position).
+double snapped(double a, double exact, double slack) {
+  return std::abs(a - exact) <= slack ? exact : a;
+}
+
 // The total duration of a candidate that keeps the bounds and ends at the boundary, else nothing.
 // Rounding-level negative phases are set to zero. The velocity is not checked during the rise
 // (phases 0 and 1): from a start that needs no brake it stays inside there by the brake's own rule,
 // and after a brake it is still on its unavoidable way back inside.
-std::optional<double> checked(Durations& t, const Boundary& b, const Bounds& l) {
+std::optional<double> checked(Durations& t, const Boundary& b, const Bounds& l, double end_slack) {
   double total = 0.0;
   for (const double d : t) total += std::abs(d);
   for (double& d : t) {
@@ -97,13 +108,13 @@ std::optional<double> checked(Durations& t, const Boundary& b, const Bounds& l) 
       return std::nullopt;  // a turning point
     p += dt * (v + dt * (0.5 * a + dt * jerk / 6.0));
     v += dt * (a + 0.5 * dt * jerk);
-    a = a_end;
+    a = snapped(a_end, detail::exact_entry_acceleration(t, i + 1, l), a_slack);
     duration += dt;
     if ((!rise && !velocity_ok(v)) || a > l.a_up + a_slack || a < l.a_low - a_slack) return std::nullopt;
   }
-  const bool reached = std::abs(p - b.distance) <= kEndSlack * std::max(1.0, std::abs(b.distance)) &&
-                       std::abs(v - b.vf) <= kEndSlack * std::max(1.0, std::abs(b.vf)) &&
-                       std::abs(a - b.af) <= kEndSlack * std::max(1.0, std::abs(b.af));
+  const bool reached = std::abs(p - b.distance) <= end_slack * std::max(1.0, std::abs(b.distance)) &&
+                       std::abs(v - b.vf) <= end_slack * std::max(1.0, std::abs(b.vf)) &&
+                       std::abs(a - b.af) <= end_slack * std::max(1.0, std::abs(b.af));
   if (!reached) return std::nullopt;
   return duration;
 }
@@ -130,26 +141,43 @@ Frame frame_of(double sign, const State& from, const State& target, const StateL
                    : Bounds{-lim.v_min, -lim.v_max, -lim.a_min, -lim.a_max, lim.j_max}};
 }
 
-void keep_fastest(detail::Candidates&& candidates, const Frame& f, Best& best) {
+void keep_fastest(detail::Candidates&& candidates, const Frame& f, double end_slack, Best& best) {
   for (int i = 0; i < candidates.count; ++i) {
     Durations& t = candidates.list[size_t(i)];
-    const std::optional<double> duration = checked(t, f.boundary, f.bounds);
+    const std::optional<double> duration = checked(t, f.boundary, f.bounds, end_slack);
     if (duration && *duration < best.duration) best = {t, *duration, f.sign};
   }
 }
 
 // The fastest candidate of both directions: the closed-form cases first, so that the quartic cases
 // search only below the best duration found.
-Best fastest(const State& from, const State& target, const StateLimits& limits) {
+Best fastest(const State& from, const State& target, const StateLimits& limits, double end_slack) {
   const std::array<Frame, 2> frames{frame_of(1.0, from, target, limits),
                                     frame_of(-1.0, from, target, limits)};
   Best best;
-  for (const Frame& f : frames) keep_fastest(detail::closed_form_candidates(f.boundary, f.bounds), f, best);
   for (const Frame& f : frames) {
-    keep_fastest(detail::quartic_candidates(f.boundary, f.bounds, best.duration * (1 + kBoundSlack)), f,
-                 best);
+    keep_fastest(detail::closed_form_candidates(f.boundary, f.bounds), f, end_slack, best);
+  }
+  for (const Frame& f : frames) {
+    const double bound = best.duration * (1 + kBoundSlack);
+    keep_fastest(detail::quartic_candidates(f.boundary, f.bounds, bound), f, end_slack, best);
   }
   return best;
+}
+
+// The end of the trajectory as built must be the target to kReachedShare of its size: a motion so long
+// or so fast that the double cannot hold its states that closely is refused rather than returned.
+void require_reached(const JerkTrajectory& t, const State& target) {
+  const State end = t.end();
+  const auto near = [](double x, double want) {
+    return std::abs(x - want) <= kReachedShare * std::max(1.0, std::abs(want));
+  };
+  if (near(end.position, target.position) && near(end.velocity, target.velocity) &&
+      near(end.acceleration, target.acceleration)) [[likely]]
+    return;
+  throw InputError(
+      "target: the motion takes " + format_number(t.duration()) +
+      " s and cannot reach the target to 1e-8 of its size in double precision (docs/valid-ranges.md)");
 }
 
 std::string describe(const State& from, const State& target) {
@@ -171,19 +199,33 @@ JerkTrajectory time_optimal_profile(const State& start, const State& target, con
     from.jerk = phase.jerk;
     from = advance(from, phase.duration);
   }
-  const Best best = fastest(from, target, limits);
+  const Best best = fastest(from, target, limits, kEndSlack);
   if (!std::isfinite(best.duration)) {
+    // A motion found at a coarser end is one the double cannot hold closely enough (a very long or
+    // very fast one); none found at all is a defect.
+    const Best coarse = fastest(from, target, limits, kCoarseEndSlack);
+    if (std::isfinite(coarse.duration)) {
+      throw InputError("target: the motion takes " + format_number(coarse.duration) +
+                       " s and cannot reach the target to 1e-8 of its size in double precision "
+                       "(docs/valid-ranges.md)");
+    }
     throw std::runtime_error("no time-optimal profile found " + describe(from, target) +
                              " (a defect of takt: please report this case)");
   }
   std::array<JerkPhase, JerkTrajectory::kMaxPhases> phases{};
+  std::array<double, JerkTrajectory::kMaxPhases> entry{};
+  entry.fill(std::numeric_limits<double>::quiet_NaN());
   phases[0] = brake[0];
   phases[1] = brake[1];
+  const Bounds frame_bounds = frame_of(best.sign, from, target, limits).bounds;
   for (size_t i = 0; i < best.durations.size(); ++i) {
+    entry[2 + i] = best.sign * detail::exact_entry_acceleration(best.durations, i, frame_bounds);
     const double sign = detail::kPhaseJerkSigns[i];  // a hold is +0, never −0
     phases[2 + i] = {best.durations[i], sign == 0.0 ? 0.0 : best.sign * sign * limits.j_max};
   }
-  return {start, phases, JerkTrajectory::kMaxBrakePhases};
+  JerkTrajectory trajectory(start, phases, JerkTrajectory::kMaxBrakePhases, entry);
+  require_reached(trajectory, target);
+  return trajectory;
 }
 
 }  // namespace takt

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 
 namespace takt::detail {
 
@@ -28,6 +29,17 @@ using Durations = std::array<double, 7>;
 
 /// The jerk of each of the seven phases, in units of Bounds::jerk.
 inline constexpr std::array<double, 7> kPhaseJerkSigns{1.0, 0.0, -1.0, 0.0, -1.0, 0.0, 1.0};
+
+/// The acceleration phase `i` of a candidate starts at exactly, or NaN when it is integrated: the
+/// hold at a_up (phase 1), zero at the cruise and after it (phases 3 and 4, when the cruise is there),
+/// the hold at a_low (phase 5).
+[[nodiscard]] inline double exact_entry_acceleration(const Durations& t, std::size_t i, const Bounds& l) {
+  const bool cruise = t[3] > 0.0;
+  if (i == 1 && t[1] > 0.0) return l.a_up;
+  if ((i == 3 || i == 4) && cruise) return 0.0;
+  if (i == 5 && t[5] > 0.0) return l.a_low;
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 /// Profiles of this family that solve the boundary conditions for one set of active limits, each
 /// exact in its case's equations but not yet checked against the limits.

@@ -192,6 +192,19 @@ TEST(TimeOptimalFromState, AStartOutsideTheLimitsBrakesFirst) {
                                time_optimal_profile(accelerating.start, accelerating.target, l));
 }
 
+// Over 2·10⁶ s at up to 10⁴ unit/s the states pass 10¹⁰: the double cannot end within 1e-8 of a target
+// of size 20. Refused, not returned short of it.
+TEST(TimeOptimalFromState, RefusesAMotionBeyondThePrecisionOfADouble) {
+  const StateLimits l{7904.4511617425314, -7904.4511617425314, 0.0096875792763571889, -0.0096875792763571889,
+                      16174.74048730793};
+  test::expect_input_error(
+      [&] {
+        (void)time_optimal_profile({58.275192785135076, -9781.3434070084513, 0.0043443956671537611, 0.0},
+                                   {19.629722870888351, 2835.4430802556026, 0.0079431325910330804, 0.0}, l);
+      },
+      {"target", "double precision"});
+}
+
 TEST(TimeOptimalFromState, ATargetAlreadyReachedTakesNoTime) {
   const State s{1.0, 0.0, 0.0, 0.0};
   EXPECT_EQ(time_optimal_profile(s, s, {1, -1, 1, -1, 1}).duration(), 0.0);

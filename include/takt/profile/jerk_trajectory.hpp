@@ -27,6 +27,11 @@ class JerkTrajectory {
   /// The phases in order, the first `brake_phases` of them the brake; phases of zero duration are
   /// dropped.
   JerkTrajectory(const State& start, std::span<const JerkPhase> phases, int brake_phases);
+  /// The same with each phase's entry acceleration where it is known exactly (a hold at a limit, a
+  /// cruise at zero): NaN integrates it from the phase before. A long hold or cruise then does not
+  /// carry a rounding-level acceleration into the position.
+  JerkTrajectory(const State& start, std::span<const JerkPhase> phases, int brake_phases,
+                 std::span<const double> entry_accelerations);
 
   [[nodiscard]] double duration() const { return times_[size_t(count_)]; }              ///< [s]
   [[nodiscard]] double brake_duration() const { return times_[size_t(brake_count_)]; }  ///< [s]
