@@ -109,6 +109,8 @@ add_library(takt
   src/coordinated/motor_extremes.cpp
   src/coordinated/move_metrics.cpp
   src/coordinated/path.cpp
+  src/coordinated/path_stop.cpp
+  src/coordinated/axis_brake.cpp
   src/metrics/ramp_extrema.cpp
   src/sim/robot_model.cpp
   src/sim/arm_model.cpp
@@ -192,6 +194,7 @@ add_library(takt
   src/io/trajectory_check.cpp
   src/report/table.cpp
   src/report/figure.cpp
+  src/report/stop_json.cpp
   src/report/gantt_chart.cpp
   src/report/html_report.cpp
   src/report/result_json.cpp
@@ -265,7 +268,7 @@ target_precompile_headers(takt PRIVATE ${TAKT_COMMON_HEADERS} <Eigen/Dense> <nlo
   <toml++/toml.h>)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/lot.cpp cli/swap.cpp cli/calibrate.cpp cli/solve.cpp
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/lot.cpp cli/swap.cpp cli/calibrate.cpp cli/solve.cpp cli/stop.cpp
   cli/help_formatter.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The command's own code parses options and writes JSON; the numeric work is the library's, built at

@@ -21,6 +21,7 @@
 #include "sample.hpp"
 #include "simulate.hpp"
 #include "solve.hpp"
+#include "stop.hpp"
 #include "spectrum.hpp"
 #include "study.hpp"
 #include "swap.hpp"
@@ -62,6 +63,7 @@ int run(int argc, char** argv) {
   takt::cli::SwapOptions swap;
   takt::cli::CalibrateOptions calibrate;
   takt::cli::SolveOptions solve;
+  takt::cli::StopOptions stop;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
       {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
@@ -81,6 +83,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_swap(app, swap), [&] { return takt::cli::run_swap(swap); }},
       {takt::cli::add_calibrate(app, calibrate), [&] { return takt::cli::run_calibrate(calibrate); }},
       {takt::cli::add_solve(app, solve), [&] { return takt::cli::run_solve(solve); }},
+      {takt::cli::add_stop(app, stop), [&] { return takt::cli::run_stop(stop); }},
   };
   try {
     app.parse(argc, argv);

@@ -57,6 +57,7 @@ add_executable(takt_tests
   coordinated/move_test.cpp
   coordinated/motor_extremes_test.cpp
   coordinated/move_properties_test.cpp
+  coordinated/path_stop_test.cpp
   export/move_csv_test.cpp
   export/knot_placement_test.cpp
   export/knot_file_test.cpp

@@ -16,8 +16,9 @@
 namespace takt {
 namespace {
 
+// The row at time t of the motion's own clock, written at clock + t.
 template <class Motion>
-std::array<double, kMoveCsvColumns> row_of(const Motion& move, double t) {
+std::array<double, kMoveCsvColumns> row_of(const Motion& move, double t, double clock = 0.0) {
   const MoveState s = move.at(t);
   const State& r = s.axes[Axis::kR];
   const State& th = s.axes[Axis::kTheta];
@@ -26,7 +27,7 @@ std::array<double, kMoveCsvColumns> row_of(const Motion& move, double t) {
   const auto plain = [](double v) { return v == 0.0 ? 0.0 : v; };  // −0 is written 0
   const SlipCondition& w = move.wafer();
   const std::array<double, kMoveCsvColumns> values{
-      t,
+      clock + t,
       r.position,
       th.position,
       z.position,
@@ -46,7 +47,8 @@ std::array<double, kMoveCsvColumns> row_of(const Motion& move, double t) {
 }
 
 template <class Motion>
-void each_row(const Motion& move, double rate, std::string_view field, const MoveRowSink& f) {
+void each_row(const Motion& move, double rate, std::string_view field, const MoveRowSink& f,
+              double clock = 0.0) {
   const double duration = move.duration();
   const double rows = double(sample_count(duration, rate, field));  // the rows of a one-axis export
   if (rows > kMaxSamples) {
@@ -57,9 +59,9 @@ void each_row(const Motion& move, double rate, std::string_view field, const Mov
   for (long long k = 0;; ++k) {
     const double t = double(k) / rate;  // not accumulated: no drift over long moves
     if (!(t < duration)) break;
-    f(row_of(move, t));
+    f(row_of(move, t, clock));
   }
-  f(row_of(move, duration));
+  f(row_of(move, duration, clock));
 }
 
 template <class Motion>
@@ -112,6 +114,17 @@ std::array<double, kMotorCsvColumns> motor_row(const Kinematics& kinematics, con
     row[2 * d + 1] = q.second[d] == 0.0 ? 0.0 : q.second[d];
   }
   return row;
+}
+
+TrajectoryExport write_stop_csv(const PathStop& stop, double rate, const std::filesystem::path& path) {
+  ChunkedCsv csv(path, std::string(kMoveCsvHeader));
+  each_row(
+      stop, rate, "--rate", [&](const std::array<double, kMoveCsvColumns>& values) { csv.add(values); },
+      stop.requested_at());
+  TrajectoryExport written = csv.commit();
+  written.travel_time = stop.duration();
+  written.final_position = stop.at(stop.duration()).axes[Axis::kR].position;
+  return written;
 }
 
 TrajectoryExport write_move_csv(const Move& move, double rate, const std::filesystem::path& path,

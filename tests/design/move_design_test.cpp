@@ -19,7 +19,7 @@
 namespace takt {
 namespace {
 
-constexpr double kRate = 10000.0;  // Hz: the independent check samples at a servo rate
+constexpr double kDesignSampleRate = 10000.0;  // Hz: the independent check samples at a servo rate
 using test::kRoundoff;
 
 MoveDesignSpec retract_and_turn() {
@@ -38,8 +38,8 @@ MoveDesignSpec retract_and_turn() {
 double least_sampled_margin(const Move& move) {
   double least = INFINITY;
   const double mu = move.wafer().friction_coefficient;
-  for (long long k = 0; double(k) / kRate <= move.duration(); ++k) {
-    least = std::min(least, test::margin_from_axes(move.at(double(k) / kRate), mu, kStandardGravityMm));
+  for (long long k = 0; double(k) / kDesignSampleRate <= move.duration(); ++k) {
+    least = std::min(least, test::margin_from_axes(move.at(double(k) / kDesignSampleRate), mu, kStandardGravityMm));
   }
   return least;
 }

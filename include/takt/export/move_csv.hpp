@@ -7,6 +7,7 @@
 
 #include "takt/coordinated/move.hpp"
 #include "takt/coordinated/path.hpp"
+#include "takt/coordinated/path_stop.hpp"
 #include "takt/export/trajectory_csv.hpp"
 #include "takt/kinematics/arm_kinematics.hpp"
 
@@ -35,6 +36,10 @@ using MoveRowSink = std::function<void(const std::array<double, kMoveCsvColumns>
 /// more than kMaxSamples rows.
 void for_each_move_row(const Move& move, double rate, std::string_view field, const MoveRowSink& f);
 void for_each_move_row(const Path& path, double rate, std::string_view field, const MoveRowSink& f);
+
+/// A stop's rows (a move's columns) at t = requested_at + k/rate from the request, and a last row at
+/// rest: the first row is the motion's own state at the request. Atomic; InputError on a bad rate.
+TrajectoryExport write_stop_csv(const PathStop& stop, double rate, const std::filesystem::path& path);
 
 /// The motors' columns at one instant (kMotorCsvHeader): their angles [rad] and rates, from the
 /// hand's state through the kinematics.

@@ -1,0 +1,134 @@
+#include "stop.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include "takt/error.hpp"
+#include "takt/export/move_csv.hpp"
+#include "takt/io/atomic_file.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/report/figure.hpp"
+#include "takt/report/stop_json.hpp"
+#include "takt/spec/cell_file.hpp"
+#include "takt/spec/move_file.hpp"
+#include "takt/spec/path_file.hpp"
+
+namespace takt::cli {
+
+CLI::App* add_stop(CLI::App& app, StopOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "stop",
+      "The fastest controlled stop that stays on a move's or path's own curve, keeping the drive limits "
+      "and the wafer's slip margin (docs/move-spec.md, \"takt stop\"): DIR/summary.json and "
+      "DIR/trajectory.csv for --at, DIR/stops.csv and DIR/stops.svg for --every; each beside every axis "
+      "braked alone at its limits");
+  cmd->add_option("spec", options.spec, "Move or path file (TOML)")->required();
+  auto* at = cmd->add_option("--at", options.at, "The instant the stop is requested [s]");
+  auto* every = cmd->add_option("--every", options.every, "A stop requested at every multiple of DT [s]")
+                    ->check(CLI::PositiveNumber);
+  at->excludes(every);
+  cmd->add_option("--out", options.out, "Output folder")->required();
+  cmd->add_option("--cell", options.cell,
+                  "Cell file: its drive limits (required for a path, or a move with an axis without limits)");
+  cmd->add_option("--rate", options.rate, "Rows per second of trajectory.csv, and the checks' [Hz]")
+      ->check(CLI::PositiveNumber);
+  return cmd;
+}
+
+namespace {
+
+struct Stoppable {
+  Path path;
+  StopLimits limits;
+};
+
+// The motion and the limits it stops under: the move's own [limits], or the cell's drive limits.
+Stoppable stoppable(const StopOptions& options) {
+  const std::string text = read_text_file(options.spec);
+  std::optional<Cell> cell;
+  if (!options.cell.empty()) cell = load_cell(options.cell);
+  if (cell && cell->linkage()) {
+    throw InputError("--cell: a stop on a frog-leg or SCARA arm's motors is not modelled; give a polar cell");
+  }
+  StopLimits limits;
+  if (is_move_text(text)) {
+    const MoveSpec spec = parse_move_spec(text, options.spec);
+    const Move move = make_move(spec, options.spec);
+    for (const Axis a : kAllAxes) {
+      if (cell) {
+        limits[a] = cell->limits[a];
+      } else if (spec.axes[a] && spec.axes[a]->limits) {
+        limits[a] = spec.axes[a]->limits;
+      } else if (spec.axes[a]) {
+        throw InputError(options.spec + ": axis." + std::string(name_of(kAxes, a)) +
+                         " has no [limits] (a Bezier axis): give --cell for its drive limits");
+      }
+    }
+    return {Path(move), limits};
+  }
+  if (is_path_text(text)) {
+    if (!cell) throw InputError("--cell is required for a path file: its drive limits bound the stop");
+    for (const Axis a : kAllAxes) limits[a] = cell->limits[a];
+    return {make_path(parse_path_spec(text, options.spec), options.spec), limits};
+  }
+  throw InputError(options.spec + ": kind must be \"move\" or \"path\"");
+}
+
+void write_sweep_figure(const std::vector<StopReport>& reports, const std::filesystem::path& dir) {
+  ReportFigure f;
+  f.id = "stops";
+  f.title = "Stops requested along the motion";
+  f.columns = {"at", "time", "margin"};
+  FigureSeries path{"stop on the path", FigureSeries::Style::kLines, {}};
+  FigureSeries axes{"axes braked alone", FigureSeries::Style::kDashed, {}};
+  for (const StopReport& r : reports) {
+    path.points.push_back({r.at, r.stop.stop_time, std::min(r.stop.min_slip_margin, 1e3)});
+    axes.points.push_back({r.at, r.axis_brake_time, std::min(r.axis_brake_min_slip_margin, 1e3)});
+  }
+  f.series = {path, axes};
+  f.panels = {{0, 1, "requested at [s]", "stop time [s]", false, {}, {}},
+              {0, 2, "requested at [s]", "least slip margin", false, {reports.front().safety_factor}, {}}};
+  const std::filesystem::path work = dir / ".stops-figure";
+  std::filesystem::create_directories(work);
+  render_figure(f, work);
+  std::filesystem::rename(work / "stops.svg", dir / "stops.svg");
+  std::filesystem::remove_all(work);
+}
+
+}  // namespace
+
+int run_stop(const StopOptions& options) {
+  if (!options.at && !options.every) throw InputError("--at or --every is required");
+  const Stoppable motion = stoppable(options);
+  const std::filesystem::path dir(options.out);
+  if (options.at) {
+    const PathStop stop = fastest_stop(motion.path, *options.at, motion.limits, options.rate);
+    const StopReport report = stop_report(motion.path, *options.at, motion.limits, options.rate);
+    create_output_folder(dir, "--out");
+    write_stop_csv(stop, options.rate, dir / "trajectory.csv");
+    const std::string summary = stop_summary_json(report).dump(2) + "\n";
+    write_file_atomically(dir / "summary.json", summary, "--out");
+    std::cout << summary;
+    return 0;
+  }
+  std::vector<StopReport> reports;
+  for (long long k = 0;; ++k) {
+    const double at = double(k) * *options.every;
+    if (at > motion.path.duration()) break;
+    reports.push_back(stop_report(motion.path, at, motion.limits, options.rate));
+  }
+  create_output_folder(dir, "--out");
+  write_file_atomically(dir / "stops.csv", stops_csv(reports), "--out");
+  try {
+    require_gnuplot();
+    write_sweep_figure(reports, dir);
+  } catch (const InputError&) {
+    std::cerr << "note: gnuplot is not installed; stops.csv and summary.json are written without stops.svg\n";
+  }
+  const std::string summary = stop_sweep_json(reports, *options.every).dump(2) + "\n";
+  write_file_atomically(dir / "summary.json", summary, "--out");
+  std::cout << summary;
+  return 0;
+}
+
+}  // namespace takt::cli

@@ -1,0 +1,343 @@
+#include "takt/coordinated/path_stop.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "takt/error.hpp"
+#include "takt/physics/wafer_acceleration.hpp"
+#include "takt/profile/piecewise_jerk_profile.hpp"
+
+namespace takt {
+namespace {
+
+// Aggressivenesses tried at the safety factor: 1, 1 − 1/kSafeScan, …; then, at the plan's own least
+// margin, halvings between following the motion (0) and the hardest braking (1).
+constexpr int kSafeScan = 10;
+constexpr int kAggressivenessHalvings = 10;
+// The release: σ̇ is kept above −√(2·kReleaseShare·σ̈_max·σ), so that a jerk of that share of the
+// largest the axes allow brings σ̇ to zero as σ reaches it (the rest is room for the path's curvature
+// to change the axes' jerk during it).
+constexpr double kReleaseShare = 0.8;
+// Limits and the slip margin are kept to this share (rounding of the states).
+constexpr double kSlack = 1e-9;
+// The largest σ̈ [1/s²] where no moving axis' jerk limit bounds it: an instant where every axis is
+// at a turning point (its velocity zero).
+constexpr double kMaxRateJerk = 1e4;
+// A stop lasts at most this many times the motion's remaining time (a bound on the ticks).
+constexpr double kMaxStretch = 20.0;
+
+double square(double x) {
+  return x * x;
+}
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Interval {
+  double lo = -kInfinity, hi = kInfinity;
+  void keep(double a, double b) {
+    lo = std::max(lo, std::min(a, b));
+    hi = std::min(hi, std::max(a, b));
+  }
+  [[nodiscard]] bool empty() const { return !(lo <= hi); }
+};
+
+// The path's derivatives at τ: each axis' q, q′, q″, q‴ (its state at the motion's own rate).
+using PathJet = PerAxis<State>;
+
+PathJet jet_at(const Path& path, double tau) {
+  PathJet q;
+  for (const Axis a : kAllAxes) q[a] = path.axis_at(a, tau);
+  return q;
+}
+
+// The axis' state when the path runs at rate σ with σ̇ and σ̈.
+State axis_state(const State& q, double sigma, double rate, double jerk) {
+  return {q.position, q.velocity * sigma, q.acceleration * square(sigma) + q.velocity * rate,
+          q.jerk * sigma * square(sigma) + 3 * q.acceleration * sigma * rate + q.velocity * jerk};
+}
+
+// The safety factor, or the planned motion's own margin at this point of the path when that is less.
+double margin_at(const PathJet& q, const SlipCondition& w) {
+  const State &r = q[Axis::kR], &th = q[Axis::kTheta];
+  const double a = std::hypot(r.acceleration - r.position * square(th.velocity),
+                              r.position * th.acceleration + 2 * r.velocity * th.velocity);
+  return std::min(w.safety_factor,
+                  slip_margin(w.friction_coefficient, w.gravity, q[Axis::kZ].acceleration, a));
+}
+
+// The σ̇ the axes' acceleration limits and the slip margin admit at rate σ: each acceleration
+// q″σ² + q′σ̇ is linear in σ̇; the wafer's is σ²·A + σ̇·B against μ·(g + z̈)/margin, a quadratic.
+Interval admissible_rate(const PathJet& q, const StopLimits& limits, double sigma, const SlipCondition& w,
+                         double margin) {
+  Interval out;
+  for (const Axis a : kAllAxes) {
+    if (!limits[a] || q[a].velocity == 0.0) continue;
+    const MotionLimits& l = *limits[a];
+    const double up = q[a].velocity > 0 ? l.acceleration : l.deceleration;  // the bound along its motion
+    const double down = q[a].velocity > 0 ? l.deceleration : l.acceleration;
+    const double base = q[a].acceleration * square(sigma);
+    out.keep((up * (1 + kSlack) - base) / q[a].velocity, (-down * (1 + kSlack) - base) / q[a].velocity);
+  }
+  const State &r = q[Axis::kR], &th = q[Axis::kTheta], &z = q[Axis::kZ];
+  const std::array<double, 2> c{
+      square(sigma) * (r.acceleration - r.position * square(th.velocity)),
+      square(sigma) * (r.position * th.acceleration + 2 * r.velocity * th.velocity)};
+  const std::array<double, 2> b{r.velocity, r.position * th.velocity};
+  const double k = w.friction_coefficient / margin, normal = w.gravity + z.acceleration * square(sigma);
+  // |c + σ̇·b|² ≤ k²·(normal + z′σ̇)²: α·σ̇² + 2β·σ̇ + γ ≤ 0.
+  const double alpha = square(b[0]) + square(b[1]) - square(k * z.velocity);
+  const double beta = c[0] * b[0] + c[1] * b[1] - square(k) * normal * z.velocity;
+  const double gamma = square(c[0]) + square(c[1]) - square(k * normal);
+  const double slack = kSlack * (square(c[0]) + square(c[1]) + square(k * normal));
+  if (alpha > 0.0) {
+    const double disc = square(beta) - alpha * (gamma - slack);
+    if (disc < 0.0) return {1.0, -1.0};  // no σ̇ keeps the wafer
+    const double root = std::sqrt(disc);
+    out.keep((-beta - root) / alpha, (-beta + root) / alpha);
+  } else if (gamma > slack) {
+    return {1.0, -1.0};
+  }
+  return out;
+}
+
+// The σ̈ the axes' jerk limits admit at (σ, σ̇): each jerk q‴σ³ + 3q″σσ̇ + q′σ̈ is linear in σ̈.
+Interval admissible_jerk(const PathJet& q, const StopLimits& limits, double sigma, double rate) {
+  Interval out;
+  for (const Axis a : kAllAxes) {
+    if (!limits[a] || q[a].velocity == 0.0) continue;
+    const double j = std::max(limits[a]->jerk, limits[a]->decel_jerk) * (1 + kSlack);
+    const double base = q[a].jerk * sigma * square(sigma) + 3 * q[a].acceleration * sigma * rate;
+    out.keep((j - base) / q[a].velocity, (-j - base) / q[a].velocity);
+  }
+  return out;
+}
+
+// The σ̈ the axes' jerk limits leave for the release, the path's own jerk aside (it fades as σ falls):
+// the least j_max/|q′| over the moving axes.
+double release_capacity(const PathJet& q, const StopLimits& limits) {
+  double capacity = kMaxRateJerk;
+  for (const Axis a : kAllAxes) {
+    if (!limits[a] || q[a].velocity == 0.0) continue;
+    capacity = std::min(capacity, std::max(limits[a]->jerk, limits[a]->decel_jerk) / std::abs(q[a].velocity));
+  }
+  return capacity;
+}
+
+bool within(const State& s, const MotionLimits& l) {
+  const auto slack = [](double limit) { return limit * (1 + 2 * kSlack); };
+  const bool speeding = s.acceleration * s.velocity > 0.0;
+  return std::abs(s.velocity) <= slack(l.velocity) &&
+         std::abs(s.acceleration) <= slack(speeding ? l.acceleration : l.deceleration) &&
+         std::abs(s.jerk) <= slack(std::max(l.jerk, l.decel_jerk));
+}
+
+// The stop at one aggressiveness, or none when at some tick no σ̈ keeps the next state admissible.
+std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double at, const StopLimits& limits,
+                                 double step, double aggressiveness, double margin) {
+  const double end = path->duration();
+  const long long max_ticks = (long long)(kMaxStretch * std::max(end - at, step) / step) + 16;
+  std::vector<PathStop::Tick> ticks;
+  State s{0.0, 1.0, 0.0, 0.0};  // τ − at, σ, σ̇
+  for (long long n = 0; n < max_ticks; ++n) {
+    if (at + s.position >= end || s.velocity <= 0.0) break;
+    const PathJet q = jet_at(*path, at + s.position);
+    const Interval rate = admissible_rate(q, limits, s.velocity, path->wafer(), margin);
+    Interval jerk = admissible_jerk(q, limits, s.velocity, s.acceleration);
+    jerk.keep(-kMaxRateJerk,
+              kMaxRateJerk);  // bounded where no moving axis bounds it (all at a turning point)
+    const double rate_slack = kSlack * std::max({1.0, std::abs(rate.lo), std::abs(rate.hi)});
+    if (jerk.empty() || s.acceleration < rate.lo - rate_slack || s.acceleration > rate.hi + rate_slack) {
+      return std::nullopt;
+    }
+    // The last phase: the jerk that brings σ̇ to 0 exactly as σ reaches 0, once it is due.
+    const double capacity = release_capacity(q, limits);
+    const double closing = s.acceleration < 0.0 ? square(s.acceleration) / (2 * s.velocity) : 0.0;
+    if (closing > 0.0 && closing >= kReleaseShare * capacity) {
+      if (closing > jerk.hi) return std::nullopt;
+      // In ticks of its own, so that every tick's start is checked and rows fall on them.
+      s.jerk = closing;
+      const double last = -s.acceleration / closing;
+      for (double t = 0.0; t < last; t += step) {
+        ticks.push_back({advance(s, t), std::min(step, last - t)});
+      }
+      s = {};
+      break;
+    }
+    const double release = -std::sqrt(2 * kReleaseShare * capacity * s.velocity);
+    const double target = std::max(aggressiveness * std::clamp(rate.lo, -kMaxRateJerk, 0.0), release);
+    s.jerk = std::clamp((target - s.acceleration) / step, jerk.lo, jerk.hi);
+    ticks.push_back({s, step});
+    s = advance(s, step);
+    if (s.velocity < 0.0) return std::nullopt;  // the path would run backwards
+  }
+  if (ticks.empty()) ticks.push_back({{0.0, 1.0, 0.0, 0.0}, 0.0});
+  return PathStop(path, at, aggressiveness, margin, std::move(ticks));
+}
+
+// Every tick of the stop within the limits and at or above `margin`.
+bool keeps(const PathStop& stop, const StopLimits& limits, double margin) {
+  const StopFigures f = stop_figures(stop, limits);
+  return f.limits_ok && f.min_slip_margin >= margin * (1 - 2 * kSlack);
+}
+
+void require_limits(const Path& path, const StopLimits& limits) {
+  for (const Axis a : kAllAxes) {
+    if (!path.segments(a).empty() && !limits[a]) {
+      throw InputError("limits: axis " + std::string(name_of(kAxes, a)) + " moves but has no drive limits");
+    }
+  }
+}
+
+}  // namespace
+
+PathStop::PathStop(std::shared_ptr<const Path> path, double at, double aggressiveness, double margin,
+                   std::vector<Tick> ticks)
+    : path_(std::move(path)),
+      at_(at),
+      aggressiveness_(aggressiveness),
+      margin_(margin),
+      ticks_(std::move(ticks)) {
+  double t = 0.0;
+  for (const Tick& tick : ticks_) {
+    starts_.push_back(t);
+    t += tick.duration;
+  }
+  duration_ = t;
+  // Where the path's own end comes before σ reaches 0, the wafer rests there.
+  const double left = path_->duration() - at_;
+  for (std::size_t i = 0; i < ticks_.size(); ++i) {
+    const State& r = ticks_[i].rate;
+    if (advance(r, ticks_[i].duration).position >= left) {
+      double lo = 0.0, hi = ticks_[i].duration;
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (advance(r, mid).position < left ? lo : hi) = mid;
+      }
+      duration_ = starts_[i] + hi;
+      break;
+    }
+  }
+}
+
+MoveState PathStop::at(double t) const {
+  const bool resting = !(t < duration_);
+  const std::size_t i = std::size_t(
+      std::max<std::ptrdiff_t>(0, std::upper_bound(starts_.begin(), starts_.end(), t) - starts_.begin() - 1));
+  const State s = resting ? State{} : advance(ticks_[i].rate, t - starts_[i]);
+  const double tau =
+      resting ? std::min(at_ + advance(ticks_[i].rate, duration_ - starts_[i]).position, path_->duration())
+              : std::min(at_ + s.position, path_->duration());
+  PerAxis<State> axes;
+  for (const Axis a : kAllAxes) {
+    const State q = path_->axis_at(a, tau);
+    axes[a] = resting ? State{q.position, 0.0, 0.0, 0.0} : axis_state(q, s.velocity, s.acceleration, s.jerk);
+  }
+  const State& r = axes[Axis::kR];
+  const State& th = axes[Axis::kTheta];
+  return {axes, wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
+}
+
+StopFigures stop_figures(const PathStop& stop, const StopLimits& limits) {
+  StopFigures f;
+  f.stop_time = stop.duration();
+  f.min_slip_margin = kInfinity;
+  std::vector<double> times;
+  double t = 0.0;
+  for (const PathStop::Tick& tick : stop.ticks()) {
+    if (t < f.stop_time) times.push_back(t);
+    t += tick.duration;
+  }
+  times.push_back(f.stop_time);
+  const SlipCondition& w = stop.wafer();
+  double last_speed = 0.0, last_t = 0.0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const MoveState s = stop.at(times[i]);
+    const double a = s.wafer.magnitude();
+    f.peak_wafer_acceleration = std::max(f.peak_wafer_acceleration, a);
+    f.min_slip_margin = std::min(
+        f.min_slip_margin, slip_margin(w.friction_coefficient, w.gravity, s.axes[Axis::kZ].acceleration, a));
+    for (const Axis ax : kAllAxes) {
+      if (limits[ax] && !within(s.axes[ax], *limits[ax])) f.limits_ok = false;
+    }
+    const State& r = s.axes[Axis::kR];
+    const double speed = std::sqrt(square(r.velocity) + square(r.position * s.axes[Axis::kTheta].velocity) +
+                                   square(s.axes[Axis::kZ].velocity));
+    if (i > 0) f.path_length += 0.5 * (speed + last_speed) * (times[i] - last_t);
+    last_speed = speed;
+    last_t = times[i];
+  }
+  return f;
+}
+
+double required_margin(const Path& path, double at, double rate) {
+  double least = kInfinity;
+  for (long long k = 0;; ++k) {
+    const double tau = at + double(k) / rate;
+    least = std::min(least, margin_at(jet_at(path, std::min(tau, path.duration())), path.wafer()));
+    if (tau >= path.duration()) return least;
+  }
+}
+
+PathStop fastest_stop(const Path& path, double at, const StopLimits& limits, double rate) {
+  if (!(at >= 0.0 && at <= path.duration())) {
+    throw InputError("--at " + format_number(at) + " lies outside the motion [0, " +
+                     format_number(path.duration()) + "] s");
+  }
+  require_limits(path, limits);
+  const auto shared = std::make_shared<const Path>(path);
+  const MoveState now = path.at(at);
+  const bool resting = std::all_of(kAllAxes.begin(), kAllAxes.end(), [&](Axis a) {
+    return now.axes[a].velocity == 0.0 && now.axes[a].acceleration == 0.0;
+  });
+  if (resting) {  // nothing to stop
+    return PathStop(shared, at, 1.0, path.wafer().safety_factor, {{{0.0, 0.0, 0.0, 0.0}, 0.0}});
+  }
+  const double step = 1.0 / rate;
+  const auto run = [&](double aggressiveness, double margin) {
+    std::optional<PathStop> stop = simulate(shared, at, limits, step, aggressiveness, margin);
+    if (stop && !keeps(*stop, limits, margin)) stop.reset();
+    return stop;
+  };
+  const auto keep_faster = [](std::optional<PathStop>& best, std::optional<PathStop>&& stop) {
+    if (stop && (!best || stop->duration() < best->duration())) best = std::move(stop);
+  };
+  // The safety factor first. Where the plan itself breaks it further on, following the plan does not
+  // keep it, so there is no safe end to halve from: the aggressiveness is scanned.
+  std::optional<PathStop> best;
+  const double safety_factor = path.wafer().safety_factor;
+  for (int i = 0; i < kSafeScan && !best; ++i) {
+    const double aggressiveness = 1.0 - double(i) / kSafeScan;
+    keep_faster(best, run(aggressiveness, safety_factor));
+    if (best && i > 0) {  // between this one and the one above, which failed
+      double lo = aggressiveness, hi = aggressiveness + 1.0 / kSafeScan;
+      for (int k = 0; k < kAggressivenessHalvings; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        std::optional<PathStop> stop = run(mid, safety_factor);
+        (stop ? lo : hi) = mid;
+        keep_faster(best, std::move(stop));
+      }
+    }
+  }
+  if (best) return *best;
+  // Else the plan's own least margin on the rest of its path, which following the plan keeps.
+  const double margin = required_margin(path, at, rate);
+  best = run(0.0, margin);
+  if (!best) {
+    throw InputError("limits: the motion breaks its own drive limits after " + format_number(at) +
+                     " s, so no stop that follows it can keep them");
+  }
+  if (std::optional<PathStop> hardest = run(1.0, margin)) return *hardest;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < kAggressivenessHalvings; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    std::optional<PathStop> stop = run(mid, margin);
+    (stop ? lo : hi) = mid;
+    keep_faster(best, std::move(stop));
+  }
+  return *best;
+}
+
+}  // namespace takt
