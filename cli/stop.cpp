@@ -103,7 +103,7 @@ int run_stop(const StopOptions& options) {
   const std::filesystem::path dir(options.out);
   if (options.at) {
     const PathStop stop = fastest_stop(motion.path, *options.at, motion.limits, options.rate);
-    const StopReport report = stop_report(motion.path, *options.at, motion.limits, options.rate);
+    const StopReport report = stop_report(motion.path, stop, motion.limits, options.rate);
     create_output_folder(dir, "--out");
     write_stop_csv(stop, options.rate, dir / "trajectory.csv");
     const std::string summary = stop_summary_json(report).dump(2) + "\n";

@@ -126,7 +126,7 @@ if(NOT TAKT_SANITIZE)
 
   # End-to-end runs of the real command on the example files; every bad input file; exports a
   # controller can trust (sidecar, takt check, SIGKILL mid-export); same seed, same bytes.
-  foreach(name cli bad_inputs exports determinism knots calibrate solve)
+  foreach(name cli bad_inputs exports determinism knots calibrate solve stop)
     set(test_name cli.${name})
     if(name STREQUAL cli)
       set(test_name cli.end_to_end)

@@ -8,7 +8,11 @@
 namespace takt {
 
 StopReport stop_report(const Path& path, double at, const StopLimits& limits, double rate) {
-  const PathStop stop = fastest_stop(path, at, limits, rate);
+  return stop_report(path, fastest_stop(path, at, limits, rate), limits, rate);
+}
+
+StopReport stop_report(const Path& path, const PathStop& stop, const StopLimits& limits, double rate) {
+  const double at = stop.requested_at();
   const AxisBrakes brakes = axis_brakes(path, at, limits);
   return {at,
           stop_figures(stop, limits),
