@@ -22,7 +22,7 @@ constexpr int kAggressivenessHalvings = 10;
 // largest the axes allow brings σ̇ to zero as σ reaches it (the rest is room for the path's curvature
 // to change the axes' jerk during it).
 constexpr double kReleaseShare = 0.8;
-// Limits and the slip margin are kept to this share (rounding of the states).
+// The drive limits are kept to this share (rounding of the states); the slip margin exactly.
 constexpr double kSlack = 1e-9;
 // The largest σ̈ [1/s²] where no moving axis' jerk limit bounds it: an instant where every axis is
 // at a turning point (its velocity zero).
@@ -91,13 +91,12 @@ Interval admissible_rate(const PathJet& q, const StopLimits& limits, double sigm
   const double alpha = square(b[0]) + square(b[1]) - square(k * z.velocity);
   const double beta = c[0] * b[0] + c[1] * b[1] - square(k) * normal * z.velocity;
   const double gamma = square(c[0]) + square(c[1]) - square(k * normal);
-  const double slack = kSlack * (square(c[0]) + square(c[1]) + square(k * normal));
   if (alpha > 0.0) {
-    const double disc = square(beta) - alpha * (gamma - slack);
+    const double disc = square(beta) - alpha * gamma;
     if (disc < 0.0) return {1.0, -1.0};  // no σ̇ keeps the wafer
     const double root = std::sqrt(disc);
     out.keep((-beta - root) / alpha, (-beta + root) / alpha);
-  } else if (gamma > slack) {
+  } else if (gamma > 0.0) {
     return {1.0, -1.0};
   }
   return out;
@@ -180,7 +179,7 @@ std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double
 // Every tick of the stop within the limits and at or above `margin`.
 bool keeps(const PathStop& stop, const StopLimits& limits, double margin) {
   const StopFigures f = stop_figures(stop, limits);
-  return f.limits_ok && f.min_slip_margin >= margin * (1 - 2 * kSlack);
+  return f.limits_ok && f.min_slip_margin >= margin;  // the margin exactly: "never below SF"
 }
 
 void require_limits(const Path& path, const StopLimits& limits) {
@@ -323,7 +322,8 @@ PathStop fastest_stop(const Path& path, double at, const StopLimits& limits, dou
   }
   if (best) return *best;
   // Else the plan's own least margin on the rest of its path, which following the plan keeps.
-  const double margin = required_margin(path, at, rate);
+  // To rounding: the plan's own states are found again at slightly different instants.
+  const double margin = required_margin(path, at, rate) * (1 - kSlack);
   best = run(0.0, margin);
   if (!best) {
     throw InputError("limits: the motion breaks its own drive limits after " + format_number(at) +

@@ -80,7 +80,7 @@ void expect_a_stop_on_the_path(const Path& path, double at, const StopLimits& li
   }
   // The safety factor, or where the plan itself goes below it the plan's own least margin.
   const double floor = stop.kept_margin();
-  EXPECT_GE(floor, required_margin(path, at, kStopRate));
+  EXPECT_GE(floor, required_margin(path, at, kStopRate) * (1 - 1e-9));
   const double h = 1.0 / kStopRate;
   const auto position = [&](Axis a, double t) { return stop.at(t).axes[a].position; };
   for (double t = 0.0; t + 2 * h < stop.duration(); t += h) {
