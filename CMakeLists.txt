@@ -189,6 +189,7 @@ add_library(takt
   src/spec/robot_file.cpp
   src/spec/calibration_file.cpp
   src/spec/solve_file.cpp
+  src/spec/stop_motion.cpp
   src/io/sha256.cpp
   src/io/trajectory_manifest.cpp
   src/io/trajectory_check.cpp

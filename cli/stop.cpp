@@ -10,8 +10,7 @@
 #include "takt/report/figure.hpp"
 #include "takt/report/stop_json.hpp"
 #include "takt/spec/cell_file.hpp"
-#include "takt/spec/move_file.hpp"
-#include "takt/spec/path_file.hpp"
+#include "takt/spec/stop_motion.hpp"
 
 namespace takt::cli {
 
@@ -36,43 +35,6 @@ CLI::App* add_stop(CLI::App& app, StopOptions& options) {
 }
 
 namespace {
-
-struct Stoppable {
-  Path path;
-  StopLimits limits;
-};
-
-// The motion and the limits it stops under: the move's own [limits], or the cell's drive limits.
-Stoppable stoppable(const StopOptions& options) {
-  const std::string text = read_text_file(options.spec);
-  std::optional<Cell> cell;
-  if (!options.cell.empty()) cell = load_cell(options.cell);
-  if (cell && cell->linkage()) {
-    throw InputError("--cell: a stop on a frog-leg or SCARA arm's motors is not modelled; give a polar cell");
-  }
-  StopLimits limits;
-  if (is_move_text(text)) {
-    const MoveSpec spec = parse_move_spec(text, options.spec);
-    const Move move = make_move(spec, options.spec);
-    for (const Axis a : kAllAxes) {
-      if (cell) {
-        limits[a] = cell->limits[a];
-      } else if (spec.axes[a] && spec.axes[a]->limits) {
-        limits[a] = spec.axes[a]->limits;
-      } else if (spec.axes[a]) {
-        throw InputError(options.spec + ": axis." + std::string(name_of(kAxes, a)) +
-                         " has no [limits] (a Bezier axis): give --cell for its drive limits");
-      }
-    }
-    return {Path(move), limits};
-  }
-  if (is_path_text(text)) {
-    if (!cell) throw InputError("--cell is required for a path file: its drive limits bound the stop");
-    for (const Axis a : kAllAxes) limits[a] = cell->limits[a];
-    return {make_path(parse_path_spec(text, options.spec), options.spec), limits};
-  }
-  throw InputError(options.spec + ": kind must be \"move\" or \"path\"");
-}
 
 void write_sweep_figure(const std::vector<StopReport>& reports, const std::filesystem::path& dir) {
   ReportFigure f;
@@ -99,7 +61,9 @@ void write_sweep_figure(const std::vector<StopReport>& reports, const std::files
 
 int run_stop(const StopOptions& options) {
   if (!options.at && !options.every) throw InputError("--at or --every is required");
-  const Stoppable motion = stoppable(options);
+  std::optional<Cell> cell;
+  if (!options.cell.empty()) cell = load_cell(options.cell);
+  const StoppableMotion motion = stoppable_motion(read_text_file(options.spec), options.spec, cell);
   const std::filesystem::path dir(options.out);
   if (options.at) {
     const PathStop stop = fastest_stop(motion.path, *options.at, motion.limits, options.rate);

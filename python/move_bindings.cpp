@@ -4,16 +4,22 @@
 #include <pybind11/stl.h>
 #include <toml++/toml.h>
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "python_json.hpp"
+#include "takt/coordinated/path_stop.hpp"
 #include "takt/design/move_design.hpp"
 #include "takt/error.hpp"
 #include "takt/export/move_csv.hpp"
 #include "takt/io/toml_reader.hpp"
 #include "takt/report/result_json.hpp"
+#include "takt/report/stop_json.hpp"
+#include "takt/spec/cell_file.hpp"
 #include "takt/spec/move_design_file.hpp"
 #include "takt/spec/move_file.hpp"
+#include "takt/spec/stop_motion.hpp"
 
 namespace py = pybind11;
 
@@ -137,6 +143,52 @@ py::object move_design_of(const std::string& path) {
   return out;
 }
 
+// takt.stop: `takt stop` on a move or path file, its summary with the rows.
+py::dict stop_of(const std::string& spec, std::optional<double> at, std::optional<double> every,
+                 const std::optional<std::string>& cell_file, double rate) {
+  if (at.has_value() == every.has_value()) throw InputError("give one of at= and every=");
+  std::optional<Cell> cell;
+  if (cell_file) cell = load_cell(*cell_file);
+  const StoppableMotion motion = stoppable_motion(read_text_file(spec), spec, cell);
+  if (at) {
+    std::optional<PathStop> stop;
+    std::vector<std::array<double, kMoveCsvColumns>> rows;
+    {
+      py::gil_scoped_release release;
+      stop.emplace(fastest_stop(motion.path, *at, motion.limits, rate));
+      for_each_stop_row(*stop, rate, "rate",
+                        [&](const std::array<double, kMoveCsvColumns>& r) { rows.push_back(r); });
+    }
+    py::dict out = to_python(stop_summary_json(stop_report(motion.path, *stop, motion.limits, rate)));
+    py::array_t<double> trajectory({py::ssize_t(rows.size()), py::ssize_t(kMoveCsvColumns)});
+    auto a = trajectory.mutable_unchecked<2>();
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      for (std::size_t c = 0; c < kMoveCsvColumns; ++c) a(py::ssize_t(k), py::ssize_t(c)) = rows[k][c];
+    out["trajectory"] = trajectory;
+    return out;
+  }
+  std::vector<StopReport> reports;
+  {
+    py::gil_scoped_release release;
+    for (long long k = 0;; ++k) {
+      const double t = double(k) * *every;
+      if (t > motion.path.duration()) break;
+      reports.push_back(stop_report(motion.path, t, motion.limits, rate));
+    }
+  }
+  py::dict out = to_python(stop_sweep_json(reports, *every));
+  py::array_t<double> stops({py::ssize_t(reports.size()), py::ssize_t(5)});
+  auto a = stops.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < reports.size(); ++k) {
+    const StopReport& r = reports[k];
+    const std::array<double, 5> row{r.at, r.stop.stop_time, r.stop.min_slip_margin, r.axis_brake_time,
+                                    r.axis_brake_min_slip_margin};
+    for (std::size_t c = 0; c < 5; ++c) a(py::ssize_t(k), py::ssize_t(c)) = row[c];
+  }
+  out["rows"] = stops;
+  return out;
+}
+
 void bind_moves(py::module_& m) {
   py::class_<Move>(m, "Move", "A synchronized rest-to-rest R-theta-Z move (docs/move-spec.md)")
       .def_property_readonly("duration", &Move::duration, "travel time [s]")
@@ -158,6 +210,11 @@ void bind_moves(py::module_& m) {
         return "<takt.Move sync " + std::string(name_of(kSyncs, mv.sync())) + ", " +
                format_number(mv.duration()) + " s>";
       });
+  m.def("stop", &stop_of, py::arg("spec"), py::kw_only(), py::arg("at") = py::none(),
+        py::arg("every") = py::none(), py::arg("cell") = py::none(), py::arg("rate") = 10000.0,
+        "`takt stop` on a move or path file (docs/move-spec.md): with at=T summary.json's keys and "
+        "`trajectory` (numpy (N, 14), trajectory.csv's rows); with every=DT the sweep's keys and `rows` "
+        "(numpy (N, 5), stops.csv's rows)");
   m.def("move", &move_of, py::arg("spec"),
         "A coordinated move from a move file's path or a dict of its tables (docs/move-spec.md)");
 }

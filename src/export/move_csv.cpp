@@ -116,6 +116,10 @@ std::array<double, kMotorCsvColumns> motor_row(const Kinematics& kinematics, con
   return row;
 }
 
+void for_each_stop_row(const PathStop& stop, double rate, std::string_view field, const MoveRowSink& f) {
+  each_row(stop, rate, field, f, stop.requested_at());
+}
+
 TrajectoryExport write_stop_csv(const PathStop& stop, double rate, const std::filesystem::path& path) {
   ChunkedCsv csv(path, std::string(kMoveCsvHeader));
   each_row(

@@ -370,3 +370,19 @@ def test_motion_from_any_state_is_the_commands(tmp_path):
     assert math.isnan(out["duration"][1])
     with pytest.raises(ValueError, match="limits.speed"):
         takt.time_optimal_from((0, 0, 0), (1, 0, 0), {"speed": 1})
+
+
+def test_a_stop_is_the_commands(tmp_path):
+    spec = EXAMPLES / "move.toml"
+    command("stop", spec, "--at", 0.3, "--out", tmp_path / "s")
+    summary = json.load(open(tmp_path / "s" / "summary.json"))
+    out = takt.stop(str(spec), at=0.3)
+    rows = out.pop("trajectory")
+    assert out == summary
+    header, written = read_csv(tmp_path / "s" / "trajectory.csv")
+    assert header == MOVE_COLUMNS
+    np.testing.assert_array_equal(rows, written)
+    sweep = takt.stop(str(spec), every=0.1)
+    assert sweep["stops"] == len(sweep.pop("rows")) == 10
+    with pytest.raises(ValueError, match="at= and every="):
+        takt.stop(str(spec))

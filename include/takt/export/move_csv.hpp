@@ -40,6 +40,8 @@ void for_each_move_row(const Path& path, double rate, std::string_view field, co
 /// A stop's rows (a move's columns) at t = requested_at + k/rate from the request, and a last row at
 /// rest: the first row is the motion's own state at the request. Atomic; InputError on a bad rate.
 TrajectoryExport write_stop_csv(const PathStop& stop, double rate, const std::filesystem::path& path);
+/// Those rows, one at a time.
+void for_each_stop_row(const PathStop& stop, double rate, std::string_view field, const MoveRowSink& f);
 
 /// The motors' columns at one instant (kMotorCsvHeader): their angles [rad] and rates, from the
 /// hand's state through the kinematics.
