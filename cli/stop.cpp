@@ -17,10 +17,10 @@ namespace takt::cli {
 CLI::App* add_stop(CLI::App& app, StopOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "stop",
-      "The fastest controlled stop that stays on a move's or path's own curve, keeping the drive limits "
-      "and the wafer's slip margin (docs/move-spec.md, \"takt stop\"): DIR/summary.json and "
-      "DIR/trajectory.csv for --at, DIR/stops.csv and DIR/stops.svg for --every; each beside every axis "
-      "braked alone at its limits");
+      "Stop a motion on its own path within its limits and slip margin (docs/move-spec.md, \"takt "
+      "stop\"): the fastest controlled stop that keeps the wafer on the planned curve, beside every axis "
+      "braked alone at its limits; DIR/summary.json and DIR/trajectory.csv for --at, DIR/stops.csv and "
+      "DIR/stops.svg for --every");
   cmd->add_option("spec", options.spec, "Move or path file (TOML)")->required();
   auto* at = cmd->add_option("--at", options.at, "The instant the stop is requested [s]");
   auto* every = cmd->add_option("--every", options.every, "A stop requested at every multiple of DT [s]")
