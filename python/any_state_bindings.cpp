@@ -3,6 +3,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <initializer_list>
 #include <string>
 #include <thread>
 #include <vector>
@@ -17,21 +19,32 @@ namespace py = pybind11;
 namespace takt::python {
 namespace {
 
+// One named number of a dict's and where it goes.
+struct Slot {
+  const char* key;
+  double* value;
+};
+
+// Each item of `d` into the slot of its key; another key is an error naming `name.key` and the keys.
+void fill(const py::dict& d, const std::string& name, std::initializer_list<Slot> slots) {
+  for (const auto& [k, v] : d) {
+    const std::string key = py::str(k);
+    const auto slot = std::find_if(slots.begin(), slots.end(), [&](const Slot& s) { return key == s.key; });
+    if (slot == slots.end()) {
+      std::string keys;
+      for (const Slot& s : slots) keys += (keys.empty() ? "" : ", ") + std::string(s.key);
+      throw InputError(name + "." + key + " is not one of " + name + "'s keys (" + keys + ")");
+    }
+    *slot->value = v.cast<double>();
+  }
+}
+
 // A state from (position, velocity, acceleration), or a dict with those keys (missing ones 0).
 State state_of(const py::object& value, const std::string& name) {
+  State s;
   if (py::isinstance<py::dict>(value)) {
-    const auto d = py::reinterpret_borrow<py::dict>(value);
-    State s;
-    for (const auto& [k, v] : d) {
-      const std::string key = py::str(k);
-      double& slot = key == "position"       ? s.position
-                     : key == "velocity"     ? s.velocity
-                     : key == "acceleration" ? s.acceleration
-                                             : throw InputError(name + "." + key +
-                                                                " is not a key of a state "
-                                                                "(position, velocity, acceleration)");
-      slot = v.cast<double>();
-    }
+    fill(py::reinterpret_borrow<py::dict>(value), name,
+         {{"position", &s.position}, {"velocity", &s.velocity}, {"acceleration", &s.acceleration}});
     return s;
   }
   const auto x = value.cast<std::vector<double>>();
@@ -41,18 +54,12 @@ State state_of(const py::object& value, const std::string& name) {
 
 StateLimits limits_of(const py::dict& d) {
   StateLimits l;
-  for (const auto& [k, v] : d) {
-    const std::string key = py::str(k);
-    double& slot = key == "v_max"   ? l.v_max
-                   : key == "v_min" ? l.v_min
-                   : key == "a_max" ? l.a_max
-                   : key == "a_min" ? l.a_min
-                   : key == "j_max" ? l.j_max
-                                    : throw InputError("limits." + key +
-                                                       " is not a limit (v_max, v_min, a_max, "
-                                                       "a_min, j_max)");
-    slot = v.cast<double>();
-  }
+  fill(d, "limits",
+       {{"v_max", &l.v_max},
+        {"v_min", &l.v_min},
+        {"a_max", &l.a_max},
+        {"a_min", &l.a_min},
+        {"j_max", &l.j_max}});
   return l;
 }
 
