@@ -33,9 +33,10 @@ constexpr double kReachedShare = 1e-8;
 // A quartic case is searched a little past the best duration so far: a tie to rounding still counts.
 constexpr double kBoundSlack = 1e-9;
 
+// Finite and within takt's ranges (false for NaN and ±∞).
 bool bounded(double value) {
   return std::abs(value) <= kDistanceRange.hi;
-}  // false for NaN
+}
 
 void require_state(const char* name, const State& s) {
   if (bounded(s.position) && bounded(s.velocity) && bounded(s.acceleration)) [[likely]]
