@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -203,15 +202,18 @@ JerkTrajectory time_optimal_profile(const State& start, const State& target, con
   const Best best = fastest(from, target, limits, kEndSlack);
   if (!std::isfinite(best.duration)) {
     // A motion found at a coarser end is one the double cannot hold closely enough (a very long or
-    // very fast one); none found at all is a defect.
+    // very fast one).
     const Best coarse = fastest(from, target, limits, kCoarseEndSlack);
     if (std::isfinite(coarse.duration)) {
       throw InputError("target: the motion takes " + format_number(coarse.duration) +
                        " s and cannot reach the target to 1e-8 of its size in double precision "
                        "(docs/valid-ranges.md)");
     }
-    throw std::runtime_error("no time-optimal profile found " + describe(from, target) +
-                             " (a defect of takt: please report this case)");
+    // Found by none of the cases even at the coarse end: in practice a motion whose phases differ in
+    // length by more than the double resolves (a jerk phase of nanoseconds in a motion of hours).
+    throw InputError("target: no motion found " + describe(from, target) +
+                     " to within 1e-3 of the target; its phases span more than double precision resolves "
+                     "(docs/valid-ranges.md), or this is a defect to report");
   }
   std::array<JerkPhase, JerkTrajectory::kMaxPhases> phases{};
   std::array<double, JerkTrajectory::kMaxPhases> entry{};

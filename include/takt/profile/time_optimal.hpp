@@ -18,7 +18,8 @@ namespace takt {
 /// outside the bounds, or one whose velocity would inevitably pass them, first brakes back inside
 /// (the trajectory's brake_duration()), then the motion runs time-optimally (docs/method.md, "Motion
 /// from any state"). Throws InputError naming the field for a non-finite state, a bad limit, a
-/// target outside the limits, or a target the limits cannot have led to.
+/// target outside the limits, a target the limits cannot have led to, or a motion the double cannot
+/// resolve to 1e-8 of its target (docs/valid-ranges.md).
 [[nodiscard]] JerkTrajectory time_optimal_profile(const State& start, const State& target,
                                                   const StateLimits& limits);
 
