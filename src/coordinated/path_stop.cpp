@@ -303,11 +303,13 @@ PathStop fastest_stop(const Path& path, double at, const StopLimits& limits, dou
   const auto keep_faster = [](std::optional<PathStop>& best, std::optional<PathStop>&& stop) {
     if (stop && (!best || stop->duration() < best->duration())) best = std::move(stop);
   };
-  // The safety factor first. Where the plan itself breaks it further on, following the plan does not
-  // keep it, so there is no safe end to halve from: the aggressiveness is scanned.
+  // The safety factor first, unless the plan is already below it at the request (the stop starts in
+  // the plan's own state). Where the plan breaks it further on, following the plan does not keep it,
+  // so there is no safe end to halve from: the aggressiveness is scanned.
   std::optional<PathStop> best;
   const double safety_factor = path.wafer().safety_factor;
-  for (int i = 0; i < kSafeScan && !best; ++i) {
+  const bool safe_now = margin_at(jet_at(path, at), path.wafer()) >= safety_factor;
+  for (int i = 0; safe_now && i < kSafeScan && !best; ++i) {
     const double aggressiveness = 1.0 - double(i) / kSafeScan;
     keep_faster(best, run(aggressiveness, safety_factor));
     if (best && i > 0) {  // between this one and the one above, which failed
