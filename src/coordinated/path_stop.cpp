@@ -16,8 +16,8 @@ namespace {
 
 // Aggressivenesses tried at the safety factor: 1, 1 − 1/kSafeScan, …; then, at the plan's own least
 // margin, halvings between following the motion (0) and the hardest braking (1).
-constexpr int kSafeScan = 10;
-constexpr int kAggressivenessHalvings = 10;
+constexpr int kSafeScan = 5;
+constexpr int kAggressivenessHalvings = 6;
 // The release: σ̇ is kept above −√(2·kReleaseShare·σ̈_max·σ), so that a jerk of that share of the
 // largest the axes allow brings σ̇ to zero as σ reaches it (the rest is room for the path's curvature
 // to change the axes' jerk during it).
