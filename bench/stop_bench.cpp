@@ -1,4 +1,4 @@
-// Speed of the path-following stop on examples/move.toml (its text below): a stop requested at each of a
+// Speed of the path-following stop on examples/move.toml: a stop requested at each of a
 // fixed set of random instants (seed 1), ticking at a controller's 1 kHz and at the command's default 10 kHz;
 // the mean over the instants, and each timed alone for the median and the worst. Run: build/bench/takt_bench
 // --benchmark_filter=PathStop
@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <chrono>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "takt/coordinated/path_stop.hpp"
+#include "takt/io/toml_reader.hpp"
 #include "takt/spec/move_file.hpp"
 
 namespace {
@@ -18,35 +20,8 @@ constexpr int kInstants = 100;
 
 void BM_PathStop(benchmark::State& state) {
   const double rate = double(state.range(0));
-  const takt::MoveSpec spec = takt::parse_move_spec(
-      R"(kind = "move"
-sync = "time"
-[start]
-r = 660.0
-[target]
-r = 350.0
-theta = 1.5707963267948966
-z = 8.0
-[axis.r]
-kind = "time-optimal"
-[axis.r.limits]
-velocity = 800.0
-acceleration = 3000.0
-jerk = 30000.0
-[axis.theta]
-kind = "time-optimal"
-[axis.theta.limits]
-velocity = 3.0
-acceleration = 8.0
-jerk = 80.0
-[axis.z]
-kind = "time-optimal"
-[axis.z.limits]
-velocity = 100.0
-acceleration = 1000.0
-jerk = 20000.0
-)",
-      "move.toml");
+  const std::string file = TAKT_BENCH_EXAMPLES "/move.toml";
+  const takt::MoveSpec spec = takt::parse_move_spec(takt::read_text_file(file), file);
   const takt::Path path{takt::Move(spec)};
   takt::StopLimits limits;
   for (const takt::Axis a : takt::kAllAxes) limits[a] = spec.axes[a]->limits;
