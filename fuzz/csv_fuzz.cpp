@@ -32,7 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     takt::SolveCasesReader cases(text, "fuzz");
     for (takt::SolveRow row; cases.next(row);) {
       try {
-        if (row.error.empty()) (void)takt::time_optimal_profile(row.input.start, row.input.target, row.input.limits);
+        if (row.error.empty())
+          (void)takt::time_optimal_profile(row.input.start, row.input.target, row.input.limits);
       } catch (const takt::InputError&) {
       }
     }

@@ -39,7 +39,8 @@ double least_sampled_margin(const Move& move) {
   double least = INFINITY;
   const double mu = move.wafer().friction_coefficient;
   for (long long k = 0; double(k) / kDesignSampleRate <= move.duration(); ++k) {
-    least = std::min(least, test::margin_from_axes(move.at(double(k) / kDesignSampleRate), mu, kStandardGravityMm));
+    least = std::min(least,
+                     test::margin_from_axes(move.at(double(k) / kDesignSampleRate), mu, kStandardGravityMm));
   }
   return least;
 }

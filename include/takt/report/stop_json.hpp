@@ -22,7 +22,8 @@ struct StopReport {
 /// The stop of `path` requested at `at`, and the axes braked alone, each sampled at `rate` [Hz].
 [[nodiscard]] StopReport stop_report(const Path& path, double at, const StopLimits& limits, double rate);
 /// The same for a stop already found.
-[[nodiscard]] StopReport stop_report(const Path& path, const PathStop& stop, const StopLimits& limits, double rate);
+[[nodiscard]] StopReport stop_report(const Path& path, const PathStop& stop, const StopLimits& limits,
+                                     double rate);
 
 /// summary.json of `takt stop --at`: at, stop_time, path_length, min_slip_margin,
 /// peak_wafer_acceleration, required_slip_margin, slip_ok, limits_ok, aggressiveness, axis_brake_time,
