@@ -6,7 +6,6 @@
 #include <limits>
 #include <vector>
 
-#include "takt/error.hpp"
 #include "takt/physics/wafer_acceleration.hpp"
 
 namespace takt {
@@ -37,16 +36,11 @@ JerkTrajectory axis_brake(const State& from, const MotionLimits& limits) {
 MoveState AxisBrakes::at(double t) const {
   PerAxis<State> s;
   for (const Axis a : kAllAxes) s[a] = axes[a].at(t);
-  const State& r = s[Axis::kR];
-  const State& th = s[Axis::kTheta];
-  return {s, wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
+  return move_state_of(s);
 }
 
 AxisBrakes axis_brakes(const Path& path, double at, const StopLimits& limits) {
-  if (!(at >= 0.0 && at <= path.duration())) {
-    throw InputError("--at " + format_number(at) + " lies outside the motion [0, " +
-                     format_number(path.duration()) + "] s");
-  }
+  require_stop_request(path, at, limits);
   AxisBrakes out;
   out.wafer = path.wafer();
   const MoveState now = path.at(at);
@@ -55,9 +49,6 @@ AxisBrakes axis_brakes(const Path& path, double at, const StopLimits& limits) {
     if (path.segments(a).empty() || (s.velocity == 0.0 && s.acceleration == 0.0)) {
       out.axes[a] = JerkTrajectory(State{s.position, 0.0, 0.0, 0.0}, {}, 0);
       continue;
-    }
-    if (!limits[a]) {
-      throw InputError("limits: axis " + std::string(name_of(kAxes, a)) + " moves but has no drive limits");
     }
     out.axes[a] = axis_brake(s, *limits[a]);
     out.duration = std::max(out.duration, out.axes[a].duration());

@@ -96,8 +96,7 @@ MoveState Path::at(double t) const {
   const State r = axis_at(Axis::kR, t);
   const State th = axis_at(Axis::kTheta, t);
   const State z = axis_at(Axis::kZ, t);
-  return {{{r, th, z}},
-          wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
+  return move_state_of({{r, th, z}});
 }
 
 PathSpec path_part(const PathSpec& spec, double from, double until) {

@@ -182,15 +182,19 @@ bool keeps(const PathStop& stop, const StopLimits& limits, double margin) {
   return f.limits_ok && f.min_slip_margin >= margin;  // the margin exactly: "never below SF"
 }
 
-void require_limits(const Path& path, const StopLimits& limits) {
+}  // namespace
+
+void require_stop_request(const Path& path, double at, const StopLimits& limits) {
+  if (!(at >= 0.0 && at <= path.duration())) {
+    throw InputError("--at " + format_number(at) + " lies outside the motion [0, " +
+                     format_number(path.duration()) + "] s");
+  }
   for (const Axis a : kAllAxes) {
     if (!path.segments(a).empty() && !limits[a]) {
       throw InputError("limits: axis " + std::string(name_of(kAxes, a)) + " moves but has no drive limits");
     }
   }
 }
-
-}  // namespace
 
 PathStop::PathStop(std::shared_ptr<const Path> path, double at, double aggressiveness, double margin,
                    std::vector<Tick> ticks)
@@ -234,9 +238,7 @@ MoveState PathStop::at(double t) const {
     const State q = path_->axis_at(a, tau);
     axes[a] = resting ? State{q.position, 0.0, 0.0, 0.0} : axis_state(q, s.velocity, s.acceleration, s.jerk);
   }
-  const State& r = axes[Axis::kR];
-  const State& th = axes[Axis::kTheta];
-  return {axes, wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
+  return move_state_of(axes);
 }
 
 StopFigures stop_figures(const PathStop& stop, const StopLimits& limits) {
@@ -281,11 +283,7 @@ double required_margin(const Path& path, double at, double rate) {
 }
 
 PathStop fastest_stop(const Path& path, double at, const StopLimits& limits, double rate) {
-  if (!(at >= 0.0 && at <= path.duration())) {
-    throw InputError("--at " + format_number(at) + " lies outside the motion [0, " +
-                     format_number(path.duration()) + "] s");
-  }
-  require_limits(path, limits);
+  require_stop_request(path, at, limits);
   const auto shared = std::make_shared<const Path>(path);
   const MoveState now = path.at(at);
   const bool resting = std::all_of(kAllAxes.begin(), kAllAxes.end(), [&](Axis a) {

@@ -88,6 +88,13 @@ struct MoveState {
   WaferAcceleration wafer;
 };
 
+/// The instant of these axis states: the wafer's acceleration on the polar arm from r and θ.
+[[nodiscard]] inline MoveState move_state_of(const PerAxis<State>& axes) {
+  const State& r = axes[Axis::kR];
+  const State& th = axes[Axis::kTheta];
+  return {axes, wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
+}
+
 /// A synchronized rest-to-rest R-θ-Z move: a value, cheap to share across threads.
 class Move {
  public:
@@ -113,8 +120,7 @@ class Move {
     const State r = lane_state(lanes_[kR], kR, t);
     const State th = lane_state(lanes_[kTheta], kTheta, t);
     const State z = lane_state(lanes_[kZ], kZ, t);
-    return {{{r, th, z}},
-            wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
+    return move_state_of({{r, th, z}});
   }
 
  private:

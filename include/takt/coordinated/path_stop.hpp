@@ -55,6 +55,10 @@ class PathStop {
   std::vector<double> starts_;  ///< each tick's start [s]
 };
 
+/// Throws InputError naming `--at` when the instant lies outside the motion, and `limits` when an
+/// axis that moves has none: what a stop and the per-axis brakes both require.
+void require_stop_request(const Path& path, double at, const StopLimits& limits);
+
 /// A stop's figures over its ticks (each tick's start and the end, exactly).
 struct StopFigures {
   double stop_time = 0.0;                ///< [s]
