@@ -89,6 +89,8 @@ add_library(takt
   src/profile/valid_ranges.cpp
   src/profile/scurve.cpp
   src/profile/time_optimal.cpp
+  src/profile/cruise_family.cpp
+  src/profile/junction_family.cpp
   src/profile/time_optimal_from_state.cpp
   src/profile/uddu_candidates.cpp
   src/profile/brake.cpp

@@ -79,6 +79,13 @@ void append_csv_row(std::string& csv, std::span<const double> values) {
   csv += '\n';
 }
 
+std::string csv_field(std::string_view text) {
+  if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
+  std::string quoted = "\"";
+  for (const char ch : text) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return quoted + "\"";
+}
+
 CsvTable read_csv_table(const std::filesystem::path& path) {
   return parse_csv_table(read_text_file(path), path.string());
 }

@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "brake.hpp"
+#include "cruise_family.hpp"
+#include "junction_family.hpp"
 #include "takt/error.hpp"
 #include "takt/profile/time_optimal.hpp"
 #include "takt/profile/valid_ranges.hpp"
@@ -186,19 +188,8 @@ std::string describe(const State& from, const State& target) {
          format_number(target.velocity) + ", " + format_number(target.acceleration) + ")";
 }
 
-}  // namespace
-
-JerkTrajectory time_optimal_profile(const State& start, const State& target, const StateLimits& limits) {
-  require_state("start", start);
-  require_state("target", target);
-  validate(limits);
-  require_reachable(target, limits);
-  const std::array<JerkPhase, 2> brake = detail::brake_phases(start.velocity, start.acceleration, limits);
-  State from{start.position, start.velocity, start.acceleration, 0.0};
-  for (const JerkPhase& phase : brake) {
-    from.jerk = phase.jerk;
-    from = advance(from, phase.duration);
-  }
+// The time-optimal motion proper from `from` (inside the limits), as phases with their exact entries.
+detail::MotionPhases fastest_motion(const State& from, const State& target, const StateLimits& limits) {
   const Best best = fastest(from, target, limits, kEndSlack);
   if (!std::isfinite(best.duration)) {
     // A motion found at a coarser end is one the double cannot hold closely enough (a very long or
@@ -215,17 +206,58 @@ JerkTrajectory time_optimal_profile(const State& start, const State& target, con
                      " to within 1e-3 of the target; its phases span more than double precision resolves "
                      "(docs/valid-ranges.md), or this is a defect to report");
   }
-  std::array<JerkPhase, JerkTrajectory::kMaxPhases> phases{};
-  std::array<double, JerkTrajectory::kMaxPhases> entry{};
-  entry.fill(std::numeric_limits<double>::quiet_NaN());
-  phases[0] = brake[0];
-  phases[1] = brake[1];
+  detail::MotionPhases out;
   const Bounds frame_bounds = frame_of(best.sign, from, target, limits).bounds;
   for (size_t i = 0; i < best.durations.size(); ++i) {
-    entry[2 + i] = best.sign * detail::exact_entry_acceleration(best.durations, i, frame_bounds);
+    out.entry[i] = best.sign * detail::exact_entry_acceleration(best.durations, i, frame_bounds);
     const double sign = detail::kPhaseJerkSigns[i];  // a hold is +0, never −0
-    phases[2 + i] = {best.durations[i], sign == 0.0 ? 0.0 : best.sign * sign * limits.j_max};
+    out.phases[i] = {best.durations[i], sign == 0.0 ? 0.0 : best.sign * sign * limits.j_max};
   }
+  return out;
+}
+
+// The shortest motion proper of at least `duration` [s], longer than the time-optimal one.
+detail::MotionPhases longer_motion(const State& from, const State& target, const StateLimits& limits,
+                                   double duration) {
+  if (auto found = detail::cruise_motion(from, target, limits, duration)) return *found;
+  if (auto found = detail::junction_motion(from, target, limits, duration)) return *found;
+  if (auto found = detail::shortest_cruise_motion_above(from, target, limits, duration)) return *found;
+  throw InputError("min_duration: no motion " + describe(from, target) + " takes at least " +
+                   format_number(duration) + " s after its brake; this is a defect to report");
+}
+
+void require_min_duration(double min_duration) {
+  if (min_duration >= 0.0 && min_duration <= kTravelTimeRange.hi) [[likely]]
+    return;
+  throw InputError("min_duration must be a finite number in [0, " + format_number(kTravelTimeRange.hi) +
+                   "] s (got " + format_number(min_duration) + ")");
+}
+
+}  // namespace
+
+JerkTrajectory time_optimal_profile(const State& start, const State& target, const StateLimits& limits,
+                                    double min_duration) {
+  require_state("start", start);
+  require_state("target", target);
+  validate(limits);
+  require_min_duration(min_duration);
+  require_reachable(target, limits);
+  const std::array<JerkPhase, 2> brake = detail::brake_phases(start.velocity, start.acceleration, limits);
+  State from{start.position, start.velocity, start.acceleration, 0.0};
+  for (const JerkPhase& phase : brake) {
+    from.jerk = phase.jerk;
+    from = advance(from, phase.duration);
+  }
+  const double braking = brake[0].duration + brake[1].duration;
+  detail::MotionPhases motion = fastest_motion(from, target, limits);
+  if (motion.duration() + braking < min_duration) motion = longer_motion(from, target, limits, min_duration - braking);
+  std::array<JerkPhase, JerkTrajectory::kMaxPhases> phases{};
+  std::array<double, JerkTrajectory::kMaxPhases> entry{};
+  phases[0] = brake[0];
+  phases[1] = brake[1];
+  entry[0] = entry[1] = std::numeric_limits<double>::quiet_NaN();
+  std::copy(motion.phases.begin(), motion.phases.end(), phases.begin() + 2);
+  std::copy(motion.entry.begin(), motion.entry.end(), entry.begin() + 2);
   JerkTrajectory trajectory(start, phases, JerkTrajectory::kMaxBrakePhases, entry);
   require_reached(trajectory, target);
   return trajectory;

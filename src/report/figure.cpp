@@ -50,16 +50,6 @@ std::string quoted(const std::string& text) {
   return out + '"';
 }
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + '"';
-}
-
 std::string style_of(const FigureSeries& s, std::size_t index) {
   const std::string colour = std::string("lc rgb \"") + kColours[index % kColours.size()] + "\"";
   switch (s.style) {

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "takt/error.hpp"
+#include "takt/io/csv_table.hpp"
 
 namespace takt {
 namespace {
@@ -64,14 +65,6 @@ std::string read_case(const std::vector<std::string>& fields, const std::array<s
   c.target = {x[3], x[4], x[5], 0.0};
   c.limits = {x[6], x[7], x[8], x[9], x[10]};
   return "";
-}
-
-// A CSV field: quoted when it holds a comma, a quote or a line break, quotes doubled.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char ch : text) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return quoted + "\"";
 }
 
 // The shortest text that reads back as exactly x, appended without a temporary string.

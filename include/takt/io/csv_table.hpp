@@ -26,4 +26,7 @@ inline void append_csv_row(std::string& csv, std::initializer_list<double> value
   append_csv_row(csv, std::span<const double>(values.begin(), values.size()));
 }
 
+/// A text as one CSV field: quoted when it holds a comma, a quote or a line break, its quotes doubled.
+[[nodiscard]] std::string csv_field(std::string_view text);
+
 }  // namespace takt

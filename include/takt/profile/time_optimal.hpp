@@ -20,7 +20,13 @@ namespace takt {
 /// from any state"). Throws InputError naming the field for a non-finite state, a bad limit, a
 /// target outside the limits, a target the limits cannot have led to, or a motion the double cannot
 /// resolve to 1e-8 of its target (docs/valid-ranges.md).
+///
+/// With `min_duration` [s] > 0, the shortest motion that takes at least that long, brake included:
+/// exactly that long where such a motion exists, else the shortest longer one (a duration no
+/// motion has lies in a blocked interval; docs/method.md, "Motions of a given duration"), which is
+/// what synchronizing axes from moving starts needs. Throws InputError naming `min_duration` when
+/// it is negative, NaN or above 1e6 s.
 [[nodiscard]] JerkTrajectory time_optimal_profile(const State& start, const State& target,
-                                                  const StateLimits& limits);
+                                                  const StateLimits& limits, double min_duration = 0.0);
 
 }  // namespace takt
