@@ -14,6 +14,7 @@ add_executable(takt_tests
   profile/piecewise_profiles_test.cpp
   profile/profile_properties_test.cpp
   profile/time_optimal_from_state_test.cpp
+  profile/min_duration_test.cpp
   profile/sampling_test.cpp
   profile/input_shaper_test.cpp
   profile/valid_ranges_test.cpp

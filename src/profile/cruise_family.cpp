@@ -219,8 +219,15 @@ std::optional<MotionPhases> exactly(const CruiseFamily& family, double a, double
 }  // namespace
 
 std::optional<MotionPhases> cruise_motion(const State& from, const State& target, const StateLimits& limits,
-                                          double duration) {
+                                          double duration, double nearest) {
   const CruiseFamily family(from, target, limits);
+  // Between the time-optimal motion's cruise velocity and standing still, the duration runs from
+  // the least to without bound, unless a stretch of negative cruise lies between: tried first, and
+  // kept when its cruise is not negative.
+  if (nearest != 0.0) {
+    if (auto found = exactly(family, std::min(0.0, nearest), std::max(0.0, nearest), duration, limits.j_max))
+      return found;
+  }
   std::vector<double> points = family.zero_cruise_velocities();
   points.insert(points.end(), {limits.v_min, 0.0, limits.v_max});
   std::sort(points.begin(), points.end());

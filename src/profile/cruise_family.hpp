@@ -25,9 +25,11 @@ struct MotionPhases {
 /// that changes its velocity to a cruise velocity v at zero acceleration, cruises there (at v = 0
 /// it may stand still) and changes it to the target's, each change the fastest one (docs/method.md,
 /// "Motions of a given duration"); none when no member of the family lasts that long. The cruise
-/// nearest the time-optimal motion's is preferred.
+/// velocities between `nearest` (the time-optimal motion's) and 0 are tried first, then the others
+/// towards the target first.
 [[nodiscard]] std::optional<MotionPhases> cruise_motion(const State& from, const State& target,
-                                                        const StateLimits& limits, double duration);
+                                                        const StateLimits& limits, double duration,
+                                                        double nearest);
 
 /// The shortest member of that family that lasts at least `duration`, among those without a cruise
 /// and those that cruise at a velocity limit: where no motion lasts exactly `duration`, the end of

@@ -216,10 +216,21 @@ detail::MotionPhases fastest_motion(const State& from, const State& target, cons
   return out;
 }
 
-// The shortest motion proper of at least `duration` [s], longer than the time-optimal one.
+// The velocity of a motion's cruise (its fourth phase).
+double cruise_velocity(const detail::MotionPhases& m, const State& from) {
+  State s = from;
+  for (std::size_t i = 0; i < 3; ++i) {
+    s.jerk = m.phases[i].jerk;
+    s = advance(s, m.phases[i].duration);
+  }
+  return s.velocity;
+}
+
+// The shortest motion proper of at least `duration` [s], longer than the time-optimal one `fastest`.
 detail::MotionPhases longer_motion(const State& from, const State& target, const StateLimits& limits,
-                                   double duration) {
-  if (auto found = detail::cruise_motion(from, target, limits, duration)) return *found;
+                                   double duration, const detail::MotionPhases& fastest) {
+  const double nearest = cruise_velocity(fastest, from);
+  if (auto found = detail::cruise_motion(from, target, limits, duration, nearest)) return *found;
   if (auto found = detail::junction_motion(from, target, limits, duration)) return *found;
   if (auto found = detail::shortest_cruise_motion_above(from, target, limits, duration)) return *found;
   throw InputError("min_duration: no motion " + describe(from, target) + " takes at least " +
@@ -250,7 +261,7 @@ JerkTrajectory time_optimal_profile(const State& start, const State& target, con
   }
   const double braking = brake[0].duration + brake[1].duration;
   detail::MotionPhases motion = fastest_motion(from, target, limits);
-  if (motion.duration() + braking < min_duration) motion = longer_motion(from, target, limits, min_duration - braking);
+  if (motion.duration() + braking < min_duration) motion = longer_motion(from, target, limits, min_duration - braking, motion);
   std::array<JerkPhase, JerkTrajectory::kMaxPhases> phases{};
   std::array<double, JerkTrajectory::kMaxPhases> entry{};
   phases[0] = brake[0];
