@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -67,20 +68,25 @@ py::tuple state_tuple(const State& s) {
   return py::make_tuple(s.position, s.velocity, s.acceleration, s.jerk);
 }
 
-// The columns of a batch, in takt solve's order.
+// The columns of a batch, in takt solve's order, and with the optional min_duration.
 constexpr py::ssize_t kCaseColumns = 11;
+constexpr py::ssize_t kCaseColumnsWithMinDuration = 12;
 
 py::dict solve_batch(const py::array_t<double, py::array::c_style | py::array::forcecast>& cases,
                      int threads) {
-  if (cases.ndim() != 2 || cases.shape(1) != kCaseColumns) {
-    throw InputError("cases must be an (N, 11) array: p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max");
+  if (cases.ndim() != 2 || (cases.shape(1) != kCaseColumns && cases.shape(1) != kCaseColumnsWithMinDuration)) {
+    throw InputError(
+        "cases must be an (N, 11) array: p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max, or (N, 12) "
+        "with min_duration last");
   }
+  const bool with_min_duration = cases.shape(1) == kCaseColumnsWithMinDuration;
   const auto x = cases.unchecked<2>();
   std::vector<SolveCase> batch(size_t(cases.shape(0)));
   for (py::ssize_t i = 0; i < cases.shape(0); ++i) {
     batch[size_t(i)] = {{x(i, 0), x(i, 1), x(i, 2), 0.0},
                         {x(i, 3), x(i, 4), x(i, 5), 0.0},
-                        {x(i, 6), x(i, 7), x(i, 8), x(i, 9), x(i, 10)}};
+                        {x(i, 6), x(i, 7), x(i, 8), x(i, 9), x(i, 10)},
+                        with_min_duration ? x(i, 11) : 0.0};
   }
   std::vector<SolveOutcome> outcomes;
   {
@@ -133,16 +139,19 @@ void bind_any_state(py::module_& m) {
       });
   m.def(
       "time_optimal_from",
-      [](const py::object& start, const py::object& target, const py::dict& limits) {
-        return time_optimal_profile(state_of(start, "start"), state_of(target, "target"), limits_of(limits));
+      [](const py::object& start, const py::object& target, const py::dict& limits,
+         const std::optional<double>& min_duration) {
+        return time_optimal_profile(state_of(start, "start"), state_of(target, "target"), limits_of(limits),
+                                    min_duration.value_or(0.0));
       },
-      py::arg("start"), py::arg("target"), py::arg("limits"),
+      py::arg("start"), py::arg("target"), py::arg("limits"), py::arg("min_duration") = py::none(),
       "The shortest motion from start to target, each (position, velocity, acceleration) or a dict of "
       "those, under limits = {'v_max', 'v_min', 'a_max', 'a_min', 'j_max'}; a start outside the limits "
-      "brakes back inside first");
+      "brakes back inside first. With min_duration [s], the shortest that takes at least that long "
+      "(exactly, unless no motion does)");
   m.def("solve", &solve_batch, py::arg("cases"), py::kw_only(), py::arg("threads") = 0,
         "A batch as takt solve: an (N, 11) array of p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max "
-        "rows in; {'duration', 'brake_duration' (NaN where a case fails), 'ok', 'message'} out");
+        "rows, or (N, 12) with min_duration last, in; {'duration', 'brake_duration' (NaN where a case fails), 'ok', 'message'} out");
 }
 
 }  // namespace takt::python

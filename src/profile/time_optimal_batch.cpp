@@ -16,7 +16,7 @@ constexpr std::size_t kCasesPerGrab = 256;
 
 SolveOutcome solved(const SolveCase& c) {
   try {
-    return {time_optimal_profile(c.start, c.target, c.limits), ""};
+    return {time_optimal_profile(c.start, c.target, c.limits, c.min_duration), ""};
   } catch (const std::exception& e) {
     return {JerkTrajectory{}, e.what()};
   }

@@ -27,22 +27,26 @@ std::vector<std::string> fields_of(std::string_view line) {
   }
 }
 
-// Where each of kSolveCaseColumns sits in the file's header.
-std::array<size_t, kSolveCaseColumns.size()> column_places(const std::vector<std::string>& header,
-                                                           const std::string& at) {
-  std::array<size_t, kSolveCaseColumns.size()> place{};
+using ColumnPlaces = std::array<size_t, kSolveCaseColumns.size() + 1>;
+
+// Where each of kSolveCaseColumns, then min_duration, sits in the file's header (the header's
+// width for an absent min_duration).
+ColumnPlaces column_places(const std::vector<std::string>& header, const std::string& at) {
+  ColumnPlaces place{};
   place.fill(header.size());
   for (size_t i = 0; i < header.size(); ++i) {
     const auto known = std::find(kSolveCaseColumns.begin(), kSolveCaseColumns.end(), header[i]);
-    if (known == kSolveCaseColumns.end()) {
+    if (known == kSolveCaseColumns.end() && header[i] != kSolveMinDurationColumn) {
       throw InputError(at + ": unknown column '" + header[i] +
-                       "' (the columns are p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max)");
+                       "' (the columns are p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max and an optional "
+                       "min_duration)");
     }
+    // min_duration, found at none of kSolveCaseColumns, takes the last slot.
     size_t& slot = place[size_t(known - kSolveCaseColumns.begin())];
     if (slot != header.size()) throw InputError(at + ": column '" + header[i] + "' appears twice");
     slot = i;
   }
-  for (size_t k = 0; k < place.size(); ++k) {
+  for (size_t k = 0; k < kSolveCaseColumns.size(); ++k) {
     if (place[k] == header.size())
       throw InputError(at + ": column '" + std::string(kSolveCaseColumns[k]) + "' is missing");
   }
@@ -51,19 +55,22 @@ std::array<size_t, kSolveCaseColumns.size()> column_places(const std::vector<std
 
 // The case of one row, or why a field is not a number (NaN and infinities are numbers here: the
 // solver names them).
-std::string read_case(const std::vector<std::string>& fields, const std::array<size_t, 11>& place,
-                      SolveCase& c) {
-  std::array<double, 11> x{};
+std::string read_case(const std::vector<std::string>& fields, const ColumnPlaces& place, SolveCase& c) {
+  std::array<double, kSolveCaseColumns.size() + 1> x{};
   for (size_t k = 0; k < place.size(); ++k) {
+    if (place[k] == fields.size()) continue;  // no min_duration column
     const std::string& text = fields[place[k]];
+    if (k == kSolveCaseColumns.size() && text.empty()) continue;  // no least duration for this row
     const auto result = std::from_chars(text.data(), text.data() + text.size(), x[k]);
     if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
-      return std::string(kSolveCaseColumns[k]) + " is not a number ('" + text + "')";
+      const std::string_view column = k < kSolveCaseColumns.size() ? kSolveCaseColumns[k] : kSolveMinDurationColumn;
+      return std::string(column) + " is not a number ('" + text + "')";
     }
   }
   c.start = {x[0], x[1], x[2], 0.0};
   c.target = {x[3], x[4], x[5], 0.0};
   c.limits = {x[6], x[7], x[8], x[9], x[10]};
+  c.min_duration = x[11];
   return "";
 }
 

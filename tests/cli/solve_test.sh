@@ -34,6 +34,34 @@ for row, ref in zip(rows, peer):
     assert float(row["duration"]) <= float(ref["duration"]) * (1 + 1e-8), (row, ref["duration"])
 PY
 
+# With the optional min_duration column: the peer's time-synchronized durations, blocked intervals
+# included, each reached from the phases alone; an empty field asks for no least duration.
+synced="$DATA/time_optimal/peer_min_durations.csv"
+cut -d, -f1-12 "$synced" >"$work/synced.csv"
+echo "0,0,0,1,0,0,1,-1,1,-1,1," >>"$work/synced.csv"
+echo "0,0,0,1,0,0,1,-1,1,-1,1,-3" >>"$work/synced.csv"
+"$TAKT" solve "$work/synced.csv" --out "$work/synced_out.csv" >/dev/null || fail "solve with min_duration"
+python3 - "$work/synced_out.csv" "$synced" <<'PY' || fail "min_duration results"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+peer = list(csv.DictReader(open(sys.argv[2])))
+assert len(rows) == len(peer) + 2, len(rows)
+for row, ref in zip(rows, peer):
+    assert row["status"] == "ok", row
+    x = {k: float(row[k]) for k in ("p0", "v0", "a0", "pf", "vf", "af")}
+    p, v, a, total = x["p0"], x["v0"], x["a0"], 0.0
+    for pair in row["phases"].split(";"):
+        t, j = (float(f) for f in pair.split(":"))
+        p, v, a = p + t * (v + t * (a / 2 + t * j / 6)), v + t * (a + t * j / 2), a + t * j
+        total += t
+    for got, want in ((p, x["pf"]), (v, x["vf"]), (a, x["af"])):
+        assert abs(got - want) <= 1e-8 * max(1.0, abs(want)), (row, got, want)
+    assert total >= float(row["min_duration"]) * (1 - 1e-12), row
+    assert total <= float(ref["duration"]) * (1 + 1e-8), (row, ref["duration"])
+assert rows[-2]["status"] == "ok" and abs(float(rows[-2]["duration"]) - 4 * 0.5 ** (1 / 3)) < 1e-12, rows[-2]
+assert rows[-1]["status"] == "error" and "min_duration" in rows[-1]["message"], rows[-1]
+PY
+
 # Bad rows: their status and message, the other rows solved.
 {
   echo "p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max"

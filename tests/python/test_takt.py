@@ -372,6 +372,27 @@ def test_motion_from_any_state_is_the_commands(tmp_path):
         takt.time_optimal_from((0, 0, 0), (1, 0, 0), {"speed": 1})
 
 
+def test_a_least_duration_is_the_commands(tmp_path):
+    peer = Path(os.environ["DATA"]).resolve() / "time_optimal" / "peer_min_durations.csv"
+    cases = np.loadtxt(peer, delimiter=",", skiprows=1)[:40, :12]
+    np.savetxt(tmp_path / "cases.csv", cases, delimiter=",", fmt="%.17g",
+               header="p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max,min_duration", comments="")
+    command("solve", tmp_path / "cases.csv", "--out", tmp_path / "out.csv")
+    with open(tmp_path / "out.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    batch = takt.solve(cases)
+    assert batch["ok"].all()
+    np.testing.assert_array_equal(batch["duration"], [float(r["duration"]) for r in rows])
+    assert (batch["duration"] >= cases[:, 11] * (1 - 1e-12)).all()
+    limits = dict(zip(("v_max", "v_min", "a_max", "a_min", "j_max"), cases[0, 6:11]))
+    one = takt.time_optimal_from(tuple(cases[0, :3]), tuple(cases[0, 3:6]), limits, min_duration=cases[0, 11])
+    assert one.duration == batch["duration"][0]
+    fastest = takt.time_optimal_from(tuple(cases[0, :3]), tuple(cases[0, 3:6]), limits)
+    assert fastest.duration <= one.duration
+    with pytest.raises(ValueError, match="min_duration"):
+        takt.time_optimal_from((0, 0, 0), (1, 0, 0), limits, min_duration=-1.0)
+
+
 def test_a_stop_is_the_commands(tmp_path):
     spec = EXAMPLES / "move.toml"
     command("stop", spec, "--at", 0.3, "--out", tmp_path / "s")

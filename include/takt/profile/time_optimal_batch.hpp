@@ -10,11 +10,13 @@
 
 namespace takt {
 
-/// One motion from any state to solve: the start, the target and the axis' limits.
+/// One motion from any state to solve: the start, the target, the axis' limits and the least
+/// duration it may take (0: none).
 struct SolveCase {
   State start;
   State target;
   StateLimits limits;
+  double min_duration = 0.0;  ///< [s]
 };
 
 /// A case's time-optimal trajectory, or why there is none (the message names the bad value).
@@ -24,7 +26,7 @@ struct SolveOutcome {
   [[nodiscard]] bool ok() const { return error.empty(); }
 };
 
-/// Every case solved by time_optimal_profile(start, target, limits) on `threads` threads; a bad case
+/// Every case solved by time_optimal_profile(start, target, limits, min_duration) on `threads` threads; a bad case
 /// gets its message and does not stop the others. Each outcome depends on its case alone, so the
 /// results are the same for any thread count.
 [[nodiscard]] std::vector<SolveOutcome> solve_time_optimal(std::span<const SolveCase> cases, int threads);

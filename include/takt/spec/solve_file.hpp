@@ -13,6 +13,8 @@ namespace takt {
 /// The columns a `takt solve` cases file must have, in any order (docs/profile-spec.md, "takt solve").
 inline constexpr std::array<std::string_view, 11> kSolveCaseColumns{
     "p0", "v0", "a0", "pf", "vf", "af", "v_max", "v_min", "a_max", "a_min", "j_max"};
+/// The column a cases file may add: the least duration of each motion [s] (an empty field: none).
+inline constexpr std::string_view kSolveMinDurationColumn = "min_duration";
 /// The columns results add after the cases' own.
 inline constexpr std::array<std::string_view, 5> kSolveResultColumns{"duration", "brake_duration", "status",
                                                                      "message", "phases"};
@@ -26,7 +28,8 @@ struct SolveRow {
 };
 
 /// Reads a cases file row by row, so that a batch of any size needs memory for its text alone. The
-/// header must name every column of kSolveCaseColumns once and nothing else, and every row must have
+/// header must name every column of kSolveCaseColumns once, kSolveMinDurationColumn at most once, and
+/// nothing else, and every row must have
 /// the header's width: else InputError naming `source`, the line and the column. A field that is
 /// not a number spoils its row only.
 class SolveCasesReader {
@@ -41,7 +44,7 @@ class SolveCasesReader {
   std::string_view text_;
   std::string source_;
   std::vector<std::string> header_;
-  std::array<std::size_t, kSolveCaseColumns.size()> place_{};
+  std::array<std::size_t, kSolveCaseColumns.size() + 1> place_{};  ///< the last: min_duration's
   std::size_t pos_ = 0, line_ = 0;
 };
 
