@@ -74,7 +74,8 @@ constexpr py::ssize_t kCaseColumnsWithMinDuration = 12;
 
 py::dict solve_batch(const py::array_t<double, py::array::c_style | py::array::forcecast>& cases,
                      int threads) {
-  if (cases.ndim() != 2 || (cases.shape(1) != kCaseColumns && cases.shape(1) != kCaseColumnsWithMinDuration)) {
+  if (cases.ndim() != 2 ||
+      (cases.shape(1) != kCaseColumns && cases.shape(1) != kCaseColumnsWithMinDuration)) {
     throw InputError(
         "cases must be an (N, 11) array: p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max, or (N, 12) "
         "with min_duration last");
@@ -151,7 +152,8 @@ void bind_any_state(py::module_& m) {
       "(exactly, unless no motion does)");
   m.def("solve", &solve_batch, py::arg("cases"), py::kw_only(), py::arg("threads") = 0,
         "A batch as takt solve: an (N, 11) array of p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max "
-        "rows, or (N, 12) with min_duration last, in; {'duration', 'brake_duration' (NaN where a case fails), 'ok', 'message'} out");
+        "rows, or (N, 12) with min_duration last, in; {'duration', 'brake_duration' (NaN where a case "
+        "fails), 'ok', 'message'} out");
 }
 
 }  // namespace takt::python

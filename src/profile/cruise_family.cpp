@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "takt/math/interval_roots.hpp"
@@ -43,16 +44,19 @@ Change change(double vs, double dv, double from, double to, const StateLimits& l
 
 // The same change's distance over a piece, as a surd in the piece's variable u (dv and vs linear
 // in u); `alpha` receives the square root's radicand.
-Surd change_surd(const Polynomial& vs, const Polynomial& dv, double from, double to, const ChangeShape& s,
-                 const StateLimits& l, Polynomial& alpha) {
+Surd change_surd(const SmallPolynomial& vs, const SmallPolynomial& dv, double from, double to,
+                 const ChangeShape& s, const StateLimits& l, SmallPolynomial& alpha) {
   const double ends = 0.5 * (squared_value(from) + squared_value(to));
-  const Polynomial zero = constant_polynomial(0.0);
-  alpha = s.sign * l.j_max * dv + constant_polynomial(ends);
-  const Surd peak = s.held ? Surd{constant_polynomial(s.limit), zero, &alpha} : Surd{zero, constant_polynomial(s.sign), &alpha};
-  const Surd hold = s.held ? Surd{(1.0 / s.limit) * (dv - constant_polynomial(s.sign * (squared_value(s.limit) - ends) / l.j_max)),
-                                  zero, &alpha}
-                           : Surd{zero, zero, &alpha};
-  const auto fixed = [&](double a) { return Surd{constant_polynomial(a), zero, &alpha}; };
+  const SmallPolynomial zero;
+  alpha = s.sign * l.j_max * dv + SmallPolynomial(ends);
+  const Surd peak =
+      s.held ? Surd{SmallPolynomial(s.limit), zero, &alpha} : Surd{zero, SmallPolynomial(s.sign), &alpha};
+  const Surd hold =
+      s.held
+          ? Surd{(1.0 / s.limit) * (dv - SmallPolynomial(s.sign * (squared_value(s.limit) - ends) / l.j_max)),
+                 zero, &alpha}
+          : Surd{zero, zero, &alpha};
+  const auto fixed = [&](double a) { return Surd{SmallPolynomial(a), zero, &alpha}; };
   return integrated(Surd{vs, zero, &alpha}, fixed(from), fixed(to), s.sign, l.j_max, peak, hold).distance;
 }
 
@@ -115,23 +119,23 @@ class CruiseFamily {
  private:
   // The squared-out form of left = P + Q·√α + R·√β over the piece [lo, hi]: its roots in the
   // piece's variable include every root of left there.
-  [[nodiscard]] Polynomial squared_out(double lo, double hi) const {
+  [[nodiscard]] SmallPolynomial squared_out(double lo, double hi) const {
     const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    const Polynomial v = linear_polynomial(mid, half);
+    const SmallPolynomial v(mid, half);
     const ChangeShape s1 = shape_of(mid - from_.velocity, from_.acceleration, 0.0, limits_);
     const ChangeShape s2 = shape_of(target_.velocity - mid, 0.0, target_.acceleration, limits_);
-    Polynomial alpha, beta;
-    const Surd d1 = change_surd(constant_polynomial(from_.velocity), v - constant_polynomial(from_.velocity), from_.acceleration,
-                                0.0, s1, limits_, alpha);
+    SmallPolynomial alpha, beta;
+    const Surd d1 = change_surd(SmallPolynomial(from_.velocity), v - SmallPolynomial(from_.velocity),
+                                from_.acceleration, 0.0, s1, limits_, alpha);
     const Surd d2 =
-        change_surd(v, constant_polynomial(target_.velocity) - v, 0.0, target_.acceleration, s2, limits_, beta);
-    const Polynomial p = constant_polynomial(distance_) - d1.p - d2.p;
-    const Polynomial& q = d1.q;  // signs do not matter once squared
-    const Polynomial& r = d2.q;
-    if (vanishes(q) && vanishes(r)) return p;
-    if (vanishes(q)) return p * p - r * r * beta;
-    if (vanishes(r)) return p * p - q * q * alpha;
-    const Polynomial e = p * p + q * q * alpha - r * r * beta;
+        change_surd(v, SmallPolynomial(target_.velocity) - v, 0.0, target_.acceleration, s2, limits_, beta);
+    const SmallPolynomial p = SmallPolynomial(distance_) - d1.p - d2.p;
+    const SmallPolynomial& q = d1.q;  // signs do not matter once squared
+    const SmallPolynomial& r = d2.q;
+    if (q.vanishes() && r.vanishes()) return p;
+    if (q.vanishes()) return p * p - r * r * beta;
+    if (r.vanishes()) return p * p - q * q * alpha;
+    const SmallPolynomial e = p * p + q * q * alpha - r * r * beta;
     return e * e - 4.0 * (p * p * q * q * alpha);
   }
 
@@ -142,7 +146,7 @@ class CruiseFamily {
     if (!(hi > lo)) return;
     const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
     std::vector<double> points{lo};
-    for (const double u : interval_roots(squared_out(lo, hi), -1.0, 1.0)) {
+    for (const double u : interval_roots(squared_out(lo, hi).to_polynomial(), -1.0, 1.0)) {
       points.push_back(0.5 * (points.back() + std::clamp(mid + half * u, lo, hi)));
       points.push_back(std::clamp(mid + half * u, lo, hi));
     }
@@ -218,17 +222,22 @@ std::optional<MotionPhases> exactly(const CruiseFamily& family, double a, double
 
 }  // namespace
 
-std::optional<MotionPhases> cruise_motion(const State& from, const State& target, const StateLimits& limits,
-                                          double duration, double nearest) {
+std::optional<MotionPhases> cruise_motion_near(const State& from, const State& target,
+                                               const StateLimits& limits, double duration, double nearest) {
+  if (nearest == 0.0) return std::nullopt;
   const CruiseFamily family(from, target, limits);
-  // Between the time-optimal motion's cruise velocity and standing still, the duration runs from
-  // the least to without bound, unless a stretch of negative cruise lies between: tried first, and
-  // kept when its cruise is not negative.
-  if (nearest != 0.0) {
-    if (auto found = exactly(family, std::min(0.0, nearest), std::max(0.0, nearest), duration, limits.j_max))
-      return found;
-  }
-  std::vector<double> points = family.zero_cruise_velocities();
+  return exactly(family, std::min(0.0, nearest), std::max(0.0, nearest), duration, limits.j_max);
+}
+
+std::vector<double> zero_cruise_velocities(const State& from, const State& target,
+                                           const StateLimits& limits) {
+  return CruiseFamily(from, target, limits).zero_cruise_velocities();
+}
+
+std::optional<MotionPhases> cruise_motion(const State& from, const State& target, const StateLimits& limits,
+                                          double duration, std::span<const double> zero_cruise) {
+  const CruiseFamily family(from, target, limits);
+  std::vector<double> points(zero_cruise.begin(), zero_cruise.end());
   points.insert(points.end(), {limits.v_min, 0.0, limits.v_max});
   std::sort(points.begin(), points.end());
   points.erase(std::unique(points.begin(), points.end()), points.end());
@@ -249,7 +258,8 @@ std::optional<MotionPhases> cruise_motion(const State& from, const State& target
 }
 
 std::optional<MotionPhases> shortest_cruise_motion_above(const State& from, const State& target,
-                                                         const StateLimits& limits, double duration) {
+                                                         const StateLimits& limits, double duration,
+                                                         std::span<const double> zero_cruise) {
   // The ends of the stretches of allowed cruise velocities: the motions without a cruise, and those
   // that cruise at a velocity limit.
   const CruiseFamily family(from, target, limits);
@@ -262,7 +272,7 @@ std::optional<MotionPhases> shortest_cruise_motion_above(const State& from, cons
       best_duration = total;
     }
   };
-  for (const double v : family.zero_cruise_velocities()) consider(family.at(v), 0.0);
+  for (const double v : zero_cruise) consider(family.at(v), 0.0);
   for (const double v : {limits.v_min, limits.v_max}) {
     const Member m = family.at(v);
     consider(m, m.left / v);

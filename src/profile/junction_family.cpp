@@ -60,14 +60,6 @@ Frame frame_of(double sign, const State& from, const State& target, const StateL
           duration};
 }
 
-// A polynomial plus or times a constant, so that the radicand reads alike for doubles and polynomials.
-Polynomial operator+(const Polynomial& p, double c) {
-  return p + constant_polynomial(c);
-}
-Polynomial operator*(const Polynomial& p, double c) {
-  return c * p;
-}
-
 // The radicand of a case at junction x (a double or a polynomial in the piece's variable).
 template <class Number>
 Number radicand(const Frame& f, Holds h, const Number& x) {
@@ -98,10 +90,12 @@ Junction<Number> junction_of(const Frame& f, Holds h, const Number& x, const Num
   }
   const Number other = c(a) - r;  // the peak not held
   if (h == Holds::kFirst) {
-    const Number hold = c(f.duration) - (1.0 / j) * (c(2 * a - f.a0) - x) - (1.0 / j) * (2.0 * other - x - c(f.af));
+    const Number hold =
+        c(f.duration) - (1.0 / j) * (c(2 * a - f.a0) - x) - (1.0 / j) * (2.0 * other - x - c(f.af));
     return {x, c(a), other, hold, c(0.0)};
   }
-  const Number hold = c(f.duration) - (1.0 / j) * (2.0 * other - c(f.a0) - x) - (1.0 / j) * (c(2 * a - f.af) - x);
+  const Number hold =
+      c(f.duration) - (1.0 / j) * (2.0 * other - c(f.a0) - x) - (1.0 / j) * (c(2 * a - f.af) - x);
   return {x, other, c(a), c(0.0), hold};
 }
 
@@ -127,14 +121,15 @@ double left_at(const Frame& f, Holds h, double branch, double x) {
 // The junctions of a case over [a_low, a_up] located by the squared-out distance's roots.
 std::vector<double> located(const Frame& f, Holds h) {
   const double mid = 0.5 * (f.a_up + f.a_low), half = 0.5 * (f.a_up - f.a_low);
-  const Polynomial x = linear_polynomial(mid, half);
-  const Polynomial alpha = radicand(f, h, x);
-  const auto c = [&](double v) { return Surd{constant_polynomial(v), constant_polynomial(0.0), &alpha}; };
-  const Surd sx{x, constant_polynomial(0.0), &alpha};
-  const Surd r{constant_polynomial(0.0), constant_polynomial(1.0), &alpha};
+  const SmallPolynomial x(mid, half);
+  const SmallPolynomial alpha = radicand(f, h, x);
+  const auto c = [&](double v) { return Surd{SmallPolynomial(v), SmallPolynomial(), &alpha}; };
+  const Surd sx{x, SmallPolynomial(), &alpha};
+  const Surd r{SmallPolynomial(), SmallPolynomial(1.0), &alpha};
   const Surd left = distance_left(f, junction_of(f, h, sx, r, 1.0, c), c);
   std::vector<double> out;
-  for (const double u : interval_roots(squared_out(left), -1.0, 1.0)) out.push_back(mid + half * u);
+  for (const double u : interval_roots(squared_out(left).to_polynomial(), -1.0, 1.0))
+    out.push_back(mid + half * u);
   return out;
 }
 

@@ -230,9 +230,12 @@ double cruise_velocity(const detail::MotionPhases& m, const State& from) {
 detail::MotionPhases longer_motion(const State& from, const State& target, const StateLimits& limits,
                                    double duration, const detail::MotionPhases& fastest) {
   const double nearest = cruise_velocity(fastest, from);
-  if (auto found = detail::cruise_motion(from, target, limits, duration, nearest)) return *found;
+  if (auto found = detail::cruise_motion_near(from, target, limits, duration, nearest)) return *found;
+  const std::vector<double> zero_cruise = detail::zero_cruise_velocities(from, target, limits);
+  if (auto found = detail::cruise_motion(from, target, limits, duration, zero_cruise)) return *found;
   if (auto found = detail::junction_motion(from, target, limits, duration)) return *found;
-  if (auto found = detail::shortest_cruise_motion_above(from, target, limits, duration)) return *found;
+  if (auto found = detail::shortest_cruise_motion_above(from, target, limits, duration, zero_cruise))
+    return *found;
   throw InputError("min_duration: no motion " + describe(from, target) + " takes at least " +
                    format_number(duration) + " s after its brake; this is a defect to report");
 }
@@ -261,7 +264,8 @@ JerkTrajectory time_optimal_profile(const State& start, const State& target, con
   }
   const double braking = brake[0].duration + brake[1].duration;
   detail::MotionPhases motion = fastest_motion(from, target, limits);
-  if (motion.duration() + braking < min_duration) motion = longer_motion(from, target, limits, min_duration - braking, motion);
+  if (motion.duration() + braking < min_duration)
+    motion = longer_motion(from, target, limits, min_duration - braking, motion);
   std::array<JerkPhase, JerkTrajectory::kMaxPhases> phases{};
   std::array<double, JerkTrajectory::kMaxPhases> entry{};
   phases[0] = brake[0];

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <span>
+#include <stdexcept>
 
 #include "takt/math/polynomial.hpp"
 #include "takt/profile/state_limits.hpp"
@@ -18,50 +19,91 @@ namespace takt::detail {
   return x * x;
 }
 
-[[nodiscard]] inline Polynomial constant_polynomial(double c) {
-  return Polynomial(std::span<const double>(&c, 1));
-}
+/// A polynomial of low degree in one unknown: the surd algebra's working type. Its coefficients are
+/// copied at every step of the algebra, which with a takt::Polynomial's room for 48 was most of the
+/// cost; the algebra here never passes degree 12.
+class SmallPolynomial {
+ public:
+  static constexpr int kMaxDegree = 16;
 
-[[nodiscard]] inline Polynomial linear_polynomial(double c0, double c1) {
-  const std::array<double, 2> c{c0, c1};
-  return Polynomial(c);
-}
+  SmallPolynomial() = default;
+  explicit SmallPolynomial(double c0) { c_[0] = c0; }
+  SmallPolynomial(double c0, double c1) : degree_(1) {
+    c_[0] = c0;
+    c_[1] = c1;
+  }
 
-[[nodiscard]] inline bool vanishes(const Polynomial& p) {
-  return p.degree() == 0 && p.coefficient(0) == 0.0;
-}
+  [[nodiscard]] bool vanishes() const { return degree_ == 0 && c_[0] == 0.0; }
+  [[nodiscard]] Polynomial to_polynomial() const {
+    return Polynomial(std::span<const double>(c_.data(), std::size_t(degree_) + 1));
+  }
+
+  friend SmallPolynomial operator+(const SmallPolynomial& a, const SmallPolynomial& b) {
+    if (a.vanishes()) return b;
+    if (b.vanishes()) return a;
+    SmallPolynomial r;
+    r.degree_ = std::max(a.degree_, b.degree_);
+    for (int k = 0; k <= r.degree_; ++k) r.c_[k] = a.at(k) + b.at(k);
+    return r;
+  }
+  friend SmallPolynomial operator*(double s, const SmallPolynomial& a) {
+    SmallPolynomial r = a;
+    for (int k = 0; k <= r.degree_; ++k) r.c_[k] *= s;
+    return r;
+  }
+  friend SmallPolynomial operator-(const SmallPolynomial& a, const SmallPolynomial& b) {
+    return a + (-1.0) * b;
+  }
+  friend SmallPolynomial operator*(const SmallPolynomial& a, const SmallPolynomial& b) {
+    if (a.vanishes() || b.vanishes()) return SmallPolynomial{};
+    if (a.degree_ + b.degree_ > kMaxDegree) throw std::length_error("SmallPolynomial: degree above 16");
+    SmallPolynomial r;
+    r.degree_ = a.degree_ + b.degree_;
+    for (int i = 0; i <= a.degree_; ++i) {
+      for (int j = 0; j <= b.degree_; ++j) r.c_[i + j] += a.c_[i] * b.c_[j];
+    }
+    return r;
+  }
+  friend SmallPolynomial operator+(const SmallPolynomial& a, double c) { return a + SmallPolynomial(c); }
+  friend SmallPolynomial operator*(const SmallPolynomial& a, double s) { return s * a; }
+
+ private:
+  [[nodiscard]] double at(int k) const { return k <= degree_ ? c_[k] : 0.0; }
+  std::array<double, kMaxDegree + 1> c_{};
+  int degree_ = 0;
+};
 
 /// p + q·√α, p, q and α polynomials in one unknown.
 struct Surd {
-  Polynomial p;
-  Polynomial q;
-  const Polynomial* alpha = nullptr;
+  SmallPolynomial p;
+  SmallPolynomial q;
+  const SmallPolynomial* alpha = nullptr;
 };
 
 [[nodiscard]] inline Surd operator+(const Surd& a, const Surd& b) {
   return {a.p + b.p, a.q + b.q, a.alpha};
 }
+[[nodiscard]] inline Surd operator*(double s, const Surd& a) {
+  return {s * a.p, s * a.q, a.alpha};
+}
 [[nodiscard]] inline Surd operator-(const Surd& a, const Surd& b) {
-  return {a.p - b.p, a.q - b.q, a.alpha};
+  return a + (-1.0) * b;
 }
 [[nodiscard]] inline Surd operator*(const Surd& a, const Surd& b) {
   return {a.p * b.p + a.q * b.q * *a.alpha, a.p * b.q + a.q * b.p, a.alpha};
 }
-[[nodiscard]] inline Surd operator*(double s, const Surd& a) {
-  return {s * a.p, s * a.q, a.alpha};
-}
 
 /// The polynomial whose roots include every root of s = p + q·√α: (p² − q²·α).
-[[nodiscard]] inline Polynomial squared_out(const Surd& s) {
-  if (vanishes(s.q)) return s.p;
+[[nodiscard]] inline SmallPolynomial squared_out(const Surd& s) {
+  if (s.q.vanishes()) return s.p;
   return s.p * s.p - s.q * s.q * *s.alpha;
 }
 
 /// One velocity change: jerk sign·j from acceleration `from` up to the peak, a hold there, jerk
 /// −sign·j down to `to`.
 struct ChangeShape {
-  double sign = 1.0;  ///< +1: the acceleration rises to a peak; −1: it falls to a trough
-  bool held = false;  ///< the peak is the acceleration limit, held
+  double sign = 1.0;   ///< +1: the acceleration rises to a peak; −1: it falls to a trough
+  bool held = false;   ///< the peak is the acceleration limit, held
   double limit = 0.0;  ///< a_max rising, a_min falling
 };
 
@@ -70,8 +112,7 @@ struct ChangeShape {
 [[nodiscard]] inline ChangeShape shape_of(double dv, double from, double to, const StateLimits& l) {
   const double ends = 0.5 * (squared_value(from) + squared_value(to));
   const double top = std::max(from, to);
-  if (l.j_max * dv + ends >= top * top)
-    return {1.0, l.j_max * dv + ends > squared_value(l.a_max), l.a_max};
+  if (l.j_max * dv + ends >= top * top) return {1.0, l.j_max * dv + ends > squared_value(l.a_max), l.a_max};
   return {-1.0, -l.j_max * dv + ends > squared_value(l.a_min), l.a_min};
 }
 
@@ -85,8 +126,8 @@ struct ChangeForm {
 
 /// The change's phases integrated from velocity vs, for doubles or surds alike.
 template <class Number>
-[[nodiscard]] ChangeForm<Number> integrated(const Number& vs, const Number& from, const Number& to, double sign,
-                                            double j, const Number& peak, const Number& hold) {
+[[nodiscard]] ChangeForm<Number> integrated(const Number& vs, const Number& from, const Number& to,
+                                            double sign, double j, const Number& peak, const Number& hold) {
   const double jerk = sign * j;
   const Number rise = (sign / j) * (peak - from);
   const Number fall = (sign / j) * (peak - to);

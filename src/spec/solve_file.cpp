@@ -63,7 +63,8 @@ std::string read_case(const std::vector<std::string>& fields, const ColumnPlaces
     if (k == kSolveCaseColumns.size() && text.empty()) continue;  // no least duration for this row
     const auto result = std::from_chars(text.data(), text.data() + text.size(), x[k]);
     if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
-      const std::string_view column = k < kSolveCaseColumns.size() ? kSolveCaseColumns[k] : kSolveMinDurationColumn;
+      const std::string_view column =
+          k < kSolveCaseColumns.size() ? kSolveCaseColumns[k] : kSolveMinDurationColumn;
       return std::string(column) + " is not a number ('" + text + "')";
     }
   }

@@ -114,11 +114,7 @@ TEST(MinDuration, RefusesABadDurationNamingIt) {
   const StateLimits l{1, -1, 1, -1, 1};
   const State rest{}, there{1.0, 0.0, 0.0, 0.0};
   for (const double bad : {std::nan(""), -1.0, 2e6, std::numeric_limits<double>::infinity()}) {
-    test::expect_input_error(
-        [&] {
-          (void)time_optimal_profile(rest, there, l, bad);
-        },
-        {"min_duration"});
+    test::expect_input_error([&] { (void)time_optimal_profile(rest, there, l, bad); }, {"min_duration"});
   }
 }
 

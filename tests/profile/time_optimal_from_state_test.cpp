@@ -25,7 +25,6 @@ using test::expect_reaches_within_limits;
 
 using test::kPeerAgreement;
 
-
 TEST(TimeOptimalFromState, RestToRestEqualsTheClosedFormProfile) {
   std::mt19937_64 random(11);
   std::uniform_real_distribution<double> distance(1e-3, 50.0), limit(0.08, 16.0);

@@ -26,9 +26,9 @@ struct SolveOutcome {
   [[nodiscard]] bool ok() const { return error.empty(); }
 };
 
-/// Every case solved by time_optimal_profile(start, target, limits, min_duration) on `threads` threads; a bad case
-/// gets its message and does not stop the others. Each outcome depends on its case alone, so the
-/// results are the same for any thread count.
+/// Every case solved by time_optimal_profile(start, target, limits, min_duration) on `threads` threads; a bad
+/// case gets its message and does not stop the others. Each outcome depends on its case alone, so the results
+/// are the same for any thread count.
 [[nodiscard]] std::vector<SolveOutcome> solve_time_optimal(std::span<const SolveCase> cases, int threads);
 
 }  // namespace takt
