@@ -112,6 +112,7 @@ add_library(takt
   src/coordinated/move_metrics.cpp
   src/coordinated/path.cpp
   src/coordinated/path_stop.cpp
+  src/coordinated/replan.cpp
   src/coordinated/axis_brake.cpp
   src/metrics/ramp_extrema.cpp
   src/sim/robot_model.cpp

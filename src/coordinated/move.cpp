@@ -165,8 +165,10 @@ Move::Move(const MoveSpec& spec)
   validate_ends(spec);
   validate_axes(spec);
   for (const Axis a : kAllAxes) {
-    if (const auto& axis = spec.axes[a])
+    if (const auto& axis = spec.axes[a]) {
       axes_[a] = AxisMotion{axis->profile, spec.start[a], direction(spec, a), axis->offset};
+      limits_[a] = axis->limits;
+    }
   }
   if (sync_ == Sync::kTime) synchronize_time(spec, axes_);
   if (sync_ == Sync::kPhase) synchronize_phase(spec, axes_);
@@ -183,11 +185,21 @@ Move::Move(const MoveSpec& spec)
   lay_out_lanes();
 }
 
+Move::Move(const PolarPoint& start, const PolarPoint& target, Sync sync, const SlipCondition& wafer,
+           const PerAxis<std::optional<AxisMotion>>& axes, const DriveLimits& limits)
+    : start_(start), target_(target), sync_(sync), wafer_(wafer), axes_(axes), limits_(limits) {
+  for (const Axis a : kAllAxes) {
+    if (const auto& m = axes_[a]) duration_ = std::max(duration_, m->start_time + m->profile.duration());
+  }
+  lay_out_lanes();
+}
+
 void Move::lay_out_lanes() {
   for (const Axis a : kAllAxes) {
     Lane& lane = lanes_[std::size_t(a)];
     lane.start = start_[a];
     lane.target = target_[a];
+    lane.before = {start_[a], 0.0, 0.0, 0.0};
     const std::optional<AxisMotion>& m = axes_[a];
     if (!m) continue;
     lane.scale = m->scale;
@@ -195,6 +207,10 @@ void Move::lay_out_lanes() {
     lane.end_time = m->start_time + m->profile.duration();
     const PiecewiseJerkProfile* p = m->profile.piecewise();
     if (p == nullptr) continue;
+    if (p->starts_moving()) {
+      const State s = p->at(0.0);
+      lane.before = {m->start + m->scale * s.position, m->scale * s.velocity, m->scale * s.acceleration, 0.0};
+    }
     lane.tabulated = true;
     lane.piece_start.fill(std::numeric_limits<double>::infinity());
     std::size_t k = 0;

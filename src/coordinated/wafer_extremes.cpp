@@ -11,6 +11,7 @@
 #include "stretches.hpp"
 #include "takt/math/interval_roots.hpp"
 #include "takt/math/polynomial.hpp"
+#include "takt/metrics/profile_metrics.hpp"
 
 namespace takt {
 namespace {
@@ -157,6 +158,41 @@ WaferExtremes wafer_extremes(const Move& move, double gravity) {
 
 WaferExtremes wafer_extremes(const Path& path, double gravity) {
   return extremes_of(path, gravity);
+}
+
+namespace {
+
+template <class Motion>
+double lowest_z_of(const Motion& motion) {
+  double lowest = 0.0;
+  for (const AxisMotion& z : motion.segments(Axis::kZ)) {
+    const ProfileMetrics m = compute_metrics(z.profile);
+    const double s = std::abs(z.scale);
+    lowest = std::min(lowest, -(z.scale > 0.0 ? m.peak_deceleration : m.peak_acceleration) * s);
+  }
+  return lowest;
+}
+
+template <class Motion>
+bool keeps_wafer(const Motion& motion) {
+  const SlipCondition& w = motion.wafer();
+  return wafer_extremes(motion).min_margin >= w.safety_factor &&
+         lowest_z_of(motion) >= -w.gravity / w.safety_factor;
+}
+
+}  // namespace
+
+double lowest_z_acceleration(const Move& move) {
+  return lowest_z_of(move);
+}
+double lowest_z_acceleration(const Path& path) {
+  return lowest_z_of(path);
+}
+bool slip_safe(const Move& move) {
+  return keeps_wafer(move);
+}
+bool slip_safe(const Path& path) {
+  return keeps_wafer(path);
 }
 
 }  // namespace takt

@@ -7,7 +7,6 @@
 
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/error.hpp"
-#include "takt/metrics/profile_metrics.hpp"
 
 namespace takt {
 namespace {
@@ -17,18 +16,6 @@ constexpr int kMaxDoublings = 60;
 constexpr std::uintmax_t kMaxRootIterations = 100;
 // The scale is wanted to this share; finer changes nothing a user can see.
 constexpr int kScaleBits = 40;
-
-// The most negative z̈ of the move [mm/s²] (0 when z stands still or never accelerates down).
-template <class Motion>
-double lowest_z_acceleration(const Motion& move) {
-  double lowest = 0.0;
-  for (const AxisMotion& z : move.segments(Axis::kZ)) {
-    const ProfileMetrics m = compute_metrics(z.profile);
-    const double s = std::abs(z.scale);
-    lowest = std::min(lowest, -(z.scale > 0.0 ? m.peak_deceleration : m.peak_acceleration) * s);
-  }
-  return lowest;
-}
 
 // The least k at which the scaled move keeps z̈/k² ≥ −g/SF.
 template <class Motion>
@@ -40,13 +27,6 @@ double lift_off_scale(const Motion& move) {
 template <class Motion>
 double margin_at_scale(const Motion& move, double k) {
   return wafer_extremes(move, move.wafer().gravity * k * k).min_margin;
-}
-
-template <class Motion>
-bool safe(const Motion& move) {
-  const SlipCondition& w = move.wafer();
-  return wafer_extremes(move).min_margin >= w.safety_factor &&
-         lowest_z_acceleration(move) >= -w.gravity / w.safety_factor;
 }
 
 template <class Motion>
@@ -87,11 +67,6 @@ double scale_of(const Motion& move, double floor) {
 
 }  // namespace
 
-MotionLimits time_scaled_limits(const MotionLimits& l, double k) {
-  return {l.velocity / k, l.acceleration / (k * k), l.deceleration / (k * k), l.jerk / (k * k * k),
-          l.decel_jerk / (k * k * k)};
-}
-
 double drive_scale(const MotionLimits& l, const MotionLimits& drive) {
   return std::max({l.velocity / drive.velocity, std::sqrt(l.acceleration / drive.acceleration),
                    std::sqrt(l.deceleration / drive.deceleration), std::cbrt(l.jerk / drive.jerk),
@@ -112,14 +87,6 @@ MotionLimits vertical_slip_limits(const MotionLimits& drive, const SlipCondition
   double& downward = upward ? l.deceleration : l.acceleration;
   downward = std::min(downward, down);
   return l;
-}
-
-bool slip_safe(const Move& move) {
-  return safe(move);
-}
-
-bool slip_safe(const Path& path) {
-  return safe(path);
 }
 
 double slip_scale(const Move& move, double floor) {

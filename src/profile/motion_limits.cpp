@@ -18,4 +18,9 @@ void validate(const MotionLimits& limits, bool with_jerk) {
   }
 }
 
+MotionLimits time_scaled_limits(const MotionLimits& l, double k) {
+  return {l.velocity / k, l.acceleration / (k * k), l.deceleration / (k * k), l.jerk / (k * k * k),
+          l.decel_jerk / (k * k * k)};
+}
+
 }  // namespace takt

@@ -36,10 +36,11 @@ PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Jerk
                                            Phases phases)
     : PiecewiseJerkProfile(distance, integrated(segments), phases) {}
 
-PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Piece> pieces, Phases phases)
-    : distance_(distance), phases_(phases) {
+PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Piece> pieces, Phases phases,
+                                           const State& start)
+    : start_{start.position, start.velocity, start.acceleration, 0.0}, distance_(distance), phases_(phases) {
   assert(pieces.size() <= size_t(kMaxSegments));
-  double end_acceleration = 0.0, end_time = 0.0;
+  double end_acceleration = start.acceleration, end_time = 0.0;
   double max_accel = 0.0, max_jump = 0.0;
   for (const Piece& p : pieces) {
     assert(p.duration >= 0.0);
@@ -56,8 +57,24 @@ PiecewiseJerkProfile::PiecewiseJerkProfile(double distance, std::span<const Piec
   require_in_range("travel time", duration_, kTravelTimeRange);
 }
 
+PiecewiseJerkProfile PiecewiseJerkProfile::from_moving_start(const JerkTrajectory& trajectory) {
+  const double origin = trajectory.start().position;
+  std::array<Piece, kMaxSegments> pieces{};
+  const auto phases = trajectory.phases();
+  assert(phases.size() <= pieces.size());
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    State entry = trajectory.phase_entry(i);
+    entry.position -= origin;
+    pieces[i] = {trajectory.phase_start(i), phases[i].duration, entry};
+  }
+  const State& s = trajectory.start();
+  return PiecewiseJerkProfile(trajectory.end().position - origin,
+                              std::span<const Piece>(pieces.data(), phases.size()),
+                              Phases{trajectory.duration(), 0.0, 0.0}, {0.0, s.velocity, s.acceleration, 0.0});
+}
+
 State PiecewiseJerkProfile::at(double t) const {
-  if (!(t > 0.0)) return {};
+  if (!(t > 0.0)) return start_;
   if (!(t < duration_)) return {distance_, 0.0, 0.0, 0.0};
   int k = count_ - 1;
   while (k > 0 && t < pieces_[size_t(k)].start) --k;

@@ -321,7 +321,7 @@ double envelope(const ArmDynamics& arm, const std::vector<ModeState>& modes, dou
 
 // The envelope's bound is this tight in time [s]: far below a servo tick.
 constexpr double kEnvelopeWidth = 1e-6;
-constexpr int kEnvelopeHalvings = 80;
+constexpr int kArmEnvelopeHalvings = 80;
 
 }  // namespace
 
@@ -336,7 +336,7 @@ bool leaves_the_band_later(const Path& path, const ArmDynamics& arm, double sett
   if (!above(0.0)) return false;
   const double window = arm.arm().settling.window;
   const double decay =
-      above(window) ? window : bisect(Bracket{0.0, window}, above, kEnvelopeHalvings, kEnvelopeWidth).hi;
+      above(window) ? window : bisect(Bracket{0.0, window}, above, kArmEnvelopeHalvings, kEnvelopeWidth).hi;
   const auto longer = steps + static_cast<long long>(std::ceil(decay * arm.rate()));
   const Ticks extended = run_ticks(path, arm, settle_from, longer, false);
   return std::any_of(extended.size.begin() + steps, extended.size.end(), [&](double d) { return d > band; });
@@ -369,7 +369,7 @@ ArmRun settling_bound(const Path& path, const ArmDynamics& arm, double settle_fr
   double decay = 0.0;
   if (above(0.0)) {
     if (above(window - stop)) return std::move(ticks.run);  // unsettled within the window
-    decay = bisect(Bracket{0.0, window - stop}, above, kEnvelopeHalvings, kEnvelopeWidth).hi;
+    decay = bisect(Bracket{0.0, window - stop}, above, kArmEnvelopeHalvings, kEnvelopeWidth).hi;
   }
   ticks.run.settling_time = decay > 0.0 ? stop + decay : sampled.value_or(stop);
   ticks.run.residual_magnitude =

@@ -95,18 +95,28 @@ struct MoveState {
   return {axes, wafer_acceleration({r.position, r.velocity, r.acceleration, th.velocity, th.acceleration})};
 }
 
-/// A synchronized rest-to-rest R-θ-Z move: a value, cheap to share across threads.
+/// Each axis' drive limits where they are known (none for an axis without them: a Bezier one).
+using DriveLimits = PerAxis<std::optional<MotionLimits>>;
+
+/// A synchronized R-θ-Z move, rest to rest (or, replanned, from a moving start to rest): a value,
+/// cheap to share across threads.
 class Move {
  public:
   /// Synchronizes the axes as `spec.sync` says. Throws InputError naming the key at fault ("sync",
   /// "axis.theta.offset", "start.r", "wafer.safety_factor", …) when the spec cannot be synchronized.
   explicit Move(const MoveSpec& spec);
+  /// A move whose axes are synchronized already (a replan's, coordinated/replan.hpp): each moving
+  /// axis' motion from `start` to `target`, and the limits it keeps.
+  Move(const PolarPoint& start, const PolarPoint& target, Sync sync, const SlipCondition& wafer,
+       const PerAxis<std::optional<AxisMotion>>& axes, const DriveLimits& limits);
 
   [[nodiscard]] double duration() const { return duration_; }  ///< [s]
   [[nodiscard]] Sync sync() const { return sync_; }
   [[nodiscard]] const PolarPoint& start() const { return start_; }
   [[nodiscard]] const PolarPoint& target() const { return target_; }
   [[nodiscard]] const SlipCondition& wafer() const { return wafer_; }
+  /// The limits each limit-driven axis was made under (a replan keeps them); none for the others.
+  [[nodiscard]] const DriveLimits& limits() const { return limits_; }
   /// The axis' motion, or nullptr when it stands still.
   [[nodiscard]] const AxisMotion* axis(Axis a) const { return axes_[a] ? &*axes_[a] : nullptr; }
   /// The axis' motion as a list of segments: none or one (what a path has several of).
@@ -114,7 +124,14 @@ class Move {
     return axes_[a] ? std::span<const AxisMotion>(&*axes_[a], 1) : std::span<const AxisMotion>{};
   }
 
-  /// The state at time t [s]; before the start and after the end every axis is at rest.
+  /// A new move from this one's exact state at t [s] to `target` at rest, synchronized as this one,
+  /// within this move's own limits lowered as much as the wafer needs (coordinated/replan.hpp,
+  /// replan(), which gives the factor too): InputError naming `limits` when a moving axis has none
+  /// (a Bezier axis; replan() takes them).
+  [[nodiscard]] Move replan(double t, const PolarPoint& target) const;
+
+  /// The state at time t [s]; before the start every axis is at its start state (at rest but for a
+  /// replan's moving start), after the end at rest.
   [[nodiscard]] MoveState at(double t) const {
     constexpr auto kR = std::size_t(Axis::kR), kTheta = std::size_t(Axis::kTheta), kZ = std::size_t(Axis::kZ);
     const State r = lane_state(lanes_[kR], kR, t);
@@ -136,13 +153,14 @@ class Move {
     double start_time = 0.0;
     double end_time =
         0.0;  ///< start_time + the profile's duration (0 for a still axis: always at its target)
+    State before;  ///< the state up to start_time: at rest at `start` but for a moving start
     std::array<double, kPieces> piece_start{};  ///< +∞ past the last piece
     std::array<std::array<double, 4>, kPieces> cubic{};
   };
 
   [[nodiscard]] State lane_state(const Lane& lane, std::size_t i, double t) const {
     const double local = t - lane.start_time;
-    if (!(local > 0.0)) return {lane.start, 0.0, 0.0, 0.0};
+    if (!(local > 0.0)) return lane.before;
     // At the end exactly at the target, whatever the rounding of start + scale·distance.
     if (!(t < lane.end_time)) return {lane.target, 0.0, 0.0, 0.0};
     if (lane.tabulated) {
@@ -165,6 +183,7 @@ class Move {
   Sync sync_ = Sync::kTime;
   SlipCondition wafer_;
   PerAxis<std::optional<AxisMotion>> axes_;
+  DriveLimits limits_;
   std::array<Lane, kAxisCount> lanes_{};
   double duration_ = 0.0;
 };

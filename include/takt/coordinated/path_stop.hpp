@@ -14,7 +14,7 @@ namespace takt {
 /// axis' velocity stays within `velocity`; its acceleration within `acceleration` while it speeds up
 /// and `deceleration` while it slows; its jerk within the larger of `jerk` and `decel_jerk` (the drive
 /// accepts both).
-using StopLimits = PerAxis<std::optional<MotionLimits>>;
+using StopLimits = DriveLimits;
 
 /// A controlled stop (IEC 60204-1 categories 1 and 2) that stays on the motion's own path: the wafer
 /// follows the planned curve in (r, θ, z) while the path parameter τ (the motion's own clock) slows

@@ -29,4 +29,13 @@ struct WaferExtremes {
   return wafer_extremes(path, path.wafer().gravity);
 }
 
+/// The most negative z̈ of the motion [mm/s²] (0 when z stands still or never accelerates down).
+[[nodiscard]] double lowest_z_acceleration(const Move& move);
+[[nodiscard]] double lowest_z_acceleration(const Path& path);
+
+/// Does the motion keep the wafer: min_slip_margin ≥ SF, and z̈ ≥ −g/SF (the same factor against
+/// lifting off, docs/method.md §13)?
+[[nodiscard]] bool slip_safe(const Move& move);
+[[nodiscard]] bool slip_safe(const Path& path);
+
 }  // namespace takt

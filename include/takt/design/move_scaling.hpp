@@ -2,13 +2,10 @@
 
 #include "takt/coordinated/move.hpp"
 #include "takt/coordinated/path.hpp"
+#include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/profile/motion_limits.hpp"
 
 namespace takt {
-
-/// Running a move k times slower divides its velocities by k, accelerations by k², jerks by k³; a
-/// time-optimal profile under limits scaled so is the same profile stretched by k.
-[[nodiscard]] MotionLimits time_scaled_limits(const MotionLimits& limits, double k);
 
 /// The least k ≤ 1 … at which `limits`, run k times slower, stay within `drive`:
 /// max(v/V, √(a/A), √(d/D), ∛(j/J), ∛(j_d/J_d)).
@@ -25,11 +22,6 @@ inline constexpr double kSlipSlack = 1e-9;
 [[nodiscard]] MotionLimits radial_slip_limits(const MotionLimits& drive, const SlipCondition& wafer);
 [[nodiscard]] MotionLimits vertical_slip_limits(const MotionLimits& drive, const SlipCondition& wafer,
                                                 bool upward);
-
-/// Does the move keep the wafer: min_slip_margin ≥ SF, and z̈ ≥ −g/SF (the same factor against
-/// lifting off, docs/method.md §13)?
-[[nodiscard]] bool slip_safe(const Move& move);
-[[nodiscard]] bool slip_safe(const Path& path);
 
 /// The least k ≥ `floor` at which the move, run k times slower, is slip-safe, raised by kSlipSlack.
 /// Slower runs scale every acceleration by 1/k² while g stays, so the margin at every instant,

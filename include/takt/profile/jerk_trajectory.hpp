@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <span>
 
 #include "takt/profile/state.hpp"
@@ -43,6 +44,9 @@ class JerkTrajectory {
 
   /// State at time t [s] from the start; before it the start state, past the end the held target.
   [[nodiscard]] State at(double t) const;
+  /// The state phase i starts at (its jerk the phase's), and when [s]; i < phases().size().
+  [[nodiscard]] const State& phase_entry(std::size_t i) const { return entry_[i]; }
+  [[nodiscard]] double phase_start(std::size_t i) const { return times_[i]; }
 
  private:
   std::array<JerkPhase, kMaxPhases> phases_{};

@@ -11,6 +11,10 @@ struct MotionLimits {
   double decel_jerk = 0.0;    ///< max |jerk| while decelerating [unit/s³] (time-optimal only)
 };
 
+/// Running a move k times slower divides its velocities by k, accelerations by k², jerks by k³; a
+/// time-optimal profile under limits scaled so is the same profile stretched by k.
+[[nodiscard]] MotionLimits time_scaled_limits(const MotionLimits& limits, double k);
+
 /// Throws InputError naming the first limit that is not a finite number > 0 ("limits.jerk", …).
 void validate(const MotionLimits& limits, bool with_jerk);
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <span>
 
+#include "takt/profile/jerk_trajectory.hpp"
 #include "takt/profile/state.hpp"
 
 namespace takt {
@@ -21,11 +22,12 @@ struct Phases {
   double decel = 0.0;
 };
 
-/// A rest-to-rest move made of constant-jerk segments: S-curves, time-optimal jerk-limited profiles
-/// and trapezoids. Positions and velocities are integrated exactly from the segments.
+/// A move made of constant-jerk segments: S-curves, time-optimal jerk-limited profiles and
+/// trapezoids, rest to rest; or a motion from a moving start to rest (a replan's, up to two brake
+/// phases before seven). Positions and velocities are integrated exactly from the segments.
 class PiecewiseJerkProfile {
  public:
-  static constexpr int kMaxSegments = 7;
+  static constexpr int kMaxSegments = 9;
 
   /// A segment with its state at entry.
   struct Piece {
@@ -36,20 +38,29 @@ class PiecewiseJerkProfile {
 
   PiecewiseJerkProfile(double distance, std::span<const JerkSegment> segments, Phases phases);
   /// From pieces whose entry states are already known (a time-optimal profile's, in closed form), so
-  /// that no state is integrated from the one before it; pieces of zero duration are dropped.
-  PiecewiseJerkProfile(double distance, std::span<const Piece> pieces, Phases phases);
+  /// that no state is integrated from the one before it; pieces of zero duration are dropped. `start`
+  /// is the state before the first piece (at rest but for a moving start).
+  PiecewiseJerkProfile(double distance, std::span<const Piece> pieces, Phases phases, const State& start = {});
+
+  /// The motion of a trajectory from any state to a target at rest, its position counted from the
+  /// start's (distance: the target's less the start's, of either sign).
+  [[nodiscard]] static PiecewiseJerkProfile from_moving_start(const JerkTrajectory& trajectory);
 
   [[nodiscard]] double duration() const { return duration_; }  ///< [s]
   [[nodiscard]] double distance() const { return distance_; }  ///< [unit]
+  /// Does the motion start moving (a nonzero velocity or acceleration at t = 0)?
+  [[nodiscard]] bool starts_moving() const { return start_.velocity != 0.0 || start_.acceleration != 0.0; }
   [[nodiscard]] const Phases& phases() const { return phases_; }
   [[nodiscard]] std::span<const Piece> pieces() const { return {pieces_.data(), size_t(count_)}; }
   /// Does the acceleration jump anywhere (start, end or between segments)? Then the jerk is unbounded.
   [[nodiscard]] bool has_acceleration_steps() const { return has_steps_; }
 
-  /// State at time t [s]; before the start and after the end the move is at rest.
+  /// State at time t [s]; before the start at its start state (at rest but for a moving start), after
+  /// the end at rest.
   [[nodiscard]] State at(double t) const;
 
  private:
+  State start_;  ///< at t ≤ 0, its jerk 0
   double distance_ = 0.0;
   double duration_ = 0.0;
   Phases phases_;
