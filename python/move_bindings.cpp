@@ -10,6 +10,7 @@
 
 #include "python_json.hpp"
 #include "takt/coordinated/path_stop.hpp"
+#include "takt/coordinated/replan.hpp"
 #include "takt/design/move_design.hpp"
 #include "takt/error.hpp"
 #include "takt/export/move_csv.hpp"
@@ -19,6 +20,7 @@
 #include "takt/spec/cell_file.hpp"
 #include "takt/spec/move_design_file.hpp"
 #include "takt/spec/move_file.hpp"
+#include "takt/spec/path_file.hpp"
 #include "takt/spec/stop_motion.hpp"
 
 namespace py = pybind11;
@@ -87,7 +89,8 @@ Move move_of(const py::object& spec) {
   return load_move(spec.cast<std::string>());
 }
 
-py::dict state_of(const Move& move, double t) {
+template <class Motion>
+py::dict state_of(const Motion& move, double t) {
   const auto row = move_row(move, t);
   py::dict out;
   std::string_view header = kMoveCsvHeader;
@@ -143,6 +146,91 @@ py::object move_design_of(const std::string& path) {
   return out;
 }
 
+// The stop requested at `at`: summary.json's keys and `trajectory`, its rows.
+py::dict stop_at(const Path& path, double at, const StopLimits& limits, double rate) {
+  std::optional<PathStop> stop;
+  std::vector<std::array<double, kMoveCsvColumns>> rows;
+  {
+    py::gil_scoped_release release;
+    stop.emplace(fastest_stop(path, at, limits, rate));
+    for_each_stop_row(*stop, rate, "rate", [&](const std::array<double, kMoveCsvColumns>& r) { rows.push_back(r); });
+  }
+  py::dict out = to_python(stop_summary_json(stop_report(path, *stop, limits, rate)));
+  py::array_t<double> trajectory({py::ssize_t(rows.size()), py::ssize_t(kMoveCsvColumns)});
+  auto a = trajectory.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    for (std::size_t c = 0; c < kMoveCsvColumns; ++c) a(py::ssize_t(k), py::ssize_t(c)) = rows[k][c];
+  out["trajectory"] = trajectory;
+  return out;
+}
+
+// One axis' limits from a dict: velocity, acceleration and jerk; deceleration and decel_jerk
+// default to them.
+MotionLimits motion_limits_of(const py::dict& d, const std::string& field) {
+  std::optional<double> v, a, dec, j, dj;
+  for (const auto& [k, value] : d) {
+    const std::string key = py::str(k);
+    const double x = value.cast<double>();
+    if (key == "velocity") v = x;
+    else if (key == "acceleration") a = x;
+    else if (key == "deceleration") dec = x;
+    else if (key == "jerk") j = x;
+    else if (key == "decel_jerk") dj = x;
+    else throw InputError(field + "." + key + " is not a limit (velocity, acceleration, deceleration, jerk, decel_jerk)");
+  }
+  if (!v || !a || !j) throw InputError(field + " needs velocity, acceleration and jerk");
+  MotionLimits l{*v, *a, dec.value_or(*a), *j, dj.value_or(*j)};
+  validate(l, true);
+  return l;
+}
+
+// Each axis' limits: `own` with the axes a dict {"r": {...}, "theta": {...}, "z": {...}} gives
+// replaced, or a cell file's drive limits.
+DriveLimits drive_limits_of(const py::object& limits, const std::optional<std::string>& cell_file,
+                            const DriveLimits& own) {
+  DriveLimits out = own;
+  if (cell_file) {
+    const Cell cell = load_cell(*cell_file);
+    if (cell.linkage()) throw InputError("cell: the motors of a frog-leg or SCARA arm are not modelled here; give a polar cell");
+    for (const Axis a : kAllAxes) out[a] = cell.limits[a];
+  }
+  if (limits.is_none()) return out;
+  for (const auto& [k, v] : limits.cast<py::dict>()) {
+    const std::string key = py::str(k);
+    const auto axis = value_of(kAxes, key);
+    if (!axis) throw InputError("limits." + key + " is not an axis (r, theta, z)");
+    out[*axis] = motion_limits_of(v.cast<py::dict>(), "limits." + key);
+  }
+  return out;
+}
+
+// A point from a dict {r, theta, z}; a missing coordinate is `fallback`'s.
+PolarPoint point_from(const py::dict& d, const PolarPoint& fallback) {
+  PolarPoint p = fallback;
+  for (const auto& [k, v] : d) {
+    const std::string key = py::str(k);
+    const auto axis = value_of(kAxes, key);
+    if (!axis) throw InputError("target." + key + " is not an axis (r, theta, z)");
+    p[*axis] = v.cast<double>();
+  }
+  return p;
+}
+
+py::dict limits_dict(const DriveLimits& l) {
+  py::dict out;
+  for (const Axis a : kAllAxes) {
+    if (!l[a]) continue;
+    py::dict d;
+    d["velocity"] = l[a]->velocity;
+    d["acceleration"] = l[a]->acceleration;
+    d["deceleration"] = l[a]->deceleration;
+    d["jerk"] = l[a]->jerk;
+    d["decel_jerk"] = l[a]->decel_jerk;
+    out[py::str(std::string(to_string(a)))] = d;
+  }
+  return out;
+}
+
 // takt.stop: `takt stop` on a move or path file, its summary with the rows.
 py::dict stop_of(const std::string& spec, std::optional<double> at, std::optional<double> every,
                  const std::optional<std::string>& cell_file, double rate) {
@@ -150,23 +238,7 @@ py::dict stop_of(const std::string& spec, std::optional<double> at, std::optiona
   std::optional<Cell> cell;
   if (cell_file) cell = load_cell(*cell_file);
   const StoppableMotion motion = stoppable_motion(read_text_file(spec), spec, cell);
-  if (at) {
-    std::optional<PathStop> stop;
-    std::vector<std::array<double, kMoveCsvColumns>> rows;
-    {
-      py::gil_scoped_release release;
-      stop.emplace(fastest_stop(motion.path, *at, motion.limits, rate));
-      for_each_stop_row(*stop, rate, "rate",
-                        [&](const std::array<double, kMoveCsvColumns>& r) { rows.push_back(r); });
-    }
-    py::dict out = to_python(stop_summary_json(stop_report(motion.path, *stop, motion.limits, rate)));
-    py::array_t<double> trajectory({py::ssize_t(rows.size()), py::ssize_t(kMoveCsvColumns)});
-    auto a = trajectory.mutable_unchecked<2>();
-    for (std::size_t k = 0; k < rows.size(); ++k)
-      for (std::size_t c = 0; c < kMoveCsvColumns; ++c) a(py::ssize_t(k), py::ssize_t(c)) = rows[k][c];
-    out["trajectory"] = trajectory;
-    return out;
-  }
+  if (at) return stop_at(motion.path, *at, motion.limits, rate);
   std::vector<StopReport> reports;
   {
     py::gil_scoped_release release;
@@ -196,7 +268,7 @@ void bind_moves(py::module_& m) {
       .def_property_readonly("start", [](const Move& mv) { return point_of(mv.start()); })
       .def_property_readonly("target", [](const Move& mv) { return point_of(mv.target()); })
       .def(
-          "at", &state_of, py::arg("t"),
+          "at", &state_of<Move>, py::arg("t"),
           "The state at time t [s]: a dict with the CSV's columns after t (r, theta, z, their velocities and "
           "accelerations, wafer_x, wafer_y, wafer_acceleration, slip_margin)")
       .def("sample", &rows_of<Move>, py::arg("rate"),
@@ -206,6 +278,30 @@ void bind_moves(py::module_& m) {
       .def(
           "metrics", [](const Move& mv) { return to_python(move_metrics_json(mv)); },
           "The exact figures, keys as `takt evaluate` on a move file")
+      .def_property_readonly(
+          "limits", [](const Move& mv) { return limits_dict(mv.limits()); },
+          "Each limit-driven axis' limits {axis: {velocity, acceleration, deceleration, jerk, decel_jerk}}")
+      .def(
+          "replan",
+          [](const Move& mv, double t, const py::dict& target, const py::object& limits) {
+            const DriveLimits l = drive_limits_of(limits, std::nullopt, mv.limits());
+            const PolarPoint to = point_from(target, mv.target());
+            py::gil_scoped_release release;
+            return replan(mv, t, to, l).move;
+          },
+          py::arg("t"), py::arg("target"), py::arg("limits") = py::none(),
+          "A new move from this one's exact state at t [s] to target {r, theta, z} (missing ones: this "
+          "move's) at rest, synchronized as this one, within its limits (or limits={axis: {...}}) lowered "
+          "by the common factor the wafer needs; its `limits` are the lowered ones (docs/move-spec.md)")
+      .def(
+          "stop",
+          [](const Move& mv, double t, const py::object& limits, const std::optional<std::string>& cell,
+             double rate) { return stop_at(Path(mv), t, drive_limits_of(limits, cell, mv.limits()), rate); },
+          py::arg("t"), py::kw_only(), py::arg("limits") = py::none(), py::arg("cell") = py::none(),
+          py::arg("rate") = 10000.0,
+          "The fastest stop on the move's own path requested at t [s], as `takt stop --at`: summary.json's "
+          "keys and `trajectory` (numpy (N, 14)); limits from the move's own, limits={axis: {...}} or a "
+          "cell file")
       .def("__repr__", [](const Move& mv) {
         return "<takt.Move sync " + std::string(name_of(kSyncs, mv.sync())) + ", " +
                format_number(mv.duration()) + " s>";
@@ -215,6 +311,41 @@ void bind_moves(py::module_& m) {
         "`takt stop` on a move or path file (docs/move-spec.md): with at=T summary.json's keys and "
         "`trajectory` (numpy (N, 14), trajectory.csv's rows); with every=DT the sweep's keys and `rows` "
         "(numpy (N, 5), stops.csv's rows)");
+  py::class_<Path>(m, "Path", "An R-theta-Z path: rest-to-rest segments per axis (docs/cell-spec.md)")
+      .def_property_readonly("duration", &Path::duration, "[s]")
+      .def_property_readonly("start", [](const Path& p) { return point_of(p.start()); })
+      .def_property_readonly("target", [](const Path& p) { return point_of(p.target()); })
+      .def("at", &state_of<Path>, py::arg("t"), "The state at time t [s], as Move.at")
+      .def("sample", &rows_of<Path>, py::arg("rate"), "An (N, 14) float64 array with `takt sample`'s columns")
+      .def(
+          "stop",
+          [](const Path& p, double t, const py::object& limits, const std::optional<std::string>& cell,
+             double rate) {
+            const DriveLimits l = drive_limits_of(limits, cell, DriveLimits{});
+            return stop_at(p, t, l, rate);
+          },
+          py::arg("t"), py::kw_only(), py::arg("limits") = py::none(), py::arg("cell") = py::none(),
+          py::arg("rate") = 10000.0,
+          "The fastest stop on the path requested at t [s], as `takt stop --at … --cell`: the drive limits "
+          "from cell= (a cell file) or limits={axis: {...}}")
+      .def(
+          "replan",
+          [](const Path& p, double t, const py::dict& target, const py::object& limits,
+             const std::optional<std::string>& cell, const std::string& sync) {
+            const DriveLimits l = drive_limits_of(limits, cell, DriveLimits{});
+            const auto how = value_of(kSyncs, sync);
+            if (!how) throw InputError("sync must be time, phase or none (got " + sync + ")");
+            const PolarPoint to = point_from(target, p.target());
+            py::gil_scoped_release release;
+            return replan(p, t, to, l, *how).move;
+          },
+          py::arg("t"), py::arg("target"), py::kw_only(), py::arg("limits") = py::none(),
+          py::arg("cell") = py::none(), py::arg("sync") = "time",
+          "A new move from the path's exact state at t [s] to target {r, theta, z} at rest, within the "
+          "drive limits of cell= or limits={axis: {...}}, lowered as the wafer needs");
+  m.def(
+      "path", [](const std::string& file) { return load_path(file); }, py::arg("file"),
+      "A path from a path file (docs/cell-spec.md, \"The path file\")");
   m.def("move", &move_of, py::arg("spec"),
         "A coordinated move from a move file's path or a dict of its tables (docs/move-spec.md)");
 }

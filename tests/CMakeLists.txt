@@ -59,6 +59,7 @@ add_executable(takt_tests
   coordinated/motor_extremes_test.cpp
   coordinated/move_properties_test.cpp
   coordinated/path_stop_test.cpp
+  coordinated/replan_test.cpp
   export/move_csv_test.cpp
   export/knot_placement_test.cpp
   export/knot_file_test.cpp

@@ -132,6 +132,13 @@ JerkTrajectory line_motion(const Start& s, const PolarPoint& target, const PerAx
   return time_optimal_profile({0.0, rate, change, 0.0}, {1.0, 0.0, 0.0, 0.0}, line_limits(s, target, l));
 }
 
+// The drive's limits at factor f: velocity ·f, acceleration ·f²; the jerk is kept, so that the
+// drive may always change its acceleration at full rate (lowered too, it would hold a start's
+// acceleration longer and carry its velocity past where the wafer slips).
+MotionLimits lowered_limits(const MotionLimits& m, double f) {
+  return {m.velocity * f, m.acceleration * f * f, m.deceleration * f * f, m.jerk, m.decel_jerk};
+}
+
 // The move at limit factor f.
 Move move_at(const Start& s, const PolarPoint& target, const DriveLimits& drive, Sync sync,
              const SlipCondition& wafer, double f) {
@@ -139,7 +146,7 @@ Move move_at(const Start& s, const PolarPoint& target, const DriveLimits& drive,
   DriveLimits kept;
   for (const Axis a : kAllAxes) {
     if (!s.moves[a]) continue;
-    kept[a] = time_scaled_limits(*drive[a], 1.0 / f);
+    kept[a] = lowered_limits(*drive[a], f);
     l[a] = signed_limits(*kept[a], direction_of(s.state[a], target[a]));
   }
   PerAxis<std::optional<AxisMotion>> axes;

@@ -393,6 +393,50 @@ def test_a_least_duration_is_the_commands(tmp_path):
         takt.time_optimal_from((0, 0, 0), (1, 0, 0), limits, min_duration=-1.0)
 
 
+def test_a_move_replans_and_stops_as_the_commands(tmp_path):
+    spec = EXAMPLES / "move.toml"
+    move = takt.move(str(spec))
+    out = move.stop(0.3)
+    assert {k: v for k, v in out.items() if k != "trajectory"} == \
+        {k: v for k, v in takt.stop(str(spec), at=0.3).items() if k != "trajectory"}
+    # A move slow enough to keep the wafer, replanned mid-move to another target.
+    axis = lambda d, v, a, j: {"kind": "time-optimal", "limits": {"velocity": v, "acceleration": a, "jerk": j}}
+    slow = takt.move({"kind": "move", "sync": "time", "start": {"r": 500.0, "theta": 0.0, "z": 0.0},
+                      "target": {"r": 300.0, "theta": 1.2, "z": 6.0},
+                      "wafer": {"friction_coefficient": 0.21, "safety_factor": 1.2},
+                      "axis": {"r": axis(200, 600.0, 1200.0, 2e4), "theta": axis(1.2, 1.5, 1.5, 20.0),
+                               "z": axis(6, 50.0, 300.0, 6000.0)}})
+    t = 0.4 * slow.duration
+    fresh = slow.replan(t, {"r": 420.0, "theta": 0.6, "z": 2.0})
+    before, after = slow.at(t), fresh.at(0.0)
+    for key in ("r", "theta", "z", "r_velocity", "theta_velocity", "z_velocity"):
+        assert abs(after[key] - before[key]) <= 1e-9 * max(1.0, abs(before[key])), key
+    end = fresh.at(fresh.duration)
+    assert (end["r"], end["theta"], end["z"]) == pytest.approx((420.0, 0.6, 2.0), abs=1e-9)
+    assert fresh.metrics()["min_slip_margin"] >= 1.2 * (1 - 1e-9)
+    assert fresh.limits["r"]["velocity"] <= 600.0
+    with pytest.raises(ValueError, match="t must"):
+        slow.replan(-1.0, {"r": 420.0})
+    with pytest.raises(ValueError, match="limits.q"):
+        slow.replan(t, {"r": 420.0}, limits={"q": {}})
+
+
+def test_a_path_replans_and_stops_as_the_commands(tmp_path):
+    cell = EXAMPLES / "cell.toml"
+    command("transfer", cell, "--from", "aligner", "--to", "chamber", "--out", tmp_path / "leg",
+            "--population", 8, "--generations", 4)
+    path = takt.path(str(tmp_path / "leg" / "transfer.toml"))
+    out = path.stop(1.0, cell=str(cell))
+    assert {k: v for k, v in out.items() if k != "trajectory"} == \
+        {k: v for k, v in takt.stop(str(tmp_path / "leg" / "transfer.toml"), at=1.0, cell=str(cell)).items()
+         if k != "trajectory"}
+    fresh = path.replan(1.0, {"r": 300.0}, cell=str(cell))
+    assert fresh.at(0.0)["r"] == pytest.approx(path.at(1.0)["r"], abs=1e-9)
+    assert fresh.at(fresh.duration)["r"] == pytest.approx(300.0, abs=1e-9)
+    with pytest.raises(ValueError, match="limits"):
+        path.replan(1.0, {"r": 300.0})
+
+
 def test_a_stop_is_the_commands(tmp_path):
     spec = EXAMPLES / "move.toml"
     command("stop", spec, "--at", 0.3, "--out", tmp_path / "s")

@@ -8,9 +8,9 @@ namespace takt {
 /// A move replanned mid-motion (docs/method.md §28), and the share of the axes' limits it runs at.
 struct Replan {
   Move move;
-  /// f ∈ (0, 1], common to every axis: velocity limits ·f, accelerations ·f², jerks ·f³ (the limits
-  /// of the same motion run 1/f times slower), the largest (to kReplanFactorShare) that keeps the
-  /// wafer.
+  /// f ∈ (0, 1], common to every axis: velocity limits ·f, accelerations ·f² (those of the same
+  /// motion run 1/f times slower), the jerk limits kept; the largest (to kReplanFactorShare) that
+  /// keeps the wafer.
   double limit_factor = 1.0;
 };
 
