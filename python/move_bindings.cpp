@@ -153,7 +153,8 @@ py::dict stop_at(const Path& path, double at, const StopLimits& limits, double r
   {
     py::gil_scoped_release release;
     stop.emplace(fastest_stop(path, at, limits, rate));
-    for_each_stop_row(*stop, rate, "rate", [&](const std::array<double, kMoveCsvColumns>& r) { rows.push_back(r); });
+    for_each_stop_row(*stop, rate, "rate",
+                      [&](const std::array<double, kMoveCsvColumns>& r) { rows.push_back(r); });
   }
   py::dict out = to_python(stop_summary_json(stop_report(path, *stop, limits, rate)));
   py::array_t<double> trajectory({py::ssize_t(rows.size()), py::ssize_t(kMoveCsvColumns)});
@@ -171,12 +172,19 @@ MotionLimits motion_limits_of(const py::dict& d, const std::string& field) {
   for (const auto& [k, value] : d) {
     const std::string key = py::str(k);
     const double x = value.cast<double>();
-    if (key == "velocity") v = x;
-    else if (key == "acceleration") a = x;
-    else if (key == "deceleration") dec = x;
-    else if (key == "jerk") j = x;
-    else if (key == "decel_jerk") dj = x;
-    else throw InputError(field + "." + key + " is not a limit (velocity, acceleration, deceleration, jerk, decel_jerk)");
+    if (key == "velocity")
+      v = x;
+    else if (key == "acceleration")
+      a = x;
+    else if (key == "deceleration")
+      dec = x;
+    else if (key == "jerk")
+      j = x;
+    else if (key == "decel_jerk")
+      dj = x;
+    else
+      throw InputError(field + "." + key +
+                       " is not a limit (velocity, acceleration, deceleration, jerk, decel_jerk)");
   }
   if (!v || !a || !j) throw InputError(field + " needs velocity, acceleration and jerk");
   MotionLimits l{*v, *a, dec.value_or(*a), *j, dj.value_or(*j)};
@@ -191,7 +199,9 @@ DriveLimits drive_limits_of(const py::object& limits, const std::optional<std::s
   DriveLimits out = own;
   if (cell_file) {
     const Cell cell = load_cell(*cell_file);
-    if (cell.linkage()) throw InputError("cell: the motors of a frog-leg or SCARA arm are not modelled here; give a polar cell");
+    if (cell.linkage())
+      throw InputError(
+          "cell: the motors of a frog-leg or SCARA arm are not modelled here; give a polar cell");
     for (const Axis a : kAllAxes) out[a] = cell.limits[a];
   }
   if (limits.is_none()) return out;

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <boost/math/tools/toms748_solve.hpp>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -24,6 +24,8 @@ constexpr int kMaxSyncRounds = 16;
 // Below this factor no slower run is tried (each halving runs the motion's ramps 8 times longer).
 constexpr double kLeastFactor = 1.0 / 256.0;
 constexpr std::uintmax_t kMaxFactorIterations = 40;
+// The first factor tried sits this far below the one a margin rising as 1/f² would give.
+constexpr double kFirstGuessShare = 0.8;
 // Velocities and accelerations in proportion to the distances to this share (phase sync).
 constexpr double kProportionShare = 1e-9;
 
@@ -122,12 +124,14 @@ JerkTrajectory line_motion(const Start& s, const PolarPoint& target, const PerAx
   }
   for (const Axis a : kAllAxes) {
     const double d = target[a] - s.state[a].position;
-    const bool in_line = std::abs(s.state[a].velocity - d * rate) <= kProportionShare * std::max(1.0, v_scale) &&
-                         std::abs(s.state[a].acceleration - d * change) <= kProportionShare * std::max(1.0, a_scale);
+    const bool in_line =
+        std::abs(s.state[a].velocity - d * rate) <= kProportionShare * std::max(1.0, v_scale) &&
+        std::abs(s.state[a].acceleration - d * change) <= kProportionShare * std::max(1.0, a_scale);
     if (!in_line)
-      throw InputError("sync: \"phase\" needs every axis' velocity and acceleration at t in proportion to its "
-                       "distance to the target (" +
-                       axis_field(a) + " is not); use \"time\"");
+      throw InputError(
+          "sync: \"phase\" needs every axis' velocity and acceleration at t in proportion to its "
+          "distance to the target (" +
+          axis_field(a) + " is not); use \"time\"");
   }
   return time_optimal_profile({0.0, rate, change, 0.0}, {1.0, 0.0, 0.0, 0.0}, line_limits(s, target, l));
 }
@@ -213,16 +217,22 @@ Replan replan_from(const MoveState& state, const PolarPoint& target, const Drive
       throw InputError("limits: " + axis_field(a) + " moves and has no drive limits to replan it under");
   }
   // The state at t is the new move's first instant whatever its limits: it must keep the wafer.
-  const double first = slip_margin(wafer.friction_coefficient, wafer.gravity, state.axes[Axis::kZ].acceleration,
-                                   state.wafer.magnitude());
+  const double first = slip_margin(wafer.friction_coefficient, wafer.gravity,
+                                   state.axes[Axis::kZ].acceleration, state.wafer.magnitude());
   if (first < wafer.safety_factor)
     throw InputError("wafer.safety_factor: the state at t has a slip margin of " + format_number(first) +
-                     " < " + format_number(wafer.safety_factor) + " already; no replan from it keeps the wafer");
+                     " < " + format_number(wafer.safety_factor) +
+                     " already; no replan from it keeps the wafer");
   const auto build = [&](double f) { return move_at(s, target, drive, sync, wafer, f); };
   Move full = build(1.0);
   if (slip_slack(full) >= 0.0) return {std::move(full), 1.0};
-  // The largest factor that keeps the wafer: halved until one does, then the slack's root between.
-  double hi = 1.0, lo = 0.5, slack_hi = slip_slack(full), slack_lo = 0.0;
+  // The largest factor that keeps the wafer: from the factor that would keep it if the margin rose
+  // as 1/f² (as it does for a motion from rest), lowered until one does, then the slack's root
+  // between that and the last that did not.
+  const double slack_full = slip_slack(full);
+  double hi = 1.0, slack_hi = slack_full, slack_lo = 0.0;
+  double lo = std::clamp(std::sqrt(std::max(0.0, 1.0 + slack_full)) * kFirstGuessShare, kLeastFactor,
+                         kFirstGuessShare);
   std::optional<Move> kept;
   for (; lo >= kLeastFactor; hi = lo, lo /= 2.0) {
     std::optional<Move> m = built_or_none(build, lo);

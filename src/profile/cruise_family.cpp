@@ -20,6 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Cruise velocities are located to this many bits.
 constexpr int kRootBits = 50;
 constexpr std::uintmax_t kMaxRootIterations = 200;
+// Durations this close are one.
+constexpr double kDurationRoundoff = 1e-12;
 // A cruise may come out this far below zero from rounding [share of the motion's duration].
 constexpr double kNegativeCruise = 1e-12;
 // A distance left this small beside the motion's size is none: a zero of it that the cruise
@@ -267,7 +269,7 @@ std::optional<MotionPhases> shortest_cruise_motion_above(const State& from, cons
   double best_duration = std::numeric_limits<double>::infinity();
   const auto consider = [&](const Member& m, double cruise) {
     const double total = m.changes() + cruise;
-    if (cruise >= 0.0 && total >= duration && total < best_duration) {
+    if (cruise >= 0.0 && total >= duration * (1.0 - kDurationRoundoff) && total < best_duration) {
       best = m;
       best_duration = total;
     }

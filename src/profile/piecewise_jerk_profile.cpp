@@ -68,9 +68,9 @@ PiecewiseJerkProfile PiecewiseJerkProfile::from_moving_start(const JerkTrajector
     pieces[i] = {trajectory.phase_start(i), phases[i].duration, entry};
   }
   const State& s = trajectory.start();
-  return PiecewiseJerkProfile(trajectory.end().position - origin,
-                              std::span<const Piece>(pieces.data(), phases.size()),
-                              Phases{trajectory.duration(), 0.0, 0.0}, {0.0, s.velocity, s.acceleration, 0.0});
+  return PiecewiseJerkProfile(
+      trajectory.end().position - origin, std::span<const Piece>(pieces.data(), phases.size()),
+      Phases{trajectory.duration(), 0.0, 0.0}, {0.0, s.velocity, s.acceleration, 0.0});
 }
 
 State PiecewiseJerkProfile::at(double t) const {

@@ -31,6 +31,8 @@ constexpr double kEndSlack = 1e-9;
 constexpr double kCoarseEndSlack = 1e-3;
 // What the returned motion's end must match the target to (the contract), relative to its size.
 constexpr double kReachedShare = 1e-8;
+// Durations this close are one.
+constexpr double kDurationRoundoff = 1e-12;
 // A quartic case is searched a little past the best duration so far: a tie to rounding still counts.
 constexpr double kBoundSlack = 1e-9;
 
@@ -264,7 +266,9 @@ JerkTrajectory time_optimal_profile(const State& start, const State& target, con
   }
   const double braking = brake[0].duration + brake[1].duration;
   detail::MotionPhases motion = fastest_motion(from, target, limits);
-  if (motion.duration() + braking < min_duration)
+  // A least duration within rounding of the fastest motion's is that motion (time synchronization
+  // asks an axis for its own duration, summed in another order).
+  if (motion.duration() + braking < min_duration * (1.0 - kDurationRoundoff))
     motion = longer_motion(from, target, limits, min_duration - braking, motion);
   std::array<JerkPhase, JerkTrajectory::kMaxPhases> phases{};
   std::array<double, JerkTrajectory::kMaxPhases> entry{};

@@ -137,7 +137,8 @@ TEST(Replan, LowersTheLimitsByTheLargestFactorThatKeepsTheWafer) {
     DriveLimits l;
     for (const Axis ax : kAllAxes) {
       const MotionLimits& d = *strong[ax];
-      l[ax] = MotionLimits{d.velocity * f, d.acceleration * f * f, d.deceleration * f * f, d.jerk, d.decel_jerk};
+      l[ax] =
+          MotionLimits{d.velocity * f, d.acceleration * f * f, d.deceleration * f * f, d.jerk, d.decel_jerk};
     }
     return l;
   };
@@ -188,7 +189,9 @@ TEST(Replan, RefusesBadRequestsNamingThem) {
   test::expect_input_error([&] { (void)replan(old, old.duration() + 1.0, old.target(), old.limits()); },
                            {"t must"});
   test::expect_input_error(
-      [&] { (void)replan(old, 0.2, {{300.0, std::numeric_limits<double>::quiet_NaN(), 0.0}}, old.limits()); },
+      [&] {
+        (void)replan(old, 0.2, {{300.0, std::numeric_limits<double>::quiet_NaN(), 0.0}}, old.limits());
+      },
       {"target.theta"});
   test::expect_input_error([&] { (void)replan(old, 0.2, {{-1.0, 0.0, 0.0}}, old.limits()); }, {"target.r"});
   DriveLimits without_r = old.limits();
@@ -205,8 +208,11 @@ TEST(Replan, RefusesAStateThatAlreadySlips) {
   spec.axes[Axis::kTheta] = replan_axis(1.5, {3.0, 8.0, 8.0, 80.0, 80.0});
   const Move fast(spec);
   ASSERT_LT(wafer_extremes(fast).min_margin, 1.2);
-  test::expect_input_error([&] { (void)fast.replan(0.1, {{350.0, 1.0, 0.0}}); },
-                           {"wafer.safety_factor", "already"});
+  test::expect_input_error(
+      [&] {
+        (void)fast.replan(0.1, {{350.0, 1.0, 0.0}});
+      },
+      {"wafer.safety_factor", "already"});
 }
 
 }  // namespace

@@ -152,7 +152,7 @@ class Move {
     double scale = 1.0;
     double start_time = 0.0;
     double end_time =
-        0.0;  ///< start_time + the profile's duration (0 for a still axis: always at its target)
+        0.0;       ///< start_time + the profile's duration (0 for a still axis: always at its target)
     State before;  ///< the state up to start_time: at rest at `start` but for a moving start
     std::array<double, kPieces> piece_start{};  ///< +∞ past the last piece
     std::array<std::array<double, 4>, kPieces> cubic{};

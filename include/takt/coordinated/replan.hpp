@@ -15,7 +15,7 @@ struct Replan {
 };
 
 /// The limit factor is found to this share of itself.
-inline constexpr double kReplanFactorShare = 1e-4;
+inline constexpr double kReplanFactorShare = 1e-3;
 
 /// A new move from the motion's exact state at t [s] — every axis' position, velocity and
 /// acceleration — to `target` at rest (docs/method.md §28). Each moving axis runs the shortest motion

@@ -40,7 +40,8 @@ class PiecewiseJerkProfile {
   /// From pieces whose entry states are already known (a time-optimal profile's, in closed form), so
   /// that no state is integrated from the one before it; pieces of zero duration are dropped. `start`
   /// is the state before the first piece (at rest but for a moving start).
-  PiecewiseJerkProfile(double distance, std::span<const Piece> pieces, Phases phases, const State& start = {});
+  PiecewiseJerkProfile(double distance, std::span<const Piece> pieces, Phases phases,
+                       const State& start = {});
 
   /// The motion of a trajectory from any state to a target at rest, its position counted from the
   /// start's (distance: the target's less the start's, of either sign).
