@@ -113,6 +113,7 @@ add_library(takt
   src/coordinated/path.cpp
   src/coordinated/path_stop.cpp
   src/coordinated/replan.cpp
+  src/coordinated/state_sync.cpp
   src/coordinated/axis_brake.cpp
   src/metrics/ramp_extrema.cpp
   src/sim/robot_model.cpp

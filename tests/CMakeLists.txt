@@ -60,6 +60,7 @@ add_executable(takt_tests
   coordinated/move_properties_test.cpp
   coordinated/path_stop_test.cpp
   coordinated/replan_test.cpp
+  coordinated/moving_ends_test.cpp
   export/move_csv_test.cpp
   export/knot_placement_test.cpp
   export/knot_file_test.cpp
@@ -128,7 +129,7 @@ if(NOT TAKT_SANITIZE)
 
   # End-to-end runs of the real command on the example files; every bad input file; exports a
   # controller can trust (sidecar, takt check, SIGKILL mid-export); same seed, same bytes.
-  foreach(name cli bad_inputs exports determinism knots calibrate solve stop)
+  foreach(name cli bad_inputs exports determinism knots calibrate solve stop moves)
     set(test_name cli.${name})
     if(name STREQUAL cli)
       set(test_name cli.end_to_end)

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "axis_checks.hpp"
+#include "state_sync.hpp"
 #include "takt/error.hpp"
 #include "takt/profile/synchronization.hpp"
 
@@ -60,6 +61,32 @@ void validate_axes(const MoveSpec& spec) {
     if (axis->offset != 0.0 && spec.sync != Sync::kNone)
       throw InputError(axis_field(a) + ".offset is only for sync = \"none\" (sync is \"" +
                        std::string(name_of(kSyncs, spec.sync)) + "\")");
+  }
+}
+
+// A move with a moving end: its rates finite, every axis that moves a time-optimal one with its
+// limits, offsets only for sync = none.
+void validate_moving_ends(const MoveSpec& spec) {
+  for (const Axis a : kAllAxes) {
+    const std::string name(to_string(a));
+    require_finite("start." + name + "_velocity", spec.start_rates.velocity[a]);
+    require_finite("start." + name + "_acceleration", spec.start_rates.acceleration[a]);
+    require_finite("target." + name + "_velocity", spec.target_rates.velocity[a]);
+    require_finite("target." + name + "_acceleration", spec.target_rates.acceleration[a]);
+    const bool moves = spec.start[a] != spec.target[a] || spec.start_rates.velocity[a] != 0.0 ||
+                       spec.start_rates.acceleration[a] != 0.0 || spec.target_rates.velocity[a] != 0.0 ||
+                       spec.target_rates.acceleration[a] != 0.0;
+    const std::optional<AxisSpec>& axis = spec.axes[a];
+    if (!moves) continue;
+    if (!axis)
+      throw InputError(axis_field(a) +
+                       " is missing (the axis moves, so it needs a time-optimal profile's limits)");
+    if (axis->profile.kind() != ProfileKind::kTimeOptimal || !axis->limits)
+      throw InputError(axis_field(a) +
+                       ".kind: a move from or to a moving state takes time-optimal axes (got " +
+                       std::string(to_string(axis->profile.kind())) + ")");
+    if (axis->offset != 0.0 && spec.sync != Sync::kNone)
+      throw InputError(axis_field(a) + ".offset is only for sync = \"none\"");
   }
 }
 
@@ -163,6 +190,10 @@ void validate_ends(const MoveSpec& spec) {
 Move::Move(const MoveSpec& spec)
     : start_(spec.start), target_(spec.target), sync_(spec.sync), wafer_(spec.wafer) {
   validate_ends(spec);
+  if (spec.moving_ends()) {
+    build_from_states(spec);
+    return;
+  }
   validate_axes(spec);
   for (const Axis a : kAllAxes) {
     if (const auto& axis = spec.axes[a]) {
@@ -185,6 +216,31 @@ Move::Move(const MoveSpec& spec)
   lay_out_lanes();
 }
 
+// A move from or to a moving state: each moving axis the shortest motion between its boundary
+// states within its limits, synchronized from them (docs/method.md §28).
+void Move::build_from_states(const MoveSpec& spec) {
+  validate_moving_ends(spec);
+  PerAxis<State> from, to;
+  PerAxis<double> offsets{};
+  for (const Axis a : kAllAxes) {
+    from[a] = {spec.start[a], spec.start_rates.velocity[a], spec.start_rates.acceleration[a], 0.0};
+    to[a] = {spec.target[a], spec.target_rates.velocity[a], spec.target_rates.acceleration[a], 0.0};
+    if (spec.axes[a]) {
+      limits_[a] = spec.axes[a]->limits;
+      offsets[a] = spec.axes[a]->offset;
+    }
+  }
+  const detail::AxisStates states = detail::axis_states(from, to);
+  for (const Axis a : kAllAxes) {
+    if (!states.moves[a]) limits_[a].reset();
+  }
+  axes_ = detail::synchronized_motions(states, limits_, sync_, spec.duration_multiple, offsets);
+  for (const Axis a : kAllAxes) {
+    if (const auto& m = axes_[a]) duration_ = std::max(duration_, m->start_time + m->profile.duration());
+  }
+  lay_out_lanes();
+}
+
 Move::Move(const PolarPoint& start, const PolarPoint& target, Sync sync, const SlipCondition& wafer,
            const PerAxis<std::optional<AxisMotion>>& axes, const DriveLimits& limits)
     : start_(start), target_(target), sync_(sync), wafer_(wafer), axes_(axes), limits_(limits) {
@@ -200,6 +256,7 @@ void Move::lay_out_lanes() {
     lane.start = start_[a];
     lane.target = target_[a];
     lane.before = {start_[a], 0.0, 0.0, 0.0};
+    lane.after = {target_[a], 0.0, 0.0, 0.0};
     const std::optional<AxisMotion>& m = axes_[a];
     if (!m) continue;
     lane.scale = m->scale;
@@ -210,6 +267,10 @@ void Move::lay_out_lanes() {
     if (p->starts_moving()) {
       const State s = p->at(0.0);
       lane.before = {m->start + m->scale * s.position, m->scale * s.velocity, m->scale * s.acceleration, 0.0};
+    }
+    if (p->ends_moving()) {
+      const State e = p->at(p->duration());
+      lane.after = {target_[a], m->scale * e.velocity, m->scale * e.acceleration, 0.0};
     }
     lane.tabulated = true;
     lane.piece_start.fill(std::numeric_limits<double>::infinity());

@@ -86,8 +86,14 @@ State Path::axis_at(Axis a, double t) const {
   while (k > 0 && segments[k - 1].start_time > t) --k;
   if (k == 0) return {start_[a], 0.0, 0.0, 0.0};
   const AxisMotion& m = segments[k - 1];
-  // The end computed as duration() computes it: at the path's end exactly at rest on the target.
-  if (!(t < m.start_time + m.profile.duration())) return {targets_[a][k - 1], 0.0, 0.0, 0.0};
+  // The end computed as duration() computes it: at the path's end exactly on the target, at rest
+  // but for a move's moving end.
+  if (!(t < m.start_time + m.profile.duration())) {
+    const PiecewiseJerkProfile* p = m.profile.piecewise();
+    if (p == nullptr || !p->ends_moving()) return {targets_[a][k - 1], 0.0, 0.0, 0.0};
+    const State e = p->at(p->duration());
+    return {targets_[a][k - 1], m.scale * e.velocity, m.scale * e.acceleration, 0.0};
+  }
   const State p = m.profile.at(t - m.start_time);
   return {m.start + m.scale * p.position, m.scale * p.velocity, m.scale * p.acceleration, m.scale * p.jerk};
 }

@@ -10,132 +10,18 @@
 #include <optional>
 #include <string>
 
+#include "state_sync.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/error.hpp"
-#include "takt/profile/time_optimal.hpp"
 
 namespace takt {
 namespace {
 
-// Durations this close are one: time synchronization has converged.
-constexpr double kSyncShare = 1e-12;
-// A duration some axis cannot take moves the end to the next one; a few such steps at most.
-constexpr int kMaxSyncRounds = 16;
 // Below this factor no slower run is tried (each halving runs the motion's ramps 8 times longer).
 constexpr double kLeastFactor = 1.0 / 256.0;
 constexpr std::uintmax_t kMaxFactorIterations = 40;
 // The first factor tried sits this far below the one a margin rising as 1/f² would give.
 constexpr double kFirstGuessShare = 0.8;
-// Velocities and accelerations in proportion to the distances to this share (phase sync).
-constexpr double kProportionShare = 1e-9;
-
-using Trajectories = PerAxis<std::optional<JerkTrajectory>>;
-
-// Where each axis is at t, and whether it must move (not at the target, or not at rest there).
-struct Start {
-  PerAxis<State> state;
-  PerAxis<bool> moves{};
-};
-
-Start start_of(const MoveState& s, const PolarPoint& target) {
-  Start out;
-  for (const Axis a : kAllAxes) {
-    const State& x = s.axes[a];
-    out.state[a] = {x.position, x.velocity, x.acceleration, 0.0};
-    out.moves[a] = x.position != target[a] || x.velocity != 0.0 || x.acceleration != 0.0;
-  }
-  return out;
-}
-
-// An axis' drive limits as signed bounds: towards the target the acceleration limit speeds it up
-// and the deceleration limit slows it (away from it, the other way round); the jerk the lower of
-// the two the drive allows, so that both hold.
-StateLimits signed_limits(const MotionLimits& m, double direction) {
-  const double up = direction >= 0.0 ? m.acceleration : m.deceleration;
-  const double down = direction >= 0.0 ? m.deceleration : m.acceleration;
-  return {m.velocity, -m.velocity, up, -down, std::min(m.jerk, m.decel_jerk)};
-}
-
-double direction_of(const State& s, double target) {
-  if (target != s.position) return target > s.position ? 1.0 : -1.0;
-  return s.velocity != 0.0 ? (s.velocity > 0.0 ? 1.0 : -1.0) : (s.acceleration > 0.0 ? -1.0 : 1.0);
-}
-
-// Every axis ends when the slowest does: each the shortest motion at least that long, until no axis
-// must take longer (one in a blocked interval moves the end for all).
-void synchronize_time(const Start& s, const PolarPoint& target, const PerAxis<StateLimits>& l,
-                      Trajectories& out) {
-  double end = 0.0;
-  for (const Axis a : kAllAxes) {
-    if (out[a]) end = std::max(end, out[a]->duration());
-  }
-  for (int round = 0; round < kMaxSyncRounds; ++round) {
-    double longest = end;
-    for (const Axis a : kAllAxes) {
-      if (!s.moves[a]) continue;
-      out[a] = time_optimal_profile(s.state[a], {target[a], 0.0, 0.0, 0.0}, l[a], end);
-      longest = std::max(longest, out[a]->duration());
-    }
-    if (longest <= end * (1.0 + kSyncShare)) return;
-    end = longest;
-  }
-}
-
-// The path parameter's bounds along the line to the target: axis a moves Δ_a·s, so each of its
-// bounds allows s that bound divided by Δ_a (mirrored where Δ_a < 0).
-StateLimits line_limits(const Start& s, const PolarPoint& target, const PerAxis<StateLimits>& l) {
-  constexpr double kNone = std::numeric_limits<double>::infinity();
-  StateLimits out{kNone, -kNone, kNone, -kNone, kNone};
-  for (const Axis a : kAllAxes) {
-    const double d = target[a] - s.state[a].position;
-    if (d == 0.0) continue;
-    const double m = std::abs(d);
-    const StateLimits& b = l[a];
-    out.v_max = std::min(out.v_max, (d > 0 ? b.v_max : -b.v_min) / m);
-    out.v_min = std::max(out.v_min, (d > 0 ? b.v_min : -b.v_max) / m);
-    out.a_max = std::min(out.a_max, (d > 0 ? b.a_max : -b.a_min) / m);
-    out.a_min = std::max(out.a_min, (d > 0 ? b.a_min : -b.a_max) / m);
-    out.j_max = std::min(out.j_max, b.j_max / m);
-  }
-  return out;
-}
-
-// The distance of the axis that moves farthest: phase sync's reference.
-Axis farthest(const Start& s, const PolarPoint& target) {
-  Axis best = Axis::kR;
-  for (const Axis a : kAllAxes) {
-    if (std::abs(target[a] - s.state[a].position) > std::abs(target[best] - s.state[best].position)) best = a;
-  }
-  return best;
-}
-
-// One motion of s ∈ [0, 1] along the straight line; every axis' velocity and acceleration must be
-// the line's (Δ_a·ṡ, Δ_a·s̈), else there is no such line.
-JerkTrajectory line_motion(const Start& s, const PolarPoint& target, const PerAxis<StateLimits>& l) {
-  const Axis ref = farthest(s, target);
-  const double d_ref = target[ref] - s.state[ref].position;
-  if (d_ref == 0.0)
-    throw InputError("sync: \"phase\" needs a target away from the state at t (use \"time\" to stop there)");
-  const double rate = s.state[ref].velocity / d_ref, change = s.state[ref].acceleration / d_ref;
-  double v_scale = 0.0, a_scale = 0.0;
-  for (const Axis a : kAllAxes) {
-    v_scale = std::max(v_scale, std::abs(s.state[a].velocity));
-    a_scale = std::max(a_scale, std::abs(s.state[a].acceleration));
-  }
-  for (const Axis a : kAllAxes) {
-    const double d = target[a] - s.state[a].position;
-    const bool in_line =
-        std::abs(s.state[a].velocity - d * rate) <= kProportionShare * std::max(1.0, v_scale) &&
-        std::abs(s.state[a].acceleration - d * change) <= kProportionShare * std::max(1.0, a_scale);
-    if (!in_line)
-      throw InputError(
-          "sync: \"phase\" needs every axis' velocity and acceleration at t in proportion to its "
-          "distance to the target (" +
-          axis_field(a) + " is not); use \"time\"");
-  }
-  return time_optimal_profile({0.0, rate, change, 0.0}, {1.0, 0.0, 0.0, 0.0}, line_limits(s, target, l));
-}
-
 // The drive's limits at factor f: velocity ·f, acceleration ·f²; the jerk is kept, so that the
 // drive may always change its acceleration at full rate (lowered too, it would hold a start's
 // acceleration longer and carry its velocity past where the wafer slips).
@@ -144,37 +30,17 @@ MotionLimits lowered_limits(const MotionLimits& m, double f) {
 }
 
 // The move at limit factor f.
-Move move_at(const Start& s, const PolarPoint& target, const DriveLimits& drive, Sync sync,
-             const SlipCondition& wafer, double f) {
-  PerAxis<StateLimits> l;
+Move move_at(const detail::AxisStates& s, const DriveLimits& drive, Sync sync, const SlipCondition& wafer,
+             double f) {
   DriveLimits kept;
+  PolarPoint start, target;
   for (const Axis a : kAllAxes) {
-    if (!s.moves[a]) continue;
-    kept[a] = lowered_limits(*drive[a], f);
-    l[a] = signed_limits(*kept[a], direction_of(s.state[a], target[a]));
+    start[a] = s.start[a].position;
+    target[a] = s.target[a].position;
+    if (s.moves[a]) kept[a] = lowered_limits(*drive[a], f);
   }
-  PerAxis<std::optional<AxisMotion>> axes;
-  PolarPoint start;
-  for (const Axis a : kAllAxes) start[a] = s.state[a].position;
-  if (sync == Sync::kPhase) {
-    const JerkTrajectory line = line_motion(s, target, l);
-    const Profile p(ProfileKind::kTimeOptimal, PiecewiseJerkProfile::from_moving_start(line));
-    for (const Axis a : kAllAxes) {
-      if (s.moves[a]) axes[a] = AxisMotion{p, start[a], target[a] - start[a], 0.0};
-    }
-    return Move(start, target, sync, wafer, axes, kept);
-  }
-  Trajectories t;
-  for (const Axis a : kAllAxes) {
-    if (s.moves[a]) t[a] = time_optimal_profile(s.state[a], {target[a], 0.0, 0.0, 0.0}, l[a]);
-  }
-  if (sync == Sync::kTime) synchronize_time(s, target, l, t);
-  for (const Axis a : kAllAxes) {
-    if (t[a])
-      axes[a] = AxisMotion{Profile(ProfileKind::kTimeOptimal, PiecewiseJerkProfile::from_moving_start(*t[a])),
-                           start[a], 1.0, 0.0};
-  }
-  return Move(start, target, sync, wafer, axes, kept);
+  return Move(start, target, sync, wafer, detail::synchronized_motions(s, kept, sync, std::nullopt, {}),
+              kept);
 }
 
 void require_request(double t, double duration, const PolarPoint& target) {
@@ -211,7 +77,9 @@ std::optional<Move> built_or_none(const Build& build, double f) {
 
 Replan replan_from(const MoveState& state, const PolarPoint& target, const DriveLimits& drive, Sync sync,
                    const SlipCondition& wafer) {
-  const Start s = start_of(state, target);
+  PerAxis<State> rest;
+  for (const Axis a : kAllAxes) rest[a] = {target[a], 0.0, 0.0, 0.0};
+  const detail::AxisStates s = detail::axis_states(state.axes, rest);
   for (const Axis a : kAllAxes) {
     if (s.moves[a] && !drive[a])
       throw InputError("limits: " + axis_field(a) + " moves and has no drive limits to replan it under");
@@ -223,7 +91,7 @@ Replan replan_from(const MoveState& state, const PolarPoint& target, const Drive
     throw InputError("wafer.safety_factor: the state at t has a slip margin of " + format_number(first) +
                      " < " + format_number(wafer.safety_factor) +
                      " already; no replan from it keeps the wafer");
-  const auto build = [&](double f) { return move_at(s, target, drive, sync, wafer, f); };
+  const auto build = [&](double f) { return move_at(s, drive, sync, wafer, f); };
   Move full = build(1.0);
   if (slip_slack(full) >= 0.0) return {std::move(full), 1.0};
   // The largest factor that keeps the wafer: from the factor that would keep it if the margin rose

@@ -40,6 +40,25 @@ SlipCondition read_slip_condition(TomlReader& root) {
 
 namespace {
 
+// A move's [start] or [target]: r, theta, z, and each axis' velocity and acceleration there
+// (`r_velocity`, `theta_acceleration`, …; 0 when absent).
+void read_move_end(TomlReader& root, std::string_view key, PolarPoint& point, EndRates& rates) {
+  auto table = root.table(key);
+  if (!table)
+    throw InputError(std::string(key) + " is missing (a [" + std::string(key) +
+                     "] table with r, theta, z is required)");
+  std::vector<std::string> names;
+  for (const Axis a : kAllAxes) {
+    const std::string axis(to_string(a));
+    point[a] = a == Axis::kR ? table->number("r") : table->optional_number(axis).value_or(0.0);
+    rates.velocity[a] = table->optional_number(axis + "_velocity").value_or(0.0);
+    rates.acceleration[a] = table->optional_number(axis + "_acceleration").value_or(0.0);
+    for (const std::string& n : {axis, axis + "_velocity", axis + "_acceleration"}) names.push_back(n);
+  }
+  const std::vector<std::string_view> allowed(names.begin(), names.end());
+  table->reject_unknown("", allowed);
+}
+
 // A moving axis' table: `offset`, then a profile spec's keys over |Δ| (a `distance` key is an error).
 AxisSpec read_axis(TomlReader table, Axis a, double distance) {
   const double offset = table.optional_number("offset").value_or(0.0);
@@ -57,16 +76,25 @@ AxisSpec read_axis(TomlReader table, Axis a, double distance) {
   }
 }
 
-PerAxis<std::optional<AxisSpec>> read_axes(TomlReader& root, const PolarPoint& start,
-                                           const PolarPoint& target) {
+// Does the axis move at an end of the move (a boundary state's velocity or acceleration)?
+bool moving_at_an_end(const MoveSpec& spec, Axis a) {
+  return spec.start_rates.velocity[a] != 0.0 || spec.start_rates.acceleration[a] != 0.0 ||
+         spec.target_rates.velocity[a] != 0.0 || spec.target_rates.acceleration[a] != 0.0;
+}
+
+// A moving axis' table over |Δ|. An axis that moves only at the move's ends (Δ = 0) gives its
+// limits alone: the move builds every axis from its boundary states, so its profile is read over a
+// unit distance and never run.
+PerAxis<std::optional<AxisSpec>> read_axes(TomlReader& root, const MoveSpec& spec) {
   PerAxis<std::optional<AxisSpec>> axes;
   auto table = root.table("axis");
   if (!table) return axes;
   for (const Axis a : kAllAxes) {
-    const double distance = std::abs(target[a] - start[a]);
+    const double distance = std::abs(spec.target[a] - spec.start[a]);
     auto axis = table->table(to_string(a));
     // A still axis' table, if any, is not read: it has nothing to move.
     if (axis && distance > 0.0) axes[a] = read_axis(*axis, a, distance);
+    if (axis && distance == 0.0 && moving_at_an_end(spec, a)) axes[a] = read_axis(*axis, a, 1.0);
   }
   table->reject_unknown("(an axis of a polar robot)", {"r", "theta", "z"});
   return axes;
@@ -76,10 +104,10 @@ MoveSpec read_move_root(TomlReader& root) {
   if (root.string("kind") != kMoveKind) throw InputError("kind must be \"move\"");
   MoveSpec spec;
   if (root.has("sync")) spec.sync = root.choice("sync", kSyncs);
-  spec.start = read_polar_point(root, "start");
-  spec.target = read_polar_point(root, "target");
+  read_move_end(root, "start", spec.start, spec.start_rates);
+  read_move_end(root, "target", spec.target, spec.target_rates);
   spec.wafer = read_slip_condition(root);
-  spec.axes = read_axes(root, spec.start, spec.target);
+  spec.axes = read_axes(root, spec);
   spec.duration_multiple = read_duration_multiple(root);
   root.reject_unknown("in a move file",
                       {"kind", "sync", "duration_multiple", "start", "target", "wafer", "axis"});
@@ -119,11 +147,18 @@ Move load_move(const std::filesystem::path& path) {
 
 namespace {
 
-std::string point_table(std::string_view name, const PolarPoint& p) {
+// A [start] or [target] table: the point, then the rates that are not 0.
+std::string point_table(std::string_view name, const PolarPoint& p, const EndRates& rates) {
   std::string out = "[";
   out += name;
   out += "]\n";
   for (const Axis a : kAllAxes) out += std::string(to_string(a)) + " = " + format_number(p[a]) + "\n";
+  for (const Axis a : kAllAxes) {
+    const std::string axis(to_string(a));
+    if (rates.velocity[a] != 0.0) out += axis + "_velocity = " + format_number(rates.velocity[a]) + "\n";
+    if (rates.acceleration[a] != 0.0)
+      out += axis + "_acceleration = " + format_number(rates.acceleration[a]) + "\n";
+  }
   return out;
 }
 
@@ -144,7 +179,8 @@ std::string format_move_spec(const MoveSpec& spec, std::string_view comment) {
   if (!comment.empty()) out += "# " + std::string(comment) + "\n";
   out += "kind = \"move\"\nsync = \"" + std::string(name_of(kSyncs, spec.sync)) + "\"\n";
   if (spec.duration_multiple) out += "duration_multiple = " + format_number(*spec.duration_multiple) + "\n";
-  out += point_table("start", spec.start) + point_table("target", spec.target);
+  out += point_table("start", spec.start, spec.start_rates) +
+         point_table("target", spec.target, spec.target_rates);
   out += "[wafer]\nfriction_coefficient = " + format_number(spec.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(spec.wafer.safety_factor) + "\n";
   for (const Axis a : kAllAxes) {

@@ -56,6 +56,19 @@ struct AxisSpec {
   double offset = 0.0;  ///< [s] after the move's start; sync = none only
 };
 
+/// The axes' velocities and accelerations at one end of a move; all 0 (at rest) unless the move
+/// starts or ends moving (docs/move-spec.md, "Boundary states").
+struct EndRates {
+  PolarPoint velocity;      ///< [mm/s, rad/s, mm/s]
+  PolarPoint acceleration;  ///< [mm/s², rad/s², mm/s²]
+  [[nodiscard]] bool at_rest() const {
+    for (const Axis a : kAllAxes) {
+      if (velocity[a] != 0.0 || acceleration[a] != 0.0) return false;
+    }
+    return true;
+  }
+};
+
 /// A coordinated move before synchronization: the file's content (docs/move-spec.md).
 struct MoveSpec {
   PolarPoint start;
@@ -66,6 +79,11 @@ struct MoveSpec {
   /// Round the synchronized travel time up to a whole multiple of this [s] (a controller's cycle);
   /// with sync = "none" each axis' own travel time.
   std::optional<double> duration_multiple;
+  EndRates start_rates;
+  EndRates target_rates;
+  /// Does an end move? Then every moving axis runs the shortest motion between its boundary states
+  /// (time-optimal axes only), synchronized from those states (docs/method.md §28).
+  [[nodiscard]] bool moving_ends() const { return !start_rates.at_rest() || !target_rates.at_rest(); }
 };
 
 /// Throws InputError naming start.*, target.* or wafer.* when a move's ends or wafer are invalid
@@ -154,6 +172,7 @@ class Move {
     double end_time =
         0.0;       ///< start_time + the profile's duration (0 for a still axis: always at its target)
     State before;  ///< the state up to start_time: at rest at `start` but for a moving start
+    State after;   ///< the state from end_time on: at rest at `target` but for a moving end
     std::array<double, kPieces> piece_start{};  ///< +∞ past the last piece
     std::array<std::array<double, 4>, kPieces> cubic{};
   };
@@ -162,7 +181,7 @@ class Move {
     const double local = t - lane.start_time;
     if (!(local > 0.0)) return lane.before;
     // At the end exactly at the target, whatever the rounding of start + scale·distance.
-    if (!(t < lane.end_time)) return {lane.target, 0.0, 0.0, 0.0};
+    if (!(t < lane.end_time)) return lane.after;
     if (lane.tabulated) {
       std::size_t k = 0;  // the last piece started by `local`, counted without branches
       for (std::size_t n = 1; n < Lane::kPieces; ++n) k += std::size_t(local >= lane.piece_start[n]);
@@ -177,6 +196,7 @@ class Move {
             lane.scale * p.jerk};
   }
   void lay_out_lanes();
+  void build_from_states(const MoveSpec& spec);
 
   PolarPoint start_;
   PolarPoint target_;
