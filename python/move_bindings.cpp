@@ -271,6 +271,49 @@ py::dict stop_of(const std::string& spec, std::optional<double> at, std::optiona
   return out;
 }
 
+namespace {
+
+// takt.Path and takt.path: a path file's motion, its stop and its replan.
+void bind_paths(py::module_& m) {
+  py::class_<Path>(m, "Path", "An R-theta-Z path: rest-to-rest segments per axis (docs/cell-spec.md)")
+      .def_property_readonly("duration", &Path::duration, "[s]")
+      .def_property_readonly("start", [](const Path& p) { return point_of(p.start()); })
+      .def_property_readonly("target", [](const Path& p) { return point_of(p.target()); })
+      .def("at", &state_of<Path>, py::arg("t"), "The state at time t [s], as Move.at")
+      .def("sample", &rows_of<Path>, py::arg("rate"), "An (N, 14) float64 array with `takt sample`'s columns")
+      .def(
+          "stop",
+          [](const Path& p, double t, const py::object& limits, const std::optional<std::string>& cell,
+             double rate) {
+            const DriveLimits l = drive_limits_of(limits, cell, DriveLimits{});
+            return stop_at(p, t, l, rate);
+          },
+          py::arg("t"), py::kw_only(), py::arg("limits") = py::none(), py::arg("cell") = py::none(),
+          py::arg("rate") = 10000.0,
+          "The fastest stop on the path requested at t [s], as `takt stop --at … --cell`: the drive limits "
+          "from cell= (a cell file) or limits={axis: {...}}")
+      .def(
+          "replan",
+          [](const Path& p, double t, const py::dict& target, const py::object& limits,
+             const std::optional<std::string>& cell, const std::string& sync) {
+            const DriveLimits l = drive_limits_of(limits, cell, DriveLimits{});
+            const auto how = value_of(kSyncs, sync);
+            if (!how) throw InputError("sync must be time, phase or none (got " + sync + ")");
+            const PolarPoint to = point_from(target, p.target());
+            py::gil_scoped_release release;
+            return replan(p, t, to, l, *how).move;
+          },
+          py::arg("t"), py::arg("target"), py::kw_only(), py::arg("limits") = py::none(),
+          py::arg("cell") = py::none(), py::arg("sync") = "time",
+          "A new move from the path's exact state at t [s] to target {r, theta, z} at rest, within the "
+          "drive limits of cell= or limits={axis: {...}}, lowered as the wafer needs");
+  m.def(
+      "path", [](const std::string& file) { return load_path(file); }, py::arg("file"),
+      "A path from a path file (docs/cell-spec.md, \"The path file\")");
+}
+
+}  // namespace
+
 void bind_moves(py::module_& m) {
   py::class_<Move>(m, "Move", "A synchronized rest-to-rest R-theta-Z move (docs/move-spec.md)")
       .def_property_readonly("duration", &Move::duration, "travel time [s]")
@@ -321,41 +364,7 @@ void bind_moves(py::module_& m) {
         "`takt stop` on a move or path file (docs/move-spec.md): with at=T summary.json's keys and "
         "`trajectory` (numpy (N, 14), trajectory.csv's rows); with every=DT the sweep's keys and `rows` "
         "(numpy (N, 5), stops.csv's rows)");
-  py::class_<Path>(m, "Path", "An R-theta-Z path: rest-to-rest segments per axis (docs/cell-spec.md)")
-      .def_property_readonly("duration", &Path::duration, "[s]")
-      .def_property_readonly("start", [](const Path& p) { return point_of(p.start()); })
-      .def_property_readonly("target", [](const Path& p) { return point_of(p.target()); })
-      .def("at", &state_of<Path>, py::arg("t"), "The state at time t [s], as Move.at")
-      .def("sample", &rows_of<Path>, py::arg("rate"), "An (N, 14) float64 array with `takt sample`'s columns")
-      .def(
-          "stop",
-          [](const Path& p, double t, const py::object& limits, const std::optional<std::string>& cell,
-             double rate) {
-            const DriveLimits l = drive_limits_of(limits, cell, DriveLimits{});
-            return stop_at(p, t, l, rate);
-          },
-          py::arg("t"), py::kw_only(), py::arg("limits") = py::none(), py::arg("cell") = py::none(),
-          py::arg("rate") = 10000.0,
-          "The fastest stop on the path requested at t [s], as `takt stop --at … --cell`: the drive limits "
-          "from cell= (a cell file) or limits={axis: {...}}")
-      .def(
-          "replan",
-          [](const Path& p, double t, const py::dict& target, const py::object& limits,
-             const std::optional<std::string>& cell, const std::string& sync) {
-            const DriveLimits l = drive_limits_of(limits, cell, DriveLimits{});
-            const auto how = value_of(kSyncs, sync);
-            if (!how) throw InputError("sync must be time, phase or none (got " + sync + ")");
-            const PolarPoint to = point_from(target, p.target());
-            py::gil_scoped_release release;
-            return replan(p, t, to, l, *how).move;
-          },
-          py::arg("t"), py::arg("target"), py::kw_only(), py::arg("limits") = py::none(),
-          py::arg("cell") = py::none(), py::arg("sync") = "time",
-          "A new move from the path's exact state at t [s] to target {r, theta, z} at rest, within the "
-          "drive limits of cell= or limits={axis: {...}}, lowered as the wafer needs");
-  m.def(
-      "path", [](const std::string& file) { return load_path(file); }, py::arg("file"),
-      "A path from a path file (docs/cell-spec.md, \"The path file\")");
+  bind_paths(m);
   m.def("move", &move_of, py::arg("spec"),
         "A coordinated move from a move file's path or a dict of its tables (docs/move-spec.md)");
 }

@@ -17,11 +17,6 @@ namespace takt::detail {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Cruise velocities are located to this many bits.
-constexpr int kRootBits = 50;
-constexpr std::uintmax_t kMaxRootIterations = 200;
-// Durations this close are one.
-constexpr double kDurationRoundoff = 1e-12;
 // A cruise may come out this far below zero from rounding [share of the motion's duration].
 constexpr double kNegativeCruise = 1e-12;
 // A distance left this small beside the motion's size is none: a zero of it that the cruise
@@ -166,9 +161,9 @@ class CruiseFamily {
   void add_sign_change(const Member& a, const Member& b, std::vector<double>& out) const {
     if (!(a.left * b.left < 0.0)) return;
     const auto f = [&](double v) { return left(v); };
-    std::uintmax_t iterations = kMaxRootIterations;
+    std::uintmax_t iterations = kMaxSolveSteps;
     const auto [lo, hi] = boost::math::tools::toms748_solve(
-        f, a.v, b.v, a.left, b.left, boost::math::tools::eps_tolerance<double>(kRootBits), iterations);
+        f, a.v, b.v, a.left, b.left, boost::math::tools::eps_tolerance<double>(kSolvedBits), iterations);
     out.push_back(0.5 * (lo + hi));
   }
 
@@ -210,9 +205,9 @@ std::optional<MotionPhases> exactly(const CruiseFamily& family, double a, double
   if (ea * eb > 0.0) return std::nullopt;
   double v = ea == 0.0 ? a : b;
   if (ea != 0.0 && eb != 0.0) {
-    std::uintmax_t iterations = kMaxRootIterations;
+    std::uintmax_t iterations = kMaxSolveSteps;
     const auto [lo, hi] = boost::math::tools::toms748_solve(
-        excess, a, b, ea, eb, boost::math::tools::eps_tolerance<double>(kRootBits), iterations);
+        excess, a, b, ea, eb, boost::math::tools::eps_tolerance<double>(kSolvedBits), iterations);
     v = 0.5 * (lo + hi);
   }
   if (v == 0.0) return std::nullopt;

@@ -23,8 +23,6 @@ namespace takt::detail {
 namespace {
 
 constexpr double kNoEntry = std::numeric_limits<double>::quiet_NaN();
-constexpr int kJunctionBits = 50;
-constexpr std::uintmax_t kMaxJunctionIterations = 200;
 // Peaks, holds and the junction may pass their bounds by this share of the acceleration range
 // (or of the duration) from rounding.
 constexpr double kBoundShare = 1e-10;
@@ -141,9 +139,9 @@ std::optional<double> polished(const Frame& f, Holds h, double branch, double x)
   const auto left = [&](double v) { return left_at(f, h, branch, v); };
   const double at_lo = left(lo), at_hi = left(hi);
   if (at_lo * at_hi < 0.0) {
-    std::uintmax_t iterations = kMaxJunctionIterations;
+    std::uintmax_t iterations = kMaxSolveSteps;
     const auto [a, b] = boost::math::tools::toms748_solve(
-        left, lo, hi, at_lo, at_hi, boost::math::tools::eps_tolerance<double>(kJunctionBits), iterations);
+        left, lo, hi, at_lo, at_hi, boost::math::tools::eps_tolerance<double>(kSolvedBits), iterations);
     return 0.5 * (a + b);
   }
   if (std::abs(left(x)) <= kEndShare * std::max(1.0, std::abs(f.distance))) return x;

@@ -13,6 +13,7 @@
 #include "takt/profile/time_optimal.hpp"
 #include "takt/profile/valid_ranges.hpp"
 #include "uddu_candidates.hpp"
+#include "velocity_change.hpp"
 
 namespace takt {
 namespace {
@@ -31,8 +32,6 @@ constexpr double kEndSlack = 1e-9;
 constexpr double kCoarseEndSlack = 1e-3;
 // What the returned motion's end must match the target to (the contract), relative to its size.
 constexpr double kReachedShare = 1e-8;
-// Durations this close are one.
-constexpr double kDurationRoundoff = 1e-12;
 // A quartic case is searched a little past the best duration so far: a tie to rounding still counts.
 constexpr double kBoundSlack = 1e-9;
 
@@ -268,7 +267,7 @@ JerkTrajectory time_optimal_profile(const State& start, const State& target, con
   detail::MotionPhases motion = fastest_motion(from, target, limits);
   // A least duration within rounding of the fastest motion's is that motion (time synchronization
   // asks an axis for its own duration, summed in another order).
-  if (motion.duration() + braking < min_duration * (1.0 - kDurationRoundoff))
+  if (motion.duration() + braking < min_duration * (1.0 - detail::kDurationRoundoff))
     motion = longer_motion(from, target, limits, min_duration - braking, motion);
   std::array<JerkPhase, JerkTrajectory::kMaxPhases> phases{};
   std::array<double, JerkTrajectory::kMaxPhases> entry{};

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <span>
 #include <stdexcept>
 
@@ -14,6 +15,13 @@
 #include "takt/profile/state_limits.hpp"
 
 namespace takt::detail {
+
+/// What the motions of a given duration solve for (a cruise velocity, a junction) is located to
+/// this many bits, in at most this many steps.
+inline constexpr int kSolvedBits = 50;
+inline constexpr std::uintmax_t kMaxSolveSteps = 200;
+/// Durations this close, relative, are one.
+inline constexpr double kDurationRoundoff = 1e-12;
 
 [[nodiscard]] inline double squared_value(double x) {
   return x * x;
