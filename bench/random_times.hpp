@@ -1,18 +1,38 @@
 #pragma once
-// The table of random times the random-access benches cycle through.
+// The table of random times the random-access benches cycle through, and each of a few instants
+// timed alone for a median and a worst case.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
 #include <random>
 #include <vector>
 
 namespace takt::bench {
 
-// 4096 random times over [0, duration], the same for every run (a power of two: the loops wrap
-// with a mask).
-inline std::vector<double> random_times(double duration) {
+// `count` random times over [0, duration], the same for every run (4096 by default, a power of
+// two: the loops wrap with a mask); fewer are the first of the same sequence.
+inline std::vector<double> random_times(double duration, std::size_t count = 4096) {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> time(0.0, duration);
-  std::vector<double> times(4096);
+  std::vector<double> times(count);
   for (double& t : times) t = time(rng);
   return times;
+}
+
+// call(t) timed alone at each instant: the median and the worst [µs] as the state's counters.
+template <class Call>
+void count_median_and_worst(benchmark::State& state, const std::vector<double>& instants, const Call& call) {
+  std::vector<double> each;
+  for (const double t : instants) {
+    const auto t0 = std::chrono::steady_clock::now();
+    call(t);
+    each.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(each.begin(), each.end());
+  state.counters["median_us"] = each[each.size() / 2];
+  state.counters["worst_us"] = each.back();
 }
 
 }  // namespace takt::bench

@@ -8,12 +8,10 @@
 // alone for the median and the worst. Run: build/bench/takt_bench --benchmark_filter=Replan
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <chrono>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "random_times.hpp"
 #include "takt/coordinated/replan.hpp"
 #include "takt/coordinated/wafer_extremes.hpp"
 #include "takt/io/toml_reader.hpp"
@@ -43,25 +41,15 @@ void BM_Replan(benchmark::State& state) {
     l = {l.velocity, l.acceleration * stronger, l.deceleration * stronger, l.jerk * stronger,
          l.decel_jerk * stronger};
   }
-  std::mt19937_64 random(1);
-  std::uniform_real_distribution<double> instant(0.0, move.duration());
-  std::vector<double> at(kReplanInstants);
-  for (double& t : at) t = instant(random);
+  const std::vector<double> at = takt::bench::random_times(move.duration(), kReplanInstants);
   for (auto _ : state) {
     for (const double t : at) benchmark::DoNotOptimize(takt::replan(move, t, target, limits));
   }
   state.SetItemsProcessed(state.iterations() * kReplanInstants);
-  std::vector<double> each;
   double lowered = 0.0;
-  for (const double t : at) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const takt::Replan r = takt::replan(move, t, target, limits);
-    each.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-    lowered += r.limit_factor < 1.0 ? 1.0 : 0.0;
-  }
-  std::sort(each.begin(), each.end());
-  state.counters["median_us"] = each[each.size() / 2];
-  state.counters["worst_us"] = each.back();
+  takt::bench::count_median_and_worst(state, at, [&](double t) {
+    lowered += takt::replan(move, t, target, limits).limit_factor < 1.0 ? 1.0 : 0.0;
+  });
   state.counters["lowered_share"] = lowered / kReplanInstants;
 }
 BENCHMARK(BM_Replan)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(1);

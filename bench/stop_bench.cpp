@@ -4,12 +4,10 @@
 // --benchmark_filter=PathStop
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <chrono>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "random_times.hpp"
 #include "takt/coordinated/path_stop.hpp"
 #include "takt/io/toml_reader.hpp"
 #include "takt/spec/move_file.hpp"
@@ -25,23 +23,13 @@ void BM_PathStop(benchmark::State& state) {
   const takt::Path path{takt::Move(spec)};
   takt::StopLimits limits;
   for (const takt::Axis a : takt::kAllAxes) limits[a] = spec.axes[a]->limits;
-  std::mt19937_64 random(1);
-  std::uniform_real_distribution<double> instant(0.0, path.duration());
-  std::vector<double> at(kInstants);
-  for (double& t : at) t = instant(random);
+  const std::vector<double> at = takt::bench::random_times(path.duration(), kInstants);
   for (auto _ : state) {
     for (const double t : at) benchmark::DoNotOptimize(takt::fastest_stop(path, t, limits, rate));
   }
   state.SetItemsProcessed(state.iterations() * kInstants);
-  std::vector<double> each;
-  for (const double t : at) {
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(takt::fastest_stop(path, t, limits, rate));
-    each.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(each.begin(), each.end());
-  state.counters["median_us"] = each[each.size() / 2];
-  state.counters["worst_us"] = each.back();
+  takt::bench::count_median_and_worst(
+      state, at, [&](double t) { benchmark::DoNotOptimize(takt::fastest_stop(path, t, limits, rate)); });
 }
 BENCHMARK(BM_PathStop)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -43,17 +43,14 @@ Move move_at(const detail::AxisStates& s, const DriveLimits& drive, Sync sync, c
               kept);
 }
 
-void require_request(double t, double duration, const PolarPoint& target) {
-  if (!(t >= 0.0 && t <= duration))
-    throw InputError("t must lie within the motion, [0, " + format_number(duration) + "] s (got " +
+// The instant within the motion, and the target checked as a move's ends are (the motion's own
+// start is valid already).
+template <class Motion>
+void require_request(const Motion& motion, double t, const PolarPoint& target) {
+  if (!(t >= 0.0 && t <= motion.duration()))
+    throw InputError("t must lie within the motion, [0, " + format_number(motion.duration()) + "] s (got " +
                      format_number(t) + ")");
-  for (const Axis a : kAllAxes) {
-    if (!std::isfinite(target[a]))
-      throw InputError("target." + std::string(to_string(a)) + " must be a finite number");
-  }
-  if (target[Axis::kR] < 0.0)
-    throw InputError("target.r must be >= 0 (a radius from the rotation axis; got " +
-                     format_number(target[Axis::kR]) + ")");
+  validate_ends(MoveSpec{motion.start(), target, Sync::kNone, motion.wafer(), {}});
 }
 
 // How far the move is from slipping, continuous in it: ≥ 0 exactly when slip_safe() holds.
@@ -133,12 +130,12 @@ Replan replan_from(const MoveState& state, const PolarPoint& target, const Drive
 }  // namespace
 
 Replan replan(const Move& move, double t, const PolarPoint& target, const DriveLimits& limits) {
-  require_request(t, move.duration(), target);
+  require_request(move, t, target);
   return replan_from(move.at(t), target, limits, move.sync(), move.wafer());
 }
 
 Replan replan(const Path& path, double t, const PolarPoint& target, const DriveLimits& limits, Sync sync) {
-  require_request(t, path.duration(), target);
+  require_request(path, t, target);
   return replan_from(path.at(t), target, limits, sync, path.wafer());
 }
 
