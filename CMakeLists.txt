@@ -85,6 +85,8 @@ add_library(takt
   src/profile/bezier_profile.cpp
   src/profile/compiled_ramp.cpp
   src/profile/piecewise_jerk_profile.cpp
+  src/profile/boundary_profile.cpp
+  src/profile/signed_limits.cpp
   src/profile/motion_limits.cpp
   src/profile/valid_ranges.cpp
   src/profile/scurve.cpp

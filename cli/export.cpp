@@ -189,6 +189,7 @@ Exported exported_motion(const std::string& path, const std::optional<double>& p
     return {"move", knot_source(move)};
   }
   SpecifiedProfile made = parse_specified_profile(text, path);
+  made.profile = rest_to_rest(made.profile, path, "takt export");
   // A constant-jerk profile gets every segment end on a tick, where knots keep its pieces exact.
   if (period) {
     const std::optional<Profile> on_ticks = with_segments_on_ticks(made.profile, *period);

@@ -62,7 +62,7 @@ CLI::App* add_ilc(CLI::App& app, IlcOptions& options) {
 }
 
 int run_ilc_command(const IlcOptions& options) {
-  const Profile profile = load_profile_spec(options.spec);
+  const Profile profile = rest_to_rest(load_profile_spec(options.spec), options.spec, "takt ilc");
   const RobotModel robot = options.robot.empty() ? default_robot() : load_robot_spec(options.robot);
   const IlcSettings settings{options.gain, options.cutoff, options.iterations};
   settings.validate();

@@ -144,6 +144,11 @@ int run_sample(const SampleOptions& options) {
                                 .peak_acceleration = m.peak_acceleration,
                                 .peak_deceleration = m.peak_deceleration};
     if (std::isfinite(m.peak_jerk)) manifest.peak_jerk = m.peak_jerk;
+    if (!profile.rest_to_rest()) {
+      const auto rates = [](const State& s) { return EndRates1D{s.velocity, s.acceleration}; };
+      manifest.start = rates(profile.start_state());
+      manifest.target = rates(profile.end_state());
+    }
     write_file_atomically(manifest_path(out), format_trajectory_manifest(manifest), "--out");
   }
   return 0;

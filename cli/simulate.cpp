@@ -86,7 +86,7 @@ int run_on_cell(const SimulateOptions& options) {
 
 int run_simulate(const SimulateOptions& options) {
   if (!options.cell.empty()) return run_on_cell(options);
-  const Profile profile = load_profile_spec(options.spec);
+  const Profile profile = rest_to_rest(load_profile_spec(options.spec), options.spec, "takt simulate");
   const RobotModel robot = options.robot.empty() ? default_robot() : load_robot_spec(options.robot);
   const SimulationResult r = simulate(profile, robot, !options.out.empty());
   const nlohmann::ordered_json out = simulation_json(r);

@@ -49,7 +49,7 @@ CLI::App* add_spectrum(CLI::App& app, SpectrumOptions& options) {
 
 int run_spectrum(const SpectrumOptions& options) {
   const auto [f1, f2] = parse_band(options.band);
-  const Profile profile = load_profile_spec(options.spec);
+  const Profile profile = rest_to_rest(load_profile_spec(options.spec), options.spec, "takt spectrum");
   std::vector<double> signal;
   const bool velocity = options.signal == "velocity";
   for (const Sample& s : sample(profile, options.rate))

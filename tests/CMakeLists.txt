@@ -38,6 +38,7 @@ add_executable(takt_tests
   sim/torque_driven_mode_test.cpp
   ilc/learning_control_test.cpp
   spec/profile_file_test.cpp
+  spec/boundary_states_test.cpp
   spec/robot_file_test.cpp
   io/csv_table_test.cpp
   spec/design_file_test.cpp

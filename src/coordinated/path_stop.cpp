@@ -33,10 +33,10 @@ constexpr double kMaxStretch = 20.0;
 double square(double x) {
   return x * x;
 }
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNoRateBound = std::numeric_limits<double>::infinity();
 
-struct Interval {
-  double lo = -kInfinity, hi = kInfinity;
+struct RateInterval {
+  double lo = -kNoRateBound, hi = kNoRateBound;
   void keep(double a, double b) {
     lo = std::max(lo, std::min(a, b));
     hi = std::min(hi, std::max(a, b));
@@ -70,9 +70,9 @@ double margin_at(const PathJet& q, const SlipCondition& w) {
 
 // The σ̇ the axes' acceleration limits and the slip margin admit at rate σ: each acceleration
 // q″σ² + q′σ̇ is linear in σ̇; the wafer's is σ²·A + σ̇·B against μ·(g + z̈)/margin, a quadratic.
-Interval admissible_rate(const PathJet& q, const StopLimits& limits, double sigma, const SlipCondition& w,
-                         double margin) {
-  Interval out;
+RateInterval admissible_rate(const PathJet& q, const StopLimits& limits, double sigma, const SlipCondition& w,
+                             double margin) {
+  RateInterval out;
   for (const Axis a : kAllAxes) {
     if (!limits[a] || q[a].velocity == 0.0) continue;
     const MotionLimits& l = *limits[a];
@@ -103,8 +103,8 @@ Interval admissible_rate(const PathJet& q, const StopLimits& limits, double sigm
 }
 
 // The σ̈ the axes' jerk limits admit at (σ, σ̇): each jerk q‴σ³ + 3q″σσ̇ + q′σ̈ is linear in σ̈.
-Interval admissible_jerk(const PathJet& q, const StopLimits& limits, double sigma, double rate) {
-  Interval out;
+RateInterval admissible_jerk(const PathJet& q, const StopLimits& limits, double sigma, double rate) {
+  RateInterval out;
   for (const Axis a : kAllAxes) {
     if (!limits[a] || q[a].velocity == 0.0) continue;
     const double j = std::max(limits[a]->jerk, limits[a]->decel_jerk) * (1 + kSlack);
@@ -143,8 +143,8 @@ std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double
   for (long long n = 0; n < max_ticks; ++n) {
     if (at + s.position >= end || s.velocity <= 0.0) break;
     const PathJet q = jet_at(*path, at + s.position);
-    const Interval rate = admissible_rate(q, limits, s.velocity, path->wafer(), margin);
-    Interval jerk = admissible_jerk(q, limits, s.velocity, s.acceleration);
+    const RateInterval rate = admissible_rate(q, limits, s.velocity, path->wafer(), margin);
+    RateInterval jerk = admissible_jerk(q, limits, s.velocity, s.acceleration);
     jerk.keep(-kMaxRateJerk,
               kMaxRateJerk);  // bounded where no moving axis bounds it (all at a turning point)
     const double rate_slack = kSlack * std::max({1.0, std::abs(rate.lo), std::abs(rate.hi)});
@@ -244,7 +244,7 @@ MoveState PathStop::at(double t) const {
 StopFigures stop_figures(const PathStop& stop, const StopLimits& limits) {
   StopFigures f;
   f.stop_time = stop.duration();
-  f.min_slip_margin = kInfinity;
+  f.min_slip_margin = kNoRateBound;
   std::vector<double> times;
   double t = 0.0;
   for (const PathStop::Tick& tick : stop.ticks()) {
@@ -274,7 +274,7 @@ StopFigures stop_figures(const PathStop& stop, const StopLimits& limits) {
 }
 
 double required_margin(const Path& path, double at, double rate) {
-  double least = kInfinity;
+  double least = kNoRateBound;
   for (long long k = 0;; ++k) {
     const double tau = at + double(k) / rate;
     least = std::min(least, margin_at(jet_at(path, std::min(tau, path.duration())), path.wafer()));

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "takt/error.hpp"
+#include "takt/profile/signed_limits.hpp"
 #include "takt/profile/synchronization.hpp"
 #include "takt/profile/time_optimal.hpp"
 
@@ -22,21 +23,6 @@ constexpr double kProportionShare = 1e-9;
 
 using Trajectories = PerAxis<std::optional<JerkTrajectory>>;
 using Bounds = PerAxis<StateLimits>;
-
-double direction_of(const State& s, const State& target) {
-  if (target.position != s.position) return target.position > s.position ? 1.0 : -1.0;
-  if (s.velocity != 0.0) return s.velocity > 0.0 ? 1.0 : -1.0;
-  return s.acceleration > 0.0 ? -1.0 : 1.0;
-}
-
-// An axis' drive limits as signed bounds: towards the target the acceleration limit speeds it up
-// and the deceleration limit slows it (away from it, the other way round); the jerk the lower of
-// the two the drive allows, so that both hold.
-StateLimits signed_limits(const MotionLimits& m, double direction) {
-  const double up = direction >= 0.0 ? m.acceleration : m.deceleration;
-  const double down = direction >= 0.0 ? m.deceleration : m.acceleration;
-  return {m.velocity, -m.velocity, up, -down, std::min(m.jerk, m.decel_jerk)};
-}
 
 double rounded(double duration, std::optional<double> multiple) {
   return multiple ? rounded_up_duration(duration, *multiple) : duration;

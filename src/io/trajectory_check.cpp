@@ -87,6 +87,21 @@ class TrajectoryChecker {
   }
 
  private:
+  // Does the sidecar give boundary states (a motion that starts or ends moving)?
+  [[nodiscard]] bool moving() const { return manifest_ && manifest_->start; }
+  // The rates at one end: the sidecar's boundary state, or rest.
+  [[nodiscard]] EndRates1D boundary(std::optional<EndRates1D> TrajectoryManifest::*end) const {
+    return moving() ? *((*manifest_).*end) : EndRates1D{};
+  }
+  // A row's velocity and acceleration are `rates` to the rows' rounding (relative to the peaks).
+  [[nodiscard]] bool at_rates(const Row& row, const EndRates1D& rates) const {
+    const double v_scale = std::max({1.0, result_.peak_velocity, std::fabs(rates.velocity)});
+    const double a_scale =
+        std::max({1.0, result_.peak_acceleration, result_.peak_deceleration, std::fabs(rates.acceleration)});
+    return std::fabs(row[2] - rates.velocity) <= kRelative * v_scale &&
+           std::fabs(row[3] - rates.acceleration) <= kRelative * a_scale;
+  }
+
   Row parse(const std::string& line) const {
     Row row{};
     const char* p = line.data();
@@ -106,17 +121,23 @@ class TrajectoryChecker {
     return row;
   }
 
-  // Rest at the start, time increasing (on the sidecar's grid), position never going back.
+  // At rest at position 0 at the start (or at the sidecar's start state), time increasing (on the
+  // sidecar's grid), position never going back (but for a motion with boundary states, which may).
   void check_sequence(long long k, const Row& row) const {
-    const double t = row[0], x = row[1], v = row[2], a = row[3];
+    const double t = row[0], x = row[1];
     if (k == 0) {
       if (t != 0.0) fail(number_, "the first row must be at t = 0");
-      if (x != 0.0 || v != 0.0 || a != 0.0) fail(number_, "the move must start at rest at position 0");
+      if (!moving() && (x != 0.0 || row[2] != 0.0 || row[3] != 0.0))
+        fail(number_, "the move must start at rest at position 0");
+      if (moving() && (x != 0.0 || !at_rates(row, *manifest_->start)))
+        fail(number_,
+             "the first row is not the sidecar's start state (position 0, its velocity and acceleration)");
     } else {
       if (!(t > previous_[0]))
         fail(number_,
              "time must increase (t = " + format_number(t) + " after " + format_number(previous_[0]) + ")");
-      if (x < previous_[1] - kRelative * std::max(1.0, std::fabs(x))) fail(number_, "position goes back");
+      if (!moving() && x < previous_[1] - kRelative * std::max(1.0, std::fabs(x)))
+        fail(number_, "position goes back");
     }
     if (!manifest_) return;
     const double grid = double(k) / manifest_->rate;
@@ -137,18 +158,19 @@ class TrajectoryChecker {
 
   // The running peaks, and each row within the given limits and the sidecar's peaks.
   void check_peaks(const Row& row) {
-    const double v = row[2], a = row[3], j = row[4];
-    result_.peak_velocity = std::max(result_.peak_velocity, v);
+    const double v = row[2], a = row[3], j = row[4], speed = std::fabs(v);
+    result_.peak_velocity = std::max(result_.peak_velocity, speed);
     result_.peak_acceleration = std::max(result_.peak_acceleration, a);
     result_.peak_deceleration = std::max(result_.peak_deceleration, -a);
     result_.peak_jerk = std::max(result_.peak_jerk, std::fabs(j));
-    if (v < -kRelative * std::max(1.0, result_.peak_velocity)) fail(number_, "velocity is negative");
-    if (limits_.velocity) over(v, *limits_.velocity, "velocity", "the limit");
+    if (!moving() && v < -kRelative * std::max(1.0, result_.peak_velocity))
+      fail(number_, "velocity is negative");
+    if (limits_.velocity) over(speed, *limits_.velocity, "velocity", "the limit");
     if (limits_.acceleration) over(a, *limits_.acceleration, "acceleration", "the limit");
     if (limits_.deceleration) over(-a, *limits_.deceleration, "deceleration", "the limit");
     if (limits_.jerk) over(std::fabs(j), *limits_.jerk, "|jerk|", "the limit");
     if (!manifest_) return;
-    over(v, manifest_->peak_velocity, "velocity", "the profile's peak");
+    over(speed, manifest_->peak_velocity, "velocity", "the profile's peak");
     over(a, manifest_->peak_acceleration, "acceleration", "the profile's peak");
     over(-a, manifest_->peak_deceleration, "deceleration", "the profile's peak");
     if (manifest_->peak_jerk) over(std::fabs(j), *manifest_->peak_jerk, "|jerk|", "the profile's peak");
@@ -156,15 +178,17 @@ class TrajectoryChecker {
 
   void check_end() {
     if (result_.samples < 2) fail(number_, "fewer than two rows: not a move");
-    const double scale = std::max(1.0, result_.peak_velocity);
-    if (std::fabs(previous_[2]) > kRelative * scale ||
-        std::fabs(previous_[3]) > kRelative * std::max(1.0, result_.peak_acceleration))
-      fail(number_, "the move must end at rest (velocity and acceleration 0): the file may be cut short");
+    if (!at_rates(previous_, boundary(&TrajectoryManifest::target)))
+      fail(number_, moving() ? "the last row is not the sidecar's target state (velocity, acceleration): the "
+                               "file may be cut short"
+                             : "the move must end at rest (velocity and acceleration 0): the file may be cut "
+                               "short");
     result_.travel_time = previous_[0];
     result_.final_position = previous_[1];
     result_.checks.push_back("header, " + std::to_string(result_.samples) + " rows of 5 finite numbers");
     result_.checks.push_back("time from 0, strictly increasing");
-    result_.checks.push_back("at rest at both ends, position never going back");
+    result_.checks.push_back(moving() ? "at the sidecar's boundary states at both ends"
+                                      : "at rest at both ends, position never going back");
     if (limits_.velocity || limits_.acceleration || limits_.deceleration || limits_.jerk)
       result_.checks.push_back("within the given limits");
   }
@@ -179,7 +203,7 @@ class TrajectoryChecker {
       fail(number_, "final position " + format_number(result_.final_position) + ", the sidecar states " +
                         format_number(m.final_position));
     }
-    if (std::fabs(result_.final_position - m.distance) > kRelative * std::max(1.0, m.distance)) {
+    if (std::fabs(result_.final_position - m.distance) > kRelative * std::max(1.0, std::fabs(m.distance))) {
       fail(number_, "final position " + format_number(result_.final_position) + " is not the distance " +
                         format_number(m.distance));
     }

@@ -30,6 +30,18 @@ double finite(const Json& root, const char* key, std::string_view source) {
   return v;
 }
 
+Json rates_json(const EndRates1D& r) {
+  return Json{{"velocity", r.velocity}, {"acceleration", r.acceleration}};
+}
+
+// A `start` or `target` object, or none when the key is absent.
+std::optional<EndRates1D> read_rates(const Json& root, const char* key, std::string_view source) {
+  if (!root.contains(key)) return std::nullopt;
+  const Json& table = member(root, key, Json::value_t::object, source);
+  const std::string where = std::string(source) + ": " + key;
+  return EndRates1D{finite(table, "velocity", where), finite(table, "acceleration", where)};
+}
+
 }  // namespace
 
 std::string format_trajectory_manifest(const TrajectoryManifest& m) {
@@ -49,6 +61,8 @@ std::string format_trajectory_manifest(const TrajectoryManifest& m) {
   j["peak_acceleration"] = m.peak_acceleration;
   j["peak_deceleration"] = m.peak_deceleration;
   j["peak_jerk"] = m.peak_jerk ? Json(*m.peak_jerk) : Json(nullptr);
+  if (m.start) j["start"] = rates_json(*m.start);
+  if (m.target) j["target"] = rates_json(*m.target);
   j["takt_version"] = version();
   return j.dump(2) + "\n";
 }
@@ -87,6 +101,11 @@ TrajectoryManifest parse_trajectory_manifest(std::string_view text, std::string_
   m.peak_deceleration = finite(j, "peak_deceleration", source);
   if (!j.contains("peak_jerk")) throw InputError(std::string(source) + ": peak_jerk is missing");
   if (!j["peak_jerk"].is_null()) m.peak_jerk = finite(j, "peak_jerk", source);
+  m.start = read_rates(j, "start", source);
+  m.target = read_rates(j, "target", source);
+  if (m.start.has_value() != m.target.has_value())
+    throw InputError(std::string(source) +
+                     ": start and target come together (a motion with boundary states)");
   if (!(m.rate > 0.0)) throw InputError(std::string(source) + ": rate must be > 0");
   if (m.sha256.size() != 64) throw InputError(std::string(source) + ": sha256 must be 64 hex digits");
   return m;

@@ -31,12 +31,13 @@ ProfileMetrics piecewise_metrics(const PiecewiseJerkProfile& p) {
   for (const auto& piece : p.pieces()) {
     const State& a = piece.entry;
     const State b = advance(a, piece.duration);
-    m.peak_velocity = std::max({m.peak_velocity, a.velocity, b.velocity});
+    // The speed: a motion with boundary states may run backwards.
+    m.peak_velocity = std::max({m.peak_velocity, std::abs(a.velocity), std::abs(b.velocity)});
     // Velocity is quadratic within a piece: an interior extreme where the acceleration crosses zero.
     if (a.jerk != 0.0) {
       const double tau = -a.acceleration / a.jerk;
       if (tau > 0.0 && tau < piece.duration)
-        m.peak_velocity = std::max(m.peak_velocity, advance(a, tau).velocity);
+        m.peak_velocity = std::max(m.peak_velocity, std::abs(advance(a, tau).velocity));
     }
     m.peak_acceleration = std::max({m.peak_acceleration, a.acceleration, b.acceleration});
     m.peak_deceleration = std::max({m.peak_deceleration, -a.acceleration, -b.acceleration});
@@ -46,6 +47,7 @@ ProfileMetrics piecewise_metrics(const PiecewiseJerkProfile& p) {
   m.accel_time = p.phases().accel;
   m.cruise_time = p.phases().cruise;
   m.decel_time = p.phases().decel;
+  m.brake_time = p.phases().brake;
   return m;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "takt/profile/valid_ranges.hpp"
 
@@ -28,6 +30,38 @@ std::array<PiecewiseJerkProfile::Piece, PiecewiseJerkProfile::kMaxSegments> inte
     t += segments[i].duration;
   }
   return pieces;
+}
+
+// A trajectory's phases: the brake, then the speeding up until its cruise (a piece at constant
+// velocity) or, without one, until its fastest instant, then the slowing down.
+Phases trajectory_phases(const JerkTrajectory& trajectory) {
+  const auto phases = trajectory.phases();
+  Phases out{.brake = trajectory.brake_duration()};
+  double fastest = -1.0, fastest_at = out.brake;
+  for (std::size_t i = std::size_t(trajectory.brake_phases()); i < phases.size(); ++i) {
+    const State& entry = trajectory.phase_entry(i);
+    const double start = trajectory.phase_start(i), duration = phases[i].duration;
+    if (entry.jerk == 0.0 && entry.acceleration == 0.0 && entry.velocity != 0.0) {
+      out.accel = start - out.brake;
+      out.cruise = duration;
+      out.decel = trajectory.duration() - start - duration;
+      return out;
+    }
+    // The speed's extremes in a piece: its ends, and where the acceleration crosses zero.
+    const auto consider = [&](double dt) {
+      const double speed = std::abs(advance(entry, dt).velocity);
+      if (speed > fastest) std::tie(fastest, fastest_at) = std::pair{speed, start + dt};
+    };
+    consider(0.0);
+    consider(duration);
+    if (entry.jerk != 0.0) {
+      const double tau = -entry.acceleration / entry.jerk;
+      if (tau > 0.0 && tau < duration) consider(tau);
+    }
+  }
+  out.accel = fastest_at - out.brake;
+  out.decel = trajectory.duration() - fastest_at;
+  return out;
 }
 
 }  // namespace
@@ -74,8 +108,7 @@ PiecewiseJerkProfile PiecewiseJerkProfile::from_trajectory(const JerkTrajectory&
     pieces[i] = {trajectory.phase_start(i), phases[i].duration, placed(trajectory.phase_entry(i))};
   const State start = placed(trajectory.start()), end = placed(target);
   return PiecewiseJerkProfile(end.position, std::span<const Piece>(pieces.data(), phases.size()),
-                              Phases{trajectory.duration(), 0.0, 0.0},
-                              {0.0, start.velocity, start.acceleration, 0.0},
+                              trajectory_phases(trajectory), {0.0, start.velocity, start.acceleration, 0.0},
                               {0.0, end.velocity, end.acceleration, 0.0});
 }
 

@@ -138,6 +138,14 @@ nlohmann::ordered_json metrics_json(const Profile& profile) {
   out["accel_time"] = m.accel_time;
   out["cruise_time"] = m.cruise_time;
   out["decel_time"] = m.decel_time;
+  if (!profile.rest_to_rest()) {
+    const auto rates = [](const State& s) {
+      return nlohmann::ordered_json{{"velocity", s.velocity}, {"acceleration", s.acceleration}};
+    };
+    out["brake_time"] = m.brake_time;
+    out["start"] = rates(profile.start_state());
+    out["target"] = rates(profile.end_state());
+  }
   if (const ShapedProfile* s = profile.shaped()) {
     out["shaper"] = shaper_json(s->shaper());
     out["shaper"]["added_time"] = s->impulses().duration();

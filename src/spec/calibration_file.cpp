@@ -136,7 +136,9 @@ CalibrationRun read_run(TomlReader& t, const std::filesystem::path& base, double
   if (t.has("profile")) {
     const std::filesystem::path path = resolve(base, t.string("profile"));
     run.name = path.filename().string();
-    run.profile = keyed(t.field("profile"), [&] { return load_profile_spec(path); });
+    run.profile = keyed(t.field("profile"), [&] {
+      return rest_to_rest(load_profile_spec(path), path.string(), "a calibration run");
+    });
     run.end_of_move = run.profile->duration();
   }
   if (t.has("log")) {

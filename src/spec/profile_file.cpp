@@ -8,6 +8,7 @@
 
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
+#include "takt/profile/boundary_profile.hpp"
 #include "takt/profile/scurve.hpp"
 #include "takt/profile/synchronization.hpp"
 
@@ -64,6 +65,7 @@ namespace {
 struct Placement {
   std::vector<std::string_view> keys;  ///< the table's keys that place the move, read by its caller
   std::optional<double> distance;
+  bool boundary_states = false;  ///< may a time-optimal profile have `[start]` / `[target]`?
   /// The keys a table may hold: `kind`, the placement's, then the kind's own.
   [[nodiscard]] std::vector<std::string_view> allowed(std::initializer_list<std::string_view> own) const {
     std::vector<std::string_view> out{"kind"};
@@ -113,6 +115,39 @@ std::optional<InputShaper> read_shaper(TomlReader& root) {
 
 SpecifiedProfile build_base(TomlReader& root, const Placement& place);
 
+// A profile file's `[start]` or `[target]`: the velocity and acceleration there (0 when absent).
+BoundaryRates read_boundary(TomlReader& root, std::string_view key) {
+  BoundaryRates rates;
+  auto table = root.table(key);
+  if (!table) return rates;
+  rates.velocity = table->optional_number("velocity").value_or(0.0);
+  rates.acceleration = table->optional_number("acceleration").value_or(0.0);
+  table->reject_unknown("", {"velocity", "acceleration"});
+  return rates;
+}
+
+// A time-optimal profile whose `[start]` or `[target]` moves (docs/profile-spec.md, "Boundary
+// states"), or none: tables at rest leave the profile as it is without them.
+std::optional<SpecifiedProfile> build_moving(TomlReader& root, const Placement& place,
+                                             std::optional<double> multiple, bool shaped) {
+  if (!place.boundary_states || !(root.has("start") || root.has("target"))) return std::nullopt;
+  const ProfileKind kind = root.choice("kind", kProfileKinds);
+  const std::string_view key = root.has("start") ? "start" : "target";
+  if (kind != ProfileKind::kTimeOptimal)
+    throw InputError(root.field(key) + " is for kind \"time-optimal\" only (a \"" +
+                     std::string(to_string(kind)) + "\" profile starts and ends at rest)");
+  const BoundaryRates start = read_boundary(root, "start"), target = read_boundary(root, "target");
+  if (!start.moving() && !target.moving()) return std::nullopt;
+  if (shaped)
+    throw InputError(
+        root.field("shaper") +
+        " is not allowed with moving boundary states (a shaped profile starts and ends at rest)");
+  const double distance = root.number("distance");
+  const MotionLimits limits = read_limits(root, to_string(kind), true);
+  root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "start", "target"}));
+  return SpecifiedProfile{Profile(kind, boundary_profile(distance, start, target, limits, multiple)), limits};
+}
+
 }  // namespace
 
 std::optional<double> read_duration_multiple(TomlReader& table) {
@@ -128,6 +163,7 @@ namespace {
 SpecifiedProfile build(TomlReader& root, const Placement& place) {
   const std::optional<InputShaper> shaper = read_shaper(root);
   const std::optional<double> multiple = read_duration_multiple(root);
+  if (auto moving = build_moving(root, place, multiple, shaper.has_value())) return *std::move(moving);
   SpecifiedProfile made = build_base(root, place);
   if (shaper)
     made.profile = Profile(ShapedProfile(std::make_shared<const Profile>(std::move(made.profile)), *shaper));
@@ -152,7 +188,10 @@ Profile build_scurve(TomlReader& root, double distance, const Placement& place) 
 // The kinds made from limits alone: time-optimal (with jerk limits) and trapezoid.
 SpecifiedProfile build_limited(TomlReader& root, ProfileKind kind, double distance, const Placement& place) {
   const MotionLimits limits = read_limits(root, to_string(kind), kind == ProfileKind::kTimeOptimal);
-  root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "shaper"}));
+  if (kind == ProfileKind::kTimeOptimal && place.boundary_states)
+    root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "shaper", "start", "target"}));
+  else
+    root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "shaper"}));
   return {limit_driven_profile(kind, distance, limits), limits};
 }
 
@@ -175,7 +214,7 @@ SpecifiedProfile build_base(TomlReader& root, const Placement& place) {
 
 SpecifiedProfile parse_specified_profile(std::string_view toml_text, std::string_view source) {
   return read_toml(toml_text, source, [](TomlReader& root) {
-    return build(root, {{"distance"}, std::nullopt});
+    return build(root, {{"distance"}, std::nullopt, true});
   });
 }
 
@@ -277,6 +316,13 @@ std::string format_designed_spec(const Profile& profile, const std::optional<Mot
 
 Profile load_profile_spec(const std::filesystem::path& path) {
   return parse_profile_spec(read_text_file(path), path.string());
+}
+
+Profile rest_to_rest(Profile profile, std::string_view source, std::string_view use) {
+  if (profile.rest_to_rest()) return profile;
+  throw InputError(std::string(source) + ": start: " + std::string(use) +
+                   " takes profiles from rest to rest (this one has moving boundary states: "
+                   "docs/profile-spec.md)");
 }
 
 }  // namespace takt

@@ -41,6 +41,34 @@ expect_error "bad limit" "--jerk must be a finite number > 0" "$TAKT" check "$wo
 printf '{"format": "takt-trajectory-1", "file": "move.csv"}\n' >"$work/bad.json"
 expect_error "sidecar missing keys" "bad.json: kind is missing" "$TAKT" check "$work/move.csv" --sidecar "$work/bad.json"
 
+# A profile with boundary states: its rows start and end at the spec's states, and check follows
+# the sidecar's; read here alone, the rows keep the limits and their positions integrate the
+# velocities.
+moving="$DATA/profiles/moving_ends.toml"
+"$TAKT" sample "$moving" --rate 10000 --out "$work/moving.csv" --sidecar || fail "sample with boundary states"
+"$TAKT" check "$work/moving.csv" >"$work/moving.json" || fail "check with boundary states"
+grep -q "at the sidecar's boundary states at both ends" "$work/moving.json" || fail "boundary states not checked"
+python3 - "$work/moving.csv" <<'PY' || fail "rows with boundary states"
+import csv, sys
+rows = [[float(x) for x in r] for r in list(csv.reader(open(sys.argv[1])))[1:]]
+assert rows[0][1:4] == [0.0, 300.0, 500.0], rows[0]
+assert rows[-1][1:5] == [-50.0, -100.0, 200.0, 0.0], rows[-1]
+x = 0.0
+for before, row in zip(rows, rows[1:]):
+    dt = row[0] - before[0]
+    x += dt * (before[2] + row[2]) / 2
+    assert abs(row[1] - x) < 1e-4, (row, x)
+    # Running backwards: the deceleration limit bounds the positive acceleration.
+    assert abs(row[2]) <= 800 * (1 + 1e-9) and -4000 * (1 + 1e-9) <= row[3] <= 3000 * (1 + 1e-9), row
+PY
+sed 's/"velocity": 300.0/"velocity": 301.0/' "$work/moving.csv.json" >"$work/other_start.json"
+expect_error "another start state" "moving.csv:2: the first row is not the sidecar's start state" \
+  "$TAKT" check "$work/moving.csv" --sidecar "$work/other_start.json"
+expect_error "boundary states without their sidecar" "moving.csv:2: the move must start at rest" \
+  "$TAKT" check "$work/moving.csv" --no-sidecar
+expect_error "simulate with boundary states" "start: takt simulate takes profiles from rest to rest" \
+  "$TAKT" simulate "$moving"
+
 # SIGKILL during a large export (~90 MB at 500 kHz): the target holds the previous file or the
 # complete new one. The first round has no previous file: nothing or the complete file. Each round kills
 # once the export's temporary file exists and holds at least a given size (polled, not timed), so the

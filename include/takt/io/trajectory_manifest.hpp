@@ -10,6 +10,12 @@ namespace takt {
 /// Most samples one export may hold (a 10-minute move at 100 kHz is 6·10⁷).
 inline constexpr double kMaxSamples = 1e8;
 
+/// The velocity and acceleration at one end of a motion that starts or ends moving.
+struct EndRates1D {
+  double velocity = 0.0;      ///< [unit/s]
+  double acceleration = 0.0;  ///< [unit/s²]
+};
+
 /// The sidecar of an exported trajectory (`takt sample --sidecar`, `FILE.csv.json`): what a
 /// controller may rely on, and what `takt check` verifies the CSV against.
 struct TrajectoryManifest {
@@ -28,9 +34,13 @@ struct TrajectoryManifest {
   double peak_acceleration = 0.0;
   double peak_deceleration = 0.0;
   std::optional<double> peak_jerk;  ///< none when the acceleration steps (a trapezoid)
+  /// A profile with boundary states: its first row's and its last row's rates (`start`, `target`;
+  /// both or neither). None for a move from rest to rest.
+  std::optional<EndRates1D> start;
+  std::optional<EndRates1D> target;
 };
 
-/// JSON text (keys as the members; `format` first).
+/// JSON text (keys as the members; `format` first; `start` and `target` only when present).
 [[nodiscard]] std::string format_trajectory_manifest(const TrajectoryManifest& manifest);
 
 /// Throws InputError naming `source` and the key on a missing or wrong key or another format.

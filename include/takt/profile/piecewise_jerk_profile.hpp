@@ -15,11 +15,13 @@ struct JerkSegment {
   double jerk = 0.0;          ///< [unit/s³]
 };
 
-/// Durations of the three phases of a rest-to-rest move [s].
+/// Durations of the phases of a move [s]: the speeding up, the cruise, the slowing down, and for a
+/// motion from a start outside its limits, the brake before them all.
 struct Phases {
   double accel = 0.0;
   double cruise = 0.0;
   double decel = 0.0;
+  double brake = 0.0;
 };
 
 /// A move made of constant-jerk segments: S-curves, time-optimal jerk-limited profiles and
@@ -56,6 +58,9 @@ class PiecewiseJerkProfile {
   /// Does the motion start moving, or end moving (a nonzero velocity or acceleration at its ends)?
   [[nodiscard]] bool starts_moving() const { return start_.velocity != 0.0 || start_.acceleration != 0.0; }
   [[nodiscard]] bool ends_moving() const { return end_.velocity != 0.0 || end_.acceleration != 0.0; }
+  /// The states before the first piece and after the last (their jerks 0).
+  [[nodiscard]] const State& start_state() const { return start_; }
+  [[nodiscard]] const State& end_state() const { return end_; }
   [[nodiscard]] const Phases& phases() const { return phases_; }
   [[nodiscard]] std::span<const Piece> pieces() const { return {pieces_.data(), size_t(count_)}; }
   /// Does the acceleration jump anywhere (start, end or between segments)? Then the jerk is unbounded.

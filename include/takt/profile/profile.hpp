@@ -23,7 +23,8 @@ inline constexpr Choices<ProfileKind, 4> kProfileKinds{{{"bezier", ProfileKind::
 /// Spec name of a kind: "bezier", "scurve", "time-optimal", "trapezoid".
 [[nodiscard]] std::string_view to_string(ProfileKind kind);
 
-/// Any rest-to-rest 1-DoF move takt makes: a value, cheap to share across threads.
+/// Any 1-DoF move takt makes: rest to rest, or for a time-optimal profile with boundary states from
+/// and to moving states. A value, cheap to share across threads.
 class Profile {
  public:
   /// Per-loop state for evaluation in increasing time (one per sampling loop).
@@ -37,6 +38,15 @@ class Profile {
   [[nodiscard]] ProfileKind kind() const { return kind_; }
   [[nodiscard]] double duration() const;  ///< travel time [s]
   [[nodiscard]] double distance() const;  ///< [unit]
+  /// The state at the start (position 0) and at the end (position distance()), their jerks 0: at
+  /// rest but for a profile with boundary states.
+  [[nodiscard]] State start_state() const;
+  [[nodiscard]] State end_state() const;
+  /// Does the move start and end at rest? (Only a time-optimal profile with boundary states does not.)
+  [[nodiscard]] bool rest_to_rest() const {
+    const PiecewiseJerkProfile* p = piecewise();
+    return p == nullptr || (!p->starts_moving() && !p->ends_moving());
+  }
 
   /// State at time t [s] (random access).
   [[nodiscard]] State at(double t) const {

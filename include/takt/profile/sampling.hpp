@@ -22,7 +22,8 @@ struct Sample {
 [[nodiscard]] std::size_t sample_count(double duration, double rate, std::string_view field = "rate");
 
 /// Calls f(t, state) at t = k/rate in order for every k/rate < T (warm-started), then once at
-/// exactly t = T with the move at rest at its distance. Allocation-free.
+/// exactly t = T with the move at its end state (at rest at its distance, or a boundary state's
+/// velocity and acceleration there). Allocation-free.
 template <class F>
 void for_each_sample(const Profile& profile, double rate, F&& f) {
   const double duration = profile.duration();
@@ -32,7 +33,7 @@ void for_each_sample(const Profile& profile, double rate, F&& f) {
     if (!(t < duration)) break;
     f(t, profile.at(t, hint));
   }
-  f(duration, State{profile.distance(), 0.0, 0.0, 0.0});
+  f(duration, profile.end_state());
 }
 
 /// The samples of for_each_sample, collected. Throws InputError on a bad rate or more than

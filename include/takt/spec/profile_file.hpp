@@ -67,4 +67,9 @@ struct SpecifiedProfile {
 /// Reads and parses a profile spec file.
 [[nodiscard]] Profile load_profile_spec(const std::filesystem::path& path);
 
+/// The profile, when it starts and ends at rest; else InputError "SOURCE: start: USE takes profiles
+/// from rest to rest …" (what the simulation, learning control, spectrum, calibration and controller
+/// export assume).
+[[nodiscard]] Profile rest_to_rest(Profile profile, std::string_view source, std::string_view use);
+
 }  // namespace takt
