@@ -296,7 +296,7 @@ void bind_paths(py::module_& m) {
           "replan",
           [](const Path& p, double t, const py::dict& target, const py::object& limits,
              const std::optional<std::string>& cell, const std::string& sync) {
-            const DriveLimits l = drive_limits_of(limits, cell, DriveLimits{});
+            const DriveLimits l = drive_limits_of(limits, cell, p.limits_at(t));
             const auto how = value_of(kSyncs, sync);
             if (!how) throw InputError("sync must be time, phase or none (got " + sync + ")");
             const PolarPoint to = point_from(target, p.target());
@@ -306,7 +306,8 @@ void bind_paths(py::module_& m) {
           py::arg("t"), py::arg("target"), py::kw_only(), py::arg("limits") = py::none(),
           py::arg("cell") = py::none(), py::arg("sync") = "time",
           "A new move from the path's exact state at t [s] to target {r, theta, z} at rest, within the "
-          "drive limits of cell= or limits={axis: {...}}, lowered as the wafer needs");
+          "limits of the segments running at t (Path::limits_at), or the drive limits of cell= or "
+          "limits={axis: {...}}, lowered as the wafer needs");
   m.def(
       "path", [](const std::string& file) { return load_path(file); }, py::arg("file"),
       "A path from a path file (docs/cell-spec.md, \"The path file\")");

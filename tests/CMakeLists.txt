@@ -39,6 +39,7 @@ add_executable(takt_tests
   ilc/learning_control_test.cpp
   spec/profile_file_test.cpp
   spec/boundary_states_test.cpp
+  spec/path_start_states_test.cpp
   spec/robot_file_test.cpp
   io/csv_table_test.cpp
   spec/design_file_test.cpp

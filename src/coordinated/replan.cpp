@@ -143,4 +143,8 @@ Move Move::replan(double t, const PolarPoint& target) const {
   return takt::replan(*this, t, target, limits_).move;
 }
 
+Move Path::replan(double t, const PolarPoint& target, Sync sync) const {
+  return takt::replan(*this, t, target, limits_at(t), sync).move;
+}
+
 }  // namespace takt

@@ -28,21 +28,7 @@ PolarPoint read_polar_point(TomlReader& root, std::string_view key) {
   return p;
 }
 
-SlipCondition read_slip_condition(TomlReader& root) {
-  SlipCondition w;
-  auto table = root.table("wafer");
-  if (!table) return w;
-  w.friction_coefficient = table->optional_number("friction_coefficient").value_or(w.friction_coefficient);
-  w.safety_factor = table->optional_number("safety_factor").value_or(w.safety_factor);
-  table->reject_unknown("", {"friction_coefficient", "safety_factor"});
-  return w;
-}
-
-namespace {
-
-// A move's [start] or [target]: r, theta, z, and each axis' velocity and acceleration there
-// (`r_velocity`, `theta_acceleration`, …; 0 when absent).
-void read_move_end(TomlReader& root, std::string_view key, PolarPoint& point, EndRates& rates) {
+void read_end_state(TomlReader& root, std::string_view key, PolarPoint& point, EndRates& rates) {
   auto table = root.table(key);
   if (!table)
     throw InputError(std::string(key) + " is missing (a [" + std::string(key) +
@@ -58,6 +44,18 @@ void read_move_end(TomlReader& root, std::string_view key, PolarPoint& point, En
   const std::vector<std::string_view> allowed(names.begin(), names.end());
   table->reject_unknown("", allowed);
 }
+
+SlipCondition read_slip_condition(TomlReader& root) {
+  SlipCondition w;
+  auto table = root.table("wafer");
+  if (!table) return w;
+  w.friction_coefficient = table->optional_number("friction_coefficient").value_or(w.friction_coefficient);
+  w.safety_factor = table->optional_number("safety_factor").value_or(w.safety_factor);
+  table->reject_unknown("", {"friction_coefficient", "safety_factor"});
+  return w;
+}
+
+namespace {
 
 // A moving axis' table: `offset`, then a profile spec's keys over |Δ| (a `distance` key is an error).
 AxisSpec read_axis(TomlReader table, Axis a, double distance) {
@@ -104,8 +102,8 @@ MoveSpec read_move_root(TomlReader& root) {
   if (root.string("kind") != kMoveKind) throw InputError("kind must be \"move\"");
   MoveSpec spec;
   if (root.has("sync")) spec.sync = root.choice("sync", kSyncs);
-  read_move_end(root, "start", spec.start, spec.start_rates);
-  read_move_end(root, "target", spec.target, spec.target_rates);
+  read_end_state(root, "start", spec.start, spec.start_rates);
+  read_end_state(root, "target", spec.target, spec.target_rates);
   spec.wafer = read_slip_condition(root);
   spec.axes = read_axes(root, spec);
   spec.duration_multiple = read_duration_multiple(root);
@@ -147,8 +145,19 @@ Move load_move(const std::filesystem::path& path) {
 
 namespace {
 
-// A [start] or [target] table: the point, then the rates that are not 0.
-std::string point_table(std::string_view name, const PolarPoint& p, const EndRates& rates) {
+std::string axis_table(Axis a, const AxisSpec& axis, bool with_offset) {
+  if (!limit_driven(axis.profile.kind()) || !axis.limits || axis.profile.shaped())
+    throw std::logic_error("format_move_spec writes limit-driven axes without a shaper only");
+  const MotionLimits& l = *axis.limits;
+  const std::string name = axis_field(a);
+  std::string out = "[" + name + "]\nkind = \"" + std::string(to_string(axis.profile.kind())) + "\"\n";
+  if (with_offset) out += "offset = " + format_number(axis.offset) + "\n";
+  return out + format_limits_table(name + ".limits", l, axis.profile.kind() == ProfileKind::kTimeOptimal);
+}
+
+}  // namespace
+
+std::string format_end_table(std::string_view name, const PolarPoint& p, const EndRates& rates) {
   std::string out = "[";
   out += name;
   out += "]\n";
@@ -162,25 +171,13 @@ std::string point_table(std::string_view name, const PolarPoint& p, const EndRat
   return out;
 }
 
-std::string axis_table(Axis a, const AxisSpec& axis, bool with_offset) {
-  if (!limit_driven(axis.profile.kind()) || !axis.limits || axis.profile.shaped())
-    throw std::logic_error("format_move_spec writes limit-driven axes without a shaper only");
-  const MotionLimits& l = *axis.limits;
-  const std::string name = axis_field(a);
-  std::string out = "[" + name + "]\nkind = \"" + std::string(to_string(axis.profile.kind())) + "\"\n";
-  if (with_offset) out += "offset = " + format_number(axis.offset) + "\n";
-  return out + format_limits_table(name + ".limits", l, axis.profile.kind() == ProfileKind::kTimeOptimal);
-}
-
-}  // namespace
-
 std::string format_move_spec(const MoveSpec& spec, std::string_view comment) {
   std::string out;
   if (!comment.empty()) out += "# " + std::string(comment) + "\n";
   out += "kind = \"move\"\nsync = \"" + std::string(name_of(kSyncs, spec.sync)) + "\"\n";
   if (spec.duration_multiple) out += "duration_multiple = " + format_number(*spec.duration_multiple) + "\n";
-  out += point_table("start", spec.start, spec.start_rates) +
-         point_table("target", spec.target, spec.target_rates);
+  out += format_end_table("start", spec.start, spec.start_rates) +
+         format_end_table("target", spec.target, spec.target_rates);
   out += "[wafer]\nfriction_coefficient = " + format_number(spec.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(spec.wafer.safety_factor) + "\n";
   for (const Axis a : kAllAxes) {

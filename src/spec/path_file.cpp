@@ -6,6 +6,7 @@
 
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
+#include "takt/profile/signed_limits.hpp"
 #include "takt/profile/synchronization.hpp"
 #include "takt/spec/move_file.hpp"
 #include "takt/spec/profile_file.hpp"
@@ -17,15 +18,20 @@ constexpr std::string_view kPathKind = "path";
 
 // One [[axis.X.segment]]: its target, its start time (the previous segment's end when absent), and
 // a profile spec's keys over |target − from|.
-PathSegmentSpec read_segment(TomlReader& table, double from, double previous_end) {
+PathSegmentSpec read_segment(TomlReader& table, double from, double previous_end,
+                             const BoundaryRates& rates) {
   const double target = table.number("target");
   const double start_time = table.optional_number("start_time").value_or(previous_end);
   const double distance = std::abs(target - from);
-  if (distance == 0.0)
+  if (distance == 0.0 && !rates.moving())
     throw InputError(table.field("target") + " equals the axis' position before it (" + format_number(from) +
                      "): a segment must move");
+  // The profile runs forwards over |Δ|: a moving start is given in its frame.
+  const double direction =
+      direction_of(State{from, rates.velocity, rates.acceleration, 0.0}, State{target, 0.0, 0.0, 0.0});
   try {
-    SpecifiedProfile made = read_segment_profile(table, distance);
+    SpecifiedProfile made = read_segment_profile(
+        table, distance, BoundaryRates{direction * rates.velocity, direction * rates.acceleration});
     return {target, start_time, std::move(made.profile), made.limits};
   } catch (const InputError& e) {
     // The reader's messages name the dotted key; the profile builders' name the key in the table.
@@ -36,13 +42,14 @@ PathSegmentSpec read_segment(TomlReader& table, double from, double previous_end
   }
 }
 
-std::vector<PathSegmentSpec> read_segments(TomlReader& axis, double from) {
+// An axis' segments; the first starts in `rates` (the path's [start] rates, at rest by default).
+std::vector<PathSegmentSpec> read_segments(TomlReader& axis, double from, const BoundaryRates& rates = {}) {
   std::vector<PathSegmentSpec> out;
   double end = 0.0;
   constexpr std::string_view kContext = "(a path axis holds [[segment]] tables)";
   if (!axis.has("segment")) axis.reject_unknown(kContext, {"segment"});  // a stray key is the likelier fault
   for (TomlReader segment : axis.tables("segment")) {
-    out.push_back(read_segment(segment, from, end));
+    out.push_back(read_segment(segment, from, end, out.empty() ? rates : BoundaryRates{}));
     from = out.back().target;
     end = out.back().start_time + out.back().profile.duration();
   }
@@ -57,11 +64,12 @@ PathSpec read_path_root(TomlReader& root) {
                      ": a dual-blade robot's path (r_A, r_B), which takt evaluate and takt sample read; "
                      "this command runs a single blade's (docs/cell-spec.md, \"takt swap\")");
   PathSpec spec;
-  spec.start = read_polar_point(root, "start");
+  read_end_state(root, "start", spec.start, spec.start_rates);
   spec.wafer = read_slip_condition(root);
   if (auto axes = root.table("axis")) {
     for (const Axis a : kAllAxes) {
-      if (auto axis = axes->table(to_string(a))) spec.axes[a] = read_segments(*axis, spec.start[a]);
+      const BoundaryRates rates{spec.start_rates.velocity[a], spec.start_rates.acceleration[a]};
+      if (auto axis = axes->table(to_string(a))) spec.axes[a] = read_segments(*axis, spec.start[a], rates);
     }
     axes->reject_unknown("(an axis of a polar robot)", {"r", "theta", "z"});
   }
@@ -182,9 +190,7 @@ Path load_path(const std::filesystem::path& path) {
 std::string format_path_spec(const PathSpec& spec, std::string_view comment) {
   std::string out;
   if (!comment.empty()) out += "# " + std::string(comment) + "\n";
-  out += "kind = \"path\"\n[start]\n";
-  for (const Axis a : kAllAxes)
-    out += std::string(to_string(a)) + " = " + format_number(spec.start[a]) + "\n";
+  out += "kind = \"path\"\n" + format_end_table("start", spec.start, spec.start_rates);
   out += "[wafer]\nfriction_coefficient = " + format_number(spec.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(spec.wafer.safety_factor) + "\n";
   for (const Axis a : kAllAxes) {

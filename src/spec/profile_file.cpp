@@ -66,6 +66,7 @@ struct Placement {
   std::vector<std::string_view> keys;  ///< the table's keys that place the move, read by its caller
   std::optional<double> distance;
   bool boundary_states = false;  ///< may a time-optimal profile have `[start]` / `[target]`?
+  BoundaryRates given_start;     ///< the start's rates when the caller gives them (a path's first segment)
   /// The keys a table may hold: `kind`, the placement's, then the kind's own.
   [[nodiscard]] std::vector<std::string_view> allowed(std::initializer_list<std::string_view> own) const {
     std::vector<std::string_view> out{"kind"};
@@ -126,25 +127,39 @@ BoundaryRates read_boundary(TomlReader& root, std::string_view key) {
   return rates;
 }
 
-// A time-optimal profile whose `[start]` or `[target]` moves (docs/profile-spec.md, "Boundary
-// states"), or none: tables at rest leave the profile as it is without them.
+// The boundary states of a table: its `[start]` and `[target]` where it may have them, else the
+// start its caller gives (at rest but for a path's first segment).
+std::pair<BoundaryRates, BoundaryRates> boundary_states(TomlReader& root, const Placement& place) {
+  if (!place.boundary_states) return {place.given_start, {}};
+  if (!(root.has("start") || root.has("target"))) return {};
+  const ProfileKind kind = root.choice("kind", kProfileKinds);
+  if (kind != ProfileKind::kTimeOptimal)
+    throw InputError(root.field(root.has("start") ? "start" : "target") +
+                     " is for kind \"time-optimal\" only (a \"" + std::string(to_string(kind)) +
+                     "\" profile starts and ends at rest)");
+  return {read_boundary(root, "start"), read_boundary(root, "target")};
+}
+
+// A time-optimal profile that starts or ends moving (docs/profile-spec.md, "Boundary states"), or
+// none: states at rest leave the profile as it is without them.
 std::optional<SpecifiedProfile> build_moving(TomlReader& root, const Placement& place,
                                              std::optional<double> multiple, bool shaped) {
-  if (!place.boundary_states || !(root.has("start") || root.has("target"))) return std::nullopt;
-  const ProfileKind kind = root.choice("kind", kProfileKinds);
-  const std::string_view key = root.has("start") ? "start" : "target";
-  if (kind != ProfileKind::kTimeOptimal)
-    throw InputError(root.field(key) + " is for kind \"time-optimal\" only (a \"" +
-                     std::string(to_string(kind)) + "\" profile starts and ends at rest)");
-  const BoundaryRates start = read_boundary(root, "start"), target = read_boundary(root, "target");
+  const auto [start, target] = boundary_states(root, place);
   if (!start.moving() && !target.moving()) return std::nullopt;
+  const ProfileKind kind = root.choice("kind", kProfileKinds);
+  if (kind != ProfileKind::kTimeOptimal)
+    throw InputError(root.field("kind") + " must be \"time-optimal\" where the motion starts moving (got \"" +
+                     std::string(to_string(kind)) + "\")");
   if (shaped)
     throw InputError(
         root.field("shaper") +
         " is not allowed with moving boundary states (a shaped profile starts and ends at rest)");
-  const double distance = root.number("distance");
+  const double distance = place.distance ? *place.distance : root.number("distance");
   const MotionLimits limits = read_limits(root, to_string(kind), true);
-  root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "start", "target"}));
+  if (place.boundary_states)
+    root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "start", "target"}));
+  else
+    root.reject_unknown(context(to_string(kind)), place.allowed({"limits"}));
   return SpecifiedProfile{Profile(kind, boundary_profile(distance, start, target, limits, multiple)), limits};
 }
 
@@ -226,8 +241,8 @@ SpecifiedProfile read_axis_profile(TomlReader& table, double distance) {
   return build(table, {{"offset"}, distance});
 }
 
-SpecifiedProfile read_segment_profile(TomlReader& table, double distance) {
-  return build(table, {{"target", "start_time"}, distance});
+SpecifiedProfile read_segment_profile(TomlReader& table, double distance, const BoundaryRates& start) {
+  return build(table, {{"target", "start_time"}, distance, false, start});
 }
 
 namespace {

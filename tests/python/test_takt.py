@@ -433,8 +433,17 @@ def test_a_path_replans_and_stops_as_the_commands(tmp_path):
     fresh = path.replan(1.0, {"r": 300.0}, cell=str(cell))
     assert fresh.at(0.0)["r"] == pytest.approx(path.at(1.0)["r"], abs=1e-9)
     assert fresh.at(fresh.duration)["r"] == pytest.approx(300.0, abs=1e-9)
+    # Without limits given, each axis' segment running at t lends its own.
+    own = path.replan(1.0, {"r": 300.0})
+    assert own.at(0.0)["r"] == pytest.approx(path.at(1.0)["r"], abs=1e-9)
+    assert own.at(own.duration)["r"] == pytest.approx(300.0, abs=1e-9)
+    # A Bezier segment has none: the error names them.
+    bezier = tmp_path / "bezier_path.toml"
+    bezier.write_text('kind = "path"\n[start]\nr = 100.0\n[[axis.r.segment]]\ntarget = 400.0\n'
+                      'kind = "bezier"\nvelocity = 500.0\n[axis.r.segment.accel]\ndegree = 3\n'
+                      'time = 0.3\nratios = [0.5]\n')
     with pytest.raises(ValueError, match="limits"):
-        path.replan(1.0, {"r": 300.0})
+        takt.path(str(bezier)).replan(0.2, {"r": 300.0})
 
 
 def test_a_stop_is_the_commands(tmp_path):

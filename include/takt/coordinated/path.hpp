@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct PathSpec {
   PolarPoint start;
   SlipCondition wafer;
   PerAxis<std::vector<PathSegmentSpec>> axes;
+  /// The axes' velocities and accelerations at the start: each moving axis' first segment starts
+  /// at 0 from that state (a time-optimal profile with boundary states); all 0 for a path from rest.
+  EndRates start_rates;
 };
 
 /// An R-θ-Z motion whose axes each run a sequence of rest-to-rest segments at their own times (a
@@ -30,7 +34,8 @@ class Path {
  public:
   /// Throws InputError naming the segment at fault ("axis.r.segment[1].start_time", …): segments of
   /// one axis out of order or overlapping, a segment that does not move, a profile whose distance is
-  /// not the segment's, a radius below 0, a bad wafer.
+  /// not the segment's, a radius below 0, a bad wafer; with start rates, an axis that moves at the
+  /// start without a first segment at 0 that starts in that state.
   explicit Path(const PathSpec& spec);
   /// The move's axes as one segment each.
   explicit Path(const Move& move);
@@ -49,6 +54,16 @@ class Path {
   /// One axis' state at t.
   [[nodiscard]] State axis_at(Axis a, double t) const;
 
+  /// The limits each axis moves under at t [s]: those of its segment running then, or of the last
+  /// one before t (the first one before it starts); none for an axis without segments or whose
+  /// segment has no limits (a Bezier or S-curve profile).
+  [[nodiscard]] DriveLimits limits_at(double t) const;
+  /// A new move from the path's exact state at t to `target` at rest, synchronized as `sync` says,
+  /// within the limits at t (limits_at) lowered as much as the wafer needs (coordinated/replan.hpp,
+  /// replan(), which gives the factor too and takes other limits): InputError naming `limits` when
+  /// an axis that moves has none.
+  [[nodiscard]] Move replan(double t, const PolarPoint& target, Sync sync = Sync::kTime) const;
+
  private:
   void finish();
 
@@ -57,6 +72,7 @@ class Path {
   SlipCondition wafer_;
   PerAxis<std::vector<AxisMotion>> axes_;
   PerAxis<std::vector<double>> targets_;
+  PerAxis<std::vector<std::optional<MotionLimits>>> limits_;  ///< each segment's
   double duration_ = 0.0;
 };
 

@@ -14,6 +14,12 @@ class TomlReader;
 
 /// The [start] or [target] table of a move file: r (required), theta and z (0 when absent).
 [[nodiscard]] PolarPoint read_polar_point(TomlReader& root, std::string_view key);
+/// A [start] or [target] table with boundary states (docs/move-spec.md, "Boundary states"): r
+/// (required), theta, z, and each axis' `r_velocity`, `r_acceleration`, … (0 when absent).
+void read_end_state(TomlReader& root, std::string_view key, PolarPoint& point, EndRates& rates);
+/// The same table written back: the point, then the rates that are not 0 (numbers round-trip).
+[[nodiscard]] std::string format_end_table(std::string_view name, const PolarPoint& point,
+                                           const EndRates& rates);
 /// The optional [wafer] table: friction_coefficient and safety_factor (0.21 and 1.2 when absent).
 [[nodiscard]] SlipCondition read_slip_condition(TomlReader& root);
 

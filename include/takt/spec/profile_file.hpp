@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "takt/profile/boundary_profile.hpp"
 #include "takt/profile/motion_limits.hpp"
 #include "takt/profile/profile.hpp"
 
@@ -48,8 +49,11 @@ struct SpecifiedProfile {
 [[nodiscard]] SpecifiedProfile read_axis_profile(TomlReader& table, double distance);
 
 /// The profile of one segment of a path file (docs/cell-spec.md): the keys of a profile spec, with
-/// `target` and `start_time` (read by the caller) in place of `distance`, which is given.
-[[nodiscard]] SpecifiedProfile read_segment_profile(TomlReader& table, double distance);
+/// `target` and `start_time` (read by the caller) in place of `distance`, which is given; a first
+/// segment that starts moving (the path's `[start]` rates, in the segment's direction) is
+/// time-optimal from that state.
+[[nodiscard]] SpecifiedProfile read_segment_profile(TomlReader& table, double distance,
+                                                    const BoundaryRates& start = {});
 
 /// A `[TABLE]` of limits as read_limits reads it: velocity, acceleration, deceleration and, with_jerk,
 /// jerk and decel_jerk (numbers round-trip exactly). `table` is its dotted name ("limits", "axis.r.limits").
