@@ -19,7 +19,7 @@
 
 namespace {
 
-constexpr int kReplanInstants = 200;
+constexpr int kReplanInstants = 10000;
 // The grip raised this far past what the plan needs, so that every state keeps the factor.
 constexpr double kGripReserve = 1.05;
 

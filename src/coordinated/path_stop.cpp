@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -14,9 +15,11 @@
 namespace takt {
 namespace {
 
-// Aggressivenesses tried at the safety factor: 1, 1 − 1/kSafeScan, …; then, at the plan's own least
-// margin, halvings between following the motion (0) and the hardest braking (1).
-constexpr int kSafeScan = 5;
+// The aggressivenesses searched: a grid from 1 down to a floor in steps of (1 − floor)/2^halvings —
+// at the safety factor down to kSafeFloor (0.8/256 = 1/320 a step), at the plan's own least margin
+// down to 0 (1/64 a step, 0 following the plan).
+constexpr double kSafeFloor = 0.2;
+constexpr int kSafeHalvings = 8;
 constexpr int kAggressivenessHalvings = 6;
 // The release: σ̇ is kept above −√(2·kReleaseShare·σ̈_max·σ), so that a jerk of that share of the
 // largest the axes allow brings σ̇ to zero as σ reaches it (the rest is room for the path's curvature
@@ -29,6 +32,8 @@ constexpr double kSlack = 1e-9;
 constexpr double kMaxRateJerk = 1e4;
 // A stop lasts at most this many times the motion's remaining time (a bound on the ticks).
 constexpr double kMaxStretch = 20.0;
+// Ticks reserved beyond twice the motion's remaining time.
+constexpr double kReservedTicks = 64.0;
 
 double square(double x) {
   return x * x;
@@ -53,6 +58,52 @@ PathJet jet_at(const Path& path, double tau) {
   return q;
 }
 
+// The path's jet read at increasing τ, as a stop reads it: each axis' segment and constant-jerk piece
+// found by moving on from the last one, the states exactly Path::axis_at's (it answers the rest: a
+// Bezier segment, the instants between segments, a τ that goes back).
+class ForwardJet {
+ public:
+  explicit ForwardJet(const Path& path) : path_(path) {}
+
+  PathJet at(double tau) {
+    if (tau < last_) {
+      segment_ = {};
+      piece_ = {};
+    }
+    last_ = tau;
+    PathJet q;
+    for (const Axis a : kAllAxes) q[a] = axis_at(a, tau);
+    return q;
+  }
+
+ private:
+  State axis_at(Axis a, double t) {
+    const std::span<const AxisMotion> segments = path_.segments(a);
+    std::size_t& k = segment_[a];  // the segments started by t
+    while (k < segments.size() && !(segments[k].start_time > t)) {
+      ++k;
+      piece_[a] = 0;
+    }
+    if (k == 0) return path_.axis_at(a, t);
+    const AxisMotion& m = segments[k - 1];
+    const PiecewiseJerkProfile* p = m.profile.piecewise();
+    const double local = t - m.start_time;
+    if (p == nullptr || !(t < m.start_time + m.profile.duration()) || !(local > 0.0) ||
+        !(local < p->duration()))
+      return path_.axis_at(a, t);
+    const auto pieces = p->pieces();
+    std::size_t& j = piece_[a];
+    while (j + 1 < pieces.size() && !(local < pieces[j + 1].start)) ++j;
+    const State s = advance(pieces[j].entry, local - pieces[j].start);
+    return {m.start + m.scale * s.position, m.scale * s.velocity, m.scale * s.acceleration, m.scale * s.jerk};
+  }
+
+  const Path& path_;
+  PerAxis<std::size_t> segment_{};
+  PerAxis<std::size_t> piece_{};
+  double last_ = -std::numeric_limits<double>::infinity();
+};
+
 // The axis' state when the path runs at rate σ with σ̇ and σ̈.
 State axis_state(const State& q, double sigma, double rate, double jerk) {
   return {q.position, q.velocity * sigma, q.acceleration * square(sigma) + q.velocity * rate,
@@ -70,16 +121,16 @@ double margin_at(const PathJet& q, const SlipCondition& w) {
 
 // The σ̇ the axes' acceleration limits and the slip margin admit at rate σ: each acceleration
 // q″σ² + q′σ̇ is linear in σ̇; the wafer's is σ²·A + σ̇·B against μ·(g + z̈)/margin, a quadratic.
-RateInterval admissible_rate(const PathJet& q, const StopLimits& limits, double sigma, const SlipCondition& w,
-                             double margin) {
+RateInterval admissible_rate(const PathJet& q, const PerAxis<double>& inverse, const StopLimits& limits,
+                             double sigma, const SlipCondition& w, double margin) {
   RateInterval out;
   for (const Axis a : kAllAxes) {
-    if (!limits[a] || q[a].velocity == 0.0) continue;
+    if (inverse[a] == 0.0) continue;
     const MotionLimits& l = *limits[a];
     const double up = q[a].velocity > 0 ? l.acceleration : l.deceleration;  // the bound along its motion
     const double down = q[a].velocity > 0 ? l.deceleration : l.acceleration;
     const double base = q[a].acceleration * square(sigma);
-    out.keep((up * (1 + kSlack) - base) / q[a].velocity, (-down * (1 + kSlack) - base) / q[a].velocity);
+    out.keep((up * (1 + kSlack) - base) * inverse[a], (-down * (1 + kSlack) - base) * inverse[a]);
   }
   const State &r = q[Axis::kR], &th = q[Axis::kTheta], &z = q[Axis::kZ];
   const std::array<double, 2> c{
@@ -94,8 +145,8 @@ RateInterval admissible_rate(const PathJet& q, const StopLimits& limits, double 
   if (alpha > 0.0) {
     const double disc = square(beta) - alpha * gamma;
     if (disc < 0.0) return {1.0, -1.0};  // no σ̇ keeps the wafer
-    const double root = std::sqrt(disc);
-    out.keep((-beta - root) / alpha, (-beta + root) / alpha);
+    const double root = std::sqrt(disc), over = 1.0 / alpha;
+    out.keep((-beta - root) * over, (-beta + root) * over);
   } else if (gamma > 0.0) {
     return {1.0, -1.0};
   }
@@ -103,26 +154,36 @@ RateInterval admissible_rate(const PathJet& q, const StopLimits& limits, double 
 }
 
 // The σ̈ the axes' jerk limits admit at (σ, σ̇): each jerk q‴σ³ + 3q″σσ̇ + q′σ̈ is linear in σ̈.
-RateInterval admissible_jerk(const PathJet& q, const StopLimits& limits, double sigma, double rate) {
+RateInterval admissible_jerk(const PathJet& q, const PerAxis<double>& inverse, const StopLimits& limits,
+                             double sigma, double rate) {
   RateInterval out;
   for (const Axis a : kAllAxes) {
-    if (!limits[a] || q[a].velocity == 0.0) continue;
+    if (inverse[a] == 0.0) continue;
     const double j = std::max(limits[a]->jerk, limits[a]->decel_jerk) * (1 + kSlack);
     const double base = q[a].jerk * sigma * square(sigma) + 3 * q[a].acceleration * sigma * rate;
-    out.keep((j - base) / q[a].velocity, (-j - base) / q[a].velocity);
+    out.keep((j - base) * inverse[a], (-j - base) * inverse[a]);
   }
   return out;
 }
 
 // The σ̈ the axes' jerk limits leave for the release, the path's own jerk aside (it fades as σ falls):
 // the least j_max/|q′| over the moving axes.
-double release_capacity(const PathJet& q, const StopLimits& limits) {
+double release_capacity(const PerAxis<double>& inverse, const StopLimits& limits) {
   double capacity = kMaxRateJerk;
   for (const Axis a : kAllAxes) {
-    if (!limits[a] || q[a].velocity == 0.0) continue;
-    capacity = std::min(capacity, std::max(limits[a]->jerk, limits[a]->decel_jerk) / std::abs(q[a].velocity));
+    if (inverse[a] == 0.0) continue;
+    capacity = std::min(capacity, std::max(limits[a]->jerk, limits[a]->decel_jerk) * std::abs(inverse[a]));
   }
   return capacity;
+}
+
+// 1/q′ of each axis that moves here and has limits, 0 for the others: the bounds above divide by it.
+PerAxis<double> inverse_velocities(const PathJet& q, const StopLimits& limits) {
+  PerAxis<double> out{};
+  for (const Axis a : kAllAxes) {
+    if (limits[a] && q[a].velocity != 0.0) out[a] = 1.0 / q[a].velocity;
+  }
+  return out;
 }
 
 bool within(const State& s, const MotionLimits& l) {
@@ -133,18 +194,38 @@ bool within(const State& s, const MotionLimits& l) {
          std::abs(s.jerk) <= slack(std::max(l.jerk, l.decel_jerk));
 }
 
-// The stop at one aggressiveness, or none when at some tick no σ̈ keeps the next state admissible.
+// Does the tick starting at this point of the path, the path parameter in state `s` (τ − at, σ, σ̇
+// and the tick's σ̈), keep every axis within its limits and the wafer at or above `margin`? What
+// stop_figures() finds at the tick's start, checked as the stop is built.
+bool tick_keeps(const PathJet& q, const State& s, const StopLimits& limits, const SlipCondition& w,
+                double margin) {
+  PerAxis<State> axes;
+  for (const Axis a : kAllAxes) {
+    axes[a] = axis_state(q[a], s.velocity, s.acceleration, s.jerk);
+    if (limits[a] && !within(axes[a], *limits[a])) return false;
+  }
+  const MoveState m = move_state_of(axes);
+  return slip_margin(w.friction_coefficient, w.gravity, axes[Axis::kZ].acceleration, m.wafer.magnitude()) >=
+         margin;  // the margin exactly: "never below SF"
+}
+
+// The stop at one aggressiveness, or none when at some tick no σ̈ keeps the next state admissible
+// or the state breaks a limit or the margin.
 std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double at, const StopLimits& limits,
                                  double step, double aggressiveness, double margin) {
   const double end = path->duration();
   const long long max_ticks = (long long)(kMaxStretch * std::max(end - at, step) / step) + 16;
   std::vector<PathStop::Tick> ticks;
+  // The stop's ticks, about as many as the motion has left (the pages are the cost, not the copy).
+  ticks.reserve(std::size_t(std::min<double>(double(max_ticks), 2.0 * (end - at) / step + kReservedTicks)));
+  ForwardJet jet(*path);
   State s{0.0, 1.0, 0.0, 0.0};  // τ − at, σ, σ̇
   for (long long n = 0; n < max_ticks; ++n) {
     if (at + s.position >= end || s.velocity <= 0.0) break;
-    const PathJet q = jet_at(*path, at + s.position);
-    const RateInterval rate = admissible_rate(q, limits, s.velocity, path->wafer(), margin);
-    RateInterval jerk = admissible_jerk(q, limits, s.velocity, s.acceleration);
+    const PathJet q = jet.at(at + s.position);
+    const PerAxis<double> inverse = inverse_velocities(q, limits);
+    const RateInterval rate = admissible_rate(q, inverse, limits, s.velocity, path->wafer(), margin);
+    RateInterval jerk = admissible_jerk(q, inverse, limits, s.velocity, s.acceleration);
     jerk.keep(-kMaxRateJerk,
               kMaxRateJerk);  // bounded where no moving axis bounds it (all at a turning point)
     const double rate_slack = kSlack * std::max({1.0, std::abs(rate.lo), std::abs(rate.hi)});
@@ -152,7 +233,7 @@ std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double
       return std::nullopt;
     }
     // The last phase: the jerk that brings σ̇ to 0 exactly as σ reaches 0, once it is due.
-    const double capacity = release_capacity(q, limits);
+    const double capacity = release_capacity(inverse, limits);
     const double closing = s.acceleration < 0.0 ? square(s.acceleration) / (2 * s.velocity) : 0.0;
     if (closing > 0.0 && closing >= kReleaseShare * capacity) {
       if (closing > jerk.hi) return std::nullopt;
@@ -160,7 +241,11 @@ std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double
       s.jerk = closing;
       const double last = -s.acceleration / closing;
       for (double t = 0.0; t < last; t += step) {
-        ticks.push_back({advance(s, t), std::min(step, last - t)});
+        const State tick = advance(s, t);
+        if (!tick_keeps(t == 0.0 ? q : jet.at(std::min(at + tick.position, end)), tick, limits, path->wafer(),
+                        margin))
+          return std::nullopt;
+        ticks.push_back({tick, std::min(step, last - t)});
       }
       s = {};
       break;
@@ -168,6 +253,7 @@ std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double
     const double release = -std::sqrt(2 * kReleaseShare * capacity * s.velocity);
     const double target = std::max(aggressiveness * std::clamp(rate.lo, -kMaxRateJerk, 0.0), release);
     s.jerk = std::clamp((target - s.acceleration) / step, jerk.lo, jerk.hi);
+    if (!tick_keeps(q, s, limits, path->wafer(), margin)) return std::nullopt;
     ticks.push_back({s, step});
     s = advance(s, step);
     if (s.velocity < 0.0) return std::nullopt;  // the path would run backwards
@@ -176,10 +262,36 @@ std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double
   return PathStop(path, at, aggressiveness, margin, std::move(ticks));
 }
 
-// Every tick of the stop within the limits and at or above `margin`.
-bool keeps(const PathStop& stop, const StopLimits& limits, double margin) {
-  const StopFigures f = stop_figures(stop, limits);
-  return f.limits_ok && f.min_slip_margin >= margin;  // the margin exactly: "never below SF"
+// The fastest stop at the hardest aggressiveness on the grid 1 − m·(1 − floor)/2^halvings, m = 0 …
+// 2^halvings, that keeps its limits and margin, none when even the floor does not: where a harder
+// stop fails, a softer one holds (the rule trades braking now for room later). Probed at 1 and at the
+// next step down — where the hardest braking nearly holds, that ends it in two runs — then halved
+// between the last that failed and the softest, which runs when nothing harder held or, `with_floor`,
+// always (the stop that follows the plan can be faster than a harder one that barely holds).
+template <class Run>
+std::optional<PathStop> hardest_feasible(double floor, int halvings, bool with_floor, const Run& run) {
+  const long long steps = 1LL << halvings;
+  const auto lambda = [&](long long m) { return 1.0 - double(m) * (1.0 - floor) / double(steps); };
+  for (long long m = 0; m < 2; ++m) {
+    if (std::optional<PathStop> stop = run(lambda(m))) return stop;
+  }
+  std::optional<PathStop> held;
+  long long failed = 1, ok = steps;
+  while (ok - failed > 1) {
+    const long long mid = (ok + failed) / 2;
+    std::optional<PathStop> stop = run(lambda(mid));
+    if (!stop) {
+      failed = mid;
+      continue;
+    }
+    ok = mid;
+    if (!held || stop->duration() < held->duration()) held = std::move(stop);
+  }
+  if (!held || with_floor) {
+    std::optional<PathStop> softest = run(lambda(steps));
+    if (softest && (!held || softest->duration() < held->duration())) held = std::move(softest);
+  }
+  return held;
 }
 
 }  // namespace
@@ -294,48 +406,25 @@ PathStop fastest_stop(const Path& path, double at, const StopLimits& limits, dou
   }
   const double step = 1.0 / rate;
   const auto run = [&](double aggressiveness, double margin) {
-    std::optional<PathStop> stop = simulate(shared, at, limits, step, aggressiveness, margin);
-    if (stop && !keeps(*stop, limits, margin)) stop.reset();
-    return stop;
-  };
-  const auto keep_faster = [](std::optional<PathStop>& best, std::optional<PathStop>&& stop) {
-    if (stop && (!best || stop->duration() < best->duration())) best = std::move(stop);
+    return simulate(shared, at, limits, step, aggressiveness, margin);
   };
   // The safety factor first, unless the plan is already below it at the request (the stop starts in
-  // the plan's own state). Where the plan breaks it further on, following the plan does not keep it,
-  // so there is no safe end to halve from: the aggressiveness is scanned.
-  std::optional<PathStop> best;
+  // the plan's own state).
   const double safety_factor = path.wafer().safety_factor;
   const bool safe_now = margin_at(jet_at(path, at), path.wafer()) >= safety_factor;
-  for (int i = 0; safe_now && i < kSafeScan && !best; ++i) {
-    const double aggressiveness = 1.0 - double(i) / kSafeScan;
-    keep_faster(best, run(aggressiveness, safety_factor));
-    if (best && i > 0) {  // between this one and the one above, which failed
-      double lo = aggressiveness, hi = aggressiveness + 1.0 / kSafeScan;
-      for (int k = 0; k < kAggressivenessHalvings; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        std::optional<PathStop> stop = run(mid, safety_factor);
-        (stop ? lo : hi) = mid;
-        keep_faster(best, std::move(stop));
-      }
-    }
+  if (safe_now) {
+    if (std::optional<PathStop> stop = hardest_feasible(
+            kSafeFloor, kSafeHalvings, false, [&](double lambda) { return run(lambda, safety_factor); }))
+      return *stop;
   }
-  if (best) return *best;
   // Else the plan's own least margin on the rest of its path, which following the plan keeps.
   // To rounding: the plan's own states are found again at slightly different instants.
   const double margin = required_margin(path, at, rate) * (1 - kSlack);
-  best = run(0.0, margin);
+  std::optional<PathStop> best = hardest_feasible(0.0, kAggressivenessHalvings, true,
+                                                  [&](double lambda) { return run(lambda, margin); });
   if (!best) {
     throw InputError("limits: the motion breaks its own drive limits after " + format_number(at) +
                      " s, so no stop that follows it can keep them");
-  }
-  if (std::optional<PathStop> hardest = run(1.0, margin)) return *hardest;
-  double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < kAggressivenessHalvings; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    std::optional<PathStop> stop = run(mid, margin);
-    (stop ? lo : hi) = mid;
-    keep_faster(best, std::move(stop));
   }
   return *best;
 }
