@@ -21,7 +21,8 @@ inline std::vector<double> random_times(double duration, std::size_t count = 409
   return times;
 }
 
-// call(t) timed alone at each instant: the median and the worst [µs] as the state's counters.
+// call(t) timed alone at each instant: the median, the 99th percentile and the worst [µs] as the
+// state's counters (the worst of many instants includes the machine's own interruptions).
 template <class Call>
 void count_median_and_worst(benchmark::State& state, const std::vector<double>& instants, const Call& call) {
   std::vector<double> each;
@@ -32,6 +33,7 @@ void count_median_and_worst(benchmark::State& state, const std::vector<double>& 
   }
   std::sort(each.begin(), each.end());
   state.counters["median_us"] = each[each.size() / 2];
+  state.counters["p99_us"] = each[each.size() * 99 / 100];
   state.counters["worst_us"] = each.back();
 }
 

@@ -114,17 +114,26 @@ Replan replan_from(const MoveState& state, const PolarPoint& target, const Drive
                      format_number(1.0 / kLeastFactor) +
                      ") keeps the wafer's slip margin at its safety factor from this state");
   if (slack_lo == 0.0) return {std::move(*kept), lo};
-  // In u = 1/f² the accelerations, and so the margin, change about linearly: few steps find it.
-  const auto slack = [&](double u) { return slip_slack(build(1.0 / std::sqrt(u))); };
+  // In u = 1/f² the accelerations, and so the margin, change about linearly: few steps find it. The
+  // bracket's safe end is the least u seen that keeps the wafer: its move is kept as it is found.
+  double kept_u = 1.0 / (lo * lo);
+  const auto slack = [&](double u) {
+    Move m = build(1.0 / std::sqrt(u));
+    const double value = slip_slack(m);
+    if (value >= 0.0 && u < kept_u) {
+      kept_u = u;
+      kept.emplace(std::move(m));
+    }
+    return value;
+  };
   std::uintmax_t iterations = kMaxFactorIterations;
   const auto [u_unsafe, u_safe] = boost::math::tools::toms748_solve(
-      slack, 1.0 / (hi * hi), 1.0 / (lo * lo), slack_hi, slack_lo,
+      slack, 1.0 / (hi * hi), kept_u, slack_hi, slack_lo,
       [](double a, double b) { return std::abs(b - a) <= 2.0 * kReplanFactorShare * std::min(a, b); },
       iterations);
   (void)u_unsafe;
-  const double safe = 1.0 / std::sqrt(u_safe);
-  if (Move m = build(safe); slip_slack(m) >= 0.0) return {std::move(m), safe};
-  return {std::move(*kept), lo};
+  (void)u_safe;
+  return {std::move(*kept), 1.0 / std::sqrt(kept_u)};
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 
 #include "stretches.hpp"
 #include "takt/math/interval_roots.hpp"
-#include "takt/math/polynomial.hpp"
+#include "takt/math/small_polynomial.hpp"
 #include "takt/metrics/profile_metrics.hpp"
 
 namespace takt {
@@ -51,43 +51,39 @@ class Extremes {
   Candidates margins_;
 };
 
-Polynomial cubic_about_midpoint(const State& s) {
+SmallPolynomial cubic_about_midpoint(const State& s) {
   const std::array<double, 4> c{s.position, s.velocity, s.acceleration / 2.0, s.jerk / 6.0};
-  return Polynomial(c);
-}
-
-Polynomial constant(double value) {
-  const std::array<double, 1> c{value};
-  return Polynomial(c);
+  return SmallPolynomial(c);
 }
 
 // The extremes of a stretch [a, b] where every axis is a cubic in σ = t − (a + b)/2: |a|² = F(σ)
-// peaks at a root of F′ or an end; the margin μ(g + z̈)/√F is least where 2·z⃛·F − (g + z̈)·F′ = 0
-// or at an end, and 0 where g + z̈ ≤ 0 (z̈ is linear, so at an end if anywhere).
+// (degree 14) peaks at a root of F′ or an end; the margin μ(g + z̈)/√F is least where
+// 2·z⃛·F − (g + z̈)·F′ = 0 or at an end, and 0 where g + z̈ ≤ 0 (z̈ is linear, so at an end if anywhere).
 template <class Motion>
 void polynomial_stretch(const Motion& move, double a, double b, double gravity, Extremes& out) {
   const double mid = 0.5 * (a + b);
   const double half = 0.5 * (b - a);
   const MoveState s = move.at(mid);
-  const Polynomial r = cubic_about_midpoint(s.axes[Axis::kR]);
-  const Polynomial dr = r.derivative();
-  const Polynomial dth = cubic_about_midpoint(s.axes[Axis::kTheta]).derivative();
-  const Polynomial ddz = cubic_about_midpoint(s.axes[Axis::kZ]).derivative().derivative();
-  const Polynomial radial = dr.derivative() - r * dth * dth;
-  const Polynomial tangential = r * dth.derivative() + 2.0 * (dr * dth);
-  const Polynomial f = radial * radial + tangential * tangential;
-  const Polynomial df = f.derivative();
+  const SmallPolynomial r = cubic_about_midpoint(s.axes[Axis::kR]);
+  const SmallPolynomial dr = r.derivative();
+  const SmallPolynomial dth = cubic_about_midpoint(s.axes[Axis::kTheta]).derivative();
+  const SmallPolynomial ddz = cubic_about_midpoint(s.axes[Axis::kZ]).derivative().derivative();
+  const SmallPolynomial radial = dr.derivative() - r * dth * dth;
+  const SmallPolynomial tangential = r * dth.derivative() + 2.0 * (dr * dth);
+  const SmallPolynomial f = radial * radial + tangential * tangential;
+  const SmallPolynomial df = f.derivative();
   const auto magnitude = [&](double x) { return std::sqrt(std::max(0.0, f(x))); };
-  std::vector<double> peaks = interval_roots(df, -half, half);
+  std::vector<double> peaks = interval_roots(df.to_polynomial(), -half, half);
   peaks.insert(peaks.begin(), -half);
   peaks.push_back(half);
   for (const double x : peaks) out.acceleration(mid + x, magnitude(x));
 
-  const Polynomial normal = constant(gravity) + ddz;
+  const SmallPolynomial normal = SmallPolynomial(gravity) + ddz;
   const double mu = move.wafer().friction_coefficient;
   if (!(normal(-half) > 0.0)) out.margin(a, 0.0);
   if (!(normal(half) > 0.0)) out.margin(b, 0.0);
-  std::vector<double> lows = interval_roots(2.0 * (ddz.derivative() * f) - normal * df, -half, half);
+  std::vector<double> lows =
+      interval_roots((2.0 * (ddz.derivative() * f) - normal * df).to_polynomial(), -half, half);
   lows.insert(lows.begin(), -half);
   lows.push_back(half);
   for (const double x : lows) out.margin(mid + x, slip_margin(mu, gravity, ddz(x), magnitude(x)));

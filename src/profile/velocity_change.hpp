@@ -9,9 +9,8 @@
 #include <array>
 #include <cstdint>
 #include <span>
-#include <stdexcept>
 
-#include "takt/math/polynomial.hpp"
+#include "takt/math/small_polynomial.hpp"
 #include "takt/profile/state_limits.hpp"
 
 namespace takt::detail {
@@ -26,60 +25,6 @@ inline constexpr double kDurationRoundoff = 1e-12;
 [[nodiscard]] inline double squared_value(double x) {
   return x * x;
 }
-
-/// A polynomial of low degree in one unknown: the surd algebra's working type. Its coefficients are
-/// copied at every step of the algebra, which with a takt::Polynomial's room for 48 was most of the
-/// cost; the algebra here never passes degree 12.
-class SmallPolynomial {
- public:
-  static constexpr int kMaxDegree = 16;
-
-  SmallPolynomial() = default;
-  explicit SmallPolynomial(double c0) { c_[0] = c0; }
-  SmallPolynomial(double c0, double c1) : degree_(1) {
-    c_[0] = c0;
-    c_[1] = c1;
-  }
-
-  [[nodiscard]] bool vanishes() const { return degree_ == 0 && c_[0] == 0.0; }
-  [[nodiscard]] Polynomial to_polynomial() const {
-    return Polynomial(std::span<const double>(c_.data(), std::size_t(degree_) + 1));
-  }
-
-  friend SmallPolynomial operator+(const SmallPolynomial& a, const SmallPolynomial& b) {
-    if (a.vanishes()) return b;
-    if (b.vanishes()) return a;
-    SmallPolynomial r;
-    r.degree_ = std::max(a.degree_, b.degree_);
-    for (int k = 0; k <= r.degree_; ++k) r.c_[k] = a.at(k) + b.at(k);
-    return r;
-  }
-  friend SmallPolynomial operator*(double s, const SmallPolynomial& a) {
-    SmallPolynomial r = a;
-    for (int k = 0; k <= r.degree_; ++k) r.c_[k] *= s;
-    return r;
-  }
-  friend SmallPolynomial operator-(const SmallPolynomial& a, const SmallPolynomial& b) {
-    return a + (-1.0) * b;
-  }
-  friend SmallPolynomial operator*(const SmallPolynomial& a, const SmallPolynomial& b) {
-    if (a.vanishes() || b.vanishes()) return SmallPolynomial{};
-    if (a.degree_ + b.degree_ > kMaxDegree) throw std::length_error("SmallPolynomial: degree above 16");
-    SmallPolynomial r;
-    r.degree_ = a.degree_ + b.degree_;
-    for (int i = 0; i <= a.degree_; ++i) {
-      for (int j = 0; j <= b.degree_; ++j) r.c_[i + j] += a.c_[i] * b.c_[j];
-    }
-    return r;
-  }
-  friend SmallPolynomial operator+(const SmallPolynomial& a, double c) { return a + SmallPolynomial(c); }
-  friend SmallPolynomial operator*(const SmallPolynomial& a, double s) { return s * a; }
-
- private:
-  [[nodiscard]] double at(int k) const { return k <= degree_ ? c_[k] : 0.0; }
-  std::array<double, kMaxDegree + 1> c_{};
-  int degree_ = 0;
-};
 
 /// p + q·√α, p, q and α polynomials in one unknown.
 struct Surd {
