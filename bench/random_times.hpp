@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -21,15 +22,22 @@ inline std::vector<double> random_times(double duration, std::size_t count = 409
   return times;
 }
 
-// call(t) timed alone at each instant: the median, the 99th percentile and the worst [µs] as the
-// state's counters (the worst of many instants includes the machine's own interruptions).
+// call(t) timed alone at each instant, kTimings times, the instant's time the least of them (an
+// interruption of the machine falls on one timing, not on all): the median, the 99th percentile and
+// the worst [µs] over the instants, as the state's counters.
 template <class Call>
 void count_median_and_worst(benchmark::State& state, const std::vector<double>& instants, const Call& call) {
+  constexpr int kTimings = 3;
   std::vector<double> each;
   for (const double t : instants) {
-    const auto t0 = std::chrono::steady_clock::now();
-    call(t);
-    each.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < kTimings; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      call(t);
+      least = std::min(
+          least, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    }
+    each.push_back(least);
   }
   std::sort(each.begin(), each.end());
   state.counters["median_us"] = each[each.size() / 2];

@@ -42,15 +42,14 @@ void BM_Replan(benchmark::State& state) {
          l.decel_jerk * stronger};
   }
   const std::vector<double> at = takt::bench::random_times(move.duration(), kReplanInstants);
+  double lowered = 0.0;
   for (auto _ : state) {
-    for (const double t : at) benchmark::DoNotOptimize(takt::replan(move, t, target, limits));
+    for (const double t : at) lowered += takt::replan(move, t, target, limits).limit_factor < 1.0 ? 1.0 : 0.0;
   }
   state.SetItemsProcessed(state.iterations() * kReplanInstants);
-  double lowered = 0.0;
-  takt::bench::count_median_and_worst(state, at, [&](double t) {
-    lowered += takt::replan(move, t, target, limits).limit_factor < 1.0 ? 1.0 : 0.0;
-  });
-  state.counters["lowered_share"] = lowered / kReplanInstants;
+  state.counters["lowered_share"] = lowered / double(state.iterations() * kReplanInstants);
+  takt::bench::count_median_and_worst(
+      state, at, [&](double t) { benchmark::DoNotOptimize(takt::replan(move, t, target, limits)); });
 }
 BENCHMARK(BM_Replan)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(1);
 

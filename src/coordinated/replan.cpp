@@ -56,7 +56,7 @@ void require_request(const Motion& motion, double t, const PolarPoint& target) {
 // How far the move is from slipping, continuous in it: ≥ 0 exactly when slip_safe() holds.
 double slip_slack(const Move& m) {
   const SlipCondition& w = m.wafer();
-  const double margin = wafer_extremes(m).min_margin / w.safety_factor - 1.0;
+  const double margin = least_margin(m) / w.safety_factor - 1.0;
   const double lift = 1.0 + lowest_z_acceleration(m) * w.safety_factor / w.gravity;
   return std::min(margin, lift);
 }

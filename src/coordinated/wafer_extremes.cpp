@@ -25,7 +25,11 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 class Extremes {
  public:
   void acceleration(double t, double value) { accelerations_.push_back({t, value}); }
-  void margin(double t, double value) { margins_.push_back({t, value}); }
+  void margin(double t, double value) {
+    margins_.push_back({t, value});
+    least_margin_ = std::min(least_margin_, value);
+  }
+  [[nodiscard]] double least_margin() const { return least_margin_; }
 
   [[nodiscard]] WaferExtremes result() const {
     WaferExtremes e{0.0, 0.0, kInfinity, 0.0};
@@ -49,6 +53,7 @@ class Extremes {
   }
   Candidates accelerations_;
   Candidates margins_;
+  double least_margin_ = kInfinity;
 };
 
 SmallPolynomial cubic_about_midpoint(const State& s) {
@@ -56,37 +61,73 @@ SmallPolynomial cubic_about_midpoint(const State& s) {
   return SmallPolynomial(c);
 }
 
-// The extremes of a stretch [a, b] where every axis is a cubic in σ = t − (a + b)/2: |a|² = F(σ)
-// (degree 14) peaks at a root of F′ or an end; the margin μ(g + z̈)/√F is least where
-// 2·z⃛·F − (g + z̈)·F′ = 0 or at an end, and 0 where g + z̈ ≤ 0 (z̈ is linear, so at an end if anywhere).
+// A stretch [a, b] where every axis is a cubic in σ = t − (a + b)/2: the wafer's squared
+// acceleration |a|² = F(σ) (degree 14) and the normal force per unit mass g + z̈ (linear).
+struct CubicStretch {
+  double mid = 0.0, half = 0.0;
+  SmallPolynomial f, df, ddz, normal;
+  [[nodiscard]] double magnitude(double x) const { return std::sqrt(std::max(0.0, f(x))); }
+};
+
 template <class Motion>
-void polynomial_stretch(const Motion& move, double a, double b, double gravity, Extremes& out) {
-  const double mid = 0.5 * (a + b);
-  const double half = 0.5 * (b - a);
-  const MoveState s = move.at(mid);
+CubicStretch cubic_stretch_of(const Motion& move, double a, double b, double gravity) {
+  CubicStretch c;
+  c.mid = 0.5 * (a + b);
+  c.half = 0.5 * (b - a);
+  const MoveState s = move.at(c.mid);
   const SmallPolynomial r = cubic_about_midpoint(s.axes[Axis::kR]);
   const SmallPolynomial dr = r.derivative();
   const SmallPolynomial dth = cubic_about_midpoint(s.axes[Axis::kTheta]).derivative();
-  const SmallPolynomial ddz = cubic_about_midpoint(s.axes[Axis::kZ]).derivative().derivative();
+  c.ddz = cubic_about_midpoint(s.axes[Axis::kZ]).derivative().derivative();
   const SmallPolynomial radial = dr.derivative() - r * dth * dth;
   const SmallPolynomial tangential = r * dth.derivative() + 2.0 * (dr * dth);
-  const SmallPolynomial f = radial * radial + tangential * tangential;
-  const SmallPolynomial df = f.derivative();
-  const auto magnitude = [&](double x) { return std::sqrt(std::max(0.0, f(x))); };
-  std::vector<double> peaks = interval_roots(df.to_polynomial(), -half, half);
-  peaks.insert(peaks.begin(), -half);
-  peaks.push_back(half);
-  for (const double x : peaks) out.acceleration(mid + x, magnitude(x));
+  c.f = radial * radial + tangential * tangential;
+  c.df = c.f.derivative();
+  c.normal = SmallPolynomial(gravity) + c.ddz;
+  return c;
+}
 
-  const SmallPolynomial normal = SmallPolynomial(gravity) + ddz;
-  const double mu = move.wafer().friction_coefficient;
-  if (!(normal(-half) > 0.0)) out.margin(a, 0.0);
-  if (!(normal(half) > 0.0)) out.margin(b, 0.0);
-  std::vector<double> lows =
-      interval_roots((2.0 * (ddz.derivative() * f) - normal * df).to_polynomial(), -half, half);
-  lows.insert(lows.begin(), -half);
-  lows.push_back(half);
-  for (const double x : lows) out.margin(mid + x, slip_margin(mu, gravity, ddz(x), magnitude(x)));
+// The margin μ(g + z̈)/√F is least where 2·z⃛·F − (g + z̈)·F′ = 0 or at an end, and 0 where
+// g + z̈ ≤ 0 (z̈ is linear, so at an end if anywhere).
+void margin_at_ends(const CubicStretch& c, double mu, double gravity, Extremes& out) {
+  if (!(c.normal(-c.half) > 0.0)) out.margin(c.mid - c.half, 0.0);
+  if (!(c.normal(c.half) > 0.0)) out.margin(c.mid + c.half, 0.0);
+  for (const double x : {-c.half, c.half})
+    out.margin(c.mid + x, slip_margin(mu, gravity, c.ddz(x), c.magnitude(x)));
+}
+
+void margin_inside(const CubicStretch& c, double mu, double gravity, Extremes& out) {
+  const std::vector<double> lows =
+      interval_roots((2.0 * (c.ddz.derivative() * c.f) - c.normal * c.df).to_polynomial(), -c.half, c.half);
+  for (const double x : lows) out.margin(c.mid + x, slip_margin(mu, gravity, c.ddz(x), c.magnitude(x)));
+}
+
+void margin_candidates(const CubicStretch& c, double mu, double gravity, Extremes& out) {
+  margin_at_ends(c, mu, gravity, out);
+  margin_inside(c, mu, gravity, out);
+}
+
+// The extremes of a cubic stretch: |a| peaks at a root of F′ or an end; the margin as above.
+template <class Motion>
+void polynomial_stretch(const Motion& move, double a, double b, double gravity, Extremes& out) {
+  const CubicStretch c = cubic_stretch_of(move, a, b, gravity);
+  std::vector<double> peaks = interval_roots(c.df.to_polynomial(), -c.half, c.half);
+  peaks.insert(peaks.begin(), -c.half);
+  peaks.push_back(c.half);
+  for (const double x : peaks) out.acceleration(c.mid + x, c.magnitude(x));
+  margin_candidates(c, move.wafer().friction_coefficient, gravity, out);
+}
+
+// A margin no instant of the stretch goes below: μ·min(g + z̈)/√(max F), F bounded by the sum of its
+// coefficients' magnitudes times |σ|ᵏ ≤ halfᵏ (0 where the normal force may vanish).
+double margin_floor(const CubicStretch& c, double mu) {
+  double f_max = 0.0, power = 1.0;
+  for (int k = 0; k <= c.f.degree(); ++k, power *= c.half)
+    f_max += std::abs(c.f.coefficients()[std::size_t(k)]) * power;
+  const double normal_min = c.normal(0.0) - std::abs(c.normal.derivative()(0.0)) * c.half;
+  if (!(normal_min > 0.0)) return 0.0;
+  if (f_max == 0.0) return kInfinity;
+  return mu * normal_min / std::sqrt(f_max);
 }
 
 template <class Motion>
@@ -146,7 +187,33 @@ WaferExtremes extremes_of(const Motion& move, double gravity) {
   return out.result();
 }
 
+// The least margin alone, from the candidates extremes_of() finds: every stretch's ends first, then
+// the roots sought only in the stretches whose floor lies below the least found so far (the others
+// cannot hold it).
+template <class Motion>
+double least_margin_of(const Motion& move, double gravity) {
+  const double mu = move.wafer().friction_coefficient;
+  std::vector<CubicStretch> cubic;
+  Extremes out;
+  out.margin(0.0, margin_at(move, 0.0, gravity));
+  for_each_stretch(
+      move,
+      [&](double a, double b) {
+        cubic.push_back(cubic_stretch_of(move, a, b, gravity));
+        margin_at_ends(cubic.back(), mu, gravity, out);
+      },
+      [&](double a, double b) { scanned_stretch(move, a, b, gravity, out); });
+  for (const CubicStretch& c : cubic) {
+    if (margin_floor(c, mu) < out.least_margin()) margin_inside(c, mu, gravity, out);
+  }
+  return out.least_margin();
+}
+
 }  // namespace
+
+double least_margin(const Move& move) {
+  return least_margin_of(move, move.wafer().gravity);
+}
 
 WaferExtremes wafer_extremes(const Move& move, double gravity) {
   return extremes_of(move, gravity);

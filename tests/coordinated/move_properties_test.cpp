@@ -168,5 +168,26 @@ TEST(MoveProperties, EveryMoveKeepsItsEndsSyncLimitsAndExtremes) {
   EXPECT_TRUE(ok);
 }
 
+// The least margin alone, found with most stretches skipped by their bound, is the full search's,
+// and no sampled instant lies below it.
+TEST(MoveProperties, TheLeastMarginAloneIsTheFullSearchs) {
+  const bool ok = rc::check("least margin", [] {
+    const RandomMove m = random_move();
+    const Move move(m.spec);
+    const double full = wafer_extremes(move).min_margin, alone = least_margin(move);
+    if (std::isinf(full)) {
+      RC_ASSERT(std::isinf(alone));
+      return;
+    }
+    RC_ASSERT(std::abs(alone - full) <= kRoundoff * (1.0 + full));
+    const double mu = m.spec.wafer.friction_coefficient;
+    for (int k = 0; k < kSamplesPerCase; ++k) {
+      const MoveState s = move.at(uniform(0.0, move.duration()));
+      RC_ASSERT(alone <= test::margin_from_axes(s, mu, kStandardGravityMm) * (1 + kSlack));
+    }
+  });
+  EXPECT_TRUE(ok);
+}
+
 }  // namespace
 }  // namespace takt

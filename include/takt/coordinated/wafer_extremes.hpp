@@ -29,6 +29,11 @@ struct WaferExtremes {
   return wafer_extremes(path, path.wafer().gravity);
 }
 
+/// wafer_extremes(move).min_margin alone, found faster: the roots are sought only in the stretches
+/// whose bound on the margin lies below the least found at the stretches' ends (what a search over
+/// many moves, a replan's, needs).
+[[nodiscard]] double least_margin(const Move& move);
+
 /// The most negative z̈ of the motion [mm/s²] (0 when z stands still or never accelerates down).
 [[nodiscard]] double lowest_z_acceleration(const Move& move);
 [[nodiscard]] double lowest_z_acceleration(const Path& path);

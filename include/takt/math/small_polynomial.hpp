@@ -34,6 +34,7 @@ class SmallPolynomial {
 
   [[nodiscard]] bool vanishes() const { return degree_ == 0 && c_[0] == 0.0; }
   [[nodiscard]] int degree() const { return degree_; }
+  [[nodiscard]] std::span<const double> coefficients() const { return {c_.data(), std::size_t(degree_) + 1}; }
   /// The value at x (Horner's rule).
   [[nodiscard]] double operator()(double x) const {
     double v = c_[std::size_t(degree_)];
