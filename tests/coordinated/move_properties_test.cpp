@@ -154,6 +154,12 @@ TEST(MoveProperties, EveryMoveKeepsItsEndsSyncLimitsAndExtremes) {
     check_ends(move, m.spec);
     check_limits(move, m.spec);
     const WaferExtremes e = wafer_extremes(move);
+    // The least margin alone, most stretches skipped by their bound, is the full search's.
+    const double alone = least_margin(move);
+    const bool same = std::isinf(e.min_margin)
+                          ? std::isinf(alone)
+                          : std::abs(alone - e.min_margin) <= kRoundoff * (1.0 + e.min_margin);
+    RC_ASSERT(same);
     const double mu = m.spec.wafer.friction_coefficient;
     for (int k = 0; k < kSamplesPerCase; ++k) {
       const double t = uniform(0.0, move.duration());
@@ -163,27 +169,6 @@ TEST(MoveProperties, EveryMoveKeepsItsEndsSyncLimitsAndExtremes) {
       RC_ASSERT(std::abs(s.wafer.magnitude() - a) <= kRoundoff * (1.0 + a));
       RC_ASSERT(a <= e.peak_acceleration * (1 + kSlack) + kRoundoff);
       RC_ASSERT(e.min_margin <= test::margin_from_axes(s, mu, kStandardGravityMm) * (1 + kSlack));
-    }
-  });
-  EXPECT_TRUE(ok);
-}
-
-// The least margin alone, found with most stretches skipped by their bound, is the full search's,
-// and no sampled instant lies below it.
-TEST(MoveProperties, TheLeastMarginAloneIsTheFullSearchs) {
-  const bool ok = rc::check("least margin", [] {
-    const RandomMove m = random_move();
-    const Move move(m.spec);
-    const double full = wafer_extremes(move).min_margin, alone = least_margin(move);
-    if (std::isinf(full)) {
-      RC_ASSERT(std::isinf(alone));
-      return;
-    }
-    RC_ASSERT(std::abs(alone - full) <= kRoundoff * (1.0 + full));
-    const double mu = m.spec.wafer.friction_coefficient;
-    for (int k = 0; k < kSamplesPerCase; ++k) {
-      const MoveState s = move.at(uniform(0.0, move.duration()));
-      RC_ASSERT(alone <= test::margin_from_axes(s, mu, kStandardGravityMm) * (1 + kSlack));
     }
   });
   EXPECT_TRUE(ok);
