@@ -75,6 +75,13 @@ struct Placement {
     out.push_back("duration_multiple");
     return out;
   }
+  /// The same for a table of `kind`, with `[start]` / `[target]` where a time-optimal one may have them.
+  [[nodiscard]] std::vector<std::string_view> allowed(ProfileKind kind,
+                                                      std::initializer_list<std::string_view> own) const {
+    std::vector<std::string_view> out = allowed(own);
+    if (boundary_states && kind == ProfileKind::kTimeOptimal) out.insert(out.end(), {"start", "target"});
+    return out;
+  }
 };
 
 TomlReader required_table(TomlReader& root, std::string_view key, std::string_view kind) {
@@ -156,10 +163,7 @@ std::optional<SpecifiedProfile> build_moving(TomlReader& root, const Placement& 
         " is not allowed with moving boundary states (a shaped profile starts and ends at rest)");
   const double distance = place.distance ? *place.distance : root.number("distance");
   const MotionLimits limits = read_limits(root, to_string(kind), true);
-  if (place.boundary_states)
-    root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "start", "target"}));
-  else
-    root.reject_unknown(context(to_string(kind)), place.allowed({"limits"}));
+  root.reject_unknown(context(to_string(kind)), place.allowed(kind, {"limits"}));
   return SpecifiedProfile{Profile(kind, boundary_profile(distance, start, target, limits, multiple)), limits};
 }
 
@@ -203,10 +207,7 @@ Profile build_scurve(TomlReader& root, double distance, const Placement& place) 
 // The kinds made from limits alone: time-optimal (with jerk limits) and trapezoid.
 SpecifiedProfile build_limited(TomlReader& root, ProfileKind kind, double distance, const Placement& place) {
   const MotionLimits limits = read_limits(root, to_string(kind), kind == ProfileKind::kTimeOptimal);
-  if (kind == ProfileKind::kTimeOptimal && place.boundary_states)
-    root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "shaper", "start", "target"}));
-  else
-    root.reject_unknown(context(to_string(kind)), place.allowed({"limits", "shaper"}));
+  root.reject_unknown(context(to_string(kind)), place.allowed(kind, {"limits", "shaper"}));
   return {limit_driven_profile(kind, distance, limits), limits};
 }
 
