@@ -7,6 +7,7 @@
 #include <string>
 
 #include "takt/error.hpp"
+#include "takt/profile/boundary_profile.hpp"
 #include "takt/profile/signed_limits.hpp"
 #include "takt/profile/synchronization.hpp"
 #include "takt/profile/time_optimal.hpp"
@@ -142,10 +143,10 @@ PerAxis<std::optional<AxisMotion>> synchronized_motions(const AxisStates& s, con
   Trajectories t;
   for (const Axis a : kAllAxes) {
     if (!s.moves[a]) continue;
-    t[a] = time_optimal_profile(s.start[a], s.target[a], l[a]);
-    if (sync == Sync::kNone && duration_multiple)
-      t[a] =
-          time_optimal_profile(s.start[a], s.target[a], l[a], rounded(t[a]->duration(), duration_multiple));
+    // Each axis on its own rounds its own duration up (past a blocked multiple, to the next one).
+    t[a] = sync == Sync::kNone && duration_multiple
+               ? time_optimal_on_multiple(s.start[a], s.target[a], l[a], *duration_multiple)
+               : time_optimal_profile(s.start[a], s.target[a], l[a]);
   }
   if (sync == Sync::kTime) synchronize_time(s, l, duration_multiple, t);
   PerAxis<std::optional<AxisMotion>> out;

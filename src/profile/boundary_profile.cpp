@@ -15,6 +15,17 @@ constexpr double kSameDuration = 1e-12;
 
 }  // namespace
 
+JerkTrajectory time_optimal_on_multiple(const State& start, const State& target, const StateLimits& limits,
+                                        double multiple) {
+  JerkTrajectory motion = time_optimal_profile(start, target, limits);
+  for (int round = 0; round < kMaxRoundings; ++round) {
+    const double asked = rounded_up_duration(motion.duration(), multiple);
+    if (asked <= motion.duration() * (1.0 + kSameDuration)) break;
+    motion = time_optimal_profile(start, target, limits, asked);
+  }
+  return motion;
+}
+
 PiecewiseJerkProfile boundary_profile(double distance, const BoundaryRates& start,
                                       const BoundaryRates& target, const MotionLimits& limits,
                                       std::optional<double> duration_multiple) {
@@ -22,12 +33,9 @@ PiecewiseJerkProfile boundary_profile(double distance, const BoundaryRates& star
   const State from{0.0, start.velocity, start.acceleration, 0.0};
   const State to{distance, target.velocity, target.acceleration, 0.0};
   const StateLimits bounds = signed_limits(limits, direction_of(from, to));
-  JerkTrajectory motion = time_optimal_profile(from, to, bounds);
-  for (int round = 0; duration_multiple && round < kMaxRoundings; ++round) {
-    const double asked = rounded_up_duration(motion.duration(), *duration_multiple);
-    if (asked <= motion.duration() * (1.0 + kSameDuration)) break;
-    motion = time_optimal_profile(from, to, bounds, asked);
-  }
+  const JerkTrajectory motion = duration_multiple
+                                    ? time_optimal_on_multiple(from, to, bounds, *duration_multiple)
+                                    : time_optimal_profile(from, to, bounds);
   return PiecewiseJerkProfile::from_trajectory(motion, to);
 }
 

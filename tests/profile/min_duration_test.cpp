@@ -14,6 +14,7 @@
 #include "support/input_error.hpp"
 #include "support/random_cases.hpp"
 #include "support/tolerances.hpp"
+#include "takt/profile/boundary_profile.hpp"
 #include "takt/profile/time_optimal.hpp"
 
 namespace takt {
@@ -49,6 +50,26 @@ TEST(MinDuration, ShorterThanTheFastestMotionChangesNothing) {
   const JerkTrajectory fastest = time_optimal_profile(c.start, c.target, c.limits);
   const JerkTrajectory asked = time_optimal_profile(c.start, c.target, c.limits, 0.5 * fastest.duration());
   EXPECT_EQ(asked.duration(), fastest.duration());
+}
+
+// On a controller's tick: the shortest motion whose duration is a whole multiple, past a multiple
+// that lies in a blocked interval, checked by the count of ticks and the phases integrated here.
+TEST(MinDuration, MotionsOnAMultipleEndOnATick) {
+  CaseDraw draw(20261226);
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> share(0.05, 1.5);
+  for (int i = 0; i < 2000; ++i) {
+    const Case c = draw.next();
+    SCOPED_TRACE("case " + std::to_string(i));
+    const double fastest = time_optimal_profile(c.start, c.target, c.limits).duration();
+    const double multiple = fastest * share(random);
+    const JerkTrajectory t = time_optimal_on_multiple(c.start, c.target, c.limits, multiple);
+    const double ticks = t.duration() / multiple;
+    ASSERT_NEAR(ticks, std::round(ticks), 1e-9 * std::max(1.0, ticks));
+    ASSERT_GE(t.duration(), fastest * (1 - kDurationRoundoff));
+    expect_reaches_within_limits(c, t);
+    if (HasFatalFailure()) return;
+  }
 }
 
 TEST(MinDuration, RandomStatesTakeAtLeastTheDurationAsked) {

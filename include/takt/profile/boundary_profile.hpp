@@ -2,8 +2,10 @@
 
 #include <optional>
 
+#include "takt/profile/jerk_trajectory.hpp"
 #include "takt/profile/motion_limits.hpp"
 #include "takt/profile/piecewise_jerk_profile.hpp"
+#include "takt/profile/state_limits.hpp"
 
 namespace takt {
 
@@ -14,6 +16,12 @@ struct BoundaryRates {
   double acceleration = 0.0;  ///< [unit/s²]
   [[nodiscard]] bool moving() const { return velocity != 0.0 || acceleration != 0.0; }
 };
+
+/// The shortest motion from `start` to `target` under `limits` whose duration is a whole multiple
+/// of `multiple` [s] (docs/method.md §27): a multiple that lies in a blocked interval moves the
+/// motion on to the next multiple past it.
+[[nodiscard]] JerkTrajectory time_optimal_on_multiple(const State& start, const State& target,
+                                                      const StateLimits& limits, double multiple);
 
 /// The shortest motion over `distance` (any sign, 0 included) from a start moving at `start` to an
 /// end moving at `target`, under `limits` as signed bounds in the motion's direction (the
