@@ -64,7 +64,7 @@ double segment_direction(Axis a, std::size_t i, const PathSegmentSpec& s, double
   if (std::abs(direction * own.velocity - start.velocity) > kStartAgreement * scale ||
       std::abs(direction * own.acceleration - start.acceleration) > kStartAgreement * scale)
     throw InputError(field + ": its profile does not start in the path's start state (start." +
-                     axis_field(a) + "_velocity, _acceleration)");
+                     std::string(to_string(a)) + "_velocity, _acceleration)");
   return direction;
 }
 

@@ -80,6 +80,12 @@ TEST(PathStartStates, RefusalsNameTheKey) {
   EXPECT_THAT(input_error_of([] { (void)path_of(moving_path("z_velocity = 5.0\n")); }),
               HasSubstr("start.z_velocity: the axis moves at the start and has no segment"));
   EXPECT_THAT(input_error_of([] { (void)path_of(moving_path("r_jerk = 5.0\n")); }), HasSubstr("r_jerk"));
+  // A spec built in code whose first profile was made from another start state.
+  PathSpec other = parse_path_spec(moving_path(), "path.toml");
+  other.start_rates.velocity[Axis::kR] = -700.0;
+  EXPECT_THAT(
+      input_error_of([&] { (void)Path(other); }),
+      HasSubstr("axis.r.segment[0]: its profile does not start in the path's start state (start.r_velocity"));
 }
 
 TEST(PathStartStates, TheFileWritesBackAsTheSamePath) {
