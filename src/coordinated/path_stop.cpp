@@ -387,9 +387,10 @@ StopFigures stop_figures(const PathStop& stop, const StopLimits& limits) {
 
 double required_margin(const Path& path, double at, double rate) {
   double least = kNoRateBound;
+  ForwardJet jet(path);  // the instants ascend, as a stop reads them
   for (long long k = 0;; ++k) {
     const double tau = at + double(k) / rate;
-    least = std::min(least, margin_at(jet_at(path, std::min(tau, path.duration())), path.wafer()));
+    least = std::min(least, margin_at(jet.at(std::min(tau, path.duration())), path.wafer()));
     if (tau >= path.duration()) return least;
   }
 }
