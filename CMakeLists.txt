@@ -234,6 +234,13 @@ add_library(takt
   src/study/sections/calibration.cpp
   src/study/study_output.cpp
   src/study/study.cpp
+  src/sweep/sweep_command.cpp
+  src/sweep/case_file.cpp
+  src/sweep/sweep_file.cpp
+  src/sweep/sweep_cases.cpp
+  src/sweep/case_run.cpp
+  src/sweep/sweep_results.cpp
+  src/sweep/sweep_run.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_study_text.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_cell_text.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_linkage_cell_text.cpp
@@ -275,7 +282,7 @@ target_precompile_headers(takt PRIVATE ${TAKT_COMMON_HEADERS} <Eigen/Dense> <nlo
   <toml++/toml.h>)
 
 # The command.
-add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/lot.cpp cli/swap.cpp cli/calibrate.cpp cli/solve.cpp cli/stop.cpp
+add_executable(takt_cli cli/main.cpp cli/evaluate.cpp cli/sample.cpp cli/check.cpp cli/export.cpp cli/rsm.cpp cli/design.cpp cli/simulate.cpp cli/spectrum.cpp cli/modal.cpp cli/ilc.cpp cli/study.cpp cli/transfer.cpp cli/cycle.cpp cli/lot.cpp cli/swap.cpp cli/calibrate.cpp cli/solve.cpp cli/stop.cpp cli/sweep.cpp
   cli/help_formatter.cpp)
 set_target_properties(takt_cli PROPERTIES OUTPUT_NAME takt RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The command's own code parses options and writes JSON; the numeric work is the library's, built at

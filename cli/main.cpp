@@ -25,6 +25,7 @@
 #include "stop.hpp"
 #include "study.hpp"
 #include "swap.hpp"
+#include "sweep.hpp"
 #include "takt/error.hpp"
 #include "takt/version.hpp"
 #include "transfer.hpp"
@@ -64,6 +65,7 @@ int run(int argc, char** argv) {
   takt::cli::CalibrateOptions calibrate;
   takt::cli::SolveOptions solve;
   takt::cli::StopOptions stop;
+  takt::cli::SweepOptions sweep;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {takt::cli::add_evaluate(app, evaluate), [&] { return takt::cli::run_evaluate(evaluate); }},
       {takt::cli::add_sample(app, sample), [&] { return takt::cli::run_sample(sample); }},
@@ -84,6 +86,7 @@ int run(int argc, char** argv) {
       {takt::cli::add_calibrate(app, calibrate), [&] { return takt::cli::run_calibrate(calibrate); }},
       {takt::cli::add_solve(app, solve), [&] { return takt::cli::run_solve(solve); }},
       {takt::cli::add_stop(app, stop), [&] { return takt::cli::run_stop(stop); }},
+      {takt::cli::add_sweep(app, sweep), [&] { return takt::cli::run_sweep_command(sweep); }},
   };
   try {
     app.parse(argc, argv);

@@ -46,7 +46,21 @@ double as_finite(const toml::node& node, const std::string& field) {
   return value;
 }
 
+thread_local KeyCatalog* open_catalog = nullptr;
+
 }  // namespace
+
+KeyCatalogScope::KeyCatalogScope(KeyCatalog& catalog) : previous_(open_catalog) {
+  open_catalog = &catalog;
+}
+
+KeyCatalogScope::~KeyCatalogScope() {
+  open_catalog = previous_;
+}
+
+void TomlReader::note(std::string_view key, KeyType type) {
+  if (open_catalog != nullptr) open_catalog->types.insert_or_assign(field(key), type);
+}
 
 toml::table parse_toml(std::string_view text, std::string_view source) {
   try {
@@ -74,6 +88,7 @@ bool TomlReader::has(std::string_view key) const {
 }
 
 std::optional<double> TomlReader::optional_number(std::string_view key) {
+  note(key, KeyType::kNumber);
   const toml::node* node = table_->get(key);
   if (!node) return std::nullopt;
   used_.emplace(key);
@@ -86,6 +101,7 @@ double TomlReader::number(std::string_view key) {
 }
 
 long long TomlReader::integer(std::string_view key) {
+  note(key, KeyType::kInteger);
   const toml::node* node = table_->get(key);
   if (!node) throw InputError(field(key) + " is missing (an integer is required)");
   used_.emplace(key);
@@ -94,6 +110,7 @@ long long TomlReader::integer(std::string_view key) {
 }
 
 std::string TomlReader::string(std::string_view key) {
+  note(key, KeyType::kString);
   const toml::node* node = table_->get(key);
   if (!node) throw InputError(field(key) + " is missing (a string is required)");
   used_.emplace(key);
@@ -102,6 +119,7 @@ std::string TomlReader::string(std::string_view key) {
 }
 
 std::vector<double> TomlReader::numbers(std::string_view key) {
+  note(key, KeyType::kOther);
   const toml::node* node = table_->get(key);
   if (!node) throw InputError(field(key) + " is missing (an array of numbers is required)");
   used_.emplace(key);
@@ -115,6 +133,7 @@ std::vector<double> TomlReader::numbers(std::string_view key) {
 }
 
 std::vector<std::string> TomlReader::strings(std::string_view key) {
+  note(key, KeyType::kOther);
   const toml::node* node = table_->get(key);
   if (!node) throw InputError(field(key) + " is missing (an array of strings is required)");
   used_.emplace(key);
@@ -137,6 +156,7 @@ bool TomlReader::holds_array(std::string_view key) const {
 }
 
 std::vector<std::vector<double>> TomlReader::number_rows(std::string_view key) {
+  note(key, KeyType::kOther);
   const toml::node* node = table_->get(key);
   if (!node) throw InputError(field(key) + " is missing (an array of arrays of numbers is required)");
   used_.emplace(key);
@@ -156,7 +176,15 @@ std::vector<std::vector<double>> TomlReader::number_rows(std::string_view key) {
   return rows;
 }
 
+const toml::node* TomlReader::node(std::string_view key) {
+  note(key, KeyType::kOther);
+  const toml::node* value = table_->get(key);
+  if (value != nullptr) used_.emplace(key);
+  return value;
+}
+
 std::vector<TomlReader> TomlReader::tables(std::string_view key) {
+  note(key, KeyType::kOther);
   const toml::node* node = table_->get(key);
   if (!node) throw InputError(field(key) + " is missing (an array of tables is required)");
   used_.emplace(key);
@@ -175,6 +203,7 @@ std::vector<TomlReader> TomlReader::tables(std::string_view key) {
 }
 
 std::optional<TomlReader> TomlReader::table(std::string_view key) {
+  note(key, KeyType::kOther);
   const toml::node* node = table_->get(key);
   if (!node) return std::nullopt;
   used_.emplace(key);
@@ -184,6 +213,7 @@ std::optional<TomlReader> TomlReader::table(std::string_view key) {
 }
 
 int TomlReader::integer_in(std::string_view key, long long lo, long long hi, long long fallback) {
+  note(key, KeyType::kInteger);
   if (!has(key)) return int(fallback);
   const long long v = integer(key);
   if (v < lo || v > hi) {
@@ -199,6 +229,7 @@ void TomlReader::reject_unknown(std::string_view context,
 }
 
 void TomlReader::reject_unknown(std::string_view context, std::span<const std::string_view> allowed) const {
+  if (open_catalog != nullptr) open_catalog->tables[prefix_] = {allowed.begin(), allowed.end()};
   for (const std::string& key : used_) {
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
       throw std::logic_error("the reader of '" + field(key) + "' read a key its allowed list lacks");

@@ -40,6 +40,9 @@ std::string number_text(double value) {
   return one;
 }
 
+// A heat map's points: large squares coloured from the palette.
+constexpr const char* kHeatMapStyle = "with points pt 5 ps 3.5 lc palette";
+
 // A gnuplot string literal (double quotes: escapes are read).
 std::string quoted(const std::string& text) {
   std::string out = "\"";
@@ -88,6 +91,7 @@ std::string xy_plots(const ReportFigure& f, const std::filesystem::path& csv) {
       gp << "set key outside right top vertical Left reverse noautotitle\n";
     else
       gp << "unset key\n";
+    if (panel.colour) gp << "set palette rgb 33,13,10\nset cblabel " << quoted(panel.colour_label) << "\n";
     gp << "plot ";
     bool first = true;
     for (double y : panel.reference_lines) {
@@ -95,7 +99,8 @@ std::string xy_plots(const ReportFigure& f, const std::filesystem::path& csv) {
       first = false;
     }
     const std::string x = "column(" + quoted(f.columns.at(panel.x)) + ")";
-    const std::string y = "column(" + quoted(f.columns.at(panel.y)) + ")";
+    std::string y = "column(" + quoted(f.columns.at(panel.y)) + ")";
+    if (panel.colour) y += "):(column(" + quoted(f.columns.at(*panel.colour)) + ")";
     // The CSV holds each series' points as one run of rows: `every` picks that run, which gnuplot
     // reads far faster than testing every row's series name. An empty series keeps its key entry.
     std::size_t row = 0;
@@ -104,7 +109,8 @@ std::string xy_plots(const ReportFigure& f, const std::filesystem::path& csv) {
       const std::size_t last = s.points.empty() ? row : row + s.points.size() - 1;
       gp << (first ? "" : ", \\\n     ") << (i == 0 ? quoted(csv.string()) : std::string("\"\""))
          << " using (" << x << "):(" << (s.points.empty() ? std::string("NaN") : y) << ") every ::" << row
-         << "::" << last << " " << style_of(s, i) << " title " << quoted(s.name);
+         << "::" << last << " " << (panel.colour ? std::string(kHeatMapStyle) : style_of(s, i)) << " title "
+         << quoted(s.name);
       row += s.points.size();
       first = false;
     }

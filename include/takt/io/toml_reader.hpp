@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <set>
 #include <span>
@@ -21,6 +22,28 @@ namespace takt {
 
 /// The whole content of a file; an InputError naming it when it cannot be read.
 [[nodiscard]] std::string read_text_file(const std::filesystem::path& path);
+
+/// The value a reader asks a key for (what a sweep may set it to, docs/sweep-spec.md).
+enum class KeyType { kNumber, kInteger, kString, kOther };
+
+/// What the readers asked of one file: each table's allowed keys (by the table's dotted prefix, "" at
+/// the root, "station[1]." below it) and the type each scalar key was asked as, present or not.
+struct KeyCatalog {
+  std::map<std::string, std::vector<std::string>, std::less<>> tables;
+  std::map<std::string, KeyType, std::less<>> types;
+};
+
+/// While it lives, every TomlReader on this thread writes what it is asked into `catalog`.
+class KeyCatalogScope {
+ public:
+  explicit KeyCatalogScope(KeyCatalog& catalog);
+  ~KeyCatalogScope();
+  KeyCatalogScope(const KeyCatalogScope&) = delete;
+  KeyCatalogScope& operator=(const KeyCatalogScope&) = delete;
+
+ private:
+  KeyCatalog* previous_;
+};
 
 /// Reads one TOML table with strict checking: each value must have the right type and be finite,
 /// and every key that no reader asked for is an error. Messages name the full dotted key.
@@ -47,6 +70,8 @@ class TomlReader {
   [[nodiscard]] E choice(std::string_view key, const Choices<E, N>& choices) {
     return choose(choices, string(key), field(key));
   }
+  /// The key's value as it is (for a reader that takes values of several types), nullptr when absent.
+  [[nodiscard]] const toml::node* node(std::string_view key);
   /// An array of tables ([[key]]); throws InputError unless every element is a table.
   [[nodiscard]] std::vector<TomlReader> tables(std::string_view key);
   /// A sub-table, or nullopt when absent.
@@ -62,6 +87,9 @@ class TomlReader {
   [[nodiscard]] std::string field(std::string_view key) const { return prefix_ + std::string(key); }
 
  private:
+  /// Marks the key read and notes its type in the thread's catalog, if one is open.
+  void note(std::string_view key, KeyType type);
+
   const toml::table* table_;
   std::string prefix_;
   std::set<std::string, std::less<>> used_;

@@ -25,6 +25,9 @@ struct FigurePanel {
   bool log_y = false;
   std::vector<double> reference_lines;  ///< horizontal lines at these y values (e.g. a ±band)
   std::optional<std::pair<double, double>> x_range;
+  /// A heat map: each point's colour is this column's value, read on a colour bar labelled `colour_label`.
+  std::optional<std::size_t> colour;
+  std::string colour_label;
 };
 
 /// A figure: its data (long-form CSV: series, then the columns) and its panels stacked top to

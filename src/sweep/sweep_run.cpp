@@ -1,0 +1,112 @@
+#include "takt/sweep/sweep_run.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "takt/error.hpp"
+#include "takt/io/atomic_file.hpp"
+#include "takt/io/toml_reader.hpp"
+#include "takt/sweep/case_file.hpp"
+
+namespace takt {
+namespace {
+
+constexpr std::string_view kCaseFile = "case.toml";
+
+std::vector<BaseKey> keys_of(const SweepSpec& spec) {
+  std::vector<BaseKey> keys;
+  for (const SweepAxis& a : spec.vary) keys.push_back(a.key);
+  return keys;
+}
+
+void write_if_changed(const std::filesystem::path& file, const std::string& text) {
+  if (std::filesystem::is_regular_file(file)) {
+    try {
+      if (read_text_file(file) == text) return;  // a resumed sweep leaves a complete case's file as it is
+    } catch (const InputError&) {
+    }
+  }
+  write_file_atomically(file, text, "--out");
+}
+
+}  // namespace
+
+SweepPlan prepare_sweep(const SweepSpec& spec, const std::filesystem::path& dir,
+                        const std::filesystem::path& executable) {
+  SweepPlan plan;
+  plan.cases = sweep_cases(spec);
+  const std::vector<BaseKey> keys = keys_of(spec);
+  const std::filesystem::path cases = std::filesystem::absolute(dir) / "cases";
+  const std::filesystem::path working = std::filesystem::absolute(spec.folder.empty() ? "." : spec.folder);
+  for (const SweepCase& c : plan.cases) {
+    const std::filesystem::path folder = cases / case_name(c.index);
+    create_output_folder(folder, "--out");
+    const std::filesystem::path file = folder / kCaseFile;
+    write_if_changed(file, case_text(spec.base_text, keys, c.values));
+    CaseRun run{spec.command, file, folder, spec.args, working, spec.timeout, executable};
+    plan.complete.push_back(completed_case(run).has_value());
+    plan.runs.push_back(std::move(run));
+  }
+  return plan;
+}
+
+std::vector<CaseResult> gather_results(const SweepSpec& spec, const SweepPlan& plan) {
+  std::vector<CaseResult> results;
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    const std::optional<CaseOutcome> outcome = completed_case(plan.runs[i]);
+    if (!outcome)
+      throw InputError(plan.runs[i].folder.string() + ": the case has not run to its end (no done.json)");
+    CaseResult r{plan.cases[i], *outcome, nullptr};
+    if (outcome->ok) r.figures = case_figures(spec, plan.runs[i].folder);
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+std::vector<CaseResult> run_sweep(const SweepSpec& spec, const std::filesystem::path& dir,
+                                  const std::filesystem::path& executable, int workers, bool with_figures,
+                                  const std::function<void(const SweepProgress&)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const SweepPlan plan = prepare_sweep(spec, dir, executable);
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    if (!plan.complete[i]) pending.push_back(i);
+  }
+  SweepProgress state{plan.runs.size(), plan.runs.size() - pending.size(), 0,
+                      plan.runs.size() - pending.size(), 0.0};
+  std::mutex report;
+  std::atomic<std::size_t> next = 0;
+  std::exception_ptr failure;
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (progress) progress(state);
+  auto work = [&] {
+    for (std::size_t k = next++; k < pending.size(); k = next++) {
+      try {
+        const CaseOutcome outcome = run_case(plan.runs[pending[k]]);
+        const std::lock_guard lock(report);
+        ++state.finished;
+        state.failed += outcome.ok ? 0 : 1;
+        state.elapsed = elapsed();
+        if (progress) progress(state);
+      } catch (...) {
+        const std::lock_guard lock(report);
+        if (!failure) failure = std::current_exception();
+        next = pending.size();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 0; w < std::max(1, workers); ++w) pool.emplace_back(work);
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  const std::vector<CaseResult> results = gather_results(spec, plan);
+  write_sweep_results(spec, results, elapsed(), dir, with_figures);
+  return results;
+}
+
+}  // namespace takt
