@@ -22,6 +22,9 @@ toml::table to_toml(const pybind11::dict& d, const std::string& prefix);
 template <class Motion>
 pybind11::array_t<double> rows_of(const Motion& motion, double rate);
 
+/// Binds the sweep's calls under takt._takt (python/sweep_bindings.cpp).
+void bind_sweeps(pybind11::module_& m);
+
 /// Binds takt.transfer and takt.cycle (python/cell_bindings.cpp).
 void bind_cells(pybind11::module_& m);
 

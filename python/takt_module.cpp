@@ -459,7 +459,7 @@ void bind_slip_limits(py::module_& m) {
 
 }  // namespace
 
-PYBIND11_MODULE(takt, m) {
+PYBIND11_MODULE(_takt, m) {
   register_errors(m);
   bind_profile(m);
   bind_profile_kinds(m);
@@ -470,4 +470,5 @@ PYBIND11_MODULE(takt, m) {
   bind_simulation(m);
   bind_ilc(m);
   bind_slip_limits(m);
+  takt::python::bind_sweeps(m);
 }

@@ -58,6 +58,7 @@ add_executable(takt_tests
   design/bezier_design_test.cpp
   design/time_optimal_design_test.cpp
   coordinated/move_test.cpp
+  sweep/sweep_file_test.cpp
   coordinated/motor_extremes_test.cpp
   coordinated/move_properties_test.cpp
   coordinated/path_stop_test.cpp
@@ -131,7 +132,7 @@ if(NOT TAKT_SANITIZE)
 
   # End-to-end runs of the real command on the example files; every bad input file; exports a
   # controller can trust (sidecar, takt check, SIGKILL mid-export); same seed, same bytes.
-  foreach(name cli bad_inputs exports determinism knots calibrate solve stop moves)
+  foreach(name cli bad_inputs exports determinism knots calibrate solve stop moves sweep)
     set(test_name cli.${name})
     if(name STREQUAL cli)
       set(test_name cli.end_to_end)

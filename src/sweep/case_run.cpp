@@ -88,10 +88,10 @@ std::string last_line(const std::filesystem::path& file) {
   return line;
 }
 
+// The command's outputs: not done.json, not the log, not a file being written (AtomicFile's and the
+// printed figures' temporaries are hidden files).
 bool is_output(const std::filesystem::path& relative) {
-  const std::string name = relative.filename().string();
-  return relative != kDoneFile && relative != kLogFile && name.rfind(".tmp", 0) != 0 &&
-         name.find(".takt-tmp") == std::string::npos;
+  return relative != kDoneFile && relative != kLogFile && relative.filename().string().front() != '.';
 }
 
 // Every output of the case, by its path in the folder, sorted: what done.json holds the digests of.
@@ -126,10 +126,18 @@ void write_done(const CaseRun& run, const CaseOutcome& outcome) {
   write_file_atomically(run.folder / kDoneFile, done.dump(2) + "\n", "--out");
 }
 
+// The message with the case's folder left out ("case.toml: wafer…"): the same wherever DIR is.
+std::string without_folder(std::string message, const std::filesystem::path& folder) {
+  const std::string prefix = folder.string() + "/";
+  for (std::size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix, at))
+    message.erase(at, prefix.size());
+  return message;
+}
+
 CaseOutcome outcome_of(const ChildEnd& end, const CaseRun& run, const std::filesystem::path& err) {
   if (end.timed_out) return {false, "stopped after its timeout of " + format_number(*run.timeout) + " s"};
   if (WIFEXITED(end.status) && WEXITSTATUS(end.status) == 0) return {true, {}};
-  std::string message = last_line(err);
+  std::string message = without_folder(last_line(err), run.folder);
   if (WIFSIGNALED(end.status)) message = "killed by signal " + std::to_string(WTERMSIG(end.status));
   if (WIFEXITED(end.status) && WEXITSTATUS(end.status) == kExecFailedStatus && message.empty())
     message = "could not run " + run.executable.string();

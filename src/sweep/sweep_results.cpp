@@ -120,7 +120,8 @@ std::string figure_id(const std::string& key) {
 }
 
 // The plotted figure against one varied key: with two keys, a curve for each value of the other.
-ReportFigure figure_against(const SweepSpec& spec, std::span<const CaseResult> results, std::size_t axis) {
+std::optional<ReportFigure> figure_against(const SweepSpec& spec, std::span<const CaseResult> results,
+                                           std::size_t axis) {
   ReportFigure f;
   const std::string& key = spec.vary[axis].key.key;
   f.id = figure_id(spec.plot) + "_vs_" + figure_id(key);
@@ -141,6 +142,7 @@ ReportFigure figure_against(const SweepSpec& spec, std::span<const CaseResult> r
     if (!series.contains(name)) order.push_back(name);
     series[name].push_back({*x, *y});
   }
+  if (order.empty()) return std::nullopt;  // no case has the figure: nothing to plot
   for (const std::string& name : order) {
     auto& points = series[name];
     std::sort(points.begin(), points.end());
@@ -152,7 +154,7 @@ ReportFigure figure_against(const SweepSpec& spec, std::span<const CaseResult> r
   return f;
 }
 
-ReportFigure heat_map(const SweepSpec& spec, std::span<const CaseResult> results) {
+std::optional<ReportFigure> heat_map(const SweepSpec& spec, std::span<const CaseResult> results) {
   ReportFigure f;
   const std::string& x = spec.vary[0].key.key;
   const std::string& y = spec.vary[1].key.key;
@@ -171,6 +173,7 @@ ReportFigure heat_map(const SweepSpec& spec, std::span<const CaseResult> results
     const auto v = plotted(r, spec.plot);
     if (a && b && v) cases.points.push_back({*a, *b, *v});
   }
+  if (cases.points.empty()) return std::nullopt;
   f.series.push_back(cases);
   return f;
 }
@@ -191,11 +194,15 @@ Report sweep_report(const SweepSpec& spec, std::span<const CaseResult> results, 
                                                      " ok, " + std::to_string(summary["failed"].get<int>()) +
                                                      " failed. The table is results.csv, one row a case."));
   ReportSection figures{"figures", spec.plot, {}, {}, {}};
+  const auto add = [&](std::optional<ReportFigure> f) {
+    if (f) figures.figures.push_back(std::move(*f));
+  };
   for (std::size_t a = 0; a < spec.vary.size(); ++a) {
-    if (numeric_axis(spec.vary[a])) figures.figures.push_back(figure_against(spec, results, a));
+    if (numeric_axis(spec.vary[a])) add(figure_against(spec, results, a));
   }
-  if (spec.vary.size() == 2 && numeric_axis(spec.vary[0]) && numeric_axis(spec.vary[1]))
-    figures.figures.push_back(heat_map(spec, results));
+  if (spec.vary.size() == 2 && numeric_axis(spec.vary[0]) && numeric_axis(spec.vary[1])) add(heat_map(spec, results));
+  if (figures.figures.empty())
+    figures.paragraphs.push_back(html_paragraph("No case has " + spec.plot + " as a number: nothing to plot."));
   report.sections.push_back(figures);
   return report;
 }

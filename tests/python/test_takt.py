@@ -168,7 +168,7 @@ def test_errors_are_python_exceptions_with_takts_message(tmp_path):
 @pytest.mark.parametrize("script", ["design_and_plot.py", "compare_profiles.py"])
 def test_the_example_scripts_run(script, tmp_path):
     out = tmp_path / "figure.png"
-    env = dict(os.environ, MPLCONFIGDIR=str(tmp_path), PYTHONPATH=str(Path(takt.__file__).parent))
+    env = dict(os.environ, MPLCONFIGDIR=str(tmp_path), PYTHONPATH=str(Path(takt.__file__).parent.parent))
     subprocess.run([sys.executable, str(EXAMPLES / "python" / script), str(out)], check=True, capture_output=True,
                    env=env, cwd=tmp_path)
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
