@@ -75,7 +75,8 @@ void bind_sweeps(py::module_& m) {
       [](const py::object& spec, const std::string& out, const std::string& executable) {
         const SweepPlan plan = prepare_sweep(spec_of(spec), out, executable);
         py::list runs;
-        for (std::size_t i = 0; i < plan.runs.size(); ++i) runs.append(run_dict(plan.runs[i], plan.complete[i]));
+        for (std::size_t i = 0; i < plan.runs.size(); ++i)
+          runs.append(run_dict(plan.runs[i], plan.complete[i]));
         return runs;
       },
       py::arg("spec"), py::arg("out"), py::arg("executable"),

@@ -18,6 +18,11 @@ from . import _takt
 
 DEFAULT_LOCAL_WORKERS = 2  # a LocalCluster's workers when none are asked for
 
+# A Dask nanny gives its workers MALLOC_TRIM_THRESHOLD_ for their own heaps; a case's takt command,
+# which inherits it, runs its searches a fifth slower under it. Cases run with the allocator's default,
+# as `takt sweep` runs them (read once at a process's start: the worker's own heap keeps its setting).
+os.environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+
 
 def executable():
     """The takt command this package runs cases with: TAKT_EXECUTABLE, its own bin/takt, or PATH's."""

@@ -118,6 +118,12 @@ std::string TomlReader::string(std::string_view key) {
   throw InputError(field(key) + " must be a string (got " + type_name(*node) + ")");
 }
 
+std::string TomlReader::path(std::string_view key) {
+  std::string value = string(key);
+  note(key, KeyType::kPath);
+  return value;
+}
+
 std::vector<double> TomlReader::numbers(std::string_view key) {
   note(key, KeyType::kOther);
   const toml::node* node = table_->get(key);

@@ -103,7 +103,7 @@ auto keyed(const std::string& key, Read read) {
 }
 
 void read_log(CalibrationRun& run, TomlReader& t, const std::filesystem::path& base, double rate) {
-  const std::filesystem::path path = resolve(base, t.string("log"));
+  const std::filesystem::path path = resolve(base, t.path("log"));
   run.name = path.filename().string();
   const CsvTable table = keyed(t.field("log"), [&] { return read_log_table(path, rate); });
   run.encoder = column(table, "encoder");
@@ -120,7 +120,7 @@ void read_log(CalibrationRun& run, TomlReader& t, const std::filesystem::path& b
     for (std::size_t k = 0; k < ticks; ++k) run.command.push_back(run.profile->at(double(k) / rate, hint));
     run.end_of_move = run.profile->duration();
   } else {
-    const std::filesystem::path command = resolve(base, t.string("command"));
+    const std::filesystem::path command = resolve(base, t.path("command"));
     keyed(t.field("command"), [&] { read_command(run, command, rate, ticks); });
   }
 }
@@ -134,7 +134,7 @@ CalibrationRun read_run(TomlReader& t, const std::filesystem::path& base, double
     throw InputError(t.field("log") + ": give either log or settling_time");
   }
   if (t.has("profile")) {
-    const std::filesystem::path path = resolve(base, t.string("profile"));
+    const std::filesystem::path path = resolve(base, t.path("profile"));
     run.name = path.filename().string();
     run.profile = keyed(t.field("profile"), [&] {
       return rest_to_rest(load_profile_spec(path), path.string(), "a calibration run");
@@ -161,7 +161,7 @@ CalibrationRun read_run(TomlReader& t, const std::filesystem::path& base, double
 }
 
 ImpactTest read_impact(TomlReader& t, const std::filesystem::path& base) {
-  const std::filesystem::path path = resolve(base, t.string("log"));
+  const std::filesystem::path path = resolve(base, t.path("log"));
   ImpactTest test{path.filename().string(), {}};
   const CsvTable table = keyed(t.field("log"), [&] { return read_csv_table(path); });
   if (table.columns != std::vector<std::string>{"t", "z"}) {
@@ -192,10 +192,9 @@ CalibrationSpec parse_calibration_spec(std::string_view text, std::string_view s
   return read_toml(text, source, [&](TomlReader& root) {
     if (root.string("kind") != "calibration") throw InputError("kind must be \"calibration\"");
     CalibrationSpec spec;
-    spec.robot =
-        root.has("robot")
-            ? keyed(root.field("robot"), [&] { return load_robot_spec(resolve(base, root.string("robot"))); })
-            : default_robot();
+    spec.robot = root.has("robot") ? keyed(root.field("robot"),
+                                           [&] { return load_robot_spec(resolve(base, root.path("robot"))); })
+                                   : default_robot();
     for (const std::string& name : root.strings("free")) {
       const std::string key = "free[" + std::to_string(spec.free.size()) + "]";
       spec.free.push_back(keyed(key, [&] { return RobotParameter(name, spec.robot); }));

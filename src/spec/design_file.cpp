@@ -116,7 +116,7 @@ void read_optimizer(TomlReader& opt, DesignSpec& spec) {
   }
   if (opt.has("objective")) spec.objective = opt.choice("objective", kObjectives);
   if (opt.has("against")) spec.against = opt.choice("against", kAgainstChoices);
-  if (opt.has("robot")) spec.robot_file = opt.string("robot");
+  if (opt.has("robot")) spec.robot_file = opt.path("robot");
   if (opt.has("shaper")) spec.shaper = opt.choice("shaper", kShaperFamilies);
   spec.impulses = opt.integer_in("impulses", 2, ShaperImpulses::kMaxCount, spec.impulses);
   opt.reject_unknown("", {"population", "generations", "seed", "threads", "jerk_model", "objective",
@@ -188,7 +188,7 @@ DesignSpec build(TomlReader& root) {
   if (root.has("robot")) {
     if (spec.robot_file)
       throw InputError("give the robot file either as robot or as optimizer.robot, not both");
-    spec.robot_file = root.string("robot");
+    spec.robot_file = root.path("robot");
   }
   if (auto robust = root.table("robust")) spec.robust = read_robust(*robust);
   check_combinations(root, spec);

@@ -188,7 +188,7 @@ RobotModel read_study_robot(TomlReader& root, const std::filesystem::path& base)
     }
   }
   if (root.has("robot_file")) {
-    const std::filesystem::path file = base / root.string("robot_file");
+    const std::filesystem::path file = base / root.path("robot_file");
     RobotModel robot = load_robot_spec(file);
     if (robot.wafer) throw InputError(file.string() + ": wafer: the study's wafer is its [wafer] table");
     return robot;
@@ -212,7 +212,7 @@ OptimizerOptions read_transfer_search(TomlReader& t, OptimizerOptions out) {
 // A table's cell: its `file`, relative to the study (kept in `file`), or the built-in one.
 Cell table_cell(TomlReader& t, const std::filesystem::path& base, std::string& file, Cell (*built_in)()) {
   if (!t.has("file")) return built_in();
-  file = t.string("file");
+  file = t.path("file");
   return load_cell(base / file);
 }
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -57,6 +58,7 @@ SweepValue typed_value(const SweepValue& value, const BaseKey& key, const std::s
       if (whole || number) return value;
       throw InputError(field + ": " + key.key + " takes a number (got " + value_text(value) + ")");
     case KeyType::kString:
+    case KeyType::kPath:
       if (std::holds_alternative<std::string>(value)) return value;
       throw InputError(field + ": " + key.key + " takes a string (got " + value_text(value) + ")");
     default:
@@ -180,6 +182,33 @@ struct BaseFile {
   KeyCatalog catalog;
 };
 
+// The reader's name of a key ("station[1].theta") as a sweep writes it ("station.1.theta").
+std::string dotted(const std::string& field) {
+  std::string key;
+  for (const char c : field) {
+    if (c == '[') {
+      key += '.';
+    } else if (c != ']') {
+      key += c;
+    }
+  }
+  return key;
+}
+
+// The base's keys that name files and that the sweep does not vary, with their values.
+std::vector<std::pair<BaseKey, std::string>> file_keys(const BaseFile& base,
+                                                       const std::vector<SweepAxis>& vary) {
+  std::vector<std::pair<BaseKey, std::string>> keys;
+  for (const auto& [field, type] : base.catalog.types) {
+    const auto value = toml::at_path(base.table, field).value<std::string>();
+    if (type != KeyType::kPath || !value) continue;
+    if (std::any_of(vary.begin(), vary.end(), [&](const SweepAxis& a) { return a.key.field == field; }))
+      continue;
+    keys.emplace_back(locate_base_key(dotted(field), base.text, base.table, base.catalog, "base"), *value);
+  }
+  return keys;
+}
+
 BaseFile read_base(const SweepCommand& command, const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError("base: " + path.string() + " does not exist");
   BaseFile base{read_text_file(path), {}, {}};
@@ -243,6 +272,7 @@ SweepSpec parse_sweep_spec(std::string_view toml_text, const std::filesystem::pa
                            " is varied already");
       }
     }
+    spec.file_keys = file_keys(base, spec.vary);
     root.reject_unknown("in a sweep file",
                         {"kind", "base", "command", "args", "plot", "timeout", "vary", "sampling"});
     return spec;

@@ -200,9 +200,11 @@ Report sweep_report(const SweepSpec& spec, std::span<const CaseResult> results, 
   for (std::size_t a = 0; a < spec.vary.size(); ++a) {
     if (numeric_axis(spec.vary[a])) add(figure_against(spec, results, a));
   }
-  if (spec.vary.size() == 2 && numeric_axis(spec.vary[0]) && numeric_axis(spec.vary[1])) add(heat_map(spec, results));
+  if (spec.vary.size() == 2 && numeric_axis(spec.vary[0]) && numeric_axis(spec.vary[1]))
+    add(heat_map(spec, results));
   if (figures.figures.empty())
-    figures.paragraphs.push_back(html_paragraph("No case has " + spec.plot + " as a number: nothing to plot."));
+    figures.paragraphs.push_back(
+        html_paragraph("No case has " + spec.plot + " as a number: nothing to plot."));
   report.sections.push_back(figures);
   return report;
 }
@@ -233,13 +235,14 @@ std::string results_csv(const SweepSpec& spec, std::span<const CaseResult> resul
   for (std::size_t i = 0; i < results.size(); ++i) {
     const CaseResult& r = results[i];
     csv += case_name(r.values.index);
-    for (const SweepValue& v : r.values.values) csv += "," + csv_field(value_text(v));
-    csv += "," + status_of(r) + "," + csv_field(r.outcome.message);
+    for (const SweepValue& v : r.values.values) csv.append(",").append(csv_field(value_text(v)));
+    csv.append(",").append(status_of(r)).append(",").append(csv_field(r.outcome.message));
     std::map<std::string_view, const Json*> cells;
     for (const auto& [name, value] : rows[i]) cells.emplace(name, value);
     for (const std::string& c : figures) {
       const auto cell = cells.find(c);
-      csv += "," + (cell == cells.end() ? std::string() : cell_text(*cell->second));
+      csv += ',';
+      if (cell != cells.end()) csv += cell_text(*cell->second);
     }
     csv += '\n';
   }

@@ -16,10 +16,30 @@ namespace {
 
 constexpr std::string_view kCaseFile = "case.toml";
 
-std::vector<BaseKey> keys_of(const SweepSpec& spec) {
+// A relative file name given from one folder, as the same file named from another.
+std::string relocated(const std::string& name, const std::filesystem::path& from,
+                      const std::filesystem::path& to) {
+  const std::filesystem::path file(name);
+  if (file.is_absolute()) return name;
+  return (std::filesystem::absolute(from) / file).lexically_normal().lexically_relative(to).generic_string();
+}
+
+// The case's file: the base's text with the case's values, and every file the base names (given
+// relative to the base, or for a varied one relative to the sweep file) named from the case's folder.
+std::string case_file_text(const SweepSpec& spec, const SweepCase& c, const std::filesystem::path& folder) {
   std::vector<BaseKey> keys;
-  for (const SweepAxis& a : spec.vary) keys.push_back(a.key);
-  return keys;
+  std::vector<SweepValue> values = c.values;
+  for (std::size_t a = 0; a < spec.vary.size(); ++a) {
+    keys.push_back(spec.vary[a].key);
+    if (spec.vary[a].key.type == KeyType::kPath)
+      values[a] = relocated(std::get<std::string>(values[a]), spec.folder, folder);
+  }
+  const std::filesystem::path base_folder = (spec.folder / spec.base).parent_path();
+  for (const auto& [key, name] : spec.file_keys) {
+    keys.push_back(key);
+    values.emplace_back(relocated(name, base_folder, folder));
+  }
+  return case_text(spec.base_text, keys, values);
 }
 
 void write_if_changed(const std::filesystem::path& file, const std::string& text) {
@@ -38,14 +58,13 @@ SweepPlan prepare_sweep(const SweepSpec& spec, const std::filesystem::path& dir,
                         const std::filesystem::path& executable) {
   SweepPlan plan;
   plan.cases = sweep_cases(spec);
-  const std::vector<BaseKey> keys = keys_of(spec);
   const std::filesystem::path cases = std::filesystem::absolute(dir) / "cases";
   const std::filesystem::path working = std::filesystem::absolute(spec.folder.empty() ? "." : spec.folder);
   for (const SweepCase& c : plan.cases) {
     const std::filesystem::path folder = cases / case_name(c.index);
     create_output_folder(folder, "--out");
     const std::filesystem::path file = folder / kCaseFile;
-    write_if_changed(file, case_text(spec.base_text, keys, c.values));
+    write_if_changed(file, case_file_text(spec, c, folder));
     CaseRun run{spec.command, file, folder, spec.args, working, spec.timeout, executable};
     plan.complete.push_back(completed_case(run).has_value());
     plan.runs.push_back(std::move(run));

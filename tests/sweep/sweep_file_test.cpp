@@ -13,6 +13,7 @@
 #include "support/input_error.hpp"
 #include "takt/sweep/case_file.hpp"
 #include "takt/sweep/sweep_cases.hpp"
+#include "takt/sweep/sweep_run.hpp"
 #include "takt/sweep/sweep_spec.hpp"
 
 namespace takt {
@@ -26,7 +27,8 @@ const fs::path kExamples = TAKT_EXAMPLES_DIR;
 fs::path sweep_file(const std::string& name, const std::string& text) {
   const fs::path dir = test::scratch_folder("sweep-" + name);
   fs::copy_file(kExamples / "cell.toml", dir / "cell.toml", fs::copy_options::overwrite_existing);
-  fs::copy_file(kExamples / "design_time_optimal.toml", dir / "design.toml", fs::copy_options::overwrite_existing);
+  fs::copy_file(kExamples / "design_time_optimal.toml", dir / "design.toml",
+                fs::copy_options::overwrite_existing);
   std::ofstream(dir / "sweep.toml") << text;
   return dir / "sweep.toml";
 }
@@ -43,9 +45,10 @@ double as_number(const SweepValue& v) {
 }
 
 TEST(SweepFile, AGridIsEveryCombinationWithTheFirstKeySlowest) {
-  const SweepSpec spec = sweep_of("grid", std::string(kCycleHead) +
-                                              "[[vary]]\nkey = \"station.aligner.theta\"\nvalues = [1.0, 2.0, 3.0]\n"
-                                              "[[vary]]\nkey = \"station.chamber.radius\"\nrange = [600.0, 700.0]\ncount = 5\n");
+  const SweepSpec spec =
+      sweep_of("grid", std::string(kCycleHead) +
+                           "[[vary]]\nkey = \"station.aligner.theta\"\nvalues = [1.0, 2.0, 3.0]\n"
+                           "[[vary]]\nkey = \"station.chamber.radius\"\nrange = [600.0, 700.0]\ncount = 5\n");
   const std::vector<SweepCase> cases = sweep_cases(spec);
   ASSERT_EQ(cases.size(), 15u);
   for (std::size_t n = 0; n < cases.size(); ++n) {
@@ -54,15 +57,15 @@ TEST(SweepFile, AGridIsEveryCombinationWithTheFirstKeySlowest) {
     EXPECT_DOUBLE_EQ(as_number(cases[n].values[1]), 600.0 + 25.0 * double(n % 5));  // ends included
   }
   EXPECT_EQ(as_number(cases[4].values[1]), 700.0);  // the high end exactly
-  EXPECT_EQ(spec.plot, "wafers_per_hour");           // the command's headline figure
+  EXPECT_EQ(spec.plot, "wafers_per_hour");          // the command's headline figure
   EXPECT_EQ(case_name(7), "0007");
   EXPECT_EQ(case_name(12345), "12345");
 }
 
 TEST(SweepFile, ALatinHypercubeUsesEachStratumOnceAndFollowsItsSeed) {
   const auto text = [](int seed) {
-    return std::string(kCycleHead) + "[sampling]\nkind = \"latin-hypercube\"\ncount = 40\nseed = " +
-           std::to_string(seed) +
+    return std::string(kCycleHead) +
+           "[sampling]\nkind = \"latin-hypercube\"\ncount = 40\nseed = " + std::to_string(seed) +
            "\n[[vary]]\nkey = \"station.aligner.theta\"\nrange = [1.0, 2.0]\n"
            "[[vary]]\nkey = \"robot.axis.r.limits.velocity\"\nrange = [600.0, 1000.0]\n";
   };
@@ -77,7 +80,8 @@ TEST(SweepFile, ALatinHypercubeUsesEachStratumOnceAndFollowsItsSeed) {
       const double x = as_number(c.values[axis]);
       EXPECT_GE(x, ranges[axis].first);
       EXPECT_LT(x, ranges[axis].second);
-      strata.insert(int(std::floor((x - ranges[axis].first) / (ranges[axis].second - ranges[axis].first) * 40.0)));
+      strata.insert(
+          int(std::floor((x - ranges[axis].first) / (ranges[axis].second - ranges[axis].first) * 40.0)));
     }
     EXPECT_EQ(strata.size(), 40u) << "axis " << axis;  // each of the 40 strata once
   }
@@ -93,17 +97,25 @@ TEST(SweepFile, AnIntegerKeysGridIsWholeNumbersAndRefusesFractions) {
   ASSERT_EQ(cases.size(), 4u);
   const long long expected[] = {8, 12, 16, 20};
   for (std::size_t n = 0; n < 4; ++n) EXPECT_EQ(std::get<long long>(cases[n].values[0]), expected[n]);
-  test::expect_input_error([&] { (void)sweep_of("int2", head + "[[vary]]\nkey = \"optimizer.population\"\nvalues = [8, 12.5]\n"); },
-                           {"vary[0].values[1]", "optimizer.population", "integer", "12.5"});
-  test::expect_input_error([&] { (void)sweep_of("int3", head + "[[vary]]\nkey = \"optimizer.population\"\nrange = [8.5, 20.0]\ncount = 3\n"); },
-                           {"vary[0].range", "whole"});
+  test::expect_input_error(
+      [&] {
+        (void)sweep_of("int2", head + "[[vary]]\nkey = \"optimizer.population\"\nvalues = [8, 12.5]\n");
+      },
+      {"vary[0].values[1]", "optimizer.population", "integer", "12.5"});
+  test::expect_input_error(
+      [&] {
+        (void)sweep_of("int3",
+                       head + "[[vary]]\nkey = \"optimizer.population\"\nrange = [8.5, 20.0]\ncount = 3\n");
+      },
+      {"vary[0].range", "whole"});
 }
 
 TEST(SweepFile, ACaseIsTheBaseTextWithItsValuesSet) {
-  const SweepSpec spec = sweep_of("case", std::string(kCycleHead) +
-                                              "[[vary]]\nkey = \"station.chamber.radius\"\nvalues = [712.5]\n"
-                                              "[[vary]]\nkey = \"robot.mode.0.damping\"\nvalues = [0.03]\n"
-                                              "[[vary]]\nkey = \"wafer.friction_coefficient\"\nvalues = [0.3]\n");
+  const SweepSpec spec =
+      sweep_of("case", std::string(kCycleHead) +
+                           "[[vary]]\nkey = \"station.chamber.radius\"\nvalues = [712.5]\n"
+                           "[[vary]]\nkey = \"robot.mode.0.damping\"\nvalues = [0.03]\n"
+                           "[[vary]]\nkey = \"wafer.friction_coefficient\"\nvalues = [0.3]\n");
   std::vector<BaseKey> keys;
   for (const SweepAxis& a : spec.vary) keys.push_back(a.key);
   const std::vector<SweepCase> cases = sweep_cases(spec);
@@ -130,45 +142,57 @@ TEST(SweepFile, AKeyTheBaseLeavesAtItsDefaultGoesUnderItsTable) {
   ASSERT_NE(at, std::string::npos);
   cell.erase(at, cell.find('\n', at) + 1 - at);
   std::ofstream(dir / "cell.toml") << cell;
-  std::ofstream(dir / "sweep.toml") << std::string(kCycleHead) +
-                                           "[[vary]]\nkey = \"station.aligner.process_time\"\nvalues = [3.5]\n";
+  std::ofstream(dir / "sweep.toml")
+      << std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.process_time\"\nvalues = [3.5]\n";
   const SweepSpec missing = load_sweep_spec(dir / "sweep.toml");
   ASSERT_EQ(missing.base_text, cell);
-  const std::string text =
-      case_text(missing.base_text, std::span<const BaseKey>(&missing.vary[0].key, 1), sweep_cases(missing)[0].values);
+  const std::string text = case_text(missing.base_text, std::span<const BaseKey>(&missing.vary[0].key, 1),
+                                     sweep_cases(missing)[0].values);
   EXPECT_EQ(toml::parse(text)["station"][1]["process_time"].value<double>(), 3.5);
   EXPECT_FALSE(toml::parse(cell)["station"][1]["process_time"]);
 }
 
 TEST(SweepFile, BadSweepFilesNameTheirKey) {
   const std::string vary = "[[vary]]\nkey = \"station.aligner.theta\"\nvalues = [1.0]\n";
-  const auto refused = [&](const std::string& name, const std::string& text, std::initializer_list<std::string_view> pieces) {
+  const auto refused = [&](const std::string& name, const std::string& text,
+                           std::initializer_list<std::string_view> pieces) {
     SCOPED_TRACE(name);
     test::expect_input_error([&] { (void)sweep_of(name, text); }, pieces);
   };
-  refused("unknown-key", std::string(kCycleHead) + "colour = 1\n" + vary, {"sweep.toml", "unknown key 'colour'"});
-  refused("unknown-base-key", std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.thta\"\nvalues = [1.0]\n",
+  refused("unknown-key", std::string(kCycleHead) + "colour = 1\n" + vary,
+          {"sweep.toml", "unknown key 'colour'"});
+  refused("unknown-base-key",
+          std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.thta\"\nvalues = [1.0]\n",
           {"vary[0].key", "station.aligner.thta", "not a key of the base file's format"});
   refused("no-station", std::string(kCycleHead) + "[[vary]]\nkey = \"station.etch.theta\"\nvalues = [1.0]\n",
           {"vary[0].key", "no station named or numbered etch"});
   refused("no-table", std::string(kCycleHead) + "[[vary]]\nkey = \"robot.arm.speed\"\nvalues = [1.0]\n",
           {"vary[0].key", "no table robot.arm"});
-  refused("string-for-number", std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.theta\"\nvalues = [\"east\"]\n",
+  refused("string-for-number",
+          std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.theta\"\nvalues = [\"east\"]\n",
           {"vary[0].values[0]", "takes a number"});
-  refused("number-for-string", std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.name\"\nvalues = [2.0]\n",
+  refused("number-for-string",
+          std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.name\"\nvalues = [2.0]\n",
           {"vary[0].values[0]", "takes a string"});
-  refused("empty-range", std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.theta\"\nrange = [2.0, 2.0]\ncount = 3\n",
-          {"vary[0].range", "empty"});
-  refused("count-0", std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.theta\"\nrange = [1.0, 2.0]\ncount = 0\n",
-          {"vary[0].count"});
-  refused("lhs-count-0", std::string(kCycleHead) + "[sampling]\nkind = \"latin-hypercube\"\ncount = 0\n" +
-                             "[[vary]]\nkey = \"station.aligner.theta\"\nrange = [1.0, 2.0]\n",
+  refused(
+      "empty-range",
+      std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.theta\"\nrange = [2.0, 2.0]\ncount = 3\n",
+      {"vary[0].range", "empty"});
+  refused(
+      "count-0",
+      std::string(kCycleHead) + "[[vary]]\nkey = \"station.aligner.theta\"\nrange = [1.0, 2.0]\ncount = 0\n",
+      {"vary[0].count"});
+  refused("lhs-count-0",
+          std::string(kCycleHead) + "[sampling]\nkind = \"latin-hypercube\"\ncount = 0\n" +
+              "[[vary]]\nkey = \"station.aligner.theta\"\nrange = [1.0, 2.0]\n",
           {"sampling.count"});
-  refused("lhs-values", std::string(kCycleHead) + "[sampling]\nkind = \"latin-hypercube\"\ncount = 3\n" + vary,
+  refused("lhs-values",
+          std::string(kCycleHead) + "[sampling]\nkind = \"latin-hypercube\"\ncount = 3\n" + vary,
           {"vary[0].values", "range only"});
   refused("no-base", "kind = \"sweep\"\nbase = \"nowhere.toml\"\ncommand = \"cycle\"\n" + vary,
           {"base", "nowhere.toml", "does not exist"});
-  refused("command", "kind = \"sweep\"\nbase = \"cell.toml\"\ncommand = \"dance\"\n" + vary, {"command", "cycle"});
+  refused("command", "kind = \"sweep\"\nbase = \"cell.toml\"\ncommand = \"dance\"\n" + vary,
+          {"command", "cycle"});
   refused("out-arg", std::string(kCycleHead) + "args = { out = \"x\" }\n" + vary, {"args.out"});
   refused("twice", std::string(kCycleHead) + vary + vary, {"vary[1].key", "varied already"});
 }
@@ -179,9 +203,43 @@ TEST(SweepFile, ValuesAreWrittenAsTomlThatReadsBackExactly) {
     EXPECT_EQ(t["x"].value<double>(), x);
     EXPECT_TRUE(t["x"].is_floating_point());
   }
-  EXPECT_EQ(toml::parse("x = " + toml_literal(SweepValue(std::string("a \"b\" \\ c"))))["x"].value<std::string>(),
-            "a \"b\" \\ c");
+  EXPECT_EQ(
+      toml::parse("x = " + toml_literal(SweepValue(std::string("a \"b\" \\ c"))))["x"].value<std::string>(),
+      "a \"b\" \\ c");
   EXPECT_EQ(toml::parse("x = " + toml_literal(SweepValue(42LL)))["x"].value<long long>(), 42);
+}
+
+}  // namespace
+}  // namespace takt
+
+namespace takt {
+namespace {
+
+TEST(SweepFile, EachCaseNamesTheBasesFilesFromItsOwnFolder) {
+  // examples/design_shaped.toml names its robot file relative to itself.
+  const fs::path dir = test::scratch_folder("sweep-file-keys");
+  fs::create_directories(dir / "specs");
+  fs::copy_file(kExamples / "design_shaped.toml", dir / "specs" / "design.toml",
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(kExamples / "robot_3s_window.toml", dir / "specs" / "robot_3s_window.toml",
+                fs::copy_options::overwrite_existing);
+  std::ofstream(dir / "sweep.toml")
+      << "kind = \"sweep\"\nbase = \"specs/design.toml\"\ncommand = \"design\"\n"
+         "[[vary]]\nkey = \"optimizer.seed\"\nvalues = [1, 2]\n";
+  const SweepSpec spec = load_sweep_spec(dir / "sweep.toml");
+  const SweepPlan plan = prepare_sweep(spec, dir / "out", "takt");
+  ASSERT_EQ(plan.runs.size(), 2u);
+  const toml::table base = toml::parse_file((dir / "specs" / "design.toml").string());
+  const auto named = [](const toml::table& t) {
+    const auto top = t["robot"].value<std::string>();
+    return top ? *top : t["optimizer"]["robot"].value<std::string>().value_or("");
+  };
+  ASSERT_FALSE(named(base).empty());
+  for (const CaseRun& run : plan.runs) {
+    const toml::table c = toml::parse_file(run.file.string());
+    EXPECT_TRUE(fs::equivalent(run.folder / named(c), dir / "specs" / named(base))) << named(c);
+    EXPECT_FALSE(fs::path(named(c)).is_absolute());
+  }
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ namespace takt {
 [[nodiscard]] std::string read_text_file(const std::filesystem::path& path);
 
 /// The value a reader asks a key for (what a sweep may set it to, docs/sweep-spec.md).
-enum class KeyType { kNumber, kInteger, kString, kOther };
+/// kPath: a string naming a file, relative to the file it is read from.
+enum class KeyType { kNumber, kInteger, kString, kPath, kOther };
 
 /// What the readers asked of one file: each table's allowed keys (by the table's dotted prefix, "" at
 /// the root, "station[1]." below it) and the type each scalar key was asked as, present or not.
@@ -59,6 +60,8 @@ class TomlReader {
   /// An integer in [lo, hi], or `fallback` when the key is absent; InputError naming the range otherwise.
   [[nodiscard]] int integer_in(std::string_view key, long long lo, long long hi, long long fallback);
   [[nodiscard]] std::string string(std::string_view key);
+  /// A string naming another file, relative to this file's folder (a sweep's cases rewrite it).
+  [[nodiscard]] std::string path(std::string_view key);
   [[nodiscard]] std::vector<double> numbers(std::string_view key);
   [[nodiscard]] std::vector<std::string> strings(std::string_view key);
   /// Is the key's value an array (of any elements)?

@@ -68,6 +68,9 @@ struct SweepSpec {
   std::optional<double> timeout;  ///< [s] a case's longest run
   std::vector<SweepAxis> vary;
   Sampling sampling;
+  /// The base's other keys that name files (a design spec's robot), with their values as the base
+  /// gives them: each case's file names the same files from its own folder.
+  std::vector<std::pair<BaseKey, std::string>> file_keys;
 };
 
 /// Throws InputError "SOURCE: FIELD …" naming the key at fault: an unknown key of the sweep file, a
