@@ -1,5 +1,6 @@
 #include "takt/sweep/sweep_cases.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>

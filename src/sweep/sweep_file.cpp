@@ -199,9 +199,10 @@ std::string dotted(const std::string& field) {
 std::vector<std::pair<BaseKey, std::string>> file_keys(const BaseFile& base,
                                                        const std::vector<SweepAxis>& vary) {
   std::vector<std::pair<BaseKey, std::string>> keys;
-  for (const auto& [field, type] : base.catalog.types) {
+  for (const auto& entry : base.catalog.types) {
+    const std::string& field = entry.first;
     const auto value = toml::at_path(base.table, field).value<std::string>();
-    if (type != KeyType::kPath || !value) continue;
+    if (entry.second != KeyType::kPath || !value) continue;
     if (std::any_of(vary.begin(), vary.end(), [&](const SweepAxis& a) { return a.key.field == field; }))
       continue;
     keys.emplace_back(locate_base_key(dotted(field), base.text, base.table, base.catalog, "base"), *value);
