@@ -23,19 +23,6 @@ CLI::App* add_calibrate(CLI::App& app, CalibrateOptions& options) {
   return cmd;
 }
 
-namespace {
-
-bool gnuplot_available() {
-  try {
-    require_gnuplot();
-    return true;
-  } catch (const InputError&) {
-    return false;
-  }
-}
-
-}  // namespace
-
 int run_calibrate(const CalibrateOptions& options) {
   const CalibrationSpec spec = load_calibration_spec(options.spec);
   const CalibrationResult result = [&] {
@@ -52,7 +39,7 @@ int run_calibrate(const CalibrateOptions& options) {
   create_output_folder(dir, "--out");
   write_file_atomically(dir / "robot.toml", robot, "--out");
   write_file_atomically(dir / "fit.json", fit, "--out");
-  if (gnuplot_available()) {
+  if (gnuplot_runs()) {
     for (const ReportFigure& f : calibration_figures(spec.data, result)) render_figure(f, dir);
   } else {
     std::cerr << "note: gnuplot is not installed; fit.json and robot.toml are written without figures\n";

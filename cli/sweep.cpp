@@ -40,15 +40,6 @@ void show_progress(const SweepProgress& p, bool terminal) {
   last_step = step;
 }
 
-bool gnuplot_runs() {
-  try {
-    require_gnuplot();
-    return true;
-  } catch (const InputError&) {
-    return false;
-  }
-}
-
 }  // namespace
 
 CLI::App* add_sweep(CLI::App& app, SweepOptions& options) {

@@ -234,8 +234,11 @@ std::string last_message(const std::string& messages) {
 constexpr const char* kInstallHint = "(install it: apt-get install gnuplot-nox; or run with --no-plots)";
 
 void require_gnuplot() {
-  if (run_gnuplot("/dev/null").first != 0)
-    throw InputError(std::string("gnuplot cannot be run ") + kInstallHint);
+  if (!gnuplot_runs()) throw InputError(std::string("gnuplot cannot be run ") + kInstallHint);
+}
+
+bool gnuplot_runs() {
+  return run_gnuplot("/dev/null").first == 0;
 }
 
 void render_figure(const ReportFigure& f, const std::filesystem::path& folder) {

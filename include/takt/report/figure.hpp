@@ -62,5 +62,7 @@ void render_figure(const ReportFigure& figure, const std::filesystem::path& fold
 
 /// Throws InputError saying how to install gnuplot, or to run without figures, when it cannot be run.
 void require_gnuplot();
+/// Can gnuplot be run? (For outputs whose figures are optional.)
+[[nodiscard]] bool gnuplot_runs();
 
 }  // namespace takt
