@@ -158,7 +158,7 @@ if(NOT TAKT_SANITIZE)
     add_test(NAME python.bindings
       COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python TAKT=$<TARGET_FILE:takt_cli> DATA=${CMAKE_CURRENT_SOURCE_DIR}/data
               EXAMPLES=${PROJECT_SOURCE_DIR}/examples PYTHONDONTWRITEBYTECODE=1
-              ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+              ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(python.bindings PROPERTIES COST 300)
   endif()
 
