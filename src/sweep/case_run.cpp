@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <thread>
 
 #include "takt/error.hpp"
@@ -28,8 +29,9 @@ constexpr auto kLongestPoll = std::chrono::milliseconds(10);
 
 // The child's side of the fork: only async-signal-safe calls, on what the parent prepared.
 [[noreturn]] void exec_child(const std::vector<char*>& argv, const char* cwd, const char* out_path,
-                             const char* err_path) {
-  (void)prctl(PR_SET_PDEATHSIG, SIGKILL);  // a sweep killed takes its running cases with it
+                             const char* err_path, pid_t parent) {
+  (void)prctl(PR_SET_PDEATHSIG, SIGKILL);             // a sweep killed takes its running cases with it
+  if (getppid() != parent) _exit(kExecFailedStatus);  // killed before the line above took effect
   (void)setpgid(0, 0);
   const int out = open(out_path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   const int err = open(err_path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -52,9 +54,10 @@ ChildEnd run_child(const std::vector<std::string>& words, const CaseRun& run,
   argv.push_back(nullptr);
   const std::string cwd = run.working_folder.empty() ? "." : run.working_folder.string();
   const std::string out_path = out.string(), err_path = err.string();
+  const pid_t parent = getpid();
   const pid_t pid = fork();
-  if (pid < 0) throw InputError("cannot start a case: fork failed");
-  if (pid == 0) exec_child(argv, cwd.c_str(), out_path.c_str(), err_path.c_str());
+  if (pid < 0) throw std::runtime_error("cannot start a case: fork failed");
+  if (pid == 0) exec_child(argv, cwd.c_str(), out_path.c_str(), err_path.c_str(), parent);
   const auto start = std::chrono::steady_clock::now();
   auto poll = kFirstPoll;
   ChildEnd end;

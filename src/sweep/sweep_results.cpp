@@ -178,6 +178,26 @@ std::optional<ReportFigure> heat_map(const SweepSpec& spec, std::span<const Case
   return f;
 }
 
+// "wafers_per_hour runs from 180.2 (case 0006: …) to 199.7 (case 0049: …)": where the figure is least and
+// most.
+std::optional<std::string> plotted_range(const SweepSpec& spec, std::span<const CaseResult> results) {
+  const CaseResult *least = nullptr, *most = nullptr;
+  for (const CaseResult& r : results) {
+    const auto v = plotted(r, spec.plot);
+    if (!v) continue;
+    if (least == nullptr || *v < *plotted(*least, spec.plot)) least = &r;
+    if (most == nullptr || *v > *plotted(*most, spec.plot)) most = &r;
+  }
+  if (least == nullptr) return std::nullopt;
+  const auto where = [&](const CaseResult& r) {
+    std::string text = format_number(*plotted(r, spec.plot)) + " (case " + case_name(r.values.index);
+    for (std::size_t a = 0; a < spec.vary.size(); ++a)
+      text += (a == 0 ? ": " : ", ") + spec.vary[a].key.key + " = " + value_text(r.values.values[a]);
+    return text + ")";
+  };
+  return spec.plot + " runs from " + where(*least) + " to " + where(*most) + ".";
+}
+
 bool numeric_axis(const SweepAxis& axis) {
   return std::all_of(axis.values.begin(), axis.values.end(),
                      [](const SweepValue& v) { return number_of(v).has_value(); }) ||
@@ -193,7 +213,9 @@ Report sweep_report(const SweepSpec& spec, std::span<const CaseResult> results, 
                                                      " cases: " + std::to_string(summary["ok"].get<int>()) +
                                                      " ok, " + std::to_string(summary["failed"].get<int>()) +
                                                      " failed. The table is results.csv, one row a case."));
-  ReportSection figures{"figures", spec.plot, {}, {}, {}};
+  if (const auto range = plotted_range(spec, results))
+    report.summary.paragraphs.push_back(html_paragraph(*range));
+  ReportSection figures{"figures", label(spec.plot), {}, {}, {}};
   const auto add = [&](std::optional<ReportFigure> f) {
     if (f) figures.figures.push_back(std::move(*f));
   };

@@ -47,17 +47,27 @@ TEST(ReportFigure, ScriptReadsTheDataAndWritesBothImages) {
   EXPECT_NE(gp.find("plot 0.5 with lines"), std::string::npos);
 }
 
-bool have_gnuplot() {
-  try {
-    require_gnuplot();
-    return true;
-  } catch (const InputError&) {
-    return false;
-  }
+TEST(ReportFigure, AHeatMapColoursEachPointByItsColumn) {
+  ReportFigure f{.id = "heat", .title = "Heat"};
+  f.columns = {"x", "y", "wafers_per_hour"};
+  FigurePanel panel{.x = 0, .y = 1, .x_label = "x", .y_label = "y"};
+  panel.colour = 2;
+  panel.colour_label = "wafers per hour";
+  f.panels = {panel};
+  f.series = {{.name = "cases", .points = {{0, 0, 200}, {1, 0, 210}}}};
+  const std::string gp = figure_gnuplot_script(f, "heat.csv", "heat.svg", "heat.png");
+  // x, y and the colour from the named columns; the palette and its bar's label before the plot.
+  EXPECT_NE(gp.find("using (column(\"x\")):(column(\"y\")):(column(\"wafers_per_hour\"))"), std::string::npos)
+      << gp;
+  EXPECT_NE(gp.find("lc palette"), std::string::npos);
+  EXPECT_LT(gp.find("set cblabel \"wafers per hour\""), gp.find("plot "));
+  // A plain figure has no palette.
+  EXPECT_EQ(figure_gnuplot_script(xy_figure(), "xy.csv", "xy.svg", "xy.png").find("palette"),
+            std::string::npos);
 }
 
 TEST(ReportFigure, RendersSvgAndPngWithGnuplot) {
-  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  if (!gnuplot_runs()) GTEST_SKIP() << "gnuplot is not installed";
   const auto dir = std::filesystem::temp_directory_path() / ("takt_figure_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   render_figure(xy_figure(), dir);
