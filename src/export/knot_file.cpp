@@ -80,8 +80,9 @@ std::string format_knot_csv(const KnotFile& file, std::span<const double> scale)
     out += format_number(t.times[i]);
     for (std::size_t l = 0; l < t.lanes.size(); ++l) {
       const State& s = t.lanes[l][i];
-      out += "," + format_number(scale[l] * s.position) + "," + format_number(scale[l] * s.velocity);
-      if (quintic) out += "," + format_number(scale[l] * s.acceleration);
+      out.append(",").append(format_number(scale[l] * s.position)).append(",");
+      out.append(format_number(scale[l] * s.velocity));
+      if (quintic) out.append(",").append(format_number(scale[l] * s.acceleration));
     }
     out += '\n';
   }

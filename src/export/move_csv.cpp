@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "chunked_csv.hpp"
 #include "takt/coordinated/motor_extremes.hpp"
@@ -67,7 +68,9 @@ void each_row(const Motion& move, double rate, std::string_view field, const Mov
 template <class Motion>
 TrajectoryExport write_csv(const Motion& move, double rate, const std::filesystem::path& path,
                            const Kinematics* motors) {
-  ChunkedCsv csv(path, std::string(kMoveCsvHeader) + (motors ? "," + std::string(kMotorCsvHeader) : ""));
+  std::string header(kMoveCsvHeader);
+  if (motors) header.append(",").append(kMotorCsvHeader);
+  ChunkedCsv csv(path, std::move(header));
   double travel_time = 0.0, final_position = 0.0;
   each_row(move, rate, "--rate", [&](const std::array<double, kMoveCsvColumns>& values) {
     if (motors) {
