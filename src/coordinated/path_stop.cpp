@@ -67,8 +67,7 @@ class ForwardJet {
 
   PathJet at(double tau) {
     if (tau < last_) {
-      segment_ = {};
-      piece_ = {};
+      for (const Axis a : kAllAxes) lanes_[a] = {};
     }
     last_ = tau;
     PathJet q;
@@ -77,30 +76,41 @@ class ForwardJet {
   }
 
  private:
+  // An axis' running segment, as the reads need it: its constant-jerk form (none for a Bezier one)
+  // and its end, looked up once a segment rather than once a read.
+  struct Lane {
+    std::size_t segment = 0;  // the segments started by the last read
+    std::size_t piece = 0;
+    const AxisMotion* motion = nullptr;
+    const PiecewiseJerkProfile* profile = nullptr;
+    double end = 0.0;  // start_time + the profile's duration
+  };
+
   State axis_at(Axis a, double t) {
     const std::span<const AxisMotion> segments = path_.segments(a);
-    std::size_t& k = segment_[a];  // the segments started by t
-    while (k < segments.size() && !(segments[k].start_time > t)) {
-      ++k;
-      piece_[a] = 0;
+    Lane& lane = lanes_[a];
+    if (lane.segment < segments.size() && !(segments[lane.segment].start_time > t)) {
+      while (lane.segment < segments.size() && !(segments[lane.segment].start_time > t)) ++lane.segment;
+      lane.piece = 0;
+      lane.motion = &segments[lane.segment - 1];
+      lane.profile = lane.motion->profile.piecewise();
+      lane.end = lane.motion->start_time + lane.motion->profile.duration();
     }
-    if (k == 0) return path_.axis_at(a, t);
-    const AxisMotion& m = segments[k - 1];
-    const PiecewiseJerkProfile* p = m.profile.piecewise();
+    if (lane.segment == 0) return path_.axis_at(a, t);
+    const AxisMotion& m = *lane.motion;
+    const PiecewiseJerkProfile* p = lane.profile;
     const double local = t - m.start_time;
-    if (p == nullptr || !(t < m.start_time + m.profile.duration()) || !(local > 0.0) ||
-        !(local < p->duration()))
+    if (p == nullptr || !(t < lane.end) || !(local > 0.0) || !(local < p->duration()))
       return path_.axis_at(a, t);
     const auto pieces = p->pieces();
-    std::size_t& j = piece_[a];
+    std::size_t& j = lane.piece;
     while (j + 1 < pieces.size() && !(local < pieces[j + 1].start)) ++j;
     const State s = advance(pieces[j].entry, local - pieces[j].start);
     return {m.start + m.scale * s.position, m.scale * s.velocity, m.scale * s.acceleration, m.scale * s.jerk};
   }
 
   const Path& path_;
-  PerAxis<std::size_t> segment_{};
-  PerAxis<std::size_t> piece_{};
+  PerAxis<Lane> lanes_{};
   double last_ = -std::numeric_limits<double>::infinity();
 };
 
