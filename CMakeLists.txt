@@ -174,6 +174,7 @@ add_library(takt
   src/metrics/shaped_peaks.cpp
   src/metrics/rotary_acceleration.cpp
   src/io/toml_reader.cpp
+  src/io/toml_text.cpp
   src/spec/profile_file.cpp
   src/spec/move_file.cpp
   src/spec/path_file.cpp

@@ -76,7 +76,7 @@ void bind_sweeps(py::module_& m) {
         const SweepPlan plan = prepare_sweep(spec_of(spec), out, executable);
         py::list runs;
         for (std::size_t i = 0; i < plan.runs.size(); ++i)
-          runs.append(run_dict(plan.runs[i], plan.complete[i]));
+          runs.append(run_dict(plan.runs[i], plan.outcomes[i].has_value()));
         return runs;
       },
       py::arg("spec"), py::arg("out"), py::arg("executable"),
@@ -97,7 +97,7 @@ void bind_sweeps(py::module_& m) {
       "_sweep_finish",
       [](const py::object& spec, const std::string& out, double wall_time, bool with_figures) {
         const SweepSpec s = spec_of(spec);
-        const SweepPlan plan = prepare_sweep(s, out, "takt");
+        const SweepPlan plan = plan_sweep(s, out, "takt");  // each outcome read back from its done.json
         const std::vector<CaseResult> results = gather_results(s, plan);
         write_sweep_results(s, results, wall_time, out, with_figures);
         return to_python(results_records(s, results));

@@ -2,6 +2,7 @@
 
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
+#include "takt/io/toml_text.hpp"
 #include "takt/spec/move_file.hpp"
 #include "takt/spec/profile_file.hpp"
 #include "takt/spec/robot_file.hpp"
@@ -241,19 +242,12 @@ std::string kinematics_tables(const Cell& cell) {
   return out;
 }
 
-// A TOML basic string's content.
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
-  return out;
-}
-
 std::string station_table(const Station& s) {
-  return "[[station]]\nname = \"" + escaped(s.name) + "\"\ntheta = " + format_number(s.theta) +
+  return "[[station]]\nname = " + toml_string(s.name) + "\ntheta = " + format_number(s.theta) +
          "\nradius = " + format_number(s.radius) + "\nclearance = " + format_number(s.clearance) +
          "\nz = " + format_number(s.z) + "\nstroke = " + format_number(s.stroke) +
          "\nprocess_time = " + format_number(s.process_time) + "\n" +
-         (s.step_name() == s.name ? "" : "step = \"" + escaped(s.step_name()) + "\"\n") +
+         (s.step_name() == s.name ? "" : "step = " + toml_string(s.step_name()) + "\n") +
          (s.max_wait ? "max_wait = " + format_number(*s.max_wait) + "\n" : "") +
          (s.valve_time > 0.0 ? "valve_time = " + format_number(s.valve_time) + "\n" : "");
 }
@@ -285,7 +279,7 @@ std::string format_cell_spec(const Cell& cell, std::string_view comment) {
   }
   for (const ArmModeSpec& m : cell.arm.modes) out += mode_table(m);
   for (const Blade& b : cell.blades)
-    out += "[[robot.blade]]\nname = \"" + escaped(b.name) + "\"\nangle = " + format_number(b.angle) +
+    out += "[[robot.blade]]\nname = " + toml_string(b.name) + "\nangle = " + format_number(b.angle) +
            "\nheight = " + format_number(b.height) + "\n";
   out += "[wafer]\nfriction_coefficient = " + format_number(cell.wafer.friction_coefficient) +
          "\nsafety_factor = " + format_number(cell.wafer.safety_factor) + "\n";

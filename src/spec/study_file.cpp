@@ -7,6 +7,7 @@
 #include "takt/cell/transfer_design.hpp"
 #include "takt/error.hpp"
 #include "takt/io/toml_reader.hpp"
+#include "takt/io/toml_text.hpp"
 #include "takt/physics/slip.hpp"
 #include "takt/profile/bezier_ramp.hpp"
 #include "takt/spec/cell_file.hpp"
@@ -289,15 +290,6 @@ std::string numbers(const std::vector<int>& values) {
   std::string out = "[";
   for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + std::to_string(values[i]);
   return out + "]";
-}
-
-std::string toml_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + '"';
 }
 
 }  // namespace

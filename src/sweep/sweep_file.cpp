@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "takt/error.hpp"
+#include "takt/io/toml_text.hpp"
 #include "takt/sweep/case_file.hpp"
 #include "takt/sweep/sweep_command.hpp"
 #include "takt/sweep/sweep_spec.hpp"
@@ -13,24 +14,6 @@ namespace {
 
 constexpr std::string_view kSweepKind = "sweep";
 constexpr int kLeastGridCount = 2;  // a range's grid includes both its ends
-
-std::string toml_string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      constexpr const char* kHex = "0123456789abcdef";
-      out += "\\u00";
-      out += kHex[(c >> 4) & 0xF];
-      out += kHex[c & 0xF];
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 // One scalar of a TOML array or table as a sweep value; InputError naming `field` otherwise.
 SweepValue scalar_value(const toml::node& node, const std::string& field) {
@@ -241,10 +224,6 @@ std::string value_text(const SweepValue& value) {
   if (const auto* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
   return std::to_string(std::get<long long>(value));
 }
-
-}  // namespace takt
-
-namespace takt {
 
 SweepSpec parse_sweep_spec(std::string_view toml_text, const std::filesystem::path& source) {
   return read_toml(toml_text, source.string(), [&](TomlReader& root) {

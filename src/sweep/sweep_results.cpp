@@ -77,27 +77,14 @@ Json value_json(const SweepValue& value) {
   return std::visit([](const auto& v) { return Json(v); }, value);
 }
 
-// The plotted figure of each case that has it as a number.
+// The plotted figure of a case, where its summary has it as a number: the column of that name.
 std::optional<double> plotted(const CaseResult& r, const std::string& plot) {
-  const Json* at = &r.figures;
-  std::size_t from = 0;
-  while (at->is_object() || at->is_array()) {
-    const std::size_t dot = plot.find('.', from);
-    const std::string part = plot.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
-    if (at->is_object()) {
-      if (!at->contains(part)) return std::nullopt;
-      at = &(*at)[part];
-    } else {
-      if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos ||
-          std::stoull(part) >= at->size())
-        return std::nullopt;
-      at = &(*at)[std::stoull(part)];
-    }
-    if (dot == std::string::npos) break;
-    from = dot + 1;
+  std::vector<std::pair<std::string, const Json*>> cells;
+  flatten(r.figures, "", cells);
+  for (const auto& [name, value] : cells) {
+    if (name == plot && value->is_number()) return value->get<double>();
   }
-  if (!at->is_number()) return std::nullopt;
-  return at->get<double>();
+  return std::nullopt;
 }
 
 std::optional<double> number_of(const SweepValue& v) {

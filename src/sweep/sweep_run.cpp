@@ -54,20 +54,29 @@ void write_if_changed(const std::filesystem::path& file, const std::string& text
 
 }  // namespace
 
-SweepPlan prepare_sweep(const SweepSpec& spec, const std::filesystem::path& dir,
-                        const std::filesystem::path& executable) {
+SweepPlan plan_sweep(const SweepSpec& spec, const std::filesystem::path& dir,
+                     const std::filesystem::path& executable) {
   SweepPlan plan;
   plan.cases = sweep_cases(spec);
   const std::filesystem::path cases = std::filesystem::absolute(dir) / "cases";
   const std::filesystem::path working = std::filesystem::absolute(spec.folder.empty() ? "." : spec.folder);
   for (const SweepCase& c : plan.cases) {
     const std::filesystem::path folder = cases / case_name(c.index);
-    create_output_folder(folder, "--out");
-    const std::filesystem::path file = folder / kCaseFile;
-    write_if_changed(file, case_file_text(spec, c, folder));
-    CaseRun run{spec.command, file, folder, spec.args, working, spec.timeout, executable};
-    plan.complete.push_back(completed_case(run).has_value());
-    plan.runs.push_back(std::move(run));
+    plan.runs.push_back(
+        {spec.command, folder / kCaseFile, folder, spec.args, working, spec.timeout, executable});
+  }
+  plan.outcomes.resize(plan.cases.size());
+  return plan;
+}
+
+SweepPlan prepare_sweep(const SweepSpec& spec, const std::filesystem::path& dir,
+                        const std::filesystem::path& executable) {
+  SweepPlan plan = plan_sweep(spec, dir, executable);
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    const CaseRun& run = plan.runs[i];
+    create_output_folder(run.folder, "--out");
+    write_if_changed(run.file, case_file_text(spec, plan.cases[i], run.folder));
+    plan.outcomes[i] = completed_case(run);
   }
   return plan;
 }
@@ -75,7 +84,8 @@ SweepPlan prepare_sweep(const SweepSpec& spec, const std::filesystem::path& dir,
 std::vector<CaseResult> gather_results(const SweepSpec& spec, const SweepPlan& plan) {
   std::vector<CaseResult> results;
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
-    const std::optional<CaseOutcome> outcome = completed_case(plan.runs[i]);
+    const std::optional<CaseOutcome> outcome =
+        plan.outcomes[i] ? plan.outcomes[i] : completed_case(plan.runs[i]);
     if (!outcome)
       throw InputError(plan.runs[i].folder.string() + ": the case has not run to its end (no done.json)");
     CaseResult r{plan.cases[i], *outcome, nullptr};
@@ -89,10 +99,10 @@ std::vector<CaseResult> run_sweep(const SweepSpec& spec, const std::filesystem::
                                   const std::filesystem::path& executable, int workers, bool with_figures,
                                   const std::function<void(const SweepProgress&)>& progress) {
   const auto start = std::chrono::steady_clock::now();
-  const SweepPlan plan = prepare_sweep(spec, dir, executable);
+  SweepPlan plan = prepare_sweep(spec, dir, executable);
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
-    if (!plan.complete[i]) pending.push_back(i);
+    if (!plan.outcomes[i]) pending.push_back(i);
   }
   SweepProgress state{plan.runs.size(), plan.runs.size() - pending.size(), 0,
                       plan.runs.size() - pending.size(), 0.0};
@@ -108,6 +118,7 @@ std::vector<CaseResult> run_sweep(const SweepSpec& spec, const std::filesystem::
       try {
         const CaseOutcome outcome = run_case(plan.runs[pending[k]]);
         const std::lock_guard lock(report);
+        plan.outcomes[pending[k]] = outcome;
         ++state.finished;
         state.failed += outcome.ok ? 0 : 1;
         state.elapsed = elapsed();

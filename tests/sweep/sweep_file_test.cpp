@@ -206,6 +206,9 @@ TEST(SweepFile, ValuesAreWrittenAsTomlThatReadsBackExactly) {
   EXPECT_EQ(
       toml::parse("x = " + toml_literal(SweepValue(std::string("a \"b\" \\ c"))))["x"].value<std::string>(),
       "a \"b\" \\ c");
+  EXPECT_EQ(toml::parse("x = " + toml_literal(SweepValue(std::string("tab\tline\nbell\x07 é"))))["x"]
+                .value<std::string>(),
+            "tab\tline\nbell\x07 é");
   EXPECT_EQ(toml::parse("x = " + toml_literal(SweepValue(42LL)))["x"].value<long long>(), 42);
 }
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "takt/sweep/case_run.hpp"
@@ -11,21 +12,27 @@
 
 namespace takt {
 
-/// A sweep laid out in its folder: its cases, each with the run that makes it (what a local pool or a
-/// Dask cluster runs), and whether a complete earlier run of it is there already.
+/// A sweep's cases, each with the run that makes it (what a local pool or a Dask cluster runs) and,
+/// once known, how it ended (a complete earlier run, or this one).
 struct SweepPlan {
   std::vector<SweepCase> cases;
   std::vector<CaseRun> runs;
-  std::vector<bool> complete;
+  std::vector<std::optional<CaseOutcome>> outcomes;
 };
 
-/// Writes DIR/cases/NNNN/case.toml for every case (the same bytes again on a resumed sweep) and
-/// returns the plan; `executable` is the takt command the cases run.
+/// The plan of the sweep in DIR, without touching DIR (outcomes unknown); `executable` is the takt
+/// command the cases run.
+[[nodiscard]] SweepPlan plan_sweep(const SweepSpec& spec, const std::filesystem::path& dir,
+                                   const std::filesystem::path& executable);
+
+/// The plan, laid out: DIR/cases/NNNN/case.toml written for every case (the same bytes again on a
+/// resumed sweep), and the outcome of each case complete already (completed_case()).
 [[nodiscard]] SweepPlan prepare_sweep(const SweepSpec& spec, const std::filesystem::path& dir,
                                       const std::filesystem::path& executable);
 
-/// Every case's result, read back from its folder once all have run (a case without a complete
-/// done.json is an error naming it).
+/// Every case's result once all have run: its figures read from its folder, its outcome the plan's,
+/// or where the plan does not know it (a cluster ran it), read back from its done.json (a case
+/// without a complete one is an error naming it).
 [[nodiscard]] std::vector<CaseResult> gather_results(const SweepSpec& spec, const SweepPlan& plan);
 
 /// How far a sweep has come.
