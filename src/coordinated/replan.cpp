@@ -2,10 +2,7 @@
 #include "takt/coordinated/replan.hpp"
 
 #include <algorithm>
-#include <array>
-#include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -17,11 +14,22 @@
 namespace takt {
 namespace {
 
-// Below this factor no slower run is tried (each halving runs the motion's ramps 8 times longer).
+// Below this factor no slower run is tried (each halving runs the motion's ramps 8 times longer):
+// in u = 1/f², at most kMostU.
 constexpr double kLeastFactor = 1.0 / 256.0;
-constexpr std::uintmax_t kMaxFactorIterations = 40;
-// The first factor tried sits this far below the one a margin rising as 1/f² would give.
-constexpr double kFirstGuessShare = 0.8;
+constexpr double kMostU = 1.0 / (kLeastFactor * kLeastFactor);
+constexpr int kMaxFactorTrials = 60;
+// u is found to this share of itself (f to kReplanFactorShare).
+constexpr double kUShare = 2.0 * kReplanFactorShare;
+// A step towards the slack's root on the line through the last two trials goes this much further,
+// so that the first trial past the root is usually the next one.
+constexpr double kReachShare = 1.1;
+// Narrowing, a trial sits this share of the tolerance past the estimated root, on the side of the
+// end not replaced last: where the estimate is good, the next trial closes the bracket.
+constexpr double kNudgeShare = 0.45;
+// ... and at least this share of the bracket inside either end.
+constexpr double kInsideShare = 1e-3;
+
 // The drive's limits at factor f: velocity ·f, acceleration ·f²; the jerk is kept, so that the
 // drive may always change its acceleration at full rate (lowered too, it would hold a start's
 // acceleration longer and carry its velocity past where the wafer slips).
@@ -72,6 +80,106 @@ std::optional<Move> built_or_none(const Build& build, double f) {
   }
 }
 
+// One factor tried, in u = 1/f², and how far its move is from slipping.
+struct Trial {
+  double u = 0.0;
+  double slack = 0.0;
+};
+
+// The largest factor whose move keeps the wafer (docs/method.md §28): in u = 1/f² the accelerations,
+// and so the margin, change about linearly (exactly so from rest), so a line through two trials
+// points close to the slack's root. First a trial that keeps the wafer is reached along such lines,
+// then the bracket is narrowed until it is within the tolerance. The move at the bracket's safe end
+// is kept as it is found, not built again.
+template <class Build>
+class FactorSearch {
+ public:
+  FactorSearch(const Build& build, Trial unsafe) : build_(build), unsafe_(unsafe), previous_(unsafe) {}
+
+  // From the full limits (which slip) to the first trial that keeps the wafer.
+  void bracket() {
+    // From the full limits, the line of a motion from rest: its margin in proportion to u, or when
+    // the lift rules (a slack below −1), its z̈ in proportion to 1/u.
+    const double kept_share = 1.0 + unsafe_.slack;
+    double u = kept_share > 0.0 ? unsafe_.u / kept_share : unsafe_.u * (1.0 - unsafe_.slack);
+    // The least step doubles each trial, so that a slack that hardly rises cannot hold the search:
+    // from the tolerance it reaches a doubling of u within nine trials.
+    for (double least_step = kUShare; !kept_; least_step *= 2.0) {
+      u = std::min(std::max(unsafe_.u + kReachShare * (u - unsafe_.u), unsafe_.u * (1.0 + least_step)),
+                   kMostU);
+      const std::optional<Trial> t = trial(u);
+      if (!t) break;
+      if (kept_) break;
+      previous_ = unsafe_;
+      unsafe_ = *t;
+      if (unsafe_.u >= kMostU) break;
+      u = root_on_line(previous_, unsafe_).value_or(2.0 * unsafe_.u);
+    }
+    if (!kept_)
+      throw InputError("wafer.safety_factor: no common lowering of the axes' limits (down to 1/" +
+                       format_number(1.0 / kLeastFactor) +
+                       ") keeps the wafer's slip margin at its safety factor from this state");
+  }
+
+  // Regula falsi with the Illinois method's halving of an end kept twice (which closes the bracket
+  // from both sides even across a kink in the slack), each trial nudged past the estimate towards
+  // that end.
+  void narrow() {
+    double unsafe_slack = unsafe_.slack, safe_slack = safe_.slack;
+    int last_side = 0;  // +1: the safe end was replaced last, −1: the unsafe end
+    for (int n = 0; n < kMaxFactorTrials && safe_.u - unsafe_.u > kUShare * unsafe_.u; ++n) {
+      if (safe_slack == 0.0) break;
+      const double width = safe_.u - unsafe_.u;
+      const double estimate = unsafe_.u + width * (-unsafe_slack) / (safe_slack - unsafe_slack);
+      const double nudge = kNudgeShare * kUShare * unsafe_.u;
+      const double inside = kInsideShare * width;
+      const double u = std::clamp(last_side > 0 ? estimate - nudge : estimate + nudge, unsafe_.u + inside,
+                                  safe_.u - inside);
+      const std::optional<Trial> t = trial(u);
+      if (!t) break;
+      const int side = t->slack >= 0.0 ? 1 : -1;
+      if (side > 0) {
+        safe_slack = t->slack;
+        if (last_side > 0) unsafe_slack /= 2.0;
+      } else {
+        unsafe_ = *t;
+        unsafe_slack = t->slack;
+        if (last_side < 0) safe_slack /= 2.0;
+      }
+      last_side = side;
+    }
+  }
+
+  [[nodiscard]] Replan result() { return {std::move(*kept_), 1.0 / std::sqrt(safe_.u)}; }
+
+ private:
+  // The move at u and its slack; none when it cannot be held in double precision. A move that keeps
+  // the wafer at a lower u than any before is kept.
+  std::optional<Trial> trial(double u) {
+    std::optional<Move> m = built_or_none(build_, 1.0 / std::sqrt(u));
+    if (!m) return std::nullopt;
+    const Trial t{u, slip_slack(*m)};
+    if (t.slack >= 0.0 && (!kept_ || u < safe_.u)) {
+      safe_ = t;
+      kept_.emplace(std::move(*m));
+    }
+    return t;
+  }
+
+  // Where the line through two trials crosses zero slack, if it rises.
+  static std::optional<double> root_on_line(const Trial& a, const Trial& b) {
+    const double rise = b.slack - a.slack;
+    if (!(rise > 0.0) || !(b.u > a.u)) return std::nullopt;
+    return b.u - b.slack * (b.u - a.u) / rise;
+  }
+
+  const Build& build_;
+  Trial unsafe_;
+  Trial previous_;
+  Trial safe_;
+  std::optional<Move> kept_;
+};
+
 Replan replan_from(const MoveState& state, const PolarPoint& target, const DriveLimits& drive, Sync sync,
                    const SlipCondition& wafer) {
   PerAxis<State> rest;
@@ -90,50 +198,12 @@ Replan replan_from(const MoveState& state, const PolarPoint& target, const Drive
                      " already; no replan from it keeps the wafer");
   const auto build = [&](double f) { return move_at(s, drive, sync, wafer, f); };
   Move full = build(1.0);
-  if (slip_slack(full) >= 0.0) return {std::move(full), 1.0};
-  // The largest factor that keeps the wafer: from the factor that would keep it if the margin rose
-  // as 1/f² (as it does for a motion from rest), lowered until one does, then the slack's root
-  // between that and the last that did not.
   const double slack_full = slip_slack(full);
-  double hi = 1.0, slack_hi = slack_full, slack_lo = 0.0;
-  double lo = std::clamp(std::sqrt(std::max(0.0, 1.0 + slack_full)) * kFirstGuessShare, kLeastFactor,
-                         kFirstGuessShare);
-  std::optional<Move> kept;
-  for (; lo >= kLeastFactor; hi = lo, lo /= 2.0) {
-    std::optional<Move> m = built_or_none(build, lo);
-    if (!m) break;
-    slack_lo = slip_slack(*m);
-    if (slack_lo >= 0.0) {
-      kept.emplace(std::move(*m));
-      break;
-    }
-    slack_hi = slack_lo;
-  }
-  if (!kept)
-    throw InputError("wafer.safety_factor: no common lowering of the axes' limits (down to 1/" +
-                     format_number(1.0 / kLeastFactor) +
-                     ") keeps the wafer's slip margin at its safety factor from this state");
-  if (slack_lo == 0.0) return {std::move(*kept), lo};
-  // In u = 1/f² the accelerations, and so the margin, change about linearly: few steps find it. The
-  // bracket's safe end is the least u seen that keeps the wafer: its move is kept as it is found.
-  double kept_u = 1.0 / (lo * lo);
-  const auto slack = [&](double u) {
-    Move m = build(1.0 / std::sqrt(u));
-    const double value = slip_slack(m);
-    if (value >= 0.0 && u < kept_u) {
-      kept_u = u;
-      kept.emplace(std::move(m));
-    }
-    return value;
-  };
-  std::uintmax_t iterations = kMaxFactorIterations;
-  const auto [u_unsafe, u_safe] = boost::math::tools::toms748_solve(
-      slack, 1.0 / (hi * hi), kept_u, slack_hi, slack_lo,
-      [](double a, double b) { return std::abs(b - a) <= 2.0 * kReplanFactorShare * std::min(a, b); },
-      iterations);
-  (void)u_unsafe;
-  (void)u_safe;
-  return {std::move(*kept), 1.0 / std::sqrt(kept_u)};
+  if (slack_full >= 0.0) return {std::move(full), 1.0};
+  FactorSearch search(build, {1.0, slack_full});
+  search.bracket();
+  search.narrow();
+  return search.result();
 }
 
 }  // namespace

@@ -56,17 +56,58 @@ class Extremes {
   double least_margin_ = kInfinity;
 };
 
-SmallPolynomial cubic_about_midpoint(const State& s) {
-  const std::array<double, 4> c{s.position, s.velocity, s.acceleration / 2.0, s.jerk / 6.0};
-  return SmallPolynomial(c);
+// Polynomials of fixed degree as their coefficients of 1, σ, σ², …: the products below unroll, where
+// a SmallPolynomial's room for degree 16 was most of a stretch's cost.
+template <std::size_t N>
+using Coefficients = std::array<double, N>;
+
+template <std::size_t N, std::size_t M>
+Coefficients<N + M - 1> product(const Coefficients<N>& a, const Coefficients<M>& b) {
+  Coefficients<N + M - 1> r{};
+  for (std::size_t i = 0; i < N; ++i) {
+    for (std::size_t j = 0; j < M; ++j) r[i + j] += a[i] * b[j];
+  }
+  return r;
 }
 
-// A stretch [a, b] where every axis is a cubic in σ = t − (a + b)/2: the wafer's squared
-// acceleration |a|² = F(σ) (degree 14) and the normal force per unit mass g + z̈ (linear).
+template <std::size_t N>
+double value_at(const Coefficients<N>& c, double x) {
+  double v = c[N - 1];
+  for (std::size_t k = N - 1; k-- > 0;) v = v * x + c[k];
+  return v;
+}
+
+// The most |p(σ)| can be over |σ| ≤ half: the sum of its coefficients' magnitudes times halfᵏ.
+template <std::size_t N>
+double most_over(const Coefficients<N>& c, double half) {
+  double most = 0.0, power = 1.0;
+  for (const double ck : c) {
+    most += std::abs(ck) * power;
+    power *= half;
+  }
+  return most;
+}
+
+// A stretch [a, b] where every axis is a cubic in σ = t − (a + b)/2: the wafer's radial and
+// tangential accelerations (degrees 7 and 4) and z̈ (linear). Its squared acceleration |a|² = F(σ)
+// (degree 14) is built only where its roots are sought.
 struct CubicStretch {
-  double mid = 0.0, half = 0.0;
-  SmallPolynomial f, df, ddz, normal;
-  [[nodiscard]] double magnitude(double x) const { return std::sqrt(std::max(0.0, f(x))); }
+  double mid = 0.0, half = 0.0, gravity = 0.0;
+  Coefficients<8> radial{};
+  Coefficients<5> tangential{};
+  Coefficients<2> ddz{};
+  [[nodiscard]] double magnitude(double x) const {
+    const double p = value_at(radial, x), q = value_at(tangential, x);
+    return std::sqrt(p * p + q * q);
+  }
+  [[nodiscard]] double normal(double x) const { return gravity + value_at(ddz, x); }
+  [[nodiscard]] Coefficients<15> squared_coefficients() const {
+    Coefficients<15> f = product(radial, radial);
+    const Coefficients<9> tangential2 = product(tangential, tangential);
+    for (std::size_t k = 0; k < tangential2.size(); ++k) f[k] += tangential2[k];
+    return f;
+  }
+  [[nodiscard]] SmallPolynomial squared() const { return SmallPolynomial(squared_coefficients()); }
 };
 
 template <class Motion>
@@ -74,58 +115,65 @@ CubicStretch cubic_stretch_of(const Motion& move, double a, double b, double gra
   CubicStretch c;
   c.mid = 0.5 * (a + b);
   c.half = 0.5 * (b - a);
+  c.gravity = gravity;
   const MoveState s = move.at(c.mid);
-  const SmallPolynomial r = cubic_about_midpoint(s.axes[Axis::kR]);
-  const SmallPolynomial dr = r.derivative();
-  const SmallPolynomial dth = cubic_about_midpoint(s.axes[Axis::kTheta]).derivative();
-  c.ddz = cubic_about_midpoint(s.axes[Axis::kZ]).derivative().derivative();
-  const SmallPolynomial radial = dr.derivative() - r * dth * dth;
-  const SmallPolynomial tangential = r * dth.derivative() + 2.0 * (dr * dth);
-  c.f = radial * radial + tangential * tangential;
-  c.df = c.f.derivative();
-  c.normal = SmallPolynomial(gravity) + c.ddz;
+  const State& rs = s.axes[Axis::kR];
+  const State& th = s.axes[Axis::kTheta];
+  const State& zs = s.axes[Axis::kZ];
+  // r and its rates, θ̇ and its rate, z̈, each about the middle.
+  const Coefficients<4> r{rs.position, rs.velocity, rs.acceleration / 2.0, rs.jerk / 6.0};
+  const Coefficients<3> dr{rs.velocity, rs.acceleration, rs.jerk / 2.0};
+  const Coefficients<2> ddr{rs.acceleration, rs.jerk};
+  const Coefficients<3> dth{th.velocity, th.acceleration, th.jerk / 2.0};
+  const Coefficients<2> ddth{th.acceleration, th.jerk};
+  c.ddz = {zs.acceleration, zs.jerk};
+  // radial = r̈ − r·θ̇², tangential = r·θ̈ + 2·ṙ·θ̇.
+  c.radial = product(r, product(dth, dth));
+  for (double& k : c.radial) k = -k;
+  c.radial[0] += ddr[0];
+  c.radial[1] += ddr[1];
+  const Coefficients<5> turning = product(r, ddth), coriolis = product(dr, dth);
+  for (std::size_t k = 0; k < c.tangential.size(); ++k) c.tangential[k] = turning[k] + 2.0 * coriolis[k];
   return c;
 }
 
 // The margin μ(g + z̈)/√F is least where 2·z⃛·F − (g + z̈)·F′ = 0 or at an end, and 0 where
 // g + z̈ ≤ 0 (z̈ is linear, so at an end if anywhere).
-void margin_at_ends(const CubicStretch& c, double mu, double gravity, Extremes& out) {
-  if (!(c.normal(-c.half) > 0.0)) out.margin(c.mid - c.half, 0.0);
-  if (!(c.normal(c.half) > 0.0)) out.margin(c.mid + c.half, 0.0);
-  for (const double x : {-c.half, c.half})
-    out.margin(c.mid + x, slip_margin(mu, gravity, c.ddz(x), c.magnitude(x)));
+void margin_at_ends(const CubicStretch& c, double mu, Extremes& out) {
+  for (const double x : {-c.half, c.half}) {
+    if (!(c.normal(x) > 0.0)) out.margin(c.mid + x, 0.0);
+    out.margin(c.mid + x, slip_margin(mu, c.gravity, value_at(c.ddz, x), c.magnitude(x)));
+  }
 }
 
-void margin_inside(const CubicStretch& c, double mu, double gravity, Extremes& out) {
+void margin_inside(const CubicStretch& c, const SmallPolynomial& f, double mu, Extremes& out) {
+  const SmallPolynomial normal(c.gravity + c.ddz[0], c.ddz[1]);
   const std::vector<double> lows =
-      interval_roots((2.0 * (c.ddz.derivative() * c.f) - c.normal * c.df).to_polynomial(), -c.half, c.half);
-  for (const double x : lows) out.margin(c.mid + x, slip_margin(mu, gravity, c.ddz(x), c.magnitude(x)));
-}
-
-void margin_candidates(const CubicStretch& c, double mu, double gravity, Extremes& out) {
-  margin_at_ends(c, mu, gravity, out);
-  margin_inside(c, mu, gravity, out);
+      interval_roots((2.0 * c.ddz[1] * f - normal * f.derivative()).to_polynomial(), -c.half, c.half);
+  for (const double x : lows)
+    out.margin(c.mid + x, slip_margin(mu, c.gravity, value_at(c.ddz, x), c.magnitude(x)));
 }
 
 // The extremes of a cubic stretch: |a| peaks at a root of F′ or an end; the margin as above.
 template <class Motion>
 void polynomial_stretch(const Motion& move, double a, double b, double gravity, Extremes& out) {
   const CubicStretch c = cubic_stretch_of(move, a, b, gravity);
-  std::vector<double> peaks = interval_roots(c.df.to_polynomial(), -c.half, c.half);
+  const SmallPolynomial f = c.squared();
+  std::vector<double> peaks = interval_roots(f.derivative().to_polynomial(), -c.half, c.half);
   peaks.insert(peaks.begin(), -c.half);
   peaks.push_back(c.half);
   for (const double x : peaks) out.acceleration(c.mid + x, c.magnitude(x));
-  margin_candidates(c, move.wafer().friction_coefficient, gravity, out);
+  const double mu = move.wafer().friction_coefficient;
+  margin_at_ends(c, mu, out);
+  margin_inside(c, f, mu, out);
 }
 
 // A margin no instant of the stretch goes below: μ·min(g + z̈)/√(max F), F bounded by the sum of its
 // coefficients' magnitudes times |σ|ᵏ ≤ halfᵏ (0 where the normal force may vanish).
 double margin_floor(const CubicStretch& c, double mu) {
-  double f_max = 0.0, power = 1.0;
-  for (int k = 0; k <= c.f.degree(); ++k, power *= c.half)
-    f_max += std::abs(c.f.coefficients()[std::size_t(k)]) * power;
-  const double normal_min = c.normal(0.0) - std::abs(c.normal.derivative()(0.0)) * c.half;
+  const double normal_min = c.gravity + c.ddz[0] - std::abs(c.ddz[1]) * c.half;
   if (!(normal_min > 0.0)) return 0.0;
+  const double f_max = most_over(c.squared_coefficients(), c.half);
   if (f_max == 0.0) return kInfinity;
   return mu * normal_min / std::sqrt(f_max);
 }
@@ -200,11 +248,11 @@ double least_margin_of(const Motion& move, double gravity) {
       move,
       [&](double a, double b) {
         cubic.push_back(cubic_stretch_of(move, a, b, gravity));
-        margin_at_ends(cubic.back(), mu, gravity, out);
+        margin_at_ends(cubic.back(), mu, out);
       },
       [&](double a, double b) { scanned_stretch(move, a, b, gravity, out); });
   for (const CubicStretch& c : cubic) {
-    if (margin_floor(c, mu) < out.least_margin()) margin_inside(c, mu, gravity, out);
+    if (margin_floor(c, mu) < out.least_margin()) margin_inside(c, c.squared(), mu, out);
   }
   return out.least_margin();
 }
