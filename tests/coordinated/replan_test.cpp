@@ -146,6 +146,38 @@ TEST(Replan, LowersTheLimitsByTheLargestFactorThatKeepsTheWafer) {
   EXPECT_LT(replan(old, 0.3, target, lowered(r.limit_factor * 1.01)).limit_factor, 1.0);
 }
 
+// Along the whole move, where the start's velocity and acceleration make the slack kinked in the
+// factor (the instant that binds changes as the factor falls): each replan keeps the wafer, and 1 %
+// less lowering no longer does.
+TEST(Replan, FindsTheFactorFromEveryMovingState) {
+  const Move old = turning_move();
+  const PolarPoint target{{300.0, 2.4, 6.0}};
+  const DriveLimits strong = limits_of(kRadial, kStrongTurn, kLift);
+  constexpr int kInstants = 40;
+  constexpr double kLess = 1.01;
+  for (int k = 1; k < kInstants; ++k) {
+    const double t = old.duration() * k / kInstants;
+    SCOPED_TRACE("t = " + std::to_string(t));
+    const Replan r = replan(old, t, target, strong);
+    ASSERT_LT(r.limit_factor, 1.0);
+    expect_starts_where_it_was(old, t, r.move);
+    expect_ends_at_rest(r.move, target);
+    const SlipCondition& w = r.move.wafer();
+    const double dt = r.move.duration() / kSamples;
+    for (int n = 0; n <= kSamples; ++n)
+      ASSERT_GE(test::margin_from_axes(r.move.at(n * dt), w.friction_coefficient, w.gravity),
+                w.safety_factor * (1 - 1e-9));
+    DriveLimits less;
+    for (const Axis ax : kAllAxes) {
+      const MotionLimits& d = *strong[ax];
+      const double f = r.limit_factor * kLess;
+      less[ax] =
+          MotionLimits{d.velocity * f, d.acceleration * f * f, d.deceleration * f * f, d.jerk, d.decel_jerk};
+    }
+    EXPECT_LT(replan(old, t, target, less).limit_factor, 1.0);
+  }
+}
+
 TEST(Replan, BrakesBackInsideLimitsBelowItsState) {
   const Move old = turning_move();
   const double t = 0.5 * old.duration();
