@@ -54,7 +54,6 @@ Move example_move() {
 class MoveCsv : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = test::scratch_folder("move-csv"); }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::filesystem::path dir_;
 };
 

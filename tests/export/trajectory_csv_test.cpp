@@ -41,7 +41,6 @@ class TrajectoryCsv : public ::testing::Test {
     written_ = write_trajectory_csv(move(), kRate, dir_ / "m.csv");
     text_ = test::text_of(dir_ / "m.csv");
   }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
   TrajectoryExport written_;
   std::string text_;

@@ -32,7 +32,6 @@ TEST(AtomicFile, TheTargetAppearsOnlyOnCommit) {
   }
   EXPECT_EQ(test::text_of(target), "a,b\n1,2\n");
   EXPECT_EQ(entries(dir), 1u);
-  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, UncommittedLeavesThePreviousFileAndNoTemporary) {
@@ -45,7 +44,6 @@ TEST(AtomicFile, UncommittedLeavesThePreviousFileAndNoTemporary) {
   }  // destroyed uncommitted, as when an error unwinds the export
   EXPECT_EQ(test::text_of(target), "previous\n");
   EXPECT_EQ(entries(dir), 1u);
-  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, KeepsTheUmasksPermissions) {
@@ -56,7 +54,6 @@ TEST(AtomicFile, KeepsTheUmasksPermissions) {
   struct stat st {};
   ASSERT_EQ(::stat((dir / "f").c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask);
-  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, AFolderThatCannotTakeTheFileIsAnInputErrorNamingTheOption) {
@@ -68,7 +65,6 @@ TEST(AtomicFile, AFolderThatCannotTakeTheFileIsAnInputErrorNamingTheOption) {
               HasSubstr("--out: cannot create folder"));
   create_output_folder(dir / "a" / "b", "--out");
   EXPECT_TRUE(fs::is_directory(dir / "a" / "b"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -46,7 +46,6 @@ TEST(HtmlReport, WritesTablesFigureDataExtraFilesAndThePageLast) {
   EXPECT_TRUE(fs::exists(dir / "figures" / "curve.csv"));
   EXPECT_EQ(test::text_of(dir / "summary.json"), "{}\n");
   EXPECT_EQ(test::text_of(dir / "index.html"), report_html(small_report(), false));
-  fs::remove_all(dir.parent_path());
 }
 
 TEST(HtmlReport, DuplicateOrUnsafeIdsAreBugs) {
