@@ -171,6 +171,10 @@ double RobotParameter::valid_lower(const RobotModel& robot) const {
 
 double RobotParameter::valid_upper(const RobotModel& robot) const {
   switch (field_) {
+    case Field::kPositionGain:
+      return robot.rate;
+    case Field::kMotorTimeConstant:
+      return kLongestLag;
     case Field::kVelocityFeedforward:
       return 1.0;
     case Field::kModeDamping:

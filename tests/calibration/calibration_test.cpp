@@ -369,5 +369,24 @@ TEST(Calibration, RefusesParametersItCannotFit) {
   EXPECT_THROW((void)calibrate(robot, twice, logs(1, 1)), InputError);
 }
 
+// docs/calibration.md's valid ranges, which the fit keeps: a position gain in (0, rate], a motor lag
+// from one servo tick to 1 s, 0 ≤ ζ < 1, a mode below half the rate, a feed-forward in [0, 1].
+TEST(Calibration, EachParameterKeepsItsDocumentedRange) {
+  const RobotModel robot = starting_robot();
+  const auto range = [&](const char* name) {
+    const RobotParameter p(name, robot);
+    return std::pair{p.lower(robot), p.upper(robot)};
+  };
+  const auto [gain_lo, gain_hi] = range("servo.position_gain");
+  EXPECT_GT(gain_lo, 0.0);
+  EXPECT_EQ(gain_hi, robot.rate);
+  EXPECT_EQ(range("servo.motor_time_constant"), std::pair(1.0 / robot.rate, 1.0));
+  EXPECT_EQ(range("servo.velocity_feedforward"), std::pair(0.0, 1.0));
+  const auto [damping_lo, damping_hi] = range("mode.damping");
+  EXPECT_EQ(damping_lo, 0.0);
+  EXPECT_LT(damping_hi, 1.0);
+  EXPECT_LT(range("mode.frequency").second, 0.5 * robot.rate);
+}
+
 }  // namespace
 }  // namespace takt

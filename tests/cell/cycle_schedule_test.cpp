@@ -26,13 +26,7 @@ double robot_time(const CycleResult& r) {
 
 // Stations c and d serve step "c" as two identical chambers.
 Cell parallel_cell(double process_time) {
-  Cell c = test::test_cell();
-  const std::string step(1, 'c');  // built, not assigned from a literal: GCC 12 misreads that copy
-  for (const std::size_t i : {2, 3}) {
-    c.stations[i].step = step;
-    c.stations[i].process_time = process_time;
-  }
-  return c;
+  return test::with_two_chambers(test::test_cell(), process_time);
 }
 
 // No resource of the gantt does two things at once within the period.

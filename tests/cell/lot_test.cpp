@@ -17,12 +17,7 @@ namespace {
 
 // Stations c and d serve step "c" as two chambers of 12 s, a process-bound step.
 Cell two_chamber_cell() {
-  Cell c = test::test_cell();
-  for (const std::size_t i : {2, 3}) {
-    c.stations[i].step = "c";
-    c.stations[i].process_time = 12.0;
-  }
-  return c;
+  return test::with_two_chambers(test::test_cell(), 12.0);
 }
 
 TEST(Lot, ItsSteadyPartRepeatsTheCycleAndItsMakespanKeepsEachStepsBound) {

@@ -95,10 +95,7 @@ TEST(SwapCycle, ParallelChambersShareOneSwapAndAProcessBoundStepSetsTheCycle) {
   cell.stations[3] = cell.stations[2];  // d: c's twin at the fourth angle
   cell.stations[3].name = "d";
   cell.stations[3].theta = 1.5 * std::numbers::pi;
-  for (const std::size_t i : {2, 3}) {
-    cell.stations[i].step = "c";
-    cell.stations[i].process_time = 60.0;
-  }
+  cell = test::with_two_chambers(cell, 60.0);
   // Two swaps a round (b, then c or d), so blade B picks at both chambers: one design serves them.
   const CycleResult r = design_cycle(cell, {"b", "c", "b"}, test::schedule_search(), {}, Sequence::kSwap);
   ASSERT_EQ(r.wafers_per_period, 2);

@@ -26,12 +26,8 @@ constexpr double kSampling = 1e-3;  // [s]
 
 // Two stacked blades; stations c and d serve step "c" as two chambers of 12 s.
 Cell dual_cell() {
-  Cell c = test::test_cell();
+  Cell c = test::with_two_chambers(test::test_cell(), 12.0);
   c.blades = {{"A", 0.0, 0.0}, {"B", 0.0, 12.0}};
-  for (const std::size_t i : {2, 3}) {
-    c.stations[i].step = "c";
-    c.stations[i].process_time = 12.0;
-  }
   return c;
 }
 

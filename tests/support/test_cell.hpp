@@ -2,6 +2,7 @@
 // A small four-station cell for the cell tests: stations 90° apart, a soft vertical mode driven by
 // the radial acceleration, and a quick search.
 #include <numbers>
+#include <string>
 
 #include "takt/cell/cell.hpp"
 #include "takt/design/nsga2_design.hpp"
@@ -23,6 +24,17 @@ inline Cell test_cell() {
                 {"b", q, 640.0, 450.0, 30.0, 5.0, 1.0},
                 {"c", 2 * q, 700.0, 480.0, 60.0, 8.0, 20.0},
                 {"d", 3 * q, 620.0, 440.0, 10.0, 5.0, 0.0}};
+  return c;
+}
+
+// Stations c and d (indices 2 and 3) serving step "c" as two chambers of `process_time` [s]. The step's
+// name is built, not assigned from a literal: GCC 12 misreads that copy as an overflow.
+inline Cell with_two_chambers(Cell c, double process_time) {
+  const std::string step(1, 'c');
+  for (const std::size_t i : {2, 3}) {
+    c.stations[i].step = step;
+    c.stations[i].process_time = process_time;
+  }
   return c;
 }
 
