@@ -27,6 +27,9 @@ constexpr int kAggressivenessHalvings = 6;
 constexpr double kReleaseShare = 0.8;
 // The drive limits are kept to this share (rounding of the states); the slip margin exactly.
 constexpr double kSlack = 1e-9;
+// A comparison of squares decides one of roots or quotients when they differ by more than this share
+// (far beyond the few roundings in either); nearer, the exact expression decides.
+constexpr double kDecidedShare = 1e-9;
 // The largest σ̈ [1/s²] where no moving axis' jerk limit bounds it: an instant where every axis is
 // at a turning point (its velocity zero).
 constexpr double kMaxRateJerk = 1e4;
@@ -129,6 +132,17 @@ double margin_at(const PathJet& q, const SlipCondition& w) {
                   slip_margin(w.friction_coefficient, w.gravity, q[Axis::kZ].acceleration, a));
 }
 
+// The planned motion's margin at this point of the path, squared (0 where the wafer lifts, +∞ where
+// it does not accelerate horizontally), to compare instants without a root or a quotient.
+double squared_margin(const PathJet& q, const SlipCondition& w) {
+  const State &r = q[Axis::kR], &th = q[Axis::kTheta];
+  const double normal = w.gravity + q[Axis::kZ].acceleration;
+  if (!(normal > 0.0)) return 0.0;
+  const double demand = square(r.acceleration - r.position * square(th.velocity)) +
+                        square(r.position * th.acceleration + 2 * r.velocity * th.velocity);
+  return demand == 0.0 ? kNoRateBound : square(w.friction_coefficient * normal) / demand;
+}
+
 // The σ̇ the axes' acceleration limits and the slip margin admit at rate σ: each acceleration
 // q″σ² + q′σ̇ is linear in σ̇; the wafer's is σ²·A + σ̇·B against μ·(g + z̈)/margin, a quadratic.
 RateInterval admissible_rate(const PathJet& q, const PerAxis<double>& inverse, const StopLimits& limits,
@@ -204,6 +218,20 @@ bool within(const State& s, const MotionLimits& l) {
          std::abs(s.jerk) <= slack(std::max(l.jerk, l.decel_jerk));
 }
 
+// Is μ(g + z̈)/|a| ≥ margin, exactly as slip_margin() decides it ("never below SF")? Far from the
+// threshold its squares decide, without a root or a division; within kDecidedShare of it the exact
+// formula does.
+bool keeps_margin(const SlipCondition& w, double z_acceleration, const WaferAcceleration& a, double margin) {
+  const double normal = w.gravity + z_acceleration;
+  if (normal > 0.0 && margin > 0.0) {
+    const double supply = square(w.friction_coefficient * normal);
+    const double demand = square(margin) * (square(a.radial) + square(a.tangential));
+    if (supply > demand * (1 + kDecidedShare)) return true;
+    if (supply < demand * (1 - kDecidedShare)) return false;
+  }
+  return slip_margin(w.friction_coefficient, w.gravity, z_acceleration, a.magnitude()) >= margin;
+}
+
 // Does the tick starting at this point of the path, the path parameter in state `s` (τ − at, σ, σ̇
 // and the tick's σ̈), keep every axis within its limits and the wafer at or above `margin`? What
 // stop_figures() finds at the tick's start, checked as the stop is built.
@@ -215,8 +243,7 @@ bool tick_keeps(const PathJet& q, const State& s, const StopLimits& limits, cons
     if (limits[a] && !within(axes[a], *limits[a])) return false;
   }
   const MoveState m = move_state_of(axes);
-  return slip_margin(w.friction_coefficient, w.gravity, axes[Axis::kZ].acceleration, m.wafer.magnitude()) >=
-         margin;  // the margin exactly: "never below SF"
+  return keeps_margin(w, axes[Axis::kZ].acceleration, m.wafer, margin);
 }
 
 // The stop at one aggressiveness, or none when at some tick no σ̈ keeps the next state admissible
@@ -242,9 +269,13 @@ std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double
     if (jerk.empty() || s.acceleration < rate.lo - rate_slack || s.acceleration > rate.hi + rate_slack) {
       return std::nullopt;
     }
-    // The last phase: the jerk that brings σ̇ to 0 exactly as σ reaches 0, once it is due.
+    // The last phase: the jerk that brings σ̇ to 0 exactly as σ reaches 0, once it is due (σ̇²/(2σ)
+    // reaching kReleaseShare·capacity, told from the squares where that is clear).
     const double capacity = release_capacity(inverse, limits);
-    const double closing = s.acceleration < 0.0 ? square(s.acceleration) / (2 * s.velocity) : 0.0;
+    const double release_square = 2 * kReleaseShare * capacity * s.velocity;  // σ̇ at the release, squared
+    const bool maybe_due =
+        s.acceleration < 0.0 && square(s.acceleration) >= release_square * (1 - kDecidedShare);
+    const double closing = maybe_due ? square(s.acceleration) / (2 * s.velocity) : 0.0;
     if (closing > 0.0 && closing >= kReleaseShare * capacity) {
       if (closing > jerk.hi) return std::nullopt;
       // In ticks of its own, so that every tick's start is checked and rows fall on them.
@@ -260,8 +291,12 @@ std::optional<PathStop> simulate(const std::shared_ptr<const Path>& path, double
       s = {};
       break;
     }
-    const double release = -std::sqrt(2 * kReleaseShare * capacity * s.velocity);
-    const double target = std::max(aggressiveness * std::clamp(rate.lo, -kMaxRateJerk, 0.0), release);
+    // σ̇'s target: the share of the hardest braking, but not below the release −√(release_square)
+    // (whose root is taken only where it may bind).
+    const double pull = aggressiveness * std::clamp(rate.lo, -kMaxRateJerk, 0.0);
+    const double target = square(pull) < release_square * (1 - kDecidedShare)
+                              ? pull
+                              : std::max(pull, -std::sqrt(release_square));
     s.jerk = std::clamp((target - s.acceleration) / step, jerk.lo, jerk.hi);
     if (!tick_keeps(q, s, limits, path->wafer(), margin)) return std::nullopt;
     ticks.push_back({s, step});
@@ -396,11 +431,20 @@ StopFigures stop_figures(const PathStop& stop, const StopLimits& limits) {
 }
 
 double required_margin(const Path& path, double at, double rate) {
+  const SlipCondition& w = path.wafer();
   double least = kNoRateBound;
+  // The least squared margin seen, (μ(g + z̈))²/|a|²: an instant clearly above it cannot hold the
+  // least margin, so the exact margin (a root and a quotient) is taken only at the others.
+  double least_square = kNoRateBound;
   ForwardJet jet(path);  // the instants ascend, as a stop reads them
   for (long long k = 0;; ++k) {
     const double tau = at + double(k) / rate;
-    least = std::min(least, margin_at(jet.at(std::min(tau, path.duration())), path.wafer()));
+    const PathJet q = jet.at(std::min(tau, path.duration()));
+    const double margin_square = squared_margin(q, w);
+    if (margin_square <= least_square * (1 + kDecidedShare)) {
+      least = std::min(least, margin_at(q, w));
+      least_square = std::min(least_square, margin_square);
+    }
     if (tau >= path.duration()) return least;
   }
 }
