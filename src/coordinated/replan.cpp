@@ -89,8 +89,9 @@ struct Trial {
 // The largest factor whose move keeps the wafer (docs/method.md §28): in u = 1/f² the accelerations,
 // and so the margin, change about linearly (exactly so from rest), so a line through two trials
 // points close to the slack's root. First a trial that keeps the wafer is reached along such lines,
-// then the bracket is narrowed until it is within the tolerance. The move at the bracket's safe end
-// is kept as it is found, not built again.
+// then the bracket is narrowed until it is within the tolerance. (Boost's TOMS 748, used before, closed
+// the bracket from one side on this kinked slack: about 17 moves built where this builds 13.) The move
+// at the bracket's safe end is kept as it is found, not built again.
 template <class Build>
 class FactorSearch {
  public:
