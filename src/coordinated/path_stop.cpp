@@ -123,23 +123,26 @@ State axis_state(const State& q, double sigma, double rate, double jerk) {
           q.jerk * sigma * square(sigma) + 3 * q.acceleration * sigma * rate + q.velocity * jerk};
 }
 
+// The planned motion's wafer acceleration at this point of the path (σ = 1).
+WaferAcceleration planned_wafer(const PathJet& q) {
+  const State &r = q[Axis::kR], &th = q[Axis::kTheta];
+  return {r.acceleration - r.position * square(th.velocity),
+          r.position * th.acceleration + 2 * r.velocity * th.velocity};
+}
+
 // The safety factor, or the planned motion's own margin at this point of the path when that is less.
 double margin_at(const PathJet& q, const SlipCondition& w) {
-  const State &r = q[Axis::kR], &th = q[Axis::kTheta];
-  const double a = std::hypot(r.acceleration - r.position * square(th.velocity),
-                              r.position * th.acceleration + 2 * r.velocity * th.velocity);
-  return std::min(w.safety_factor,
-                  slip_margin(w.friction_coefficient, w.gravity, q[Axis::kZ].acceleration, a));
+  return std::min(w.safety_factor, slip_margin(w.friction_coefficient, w.gravity, q[Axis::kZ].acceleration,
+                                               planned_wafer(q).magnitude()));
 }
 
 // The planned motion's margin at this point of the path, squared (0 where the wafer lifts, +∞ where
 // it does not accelerate horizontally), to compare instants without a root or a quotient.
 double squared_margin(const PathJet& q, const SlipCondition& w) {
-  const State &r = q[Axis::kR], &th = q[Axis::kTheta];
   const double normal = w.gravity + q[Axis::kZ].acceleration;
   if (!(normal > 0.0)) return 0.0;
-  const double demand = square(r.acceleration - r.position * square(th.velocity)) +
-                        square(r.position * th.acceleration + 2 * r.velocity * th.velocity);
+  const WaferAcceleration a = planned_wafer(q);
+  const double demand = square(a.radial) + square(a.tangential);
   return demand == 0.0 ? kNoRateBound : square(w.friction_coefficient * normal) / demand;
 }
 
