@@ -95,7 +95,7 @@ struct Trial {
 template <class Build>
 class FactorSearch {
  public:
-  FactorSearch(const Build& build, Trial unsafe) : build_(build), unsafe_(unsafe), previous_(unsafe) {}
+  FactorSearch(const Build& build, Trial unsafe) : build_(build), unsafe_(unsafe) {}
 
   // From the full limits (which slip) to the first trial that keeps the wafer.
   void bracket() {
@@ -111,10 +111,10 @@ class FactorSearch {
       const std::optional<Trial> t = trial(u);
       if (!t) break;
       if (kept_) break;
-      previous_ = unsafe_;
+      const Trial previous = unsafe_;
       unsafe_ = *t;
       if (unsafe_.u >= kMostU) break;
-      u = root_on_line(previous_, unsafe_).value_or(2.0 * unsafe_.u);
+      u = root_on_line(previous, unsafe_).value_or(2.0 * unsafe_.u);
     }
     if (!kept_)
       throw InputError("wafer.safety_factor: no common lowering of the axes' limits (down to 1/" +
@@ -176,7 +176,6 @@ class FactorSearch {
 
   const Build& build_;
   Trial unsafe_;
-  Trial previous_;
   Trial safe_;
   std::optional<Move> kept_;
 };

@@ -168,12 +168,12 @@ void polynomial_stretch(const Motion& move, double a, double b, double gravity, 
   margin_inside(c, f, mu, out);
 }
 
-// A margin no instant of the stretch goes below: μ·min(g + z̈)/√(max F), F bounded by the sum of its
-// coefficients' magnitudes times |σ|ᵏ ≤ halfᵏ (0 where the normal force may vanish).
-double margin_floor(const CubicStretch& c, double mu) {
+// A margin no instant of the stretch goes below: μ·min(g + z̈)/√(max F), F (its coefficients `f`)
+// bounded by the sum of their magnitudes times |σ|ᵏ ≤ halfᵏ (0 where the normal force may vanish).
+double margin_floor(const CubicStretch& c, const Coefficients<15>& f, double mu) {
   const double normal_min = c.gravity + c.ddz[0] - std::abs(c.ddz[1]) * c.half;
   if (!(normal_min > 0.0)) return 0.0;
-  const double f_max = most_over(c.squared_coefficients(), c.half);
+  const double f_max = most_over(f, c.half);
   if (f_max == 0.0) return kInfinity;
   return mu * normal_min / std::sqrt(f_max);
 }
@@ -252,7 +252,8 @@ double least_margin_of(const Motion& move, double gravity) {
       },
       [&](double a, double b) { scanned_stretch(move, a, b, gravity, out); });
   for (const CubicStretch& c : cubic) {
-    if (margin_floor(c, mu) < out.least_margin()) margin_inside(c, c.squared(), mu, out);
+    const Coefficients<15> f = c.squared_coefficients();
+    if (margin_floor(c, f, mu) < out.least_margin()) margin_inside(c, SmallPolynomial(f), mu, out);
   }
   return out.least_margin();
 }
